@@ -1,0 +1,246 @@
+//! The commands of the `raytree` binary, as library functions so that tests can call
+//! them and the binary stays a thin argument parser.
+
+use crate::preview::{self, ColorMode};
+use crate::raytree::{RayTree, to_dot, to_text};
+use crate::render::{self, OutputError};
+use crate::scene::{MAX_PIXELS, MAX_SIDE, Scene, SceneError};
+use crate::trace::RayKind;
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Why a command failed; `main` prints it and exits non-zero.
+#[derive(Debug, thiserror::Error)]
+pub enum CommandError {
+    #[error("{0}")]
+    Scene(#[from] SceneError),
+    #[error("{0}")]
+    Output(#[from] OutputError),
+    #[error("{0}")]
+    Usage(String),
+    #[error("cannot write the output: {0}")]
+    Stdout(#[from] std::io::Error),
+}
+
+/// Where a command's scene comes from.
+pub enum SceneSource {
+    File(PathBuf),
+}
+
+impl SceneSource {
+    pub fn load(&self) -> Result<Scene, SceneError> {
+        match self {
+            SceneSource::File(path) => Scene::load(path),
+        }
+    }
+}
+
+/// `--width` / `--height` overrides of the scene's image size.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Size {
+    pub width: Option<u32>,
+    pub height: Option<u32>,
+}
+
+impl Size {
+    /// The scene at the requested size, checked against the same limits as a scene file.
+    pub fn apply(self, scene: Scene) -> Result<Scene, CommandError> {
+        if self.width.is_none() && self.height.is_none() {
+            return Ok(scene);
+        }
+        let width = self.width.unwrap_or(scene.camera.width);
+        let height = self.height.unwrap_or(scene.camera.height);
+        let side_ok = |n: u32| (1..=MAX_SIDE).contains(&n);
+        if !side_ok(width) || !side_ok(height) {
+            return Err(CommandError::Usage(format!(
+                "--width and --height must be from 1 to {MAX_SIDE}, found {width}x{height}"
+            )));
+        }
+        if u64::from(width) * u64::from(height) > MAX_PIXELS {
+            return Err(CommandError::Usage(format!(
+                "the image {width}x{height} has more than {MAX_PIXELS} pixels"
+            )));
+        }
+        Ok(scene.resized(width, height))
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TreeFormat {
+    Text,
+    Json,
+    Dot,
+}
+
+/// `raytree render`: the full-resolution image as a PNG.
+pub fn render(source: &SceneSource, output: &Path, size: Size) -> Result<(), CommandError> {
+    let scene = size.apply(source.load()?)?;
+    // Refuse a bad output path before spending time on the render.
+    render::check_output(output)?;
+    let bar = progress_bar(u64::from(scene.camera.height));
+    let start = Instant::now();
+    let image = render::render(&scene, &|| bar.inc(1));
+    let traced = start.elapsed();
+    bar.finish_and_clear();
+    render::write_png(&image, output)?;
+    let seconds = traced.as_secs_f64();
+    let rays = image.rays;
+    let kinds: Vec<String> = RayKind::ALL
+        .iter()
+        .map(|&k| format!("{} {}", rays.get(k), k.name()))
+        .collect();
+    eprintln!(
+        "rendered {}x{} in {:.3} s: {} rays ({}), {:.2} M rays/s → {}",
+        image.width,
+        image.height,
+        seconds,
+        rays.total(),
+        kinds.join(", "),
+        rays.total() as f64 / seconds.max(1e-9) / 1e6,
+        output.display()
+    );
+    Ok(())
+}
+
+fn progress_bar(rows: u64) -> indicatif::ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let bar = indicatif::ProgressBar::new(rows);
+    if let Ok(style) =
+        indicatif::ProgressStyle::with_template("tracing {bar:40} {pos}/{len} rows, {eta} left")
+    {
+        bar.set_style(style);
+    }
+    bar
+}
+
+/// The tree of one pixel, after checking that the pixel is in the image.
+pub fn pixel_tree(scene: &Scene, (x, y): (u32, u32)) -> Result<RayTree, CommandError> {
+    let (w, h) = (scene.camera.width, scene.camera.height);
+    if x >= w || y >= h {
+        return Err(CommandError::Usage(format!(
+            "pixel {x},{y} is outside the {w}x{h} image: x must be below {w} and y below {h}"
+        )));
+    }
+    Ok(RayTree::of_pixel(scene, x, y))
+}
+
+/// `raytree tree`: one pixel's ray tree as text, JSON or Graphviz.
+pub fn tree(
+    source: &SceneSource,
+    pixel: (u32, u32),
+    format: TreeFormat,
+    size: Size,
+) -> Result<(), CommandError> {
+    let scene = size.apply(source.load()?)?;
+    let tree = pixel_tree(&scene, pixel)?;
+    let text = match format {
+        TreeFormat::Text => to_text(&tree),
+        TreeFormat::Json => {
+            let mut json = serde_json::to_string_pretty(&tree)
+                .map_err(|e| CommandError::Usage(format!("cannot write the tree as JSON: {e}")))?;
+            json.push('\n');
+            json
+        }
+        TreeFormat::Dot => to_dot(&tree),
+    };
+    print(&text)
+}
+
+/// `raytree preview`: the scene in half blocks, as wide as the terminal.
+pub fn preview(source: &SceneSource, cols: Option<u32>, size: Size) -> Result<(), CommandError> {
+    let scene = size.apply(source.load()?)?;
+    print(&preview_text(&scene, cols))
+}
+
+fn preview_text(scene: &Scene, cols: Option<u32>) -> String {
+    let cols = cols.unwrap_or_else(terminal_columns).clamp(1, MAX_SIDE);
+    let (w, h) = preview::fit(scene, cols, u32::MAX / 4);
+    preview::to_ansi(&preview::trace_small(scene, w, h), ColorMode::from_env())
+}
+
+fn terminal_columns() -> u32 {
+    if std::io::stdout().is_terminal()
+        && let Ok((cols, _)) = crossterm::terminal::size()
+    {
+        return u32::from(cols);
+    }
+    80
+}
+
+/// `raytree check`: validate the scene and summarise it.
+pub fn check(source: &SceneSource) -> Result<(), CommandError> {
+    let scene = source.load()?;
+    print(&summary(&scene))
+}
+
+/// The summary `check` prints.
+pub fn summary(scene: &Scene) -> String {
+    let mut kinds: Vec<(&str, usize)> = Vec::new();
+    for object in &scene.objects {
+        let kind = object.shape.kind();
+        match kinds.iter_mut().find(|(k, _)| *k == kind) {
+            Some((_, n)) => *n += 1,
+            None => kinds.push((kind, 1)),
+        }
+    }
+    let kinds: Vec<String> = kinds
+        .iter()
+        .map(|(k, n)| format!("{n} {k}{}", if *n == 1 { "" } else { "s" }))
+        .collect();
+    let mut out = String::new();
+    if let Some(lesson) = &scene.lesson {
+        out += &format!("lesson     {}: {}\n", lesson.number, lesson.title);
+    }
+    out += &format!(
+        "image      {}x{}\nobjects    {}{}\nlights     {}\nmaterials  {}\nmax depth  {}\nshadows    {}\nepsilon    {:e}\n",
+        scene.camera.width,
+        scene.camera.height,
+        scene.objects.len(),
+        if kinds.is_empty() {
+            String::new()
+        } else {
+            format!(" ({})", kinds.join(", "))
+        },
+        scene.lights.len(),
+        scene.materials.len(),
+        scene.settings.max_depth,
+        scene.settings.shadows.name(),
+        scene.settings.epsilon,
+    );
+    let warnings = scene.warnings();
+    if warnings.is_empty() {
+        out += "ok\n";
+    } else {
+        for w in warnings {
+            out += &format!("warning: {w}\n");
+        }
+    }
+    out
+}
+
+/// Print to stdout; a closed pipe (`| head`) ends quietly.
+fn print(text: &str) -> Result<(), CommandError> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        other => Ok(other?),
+    }
+}
+
+/// `raytree` with no command: the preview of the first example scene and where to go
+/// next (the inspector takes this place once it lands).
+pub fn default_job() -> Result<(), CommandError> {
+    let path = PathBuf::from("lessons/01-first-ray.toml");
+    let scene = SceneSource::File(path.clone()).load()?;
+    let mut text = preview_text(&scene, None);
+    text += &format!(
+        "\nThis is {}. Next:\n  raytree tree {} --pixel 200,150   # one pixel's ray tree\n  raytree render {} -o first.png    # the full-resolution image\n",
+        path.display(),
+        path.display(),
+        path.display()
+    );
+    print(&text)
+}

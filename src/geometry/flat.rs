@@ -1,0 +1,253 @@
+//! The flat objects: the infinite plane, the paper's "circle" (a disc) and the quad.
+//! All three first cross the ray with their plane, then check their own bounds.
+
+use super::{Candidate, PARALLEL, Ray, Rejection, Span, tangent_basis};
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Plane {
+    pub point: DVec3,
+    /// Unit normal.
+    pub normal: DVec3,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Disc {
+    pub center: DVec3,
+    /// Unit normal.
+    pub normal: DVec3,
+    pub radius: f64,
+}
+
+/// A parallelogram: `corner + α·edge_u + β·edge_v` for α, β in [0, 1].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Quad {
+    pub corner: DVec3,
+    pub edge_u: DVec3,
+    pub edge_v: DVec3,
+}
+
+/// The numbers of crossing a ray with a plane: t = (p − o)·n / (d·n).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlaneTest {
+    /// d·n: zero when the ray runs parallel to the plane.
+    pub d_dot_n: f64,
+    /// None when the ray is parallel to the plane.
+    pub t: Option<f64>,
+    pub rejected: Option<Rejection>,
+}
+
+impl PlaneTest {
+    /// The t of an acceptable crossing.
+    pub fn accepted(&self) -> Option<f64> {
+        self.t.filter(|_| self.rejected.is_none())
+    }
+}
+
+/// A plane crossing followed by the distance check of a disc.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DiscTest {
+    pub plane: PlaneTest,
+    /// Distance of the crossing point from the centre, when the plane was crossed.
+    pub distance: Option<f64>,
+    pub inside: bool,
+}
+
+/// A plane crossing followed by the edge coordinates of a quad.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct QuadTest {
+    pub plane: PlaneTest,
+    /// Coordinates (α, β) of the crossing point along the two edges.
+    pub edges: Option<[f64; 2]>,
+    pub inside: bool,
+}
+
+/// A crossing with a flat shape's plane.
+struct FlatHit {
+    pub test: PlaneTest,
+    pub point: Option<DVec3>,
+}
+
+/// Cross the ray with the plane through `point` with unit `normal`.
+fn cross_plane(ray: &Ray, point: DVec3, normal: DVec3, span: Span) -> FlatHit {
+    let d_dot_n = ray.direction.dot(normal);
+    if d_dot_n.abs() < PARALLEL || d_dot_n.is_nan() {
+        return FlatHit {
+            test: PlaneTest {
+                d_dot_n,
+                t: None,
+                rejected: None,
+            },
+            point: None,
+        };
+    }
+    let t = (point - ray.origin).dot(normal) / d_dot_n;
+    let rejected = span.judge(t);
+    FlatHit {
+        test: PlaneTest {
+            d_dot_n,
+            t: Some(t),
+            rejected,
+        },
+        point: rejected.is_none().then(|| ray.at(t)),
+    }
+}
+
+impl Plane {
+    pub fn test(&self, ray: &Ray, span: Span) -> (PlaneTest, Option<Candidate>) {
+        let hit = cross_plane(ray, self.point, self.normal, span);
+        let candidate = hit.point.map(|p| {
+            let (u, v) = tangent_basis(self.normal);
+            let local = p - self.point;
+            Candidate {
+                t: hit.test.t.unwrap_or_default(),
+                normal: self.normal,
+                uv: (local.dot(u), local.dot(v)),
+            }
+        });
+        (hit.test, candidate)
+    }
+}
+
+impl Disc {
+    pub fn test(&self, ray: &Ray, span: Span) -> (DiscTest, Option<Candidate>) {
+        let hit = cross_plane(ray, self.center, self.normal, span);
+        let local = hit.point.map(|p| p - self.center);
+        let distance = local.map(DVec3::length);
+        let inside = distance.is_some_and(|d| d <= self.radius);
+        let test = DiscTest {
+            plane: hit.test,
+            distance,
+            inside,
+        };
+        let candidate = local.filter(|_| inside).map(|local| {
+            let (u, v) = tangent_basis(self.normal);
+            Candidate {
+                t: hit.test.t.unwrap_or_default(),
+                normal: self.normal,
+                uv: (local.dot(u), local.dot(v)),
+            }
+        });
+        (test, candidate)
+    }
+}
+
+impl Quad {
+    /// The unit normal, edge_u × edge_v normalised.
+    pub fn normal(&self) -> DVec3 {
+        self.edge_u.cross(self.edge_v).normalize()
+    }
+
+    pub fn test(&self, ray: &Ray, span: Span) -> (QuadTest, Option<Candidate>) {
+        let n = self.edge_u.cross(self.edge_v);
+        let normal = n.normalize();
+        let hit = cross_plane(ray, self.corner, normal, span);
+        // Edge coordinates of the crossing: with w = n / (n·n),
+        // α = w·(p × edge_v) and β = w·(edge_u × p) for p relative to the corner.
+        let w = n / n.dot(n);
+        let edges = hit.point.map(|p| {
+            let local = p - self.corner;
+            [
+                w.dot(local.cross(self.edge_v)),
+                w.dot(self.edge_u.cross(local)),
+            ]
+        });
+        let inside = edges.is_some_and(|e| e.iter().all(|c| (0.0..=1.0).contains(c)));
+        let test = QuadTest {
+            plane: hit.test,
+            edges,
+            inside,
+        };
+        let candidate = edges.filter(|_| inside).map(|[alpha, beta]| Candidate {
+            t: hit.test.t.unwrap_or_default(),
+            normal,
+            uv: (alpha * self.edge_u.length(), beta * self.edge_v.length()),
+        });
+        (test, candidate)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SPAN: Span = Span {
+        min: 1e-6,
+        max: f64::INFINITY,
+    };
+
+    fn down_from(x: f64, z: f64) -> Ray {
+        Ray::new(DVec3::new(x, 2.0, z), DVec3::new(0.0, -1.0, 0.0))
+    }
+
+    #[test]
+    fn ray_meets_the_floor_plane() {
+        let floor = Plane {
+            point: DVec3::ZERO,
+            normal: DVec3::Y,
+        };
+        let (test, hit) = floor.test(&down_from(3.0, 4.0), SPAN);
+        assert_eq!(test.d_dot_n, -1.0);
+        assert_eq!(test.t, Some(2.0));
+        assert_eq!(hit.map(|h| h.t), Some(2.0));
+    }
+
+    #[test]
+    fn parallel_ray_misses_every_flat_shape() {
+        let ray = Ray::new(DVec3::new(0.0, 1.0, 0.0), DVec3::X);
+        let plane = Plane {
+            point: DVec3::ZERO,
+            normal: DVec3::Y,
+        };
+        let (test, hit) = plane.test(&ray, SPAN);
+        assert_eq!((test.d_dot_n, test.t, hit), (0.0, None, None));
+        let disc = Disc {
+            center: DVec3::ZERO,
+            normal: DVec3::Y,
+            radius: 5.0,
+        };
+        assert_eq!(disc.test(&ray, SPAN).0.distance, None);
+    }
+
+    #[test]
+    fn disc_keeps_points_within_its_radius() {
+        let disc = Disc {
+            center: DVec3::ZERO,
+            normal: DVec3::Y,
+            radius: 1.0,
+        };
+        let (inside, hit) = disc.test(&down_from(0.6, 0.8), SPAN);
+        assert!(inside.inside && hit.is_some());
+        assert!((inside.distance.unwrap() - 1.0).abs() < 1e-12);
+        let (outside, miss) = disc.test(&down_from(0.8, 0.8), SPAN);
+        assert!(!outside.inside && miss.is_none());
+    }
+
+    #[test]
+    fn quad_edge_coordinates_locate_the_point() {
+        let quad = Quad {
+            corner: DVec3::ZERO,
+            edge_u: DVec3::new(4.0, 0.0, 0.0),
+            edge_v: DVec3::new(0.0, 0.0, -2.0),
+        };
+        let (test, hit) = quad.test(&down_from(1.0, -1.5), SPAN);
+        let [alpha, beta] = test.edges.unwrap();
+        assert!((alpha - 0.25).abs() < 1e-12 && (beta - 0.75).abs() < 1e-12);
+        assert!(hit.is_some());
+        let (test, hit) = quad.test(&down_from(5.0, -1.0), SPAN);
+        assert!(!test.inside && hit.is_none());
+    }
+
+    #[test]
+    fn crossing_behind_the_origin_is_rejected() {
+        let floor = Plane {
+            point: DVec3::new(0.0, 3.0, 0.0),
+            normal: DVec3::Y,
+        };
+        let (test, hit) = floor.test(&down_from(0.0, 0.0), SPAN);
+        assert_eq!(test.t, Some(-1.0));
+        assert_eq!(test.rejected, Some(Rejection::BehindOrigin));
+        assert!(hit.is_none());
+    }
+}

@@ -1,0 +1,152 @@
+//! Rays and the intersection tests of the paper's objects.
+//!
+//! Every test returns *what it computed* (the sphere quadratic's a, b, c and
+//! discriminant, a plane's d·n, a disc's distance from its centre, ...) along with
+//! the verdict, so that the tracer's recorder can show a student every number.
+
+mod flat;
+mod ray;
+mod sphere;
+
+pub use flat::{Disc, DiscTest, Plane, PlaneTest, Quad, QuadTest};
+pub use ray::Ray;
+pub use sphere::{Roots, Sphere, SphereTest};
+
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+
+/// The range of t a test accepts: roots at or below `min` are self-hits (the paper's
+/// epsilon) and roots at or beyond `max` lie past the end of the ray (a shadow ray stops
+/// at its light, t = 1).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Span {
+    pub min: f64,
+    pub max: f64,
+}
+
+impl Span {
+    /// A ray from `epsilon` to infinity: primary, reflected and refracted rays.
+    pub fn open(epsilon: f64) -> Self {
+        Span {
+            min: epsilon,
+            max: f64::INFINITY,
+        }
+    }
+
+    /// The segment of a shadow ray between its point and its light.
+    pub fn segment(epsilon: f64) -> Self {
+        Span {
+            min: epsilon,
+            max: 1.0,
+        }
+    }
+
+    /// Why a root t is kept or rejected.
+    pub fn judge(&self, t: f64) -> Option<Rejection> {
+        if t < 0.0 {
+            Some(Rejection::BehindOrigin)
+        } else if t <= self.min {
+            Some(Rejection::BelowEpsilon)
+        } else if t >= self.max {
+            Some(Rejection::BeyondEnd)
+        } else {
+            None
+        }
+    }
+}
+
+/// Why a candidate root was not kept.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Rejection {
+    /// t < 0: the surface is behind the ray's origin.
+    BehindOrigin,
+    /// 0 <= t <= epsilon: the ray would hit the surface it starts on.
+    BelowEpsilon,
+    /// t at or past the end of the ray (a shadow ray's light at t = 1).
+    BeyondEnd,
+}
+
+impl Rejection {
+    pub fn describe(self) -> &'static str {
+        match self {
+            Rejection::BehindOrigin => "behind the origin",
+            Rejection::BelowEpsilon => "below epsilon",
+            Rejection::BeyondEnd => "beyond the end of the ray",
+        }
+    }
+}
+
+/// The outcome of any object test: the t kept, if any, and the geometric normal there.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Candidate {
+    pub t: f64,
+    /// The outward (sphere) or declared (flat shapes) unit normal at the hit point.
+    pub normal: DVec3,
+    /// Surface coordinates for patterns (checkers), in scene units.
+    pub uv: (f64, f64),
+}
+
+/// Below this |d·n| a ray counts as parallel to a flat surface.
+pub const PARALLEL: f64 = 1e-12;
+
+/// Two unit vectors spanning the plane perpendicular to `n` (for surface coordinates).
+pub fn tangent_basis(n: DVec3) -> (DVec3, DVec3) {
+    // Pick the world axis least aligned with n so the cross product is well conditioned.
+    let helper = if n.x.abs() < 0.9 { DVec3::X } else { DVec3::Y };
+    let u = helper.cross(n).normalize();
+    (u, n.cross(u))
+}
+
+/// Any of the paper's objects.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Shape {
+    Sphere(Sphere),
+    Disc(Disc),
+    Plane(Plane),
+    Quad(Quad),
+}
+
+/// The numbers of one object test, whichever the shape.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "shape", rename_all = "snake_case")]
+pub enum ShapeTest {
+    Sphere(SphereTest),
+    Disc(DiscTest),
+    Plane(PlaneTest),
+    Quad(QuadTest),
+}
+
+impl Shape {
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Shape::Sphere(_) => "sphere",
+            Shape::Disc(_) => "disc",
+            Shape::Plane(_) => "plane",
+            Shape::Quad(_) => "quad",
+        }
+    }
+
+    /// Intersect the ray with this shape within `span`.
+    #[inline]
+    pub fn test(&self, ray: &Ray, span: Span) -> (ShapeTest, Option<Candidate>) {
+        match self {
+            Shape::Sphere(s) => {
+                let (test, hit) = s.test(ray, span);
+                (ShapeTest::Sphere(test), hit)
+            }
+            Shape::Disc(d) => {
+                let (test, hit) = d.test(ray, span);
+                (ShapeTest::Disc(test), hit)
+            }
+            Shape::Plane(p) => {
+                let (test, hit) = p.test(ray, span);
+                (ShapeTest::Plane(test), hit)
+            }
+            Shape::Quad(q) => {
+                let (test, hit) = q.test(ray, span);
+                (ShapeTest::Quad(test), hit)
+            }
+        }
+    }
+}

@@ -1,0 +1,142 @@
+//! The `raytree` command line: parses arguments, runs a command, maps errors to exit codes.
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use raytree::commands::{self, SceneSource, Size, TreeFormat};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Learn and debug Whitted's recursive ray tracing: pick a pixel, read its ray tree.
+#[derive(Parser)]
+#[command(name = "raytree", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render the scene at full resolution to a PNG file.
+    Render {
+        #[command(flatten)]
+        scene: SceneArgs,
+        /// The PNG file to write (written atomically: complete or not at all).
+        #[arg(short, long, value_name = "FILE.png")]
+        output: PathBuf,
+        #[command(flatten)]
+        size: SizeArgs,
+    },
+    /// Print one pixel's binary ray tree.
+    Tree {
+        #[command(flatten)]
+        scene: SceneArgs,
+        /// The pixel, in full-resolution image coordinates (0,0 is the top left).
+        #[arg(long, value_name = "X,Y", value_parser = parse_pixel)]
+        pixel: (u32, u32),
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+        #[command(flatten)]
+        size: SizeArgs,
+    },
+    /// Print a low-resolution colour preview of the scene.
+    Preview {
+        #[command(flatten)]
+        scene: SceneArgs,
+        /// Width of the preview in terminal columns (default: the terminal's width).
+        #[arg(long)]
+        cols: Option<u32>,
+        #[command(flatten)]
+        size: SizeArgs,
+    },
+    /// Check a scene file and print a summary.
+    Check {
+        #[command(flatten)]
+        scene: SceneArgs,
+    },
+}
+
+#[derive(Args)]
+struct SceneArgs {
+    /// The scene file (TOML).
+    #[arg(value_name = "SCENE")]
+    path: PathBuf,
+}
+
+#[derive(Args)]
+struct SizeArgs {
+    /// Image width in pixels, instead of the scene's.
+    #[arg(long)]
+    width: Option<u32>,
+    /// Image height in pixels, instead of the scene's.
+    #[arg(long)]
+    height: Option<u32>,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Format {
+    Text,
+    Json,
+    Dot,
+}
+
+fn parse_pixel(text: &str) -> Result<(u32, u32), String> {
+    let (x, y) = text
+        .split_once(',')
+        .ok_or_else(|| format!("expected X,Y (two whole numbers), found \"{text}\""))?;
+    let number = |s: &str| {
+        s.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("expected X,Y (two whole numbers), found \"{text}\""))
+    };
+    Ok((number(x)?, number(y)?))
+}
+
+impl SceneArgs {
+    fn source(self) -> SceneSource {
+        SceneSource::File(self.path)
+    }
+}
+
+impl From<SizeArgs> for Size {
+    fn from(s: SizeArgs) -> Size {
+        Size {
+            width: s.width,
+            height: s.height,
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        None => commands::default_job(),
+        Some(Command::Render {
+            scene,
+            output,
+            size,
+        }) => commands::render(&scene.source(), &output, size.into()),
+        Some(Command::Tree {
+            scene,
+            pixel,
+            format,
+            size,
+        }) => {
+            let format = match format {
+                Format::Text => TreeFormat::Text,
+                Format::Json => TreeFormat::Json,
+                Format::Dot => TreeFormat::Dot,
+            };
+            commands::tree(&scene.source(), pixel, format, size.into())
+        }
+        Some(Command::Preview { scene, cols, size }) => {
+            commands::preview(&scene.source(), cols, size.into())
+        }
+        Some(Command::Check { scene }) => commands::check(&scene.source()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("error: {error}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,101 @@
+use crate::geometry::Ray;
+use glam::DVec3;
+
+/// A pinhole camera: the paper's centre of projection and a window on the image plane
+/// one unit in front of it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Camera {
+    pub eye: DVec3,
+    pub look_at: DVec3,
+    pub up: DVec3,
+    /// Vertical field of view, degrees.
+    pub fov: f64,
+    pub width: u32,
+    pub height: u32,
+    // The orthonormal frame, derived once: forward, right and true up.
+    forward: DVec3,
+    right: DVec3,
+    true_up: DVec3,
+}
+
+impl Camera {
+    /// A camera; None when the view direction is zero or parallel to `up`.
+    pub fn new(
+        eye: DVec3,
+        look_at: DVec3,
+        up: DVec3,
+        fov: f64,
+        width: u32,
+        height: u32,
+    ) -> Option<Camera> {
+        let forward = (look_at - eye).try_normalize()?;
+        let right = forward.cross(up).try_normalize()?;
+        // Parallel up and view vectors leave a cross product of rounding noise.
+        if forward.cross(up.normalize()).length() < 1e-9 {
+            return None;
+        }
+        Some(Camera {
+            eye,
+            look_at,
+            up,
+            fov,
+            width,
+            height,
+            forward,
+            right,
+            true_up: right.cross(forward),
+        })
+    }
+
+    pub fn resized(&self, width: u32, height: u32) -> Camera {
+        Camera {
+            width,
+            height,
+            ..self.clone()
+        }
+    }
+
+    pub fn forward(&self) -> DVec3 {
+        self.forward
+    }
+
+    pub fn true_up(&self) -> DVec3 {
+        self.true_up
+    }
+
+    /// The primary ray through the centre of pixel (x, y), y growing downwards.
+    ///
+    /// Its direction runs from the eye to the pixel's point on the image plane at
+    /// distance 1, unnormalised, as in the paper.
+    pub fn primary_ray(&self, x: u32, y: u32) -> Ray {
+        let half_height = (self.fov.to_radians() / 2.0).tan();
+        let half_width = half_height * f64::from(self.width) / f64::from(self.height);
+        let u = ((f64::from(x) + 0.5) / f64::from(self.width) * 2.0 - 1.0) * half_width;
+        let v = (1.0 - (f64::from(y) + 0.5) / f64::from(self.height) * 2.0) * half_height;
+        Ray::new(self.eye, self.forward + u * self.right + v * self.true_up)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn camera() -> Camera {
+        Camera::new(DVec3::new(0.0, 0.0, 5.0), DVec3::ZERO, DVec3::Y, 90.0, 4, 2).unwrap()
+    }
+
+    #[test]
+    fn rays_pass_through_pixel_centres_on_the_image_plane() {
+        let c = camera();
+        // Half height tan(45°) = 1, half width 2; pixel (0, 0) centre is at u = -1.5, v = 0.5.
+        let ray = c.primary_ray(0, 0);
+        assert!((ray.direction - DVec3::new(-1.5, 0.5, -1.0)).length() < 1e-12);
+        assert_eq!(ray.origin, DVec3::new(0.0, 0.0, 5.0));
+    }
+
+    #[test]
+    fn up_parallel_to_the_view_has_no_camera() {
+        assert!(Camera::new(DVec3::ZERO, DVec3::Y, DVec3::Y, 60.0, 8, 8).is_none());
+        assert!(Camera::new(DVec3::ZERO, DVec3::ZERO, DVec3::Y, 60.0, 8, 8).is_none());
+    }
+}

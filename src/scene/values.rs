@@ -1,0 +1,194 @@
+//! Numbers of a scene file, checked while they are read so that a bad value is
+//! reported at its own line and column.
+
+use glam::DVec3;
+use serde::de::{Deserializer, Error};
+use serde::{Deserialize, Serialize};
+
+/// The largest magnitude any scene number may have. Squares and products of such
+/// numbers (the sphere quadratic squares distances) stay far from f64 overflow.
+pub const MAX_MAGNITUDE: f64 = 1e9;
+
+/// Read a `T`, then reject it with `check`'s message.
+fn checked<'de, D, T>(
+    deserializer: D,
+    check: impl Fn(&T) -> Result<(), String>,
+) -> Result<T, D::Error>
+where
+    D: Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    let value = T::deserialize(deserializer)?;
+    check(&value).map_err(D::Error::custom)?;
+    Ok(value)
+}
+
+fn finite(x: f64) -> Result<(), String> {
+    if x.is_nan() {
+        Err("expected a number, found NaN".into())
+    } else if x.is_infinite() {
+        Err("expected a finite number, found an infinity".into())
+    } else if x.abs() > MAX_MAGNITUDE {
+        Err(format!(
+            "expected a number of magnitude at most {MAX_MAGNITUDE:e}, found {x:e}"
+        ))
+    } else {
+        Ok(())
+    }
+}
+
+fn finite_vector(v: &[f64; 3]) -> Result<(), String> {
+    v.iter().try_for_each(|&x| finite(x))
+}
+
+/// A coefficient or other quantity that may be zero but not negative.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct NonNegative(pub f64);
+
+impl<'de> Deserialize<'de> for NonNegative {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        checked(d, |&x: &f64| {
+            finite(x)?;
+            if x < 0.0 {
+                return Err(format!("expected a number >= 0, found {x}"));
+            }
+            Ok(())
+        })
+        .map(NonNegative)
+    }
+}
+
+/// A size, radius or index of refraction: strictly positive.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Positive(pub f64);
+
+impl<'de> Deserialize<'de> for Positive {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        checked(d, |&x: &f64| {
+            finite(x)?;
+            if x <= 0.0 {
+                return Err(format!("expected a number > 0, found {x}"));
+            }
+            Ok(())
+        })
+        .map(Positive)
+    }
+}
+
+/// A point or offset: three finite numbers `[x, y, z]`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Point(pub DVec3);
+
+impl<'de> Deserialize<'de> for Point {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        checked(d, finite_vector).map(|v| Point(DVec3::from_array(v)))
+    }
+}
+
+/// A direction: three finite numbers, not all zero. Kept as given; normalise on use.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Direction(pub DVec3);
+
+impl<'de> Deserialize<'de> for Direction {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        checked(d, |v: &[f64; 3]| {
+            finite_vector(v)?;
+            if DVec3::from_array(*v).length_squared() == 0.0 {
+                return Err("expected a direction, found the zero vector [0, 0, 0]".into());
+            }
+            Ok(())
+        })
+        .map(|v| Direction(DVec3::from_array(v)))
+    }
+}
+
+/// A colour `[r, g, b]`, each channel finite and >= 0 (1 is full intensity; more is allowed
+/// for bright lights).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Rgb(pub DVec3);
+
+impl<'de> Deserialize<'de> for Rgb {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        checked(d, |v: &[f64; 3]| {
+            finite_vector(v)?;
+            if v.iter().any(|&c| c < 0.0) {
+                return Err(format!(
+                    "expected colour channels >= 0, found [{}, {}, {}]",
+                    v[0], v[1], v[2]
+                ));
+            }
+            Ok(())
+        })
+        .map(|v| Rgb(DVec3::from_array(v)))
+    }
+}
+
+/// An unsigned integer in `MIN..=MAX`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct Bounded<const MIN: u32, const MAX: u32>(pub u32);
+
+impl<'de, const MIN: u32, const MAX: u32> Deserialize<'de> for Bounded<MIN, MAX> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        // Read as i64 so that a negative or huge value gets this message, not serde's.
+        checked(d, |&n: &i64| {
+            if (i64::from(MIN)..=i64::from(MAX)).contains(&n) {
+                Ok(())
+            } else {
+                Err(format!(
+                    "expected a whole number from {MIN} to {MAX}, found {n}"
+                ))
+            }
+        })
+        .map(|n| Bounded(n as u32))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Deserialize, Debug)]
+    struct Probe {
+        #[serde(default)]
+        radius: Option<Positive>,
+        #[serde(default)]
+        normal: Option<Direction>,
+        #[serde(default)]
+        depth: Option<Bounded<1, 16>>,
+    }
+
+    fn error(text: &str) -> String {
+        toml::from_str::<Probe>(text)
+            .unwrap_err()
+            .message()
+            .to_string()
+    }
+
+    #[test]
+    fn rejects_bad_values_with_their_reason() {
+        assert_eq!(error("radius = -1"), "expected a number > 0, found -1");
+        assert_eq!(error("radius = nan"), "expected a number, found NaN");
+        assert_eq!(
+            error("radius = inf"),
+            "expected a finite number, found an infinity"
+        );
+        assert!(error("radius = 1e300").contains("magnitude at most"));
+        assert!(error("normal = [0, 0, 0]").contains("zero vector"));
+        assert!(error("depth = 17").contains("from 1 to 16"));
+        let p: Probe = toml::from_str("depth = 16").unwrap();
+        assert_eq!(p.depth, Some(Bounded(16)));
+    }
+
+    #[test]
+    fn errors_point_at_the_value() {
+        let err = toml::from_str::<Probe>("\nradius = 0\n").unwrap_err();
+        assert_eq!(err.span(), Some(10..11));
+    }
+
+    #[test]
+    fn integers_read_as_numbers() {
+        let p: Probe = toml::from_str("radius = 2\nnormal = [0, 1, 0]").unwrap();
+        assert_eq!(p.radius, Some(Positive(2.0)));
+        assert_eq!(p.normal, Some(Direction(DVec3::Y)));
+    }
+}

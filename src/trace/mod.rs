@@ -1,0 +1,295 @@
+//! Whitted's recursive ray tracer: the paper's `RT_trace` and `RT_shade`.
+//!
+//! Both functions are generic over a [`Recorder`]; the comments name the pseudo-code's
+//! steps (see NOTES.md of the source paper) in the order the recorder hears of them.
+
+mod optics;
+mod recorder;
+
+pub use optics::{Snell, reflect, refract};
+pub use recorder::{NoRecord, RayCounter, Recorder};
+
+use crate::geometry::{Candidate, Ray, Span};
+use crate::scene::{Scene, ShadowPolicy};
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+
+/// The four kinds of ray in a binary ray tree.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RayKind {
+    Primary = 0,
+    Shadow = 1,
+    Reflected = 2,
+    Refracted = 3,
+}
+
+impl RayKind {
+    pub const ALL: [RayKind; 4] = [
+        RayKind::Primary,
+        RayKind::Shadow,
+        RayKind::Reflected,
+        RayKind::Refracted,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            RayKind::Primary => "primary",
+            RayKind::Shadow => "shadow",
+            RayKind::Reflected => "reflected",
+            RayKind::Refracted => "refracted",
+        }
+    }
+}
+
+/// The nearest intersection RT_trace found, with the normal RT_shade uses.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Hit {
+    pub object: usize,
+    pub t: f64,
+    pub point: DVec3,
+    /// Unit normal turned to face the incoming ray.
+    pub normal: DVec3,
+    /// True when the ray meets the outside (front) of the surface.
+    pub entering: bool,
+    pub uv: (f64, f64),
+}
+
+/// An object between a point and a light.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Blocker {
+    pub object: usize,
+    pub t: f64,
+    /// The share of light it lets through under the shadow policy.
+    pub transmission: f64,
+}
+
+/// One light's contribution at a hit point.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LightTerm {
+    pub light: usize,
+    /// N·L with L the unit direction to the light.
+    pub n_dot_l: f64,
+    /// What the shadow ray let through: 1 clear, 0 blocked, between: attenuated.
+    pub visibility: f64,
+    /// R·V, with R the mirror of L and V the unit direction to the viewer.
+    pub r_dot_v: f64,
+    pub diffuse: DVec3,
+    pub specular: DVec3,
+}
+
+/// Snell's law at a transparent hit, as RT_shade computed it.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Refraction {
+    pub n1: f64,
+    pub n2: f64,
+    pub cos_i: f64,
+    pub sin2_t: f64,
+    /// Total internal reflection: no refracted ray; its share goes to the reflected ray.
+    pub total_internal_reflection: bool,
+}
+
+/// The colour of pixel (x, y): `pixel = RT_trace(ray, 1)`.
+#[inline]
+pub fn trace_pixel<R: Recorder>(scene: &Scene, x: u32, y: u32, rec: &mut R) -> DVec3 {
+    trace(
+        scene,
+        &scene.camera.primary_ray(x, y),
+        RayKind::Primary,
+        1,
+        1.0,
+        rec,
+    )
+}
+
+/// RT_trace: the colour seen along `ray` at `depth` of the ray tree.
+pub fn trace<R: Recorder>(
+    scene: &Scene,
+    ray: &Ray,
+    kind: RayKind,
+    depth: u32,
+    weight: f64,
+    rec: &mut R,
+) -> DVec3 {
+    rec.begin_ray(kind, depth, ray, weight);
+    // Find the nearest intersection of the ray with an object
+    let hit = nearest_hit(scene, ray, rec);
+    rec.nearest(hit.as_ref());
+    let color = match hit {
+        Some(hit) => shade(scene, ray, &hit, depth, rec),
+        None => scene.settings.background,
+    };
+    rec.end_ray(color);
+    color
+}
+
+fn nearest_hit<R: Recorder>(scene: &Scene, ray: &Ray, rec: &mut R) -> Option<Hit> {
+    let span = Span::open(scene.settings.epsilon);
+    let mut nearest: Option<(usize, Candidate)> = None;
+    for (index, object) in scene.objects.iter().enumerate() {
+        let (test, candidate) = object.shape.test(ray, span);
+        rec.object_test(index, &test);
+        if let Some(c) = candidate
+            && nearest.is_none_or(|(_, best)| c.t < best.t)
+        {
+            nearest = Some((index, c));
+        }
+    }
+    // Compute the surface normal at the intersection, turned towards the ray
+    nearest.map(|(object, c)| {
+        let entering = ray.direction.dot(c.normal) < 0.0;
+        Hit {
+            object,
+            t: c.t,
+            point: ray.at(c.t),
+            normal: if entering { c.normal } else { -c.normal },
+            entering,
+            uv: c.uv,
+        }
+    })
+}
+
+/// RT_shade: ambient, then each light through its shadow ray, then the reflected and
+/// refracted rays while depth < max depth.
+fn shade<R: Recorder>(scene: &Scene, ray: &Ray, hit: &Hit, depth: u32, rec: &mut R) -> DVec3 {
+    let material = scene.material(&scene.objects[hit.object]);
+    let surface = material.color_at(hit.uv);
+    let view = -ray.direction.normalize();
+
+    // color = the global ambient term
+    let ambient = scene.settings.ambient * material.ambient * surface;
+    rec.ambient(ambient);
+    let mut color = ambient;
+
+    for (index, light) in scene.lights.iter().enumerate() {
+        let to_light = light.position - hit.point;
+        let l = to_light.normalize();
+        let n_dot_l = hit.normal.dot(l);
+        rec.light_start(index, n_dot_l);
+        if n_dot_l <= 0.0 {
+            continue;
+        }
+        // sRay = ray from point to the light; how much of the light gets through?
+        let visibility = shadow_ray(scene, hit.point, to_light, depth, index, rec);
+        let reflected_light = reflect(-l, hit.normal);
+        let r_dot_v = reflected_light.dot(view);
+        let diffuse = material.diffuse * n_dot_l * visibility * surface * light.color;
+        let specular = material.specular
+            * r_dot_v.max(0.0).powf(material.shininess)
+            * visibility
+            * light.color;
+        rec.light(&LightTerm {
+            light: index,
+            n_dot_l,
+            visibility,
+            r_dot_v,
+            diffuse,
+            specular,
+        });
+        color += diffuse + specular;
+    }
+
+    let reflective = material.reflection > 0.0;
+    let transparent = material.transmission > 0.0;
+    if depth >= scene.settings.max_depth {
+        if reflective {
+            rec.cut(RayKind::Reflected, depth + 1, material.reflection);
+        }
+        if transparent {
+            rec.cut(RayKind::Refracted, depth + 1, material.transmission);
+        }
+        return color;
+    }
+
+    let d = ray.direction.normalize();
+    // Snell's law first: under total internal reflection the transmitted share of the
+    // light has to come from the reflected ray instead.
+    let bend = transparent.then(|| {
+        let (n1, n2) = if hit.entering {
+            (1.0, material.ior)
+        } else {
+            (material.ior, 1.0)
+        };
+        let snell = refract(d, hit.normal, n1, n2);
+        rec.refraction(&Refraction {
+            n1,
+            n2,
+            cos_i: snell.cos_i,
+            sin2_t: snell.sin2_t,
+            total_internal_reflection: snell.direction.is_none(),
+        });
+        snell
+    });
+    let tir = bend.is_some_and(|b| b.direction.is_none());
+    let reflection_weight = material.reflection + if tir { material.transmission } else { 0.0 };
+
+    if reflection_weight > 0.0 {
+        // rRay = ray from point in the reflection direction
+        let r_ray = Ray::new(hit.point, reflect(d, hit.normal));
+        let r_color = trace(
+            scene,
+            &r_ray,
+            RayKind::Reflected,
+            depth + 1,
+            reflection_weight,
+            rec,
+        );
+        color += reflection_weight * r_color;
+    }
+    if let Some(direction) = bend.and_then(|b| b.direction) {
+        // tRay = ray from point in the refraction direction
+        let t_ray = Ray::new(hit.point, direction);
+        let t_color = trace(
+            scene,
+            &t_ray,
+            RayKind::Refracted,
+            depth + 1,
+            material.transmission,
+            rec,
+        );
+        color += material.transmission * t_color;
+    }
+    color
+}
+
+/// Trace the shadow ray from `point` to a light at `point + to_light`: blockers lie at
+/// epsilon < t < 1. Returns the share of the light that arrives.
+fn shadow_ray<R: Recorder>(
+    scene: &Scene,
+    point: DVec3,
+    to_light: DVec3,
+    depth: u32,
+    light: usize,
+    rec: &mut R,
+) -> f64 {
+    let color = scene.lights[light].color;
+    let policy = scene.settings.shadows;
+    if policy == ShadowPolicy::Off {
+        return 1.0;
+    }
+    let ray = Ray::new(point, to_light);
+    rec.begin_ray(RayKind::Shadow, depth, &ray, 1.0);
+    let span = Span::segment(scene.settings.epsilon);
+    let mut visibility = 1.0;
+    for (index, object) in scene.objects.iter().enumerate() {
+        let (test, candidate) = object.shape.test(&ray, span);
+        rec.object_test(index, &test);
+        let Some(c) = candidate else { continue };
+        let transmission = match policy {
+            ShadowPolicy::Attenuate => scene.material(object).transmission.min(1.0),
+            _ => 0.0,
+        };
+        rec.blocker(&Blocker {
+            object: index,
+            t: c.t,
+            transmission,
+        });
+        visibility *= transmission;
+        // Nothing more can be taken from a light that is fully blocked
+        if visibility == 0.0 {
+            break;
+        }
+    }
+    rec.end_ray(visibility * color);
+    visibility
+}

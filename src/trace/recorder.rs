@@ -1,0 +1,88 @@
+//! What the tracer reports while it works. Every method is a no-op by default, so the
+//! renderer's [`NoRecord`] compiles to nothing and the one tracer serves both the image
+//! and its explanation.
+
+use super::{Blocker, Hit, LightTerm, RayKind, Refraction};
+use crate::geometry::{Ray, ShapeTest};
+use glam::DVec3;
+
+/// Receives the tracer's computation, in the order it happens.
+#[allow(unused_variables)]
+pub trait Recorder {
+    /// A ray is about to be traced. `weight` is the coefficient its parent will scale
+    /// its colour by (1 for primary and shadow rays).
+    #[inline(always)]
+    fn begin_ray(&mut self, kind: RayKind, depth: u32, ray: &Ray, weight: f64) {}
+
+    /// The ray was tested against an object.
+    #[inline(always)]
+    fn object_test(&mut self, object: usize, test: &ShapeTest) {}
+
+    /// RT_trace found the nearest hit, or nothing (then the ray returns the background).
+    #[inline(always)]
+    fn nearest(&mut self, hit: Option<&Hit>) {}
+
+    /// RT_shade's first term: the global ambient light times the surface's ambient colour.
+    #[inline(always)]
+    fn ambient(&mut self, term: DVec3) {}
+
+    /// RT_shade turns to a light; `n_dot_l` decides whether a shadow ray is cast.
+    #[inline(always)]
+    fn light_start(&mut self, light: usize, n_dot_l: f64) {}
+
+    /// A blocker on the current shadow ray, and the transmission it lets through.
+    #[inline(always)]
+    fn blocker(&mut self, blocker: &Blocker) {}
+
+    /// The light's diffuse and specular terms, scaled by what its shadow ray let through.
+    #[inline(always)]
+    fn light(&mut self, term: &LightTerm) {}
+
+    /// Snell's law at a transparent surface, computed before the reflected ray so that
+    /// total internal reflection can pass the transmitted share to it.
+    #[inline(always)]
+    fn refraction(&mut self, bend: &Refraction) {}
+
+    /// A reflected or refracted ray that the depth limit stops from being traced.
+    #[inline(always)]
+    fn cut(&mut self, kind: RayKind, depth: u32, weight: f64) {}
+
+    /// The ray begun last is done and returns `color` (a shadow ray returns the light's
+    /// colour scaled by its visibility).
+    #[inline(always)]
+    fn end_ray(&mut self, color: DVec3) {}
+}
+
+/// Records nothing: the renderer's recorder.
+pub struct NoRecord;
+
+impl Recorder for NoRecord {}
+
+/// Counts the rays traced, by kind: the renderer's statistics, at the cost of an add.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RayCounter {
+    pub counts: [u64; 4],
+}
+
+impl RayCounter {
+    pub fn get(&self, kind: RayKind) -> u64 {
+        self.counts[kind as usize]
+    }
+
+    pub fn total(&self) -> u64 {
+        self.counts.iter().sum()
+    }
+
+    pub fn add(&mut self, other: &RayCounter) {
+        for (mine, theirs) in self.counts.iter_mut().zip(other.counts) {
+            *mine += theirs;
+        }
+    }
+}
+
+impl Recorder for RayCounter {
+    #[inline(always)]
+    fn begin_ray(&mut self, kind: RayKind, _: u32, _: &Ray, _: f64) {
+        self.counts[kind as usize] += 1;
+    }
+}
