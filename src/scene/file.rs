@@ -55,7 +55,7 @@ struct CameraSpec {
     #[serde(default = "default_fov")]
     fov: FieldOfView,
     #[serde(default = "default_width")]
-    width: Bounded<1, MAX_SIDE>,
+    width: Spanned<Bounded<1, MAX_SIDE>>,
     #[serde(default = "default_height")]
     height: Bounded<1, MAX_SIDE>,
 }
@@ -66,8 +66,8 @@ fn default_up() -> Spanned<Direction> {
 fn default_fov() -> FieldOfView {
     FieldOfView(45.0)
 }
-fn default_width() -> Bounded<1, MAX_SIDE> {
-    Bounded(400)
+fn default_width() -> Spanned<Bounded<1, MAX_SIDE>> {
+    Spanned::new(0..0, Bounded(400))
 }
 fn default_height() -> Bounded<1, MAX_SIDE> {
     Bounded(300)
@@ -347,10 +347,15 @@ pub(super) fn parse(path: &Path, text: &str) -> Result<Scene, SceneError> {
 
     let camera_span = file.camera.span();
     let spec = file.camera.into_inner();
-    let (width, height) = (spec.width.0, spec.height.0);
+    let (width, height) = (spec.width.get_ref().0, spec.height.0);
     if u64::from(width) * u64::from(height) > MAX_PIXELS {
+        let span = if spec.width.span().is_empty() {
+            camera_span.clone()
+        } else {
+            spec.width.span()
+        };
         return Err(at(
-            camera_span,
+            span,
             format!("the image {width}x{height} has more than {MAX_PIXELS} pixels"),
         ));
     }
@@ -370,7 +375,7 @@ pub(super) fn parse(path: &Path, text: &str) -> Result<Scene, SceneError> {
         };
         at(
             span,
-            "the view direction (look_at - eye) must be non-zero and not parallel to up".into(),
+            "expected up not parallel to the view direction look_at - eye, and look_at apart from eye".into(),
         )
     })?;
 

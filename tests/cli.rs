@@ -1,0 +1,323 @@
+//! The `raytree` binary as a user runs it: exit codes, messages and files.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn raytree(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args(args)
+        .env("NO_COLOR", "1")
+        .output()
+        .expect("the binary runs")
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+fn stdout(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// A fresh folder for one test's files.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("raytree-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+const GOOD: &str = r#"[camera]
+eye = [0, 0, 5]
+look_at = [0, 0, 0]
+width = 40
+height = 30
+
+[[lights]]
+position = [2, 3, 4]
+
+[materials.red]
+color = [1, 0, 0]
+
+[[spheres]]
+center = [0, 0, 0]
+radius = 1
+material = "red"
+"#;
+
+/// Write `GOOD` with one line replaced, check it, and return the error text.
+fn check_with(dir: &Path, from: &str, to: &str) -> String {
+    assert!(GOOD.contains(from), "{from}");
+    let path = dir.join("bad.toml");
+    std::fs::write(&path, GOOD.replacen(from, to, 1)).unwrap();
+    let out = raytree(&["check", path.to_str().unwrap()]);
+    assert!(!out.status.success(), "{from} -> {to} was accepted");
+    assert!(stdout(&out).is_empty());
+    stderr(&out)
+}
+
+#[test]
+fn bad_scenes_name_file_line_column_and_expectation() {
+    let dir = scratch("bad");
+    let file = dir.join("bad.toml").display().to_string();
+    let cases = [
+        (
+            "radius = 1",
+            "radius = -2",
+            "15:10",
+            "expected a number > 0, found -2",
+        ),
+        ("radius = 1", "raduis = 1", "15:1", "unknown field `raduis`"),
+        (
+            "radius = 1",
+            "radius = \"big\"",
+            "15:10",
+            "invalid type: string \"big\"",
+        ),
+        (
+            "material = \"red\"",
+            "material = \"blue\"",
+            "16:12",
+            "unknown material \"blue\"; expected one of the [materials] tables: red",
+        ),
+        (
+            "color = [1, 0, 0]",
+            "color = [1, 0, -1]",
+            "11:9",
+            "expected colour channels >= 0",
+        ),
+        (
+            "width = 40",
+            "width = 0",
+            "4:9",
+            "expected a whole number from 1 to 16384, found 0",
+        ),
+        (
+            "width = 40\nheight = 30",
+            "width = 16384\nheight = 16384",
+            "4:9",
+            "the image 16384x16384 has more than 40000000 pixels",
+        ),
+        (
+            "look_at = [0, 0, 0]",
+            "look_at = [0, 0, 0]\nup = [0, 0, 1]",
+            "4:6",
+            "expected up not parallel to the view direction",
+        ),
+        ("[camera]", "[camera", "1:8", "unclosed table, expected `]`"),
+        (
+            "position = [2, 3, 4]",
+            "position = [2, nan, 4]",
+            "8:12",
+            "expected a number, found NaN",
+        ),
+        (
+            "[[spheres]]",
+            "[render]\nmax_depth = 99\n[[spheres]]",
+            "14:13",
+            "expected a whole number from 1 to 16, found 99",
+        ),
+    ];
+    for (from, to, at, message) in cases {
+        let err = check_with(&dir, from, to);
+        assert!(
+            err.starts_with(&format!("error: {file}:{at}: {message}")),
+            "{from} -> {to}:\n{err}"
+        );
+    }
+}
+
+#[test]
+fn error_shows_the_line_and_a_caret() {
+    let dir = scratch("caret");
+    let err = check_with(&dir, "radius = 1", "radius = 0");
+    assert!(err.contains("15 | radius = 0\n   |          ^"), "{err}");
+}
+
+#[test]
+fn unreadable_scenes_get_a_clear_error() {
+    let dir = scratch("files");
+    let out = raytree(&["check", dir.to_str().unwrap()]);
+    assert!(stderr(&out).contains("is a directory; expected a scene file"));
+    let missing = dir.join("nope.toml");
+    let out = raytree(&["check", missing.to_str().unwrap()]);
+    assert!(!out.status.success());
+    assert!(stderr(&out).contains("nope.toml: cannot read the scene"));
+    let binary = dir.join("binary.toml");
+    std::fs::write(&binary, [b'a', 0xff, 0xfe]).unwrap();
+    let out = raytree(&["check", binary.to_str().unwrap()]);
+    assert!(
+        stderr(&out).contains("is not UTF-8 text"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
+fn check_prints_a_summary() {
+    let dir = scratch("check");
+    let path = dir.join("good.toml");
+    std::fs::write(&path, GOOD).unwrap();
+    let out = raytree(&["check", path.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(text.contains("image      40x30\n"), "{text}");
+    assert!(text.contains("objects    1 (1 sphere)\n"));
+    assert!(text.contains("lights     1\n"));
+    assert!(text.contains("shadows    attenuate\n"));
+}
+
+#[test]
+fn render_writes_a_png_of_the_requested_size() {
+    let dir = scratch("render");
+    let scene = dir.join("good.toml");
+    std::fs::write(&scene, GOOD).unwrap();
+    let png = dir.join("out.png");
+    let out = raytree(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        png.to_str().unwrap(),
+        "--width",
+        "20",
+        "--height",
+        "10",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    // IHDR: width and height, big-endian, at bytes 16..24.
+    assert_eq!(&bytes[16..24], &[0, 0, 0, 20, 0, 0, 0, 10]);
+    assert!(stderr(&out).contains("rendered 20x10"), "{}", stderr(&out));
+    assert!(stderr(&out).contains("200 primary"), "{}", stderr(&out));
+    // Nothing but the image is left in the folder.
+    let names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names.len(), 2, "{names:?}");
+}
+
+#[test]
+fn render_into_a_missing_folder_fails_and_keeps_the_old_output() {
+    let dir = scratch("missing");
+    let scene = dir.join("good.toml");
+    std::fs::write(&scene, GOOD).unwrap();
+    let old = dir.join("old.png");
+    std::fs::write(&old, b"previous image").unwrap();
+    let out = raytree(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        dir.join("no/such/x.png").to_str().unwrap(),
+    ]);
+    assert!(!out.status.success());
+    assert!(stderr(&out).contains("does not exist"), "{}", stderr(&out));
+    // A broken scene leaves an existing output as it was.
+    std::fs::write(&scene, "[camera]\n").unwrap();
+    let out = raytree(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        old.to_str().unwrap(),
+    ]);
+    assert!(!out.status.success());
+    assert_eq!(std::fs::read(&old).unwrap(), b"previous image");
+    let out = raytree(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        dir.join("x.jpg").to_str().unwrap(),
+    ]);
+    assert!(!out.status.success());
+}
+
+#[test]
+fn render_refuses_paths_that_are_not_png_files() {
+    let dir = scratch("paths");
+    let scene = dir.join("good.toml");
+    std::fs::write(&scene, GOOD).unwrap();
+    let out = raytree(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        dir.join("x.jpg").to_str().unwrap(),
+    ]);
+    assert!(stderr(&out).contains("expected an output file name ending in .png"));
+    let folder = dir.join("folder.png");
+    std::fs::create_dir(&folder).unwrap();
+    let out = raytree(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        folder.to_str().unwrap(),
+    ]);
+    assert!(stderr(&out).contains("is a directory"), "{}", stderr(&out));
+}
+
+#[test]
+fn tree_of_a_pixel_outside_the_image_is_an_error() {
+    let dir = scratch("pixel");
+    let scene = dir.join("good.toml");
+    std::fs::write(&scene, GOOD).unwrap();
+    let out = raytree(&["tree", scene.to_str().unwrap(), "--pixel", "40,0"]);
+    assert!(!out.status.success());
+    assert!(
+        stderr(&out).contains("pixel 40,0 is outside the 40x30 image"),
+        "{}",
+        stderr(&out)
+    );
+    let out = raytree(&["tree", scene.to_str().unwrap(), "--pixel", "4;5"]);
+    assert!(stderr(&out).contains("expected X,Y"), "{}", stderr(&out));
+}
+
+#[test]
+fn tree_formats_describe_the_same_ray() {
+    let dir = scratch("formats");
+    let scene = dir.join("good.toml");
+    std::fs::write(&scene, GOOD).unwrap();
+    let s = scene.to_str().unwrap();
+    let text = stdout(&raytree(&["tree", s, "--pixel", "20,15"]));
+    assert!(
+        text.starts_with("pixel 20,15 of 40x30 (max depth 5)"),
+        "{text}"
+    );
+    assert!(text.contains("[0] primary d1: hit sphere#1 t="), "{text}");
+    assert!(text.contains("[1] shadow d1 → light#1: clear"), "{text}");
+    let json: serde_json::Value = serde_json::from_slice(
+        &raytree(&["tree", s, "--pixel", "20,15", "--format", "json"]).stdout,
+    )
+    .unwrap();
+    assert_eq!(json["root"]["kind"], "primary");
+    assert_eq!(json["root"]["shadows"][0]["kind"], "shadow");
+    let dot = stdout(&raytree(&[
+        "tree", s, "--pixel", "20,15", "--format", "dot",
+    ]));
+    assert!(dot.starts_with("digraph raytree {"));
+    assert!(
+        dot.contains("n0 -> n1 [style=dashed, label=\"S\"]"),
+        "{dot}"
+    );
+}
+
+#[test]
+fn preview_fits_the_requested_columns() {
+    let dir = scratch("preview");
+    let scene = dir.join("good.toml");
+    std::fs::write(&scene, GOOD).unwrap();
+    let text = stdout(&raytree(&[
+        "preview",
+        scene.to_str().unwrap(),
+        "--cols",
+        "24",
+    ]));
+    let lines: Vec<&str> = text.lines().collect();
+    // 24 columns of a 4:3 image: 18 pixel rows, 9 lines of cells; NO_COLOR gives plain text.
+    assert_eq!(lines.len(), 9, "{text}");
+    assert!(lines.iter().all(|l| l.chars().count() == 24));
+    assert!(
+        lines[4].trim().len() > 4,
+        "the lit sphere is in the middle: {text}"
+    );
+    assert!(lines[0].trim().is_empty(), "background above it: {text}");
+}
