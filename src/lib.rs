@@ -12,3 +12,4 @@ pub mod raytree;
 pub mod render;
 pub mod scene;
 pub mod trace;
+pub mod tui;

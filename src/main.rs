@@ -47,6 +47,11 @@ enum Command {
         #[command(flatten)]
         size: SizeArgs,
     },
+    /// Open the inspector: pick a pixel and step through its ray tree.
+    Inspect {
+        #[command(flatten)]
+        scene: SceneArgs,
+    },
     /// Check a scene file and print a summary.
     Check {
         #[command(flatten)]
@@ -131,6 +136,7 @@ fn main() -> ExitCode {
             commands::preview(&scene.source(), cols, size.into())
         }
         Some(Command::Check { scene }) => commands::check(&scene.source()),
+        Some(Command::Inspect { scene }) => commands::inspect(&scene.source()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

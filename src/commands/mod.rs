@@ -21,6 +21,8 @@ pub enum CommandError {
     Usage(String),
     #[error("cannot write the output: {0}")]
     Stdout(#[from] std::io::Error),
+    #[error("{0}")]
+    Inspect(#[from] crate::tui::InspectError),
 }
 
 /// Where a command's scene comes from.
@@ -32,6 +34,13 @@ impl SceneSource {
     pub fn load(&self) -> Result<Scene, SceneError> {
         match self {
             SceneSource::File(path) => Scene::load(path),
+        }
+    }
+
+    /// The file to watch for edits.
+    pub fn path(&self) -> &Path {
+        match self {
+            SceneSource::File(path) => path,
         }
     }
 }
@@ -230,17 +239,16 @@ fn print(text: &str) -> Result<(), CommandError> {
     }
 }
 
-/// `raytree` with no command: the preview of the first example scene and where to go
-/// next (the inspector takes this place once it lands).
+/// `raytree inspect`: the terminal UI on the scene.
+pub fn inspect(source: &SceneSource) -> Result<(), CommandError> {
+    let scene = source.load()?;
+    let app = crate::tui::App::new(source.path().to_path_buf(), scene, ColorMode::from_env());
+    Ok(crate::tui::run(app)?)
+}
+
+/// `raytree` with no command: the inspector on the first lesson.
 pub fn default_job() -> Result<(), CommandError> {
-    let path = PathBuf::from("lessons/01-first-ray.toml");
-    let scene = SceneSource::File(path.clone()).load()?;
-    let mut text = preview_text(&scene, None);
-    text += &format!(
-        "\nThis is {}. Next:\n  raytree tree {} --pixel 200,150   # one pixel's ray tree\n  raytree render {} -o first.png    # the full-resolution image\n",
-        path.display(),
-        path.display(),
-        path.display()
-    );
-    print(&text)
+    inspect(&SceneSource::File(PathBuf::from(
+        "lessons/01-first-ray.toml",
+    )))
 }

@@ -1,0 +1,432 @@
+//! The inspector's state and how events change it. Nothing here draws or computes optics:
+//! trees come from the tracer's recorder and pixels from the preview tracer.
+
+use super::tree_view::TreeView;
+use crate::preview::{self, ColorMode, Pixels};
+use crate::raytree::Recording;
+use crate::render;
+use crate::scene::Scene;
+use ratatui::crossterm::event::{
+    KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
+};
+use ratatui::layout::Rect;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU32, Ordering};
+use std::thread::JoinHandle;
+use std::time::SystemTime;
+
+/// The panel that takes the keys.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Focus {
+    Preview,
+    Tree,
+    Steps,
+    Details,
+}
+
+impl Focus {
+    fn next(self) -> Focus {
+        match self {
+            Focus::Preview => Focus::Tree,
+            Focus::Tree => Focus::Steps,
+            Focus::Steps => Focus::Details,
+            Focus::Details => Focus::Preview,
+        }
+    }
+
+    fn previous(self) -> Focus {
+        match self {
+            Focus::Preview => Focus::Details,
+            Focus::Tree => Focus::Preview,
+            Focus::Steps => Focus::Tree,
+            Focus::Details => Focus::Steps,
+        }
+    }
+}
+
+/// The preview image traced for the current panel size.
+pub struct PreviewCache {
+    pub pixels: Pixels,
+}
+
+/// A full-resolution render running on its own thread.
+pub struct RenderJob {
+    pub rows_done: Arc<AtomicU32>,
+    pub rows: u32,
+    pub output: PathBuf,
+    handle: JoinHandle<Result<(), String>>,
+}
+
+impl RenderJob {
+    pub fn fraction(&self) -> f64 {
+        f64::from(self.rows_done.load(Ordering::Relaxed)) / f64::from(self.rows.max(1))
+    }
+}
+
+/// Identifies a version of the scene file on disk.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Stamp {
+    modified: Option<SystemTime>,
+    len: u64,
+}
+
+fn stamp(path: &Path) -> Option<Stamp> {
+    let meta = std::fs::metadata(path).ok()?;
+    Some(Stamp {
+        modified: meta.modified().ok(),
+        len: meta.len(),
+    })
+}
+
+pub struct App {
+    /// The scene file, watched for changes.
+    pub path: PathBuf,
+    stamp: Option<Stamp>,
+    pub scene: Scene,
+    /// The picked pixel, in full-resolution image coordinates.
+    pub cursor: (u32, u32),
+    pub recording: Recording,
+    pub tree_view: TreeView,
+    /// Index into `recording.steps`.
+    pub step: usize,
+    pub focus: Focus,
+    pub help: bool,
+    pub details_scroll: u16,
+    pub preview: Option<PreviewCache>,
+    pub color_mode: ColorMode,
+    /// The last reload's error; the last good scene stays on screen meanwhile.
+    pub reload_error: Option<String>,
+    /// A line for the status bar: a saved render, a finished job.
+    pub message: Option<String>,
+    pub render_job: Option<RenderJob>,
+    pub quit: bool,
+    /// The preview cell clicked last: a second click on it picks its other half.
+    last_click: Option<(u16, u16)>,
+}
+
+/// How far Shift moves the cursor.
+const BIG_STEP: u32 = 10;
+
+impl App {
+    pub fn new(path: PathBuf, scene: Scene, color_mode: ColorMode) -> App {
+        let cursor = (scene.camera.width / 2, scene.camera.height / 2);
+        let recording = Recording::of_pixel(&scene, cursor.0, cursor.1);
+        App {
+            stamp: stamp(&path),
+            path,
+            scene,
+            cursor,
+            recording,
+            tree_view: TreeView::default(),
+            step: 0,
+            focus: Focus::Preview,
+            help: false,
+            details_scroll: 0,
+            preview: None,
+            color_mode,
+            reload_error: None,
+            message: None,
+            render_job: None,
+            quit: false,
+            last_click: None,
+        }
+    }
+
+    /// Pick a full-resolution pixel and trace its tree.
+    pub fn pick(&mut self, x: u32, y: u32) {
+        let x = x.min(self.scene.camera.width - 1);
+        let y = y.min(self.scene.camera.height - 1);
+        self.cursor = (x, y);
+        self.recording = Recording::of_pixel(&self.scene, x, y);
+        self.tree_view = TreeView::default();
+        self.step = 0;
+        self.details_scroll = 0;
+    }
+
+    /// Re-trace the tree after the scene changed, keeping what the student was looking at.
+    fn retrace(&mut self) {
+        let (x, y) = self.cursor;
+        let x = x.min(self.scene.camera.width - 1);
+        let y = y.min(self.scene.camera.height - 1);
+        self.cursor = (x, y);
+        self.recording = Recording::of_pixel(&self.scene, x, y);
+        self.tree_view.retain(&self.recording.tree);
+        self.step = self.step.min(self.recording.steps.len() - 1);
+        self.preview = None;
+    }
+
+    /// Trace the preview again if the panel's pixel size changed.
+    pub fn ensure_preview(&mut self, inner: Rect) {
+        let (w, h) = preview::fit(&self.scene, u32::from(inner.width), u32::from(inner.height));
+        let fresh = self
+            .preview
+            .as_ref()
+            .is_some_and(|p| (p.pixels.width, p.pixels.height) == (w, h));
+        if !fresh {
+            self.preview = Some(PreviewCache {
+                pixels: preview::trace_small(&self.scene, w, h),
+            });
+        }
+    }
+
+    /// The preview pixel that shows the picked full-resolution pixel.
+    pub fn cursor_in_preview(&self, pixels: &Pixels) -> (u32, u32) {
+        let cam = &self.scene.camera;
+        (
+            scale(self.cursor.0, cam.width, pixels.width),
+            scale(self.cursor.1, cam.height, pixels.height),
+        )
+    }
+
+    /// The full-resolution pixel at the centre of preview pixel (px, py).
+    pub fn full_res_of(&self, pixels: &Pixels, px: u32, py: u32) -> (u32, u32) {
+        let cam = &self.scene.camera;
+        (
+            centre(px, pixels.width, cam.width),
+            centre(py, pixels.height, cam.height),
+        )
+    }
+
+    /// Check the scene file on disk and reload it if it changed.
+    pub fn poll_file(&mut self) {
+        let now = stamp(&self.path);
+        if now == self.stamp {
+            return;
+        }
+        self.stamp = now;
+        match Scene::load(&self.path) {
+            Ok(scene) => {
+                self.scene = scene;
+                self.reload_error = None;
+                self.message = Some(format!("reloaded {}", self.path.display()));
+                self.retrace();
+            }
+            Err(e) => self.reload_error = Some(e.to_string()),
+        }
+    }
+
+    /// Look at a running render; report it when it is done.
+    pub fn poll_render(&mut self) {
+        if !self
+            .render_job
+            .as_ref()
+            .is_some_and(|j| j.handle.is_finished())
+        {
+            return;
+        }
+        if let Some(job) = self.render_job.take() {
+            self.message = Some(match job.handle.join() {
+                Ok(Ok(())) => format!("saved {}", job.output.display()),
+                Ok(Err(e)) => format!("render failed: {e}"),
+                Err(_) => "render failed: the render thread stopped".to_string(),
+            });
+        }
+    }
+
+    /// Start the full-resolution render in the background, saved beside the current folder.
+    fn start_render(&mut self) {
+        if self.render_job.is_some() {
+            return;
+        }
+        let stem = self
+            .path
+            .file_stem()
+            .map_or("render".into(), |s| s.to_string_lossy().into_owned());
+        let output = PathBuf::from(format!("{stem}.png"));
+        let scene = self.scene.clone();
+        let rows_done = Arc::new(AtomicU32::new(0));
+        let counter = Arc::clone(&rows_done);
+        let target = output.clone();
+        let handle = std::thread::spawn(move || {
+            let image = render::render(&scene, &|| {
+                counter.fetch_add(1, Ordering::Relaxed);
+            });
+            render::write_png(&image, &target).map_err(|e| e.to_string())
+        });
+        self.message = None;
+        self.render_job = Some(RenderJob {
+            rows_done,
+            rows: self.scene.camera.height,
+            output,
+            handle,
+        });
+    }
+
+    fn move_cursor(&mut self, dx: i64, dy: i64) {
+        let cam = &self.scene.camera;
+        let x = (i64::from(self.cursor.0) + dx).clamp(0, i64::from(cam.width) - 1);
+        let y = (i64::from(self.cursor.1) + dy).clamp(0, i64::from(cam.height) - 1);
+        self.pick(x as u32, y as u32);
+    }
+
+    /// Go to step `index` and show its ray.
+    pub fn go_to_step(&mut self, index: usize) {
+        let last = self.recording.steps.len().saturating_sub(1);
+        self.step = index.min(last);
+        if let Some(step) = self.recording.steps.get(self.step) {
+            let node = step.node;
+            self.tree_view.reveal(&self.recording.tree, node);
+            self.details_scroll = 0;
+        }
+    }
+
+    pub fn on_key(&mut self, key: KeyEvent) {
+        if key.kind == KeyEventKind::Release {
+            return;
+        }
+        let shift = key.modifiers.contains(KeyModifiers::SHIFT);
+        if self.help {
+            // Any key closes help; q still quits.
+            self.help = false;
+            if key.code == KeyCode::Char('q') {
+                self.quit = true;
+            }
+            return;
+        }
+        match key.code {
+            KeyCode::Char('q') | KeyCode::Esc => self.quit = true,
+            KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => self.quit = true,
+            KeyCode::Char('?') => self.help = true,
+            KeyCode::Tab => self.focus = self.focus.next(),
+            KeyCode::BackTab => self.focus = self.focus.previous(),
+            KeyCode::Char('n') => self.go_to_step(self.step + 1),
+            KeyCode::Char('p') => self.go_to_step(self.step.saturating_sub(1)),
+            KeyCode::Home => self.go_to_step(0),
+            KeyCode::End => self.go_to_step(usize::MAX),
+            KeyCode::Char('r') => self.start_render(),
+            _ => match self.focus {
+                Focus::Preview => self.preview_key(key.code, shift),
+                Focus::Tree => self.tree_key(key.code),
+                Focus::Steps => self.steps_key(key.code),
+                Focus::Details => self.details_key(key.code),
+            },
+        }
+    }
+
+    fn preview_key(&mut self, code: KeyCode, shift: bool) {
+        let step = |big: bool| if big || shift { i64::from(BIG_STEP) } else { 1 };
+        match code {
+            KeyCode::Left | KeyCode::Char('h') => self.move_cursor(-step(false), 0),
+            KeyCode::Right | KeyCode::Char('l') => self.move_cursor(step(false), 0),
+            KeyCode::Up | KeyCode::Char('k') => self.move_cursor(0, -step(false)),
+            KeyCode::Down | KeyCode::Char('j') => self.move_cursor(0, step(false)),
+            KeyCode::Char('H') => self.move_cursor(-step(true), 0),
+            KeyCode::Char('L') => self.move_cursor(step(true), 0),
+            KeyCode::Char('K') => self.move_cursor(0, -step(true)),
+            KeyCode::Char('J') => self.move_cursor(0, step(true)),
+            _ => {}
+        }
+    }
+
+    fn tree_key(&mut self, code: KeyCode) {
+        let tree = &self.recording.tree;
+        let selected = self.tree_view.selected;
+        match code {
+            KeyCode::Up | KeyCode::Char('k') => self.tree_view.move_by(tree, -1),
+            KeyCode::Down | KeyCode::Char('j') => self.tree_view.move_by(tree, 1),
+            KeyCode::Enter | KeyCode::Char(' ') => self.tree_view.toggle(selected),
+            KeyCode::Right | KeyCode::Char('l') => self.tree_view.expand(selected),
+            KeyCode::Left | KeyCode::Char('h') => {
+                if self.tree_view.is_expanded(selected) {
+                    self.tree_view.collapse(selected);
+                } else if let Some(parent) = TreeView::parent_of(tree, selected) {
+                    self.tree_view.selected = parent;
+                }
+            }
+            _ => return,
+        }
+        self.details_scroll = 0;
+    }
+
+    fn steps_key(&mut self, code: KeyCode) {
+        match code {
+            KeyCode::Right | KeyCode::Char('l') | KeyCode::Down | KeyCode::Char('j') => {
+                self.go_to_step(self.step + 1)
+            }
+            KeyCode::Left | KeyCode::Char('h') | KeyCode::Up | KeyCode::Char('k') => {
+                self.go_to_step(self.step.saturating_sub(1))
+            }
+            _ => {}
+        }
+    }
+
+    fn details_key(&mut self, code: KeyCode) {
+        match code {
+            KeyCode::Up | KeyCode::Char('k') => {
+                self.details_scroll = self.details_scroll.saturating_sub(1)
+            }
+            KeyCode::Down | KeyCode::Char('j') => {
+                self.details_scroll = self.details_scroll.saturating_add(1)
+            }
+            KeyCode::PageUp => self.details_scroll = self.details_scroll.saturating_sub(10),
+            KeyCode::PageDown => self.details_scroll = self.details_scroll.saturating_add(10),
+            _ => {}
+        }
+    }
+
+    /// A click on the preview picks the pixel under it; clicking the same cell again
+    /// picks its other half (a cell holds two pixels, top and bottom).
+    pub fn on_mouse(&mut self, mouse: MouseEvent, preview_inner: Rect) {
+        if mouse.kind != MouseEventKind::Down(MouseButton::Left) {
+            return;
+        }
+        let Some(pixels) = self.preview.as_ref().map(|p| &p.pixels) else {
+            return;
+        };
+        let (col, row) = (mouse.column, mouse.row);
+        if col < preview_inner.x || row < preview_inner.y {
+            return;
+        }
+        let (px, cell_y) = (
+            u32::from(col - preview_inner.x),
+            u32::from(row - preview_inner.y),
+        );
+        if px >= pixels.width || cell_y * 2 >= pixels.height {
+            return;
+        }
+        let (_, current) = self.cursor_in_preview(pixels);
+        let half = if self.last_click == Some((col, row)) && current == cell_y * 2 {
+            1
+        } else {
+            0
+        };
+        let py = (cell_y * 2 + half).min(pixels.height - 1);
+        let (x, y) = self.full_res_of(pixels, px, py);
+        self.focus = Focus::Preview;
+        self.last_click = Some((col, row));
+        self.pick(x, y);
+    }
+}
+
+/// The preview coordinate showing full-resolution coordinate `v` of `full`.
+fn scale(v: u32, full: u32, small: u32) -> u32 {
+    ((u64::from(v) * u64::from(small) / u64::from(full)) as u32).min(small - 1)
+}
+
+/// The full-resolution coordinate at the centre of preview coordinate `v` of `small`.
+fn centre(v: u32, small: u32, full: u32) -> u32 {
+    let c = ((f64::from(v) + 0.5) * f64::from(full) / f64::from(small)).floor() as u32;
+    c.min(full - 1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn preview_and_full_resolution_coordinates_round_trip() {
+        // Every preview pixel's centre maps back onto itself.
+        for (small, full) in [(38, 400), (60, 400), (400, 400), (7, 3)] {
+            for v in 0..small {
+                assert_eq!(
+                    scale(centre(v, small, full), full, small),
+                    v,
+                    "{small} of {full}"
+                );
+            }
+        }
+        assert_eq!(centre(0, 40, 400), 5);
+        assert_eq!(scale(399, 400, 40), 39);
+    }
+}
