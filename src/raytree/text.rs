@@ -200,7 +200,7 @@ fn sphere_lines(s: &SphereTest, shadow: bool) -> Vec<String> {
             if i == 0 {
                 "nearest root"
             } else {
-                "t0 rejected, ray starts inside"
+                "the nearer root t0 was rejected"
             }
         )),
         None => verdict.push("no root kept".to_string()),
@@ -370,10 +370,13 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
                 fixed(b.transmission)
             )
         }),
-        StepEvent::LightTerms(i) => node
-            .lighting
-            .get(i)
-            .map_or_else(String::new, |t| light_lines(tree, node, t).join("; ")),
+        StepEvent::LightTerms(i) => node.lighting.get(i).map_or_else(String::new, |t| {
+            let lines: Vec<String> = light_lines(tree, node, t)
+                .iter()
+                .map(|l| l.trim().to_string())
+                .collect();
+            lines.join("; ")
+        }),
         StepEvent::Snell => node.refraction.map_or_else(String::new, |r| {
             format!(
                 "Snell: n1 = {}, n2 = {}, cos θi = {}, sin² θt = {}{}",

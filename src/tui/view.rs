@@ -157,12 +157,10 @@ impl App {
                 }
             }
         }
-        // Ticks on the border point at the picked pixel's column and row.
+        // Ticks on the border point at the picked pixel's column and row (not on the top
+        // border, which holds the title).
         let (tick_x, tick_y) = (inside.x + cx as u16, inside.y + (cy / 2) as u16);
         if tick_x < inside.right() {
-            buf[(tick_x, area.y)]
-                .set_char('▼')
-                .set_style(theme::CURSOR_MARK);
             buf[(tick_x, area.bottom() - 1)]
                 .set_char('▲')
                 .set_style(theme::CURSOR_MARK);
@@ -203,8 +201,9 @@ impl App {
                     (true, false) => "▸ ",
                 };
                 let text = format!(
-                    "{}{marker}{}",
+                    "{}{marker}[{}] {}",
                     "  ".repeat(row.level),
+                    node.id,
                     node_summary(tree, node)
                 );
                 let style = if row.id == self.tree_view.selected {
@@ -268,7 +267,9 @@ impl App {
                 } else {
                     theme::CODE
                 };
-                Line::styled(format!("{:>2} {code}", i + 1), style)
+                // An arrow as well as the colour: the current line must show in monochrome too.
+                let mark = if i == step.line { "▶" } else { " " };
+                Line::styled(format!("{mark}{:>2} {code}", i + 1), style)
             })
             .collect();
         Paragraph::new(lines).render(code_area, buf);

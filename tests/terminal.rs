@@ -1,0 +1,138 @@
+//! The inspector in a real terminal: the binary runs inside tmux, keys are sent and the
+//! screen is read back; after q the terminal must be as it was.
+
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+/// A tmux server of this test's own, so nothing else is touched.
+struct Tmux {
+    socket: String,
+}
+
+impl Tmux {
+    fn start(width: u16, height: u16) -> Tmux {
+        let tmux = Tmux {
+            socket: format!("raytree-test-{}", std::process::id()),
+        };
+        let ok = tmux
+            .cmd(&[
+                "new-session",
+                "-d",
+                "-x",
+                &width.to_string(),
+                "-y",
+                &height.to_string(),
+                "sh",
+            ])
+            .status()
+            .expect("tmux is installed (.ci/run installs it)")
+            .success();
+        assert!(ok, "tmux started a session");
+        tmux
+    }
+
+    fn cmd(&self, args: &[&str]) -> Command {
+        let mut c = Command::new("tmux");
+        c.args(["-L", &self.socket, "-f", "/dev/null"]).args(args);
+        c
+    }
+
+    fn keys(&self, keys: &[&str]) {
+        let mut args = vec!["send-keys", "-t", "0"];
+        args.extend_from_slice(keys);
+        assert!(self.cmd(&args).status().unwrap().success());
+    }
+
+    fn screen(&self) -> String {
+        let out = self
+            .cmd(&["capture-pane", "-p", "-t", "0"])
+            .output()
+            .unwrap();
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    }
+
+    fn flag(&self, name: &str) -> String {
+        let format = format!("#{{{name}}}");
+        let out = self
+            .cmd(&["display-message", "-p", "-t", "0", &format])
+            .output()
+            .unwrap();
+        String::from_utf8_lossy(&out.stdout).trim().to_string()
+    }
+
+    /// Wait until the screen shows `text`, for at most 20 s (a cold debug binary is slow).
+    fn wait_for(&self, text: &str) -> String {
+        let start = Instant::now();
+        loop {
+            let screen = self.screen();
+            if screen.contains(text) {
+                return screen;
+            }
+            assert!(
+                start.elapsed() < Duration::from_secs(20),
+                "never saw {text:?}:\n{screen}"
+            );
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    }
+}
+
+impl Drop for Tmux {
+    fn drop(&mut self) {
+        let _ = self.cmd(&["kill-server"]).status();
+    }
+}
+
+#[test]
+fn inspector_shows_the_picked_pixels_tree_and_gives_the_terminal_back() {
+    let tmux = Tmux::start(100, 32);
+    let command = format!(
+        "{} inspect tests/scenes/whitted.toml; echo exited-$?",
+        env!("CARGO_BIN_EXE_raytree")
+    );
+    tmux.keys(&[&command, "Enter"]);
+    tmux.wait_for("Ray tree of pixel 200,150");
+    assert_eq!(
+        tmux.flag("alternate_on"),
+        "1",
+        "the inspector uses the alternate screen"
+    );
+    assert_eq!(
+        tmux.flag("mouse_any_flag"),
+        "1",
+        "the inspector captures the mouse"
+    );
+    // Shift+L five times and Shift+J three times: the glass sphere at 250,180.
+    tmux.keys(&["L", "L", "L", "L", "L", "J", "J", "J"]);
+    let screen = tmux.wait_for("Ray tree of pixel 250,180");
+    assert!(
+        screen.contains("[0] primary d1: hit glass t=3.8102"),
+        "{screen}"
+    );
+    assert!(screen.contains("pixel 250,180 of 400x300"), "{screen}");
+    tmux.keys(&["q"]);
+    let screen = tmux.wait_for("exited-0");
+    assert_eq!(tmux.flag("alternate_on"), "0", "back on the main screen");
+    assert_eq!(
+        tmux.flag("mouse_any_flag"),
+        "0",
+        "mouse capture is off again"
+    );
+    assert!(
+        !screen.contains("Ray tree"),
+        "the inspector is gone:\n{screen}"
+    );
+}
+
+#[test]
+fn inspector_without_a_terminal_points_to_tree_and_preview() {
+    let out = Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args(["inspect", "tests/scenes/whitted.toml"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("the inspector needs a terminal"), "{err}");
+    assert!(err.contains("raytree tree SCENE --pixel X,Y"), "{err}");
+    assert!(err.contains("raytree preview SCENE"), "{err}");
+}
