@@ -7,6 +7,7 @@
 
 pub mod commands;
 pub mod geometry;
+pub mod lesson;
 pub mod preview;
 pub mod raytree;
 pub mod render;

@@ -52,6 +52,13 @@ enum Command {
         #[command(flatten)]
         scene: SceneArgs,
     },
+    /// List the lessons.
+    Lessons,
+    /// Open lesson N in the inspector.
+    Lesson {
+        /// The lesson's number.
+        number: u32,
+    },
     /// Check a scene file and print a summary.
     Check {
         #[command(flatten)]
@@ -60,10 +67,14 @@ enum Command {
 }
 
 #[derive(Args)]
+#[group(required = true, multiple = false)]
 struct SceneArgs {
     /// The scene file (TOML).
     #[arg(value_name = "SCENE")]
-    path: PathBuf,
+    path: Option<PathBuf>,
+    /// Use lesson N instead of a scene file (see `raytree lessons`).
+    #[arg(long, value_name = "N")]
+    lesson: Option<u32>,
 }
 
 #[derive(Args)]
@@ -97,7 +108,11 @@ fn parse_pixel(text: &str) -> Result<(u32, u32), String> {
 
 impl SceneArgs {
     fn source(self) -> SceneSource {
-        SceneSource::File(self.path)
+        match (self.path, self.lesson) {
+            (Some(path), _) => SceneSource::File(path),
+            // clap requires one of the two.
+            (None, lesson) => SceneSource::Lesson(lesson.unwrap_or(1)),
+        }
     }
 }
 
@@ -136,7 +151,9 @@ fn main() -> ExitCode {
             commands::preview(&scene.source(), cols, size.into())
         }
         Some(Command::Check { scene }) => commands::check(&scene.source()),
-        Some(Command::Inspect { scene }) => commands::inspect(&scene.source()),
+        Some(Command::Inspect { scene }) => commands::inspect(scene.source()),
+        Some(Command::Lessons) => commands::lessons(),
+        Some(Command::Lesson { number }) => commands::inspect(SceneSource::Lesson(number)),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -4,6 +4,7 @@ use insta::assert_snapshot;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use raytree::lesson::SceneSource;
 use raytree::preview::ColorMode;
 use raytree::scene::Scene;
 use raytree::tui::{App, Focus};
@@ -13,7 +14,11 @@ const SCENE: &str = "tests/scenes/whitted.toml";
 
 fn app_for(path: &str) -> App {
     let scene = Scene::load(Path::new(path)).unwrap_or_else(|e| panic!("{e}"));
-    App::new(PathBuf::from(path), scene, ColorMode::TrueColor)
+    App::new(
+        SceneSource::File(PathBuf::from(path)),
+        scene,
+        ColorMode::TrueColor,
+    )
 }
 
 fn press(app: &mut App, keys: &[KeyCode]) {

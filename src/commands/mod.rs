@@ -1,13 +1,14 @@
 //! The commands of the `raytree` binary, as library functions so that tests can call
 //! them and the binary stays a thin argument parser.
 
+pub use crate::lesson::SceneSource;
 use crate::preview::{self, ColorMode};
 use crate::raytree::{RayTree, to_dot, to_text};
 use crate::render::{self, OutputError};
 use crate::scene::{MAX_PIXELS, MAX_SIDE, Scene, SceneError};
 use crate::trace::RayKind;
 use std::io::{IsTerminal, Write};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
 
 /// Why a command failed; `main` prints it and exits non-zero.
@@ -23,26 +24,6 @@ pub enum CommandError {
     Stdout(#[from] std::io::Error),
     #[error("{0}")]
     Inspect(#[from] crate::tui::InspectError),
-}
-
-/// Where a command's scene comes from.
-pub enum SceneSource {
-    File(PathBuf),
-}
-
-impl SceneSource {
-    pub fn load(&self) -> Result<Scene, SceneError> {
-        match self {
-            SceneSource::File(path) => Scene::load(path),
-        }
-    }
-
-    /// The file to watch for edits.
-    pub fn path(&self) -> &Path {
-        match self {
-            SceneSource::File(path) => path,
-        }
-    }
 }
 
 /// `--width` / `--height` overrides of the scene's image size.
@@ -239,16 +220,31 @@ fn print(text: &str) -> Result<(), CommandError> {
     }
 }
 
-/// `raytree inspect`: the terminal UI on the scene.
-pub fn inspect(source: &SceneSource) -> Result<(), CommandError> {
+/// `raytree inspect` and `raytree lesson N`: the terminal UI on the scene.
+pub fn inspect(source: SceneSource) -> Result<(), CommandError> {
     let scene = source.load()?;
-    let app = crate::tui::App::new(source.path().to_path_buf(), scene, ColorMode::from_env());
+    let app = crate::tui::App::new(source, scene, ColorMode::from_env());
     Ok(crate::tui::run(app)?)
 }
 
 /// `raytree` with no command: the inspector on the first lesson.
 pub fn default_job() -> Result<(), CommandError> {
-    inspect(&SceneSource::File(PathBuf::from(
-        "lessons/01-first-ray.toml",
-    )))
+    let first = crate::lesson::all()
+        .first()
+        .map_or(1, |lesson| lesson.number);
+    inspect(SceneSource::Lesson(first))
+}
+
+/// `raytree lessons`: number and title of every lesson.
+pub fn lessons() -> Result<(), CommandError> {
+    let mut text = String::new();
+    for lesson in crate::lesson::all() {
+        let scene = lesson.load()?;
+        let title = scene
+            .lesson
+            .map_or_else(|| "(no [lesson] part)".to_string(), |l| l.title);
+        text += &format!("{:>2}  {title}    ({})\n", lesson.number, lesson.file_name);
+    }
+    text += "\nOpen one with `raytree lesson N`.\n";
+    print(&text)
 }

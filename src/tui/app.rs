@@ -2,6 +2,7 @@
 //! trees come from the tracer's recorder and pixels from the preview tracer.
 
 use super::tree_view::TreeView;
+use crate::lesson::SceneSource;
 use crate::preview::{self, ColorMode, Pixels};
 use crate::raytree::Recording;
 use crate::render;
@@ -80,6 +81,8 @@ fn stamp(path: &Path) -> Option<Stamp> {
 }
 
 pub struct App {
+    /// Where the scene came from; lessons can be left for the next or previous one.
+    pub source: SceneSource,
     /// The scene file, watched for changes.
     pub path: PathBuf,
     stamp: Option<Stamp>,
@@ -101,6 +104,10 @@ pub struct App {
     pub message: Option<String>,
     pub render_job: Option<RenderJob>,
     pub quit: bool,
+    /// Whether the bottom-left panel shows the lesson text instead of the details.
+    pub show_lesson: bool,
+    /// The probe pixel jumped to last.
+    pub probe: Option<usize>,
     /// The preview cell clicked last: a second click on it picks its other half.
     last_click: Option<(u16, u16)>,
 }
@@ -109,11 +116,16 @@ pub struct App {
 const BIG_STEP: u32 = 10;
 
 impl App {
-    pub fn new(path: PathBuf, scene: Scene, color_mode: ColorMode) -> App {
+    pub fn new(source: SceneSource, scene: Scene, color_mode: ColorMode) -> App {
+        let path = source.path();
         let cursor = (scene.camera.width / 2, scene.camera.height / 2);
         let recording = Recording::of_pixel(&scene, cursor.0, cursor.1);
+        let show_lesson = scene.lesson.is_some();
         App {
+            show_lesson,
+            probe: None,
             stamp: stamp(&path),
+            source,
             path,
             scene,
             cursor,
@@ -156,6 +168,51 @@ impl App {
         self.preview = None;
     }
 
+    /// Leave this lesson for the one `step` away (-1: previous, 1: next).
+    fn change_lesson(&mut self, step: i64) {
+        let Some(source) = self.source.neighbour(step) else {
+            self.message = Some(match self.source {
+                SceneSource::Lesson(_) => "no more lessons that way".to_string(),
+                SceneSource::File(_) => {
+                    "[ and ] move between lessons: open one with `raytree lesson N`".to_string()
+                }
+            });
+            return;
+        };
+        match source.load() {
+            Ok(scene) => {
+                let fresh = App::new(source, scene, self.color_mode);
+                // The running render and the panel focus belong to the session, not the scene.
+                let render_job = self.render_job.take();
+                let focus = self.focus;
+                *self = App {
+                    render_job,
+                    focus,
+                    ..fresh
+                };
+            }
+            Err(e) => self.message = Some(e.to_string()),
+        }
+    }
+
+    /// Jump to the lesson's next probe pixel and show its note.
+    fn next_probe(&mut self) {
+        let Some(lesson) = &self.scene.lesson else {
+            self.message = Some("this scene is not a lesson: it has no probe pixels".to_string());
+            return;
+        };
+        if lesson.probes.is_empty() {
+            self.message = Some("this lesson has no probe pixels".to_string());
+            return;
+        }
+        let index = self.probe.map_or(0, |i| (i + 1) % lesson.probes.len());
+        let count = lesson.probes.len();
+        let probe = lesson.probes[index].clone();
+        self.pick(probe.pixel.0, probe.pixel.1);
+        self.probe = Some(index);
+        self.message = Some(format!("probe {}/{count}: {}", index + 1, probe.note));
+    }
+
     /// Trace the preview again if the panel's pixel size changed.
     pub fn ensure_preview(&mut self, inner: Rect) {
         let (w, h) = preview::fit(&self.scene, u32::from(inner.width), u32::from(inner.height));
@@ -195,7 +252,7 @@ impl App {
             return;
         }
         self.stamp = now;
-        match Scene::load(&self.path) {
+        match self.source.load() {
             Ok(scene) => {
                 self.scene = scene;
                 self.reload_error = None;
@@ -295,6 +352,13 @@ impl App {
             KeyCode::Home => self.go_to_step(0),
             KeyCode::End => self.go_to_step(usize::MAX),
             KeyCode::Char('r') => self.start_render(),
+            KeyCode::Char('[') => self.change_lesson(-1),
+            KeyCode::Char(']') => self.change_lesson(1),
+            KeyCode::Char('g') => self.next_probe(),
+            KeyCode::Char('t') => {
+                self.show_lesson = !self.show_lesson && self.scene.lesson.is_some();
+                self.details_scroll = 0;
+            }
             _ => match self.focus {
                 Focus::Preview => self.preview_key(key.code, shift),
                 Focus::Tree => self.tree_key(key.code),

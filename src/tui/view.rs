@@ -7,7 +7,7 @@ use crate::raytree::{PSEUDO_CODE, node_details, node_summary, step_text, vector}
 use crate::render::to_rgb8;
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
-use ratatui::style::Color;
+use ratatui::style::{Color, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Clear, Gauge, Paragraph, Widget, Wrap};
 
@@ -90,7 +90,11 @@ impl Widget for &App {
         };
         self.render_preview(panels.preview, buf);
         self.render_tree(panels.tree, buf);
-        self.render_details(panels.details, buf);
+        if self.show_lesson {
+            self.render_lesson(panels.details, buf);
+        } else {
+            self.render_details(panels.details, buf);
+        }
         self.render_steps(panels.steps, buf);
         self.render_status(panels.status, buf);
         render_keys(panels.keys, buf);
@@ -235,6 +239,45 @@ impl App {
             .render(area, buf);
     }
 
+    fn render_lesson(&self, area: Rect, buf: &mut Buffer) {
+        let Some(lesson) = &self.scene.lesson else {
+            return;
+        };
+        let title = format!(" Lesson {}: {} (t: details) ", lesson.number, lesson.title);
+        let mut lines: Vec<Line> = lesson.text.lines().map(Line::from).collect();
+        if !lesson.probes.is_empty() {
+            lines.push(Line::raw(""));
+            lines.push(Line::styled(
+                "Probe pixels (g jumps to the next):",
+                theme::TITLE,
+            ));
+            for (i, probe) in lesson.probes.iter().enumerate() {
+                let style = if self.probe == Some(i) {
+                    theme::SELECTED
+                } else {
+                    Style::new()
+                };
+                let (x, y) = probe.pixel;
+                lines.push(Line::styled(
+                    format!("{}. {x},{y}: {}", i + 1, probe.note),
+                    style,
+                ));
+            }
+        }
+        if !lesson.exercises.is_empty() {
+            lines.push(Line::raw(""));
+            lines.push(Line::styled("Exercises:", theme::TITLE));
+            for (i, exercise) in lesson.exercises.iter().enumerate() {
+                lines.push(Line::raw(format!("{}. {exercise}", i + 1)));
+            }
+        }
+        Paragraph::new(lines)
+            .block(panel(title, self.focus == Focus::Details))
+            .wrap(Wrap { trim: false })
+            .scroll((self.details_scroll, 0))
+            .render(area, buf);
+    }
+
     fn render_steps(&self, area: Rect, buf: &mut Buffer) {
         let steps = &self.recording.steps;
         let title = format!(" Step {} of {} (n/p) ", self.step + 1, steps.len());
@@ -318,7 +361,7 @@ impl App {
 }
 
 /// Keys and what they do: the key bar shows the first few, help shows all.
-const KEYS: [(&str, &str); 13] = [
+const KEYS: [(&str, &str); 16] = [
     ("←↑↓→ hjkl", "move the pixel (Shift: by 10) / select / step"),
     ("click", "pick a pixel (again: the cell's other half)"),
     ("Tab", "next panel (Shift+Tab: previous)"),
@@ -326,6 +369,9 @@ const KEYS: [(&str, &str); 13] = [
     ("n p", "step forward / back through the computation"),
     ("Home End", "first / last step"),
     ("r", "render the full image to PNG in the background"),
+    ("t", "lesson text / details of the selected ray"),
+    ("g", "jump to the lesson's next probe pixel"),
+    ("[ ]", "previous / next lesson"),
     ("?", "this help"),
     ("q Esc", "quit"),
     ("PgUp PgDn", "scroll the details"),
@@ -338,8 +384,9 @@ fn render_keys(area: Rect, buf: &mut Buffer) {
     let short = [
         ("hjkl", "pixel"),
         ("Tab", "panel"),
-        ("Enter", "expand"),
+        ("⏎", "expand"),
         ("n/p", "step"),
+        ("t", "lesson"),
         ("r", "render"),
         ("?", "help"),
         ("q", "quit"),
@@ -349,7 +396,7 @@ fn render_keys(area: Rect, buf: &mut Buffer) {
         .flat_map(|(key, label)| {
             [
                 Span::styled(format!(" {key} "), theme::KEY),
-                Span::styled(format!(" {label} "), theme::KEY_LABEL),
+                Span::styled(format!("{label} "), theme::KEY_LABEL),
             ]
         })
         .collect();
