@@ -18,7 +18,8 @@ pub struct Rendered {
 /// Quantise a colour for the image: each channel clamped to [0, 1] and rounded.
 #[inline]
 pub fn to_rgb8(color: DVec3) -> [u8; 3] {
-    let c = (color.clamp(DVec3::ZERO, DVec3::ONE) * 255.0).round();
+    // Adding 0.5 and truncating rounds the clamped, non-negative value to nearest.
+    let c = color.clamp(DVec3::ZERO, DVec3::ONE) * 255.0 + 0.5;
     [c.x as u8, c.y as u8, c.z as u8]
 }
 

@@ -1,7 +1,7 @@
 //! The flat objects: the infinite plane, the paper's "circle" (a disc) and the quad.
 //! All three first cross the ray with their plane, then check their own bounds.
 
-use super::{Candidate, PARALLEL, Ray, Rejection, Span, tangent_basis};
+use super::{PARALLEL, Ray, Rejection, Span, tangent_basis};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
@@ -70,6 +70,7 @@ struct FlatHit {
 }
 
 /// Cross the ray with the plane through `point` with unit `normal`.
+#[inline(always)]
 fn cross_plane(ray: &Ray, point: DVec3, normal: DVec3, span: Span) -> FlatHit {
     let d_dot_n = ray.direction.dot(normal);
     if d_dot_n.abs() < PARALLEL || d_dot_n.is_nan() {
@@ -94,42 +95,41 @@ fn cross_plane(ray: &Ray, point: DVec3, normal: DVec3, span: Span) -> FlatHit {
     }
 }
 
+/// Coordinates of `local` (relative to a point of the plane) along two tangents of `normal`.
+fn plane_coordinates(local: DVec3, normal: DVec3) -> (f64, f64) {
+    let (u, v) = tangent_basis(normal);
+    (local.dot(u), local.dot(v))
+}
+
 impl Plane {
-    pub fn test(&self, ray: &Ray, span: Span) -> (PlaneTest, Option<Candidate>) {
+    /// Returns the numbers and the t of the crossing kept, if any.
+    #[inline(always)]
+    pub fn test(&self, ray: &Ray, span: Span) -> (PlaneTest, Option<f64>) {
         let hit = cross_plane(ray, self.point, self.normal, span);
-        let candidate = hit.point.map(|p| {
-            let (u, v) = tangent_basis(self.normal);
-            let local = p - self.point;
-            Candidate {
-                t: hit.test.t.unwrap_or_default(),
-                normal: self.normal,
-                uv: (local.dot(u), local.dot(v)),
-            }
-        });
-        (hit.test, candidate)
+        (hit.test, hit.point.and(hit.test.t))
+    }
+
+    pub fn surface_coordinates(&self, point: DVec3) -> (f64, f64) {
+        plane_coordinates(point - self.point, self.normal)
     }
 }
 
 impl Disc {
-    pub fn test(&self, ray: &Ray, span: Span) -> (DiscTest, Option<Candidate>) {
+    #[inline(always)]
+    pub fn test(&self, ray: &Ray, span: Span) -> (DiscTest, Option<f64>) {
         let hit = cross_plane(ray, self.center, self.normal, span);
-        let local = hit.point.map(|p| p - self.center);
-        let distance = local.map(DVec3::length);
+        let distance = hit.point.map(|p| (p - self.center).length());
         let inside = distance.is_some_and(|d| d <= self.radius);
         let test = DiscTest {
             plane: hit.test,
             distance,
             inside,
         };
-        let candidate = local.filter(|_| inside).map(|local| {
-            let (u, v) = tangent_basis(self.normal);
-            Candidate {
-                t: hit.test.t.unwrap_or_default(),
-                normal: self.normal,
-                uv: (local.dot(u), local.dot(v)),
-            }
-        });
-        (test, candidate)
+        (test, hit.test.t.filter(|_| inside))
+    }
+
+    pub fn surface_coordinates(&self, point: DVec3) -> (f64, f64) {
+        plane_coordinates(point - self.center, self.normal)
     }
 }
 
@@ -139,32 +139,35 @@ impl Quad {
         self.edge_u.cross(self.edge_v).normalize()
     }
 
-    pub fn test(&self, ray: &Ray, span: Span) -> (QuadTest, Option<Candidate>) {
+    /// Edge coordinates of a point of the quad's plane: with n = edge_u × edge_v and
+    /// w = n / (n·n), α = w·(p × edge_v) and β = w·(edge_u × p), p relative to the corner.
+    fn edge_coordinates(&self, point: DVec3) -> [f64; 2] {
         let n = self.edge_u.cross(self.edge_v);
-        let normal = n.normalize();
-        let hit = cross_plane(ray, self.corner, normal, span);
-        // Edge coordinates of the crossing: with w = n / (n·n),
-        // α = w·(p × edge_v) and β = w·(edge_u × p) for p relative to the corner.
         let w = n / n.dot(n);
-        let edges = hit.point.map(|p| {
-            let local = p - self.corner;
-            [
-                w.dot(local.cross(self.edge_v)),
-                w.dot(self.edge_u.cross(local)),
-            ]
-        });
+        let local = point - self.corner;
+        [
+            w.dot(local.cross(self.edge_v)),
+            w.dot(self.edge_u.cross(local)),
+        ]
+    }
+
+    #[inline(always)]
+    pub fn test(&self, ray: &Ray, span: Span) -> (QuadTest, Option<f64>) {
+        let hit = cross_plane(ray, self.corner, self.normal(), span);
+        let edges = hit.point.map(|p| self.edge_coordinates(p));
         let inside = edges.is_some_and(|e| e.iter().all(|c| (0.0..=1.0).contains(c)));
         let test = QuadTest {
             plane: hit.test,
             edges,
             inside,
         };
-        let candidate = edges.filter(|_| inside).map(|[alpha, beta]| Candidate {
-            t: hit.test.t.unwrap_or_default(),
-            normal,
-            uv: (alpha * self.edge_u.length(), beta * self.edge_v.length()),
-        });
-        (test, candidate)
+        (test, hit.test.t.filter(|_| inside))
+    }
+
+    /// Distances along the edges, so a checker square is `size` wide in scene units.
+    pub fn surface_coordinates(&self, point: DVec3) -> (f64, f64) {
+        let [alpha, beta] = self.edge_coordinates(point);
+        (alpha * self.edge_u.length(), beta * self.edge_v.length())
     }
 }
 
@@ -190,7 +193,7 @@ mod tests {
         let (test, hit) = floor.test(&down_from(3.0, 4.0), SPAN);
         assert_eq!(test.d_dot_n, -1.0);
         assert_eq!(test.t, Some(2.0));
-        assert_eq!(hit.map(|h| h.t), Some(2.0));
+        assert_eq!(hit, Some(2.0));
     }
 
     #[test]

@@ -77,16 +77,6 @@ impl Rejection {
     }
 }
 
-/// The outcome of any object test: the t kept, if any, and the geometric normal there.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Candidate {
-    pub t: f64,
-    /// The outward (sphere) or declared (flat shapes) unit normal at the hit point.
-    pub normal: DVec3,
-    /// Surface coordinates for patterns (checkers), in scene units.
-    pub uv: (f64, f64),
-}
-
 /// Below this |d·n| a ray counts as parallel to a flat surface.
 pub const PARALLEL: f64 = 1e-12;
 
@@ -118,6 +108,27 @@ pub enum ShapeTest {
 }
 
 impl Shape {
+    /// The geometric unit normal at a point of the surface: outward for a sphere, as
+    /// declared for flat shapes.
+    pub fn normal_at(&self, point: DVec3) -> DVec3 {
+        match self {
+            Shape::Sphere(s) => s.normal_at(point),
+            Shape::Disc(d) => d.normal,
+            Shape::Plane(p) => p.normal,
+            Shape::Quad(q) => q.normal(),
+        }
+    }
+
+    /// Surface coordinates in scene units, for patterns such as checkers.
+    pub fn surface_coordinates(&self, point: DVec3) -> (f64, f64) {
+        match self {
+            Shape::Sphere(s) => s.surface_coordinates(point),
+            Shape::Disc(d) => d.surface_coordinates(point),
+            Shape::Plane(p) => p.surface_coordinates(point),
+            Shape::Quad(q) => q.surface_coordinates(point),
+        }
+    }
+
     pub fn kind(&self) -> &'static str {
         match self {
             Shape::Sphere(_) => "sphere",
@@ -127,9 +138,9 @@ impl Shape {
         }
     }
 
-    /// Intersect the ray with this shape within `span`.
-    #[inline]
-    pub fn test(&self, ray: &Ray, span: Span) -> (ShapeTest, Option<Candidate>) {
+    /// Intersect the ray with this shape within `span`: the numbers, and the t kept.
+    #[inline(always)]
+    pub fn test(&self, ray: &Ray, span: Span) -> (ShapeTest, Option<f64>) {
         match self {
             Shape::Sphere(s) => {
                 let (test, hit) = s.test(ray, span);

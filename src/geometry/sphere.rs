@@ -1,4 +1,4 @@
-use super::{Candidate, Ray, Rejection, Span};
+use super::{Ray, Rejection, Span};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
@@ -45,7 +45,9 @@ impl SphereTest {
 impl Sphere {
     /// The paper's test: substitute the ray into the sphere's equation and solve
     /// a t² + b t + c = 0 with the direction as traced.
-    pub fn test(&self, ray: &Ray, span: Span) -> (SphereTest, Option<Candidate>) {
+    /// Returns the numbers and the t of the root kept, if any.
+    #[inline(always)]
+    pub fn test(&self, ray: &Ray, span: Span) -> (SphereTest, Option<f64>) {
         // Set up the quadratic
         let oc = ray.origin - self.center;
         let a = ray.direction.dot(ray.direction);
@@ -78,20 +80,18 @@ impl Sphere {
         test.rejected = [span.judge(roots[0]), span.judge(roots[1])];
         // Keep the nearest root in front of the origin and past epsilon
         test.kept = test.rejected.iter().position(Option::is_none);
-        let candidate = test.t().map(|t| {
-            let normal = (ray.at(t) - self.center) / self.radius;
-            Candidate {
-                t,
-                normal,
-                uv: self.surface_coordinates(normal),
-            }
-        });
-        (test, candidate)
+        (test, test.t())
+    }
+
+    /// The outward unit normal at a point of the surface.
+    pub fn normal_at(&self, point: DVec3) -> DVec3 {
+        (point - self.center) / self.radius
     }
 
     /// Longitude and latitude as arc lengths, so a checker square is `size` wide on
     /// the sphere's equator.
-    fn surface_coordinates(&self, normal: DVec3) -> (f64, f64) {
+    pub fn surface_coordinates(&self, point: DVec3) -> (f64, f64) {
+        let normal = self.normal_at(point);
         let longitude = normal.z.atan2(normal.x);
         let latitude = normal.y.clamp(-1.0, 1.0).asin();
         (longitude * self.radius, latitude * self.radius)
@@ -172,8 +172,8 @@ mod tests {
         let ray = Ray::new(DVec3::new(0.0, 0.0, -5.0), DVec3::new(0.0, 0.0, 2.0));
         let (t, hit) = s.test(&ray, Span::open(EPS));
         assert_eq!(t.a, 4.0);
-        assert_eq!(hit.map(|h| h.t), Some(2.0));
-        assert_eq!(hit.map(|h| h.normal), Some(DVec3::new(0.0, 0.0, -1.0)));
+        assert_eq!(hit, Some(2.0));
+        assert_eq!(s.normal_at(ray.at(2.0)), DVec3::new(0.0, 0.0, -1.0));
     }
 
     #[test]

@@ -16,6 +16,8 @@ pub struct Camera {
     forward: DVec3,
     right: DVec3,
     true_up: DVec3,
+    /// Half the image plane's height at distance 1: tan(fov / 2).
+    half_height: f64,
 }
 
 impl Camera {
@@ -44,6 +46,7 @@ impl Camera {
             forward,
             right,
             true_up: right.cross(forward),
+            half_height: (fov.to_radians() / 2.0).tan(),
         })
     }
 
@@ -68,7 +71,7 @@ impl Camera {
     /// Its direction runs from the eye to the pixel's point on the image plane at
     /// distance 1, unnormalised, as in the paper.
     pub fn primary_ray(&self, x: u32, y: u32) -> Ray {
-        let half_height = (self.fov.to_radians() / 2.0).tan();
+        let half_height = self.half_height;
         let half_width = half_height * f64::from(self.width) / f64::from(self.height);
         let u = ((f64::from(x) + 0.5) / f64::from(self.width) * 2.0 - 1.0) * half_width;
         let v = (1.0 - (f64::from(y) + 0.5) / f64::from(self.height) * 2.0) * half_height;

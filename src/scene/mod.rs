@@ -114,6 +114,14 @@ pub struct Object {
     pub material: usize,
 }
 
+impl Object {
+    /// Whether the surface colour depends on where the ray hits (a checker).
+    #[inline]
+    pub fn patterned(&self, scene: &Scene) -> bool {
+        scene.materials[self.material].checker.is_some()
+    }
+}
+
 /// The teaching part of a lesson file.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Lesson {

@@ -9,7 +9,7 @@ mod recorder;
 pub use optics::{Snell, reflect, refract};
 pub use recorder::{NoRecord, RayCounter, Recorder};
 
-use crate::geometry::{Candidate, Ray, Span};
+use crate::geometry::{Ray, Span};
 use crate::scene::{Scene, ShadowPolicy};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -52,7 +52,8 @@ pub struct Hit {
     pub normal: DVec3,
     /// True when the ray meets the outside (front) of the surface.
     pub entering: bool,
-    pub uv: (f64, f64),
+    /// Surface coordinates, computed only for a patterned (checker) material.
+    pub uv: Option<(f64, f64)>,
 }
 
 /// An object between a point and a light.
@@ -125,26 +126,31 @@ pub fn trace<R: Recorder>(
 
 fn nearest_hit<R: Recorder>(scene: &Scene, ray: &Ray, rec: &mut R) -> Option<Hit> {
     let span = Span::open(scene.settings.epsilon);
-    let mut nearest: Option<(usize, Candidate)> = None;
+    let mut nearest: Option<(usize, f64)> = None;
     for (index, object) in scene.objects.iter().enumerate() {
-        let (test, candidate) = object.shape.test(ray, span);
+        let (test, kept) = object.shape.test(ray, span);
         rec.object_test(index, &test);
-        if let Some(c) = candidate
-            && nearest.is_none_or(|(_, best)| c.t < best.t)
+        if let Some(t) = kept
+            && nearest.is_none_or(|(_, best)| t < best)
         {
-            nearest = Some((index, c));
+            nearest = Some((index, t));
         }
     }
     // Compute the surface normal at the intersection, turned towards the ray
-    nearest.map(|(object, c)| {
-        let entering = ray.direction.dot(c.normal) < 0.0;
+    nearest.map(|(object, t)| {
+        let shape = &scene.objects[object].shape;
+        let point = ray.at(t);
+        let normal = shape.normal_at(point);
+        let entering = ray.direction.dot(normal) < 0.0;
         Hit {
             object,
-            t: c.t,
-            point: ray.at(c.t),
-            normal: if entering { c.normal } else { -c.normal },
+            t,
+            point,
+            normal: if entering { normal } else { -normal },
             entering,
-            uv: c.uv,
+            uv: scene.objects[object]
+                .patterned(scene)
+                .then(|| shape.surface_coordinates(point)),
         }
     })
 }
@@ -153,7 +159,7 @@ fn nearest_hit<R: Recorder>(scene: &Scene, ray: &Ray, rec: &mut R) -> Option<Hit
 /// refracted rays while depth < max depth.
 fn shade<R: Recorder>(scene: &Scene, ray: &Ray, hit: &Hit, depth: u32, rec: &mut R) -> DVec3 {
     let material = scene.material(&scene.objects[hit.object]);
-    let surface = material.color_at(hit.uv);
+    let surface = material.color_at(hit.uv.unwrap_or_default());
     let view = -ray.direction.normalize();
 
     // color = the global ambient term
@@ -272,16 +278,16 @@ fn shadow_ray<R: Recorder>(
     let span = Span::segment(scene.settings.epsilon);
     let mut visibility = 1.0;
     for (index, object) in scene.objects.iter().enumerate() {
-        let (test, candidate) = object.shape.test(&ray, span);
+        let (test, kept) = object.shape.test(&ray, span);
         rec.object_test(index, &test);
-        let Some(c) = candidate else { continue };
+        let Some(t) = kept else { continue };
         let transmission = match policy {
             ShadowPolicy::Attenuate => scene.material(object).transmission.min(1.0),
             _ => 0.0,
         };
         rec.blocker(&Blocker {
             object: index,
-            t: c.t,
+            t,
             transmission,
         });
         visibility *= transmission;

@@ -481,7 +481,7 @@ mod tests {
     #[test]
     fn preview_and_full_resolution_coordinates_round_trip() {
         // Every preview pixel's centre maps back onto itself.
-        for (small, full) in [(38, 400), (60, 400), (400, 400), (7, 3)] {
+        for (small, full) in [(38, 400), (60, 400), (400, 400), (3, 7)] {
             for v in 0..small {
                 assert_eq!(
                     scale(centre(v, small, full), full, small),
