@@ -329,3 +329,39 @@ fn step_through_visits_every_ray_in_trace_order() {
         );
     }
 }
+
+#[test]
+fn large_scenes_go_through_the_hierarchy_and_trees_still_match_the_image() {
+    let mut text = String::from(
+        "[camera]\neye = [0, 3, 12]\nlook_at = [0, 0, 0]\nwidth = 48\nheight = 36\n[[lights]]\nposition = [5, 9, 5]\n[[planes]]\npoint = [0, 0, 0]\nnormal = [0, 1, 0]\nmaterial = { reflection = 0.3 }\n",
+    );
+    for i in 0..40 {
+        let (x, z) = (f64::from(i % 8) - 3.5, f64::from(i / 8) - 2.0);
+        text += &format!(
+            "[[spheres]]\ncenter = [{x}, 0.4, {z}]\nradius = 0.4\nmaterial = {{ reflection = 0.2 }}\n"
+        );
+    }
+    let scene = scene(&text);
+    let image = render(&scene, &|| {});
+    let mut through_boxes = 0;
+    for y in 0..36 {
+        for x in 0..48 {
+            let tree = RayTree::of_pixel(&scene, x, y);
+            let at = (y * 48 + x) as usize * 3;
+            assert_eq!(
+                to_rgb8(tree.root.color),
+                image.rgb[at..at + 3],
+                "pixel {x},{y}"
+            );
+            let boxes = tree.root.boxes.expect("41 objects: the hierarchy is used");
+            through_boxes += usize::from(boxes > 0);
+            // The plane is always tested; of the 40 spheres only those in boxes the ray enters.
+            assert!(
+                tree.root.tests.len() < 41,
+                "pixel {x},{y}: {} tests",
+                tree.root.tests.len()
+            );
+        }
+    }
+    assert!(through_boxes > 0);
+}

@@ -4,10 +4,12 @@
 //! discriminant, a plane's d·n, a disc's distance from its centre, ...) along with
 //! the verdict, so that the tracer's recorder can show a student every number.
 
+mod bvh;
 mod flat;
 mod ray;
 mod sphere;
 
+pub use bvh::{Aabb, Accel, Bvh, LINEAR_LIMIT};
 pub use flat::{Disc, DiscTest, Plane, PlaneTest, Quad, QuadTest};
 pub use ray::Ray;
 pub use sphere::{Roots, Sphere, SphereTest};

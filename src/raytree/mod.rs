@@ -49,6 +49,8 @@ pub struct RayNode {
     /// For a shadow ray, the light it runs to.
     pub light: Option<usize>,
     pub tests: Vec<ObjectTest>,
+    /// Boxes of the bounding volume hierarchy tested (large scenes only).
+    pub boxes: Option<u32>,
     pub outcome: Outcome,
     pub hit: Option<Hit>,
     /// RT_shade's ambient term, for a ray that hit.

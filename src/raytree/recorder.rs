@@ -89,6 +89,7 @@ impl<'s> TreeRecorder<'s> {
             direction: None,
             light: None,
             tests: Vec::new(),
+            boxes: None,
             outcome: Outcome::Miss,
             hit: None,
             ambient: None,
@@ -170,6 +171,12 @@ impl Recorder for TreeRecorder<'_> {
         let (index, shadow) = (node.tests.len() - 1, node.kind == RayKind::Shadow);
         let test_line = if shadow { line::BLOCKED } else { line::NEAREST };
         self.step(test_line, StepEvent::Test(index));
+    }
+
+    fn boxes(&mut self, count: u32) {
+        if let Some(node) = self.current() {
+            node.boxes = Some(count);
+        }
     }
 
     fn nearest(&mut self, hit: Option<&Hit>) {

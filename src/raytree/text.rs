@@ -80,6 +80,12 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
         ));
     }
     let shadow = node.kind == RayKind::Shadow;
+    if let Some(boxes) = node.boxes {
+        out.push(format!(
+            "bounding volume hierarchy: {boxes} boxes tested, {} objects in them",
+            node.tests.len()
+        ));
+    }
     for test in &node.tests {
         out.push(format!(
             "test {} {}",

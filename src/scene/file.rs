@@ -5,7 +5,7 @@ use super::{
     Camera, Checker, Lesson, Light, Located, MAX_FILE_BYTES, Material, Object, Probe, Scene,
     SceneError, Settings, ShadowPolicy,
 };
-use crate::geometry::{Disc, Plane, Quad, Shape, Sphere};
+use crate::geometry::{Accel, Disc, Plane, Quad, Shape, Sphere};
 use glam::DVec3;
 use serde::Deserialize;
 use serde::de::{Deserializer, MapAccess, Visitor};
@@ -516,11 +516,13 @@ pub(super) fn parse(path: &Path, text: &str) -> Result<Scene, SceneError> {
         }
     };
 
+    let shapes: Vec<Shape> = objects.iter().map(|o| o.shape).collect();
     Ok(Scene {
         camera,
         settings,
         lights,
         materials,
+        accel: Accel::build(&shapes),
         objects,
         lesson,
     })

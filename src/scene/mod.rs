@@ -10,13 +10,13 @@ pub use error::{Located, SceneError};
 pub use file::{MAX_DEPTH, MAX_PIXELS, MAX_SIDE};
 pub use values::MAX_MAGNITUDE;
 
-use crate::geometry::Shape;
+use crate::geometry::{Accel, Shape};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// The largest scene file read, so a mistaken path to a huge file fails at once.
-pub const MAX_FILE_BYTES: u64 = 4 * 1024 * 1024;
+pub const MAX_FILE_BYTES: u64 = 32 * 1024 * 1024;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
@@ -25,6 +25,8 @@ pub struct Scene {
     pub lights: Vec<Light>,
     pub materials: Vec<Material>,
     pub objects: Vec<Object>,
+    /// Finds the objects a ray may hit: every object for small scenes, a BVH for large.
+    pub accel: Accel,
     /// The `[lesson]` part of a lesson file.
     pub lesson: Option<Lesson>,
 }

@@ -127,14 +127,23 @@ pub fn trace<R: Recorder>(
 fn nearest_hit<R: Recorder>(scene: &Scene, ray: &Ray, rec: &mut R) -> Option<Hit> {
     let span = Span::open(scene.settings.epsilon);
     let mut nearest: Option<(usize, f64)> = None;
-    for (index, object) in scene.objects.iter().enumerate() {
-        let (test, kept) = object.shape.test(ray, span);
-        rec.object_test(index, &test);
-        if let Some(t) = kept
-            && nearest.is_none_or(|(_, best)| t < best)
-        {
-            nearest = Some((index, t));
-        }
+    let boxes = scene.accel.visit(
+        ray,
+        span,
+        #[inline(always)]
+        |index| {
+            let (test, kept) = scene.objects[index].shape.test(ray, span);
+            rec.object_test(index, &test);
+            if let Some(t) = kept
+                && nearest.is_none_or(|(_, best)| t < best)
+            {
+                nearest = Some((index, t));
+            }
+            Some(nearest.map_or(span.max, |(_, t)| t))
+        },
+    );
+    if let Some(boxes) = boxes {
+        rec.boxes(boxes);
     }
     // Compute the surface normal at the intersection, turned towards the ray
     nearest.map(|(object, t)| {
@@ -277,24 +286,33 @@ fn shadow_ray<R: Recorder>(
     rec.begin_ray(RayKind::Shadow, depth, &ray, 1.0);
     let span = Span::segment(scene.settings.epsilon);
     let mut visibility = 1.0;
-    for (index, object) in scene.objects.iter().enumerate() {
-        let (test, kept) = object.shape.test(&ray, span);
-        rec.object_test(index, &test);
-        let Some(t) = kept else { continue };
-        let transmission = match policy {
-            ShadowPolicy::Attenuate => scene.material(object).transmission.min(1.0),
-            _ => 0.0,
-        };
-        rec.blocker(&Blocker {
-            object: index,
-            t,
-            transmission,
-        });
-        visibility *= transmission;
-        // Nothing more can be taken from a light that is fully blocked
-        if visibility == 0.0 {
-            break;
-        }
+    let boxes = scene.accel.visit(
+        &ray,
+        span,
+        #[inline(always)]
+        |index| {
+            let object = &scene.objects[index];
+            let (test, kept) = object.shape.test(&ray, span);
+            rec.object_test(index, &test);
+            let Some(t) = kept else {
+                return Some(span.max);
+            };
+            let transmission = match policy {
+                ShadowPolicy::Attenuate => scene.material(object).transmission.min(1.0),
+                _ => 0.0,
+            };
+            rec.blocker(&Blocker {
+                object: index,
+                t,
+                transmission,
+            });
+            visibility *= transmission;
+            // Nothing more can be taken from a light that is fully blocked
+            (visibility > 0.0).then_some(span.max)
+        },
+    );
+    if let Some(boxes) = boxes {
+        rec.boxes(boxes);
     }
     rec.end_ray(visibility * color);
     visibility

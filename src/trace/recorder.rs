@@ -18,6 +18,11 @@ pub trait Recorder {
     #[inline(always)]
     fn object_test(&mut self, object: usize, test: &ShapeTest) {}
 
+    /// The bounding volume hierarchy tested this many boxes for the current ray (large
+    /// scenes only; small ones test every object).
+    #[inline(always)]
+    fn boxes(&mut self, count: u32) {}
+
     /// RT_trace found the nearest hit, or nothing (then the ray returns the background).
     #[inline(always)]
     fn nearest(&mut self, hit: Option<&Hit>) {}
