@@ -244,7 +244,7 @@ impl App {
             return;
         };
         let title = format!(" Lesson {}: {} (t: details) ", lesson.number, lesson.title);
-        let mut lines: Vec<Line> = lesson.text.lines().map(Line::from).collect();
+        let mut lines: Vec<Line> = reflow(&lesson.text).into_iter().map(Line::raw).collect();
         if !lesson.probes.is_empty() {
             lines.push(Line::raw(""));
             lines.push(Line::styled(
@@ -360,6 +360,29 @@ impl App {
     }
 }
 
+/// The file wraps its paragraphs for an editor; join them again so the panel can wrap
+/// them to its own width. Indented lines (formulas) are kept as they are.
+fn reflow(text: &str) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    let mut joining = false;
+    for line in text.trim().lines() {
+        if line.trim().is_empty() {
+            out.push(String::new());
+            joining = false;
+        } else if line.starts_with(char::is_whitespace) {
+            out.push(line.to_string());
+            joining = false;
+        } else if joining && let Some(last) = out.last_mut() {
+            last.push(' ');
+            last.push_str(line.trim());
+        } else {
+            out.push(line.trim().to_string());
+            joining = true;
+        }
+    }
+    out
+}
+
 /// Keys and what they do: the key bar shows the first few, help shows all.
 const KEYS: [(&str, &str); 16] = [
     ("←↑↓→ hjkl", "move the pixel (Shift: by 10) / select / step"),
@@ -452,4 +475,15 @@ fn render_reload_error(error: &str, area: Rect, buf: &mut Buffer) {
                 .border_style(theme::ERROR),
         )
         .render(popup, buf);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::reflow;
+
+    #[test]
+    fn reflow_joins_paragraph_lines_and_keeps_formulas() {
+        let text = "One two\nthree.\n\n    a = d·d\nFour\nfive.\n";
+        assert_eq!(reflow(text), ["One two three.", "", "    a = d·d", "Four five."]);
+    }
 }
