@@ -1,0 +1,89 @@
+//! The hot functions, timed: `cargo bench`. Whole renders are timed by scripts/bench.sh.
+
+use divan::{Bencher, black_box};
+use glam::DVec3;
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use raytree::geometry::{Accel, Ray, Shape, Span, Sphere};
+use raytree::lesson::SceneSource;
+use raytree::preview;
+use raytree::preview::ColorMode;
+use raytree::raytree::Recording;
+use raytree::scene::Scene;
+use raytree::trace::{NoRecord, trace_pixel};
+use raytree::tui::App;
+use std::path::Path;
+
+fn main() {
+    divan::main();
+}
+
+fn classic() -> Scene {
+    Scene::load(Path::new("benches/scenes/classic.toml")).expect("the benchmark scene loads")
+}
+
+/// Two facing mirrors and a glass sphere between them, at max depth 10: the deepest tree.
+fn mirrors() -> Scene {
+    let mut scene = SceneSource::Lesson(10).load().expect("lesson 10 loads");
+    scene.settings.max_depth = 10;
+    scene
+}
+
+#[divan::bench]
+fn sphere_test(bencher: Bencher) {
+    let sphere = Sphere {
+        center: DVec3::ZERO,
+        radius: 1.0,
+    };
+    let ray = Ray::new(DVec3::new(0.0, 0.2, -5.0), DVec3::new(0.01, 0.0, 1.0));
+    bencher.bench(|| sphere.test(black_box(&ray), Span::open(1e-6)));
+}
+
+#[divan::bench]
+fn primary_ray_of_the_classic_scene(bencher: Bencher) {
+    let scene = classic();
+    // A pixel on the glass sphere: reflected, refracted and shadow rays below it.
+    bencher.bench(|| trace_pixel(&scene, black_box(760), black_box(650), &mut NoRecord));
+}
+
+#[divan::bench]
+fn tree_of_one_pixel_at_depth_10(bencher: Bencher) {
+    let scene = mirrors();
+    let (x, y) = scene.lesson.as_ref().unwrap().probes[0].pixel;
+    bencher.bench(|| Recording::of_pixel(&scene, black_box(x), black_box(y)));
+}
+
+#[divan::bench]
+fn preview_frame_200x200(bencher: Bencher) {
+    let scene = SceneSource::Lesson(12).load().unwrap();
+    bencher.bench(|| preview::trace_small(&scene, black_box(200), black_box(200)));
+}
+
+#[divan::bench]
+fn first_inspector_frame_120x40(bencher: Bencher) {
+    bencher.bench(|| {
+        let source = SceneSource::Lesson(12);
+        let scene = source.load().unwrap();
+        let mut app = App::new(source, scene, ColorMode::TrueColor);
+        let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
+        terminal.draw(|frame| app.draw(frame)).unwrap();
+    });
+}
+
+#[divan::bench(args = [1_000, 10_000, 100_000])]
+fn bvh_build(bencher: Bencher, n: usize) {
+    let shapes: Vec<Shape> = (0..n)
+        .map(|i| {
+            let f = i as f64;
+            Shape::Sphere(Sphere {
+                center: DVec3::new(
+                    (f * 0.618).fract() * 100.0,
+                    (f * 0.414).fract() * 100.0,
+                    (f * 0.732).fract() * 100.0,
+                ),
+                radius: 0.3,
+            })
+        })
+        .collect();
+    bencher.bench(|| Accel::build(black_box(&shapes)));
+}
