@@ -1,0 +1,181 @@
+//! The course: every lesson loads and renders, its probes are inside the image, and the
+//! ray tree of every probe is a reviewed snapshot, the statement of what the lesson teaches.
+
+use raytree::geometry::ShapeTest;
+use raytree::lesson::{self, SceneSource};
+use raytree::raytree::{Outcome, RayNode, RayTree, to_text};
+use raytree::render::render;
+use raytree::scene::{Scene, ShadowPolicy};
+
+fn lesson_scene(number: u32) -> Scene {
+    SceneSource::Lesson(number)
+        .load()
+        .unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn there_are_twelve_lessons_numbered_like_their_files() {
+    let lessons = lesson::all();
+    let numbers: Vec<u32> = lessons.iter().map(|l| l.number).collect();
+    assert_eq!(numbers, (1..=12).collect::<Vec<_>>());
+    for l in &lessons {
+        let scene = l.load().unwrap_or_else(|e| panic!("{e}"));
+        let part = scene
+            .lesson
+            .unwrap_or_else(|| panic!("{} has no [lesson]", l.file_name));
+        assert_eq!(part.number, l.number, "{}", l.file_name);
+        assert!(
+            !part.title.is_empty() && part.text.len() > 200,
+            "{}",
+            l.file_name
+        );
+        assert!(!part.probes.is_empty(), "{} has probes", l.file_name);
+        assert!((1..=3).contains(&part.exercises.len()), "{}", l.file_name);
+    }
+}
+
+#[test]
+fn embedded_lessons_are_the_files_in_the_lessons_folder() {
+    for l in lesson::all() {
+        let on_disk = std::fs::read_to_string(l.path()).unwrap();
+        assert_eq!(
+            on_disk, l.text,
+            "{} is embedded as it is on disk",
+            l.file_name
+        );
+    }
+}
+
+#[test]
+fn every_lesson_renders_with_its_probes_inside_the_image() {
+    for l in lesson::all() {
+        let scene = l.load().unwrap();
+        let (w, h) = (scene.camera.width, scene.camera.height);
+        for probe in &scene.lesson.as_ref().unwrap().probes {
+            assert!(probe.pixel.0 < w && probe.pixel.1 < h, "{}", l.file_name);
+        }
+        let small = render(&scene.resized(40, 30), &|| {});
+        let lit = small
+            .rgb
+            .chunks(3)
+            .filter(|p| p.iter().any(|&c| c > 0))
+            .count();
+        assert!(lit > 0, "{} renders something", l.file_name);
+    }
+}
+
+#[test]
+fn an_unknown_lesson_lists_the_valid_ones() {
+    let err = SceneSource::Lesson(42).load().unwrap_err().to_string();
+    assert_eq!(
+        err,
+        "there is no lesson 42; the lessons are 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12 (see `raytree lessons`)"
+    );
+}
+
+#[test]
+fn probe_trees() {
+    for l in lesson::all() {
+        let scene = l.load().unwrap();
+        for (i, probe) in scene.lesson.as_ref().unwrap().probes.iter().enumerate() {
+            let tree = RayTree::of_pixel(&scene, probe.pixel.0, probe.pixel.1);
+            let name = format!("lesson_{:02}_probe_{}", l.number, i + 1);
+            insta::with_settings!({ description => probe.note.clone(), omit_expression => true }, {
+                insta::assert_snapshot!(name, to_text(&tree));
+            });
+        }
+    }
+}
+
+fn probe_tree(number: u32, probe: usize) -> RayTree {
+    let scene = lesson_scene(number);
+    let (x, y) = scene.lesson.as_ref().unwrap().probes[probe].pixel;
+    RayTree::of_pixel(&scene, x, y)
+}
+
+fn sphere_discriminant(tree: &RayTree) -> f64 {
+    match tree.root.tests[0].test {
+        ShapeTest::Sphere(s) => s.discriminant,
+        other => panic!("expected a sphere test, found {other:?}"),
+    }
+}
+
+#[test]
+fn lesson_2_probes_miss_graze_and_cut() {
+    let miss = sphere_discriminant(&probe_tree(2, 0));
+    let graze = sphere_discriminant(&probe_tree(2, 1));
+    let cut = sphere_discriminant(&probe_tree(2, 3));
+    assert!(miss < 0.0);
+    assert!(cut > 0.0);
+    assert!(
+        graze > 0.0 && graze < 0.001 * cut,
+        "the graze is near 0: {graze} vs {cut}"
+    );
+    assert_eq!(probe_tree(2, 0).root.outcome, Outcome::Miss);
+    assert_eq!(probe_tree(2, 1).root.outcome, Outcome::Hit);
+}
+
+/// The first node, in trace order, that satisfies `f`.
+fn find(tree: &RayTree, f: impl Fn(&RayNode) -> bool) -> Option<&RayNode> {
+    tree.nodes().into_iter().find(|n| f(n))
+}
+
+#[test]
+fn lesson_8_probe_is_totally_reflected() {
+    let tree = probe_tree(8, 0);
+    let tir = find(&tree, |n| {
+        n.refraction.is_some_and(|r| r.total_internal_reflection)
+    })
+    .expect("the TIR probe has a node with total internal reflection");
+    assert!(tir.refracted.is_none(), "no refracted child under TIR");
+    let reflected = tir.reflected.as_deref().unwrap();
+    assert!(
+        (reflected.weight - 0.95).abs() < 1e-12,
+        "reflection 0.1 + transmission 0.85"
+    );
+    // One row higher the light gets out.
+    let tree = probe_tree(8, 2);
+    assert!(
+        find(&tree, |n| n
+            .refraction
+            .is_some_and(|r| r.total_internal_reflection))
+        .is_none()
+    );
+}
+
+#[test]
+fn lesson_9_probe_differs_between_attenuate_and_opaque() {
+    let mut scene = lesson_scene(9);
+    let (x, y) = scene.lesson.as_ref().unwrap().probes[0].pixel;
+    assert_eq!(scene.settings.shadows, ShadowPolicy::Attenuate);
+    let attenuated = RayTree::of_pixel(&scene, x, y);
+    scene.settings.shadows = ShadowPolicy::Opaque;
+    let opaque = RayTree::of_pixel(&scene, x, y);
+    let shadow = |t: &RayTree| t.root.shadows[0].clone();
+    assert_eq!(shadow(&attenuated).outcome, Outcome::Attenuated);
+    assert_eq!(attenuated.root.lighting[0].visibility, 0.7);
+    assert_eq!(shadow(&opaque).outcome, Outcome::Blocked);
+    assert_eq!(opaque.root.lighting[0].visibility, 0.0);
+    assert!(opaque.root.color.length() < attenuated.root.color.length());
+}
+
+#[test]
+fn lesson_5_readme_pixel_has_one_clear_and_one_blocked_light() {
+    let scene = lesson_scene(5);
+    let tree = RayTree::of_pixel(&scene, 212, 87);
+    let outcomes: Vec<Outcome> = tree.root.shadows.iter().map(|s| s.outcome).collect();
+    assert_eq!(outcomes, [Outcome::Clear, Outcome::Blocked]);
+    let blocker = tree.root.shadows[1].blockers[0];
+    assert!(blocker.t > 0.0 && blocker.t < 1.0);
+}
+
+#[test]
+fn lesson_6_probe_reaches_the_depth_limit() {
+    let scene = lesson_scene(6);
+    let lesson = scene.lesson.as_ref().unwrap();
+    let cut = lesson.probes.iter().any(|p| {
+        let tree = RayTree::of_pixel(&scene, p.pixel.0, p.pixel.1);
+        find(&tree, |n| n.outcome == Outcome::Cut).is_some()
+    });
+    assert!(cut, "some probe of lesson 6 shows a ray cut by max depth");
+}
