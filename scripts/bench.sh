@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Whole-process benchmarks of `raytree render`: the classic scene beside POV-Ray (when
+# `povray` is installed), and the growth of render time with the object count.
+# Usage: scripts/bench.sh [runs]   (each figure is the best of `runs`, default 3)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+runs=${1:-3}
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+
+cargo build --release --quiet
+bin=target/release/raytree
+
+# Best wall time, CPU time (user + sys) and peak memory of a command, over $runs runs.
+measure() {
+  local best_wall=999999 best_cpu=0 best_mem=0
+  for _ in $(seq "$runs"); do
+    /usr/bin/time -f "%e %U %S %M" -o "$out/time" "$@" >/dev/null 2>"$out/stderr"
+    read -r wall user sys mem < "$out/time"
+    if awk "BEGIN{exit !($wall < $best_wall)}"; then
+      best_wall=$wall best_cpu=$(awk "BEGIN{print $user + $sys}") best_mem=$mem
+    fi
+  done
+  echo "$best_wall $best_cpu $best_mem"
+}
+
+# The rays the render says it traced.
+rays() { grep -o '[0-9]* rays (' "$out/stderr" | grep -o '[0-9]*' || echo 0; }
+
+echo "machine: $(nproc) cores, $(uname -m); raytree $(git rev-parse --short HEAD 2>/dev/null || echo '?')"
+echo
+echo "## The classic scene, 1920x1080, whole process, PNG written (best of $runs)"
+read -r wall cpu mem < <(measure "$bin" render benches/scenes/classic.toml -o "$out/classic.png")
+classic_wall=$wall
+printf "%-10s %8s s wall %8s s cpu %8s KB peak %12s rays %8.2f M rays/s\n" raytree "$wall" "$cpu" "$mem" "$(rays)" "$(awk "BEGIN{print $(rays) / $wall / 1e6}")"
+if command -v povray >/dev/null; then
+  read -r pwall pcpu pmem < <(measure povray +Ibenches/scenes/classic.pov +O"$out/pov.png" +W1920 +H1080 -A +WT2 -D +FN -GA File_Gamma=1.0)
+  printf "%-10s %8s s wall %8s s cpu %8s KB peak\n" povray "$pwall" "$pcpu" "$pmem"
+  printf "raytree / povray: %.2f of the wall time, %.2f of the cpu time\n" \
+    "$(awk "BEGIN{print $wall / $pwall}")" "$(awk "BEGIN{print $cpu / $pcpu}")"
+else
+  echo "povray: not installed (apt-get install povray) - no comparison"
+fi
+
+echo
+echo "## Random spheres on a floor (scripts/gen-spheres.py), 1920x1080"
+mkdir -p benches/scenes/generated
+printf "%8s %8s %8s %10s %12s %10s %14s\n" objects wall cpu "peak KB" rays "M rays/s" "x classic"
+for n in 1 10 100 1000 10000 100000; do
+  scene=benches/scenes/generated/spheres-$n.toml
+  [ -f "$scene" ] || python3 scripts/gen-spheres.py "$n" > "$scene"
+  read -r wall cpu mem < <(measure "$bin" render "$scene" -o "$out/spheres.png")
+  printf "%8s %8s %8s %10s %12s %10.2f %14.2f\n" "$n" "$wall" "$cpu" "$mem" "$(rays)" \
+    "$(awk "BEGIN{print $(rays) / $wall / 1e6}")" "$(awk "BEGIN{print $wall / $classic_wall}")"
+done
+
+if command -v tmux >/dev/null; then
+  echo
+  echo "## The inspector's first frame (tmux, 120x40, lesson 12)"
+  best=999999
+  for _ in $(seq "$runs"); do
+    socket="raytree-bench-$$"
+    start=$(date +%s%N)
+    tmux -L "$socket" -f /dev/null new-session -d -x 120 -y 40 "$bin lesson 12"
+    until tmux -L "$socket" capture-pane -p 2>/dev/null | grep -q "Ray tree of pixel"; do sleep 0.002; done
+    ms=$(( ($(date +%s%N) - start) / 1000000 ))
+    tmux -L "$socket" kill-server
+    [ "$ms" -lt "$best" ] && best=$ms
+  done
+  echo "first frame after ${best} ms (includes starting tmux; polled every 2 ms)"
+fi
