@@ -192,14 +192,54 @@ impl Bvh {
     /// Build over `(object index, box)` pairs, splitting each node where the surface area
     /// heuristic says a ray will do the least work.
     pub fn build(mut items: Vec<(u32, Aabb)>) -> Bvh {
-        let mut bvh = Bvh {
-            nodes: Vec::with_capacity(2 * items.len() / LEAF_SIZE + 1),
-            objects: Vec::with_capacity(items.len()),
-        };
-        if !items.is_empty() {
-            bvh.split(&mut items);
+        Bvh::subtree(&mut items)
+    }
+
+    /// The hierarchy over `items`, its two halves built on two threads when large.
+    fn subtree(items: &mut [(u32, Aabb)]) -> Bvh {
+        /// Below this many objects a subtree is built on one thread.
+        const PARALLEL_MIN: usize = 8192;
+        if items.len() < PARALLEL_MIN {
+            let mut bvh = Bvh {
+                nodes: Vec::with_capacity(2 * items.len() / LEAF_SIZE + 1),
+                objects: Vec::with_capacity(items.len()),
+            };
+            if !items.is_empty() {
+                bvh.split(items);
+            }
+            return bvh;
         }
-        bvh
+        let bounds = items.iter().fold(Aabb::EMPTY, |b, (_, i)| b.union(*i));
+        let mid = sah_split(items);
+        let (left, right) = items.split_at_mut(mid);
+        let (left, right) = rayon::join(|| Bvh::subtree(left), || Bvh::subtree(right));
+        // Lay the root, then the left subtree, then the right, shifting their indices.
+        let (left_nodes, left_objects) = (left.nodes.len() as u32, left.objects.len() as u32);
+        let mut nodes = Vec::with_capacity(1 + left.nodes.len() + right.nodes.len());
+        nodes.push(Node {
+            bounds,
+            start: 1 + left_nodes,
+            count: 0,
+        });
+        let shifted = |node: Node, node_offset: u32, object_offset: u32| Node {
+            start: node.start
+                + if node.count > 0 {
+                    object_offset
+                } else {
+                    node_offset
+                },
+            ..node
+        };
+        nodes.extend(left.nodes.into_iter().map(|n| shifted(n, 1, 0)));
+        nodes.extend(
+            right
+                .nodes
+                .into_iter()
+                .map(|n| shifted(n, 1 + left_nodes, left_objects)),
+        );
+        let mut objects = left.objects;
+        objects.extend(right.objects);
+        Bvh { nodes, objects }
     }
 
     fn split(&mut self, items: &mut [(u32, Aabb)]) {
@@ -331,7 +371,8 @@ mod tests {
 
     #[test]
     fn finds_the_same_nearest_hit_as_testing_everything() {
-        let shapes = spheres(2000);
+        // 20,000 objects: the top of the tree is built on two threads.
+        let shapes = spheres(20_000);
         let items = shapes
             .iter()
             .enumerate()
@@ -339,7 +380,7 @@ mod tests {
             .collect();
         let bvh = Bvh::build(items);
         let mut tested_total = 0;
-        for k in 0..500 {
+        for k in 0..200 {
             let angle = k as f64 * 0.37;
             let ray = Ray::new(
                 DVec3::new(0.0, 0.0, -80.0),
