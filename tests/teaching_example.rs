@@ -1,7 +1,7 @@
 //! The example docs/teaching.md points to: a teacher's own test that traces one pixel of
 //! their own scene into a ray tree, checks what the lesson claims, and snapshots the tree.
 
-use raytree::raytree::{to_text, Outcome, RayTree};
+use raytree::raytree::{Outcome, RayTree, to_text};
 use raytree::scene::Scene;
 use std::path::Path;
 

@@ -484,6 +484,9 @@ mod tests {
     #[test]
     fn reflow_joins_paragraph_lines_and_keeps_formulas() {
         let text = "One two\nthree.\n\n    a = d·d\nFour\nfive.\n";
-        assert_eq!(reflow(text), ["One two three.", "", "    a = d·d", "Four five."]);
+        assert_eq!(
+            reflow(text),
+            ["One two three.", "", "    a = d·d", "Four five."]
+        );
     }
 }
