@@ -6,6 +6,7 @@ use glam::DVec3;
 use rayon::prelude::*;
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// A traced image, 8-bit RGB, rows top to bottom.
 pub struct Rendered {
@@ -26,6 +27,16 @@ pub fn to_rgb8(color: DVec3) -> [u8; 3] {
 /// Trace every pixel with the counting recorder; `row_done` is called once per row
 /// from whichever thread traced it.
 pub fn render(scene: &Scene, row_done: &(dyn Fn() + Sync)) -> Rendered {
+    let never = AtomicBool::new(false);
+    render_until(scene, row_done, &never).expect("a render that is never stopped finishes")
+}
+
+/// [`render`], giving up (None) once `stop` is set: rows not yet begun are skipped.
+pub fn render_until(
+    scene: &Scene,
+    row_done: &(dyn Fn() + Sync),
+    stop: &AtomicBool,
+) -> Option<Rendered> {
     let (width, height) = (scene.camera.width, scene.camera.height);
     let mut rgb = vec![0u8; width as usize * height as usize * 3];
     let rays = rgb
@@ -33,6 +44,9 @@ pub fn render(scene: &Scene, row_done: &(dyn Fn() + Sync)) -> Rendered {
         .enumerate()
         .map(|(y, row)| {
             let mut counter = RayCounter::default();
+            if stop.load(Ordering::Relaxed) {
+                return counter;
+            }
             for (x, pixel) in row.chunks_exact_mut(3).enumerate() {
                 let color = trace_pixel(scene, x as u32, y as u32, &mut counter);
                 pixel.copy_from_slice(&to_rgb8(color));
@@ -44,12 +58,12 @@ pub fn render(scene: &Scene, row_done: &(dyn Fn() + Sync)) -> Rendered {
             a.add(&b);
             a
         });
-    Rendered {
+    (!stop.load(Ordering::Relaxed)).then_some(Rendered {
         width,
         height,
         rgb,
         rays,
-    }
+    })
 }
 
 /// Why an image could not be written.
@@ -65,6 +79,8 @@ pub enum OutputError {
     Write(PathBuf, std::io::Error),
     #[error("{}: cannot encode the PNG: {}", .0.display(), .1)]
     Encode(PathBuf, image::ImageError),
+    #[error("interrupted: nothing was written, {} is as it was", .0.display())]
+    Interrupted(PathBuf),
 }
 
 /// Check an output path before any work is done on it.
@@ -99,6 +115,15 @@ fn folder_of(path: &Path) -> &Path {
 /// temporary file beside it, which is renamed over `path` only once complete. On any
 /// error the temporary file is removed and an existing `path` is left as it was.
 pub fn write_png(image: &Rendered, path: &Path) -> Result<(), OutputError> {
+    write_png_unless(image, path, &AtomicBool::new(false))
+}
+
+/// [`write_png`], abandoned (temporary file removed) if `stop` is set before the rename.
+pub fn write_png_unless(
+    image: &Rendered,
+    path: &Path,
+    stop: &AtomicBool,
+) -> Result<(), OutputError> {
     use image::codecs::png::{CompressionType, FilterType, PngEncoder};
     use image::{ExtendedColorType, ImageEncoder};
     check_output(path)?;
@@ -131,6 +156,10 @@ pub fn write_png(image: &Rendered, path: &Path) -> Result<(), OutputError> {
             .map_err(write_error)?;
     }
     temp.as_file().sync_all().map_err(write_error)?;
+    if stop.load(Ordering::Relaxed) {
+        // Dropping `temp` deletes it.
+        return Err(OutputError::Interrupted(path.to_path_buf()));
+    }
     temp.persist(path).map_err(|e| write_error(e.error))?;
     Ok(())
 }

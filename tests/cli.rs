@@ -321,3 +321,129 @@ fn preview_fits_the_requested_columns() {
     );
     assert!(lines[0].trim().is_empty(), "background above it: {text}");
 }
+
+/// Start a long render over an existing output, send `signal` mid-way, and check that it
+/// stops with 130, leaves the old output as it was and no temporary file behind.
+fn interrupt_render(signal: &str) {
+    let dir = scratch(&format!("signal-{signal}"));
+    let old = dir.join("out.png");
+    std::fs::write(&old, b"the previous image").unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args([
+            "render",
+            "benches/scenes/classic.toml",
+            "--width",
+            "3000",
+            "--height",
+            "3000",
+            "-o",
+        ])
+        .arg(&old)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(700));
+    assert!(
+        child.try_wait().unwrap().is_none(),
+        "the render is still running"
+    );
+    let killed = Command::new("kill")
+        .args([&format!("-{signal}"), &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(130), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("interrupted: nothing was written"),
+        "{}",
+        stderr(&out)
+    );
+    assert_eq!(std::fs::read(&old).unwrap(), b"the previous image");
+    let names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names, ["out.png"], "no temporary file is left");
+}
+
+#[test]
+fn sigterm_during_render_keeps_the_old_output() {
+    interrupt_render("TERM");
+}
+
+#[test]
+fn ctrl_c_during_render_keeps_the_old_output() {
+    interrupt_render("INT");
+}
+
+#[test]
+fn one_thread_and_two_threads_paint_the_same_png() {
+    let dir = scratch("threads");
+    let mut images = Vec::new();
+    for threads in ["1", "2"] {
+        let png = dir.join(format!("t{threads}.png"));
+        let out = Command::new(env!("CARGO_BIN_EXE_raytree"))
+            .args([
+                "render", "--lesson", "12", "--width", "160", "--height", "120", "-o",
+            ])
+            .arg(&png)
+            .env("RAYON_NUM_THREADS", threads)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", stderr(&out));
+        images.push(std::fs::read(&png).unwrap());
+    }
+    assert_eq!(images[0], images[1]);
+}
+
+#[test]
+fn output_in_a_folder_that_cannot_be_written_is_a_clean_error() {
+    // /proc accepts no new files, even from root.
+    let out = raytree(&[
+        "render",
+        "--lesson",
+        "1",
+        "--width",
+        "8",
+        "--height",
+        "6",
+        "-o",
+        "/proc/raytree-test.png",
+    ]);
+    assert!(!out.status.success());
+    assert!(
+        stderr(&out).contains("/proc/raytree-test.png: cannot write"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
+fn a_path_through_a_file_is_unreadable() {
+    let dir = scratch("through");
+    let file = dir.join("plain.toml");
+    std::fs::write(&file, GOOD).unwrap();
+    let out = raytree(&["check", file.join("inside.toml").to_str().unwrap()]);
+    assert!(!out.status.success());
+    assert!(
+        stderr(&out).contains("inside.toml: cannot read the scene"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
+fn a_huge_scene_file_is_refused_before_it_is_read() {
+    let dir = scratch("huge");
+    let file = dir.join("huge.toml");
+    let f = std::fs::File::create(&file).unwrap();
+    f.set_len(raytree::scene::MAX_FILE_BYTES + 1).unwrap();
+    let out = raytree(&["check", file.to_str().unwrap()]);
+    assert!(!out.status.success());
+    assert!(
+        stderr(&out).contains("is larger than 16 MiB"),
+        "{}",
+        stderr(&out)
+    );
+}

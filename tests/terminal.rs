@@ -10,9 +10,10 @@ struct Tmux {
 }
 
 impl Tmux {
-    fn start(width: u16, height: u16) -> Tmux {
+    /// `name` keeps the servers of tests that run side by side apart.
+    fn start(name: &str, width: u16, height: u16) -> Tmux {
         let tmux = Tmux {
-            socket: format!("raytree-test-{}", std::process::id()),
+            socket: format!("raytree-test-{name}-{}", std::process::id()),
         };
         let ok = tmux
             .cmd(&[
@@ -85,7 +86,7 @@ impl Drop for Tmux {
 
 #[test]
 fn inspector_shows_the_picked_pixels_tree_and_gives_the_terminal_back() {
-    let tmux = Tmux::start(100, 32);
+    let tmux = Tmux::start("keys", 100, 32);
     let command = format!(
         "{} inspect tests/scenes/whitted.toml; echo exited-$?",
         env!("CARGO_BIN_EXE_raytree")
@@ -135,4 +136,28 @@ fn inspector_without_a_terminal_points_to_tree_and_preview() {
     assert!(err.contains("the inspector needs a terminal"), "{err}");
     assert!(err.contains("raytree tree SCENE --pixel X,Y"), "{err}");
     assert!(err.contains("raytree preview SCENE"), "{err}");
+}
+
+#[test]
+fn a_panic_in_the_inspector_gives_the_terminal_back_and_says_why() {
+    let tmux = Tmux::start("panic", 100, 32);
+    let command = format!(
+        "RAYTREE_TEST_PANIC=1 {} inspect tests/scenes/whitted.toml; echo exited-$?",
+        env!("CARGO_BIN_EXE_raytree")
+    );
+    tmux.keys(&[&command, "Enter"]);
+    let screen = tmux.wait_for("exited-101");
+    assert!(
+        screen.contains("RAYTREE_TEST_PANIC is set"),
+        "the panic message is readable:\n{screen}"
+    );
+    assert_eq!(tmux.flag("alternate_on"), "0", "back on the main screen");
+    assert_eq!(
+        tmux.flag("mouse_any_flag"),
+        "0",
+        "mouse capture is off again"
+    );
+    // Raw mode is off: the shell echoes what is typed and runs it on Enter.
+    tmux.keys(&["echo cooked-$((6*7))", "Enter"]);
+    tmux.wait_for("cooked-42");
 }

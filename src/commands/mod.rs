@@ -9,6 +9,8 @@ use crate::scene::{MAX_PIXELS, MAX_SIDE, Scene, SceneError};
 use crate::trace::RayKind;
 use std::io::{IsTerminal, Write};
 use std::path::Path;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 /// Why a command failed; `main` prints it and exits non-zero.
@@ -24,6 +26,17 @@ pub enum CommandError {
     Stdout(#[from] std::io::Error),
     #[error("{0}")]
     Inspect(#[from] crate::tui::InspectError),
+}
+
+impl CommandError {
+    /// The process exit code: 130 for a render stopped by a signal (as shells report
+    /// Ctrl-C), 1 for every other failure.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CommandError::Output(OutputError::Interrupted(_)) => 130,
+            _ => 1,
+        }
+    }
 }
 
 /// `--width` / `--height` overrides of the scene's image size.
@@ -68,12 +81,19 @@ pub fn render(source: &SceneSource, output: &Path, size: Size) -> Result<(), Com
     let scene = size.apply(source.load()?)?;
     // Refuse a bad output path before spending time on the render.
     render::check_output(output)?;
+    // Ctrl-C and SIGTERM stop the render between rows; the temporary file, if it was
+    // begun, is removed and an existing output stays as it was.
+    let stop = Arc::new(AtomicBool::new(false));
+    for signal in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
+        signal_hook::flag::register(signal, Arc::clone(&stop))?;
+    }
     let bar = progress_bar(u64::from(scene.camera.height));
     let start = Instant::now();
-    let image = render::render(&scene, &|| bar.inc(1));
+    let image = render::render_until(&scene, &|| bar.inc(1), &stop);
     let traced = start.elapsed();
     bar.finish_and_clear();
-    render::write_png(&image, output)?;
+    let image = image.ok_or_else(|| OutputError::Interrupted(output.to_path_buf()))?;
+    render::write_png_unless(&image, output, &stop)?;
     let seconds = traced.as_secs_f64();
     let rays = image.rays;
     let kinds: Vec<String> = RayKind::ALL

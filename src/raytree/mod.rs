@@ -7,7 +7,7 @@ mod step;
 mod text;
 
 pub use dot::to_dot;
-pub use recorder::{MAX_NODES, TreeRecorder};
+pub use recorder::{MAX_NODES, MAX_TESTS, TreeRecorder};
 pub use step::{PSEUDO_CODE, Step, StepEvent};
 pub use text::{fixed, node_details, node_summary, step_text, to_text, vector};
 
@@ -29,7 +29,8 @@ pub struct RayTree {
     /// Light names, indexed by the `light` fields below.
     pub lights: Vec<String>,
     pub max_depth: u32,
-    /// True when the tree reached [`MAX_NODES`] and later rays were traced but not kept.
+    /// True when the tree reached [`MAX_NODES`] rays or [`MAX_TESTS`] object tests: the
+    /// tracer went on (the colour is exact) but later rays or tests are not listed.
     pub truncated: bool,
     pub root: RayNode,
 }

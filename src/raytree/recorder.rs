@@ -10,6 +10,10 @@ use glam::DVec3;
 /// hit could otherwise ask for 2^17 rays and their shadow rays.
 pub const MAX_NODES: usize = 20_000;
 
+/// The most object tests one tree keeps, over all its rays: a ray in a large scene whose
+/// objects all overlap could otherwise record every object at every depth.
+pub const MAX_TESTS: usize = 200_000;
+
 /// Builds the ray tree of one pixel from the tracer's calls.
 pub struct TreeRecorder<'s> {
     scene: &'s Scene,
@@ -18,6 +22,7 @@ pub struct TreeRecorder<'s> {
     root: Option<RayNode>,
     next_id: usize,
     steps: Vec<Step>,
+    tests: usize,
     /// How many begun rays are being skipped because the tree is full.
     skipping: usize,
     truncated: bool,
@@ -31,6 +36,7 @@ impl<'s> TreeRecorder<'s> {
             root: None,
             next_id: 0,
             steps: Vec::new(),
+            tests: 0,
             skipping: 0,
             truncated: false,
         }
@@ -163,6 +169,11 @@ impl Recorder for TreeRecorder<'_> {
     }
 
     fn object_test(&mut self, object: usize, test: &ShapeTest) {
+        if self.tests >= MAX_TESTS {
+            self.truncated = true;
+            return;
+        }
+        self.tests += 1;
         let Some(node) = self.current() else { return };
         node.tests.push(ObjectTest {
             object,

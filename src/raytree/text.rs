@@ -423,8 +423,9 @@ pub fn to_text(tree: &RayTree) -> String {
     if tree.truncated {
         let _ = writeln!(
             out,
-            "(truncated: only the first {} rays are kept)",
-            super::MAX_NODES
+            "(truncated: a tree keeps at most {} rays and {} object tests)",
+            super::MAX_NODES,
+            super::MAX_TESTS
         );
     }
     write_node(&mut out, tree, &tree.root, 0);

@@ -318,6 +318,16 @@ pub(super) fn read(path: &Path) -> Result<String, SceneError> {
             "is a directory; expected a scene file (.toml)".into(),
         ));
     }
+    let too_large = || {
+        fault(format!(
+            "is larger than {} MiB; a scene file is expected to be small text",
+            MAX_FILE_BYTES / (1024 * 1024)
+        ))
+    };
+    // Refuse a large file before reading any of it.
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(too_large());
+    }
     let mut bytes = Vec::new();
     // Read one byte past the limit to tell "at the limit" from "over it", even for
     // files whose size the metadata does not know (pipes, /proc).
@@ -325,10 +335,7 @@ pub(super) fn read(path: &Path) -> Result<String, SceneError> {
         .and_then(|f| f.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes))
         .map_err(read_error)?;
     if bytes.len() as u64 > MAX_FILE_BYTES {
-        return Err(fault(format!(
-            "is larger than {} MiB; a scene file is expected to be small text",
-            MAX_FILE_BYTES / (1024 * 1024)
-        )));
+        return Err(too_large());
     }
     String::from_utf8(bytes).map_err(|e| {
         fault(format!(

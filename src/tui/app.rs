@@ -13,7 +13,7 @@ use ratatui::crossterm::event::{
 use ratatui::layout::Rect;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 use std::thread::JoinHandle;
 use std::time::SystemTime;
 
@@ -54,6 +54,8 @@ pub struct PreviewCache {
 /// A full-resolution render running on its own thread.
 pub struct RenderJob {
     pub rows_done: Arc<AtomicU32>,
+    /// Set to abandon the render (the inspector is quitting).
+    stop: Arc<AtomicBool>,
     pub rows: u32,
     pub output: PathBuf,
     handle: JoinHandle<Result<(), String>>,
@@ -281,6 +283,15 @@ impl App {
         }
     }
 
+    /// Abandon a running render and wait for its thread, so that no temporary file is
+    /// left behind when the inspector quits.
+    pub fn stop_render(&mut self) {
+        if let Some(job) = self.render_job.take() {
+            job.stop.store(true, Ordering::Relaxed);
+            let _ = job.handle.join();
+        }
+    }
+
     /// Start the full-resolution render in the background, saved beside the current folder.
     fn start_render(&mut self) {
         if self.render_job.is_some() {
@@ -295,15 +306,21 @@ impl App {
         let rows_done = Arc::new(AtomicU32::new(0));
         let counter = Arc::clone(&rows_done);
         let target = output.clone();
+        let stop = Arc::new(AtomicBool::new(false));
+        let stopped = Arc::clone(&stop);
         let handle = std::thread::spawn(move || {
-            let image = render::render(&scene, &|| {
+            let count_row = || {
                 counter.fetch_add(1, Ordering::Relaxed);
-            });
-            render::write_png(&image, &target).map_err(|e| e.to_string())
+            };
+            let image = render::render_until(&scene, &count_row, &stopped)
+                .ok_or_else(|| render::OutputError::Interrupted(target.clone()))
+                .map_err(|e| e.to_string())?;
+            render::write_png_unless(&image, &target, &stopped).map_err(|e| e.to_string())
         });
         self.message = None;
         self.render_job = Some(RenderJob {
             rows_done,
+            stop,
             rows: self.scene.camera.height,
             output,
             handle,

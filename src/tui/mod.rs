@@ -46,13 +46,21 @@ pub fn run(mut app: App) -> Result<(), InspectError> {
     let mut terminal = enter()?;
     let result = event_loop(&mut terminal, &mut app);
     leave();
+    app.stop_render();
     result
 }
+
+/// A test-only switch: set, the inspector panics after its first frame, so that a test
+/// can check that the terminal is restored (tests/terminal.rs).
+const TEST_PANIC: &str = "RAYTREE_TEST_PANIC";
 
 fn event_loop(terminal: &mut Terminal, app: &mut App) -> Result<(), InspectError> {
     let mut last_poll = Instant::now();
     while !app.quit {
         terminal.draw(|frame| app.draw(frame))?;
+        if std::env::var_os(TEST_PANIC).is_some() {
+            panic!("{TEST_PANIC} is set: the inspector panics on purpose after its first frame");
+        }
         if event::poll(TICK)? {
             match event::read()? {
                 Event::Key(key) => app.on_key(key),

@@ -1,0 +1,261 @@
+//! Degenerate geometry has defined results: every colour is finite and every tree says
+//! what happened.
+
+use glam::DVec3;
+use raytree::geometry::{Ray, ShapeTest};
+use raytree::raytree::{Outcome, RayNode, RayTree, TreeRecorder};
+use raytree::render::render;
+use raytree::scene::Scene;
+use raytree::trace::{RayKind, trace};
+use std::path::Path;
+
+fn scene(text: &str) -> Scene {
+    Scene::parse(Path::new("degenerate.toml"), text).unwrap_or_else(|e| panic!("{e}"))
+}
+
+const CAMERA: &str = "[camera]\neye = [0, 1, 6]\nlook_at = [0, 0.5, 0]\nwidth = 32\nheight = 24\n";
+
+/// Every number a tree holds is finite, in every node.
+fn assert_finite(node: &RayNode) {
+    let finite = |v: DVec3| v.is_finite();
+    assert!(finite(node.color), "colour of [{}]", node.id);
+    assert!(node.weight.is_finite());
+    if let Some(hit) = &node.hit {
+        assert!(
+            hit.t.is_finite() && finite(hit.point) && finite(hit.normal),
+            "hit of [{}]",
+            node.id
+        );
+    }
+    for term in &node.lighting {
+        assert!(term.n_dot_l.is_finite() && term.visibility.is_finite());
+        assert!(finite(term.diffuse) && finite(term.specular));
+    }
+    for child in node.children() {
+        assert_finite(child);
+    }
+}
+
+/// Render the scene and take every pixel's tree: all finite.
+fn assert_defined(scene: &Scene) {
+    let image = render(scene, &|| {});
+    assert_eq!(
+        image.rgb.len(),
+        (scene.camera.width * scene.camera.height * 3) as usize
+    );
+    for y in 0..scene.camera.height {
+        for x in 0..scene.camera.width {
+            assert_finite(&RayTree::of_pixel(scene, x, y).root);
+        }
+    }
+}
+
+fn trace_one(scene: &Scene, origin: DVec3, direction: DVec3) -> RayTree {
+    let mut rec = TreeRecorder::new(scene);
+    trace(
+        scene,
+        &Ray::new(origin, direction),
+        RayKind::Primary,
+        1,
+        1.0,
+        &mut rec,
+    );
+    rec.finish([0, 0]).tree
+}
+
+#[test]
+fn rays_parallel_to_flat_objects_miss_them() {
+    let s = scene(&format!(
+        "{CAMERA}[[planes]]\npoint = [0, 0, 0]\nnormal = [0, 1, 0]\n[[discs]]\ncenter = [0, 1, 0]\nnormal = [0, 1, 0]\nradius = 1\n[[quads]]\ncorner = [0, 2, 0]\nedge_u = [1, 0, 0]\nedge_v = [0, 0, 1]\n"
+    ));
+    // Along x at the heights of the plane, the disc and the quad: in their planes.
+    for y in [0.0, 1.0, 2.0] {
+        let tree = trace_one(&s, DVec3::new(-5.0, y, 0.5), DVec3::X);
+        assert_eq!(tree.root.outcome, Outcome::Miss, "y = {y}");
+        for test in &tree.root.tests {
+            let plane = match test.test {
+                ShapeTest::Plane(p) => p,
+                ShapeTest::Disc(d) => d.plane,
+                ShapeTest::Quad(q) => q.plane,
+                ShapeTest::Sphere(_) => unreachable!(),
+            };
+            assert_eq!((plane.d_dot_n, plane.t), (0.0, None));
+        }
+    }
+    assert_defined(&s);
+}
+
+#[test]
+fn a_ray_starting_on_a_sphere_does_not_hit_it_again_going_out() {
+    let s = scene(&format!(
+        "{CAMERA}[[spheres]]\ncenter = [0, 0, 0]\nradius = 1\n"
+    ));
+    let on = DVec3::new(0.0, 0.0, 1.0);
+    let out = trace_one(&s, on, DVec3::Z);
+    assert_eq!(out.root.outcome, Outcome::Miss);
+    let inward = trace_one(&s, on, -DVec3::Z);
+    let hit = inward.root.hit.unwrap();
+    assert!(
+        (hit.t - 2.0).abs() < 1e-12 && !hit.entering,
+        "the far side, from inside"
+    );
+}
+
+#[test]
+fn a_grazing_ray_gets_a_defined_answer() {
+    let s = scene(&format!(
+        "{CAMERA}[[spheres]]\ncenter = [0, 0, 0]\nradius = 1\n"
+    ));
+    // Tangent lines a rounding error either side of the sphere.
+    for offset in [-1e-15, 0.0, 1e-15] {
+        let tree = trace_one(&s, DVec3::new(0.0, 1.0 + offset, -5.0), DVec3::Z);
+        let ShapeTest::Sphere(test) = tree.root.tests[0].test else {
+            unreachable!()
+        };
+        assert!(
+            test.discriminant.abs() < 1e-12,
+            "discriminant {}",
+            test.discriminant
+        );
+        match test.roots {
+            Some([t0, t1]) => assert!(t0 <= t1 && (t0 - 5.0).abs() < 1e-6),
+            None => assert_eq!(tree.root.outcome, Outcome::Miss),
+        }
+        assert_finite(&tree.root);
+    }
+}
+
+#[test]
+fn a_light_inside_a_sphere_is_shut_in() {
+    let text = format!(
+        "{CAMERA}[[lights]]\nposition = [0, 1, 0]\n[[spheres]]\nname = \"lamp shade\"\ncenter = [0, 1, 0]\nradius = 0.5\nmaterial = {{ transmission = 0.5 }}\n[[planes]]\nname = \"floor\"\npoint = [0, 0, 0]\nnormal = [0, 1, 0]\n"
+    );
+    let s = scene(&text);
+    assert!(
+        s.warnings()
+            .iter()
+            .any(|w| w.contains("inside sphere lamp shade"))
+    );
+    // A floor point: its shadow ray passes the shade once (the light is inside it).
+    let tree = trace_one(&s, DVec3::new(1.0, 2.0, 0.0), DVec3::new(0.0, -1.0, 0.0));
+    assert_eq!(tree.object_name(tree.root.hit.unwrap().object), "floor");
+    let shadow = &tree.root.shadows[0];
+    assert_eq!(shadow.outcome, Outcome::Attenuated);
+    assert_eq!(tree.root.lighting[0].visibility, 0.5);
+    assert_defined(&s);
+}
+
+#[test]
+fn a_camera_inside_a_glass_sphere_sees_out_through_it() {
+    let s = scene(
+        "[camera]\neye = [0, 0, 0]\nlook_at = [0, 0, -1]\nwidth = 24\nheight = 16\n[render]\nbackground = [0.2, 0.3, 0.4]\n[[spheres]]\ncenter = [0, 0, 0]\nradius = 2\nmaterial = { transmission = 0.9, ior = 1.5 }\n",
+    );
+    let tree = RayTree::of_pixel(&s, 12, 8);
+    let hit = tree.root.hit.unwrap();
+    assert!(!hit.entering, "the primary ray leaves the sphere");
+    let bend = tree.root.refraction.unwrap();
+    assert_eq!((bend.n1, bend.n2), (1.5, 1.0));
+    assert_eq!(
+        tree.root.refracted.as_deref().unwrap().outcome,
+        Outcome::Miss
+    );
+    assert_defined(&s);
+}
+
+#[test]
+fn coincident_objects_keep_the_first_and_show_both() {
+    let s = scene(&format!(
+        "{CAMERA}[[lights]]\nposition = [2, 5, 5]\n[[spheres]]\nname = \"first\"\ncenter = [0, 0.5, 0]\nradius = 1\n[[spheres]]\nname = \"twin\"\ncenter = [0, 0.5, 0]\nradius = 1\n"
+    ));
+    let tree = RayTree::of_pixel(&s, 16, 12);
+    assert_eq!(tree.root.tests.len(), 2);
+    assert_eq!(tree.object_name(tree.root.hit.unwrap().object), "first");
+    let ts: Vec<f64> = tree
+        .root
+        .tests
+        .iter()
+        .map(|t| match t.test {
+            ShapeTest::Sphere(s) => s.t().unwrap(),
+            _ => unreachable!(),
+        })
+        .collect();
+    assert_eq!(ts[0], ts[1]);
+    assert_defined(&s);
+}
+
+#[test]
+fn empty_scenes_are_background_or_ambient() {
+    let nothing = scene(&format!("{CAMERA}[render]\nbackground = [0.1, 0.2, 0.3]\n"));
+    assert!(nothing.warnings().iter().any(|w| w.contains("no objects")));
+    let image = render(&nothing, &|| {});
+    assert!(image.rgb.chunks(3).all(|p| p == [26, 51, 77]));
+    let dark = scene(&format!(
+        "{CAMERA}[render]\nambient = [0.5, 0.5, 0.5]\n[[spheres]]\ncenter = [0, 0.5, 0]\nradius = 1\nmaterial = {{ color = [1, 0, 0] }}\n"
+    ));
+    assert!(dark.warnings().iter().any(|w| w.contains("no lights")));
+    let tree = RayTree::of_pixel(&dark, 16, 12);
+    assert_eq!(tree.root.color, DVec3::new(0.5, 0.0, 0.0), "ambient only");
+    assert_defined(&dark);
+}
+
+/// Pixels of a lit sphere whose shadow ray to the light is blocked by the sphere itself.
+fn self_shadowed(epsilon: f64) -> usize {
+    let s = scene(&format!(
+        "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\nwidth = 64\nheight = 64\n[render]\nepsilon = {epsilon:e}\n[[lights]]\nposition = [0, 0, 10]\n[[spheres]]\nname = \"ball\"\ncenter = [0, 0, 0]\nradius = 1.3\n"
+    ));
+    let mut count = 0;
+    for y in 0..64 {
+        for x in 0..64 {
+            let tree = RayTree::of_pixel(&s, x, y);
+            // The light is behind the camera: every visible point of the ball faces it.
+            if let Some(shadow) = tree.root.shadows.first() {
+                count += usize::from(shadow.outcome == Outcome::Blocked);
+            }
+        }
+    }
+    count
+}
+
+#[test]
+fn no_shadow_acne_at_the_default_epsilon_but_acne_at_zero() {
+    assert_eq!(self_shadowed(1e-6), 0, "no speckles at the default epsilon");
+    let acne = self_shadowed(0.0);
+    assert!(
+        acne > 50,
+        "at epsilon 0 rounding makes points shadow themselves: {acne} pixels"
+    );
+}
+
+#[test]
+fn a_tree_that_would_grow_without_bound_is_capped_and_marked() {
+    // Glass spheres inside a mirror sphere, at the deepest max depth: every glass hit
+    // spawns two rays and nothing escapes, so the full tree would have ~2^16 rays.
+    let s = scene(
+        "[camera]\neye = [0, 0, 0]\nlook_at = [0, 0, -1]\nwidth = 8\nheight = 6\n[render]\nmax_depth = 16\n[materials.glass]\nreflection = 0.4\ntransmission = 0.6\nior = 1.0\n[[spheres]]\ncenter = [0, 0, 0]\nradius = 3\nmaterial = \"glass\"\n[[spheres]]\ncenter = [0, 0, 0]\nradius = 6\nmaterial = \"glass\"\n[[spheres]]\ncenter = [0, 0, 0]\nradius = 10\nmaterial = { reflection = 1.0 }\n",
+    );
+    let tree = RayTree::of_pixel(&s, 4, 3);
+    assert!(tree.truncated);
+    assert_eq!(tree.nodes().len(), raytree::raytree::MAX_NODES);
+    // The colour is still the renderer's: the tracer went on, only the tree stopped growing.
+    let direct = raytree::trace::trace_pixel(&s, 4, 3, &mut raytree::trace::NoRecord);
+    assert_eq!(tree.root.color, direct);
+    assert!(
+        raytree::raytree::to_text(&tree).contains("(truncated: a tree keeps at most 20000 rays")
+    );
+}
+
+#[test]
+fn a_ray_through_thousands_of_overlapping_objects_keeps_a_bounded_record() {
+    // 20,000 copies of one mirror sphere around the camera: every ray tests them all.
+    let mut text = String::from("spheres = [\n");
+    for _ in 0..20_000 {
+        text += "{ center = [0, 0, 0], radius = 5, material = \"m\" },\n";
+    }
+    text += "]\n[camera]\neye = [0, 0, 0]\nlook_at = [0, 0, -1]\nwidth = 4\nheight = 4\n";
+    text += "[render]\nmax_depth = 16\n[materials.m]\nreflection = 0.9\n";
+    let s = scene(&text);
+    let tree = RayTree::of_pixel(&s, 2, 2);
+    let tests: usize = tree.nodes().iter().map(|n| n.tests.len()).sum();
+    assert_eq!(tests, raytree::raytree::MAX_TESTS);
+    assert!(tree.truncated);
+}

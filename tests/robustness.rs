@@ -1,0 +1,164 @@
+//! Hostile scene text never panics the loader: it loads, or it fails with a location
+//! inside the text. Mutated lesson files that still load render finite colours.
+
+use proptest::prelude::*;
+use raytree::lesson;
+use raytree::raytree::RayTree;
+use raytree::scene::{Scene, SceneError};
+use std::path::Path;
+
+/// Parse and check the answer's shape: a scene, or an error that points into the text.
+fn parse(text: &str) -> Option<Scene> {
+    match Scene::parse(Path::new("fuzz.toml"), text) {
+        Ok(scene) => Some(scene),
+        Err(SceneError::Invalid(at)) => {
+            let lines = text.split('\n').count();
+            assert!(
+                at.line >= 1 && at.line <= lines,
+                "line {} of {lines}: {}",
+                at.line,
+                at.message
+            );
+            assert!(at.column >= 1, "column {}", at.column);
+            assert!(!at.message.is_empty());
+            None
+        }
+        Err(other) => panic!("text can only be invalid, not {other}"),
+    }
+}
+
+/// A loaded scene traces: a few pixels' trees, every colour finite.
+fn trace_a_little(scene: &Scene) {
+    let small = scene.resized(6, 4);
+    for (x, y) in [(0, 0), (3, 2), (5, 3)] {
+        let tree = RayTree::of_pixel(&small, x, y);
+        assert!(tree.root.color.is_finite());
+        assert!(tree.nodes().len() <= raytree::raytree::MAX_NODES);
+    }
+}
+
+/// Pieces of scene files: real keys and tables, values of every kind including hostile ones.
+fn fragment() -> impl Strategy<Value = String> {
+    let key = prop::sample::select(vec![
+        "eye",
+        "look_at",
+        "up",
+        "fov",
+        "width",
+        "height",
+        "max_depth",
+        "background",
+        "ambient",
+        "shadows",
+        "epsilon",
+        "position",
+        "color",
+        "intensity",
+        "center",
+        "radius",
+        "normal",
+        "point",
+        "corner",
+        "edge_u",
+        "edge_v",
+        "material",
+        "name",
+        "ior",
+        "transmission",
+        "reflection",
+        "checker",
+        "number",
+        "title",
+        "text",
+        "probes",
+        "pixel",
+    ]);
+    let value = prop_oneof![
+        any::<f64>().prop_map(|x| format!("{x:?}")),
+        any::<i64>().prop_map(|x| x.to_string()),
+        prop::sample::select(vec![
+            "nan",
+            "inf",
+            "-inf",
+            "1e308",
+            "-0.0",
+            "0",
+            "\"opaque\"",
+            "\"\"",
+            "true"
+        ])
+        .prop_map(str::to_string),
+        (any::<f32>(), any::<f32>(), any::<f32>())
+            .prop_map(|(a, b, c)| format!("[{a:?}, {b:?}, {c:?}]")),
+        "[0-9 ,.\\-\\[\\]{}a-z=\"]{0,24}",
+    ];
+    let header = prop::sample::select(vec![
+        "[camera]",
+        "[render]",
+        "[[lights]]",
+        "[[spheres]]",
+        "[[discs]]",
+        "[[planes]]",
+        "[[quads]]",
+        "[materials.m]",
+        "[lesson]",
+        "[camera.x]",
+        "[[camera]]",
+    ]);
+    prop_oneof![
+        header.prop_map(str::to_string),
+        (key, value).prop_map(|(k, v)| format!("{k} = {v}")),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+    #[test]
+    fn arbitrary_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..400)) {
+        parse(&String::from_utf8_lossy(&bytes));
+    }
+
+    #[test]
+    fn arbitrary_scene_like_text_never_panics(lines in prop::collection::vec(fragment(), 0..30)) {
+        let mut text = String::from("[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\nwidth = 8\nheight = 6\n");
+        text += &lines.join("\n");
+        if let Some(scene) = parse(&text) {
+            trace_a_little(&scene);
+        }
+    }
+
+    #[test]
+    fn mutated_lessons_never_panic(
+        which in 0..12usize,
+        at in any::<prop::sample::Index>(),
+        len in 0..40usize,
+        insert in "[0-9 ,.\\-\\[\\]{}a-z=\"\n]{0,12}",
+    ) {
+        let lessons = lesson::all();
+        let text = lessons[which % lessons.len()].text;
+        // Replace a slice of the file (on character boundaries) with a few random characters.
+        let mut start = at.index(text.len());
+        while !text.is_char_boundary(start) {
+            start -= 1;
+        }
+        let mut end = (start + len).min(text.len());
+        while !text.is_char_boundary(end) {
+            end += 1;
+        }
+        let mutated = format!("{}{insert}{}", &text[..start], &text[end..]);
+        if let Some(scene) = parse(&mutated) {
+            trace_a_little(&scene);
+        }
+    }
+}
+
+#[test]
+fn deeply_nested_text_is_an_error_not_a_crash() {
+    for depth in [1_000, 100_000] {
+        let text = format!("x = {}{}", "[".repeat(depth), "]".repeat(depth));
+        assert!(parse(&text).is_none());
+        let text = format!("x = {}1{}", "{ a = ".repeat(depth), " }".repeat(depth));
+        assert!(parse(&text).is_none());
+    }
+}
