@@ -1,7 +1,7 @@
 //! The numbered lessons (`lessons/NN-slug.toml`), embedded in the binary, and where a
 //! command's scene comes from: a file or a lesson.
 
-use crate::scene::{Scene, SceneError};
+use crate::scene::{Override, Scene, SceneError};
 use std::path::{Path, PathBuf};
 
 include!(concat!(env!("OUT_DIR"), "/lessons.rs"));
@@ -27,11 +27,16 @@ impl LessonFile {
 
     /// The lesson's scene: the editable copy if there is one here, else the embedded text.
     pub fn load(&self) -> Result<Scene, SceneError> {
+        self.load_with(&[])
+    }
+
+    /// [`LessonFile::load`] with `--set` settings applied.
+    pub fn load_with(&self, settings: &[Override]) -> Result<Scene, SceneError> {
         let path = self.path();
         if path.is_file() {
-            Scene::load(&path)
+            Scene::load_with(&path, settings)
         } else {
-            Scene::parse(&path, self.text)
+            Scene::parse_with(&path, self.text, settings)
         }
     }
 }
@@ -76,9 +81,14 @@ pub enum SceneSource {
 
 impl SceneSource {
     pub fn load(&self) -> Result<Scene, SceneError> {
+        self.load_with(&[])
+    }
+
+    /// The scene with `--set` settings applied.
+    pub fn load_with(&self, settings: &[Override]) -> Result<Scene, SceneError> {
         match self {
-            SceneSource::File(path) => Scene::load(path),
-            SceneSource::Lesson(n) => find(*n)?.load(),
+            SceneSource::File(path) => Scene::load_with(path, settings),
+            SceneSource::Lesson(n) => find(*n)?.load_with(settings),
         }
     }
 

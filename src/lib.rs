@@ -6,11 +6,14 @@
 //! pixel's binary ray tree with every number the tracer computed.
 
 pub mod commands;
+pub mod diagram;
 pub mod geometry;
 pub mod lesson;
+pub mod output;
 pub mod preview;
 pub mod raytree;
 pub mod render;
 pub mod scene;
+pub mod svg;
 pub mod trace;
 pub mod tui;

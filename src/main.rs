@@ -2,6 +2,8 @@
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use raytree::commands::{self, SceneSource, Size, TreeFormat};
+use raytree::diagram::View;
+use raytree::scene::Override;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -59,6 +61,36 @@ enum Command {
         /// The lesson's number.
         number: u32,
     },
+    /// Write a pixel's ray diagram (a cross-section of the scene with its rays) as SVG.
+    Diagram {
+        #[command(flatten)]
+        scene: SceneArgs,
+        #[arg(long, value_name = "X,Y", value_parser = parse_pixel)]
+        pixel: (u32, u32),
+        /// The SVG file to write.
+        #[arg(short, long, value_name = "FILE.svg")]
+        output: PathBuf,
+        /// side: the plane of the ray and the camera's up; top: of the ray and its right.
+        #[arg(long, value_enum, default_value_t = ViewArg::Side)]
+        view: ViewArg,
+        #[command(flatten)]
+        size: SizeArgs,
+    },
+    /// Compare one pixel's tree in two scenes, or in one scene with --set changes.
+    Diff {
+        #[command(flatten)]
+        scene: SceneArgs,
+        /// The second scene (default: the first, with the --set changes).
+        #[arg(value_name = "OTHER")]
+        other: Option<PathBuf>,
+        #[arg(long, value_name = "X,Y", value_parser = parse_pixel)]
+        pixel: (u32, u32),
+        /// Change a value of the second scene, e.g. render.epsilon=0 or render.shadows=opaque.
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        settings: Vec<Override>,
+        #[command(flatten)]
+        size: SizeArgs,
+    },
     /// Check a scene file and print a summary.
     Check {
         #[command(flatten)]
@@ -92,6 +124,13 @@ enum Format {
     Text,
     Json,
     Dot,
+    Svg,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum ViewArg {
+    Side,
+    Top,
 }
 
 fn parse_pixel(text: &str) -> Result<(u32, u32), String> {
@@ -144,6 +183,7 @@ fn main() -> ExitCode {
                 Format::Text => TreeFormat::Text,
                 Format::Json => TreeFormat::Json,
                 Format::Dot => TreeFormat::Dot,
+                Format::Svg => TreeFormat::Svg,
             };
             commands::tree(&scene.source(), pixel, format, size.into())
         }
@@ -153,6 +193,35 @@ fn main() -> ExitCode {
         Some(Command::Check { scene }) => commands::check(&scene.source()),
         Some(Command::Inspect { scene }) => commands::inspect(scene.source()),
         Some(Command::Lessons) => commands::lessons(),
+        Some(Command::Diagram {
+            scene,
+            pixel,
+            output,
+            view,
+            size,
+        }) => {
+            let view = match view {
+                ViewArg::Side => View::Side,
+                ViewArg::Top => View::Top,
+            };
+            commands::diagram(&scene.source(), pixel, view, &output, size.into())
+        }
+        Some(Command::Diff {
+            scene,
+            other,
+            pixel,
+            settings,
+            size,
+        }) => {
+            let other = other.map(SceneSource::File);
+            commands::diff(
+                &scene.source(),
+                other.as_ref(),
+                &settings,
+                pixel,
+                size.into(),
+            )
+        }
         Some(Command::Lesson { number }) => commands::inspect(SceneSource::Lesson(number)),
     };
     match result {

@@ -1,11 +1,11 @@
 //! Whole images: every pixel through the same tracer, rows in parallel, PNG out.
 
+use crate::output::{OutputError, check_output, write_atomic};
 use crate::scene::Scene;
 use crate::trace::{RayCounter, trace_pixel};
 use glam::DVec3;
 use rayon::prelude::*;
-use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// A traced image, 8-bit RGB, rows top to bottom.
@@ -66,51 +66,6 @@ pub fn render_until(
     })
 }
 
-/// Why an image could not be written.
-#[derive(Debug, thiserror::Error)]
-pub enum OutputError {
-    #[error("{}: expected an output file name ending in .png", .0.display())]
-    NotPng(PathBuf),
-    #[error("{}: is a directory; expected a .png file name", .0.display())]
-    IsDirectory(PathBuf),
-    #[error("{}: the folder {} does not exist", .0.display(), .1.display())]
-    NoFolder(PathBuf, PathBuf),
-    #[error("{}: cannot write: {}", .0.display(), .1)]
-    Write(PathBuf, std::io::Error),
-    #[error("{}: cannot encode the PNG: {}", .0.display(), .1)]
-    Encode(PathBuf, image::ImageError),
-    #[error("interrupted: nothing was written, {} is as it was", .0.display())]
-    Interrupted(PathBuf),
-}
-
-/// Check an output path before any work is done on it.
-pub fn check_output(path: &Path) -> Result<(), OutputError> {
-    if path.is_dir() {
-        return Err(OutputError::IsDirectory(path.to_path_buf()));
-    }
-    let png = path
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("png"));
-    if !png {
-        return Err(OutputError::NotPng(path.to_path_buf()));
-    }
-    let folder = folder_of(path);
-    if !folder.is_dir() {
-        return Err(OutputError::NoFolder(
-            path.to_path_buf(),
-            folder.to_path_buf(),
-        ));
-    }
-    Ok(())
-}
-
-fn folder_of(path: &Path) -> &Path {
-    match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    }
-}
-
 /// Encode the image as PNG and put it at `path` atomically: the bytes go to a
 /// temporary file beside it, which is renamed over `path` only once complete. On any
 /// error the temporary file is removed and an existing `path` is left as it was.
@@ -126,7 +81,7 @@ pub fn write_png_unless(
 ) -> Result<(), OutputError> {
     use image::codecs::png::{CompressionType, FilterType, PngEncoder};
     use image::{ExtendedColorType, ImageEncoder};
-    check_output(path)?;
+    check_output(path, "png")?;
     let mut bytes = Vec::new();
     // Fast compression: a rendered image compresses little better at higher levels,
     // and encoding must not dominate the render time.
@@ -137,29 +92,6 @@ pub fn write_png_unless(
             image.height,
             ExtendedColorType::Rgb8,
         )
-        .map_err(|e| OutputError::Encode(path.to_path_buf(), e))?;
-    let write_error = |e| OutputError::Write(path.to_path_buf(), e);
-    let folder = folder_of(path);
-    let mut temp = tempfile::Builder::new()
-        .prefix(".raytree-")
-        .suffix(".png.part")
-        .tempfile_in(folder)
-        .map_err(write_error)?;
-    temp.write_all(&bytes).map_err(write_error)?;
-    // A temporary file is private (0600); the image is an ordinary file.
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        let readable = std::fs::Permissions::from_mode(0o644);
-        temp.as_file()
-            .set_permissions(readable)
-            .map_err(write_error)?;
-    }
-    temp.as_file().sync_all().map_err(write_error)?;
-    if stop.load(Ordering::Relaxed) {
-        // Dropping `temp` deletes it.
-        return Err(OutputError::Interrupted(path.to_path_buf()));
-    }
-    temp.persist(path).map_err(|e| write_error(e.error))?;
-    Ok(())
+        .map_err(|e| OutputError::Encode(path.to_path_buf(), e.to_string()))?;
+    write_atomic(path, "png", &bytes, stop)
 }

@@ -1,11 +1,13 @@
 //! The commands of the `raytree` binary, as library functions so that tests can call
 //! them and the binary stays a thin argument parser.
 
+use crate::diagram::View;
 pub use crate::lesson::SceneSource;
+use crate::output::OutputError;
 use crate::preview::{self, ColorMode};
-use crate::raytree::{RayTree, to_dot, to_text};
-use crate::render::{self, OutputError};
-use crate::scene::{MAX_PIXELS, MAX_SIDE, Scene, SceneError};
+use crate::raytree::{RayTree, Recording, diff_recordings, to_dot, to_text};
+use crate::render;
+use crate::scene::{MAX_PIXELS, MAX_SIDE, Override, Scene, SceneError};
 use crate::trace::RayKind;
 use std::io::{IsTerminal, Write};
 use std::path::Path;
@@ -74,13 +76,14 @@ pub enum TreeFormat {
     Text,
     Json,
     Dot,
+    Svg,
 }
 
 /// `raytree render`: the full-resolution image as a PNG.
 pub fn render(source: &SceneSource, output: &Path, size: Size) -> Result<(), CommandError> {
     let scene = size.apply(source.load()?)?;
     // Refuse a bad output path before spending time on the render.
-    render::check_output(output)?;
+    crate::output::check_output(output, "png")?;
     // Ctrl-C and SIGTERM stop the render between rows; the temporary file, if it was
     // begun, is removed and an existing output stays as it was.
     let stop = Arc::new(AtomicBool::new(false));
@@ -127,14 +130,19 @@ fn progress_bar(rows: u64) -> indicatif::ProgressBar {
 }
 
 /// The tree of one pixel, after checking that the pixel is in the image.
-pub fn pixel_tree(scene: &Scene, (x, y): (u32, u32)) -> Result<RayTree, CommandError> {
+pub fn pixel_tree(scene: &Scene, pixel: (u32, u32)) -> Result<RayTree, CommandError> {
+    Ok(pixel_recording(scene, pixel)?.tree)
+}
+
+/// The tree and steps of one pixel, after checking that the pixel is in the image.
+pub fn pixel_recording(scene: &Scene, (x, y): (u32, u32)) -> Result<Recording, CommandError> {
     let (w, h) = (scene.camera.width, scene.camera.height);
     if x >= w || y >= h {
         return Err(CommandError::Usage(format!(
             "pixel {x},{y} is outside the {w}x{h} image: x must be below {w} and y below {h}"
         )));
     }
-    Ok(RayTree::of_pixel(scene, x, y))
+    Ok(Recording::of_pixel(scene, x, y))
 }
 
 /// `raytree tree`: one pixel's ray tree as text, JSON or Graphviz.
@@ -155,8 +163,53 @@ pub fn tree(
             json
         }
         TreeFormat::Dot => to_dot(&tree),
+        TreeFormat::Svg => crate::svg::tree_svg(&tree),
     };
     print(&text)
+}
+
+/// `raytree diagram`: the pixel's ray diagram as an SVG figure, written atomically.
+pub fn diagram(
+    source: &SceneSource,
+    pixel: (u32, u32),
+    view: View,
+    output: &Path,
+    size: Size,
+) -> Result<(), CommandError> {
+    crate::output::check_output(output, "svg")?;
+    let scene = size.apply(source.load()?)?;
+    let tree = pixel_tree(&scene, pixel)?;
+    let svg = crate::svg::diagram_svg(&scene, &tree, view);
+    crate::output::write_atomic(output, "svg", svg.as_bytes(), &AtomicBool::new(false))?;
+    eprintln!("wrote {}", output.display());
+    Ok(())
+}
+
+/// `raytree diff`: the trees of one pixel in two scenes, or in one scene before and
+/// after `--set` settings, side by side with the first difference marked.
+pub fn diff(
+    a: &SceneSource,
+    b: Option<&SceneSource>,
+    settings: &[Override],
+    pixel: (u32, u32),
+    size: Size,
+) -> Result<(), CommandError> {
+    if b.is_none() && settings.is_empty() {
+        return Err(CommandError::Usage(
+            "diff needs a second scene or at least one --set KEY=VALUE to compare with".into(),
+        ));
+    }
+    let b = b.unwrap_or(a);
+    let scene_a = size.apply(a.load()?)?;
+    let scene_b = size.apply(b.load_with(settings)?)?;
+    let tree_a = pixel_recording(&scene_a, pixel)?;
+    let tree_b = pixel_recording(&scene_b, pixel)?;
+    let mut label_b = b.path().display().to_string();
+    for s in settings {
+        label_b += &format!(" --set {}", s.text);
+    }
+    let diff = diff_recordings(&tree_a, &a.path().display().to_string(), &tree_b, &label_b);
+    print(&diff.text)
 }
 
 /// `raytree preview`: the scene in half blocks, as wide as the terminal.

@@ -1,11 +1,13 @@
 //! The binary ray tree of one pixel (the paper's Figure 7), built by [`TreeRecorder`]
 //! from the tracer's own computation, and its text, JSON and Graphviz forms.
 
+mod diff;
 mod dot;
 mod recorder;
 mod step;
 mod text;
 
+pub use diff::{TreeDiff, diff_recordings};
 pub use dot::to_dot;
 pub use recorder::{MAX_NODES, MAX_TESTS, TreeRecorder};
 pub use step::{PSEUDO_CODE, Step, StepEvent};

@@ -15,6 +15,8 @@ pub enum SceneError {
     File { file: PathBuf, reason: String },
     #[error("{0}")]
     Invalid(Located),
+    #[error("--set {setting}: {reason}")]
+    Override { setting: String, reason: String },
     #[error("there is no lesson {number}; the lessons are {valid} (see `raytree lessons`)")]
     NoLesson { number: u32, valid: String },
 }

@@ -3,11 +3,13 @@
 mod camera;
 mod error;
 mod file;
+mod overrides;
 mod values;
 
 pub use camera::Camera;
 pub use error::{Located, SceneError};
 pub use file::{MAX_DEPTH, MAX_PIXELS, MAX_SIDE};
+pub use overrides::Override;
 pub use values::MAX_MAGNITUDE;
 
 use crate::geometry::{Accel, Shape};
@@ -144,8 +146,20 @@ pub struct Probe {
 impl Scene {
     /// Read and check a scene file.
     pub fn load(path: &Path) -> Result<Scene, SceneError> {
-        let text = file::read(path)?;
-        Scene::parse(path, &text)
+        Scene::load_with(path, &[])
+    }
+
+    /// Read a scene file with `--set` settings applied.
+    pub fn load_with(path: &Path, settings: &[Override]) -> Result<Scene, SceneError> {
+        Scene::parse_with(path, &file::read(path)?, settings)
+    }
+
+    /// Check the text of a scene file with `--set` settings applied first.
+    pub fn parse_with(path: &Path, text: &str, settings: &[Override]) -> Result<Scene, SceneError> {
+        if settings.is_empty() {
+            return Scene::parse(path, text);
+        }
+        Scene::parse(path, &overrides::apply(text, settings)?)
     }
 
     /// Check the text of a scene file; `path` names it in errors.

@@ -1,7 +1,9 @@
 //! The inspector's state and how events change it. Nothing here draws or computes optics:
 //! trees come from the tracer's recorder and pixels from the preview tracer.
 
+use super::diagram_panel::DiagramView;
 use super::tree_view::TreeView;
+use crate::diagram::View;
 use crate::lesson::SceneSource;
 use crate::preview::{self, ColorMode, Pixels};
 use crate::raytree::Recording;
@@ -108,6 +110,13 @@ pub struct App {
     pub quit: bool,
     /// Whether the bottom-left panel shows the lesson text instead of the details.
     pub show_lesson: bool,
+    /// A tree kept for comparison: after a reload it is compared with the new tree.
+    pub pinned: Option<Recording>,
+    /// Whether the bottom-left panel shows the pinned tree's comparison with the current.
+    pub show_diff: bool,
+    /// Whether the top-left panel shows the ray diagram instead of the preview.
+    pub show_diagram: bool,
+    pub diagram: DiagramView,
     /// The probe pixel jumped to last.
     pub probe: Option<usize>,
     /// The preview cell clicked last: a second click on it picks its other half.
@@ -125,6 +134,10 @@ impl App {
         let show_lesson = scene.lesson.is_some();
         App {
             show_lesson,
+            show_diagram: false,
+            pinned: None,
+            show_diff: false,
+            diagram: DiagramView::default(),
             probe: None,
             stamp: stamp(&path),
             source,
@@ -197,6 +210,22 @@ impl App {
         }
     }
 
+    /// Pin the current tree for comparison, or let go of the pinned one.
+    fn toggle_pin(&mut self) {
+        if self.pinned.take().is_some() {
+            self.show_diff = false;
+            self.message = Some("unpinned".to_string());
+        } else {
+            let (x, y) = self.cursor;
+            self.pinned = Some(self.recording.clone());
+            self.show_diff = true;
+            self.message = Some(format!(
+                "pinned the tree of pixel {x},{y}: edit and save the scene to compare"
+            ));
+        }
+        self.details_scroll = 0;
+    }
+
     /// Jump to the lesson's next probe pixel and show its note.
     fn next_probe(&mut self) {
         let Some(lesson) = &self.scene.lesson else {
@@ -260,6 +289,8 @@ impl App {
                 self.reload_error = None;
                 self.message = Some(format!("reloaded {}", self.path.display()));
                 self.retrace();
+                // With a pinned tree, show what the edit changed.
+                self.show_diff = self.pinned.is_some();
             }
             Err(e) => self.reload_error = Some(e.to_string()),
         }
@@ -313,7 +344,7 @@ impl App {
                 counter.fetch_add(1, Ordering::Relaxed);
             };
             let image = render::render_until(&scene, &count_row, &stopped)
-                .ok_or_else(|| render::OutputError::Interrupted(target.clone()))
+                .ok_or_else(|| crate::output::OutputError::Interrupted(target.clone()))
                 .map_err(|e| e.to_string())?;
             render::write_png_unless(&image, &target, &stopped).map_err(|e| e.to_string())
         });
@@ -372,11 +403,18 @@ impl App {
             KeyCode::Char('[') => self.change_lesson(-1),
             KeyCode::Char(']') => self.change_lesson(1),
             KeyCode::Char('g') => self.next_probe(),
+            KeyCode::Char('d') => self.show_diagram = !self.show_diagram,
+            KeyCode::Char('P') => self.toggle_pin(),
             KeyCode::Char('t') => {
-                self.show_lesson = !self.show_lesson && self.scene.lesson.is_some();
+                if self.show_diff {
+                    self.show_diff = false;
+                } else {
+                    self.show_lesson = !self.show_lesson && self.scene.lesson.is_some();
+                }
                 self.details_scroll = 0;
             }
             _ => match self.focus {
+                Focus::Preview if self.show_diagram => self.diagram_key(key.code),
                 Focus::Preview => self.preview_key(key.code, shift),
                 Focus::Tree => self.tree_key(key.code),
                 Focus::Steps => self.steps_key(key.code),
@@ -396,6 +434,32 @@ impl App {
             KeyCode::Char('L') => self.move_cursor(step(true), 0),
             KeyCode::Char('K') => self.move_cursor(0, -step(true)),
             KeyCode::Char('J') => self.move_cursor(0, step(true)),
+            _ => {}
+        }
+    }
+
+    fn diagram_key(&mut self, code: KeyCode) {
+        let d = &mut self.diagram;
+        let step = 0.1 / d.zoom;
+        match code {
+            KeyCode::Left | KeyCode::Char('h') => d.pan.x -= step,
+            KeyCode::Right | KeyCode::Char('l') => d.pan.x += step,
+            KeyCode::Up | KeyCode::Char('k') => d.pan.y += step,
+            KeyCode::Down | KeyCode::Char('j') => d.pan.y -= step,
+            KeyCode::Char('+') | KeyCode::Char('=') => d.zoom *= 1.25,
+            KeyCode::Char('-') => d.zoom = (d.zoom / 1.25).max(0.05),
+            KeyCode::Char('0') => {
+                *d = DiagramView {
+                    view: d.view,
+                    ..DiagramView::default()
+                }
+            }
+            KeyCode::Char('v') => {
+                d.view = match d.view {
+                    View::Side => View::Top,
+                    View::Top => View::Side,
+                }
+            }
             _ => {}
         }
     }
@@ -450,6 +514,15 @@ impl App {
     /// picks its other half (a cell holds two pixels, top and bottom).
     pub fn on_mouse(&mut self, mouse: MouseEvent, preview_inner: Rect) {
         if mouse.kind != MouseEventKind::Down(MouseButton::Left) {
+            return;
+        }
+        if self.show_diagram {
+            // In the diagram a click selects the ray under it.
+            if let Some(node) = self.ray_at(preview_inner, mouse.column, mouse.row) {
+                self.tree_view.reveal(&self.recording.tree, node);
+                self.focus = Focus::Preview;
+                self.details_scroll = 0;
+            }
             return;
         }
         let Some(pixels) = self.preview.as_ref().map(|p| &p.pixels) else {

@@ -1,11 +1,13 @@
 //! The inspector: a terminal UI to pick a pixel and step through its ray tree.
 
 mod app;
+mod diagram_panel;
 mod theme;
 mod tree_view;
 mod view;
 
 pub use app::{App, Focus};
+pub use diagram_panel::{DiagramLayout, DiagramView};
 pub use tree_view::{Row, TreeView};
 pub use view::{MIN_HEIGHT, MIN_WIDTH, Panels, inner};
 

@@ -3,7 +3,7 @@
 use super::app::{App, Focus};
 use super::theme;
 use crate::preview::{ColorMode, palette_index};
-use crate::raytree::{PSEUDO_CODE, node_details, node_summary, step_text, vector};
+use crate::raytree::{PSEUDO_CODE, diff_recordings, node_details, node_summary, step_text, vector};
 use crate::render::to_rgb8;
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -75,7 +75,9 @@ impl App {
     /// Draw a frame: trace the preview for the panel's size if needed, then paint.
     pub fn draw(&mut self, frame: &mut ratatui::Frame) {
         let area = frame.area();
-        if let Some(panels) = Panels::of(area) {
+        if let Some(panels) = Panels::of(area)
+            && !self.show_diagram
+        {
             self.ensure_preview(inner(panels.preview));
         }
         frame.render_widget(&*self, area);
@@ -90,7 +92,9 @@ impl Widget for &App {
         };
         self.render_preview(panels.preview, buf);
         self.render_tree(panels.tree, buf);
-        if self.show_lesson {
+        if self.show_diff {
+            self.render_diff(panels.details, buf);
+        } else if self.show_lesson {
             self.render_lesson(panels.details, buf);
         } else {
             self.render_details(panels.details, buf);
@@ -120,6 +124,18 @@ fn too_small(area: Rect, buf: &mut Buffer) {
 
 impl App {
     fn render_preview(&self, area: Rect, buf: &mut Buffer) {
+        if self.show_diagram {
+            let view = match self.diagram.view {
+                crate::diagram::View::Side => "side",
+                crate::diagram::View::Top => "top",
+            };
+            let title = format!(
+                " Ray diagram, {view} view of pixel {},{} (d: preview, v: view, +/-: zoom) ",
+                self.cursor.0, self.cursor.1
+            );
+            self.render_diagram(area, panel(title, self.focus == Focus::Preview), buf);
+            return;
+        }
         let title = format!(" Preview: {} ", self.path.display());
         let block = panel(title, self.focus == Focus::Preview);
         let inside = block.inner(area);
@@ -234,6 +250,20 @@ impl App {
             .collect();
         Paragraph::new(lines)
             .block(block)
+            .wrap(Wrap { trim: false })
+            .scroll((self.details_scroll, 0))
+            .render(area, buf);
+    }
+
+    fn render_diff(&self, area: Rect, buf: &mut Buffer) {
+        let Some(pinned) = &self.pinned else { return };
+        let diff = diff_recordings(pinned, "the pinned tree", &self.recording, "the tree now");
+        let lines: Vec<Line> = diff.text.lines().map(Line::raw).collect();
+        Paragraph::new(lines)
+            .block(panel(
+                " Pinned tree against now (P: unpin, t: back) ",
+                self.focus == Focus::Details,
+            ))
             .wrap(Wrap { trim: false })
             .scroll((self.details_scroll, 0))
             .render(area, buf);
@@ -384,7 +414,7 @@ fn reflow(text: &str) -> Vec<String> {
 }
 
 /// Keys and what they do: the key bar shows the first few, help shows all.
-const KEYS: [(&str, &str); 16] = [
+const KEYS: [(&str, &str); 18] = [
     ("←↑↓→ hjkl", "move the pixel (Shift: by 10) / select / step"),
     ("click", "pick a pixel (again: the cell's other half)"),
     ("Tab", "next panel (Shift+Tab: previous)"),
@@ -393,12 +423,17 @@ const KEYS: [(&str, &str); 16] = [
     ("Home End", "first / last step"),
     ("r", "render the full image to PNG in the background"),
     ("t", "lesson text / details of the selected ray"),
+    ("P", "pin this tree: after an edit of the scene, compare"),
+    (
+        "d",
+        "ray diagram / preview (in the diagram: arrows, + - 0, v)",
+    ),
+    ("click", "in the diagram: select the ray under the pointer"),
     ("g", "jump to the lesson's next probe pixel"),
     ("[ ]", "previous / next lesson"),
     ("?", "this help"),
     ("q Esc", "quit"),
     ("PgUp PgDn", "scroll the details"),
-    ("Preview", "arrows move the picked pixel"),
     ("Tree", "↑↓ select, → expand, ← collapse or go to parent"),
     ("Steps", "← → step back and forward"),
 ];

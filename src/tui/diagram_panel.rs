@@ -1,0 +1,247 @@
+//! The ray diagram panel: the picked pixel's rays in a cross-section of the scene, drawn
+//! with Braille dots on ratatui's Canvas.
+
+use super::app::App;
+use super::theme;
+use crate::diagram::{self, Figure, RaySegment, Section, View};
+use crate::trace::RayKind;
+use glam::DVec2;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::Color;
+use ratatui::symbols::Marker;
+use ratatui::text::{Line as TextLine, Span};
+use ratatui::widgets::canvas::{Canvas, Circle, Context, Line};
+use ratatui::widgets::{Block, Widget};
+
+/// Zoom and pan of the diagram, and which section is shown.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DiagramView {
+    pub view: View,
+    /// 1 fits the rays of the tree; 2 shows half as much.
+    pub zoom: f64,
+    /// Offset of the view's centre, in fractions of the fitted view's size.
+    pub pan: DVec2,
+}
+
+impl Default for DiagramView {
+    fn default() -> Self {
+        DiagramView {
+            view: View::Side,
+            zoom: 1.0,
+            pan: DVec2::ZERO,
+        }
+    }
+}
+
+/// The diagram's figures and the scene-unit bounds that fill a panel of `inner` cells.
+pub struct DiagramLayout {
+    pub figures: Vec<Figure>,
+    pub x: [f64; 2],
+    pub y: [f64; 2],
+}
+
+impl App {
+    pub fn diagram_layout(&self, inner: Rect) -> DiagramLayout {
+        let tree = &self.recording.tree;
+        let section = Section::through(&self.scene, tree, self.diagram.view);
+        let figures = diagram::figures(&self.scene, tree, &section);
+        let (lo, hi) = diagram::ray_bounds(&figures);
+        let size = hi - lo;
+        let centre = (lo + hi) / 2.0 + self.diagram.pan * size;
+        let mut half = size / 2.0 / self.diagram.zoom;
+        // Braille dots are square when a cell is twice as tall as wide: 2×4 dots a cell.
+        let dots = DVec2::new(
+            f64::from(inner.width.max(1)) * 2.0,
+            f64::from(inner.height.max(1)) * 4.0,
+        );
+        let per_dot = (half.x / dots.x).max(half.y / dots.y);
+        half = dots * per_dot;
+        DiagramLayout {
+            figures,
+            x: [centre.x - half.x, centre.x + half.x],
+            y: [centre.y - half.y, centre.y + half.y],
+        }
+    }
+
+    /// The ray nearest a click at cell (col, row) of the panel's inside, if it is near.
+    pub fn ray_at(&self, inner: Rect, col: u16, row: u16) -> Option<usize> {
+        let layout = self.diagram_layout(inner);
+        let fx = (f64::from(col.checked_sub(inner.x)?) + 0.5) / f64::from(inner.width);
+        let fy = (f64::from(row.checked_sub(inner.y)?) + 0.5) / f64::from(inner.height);
+        let p = DVec2::new(
+            layout.x[0] + fx * (layout.x[1] - layout.x[0]),
+            layout.y[1] - fy * (layout.y[1] - layout.y[0]),
+        );
+        // Within two cells' width of the click.
+        let reach = 2.0 * (layout.x[1] - layout.x[0]) / f64::from(inner.width);
+        layout
+            .figures
+            .iter()
+            .filter_map(|f| match f {
+                Figure::Ray(r) => Some((distance_to_segment(p, r.from, r.to), r.node)),
+                _ => None,
+            })
+            .filter(|(d, _)| *d <= reach)
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+            .map(|(_, node)| node)
+    }
+
+    pub(super) fn render_diagram(&self, area: Rect, block: Block, buf: &mut Buffer) {
+        let inner = block.inner(area);
+        let layout = self.diagram_layout(inner);
+        let selected = self.tree_view.selected;
+        Canvas::default()
+            .block(block)
+            .marker(Marker::Braille)
+            .x_bounds(layout.x)
+            .y_bounds(layout.y)
+            .paint(|ctx| {
+                for figure in &layout.figures {
+                    draw_scene_figure(ctx, figure);
+                }
+                ctx.layer();
+                // Rays over the scene, the selected one last so that it shows on top.
+                let rays = layout.figures.iter().filter_map(|f| match f {
+                    Figure::Ray(r) => Some(r),
+                    _ => None,
+                });
+                let (chosen, others): (Vec<&RaySegment>, Vec<&RaySegment>) =
+                    rays.partition(|r| r.node == selected);
+                for ray in others.iter().chain(&chosen) {
+                    draw_ray(ctx, ray, ray.node == selected);
+                }
+            })
+            .render(area, buf);
+        render_legend(inner, buf);
+    }
+}
+
+fn distance_to_segment(p: DVec2, a: DVec2, b: DVec2) -> f64 {
+    let ab = b - a;
+    let t = if ab.length_squared() > 0.0 {
+        ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (a + t * ab - p).length()
+}
+
+fn draw_scene_figure(ctx: &mut Context, figure: &Figure) {
+    match figure {
+        Figure::Circle {
+            name,
+            center,
+            radius,
+            cut,
+        } => {
+            let color = if *cut { Color::Gray } else { Color::DarkGray };
+            ctx.draw(&Circle {
+                x: center.x,
+                y: center.y,
+                radius: *radius,
+                color,
+            });
+            ctx.print(
+                center.x,
+                center.y + radius,
+                Span::styled(name.clone(), color),
+            );
+        }
+        Figure::Segment { name, from, to, .. } => {
+            ctx.draw(&Line {
+                x1: from.x,
+                y1: from.y,
+                x2: to.x,
+                y2: to.y,
+                color: Color::Gray,
+            });
+            let mid = (*from + *to) / 2.0;
+            ctx.print(mid.x, mid.y, Span::styled(name.clone(), Color::DarkGray));
+        }
+        Figure::Light {
+            name,
+            at,
+            off_plane,
+        } => {
+            let label = if *off_plane {
+                format!("✶ {name} (off plane)")
+            } else {
+                format!("✶ {name}")
+            };
+            ctx.print(at.x, at.y, Span::styled(label, Color::LightYellow));
+        }
+        Figure::Eye { at } => ctx.print(at.x, at.y, Span::styled("◉ eye", Color::White)),
+        Figure::ImagePlane { from, to } => {
+            ctx.draw(&Line {
+                x1: from.x,
+                y1: from.y,
+                x2: to.x,
+                y2: to.y,
+                color: Color::DarkGray,
+            });
+        }
+        Figure::Ray(_) => {}
+    }
+}
+
+fn ray_color(ray: &RaySegment) -> Color {
+    match ray.kind {
+        RayKind::Primary => Color::White,
+        RayKind::Reflected => Color::LightBlue,
+        RayKind::Refracted => Color::LightGreen,
+        RayKind::Shadow if ray.blocked => Color::LightRed,
+        RayKind::Shadow => Color::Gray,
+    }
+}
+
+fn draw_ray(ctx: &mut Context, ray: &RaySegment, selected: bool) {
+    let color = if selected {
+        Color::Yellow
+    } else {
+        ray_color(ray)
+    };
+    // Projections of rays that leave the plane are dashed: the picture must not pass
+    // them off as lying in it.
+    let pieces = if ray.projected { 12 } else { 1 };
+    for i in (0..pieces).step_by(if ray.projected { 2 } else { 1 }) {
+        let a = ray.from.lerp(ray.to, i as f64 / pieces as f64);
+        let b = ray.from.lerp(ray.to, (i + 1) as f64 / pieces as f64);
+        ctx.draw(&Line {
+            x1: a.x,
+            y1: a.y,
+            x2: b.x,
+            y2: b.y,
+            color,
+        });
+    }
+    let mid = ray.from.lerp(ray.to, 0.5);
+    let mark = if ray.projected { "⊥" } else { "" };
+    let label = if selected {
+        format!("[{}] {}{mark}", ray.node, ray.kind.name())
+    } else {
+        format!("{}{mark}", ray.node)
+    };
+    ctx.print(mid.x, mid.y, Span::styled(label, color));
+}
+
+fn render_legend(inner: Rect, buf: &mut Buffer) {
+    if inner.height < 3 {
+        return;
+    }
+    let spans = [
+        ("━ primary ", Color::White),
+        ("━ reflected ", Color::LightBlue),
+        ("━ refracted ", Color::LightGreen),
+        ("━ shadow ", Color::Gray),
+        ("━ blocked ", Color::LightRed),
+        ("╍ ⊥ off the plane", Color::DarkGray),
+    ];
+    let line = TextLine::from(spans.map(|(t, c)| Span::styled(t, c)).to_vec());
+    let row = Rect {
+        y: inner.bottom() - 1,
+        height: 1,
+        ..inner
+    };
+    line.style(theme::KEY_LABEL).render(row, buf);
+}

@@ -1,0 +1,334 @@
+//! Seeing the rays: the inspector's ray diagram, comparing trees, and SVG figures.
+
+use insta::assert_snapshot;
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::crossterm::event::{
+    KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
+};
+use ratatui::layout::Rect;
+use raytree::diagram::{self, Figure, Section, View};
+use raytree::lesson::SceneSource;
+use raytree::preview::ColorMode;
+use raytree::raytree::{RayTree, Recording, diff_recordings};
+use raytree::scene::{Override, Scene};
+use raytree::svg;
+use raytree::tui::{App, Panels, inner};
+use std::process::Command;
+
+fn lesson(n: u32) -> Scene {
+    SceneSource::Lesson(n).load().unwrap()
+}
+
+/// The inspector on lesson `n` at `pixel`, with the diagram shown.
+fn diagram_app(n: u32, pixel: (u32, u32)) -> App {
+    let mut app = App::new(SceneSource::Lesson(n), lesson(n), ColorMode::TrueColor);
+    app.pick(pixel.0, pixel.1);
+    key(&mut app, KeyCode::Char('d'));
+    assert!(app.show_diagram);
+    app
+}
+
+fn key(app: &mut App, code: KeyCode) {
+    app.on_key(KeyEvent::new(code, KeyModifiers::NONE));
+}
+
+fn screen(app: &mut App, w: u16, h: u16) -> String {
+    let mut terminal = Terminal::new(TestBackend::new(w, h)).unwrap();
+    terminal.draw(|frame| app.draw(frame)).unwrap();
+    terminal.backend().to_string()
+}
+
+#[test]
+fn diagram_of_a_reflection() {
+    // Lesson 6, probe 3: big mirror ball, small one, and back.
+    let mut app = diagram_app(6, (196, 146));
+    assert_snapshot!("diagram_reflection_120x40", screen(&mut app, 120, 40));
+}
+
+#[test]
+fn diagram_of_a_refraction_with_total_internal_reflection() {
+    let mut app = diagram_app(8, (200, 130));
+    // Select the ray that is totally reflected inside the prism: it is highlighted and
+    // labelled in full.
+    let tir = app
+        .recording
+        .tree
+        .nodes()
+        .into_iter()
+        .find(|n| n.refraction.is_some_and(|r| r.total_internal_reflection))
+        .and_then(|n| n.reflected.as_deref())
+        .map(|n| n.id)
+        .unwrap();
+    app.tree_view.reveal(&app.recording.tree.clone(), tir);
+    let text = screen(&mut app, 120, 40);
+    // Only the diagram (the left half of the top panel) labels it in full.
+    let diagram: String = text
+        .lines()
+        .take(21)
+        .map(|l| l.chars().take(60).collect::<String>())
+        .collect();
+    assert!(diagram.contains(&format!("[{tir}] refl")), "{text}");
+    assert_snapshot!("diagram_tir_120x40", text);
+}
+
+#[test]
+fn diagram_of_a_blocked_shadow_ray() {
+    let mut app = diagram_app(5, (212, 87));
+    assert_snapshot!("diagram_blocked_shadow_100x30", screen(&mut app, 100, 30));
+}
+
+#[test]
+fn a_click_on_a_ray_in_the_diagram_selects_it() {
+    let mut app = diagram_app(8, (200, 130));
+    screen(&mut app, 120, 40);
+    let panel = inner(Panels::of(Rect::new(0, 0, 120, 40)).unwrap().preview);
+    let layout = app.diagram_layout(panel);
+    // The middle of the primary ray, in cells.
+    let primary = layout
+        .figures
+        .iter()
+        .find_map(|f| match f {
+            Figure::Ray(r) if r.node == 0 => Some(r.from.lerp(r.to, 0.5)),
+            _ => None,
+        })
+        .unwrap();
+    let col = panel.x as f64
+        + (primary.x - layout.x[0]) / (layout.x[1] - layout.x[0]) * panel.width as f64;
+    let row = panel.y as f64
+        + (layout.y[1] - primary.y) / (layout.y[1] - layout.y[0]) * panel.height as f64;
+    app.tree_view.selected = 3;
+    app.on_mouse(
+        MouseEvent {
+            kind: MouseEventKind::Down(MouseButton::Left),
+            column: col as u16,
+            row: row as u16,
+            modifiers: KeyModifiers::NONE,
+        },
+        panel,
+    );
+    assert_eq!(app.tree_view.selected, 0);
+}
+
+#[test]
+fn zoom_pan_and_view_keys_change_the_diagram() {
+    let mut app = diagram_app(5, (212, 87));
+    let panel = Rect::new(1, 1, 58, 19);
+    let fitted = app.diagram_layout(panel);
+    key(&mut app, KeyCode::Char('+'));
+    let zoomed = app.diagram_layout(panel);
+    let width = |l: &raytree::tui::DiagramLayout| l.x[1] - l.x[0];
+    assert!((width(&fitted) / width(&zoomed) - 1.25).abs() < 1e-9);
+    key(&mut app, KeyCode::Right);
+    assert!(app.diagram_layout(panel).x[0] > zoomed.x[0]);
+    key(&mut app, KeyCode::Char('0'));
+    assert_eq!(app.diagram_layout(panel).x, fitted.x);
+    key(&mut app, KeyCode::Char('v'));
+    assert_eq!(app.diagram.view, View::Top);
+    // The cursor stays put while the diagram takes the arrows.
+    assert_eq!(app.cursor, (212, 87));
+}
+
+#[test]
+fn every_ray_of_a_tree_is_drawn() {
+    let scene = lesson(10);
+    let tree = RayTree::of_pixel(&scene, 160, 150);
+    let section = Section::through(&scene, &tree, View::Side);
+    let figures = diagram::figures(&scene, &tree, &section);
+    let drawn: Vec<usize> = figures
+        .iter()
+        .filter_map(|f| match f {
+            Figure::Ray(r) => Some(r.node),
+            _ => None,
+        })
+        .collect();
+    let traced: Vec<usize> = tree
+        .nodes()
+        .iter()
+        .filter(|n| n.origin.is_some())
+        .map(|n| n.id)
+        .collect();
+    assert_eq!(drawn, traced, "every traced ray, none of the cut ones");
+}
+
+fn recording(scene: &Scene, pixel: (u32, u32)) -> Recording {
+    Recording::of_pixel(scene, pixel.0, pixel.1)
+}
+
+#[test]
+fn diff_finds_shadow_acne_as_a_self_hit_at_a_tiny_t() {
+    let a = lesson(5);
+    let set: Override = "render.epsilon=0".parse().unwrap();
+    let b = SceneSource::Lesson(5).load_with(&[set]).unwrap();
+    let diff = diff_recordings(
+        &recording(&a, (250, 60)),
+        "A",
+        &recording(&b, (250, 60)),
+        "B",
+    );
+    let (_, node) = diff.first.unwrap();
+    assert_eq!(node, 1, "the first shadow ray");
+    assert!(diff.text.contains("blocks at t1 = 0.0000"), "{}", diff.text);
+    assert_snapshot!("diff_acne", diff.text);
+}
+
+#[test]
+fn diff_of_an_ior_change_is_a_different_refraction() {
+    let a = lesson(7);
+    let set: Override = "materials.glass.ior=1.0".parse().unwrap();
+    let b = SceneSource::Lesson(7).load_with(&[set]).unwrap();
+    let diff = diff_recordings(
+        &recording(&a, (135, 150)),
+        "A",
+        &recording(&b, (135, 150)),
+        "B",
+    );
+    assert!(
+        diff.text.contains("Snell: n1 = 1.0000, n2 = 1.5000"),
+        "{}",
+        diff.text
+    );
+    assert!(
+        diff.text.contains("Snell: n1 = 1.0000, n2 = 1.0000"),
+        "{}",
+        diff.text
+    );
+}
+
+#[test]
+fn the_same_scene_twice_has_no_difference() {
+    let a = lesson(12);
+    let r = recording(&a, (255, 150));
+    let diff = diff_recordings(&r, "A", &r, "A again");
+    assert!(diff.first.is_none());
+    assert!(diff.text.ends_with("the trees are the same\n"));
+}
+
+#[test]
+fn a_pinned_tree_is_compared_after_a_reload() {
+    let dir = std::path::Path::new("target/figures-test");
+    std::fs::create_dir_all(dir).unwrap();
+    let path = dir.join("pin.toml");
+    let text = std::fs::read_to_string("lessons/05-shadows.toml").unwrap();
+    std::fs::write(&path, &text).unwrap();
+    let mut app = App::new(
+        SceneSource::File(path.clone()),
+        Scene::load(&path).unwrap(),
+        ColorMode::TrueColor,
+    );
+    app.pick(250, 60);
+    app.on_key(KeyEvent::new(KeyCode::Char('P'), KeyModifiers::SHIFT));
+    assert!(app.pinned.is_some());
+    std::fs::write(&path, text.replace("[render]\n", "[render]\nepsilon = 0\n")).unwrap();
+    app.poll_file();
+    assert!(app.show_diff && app.reload_error.is_none());
+    let screen = screen(&mut app, 120, 40);
+    assert!(screen.contains("Pinned tree against now"), "{screen}");
+    assert!(screen.contains("first difference: step 10"), "{screen}");
+}
+
+#[test]
+fn svg_figures() {
+    let scene = lesson(5);
+    let tree = RayTree::of_pixel(&scene, 212, 87);
+    assert_snapshot!("tree_svg", svg::tree_svg(&tree));
+    let scene = lesson(8);
+    let tree = RayTree::of_pixel(&scene, 200, 130);
+    let figure = svg::diagram_svg(&scene, &tree, View::Side);
+    assert!(figure.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""));
+    assert_eq!(
+        figure.matches("<text").count(),
+        figure.matches("</text>").count()
+    );
+    assert_snapshot!("diagram_svg", figure);
+}
+
+fn raytree(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn diff_and_diagram_commands() {
+    let out = raytree(&[
+        "diff",
+        "--lesson",
+        "9",
+        "--pixel",
+        "105,192",
+        "--set",
+        "render.shadows=opaque",
+    ]);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("B: lessons/09-transparent-shadows.toml --set render.shadows=opaque"),
+        "{text}"
+    );
+    assert!(
+        text.contains("blocked by glass at t = 0.0619, lets through 0.0000"),
+        "{text}"
+    );
+    let out = raytree(&["diff", "--lesson", "9", "--pixel", "105,192"]);
+    assert!(!out.status.success());
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("needs a second scene or at least one --set")
+    );
+    let out = raytree(&[
+        "diff",
+        "--lesson",
+        "9",
+        "--pixel",
+        "1,1",
+        "--set",
+        "spheres.9.radius=1",
+    ]);
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("index 9 is past the end"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+
+    let dir = std::env::temp_dir().join(format!("raytree-figures-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let svg_path = dir.join("fig.svg");
+    let out = raytree(&[
+        "diagram",
+        "--lesson",
+        "8",
+        "--pixel",
+        "200,130",
+        "-o",
+        svg_path.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        std::fs::read_to_string(&svg_path)
+            .unwrap()
+            .contains("[0] primary")
+    );
+    let out = raytree(&[
+        "diagram",
+        "--lesson",
+        "8",
+        "--pixel",
+        "200,130",
+        "-o",
+        dir.join("fig.png").to_str().unwrap(),
+    ]);
+    assert!(
+        String::from_utf8_lossy(&out.stderr)
+            .contains("expected an output file name ending in .svg")
+    );
+    let out = raytree(&[
+        "tree", "--lesson", "5", "--pixel", "212,87", "--format", "svg",
+    ]);
+    assert!(String::from_utf8_lossy(&out.stdout).contains("[2] shadow d1 → right"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
