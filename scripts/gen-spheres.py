@@ -25,7 +25,8 @@ for i in range(n):
     z = -10 + (gz + 0.5 + rng.uniform(-0.1, 0.1)) * cell
     r = radius * rng.uniform(0.7, 1.0)
     material = "mirror" if i % 4 == 0 else f"matte{i % 3}"
-    print(f'  {{ center = [{x:.5f}, {r:.5f}, {z:.5f}], radius = {r:.5f}, material = "{material}" }},')
+    # Compact: a 100,000-sphere file is read in a fraction of its render time.
+    print(f'{{center=[{x:.4f},{r:.4f},{z:.4f}],radius={r:.4f},material="{material}"}},')
 print("]")
 print("""
 [camera]
