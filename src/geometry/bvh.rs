@@ -106,6 +106,41 @@ struct Node {
 /// Objects at most per leaf.
 const LEAF_SIZE: usize = 4;
 
+/// Below this depth splits follow the surface area heuristic; deeper, they halve the
+/// objects, so that however the objects cluster the tree is at most about
+/// SAH_LEVELS + log2(objects) deep and the traversal stack (64 entries) cannot overflow.
+const SAH_LEVELS: usize = 32;
+
+/// Partition `items` for two children of a node at depth `level`; returns where the
+/// second child starts.
+fn choose_split(items: &mut [(u32, Aabb)], level: usize) -> usize {
+    if level < SAH_LEVELS {
+        return sah_split(items);
+    }
+    median_split(items)
+}
+
+/// Halve `items` at the median centre along the axis where the centres spread most.
+fn median_split(items: &mut [(u32, Aabb)]) -> usize {
+    let centres = items.iter().fold(Aabb::EMPTY, |b, (_, i)| {
+        let c = i.centre();
+        b.union(Aabb { min: c, max: c })
+    });
+    let extent = centres.max - centres.min;
+    let axis = if extent.x >= extent.y && extent.x >= extent.z {
+        0
+    } else if extent.y >= extent.z {
+        1
+    } else {
+        2
+    };
+    let mid = items.len() / 2;
+    items.select_nth_unstable_by(mid, |a, b| {
+        a.1.centre()[axis].total_cmp(&b.1.centre()[axis])
+    });
+    mid
+}
+
 /// 1 / d per component, with a zero component taken as a tiny one of the same sign: a
 /// huge but finite inverse, so that the slab test never computes 0 × ∞.
 fn slab_inverse(d: DVec3) -> DVec3 {
@@ -192,11 +227,11 @@ impl Bvh {
     /// Build over `(object index, box)` pairs, splitting each node where the surface area
     /// heuristic says a ray will do the least work.
     pub fn build(mut items: Vec<(u32, Aabb)>) -> Bvh {
-        Bvh::subtree(&mut items)
+        Bvh::subtree(&mut items, 0)
     }
 
     /// The hierarchy over `items`, its two halves built on two threads when large.
-    fn subtree(items: &mut [(u32, Aabb)]) -> Bvh {
+    fn subtree(items: &mut [(u32, Aabb)], level: usize) -> Bvh {
         /// Below this many objects a subtree is built on one thread.
         const PARALLEL_MIN: usize = 8192;
         if items.len() < PARALLEL_MIN {
@@ -205,14 +240,17 @@ impl Bvh {
                 objects: Vec::with_capacity(items.len()),
             };
             if !items.is_empty() {
-                bvh.split(items);
+                bvh.split(items, level);
             }
             return bvh;
         }
         let bounds = items.iter().fold(Aabb::EMPTY, |b, (_, i)| b.union(*i));
-        let mid = sah_split(items);
+        let mid = choose_split(items, level);
         let (left, right) = items.split_at_mut(mid);
-        let (left, right) = rayon::join(|| Bvh::subtree(left), || Bvh::subtree(right));
+        let (left, right) = rayon::join(
+            || Bvh::subtree(left, level + 1),
+            || Bvh::subtree(right, level + 1),
+        );
         // Lay the root, then the left subtree, then the right, shifting their indices.
         let (left_nodes, left_objects) = (left.nodes.len() as u32, left.objects.len() as u32);
         let mut nodes = Vec::with_capacity(1 + left.nodes.len() + right.nodes.len());
@@ -242,7 +280,7 @@ impl Bvh {
         Bvh { nodes, objects }
     }
 
-    fn split(&mut self, items: &mut [(u32, Aabb)]) {
+    fn split(&mut self, items: &mut [(u32, Aabb)], level: usize) {
         let bounds = items.iter().fold(Aabb::EMPTY, |b, (_, i)| b.union(*i));
         let at = self.nodes.len();
         if items.len() <= LEAF_SIZE {
@@ -254,16 +292,33 @@ impl Bvh {
             self.objects.extend(items.iter().map(|(i, _)| *i));
             return;
         }
-        let mid = sah_split(items);
+        let mid = choose_split(items, level);
         self.nodes.push(Node {
             bounds,
             start: 0,
             count: 0,
         });
         let (left, right) = items.split_at_mut(mid);
-        self.split(left);
+        self.split(left, level + 1);
         self.nodes[at].start = self.nodes.len() as u32;
-        self.split(right);
+        self.split(right, level + 1);
+    }
+
+    /// The number of levels from the root to the deepest leaf.
+    pub fn depth(&self) -> usize {
+        fn down(nodes: &[Node], at: usize) -> usize {
+            let node = &nodes[at];
+            if node.count > 0 {
+                1
+            } else {
+                1 + down(nodes, at + 1).max(down(nodes, node.start as usize))
+            }
+        }
+        if self.nodes.is_empty() {
+            0
+        } else {
+            down(&self.nodes, 0)
+        }
     }
 
     /// Offer `visit` every object whose leaf box the ray enters within [t_min, t_max],
@@ -404,6 +459,35 @@ mod tests {
             tested_total < 500 * 2000 / 20,
             "the hierarchy skips most objects: {tested_total}"
         );
+    }
+
+    #[test]
+    fn clustered_objects_make_a_tree_the_traversal_can_walk() {
+        // Centres and radii shrinking as 2^-k pack ever smaller objects towards one point:
+        // however the heuristic splits them, the depth stays bounded (SAH_LEVELS, then
+        // halving) and a ray through all of them is walked without overflowing the stack.
+        let shapes: Vec<Shape> = (0..400)
+            .map(|k| {
+                Shape::Sphere(Sphere {
+                    center: DVec3::new(0.5f64.powi(k), 0.0, 0.0),
+                    radius: 0.1 * 0.5f64.powi(k),
+                })
+            })
+            .collect();
+        let items = shapes
+            .iter()
+            .enumerate()
+            .map(|(i, s)| (i as u32, s.bounds().unwrap()))
+            .collect();
+        let bvh = Bvh::build(items);
+        let ray = Ray::new(DVec3::new(0.5, 0.0, 10.0), DVec3::new(-0.05, 0.0, -1.0));
+        let mut visited = 0;
+        bvh.traverse(&ray, 1e-9, f64::INFINITY, |_| {
+            visited += 1;
+            Some(f64::INFINITY)
+        });
+        assert!(visited > 0);
+        assert!(bvh.depth() <= 48, "depth {}", bvh.depth());
     }
 
     #[test]
