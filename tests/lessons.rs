@@ -120,27 +120,38 @@ fn find(tree: &RayTree, f: impl Fn(&RayNode) -> bool) -> Option<&RayNode> {
     tree.nodes().into_iter().find(|n| f(n))
 }
 
+/// The first ray, in trace order, that hits the prism's slope.
+fn first_slope_hit(tree: &RayTree) -> &RayNode {
+    find(tree, |n| {
+        n.hit.is_some_and(|h| tree.object_name(h.object) == "slope")
+    })
+    .expect("the light reaches the slope")
+}
+
 #[test]
 fn lesson_8_probe_is_totally_reflected() {
     let tree = probe_tree(8, 0);
-    let tir = find(&tree, |n| {
-        n.refraction.is_some_and(|r| r.total_internal_reflection)
-    })
-    .expect("the TIR probe has a node with total internal reflection");
-    assert!(tir.refracted.is_none(), "no refracted child under TIR");
-    let reflected = tir.reflected.as_deref().unwrap();
+    let slope = first_slope_hit(&tree);
+    assert!(
+        slope
+            .refraction
+            .is_some_and(|r| r.total_internal_reflection && r.sin2_t > 1.0)
+    );
+    assert!(slope.refracted.is_none(), "no refracted child under TIR");
+    let reflected = slope.reflected.as_deref().unwrap();
     assert!(
         (reflected.weight - 0.95).abs() < 1e-12,
         "reflection 0.1 + transmission 0.85"
     );
-    // One row higher the light gets out.
+    // One row higher the light gets out through the slope.
     let tree = probe_tree(8, 2);
+    let slope = first_slope_hit(&tree);
     assert!(
-        find(&tree, |n| n
+        slope
             .refraction
-            .is_some_and(|r| r.total_internal_reflection))
-        .is_none()
+            .is_some_and(|r| !r.total_internal_reflection && r.sin2_t < 1.0)
     );
+    assert!(slope.refracted.is_some());
 }
 
 #[test]

@@ -43,12 +43,14 @@ impl Span {
         }
     }
 
-    /// Why a root t is kept or rejected.
+    /// Why a root t is kept or rejected. A root within epsilon of 0 on either side is the
+    /// surface the ray starts on: which side rounding put it is noise, so it is "below
+    /// epsilon" either way (with epsilon 0 only an exact 0 is).
     pub fn judge(&self, t: f64) -> Option<Rejection> {
-        if t < 0.0 {
-            Some(Rejection::BehindOrigin)
-        } else if t <= self.min {
+        if t.abs() <= self.min {
             Some(Rejection::BelowEpsilon)
+        } else if t < 0.0 {
+            Some(Rejection::BehindOrigin)
         } else if t >= self.max {
             Some(Rejection::BeyondEnd)
         } else {
@@ -63,7 +65,7 @@ impl Span {
 pub enum Rejection {
     /// t < 0: the surface is behind the ray's origin.
     BehindOrigin,
-    /// 0 <= t <= epsilon: the ray would hit the surface it starts on.
+    /// |t| <= epsilon: the ray would hit the surface it starts on.
     BelowEpsilon,
     /// t at or past the end of the ray (a shadow ray's light at t = 1).
     BeyondEnd,

@@ -85,7 +85,9 @@ impl Sphere {
 
     /// The outward unit normal at a point of the surface.
     pub fn normal_at(&self, point: DVec3) -> DVec3 {
-        (point - self.center) / self.radius
+        // Normalised rather than divided by r: for a tiny sphere far from the origin the
+        // hit point's rounding is a large share of r.
+        (point - self.center).normalize_or(DVec3::Z)
     }
 
     /// Longitude and latitude as arc lengths, so a checker square is `size` wide on

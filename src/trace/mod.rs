@@ -178,7 +178,8 @@ fn shade<R: Recorder>(scene: &Scene, ray: &Ray, hit: &Hit, depth: u32, rec: &mut
 
     for (index, light) in scene.lights.iter().enumerate() {
         let to_light = light.position - hit.point;
-        let l = to_light.normalize();
+        // A light exactly at the point lights nothing: it has no direction.
+        let l = to_light.try_normalize().unwrap_or(DVec3::ZERO);
         let n_dot_l = hit.normal.dot(l);
         rec.light_start(index, n_dot_l);
         if n_dot_l <= 0.0 {
@@ -189,10 +190,14 @@ fn shade<R: Recorder>(scene: &Scene, ray: &Ray, hit: &Hit, depth: u32, rec: &mut
         let reflected_light = reflect(-l, hit.normal);
         let r_dot_v = reflected_light.dot(view);
         let diffuse = material.diffuse * n_dot_l * visibility * surface * light.color;
-        let specular = material.specular
-            * r_dot_v.max(0.0).powf(material.shininess)
-            * visibility
-            * light.color;
+        // No highlight where the mirror direction points away from the viewer, even for
+        // shininess 0 (where 0^0 would give one).
+        let highlight = if r_dot_v > 0.0 {
+            r_dot_v.powf(material.shininess)
+        } else {
+            0.0
+        };
+        let specular = material.specular * highlight * visibility * light.color;
         rec.light(&LightTerm {
             light: index,
             n_dot_l,
@@ -204,21 +209,11 @@ fn shade<R: Recorder>(scene: &Scene, ray: &Ray, hit: &Hit, depth: u32, rec: &mut
         color += diffuse + specular;
     }
 
-    let reflective = material.reflection > 0.0;
     let transparent = material.transmission > 0.0;
-    if depth >= scene.settings.max_depth {
-        if reflective {
-            rec.cut(RayKind::Reflected, depth + 1, material.reflection);
-        }
-        if transparent {
-            rec.cut(RayKind::Refracted, depth + 1, material.transmission);
-        }
-        return color;
-    }
-
     let d = ray.direction.normalize();
     // Snell's law first: under total internal reflection the transmitted share of the
-    // light has to come from the reflected ray instead.
+    // light has to come from the reflected ray instead (also for rays the depth limit cuts,
+    // so that the tree shows the rays that would have been traced).
     let bend = transparent.then(|| {
         let (n1, n2) = if hit.entering {
             (1.0, material.ior)
@@ -237,6 +232,16 @@ fn shade<R: Recorder>(scene: &Scene, ray: &Ray, hit: &Hit, depth: u32, rec: &mut
     });
     let tir = bend.is_some_and(|b| b.direction.is_none());
     let reflection_weight = material.reflection + if tir { material.transmission } else { 0.0 };
+
+    if depth >= scene.settings.max_depth {
+        if reflection_weight > 0.0 {
+            rec.cut(RayKind::Reflected, depth + 1, reflection_weight);
+        }
+        if transparent && !tir {
+            rec.cut(RayKind::Refracted, depth + 1, material.transmission);
+        }
+        return color;
+    }
 
     if reflection_weight > 0.0 {
         // rRay = ray from point in the reflection direction
