@@ -23,6 +23,15 @@ fn main() {
             .file_name()
             .and_then(|n| n.to_str())
             .expect("lesson file names are UTF-8");
+        // The number in the name is the lesson's number: a file without one would
+        // silently drop out of the course.
+        let numbered = name
+            .split_once('-')
+            .is_some_and(|(n, _)| n.len() == 2 && n.bytes().all(|b| b.is_ascii_digit()));
+        assert!(
+            numbered,
+            "lessons/{name}: a lesson file is named NN-slug.toml, NN its two-digit number"
+        );
         writeln!(
             code,
             "    ({name:?}, include_str!({:?})),",

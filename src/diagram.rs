@@ -85,12 +85,11 @@ pub enum Figure {
         radius: f64,
         cut: bool,
     },
-    /// A flat object's cut: a segment (planes are clipped to the view by the drawer).
+    /// A flat object's cut: a segment (a plane's runs far past the view and is clipped).
     Segment {
         name: String,
         from: DVec2,
         to: DVec2,
-        unbounded: bool,
     },
     Light {
         name: String,
@@ -115,8 +114,6 @@ pub struct RaySegment {
     pub kind: RayKind,
     pub from: DVec2,
     pub to: DVec2,
-    /// A miss: the segment stands for a ray that goes on past `to`.
-    pub open: bool,
     /// A shadow ray that was blocked (or attenuated) before its light.
     pub blocked: bool,
     /// The ray leaves the section plane: the segment is its projection.
@@ -172,15 +169,17 @@ fn scene_scale(scene: &Scene, tree: &RayTree) -> f64 {
 
 fn ray_segment(node: &RayNode, section: &Section, scale: f64) -> Option<RaySegment> {
     let (origin, direction) = (node.origin?, node.direction?);
-    let (end, open) = match node.kind {
+    let end = match node.kind {
         RayKind::Shadow => {
             let first_blocker = node.blockers.iter().map(|b| b.t).fold(1.0, f64::min);
-            (origin + first_blocker * direction, false)
+            origin + first_blocker * direction
         }
-        _ => match &node.hit {
-            Some(hit) => (hit.point, false),
-            None => (origin + direction.normalize() * scale * MISS_LENGTH, true),
-        },
+        // A miss is drawn long, to stand for a ray that goes on.
+        _ => node
+            .hit
+            .map_or(origin + direction.normalize() * scale * MISS_LENGTH, |h| {
+                h.point
+            }),
     };
     let projected = [origin, end]
         .iter()
@@ -190,7 +189,6 @@ fn ray_segment(node: &RayNode, section: &Section, scale: f64) -> Option<RaySegme
         kind: node.kind,
         from: section.project(origin),
         to: section.project(end),
-        open,
         blocked: matches!(node.outcome, Outcome::Blocked | Outcome::Attenuated),
         projected,
     })
@@ -226,7 +224,6 @@ fn cut(name: &str, shape: &Shape, section: &Section, scale: f64) -> Option<Figur
                 name,
                 from: section.project(point - dir * reach),
                 to: section.project(point + dir * reach),
-                unbounded: true,
             })
         }
         Shape::Disc(d) => {
@@ -243,7 +240,6 @@ fn cut(name: &str, shape: &Shape, section: &Section, scale: f64) -> Option<Figur
                 name,
                 from: section.project(mid - half * dir),
                 to: section.project(mid + half * dir),
-                unbounded: false,
             })
         }
         Shape::Quad(q) => {
@@ -269,7 +265,6 @@ fn cut(name: &str, shape: &Shape, section: &Section, scale: f64) -> Option<Figur
                 name,
                 from: section.project(*first),
                 to: section.project(*last),
-                unbounded: false,
             })
         }
     }

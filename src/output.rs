@@ -40,6 +40,12 @@ pub fn check_output(path: &Path, extension: &'static str) -> Result<(), OutputEr
             folder.to_path_buf(),
         ));
     }
+    // Creating (and at once removing) a file there is the one sure test that the folder
+    // can be written, before a long render is spent.
+    tempfile::Builder::new()
+        .prefix(".raytree-")
+        .tempfile_in(folder)
+        .map_err(|e| OutputError::Write(path.to_path_buf(), e))?;
     Ok(())
 }
 

@@ -96,7 +96,10 @@ pub fn tree_svg(tree: &RayTree) -> String {
     }
     for node in tree.nodes() {
         let (x, y) = at(node.id);
-        let blocked = matches!(node.outcome, crate::raytree::Outcome::Blocked);
+        let blocked = matches!(
+            node.outcome,
+            crate::raytree::Outcome::Blocked | crate::raytree::Outcome::Attenuated
+        );
         let color = kind_color(node.kind, blocked);
         let shape = if node.kind == RayKind::Shadow {
             format!(

@@ -221,7 +221,7 @@ fn a_pinned_tree_is_compared_after_a_reload() {
     assert!(app.pinned.is_some());
     std::fs::write(&path, text.replace("[render]\n", "[render]\nepsilon = 0\n")).unwrap();
     app.poll_file();
-    assert!(app.show_diff && app.reload_error.is_none());
+    assert!(app.notes == raytree::tui::Notes::Comparison && app.reload_error.is_none());
     let screen = screen(&mut app, 120, 40);
     assert!(screen.contains("Pinned tree against now"), "{screen}");
     assert!(screen.contains("first difference: step 10"), "{screen}");

@@ -162,7 +162,7 @@ fn a_click_picks_the_pixel_under_it_and_a_second_click_its_other_half() {
     let mut app = app_for(SCENE);
     screen(&mut app, 120, 40);
     let preview = inner(Panels::of(Rect::new(0, 0, 120, 40)).unwrap().preview);
-    let pixels = &app.preview.as_ref().unwrap().pixels;
+    let pixels = app.preview.as_ref().unwrap();
     // A 4:3 image in a 58×19-cell panel: 51×38 preview pixels.
     assert_eq!((pixels.width, pixels.height), (51, 38));
     let click = MouseEvent {
@@ -189,7 +189,7 @@ fn the_picked_pixel_is_painted_in_its_opposite_colour() {
     let mut app = app_for(SCENE);
     let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
     terminal.draw(|frame| app.draw(frame)).unwrap();
-    let pixels = &app.preview.as_ref().unwrap().pixels;
+    let pixels = app.preview.as_ref().unwrap();
     let (px, py) = app.cursor_in_preview(pixels);
     let [r, g, b] = pixels.get(px, py);
     let opposite = |c: u8| if c > 127 { 0 } else { 255 };

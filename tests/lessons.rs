@@ -47,20 +47,40 @@ fn embedded_lessons_are_the_files_in_the_lessons_folder() {
 }
 
 #[test]
-fn every_lesson_renders_with_its_probes_inside_the_image() {
+fn every_lesson_renders_its_objects_and_probes_them() {
     for l in lesson::all() {
         let scene = l.load().unwrap();
-        let (w, h) = (scene.camera.width, scene.camera.height);
-        for probe in &scene.lesson.as_ref().unwrap().probes {
-            assert!(probe.pixel.0 < w && probe.pixel.1 < h, "{}", l.file_name);
-        }
+        let background = raytree::render::to_rgb8(scene.settings.background);
         let small = render(&scene.resized(40, 30), &|| {});
-        let lit = small
-            .rgb
-            .chunks(3)
-            .filter(|p| p.iter().any(|&c| c > 0))
-            .count();
-        assert!(lit > 0, "{} renders something", l.file_name);
+        let objects = small.rgb.chunks(3).filter(|p| *p != background).count();
+        assert!(
+            objects > 40,
+            "{}: the objects cover part of the image",
+            l.file_name
+        );
+        // Every probe looks at something: its primary ray hits an object, or it is the
+        // lesson's point to show a miss.
+        let hits = scene.lesson.as_ref().unwrap().probes.iter().filter(|p| {
+            RayTree::of_pixel(&scene, p.pixel.0, p.pixel.1)
+                .root
+                .hit
+                .is_some()
+        });
+        assert!(
+            hits.count() > 0,
+            "{}: some probe hits an object",
+            l.file_name
+        );
+    }
+}
+
+#[test]
+fn the_embedded_copies_are_the_lessons() {
+    // `load` prefers ./lessons/ when it is there (as in this checkout): the embedded text
+    // must give the very same scene.
+    for l in lesson::all() {
+        let embedded = Scene::parse(&l.path(), l.text).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(embedded, l.load().unwrap(), "{}", l.file_name);
     }
 }
 

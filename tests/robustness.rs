@@ -153,6 +153,27 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    /// Enough spheres for the bounding volume hierarchy, placed at random, clustered
+    /// (powers of two) or coincident.
+    #[test]
+    fn large_scenes_through_the_hierarchy_never_panic(
+        spheres in prop::collection::vec((-20i32..20, 0u32..60, 0u32..40, 0.001f64..3.0), 17..120),
+    ) {
+        let mut text = String::from("spheres = [\n");
+        for (x, k, z, r) in &spheres {
+            let cx = 0.5f64.powi(*k as i32) * f64::from(*x);
+            text += &format!("{{ center = [{cx:e}, {}, {}], radius = {r} }},\n", f64::from(*z) * 0.25, -f64::from(*z));
+        }
+        text += "]\n[camera]\neye = [0, 2, 30]\nlook_at = [0, 0, 0]\nwidth = 8\nheight = 6\n[[lights]]\nposition = [3, 9, 9]\n";
+        let scene = parse(&text).expect("the generated scene is valid");
+        assert!(scene.objects.len() > 16);
+        trace_a_little(&scene);
+    }
+}
+
 #[test]
 fn deeply_nested_text_is_an_error_not_a_crash() {
     for depth in [1_000, 100_000] {

@@ -343,7 +343,7 @@ fn large_scenes_go_through_the_hierarchy_and_trees_still_match_the_image() {
     }
     let scene = scene(&text);
     let image = render(&scene, &|| {});
-    let mut through_boxes = 0;
+    let mut tests = 0;
     for y in 0..36 {
         for x in 0..48 {
             let tree = RayTree::of_pixel(&scene, x, y);
@@ -353,15 +353,17 @@ fn large_scenes_go_through_the_hierarchy_and_trees_still_match_the_image() {
                 image.rgb[at..at + 3],
                 "pixel {x},{y}"
             );
-            let boxes = tree.root.boxes.expect("41 objects: the hierarchy is used");
-            through_boxes += usize::from(boxes > 0);
-            // The plane is always tested; of the 40 spheres only those in boxes the ray enters.
             assert!(
-                tree.root.tests.len() < 41,
-                "pixel {x},{y}: {} tests",
-                tree.root.tests.len()
+                tree.root.boxes.is_some(),
+                "41 objects: the hierarchy is used"
             );
+            tests += tree.root.tests.len();
         }
     }
-    assert!(through_boxes > 0);
+    // The plane is always tested; of the 40 spheres only those in boxes a ray enters.
+    let per_ray = tests as f64 / (48.0 * 36.0);
+    assert!(
+        per_ray < 10.0,
+        "{per_ray} object tests per primary ray, of 41 objects"
+    );
 }

@@ -111,6 +111,18 @@ pub enum ShapeTest {
     Quad(QuadTest),
 }
 
+impl ShapeTest {
+    /// The kind of shape the test was of.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            ShapeTest::Sphere(_) => "sphere",
+            ShapeTest::Disc(_) => "disc",
+            ShapeTest::Plane(_) => "plane",
+            ShapeTest::Quad(_) => "quad",
+        }
+    }
+}
+
 impl Shape {
     /// The geometric unit normal at a point of the surface: outward for a sphere, as
     /// declared for flat shapes.

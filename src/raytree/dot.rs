@@ -19,13 +19,20 @@ pub fn to_dot(tree: &RayTree) -> String {
     out
 }
 
+/// A DOT string literal's content: backslashes, quotes and line breaks escaped.
+fn escape(text: &str) -> String {
+    text.replace('\\', "\\\\")
+        .replace('"', "\\\"")
+        .replace('\n', "\\n")
+}
+
 fn write_node(out: &mut String, tree: &RayTree, node: &RayNode) {
     let shape = if node.kind == RayKind::Shadow {
         "ellipse"
     } else {
         "box"
     };
-    let label = node_summary(tree, node).replace('"', "\\\"");
+    let label = escape(&node_summary(tree, node));
     let _ = writeln!(out, "  n{} [shape={shape}, label=\"{label}\"];", node.id);
     for child in node.children() {
         let (style, edge) = match child.kind {

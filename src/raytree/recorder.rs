@@ -169,6 +169,9 @@ impl Recorder for TreeRecorder<'_> {
     }
 
     fn object_test(&mut self, object: usize, test: &ShapeTest) {
+        if self.skipping > 0 {
+            return;
+        }
         if self.tests >= MAX_TESTS {
             self.truncated = true;
             return;

@@ -89,7 +89,7 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
     for test in &node.tests {
         out.push(format!(
             "test {} {}",
-            shape_name(&test.test),
+            test.test.kind(),
             tree.object_name(test.object)
         ));
         out.extend(
@@ -145,15 +145,6 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
         out.push(format!("colour returned {}", vector(node.color)));
     }
     out
-}
-
-fn shape_name(test: &ShapeTest) -> &'static str {
-    match test {
-        ShapeTest::Sphere(_) => "sphere",
-        ShapeTest::Disc(_) => "disc",
-        ShapeTest::Plane(_) => "plane",
-        ShapeTest::Quad(_) => "quad",
-    }
 }
 
 /// The formula lines of one object test. On a shadow ray a kept root is a blocker.
@@ -233,6 +224,12 @@ fn plane_line(p: &PlaneTest, shadow: bool) -> String {
     )
 }
 
+/// The plane crossing of a disc or quad: a crossing is only a candidate until the bounds
+/// are checked.
+fn bounded_plane_line(p: &PlaneTest) -> String {
+    plane_line(p, false).replace(" → kept", " → on the plane")
+}
+
 fn bound_verdict(p: &PlaneTest, inside: bool, shadow: bool) -> String {
     if inside {
         format!(
@@ -246,7 +243,7 @@ fn bound_verdict(p: &PlaneTest, inside: bool, shadow: bool) -> String {
 }
 
 fn disc_lines(d: &DiscTest, shadow: bool) -> Vec<String> {
-    let mut out = vec![plane_line(&d.plane, false).replace(" → kept", " → on the plane")];
+    let mut out = vec![bounded_plane_line(&d.plane)];
     if let Some(distance) = d.distance {
         out.push(format!(
             "distance from the centre |p − c| = {} → {}",
@@ -258,7 +255,7 @@ fn disc_lines(d: &DiscTest, shadow: bool) -> Vec<String> {
 }
 
 fn quad_lines(q: &QuadTest, shadow: bool) -> Vec<String> {
-    let mut out = vec![plane_line(&q.plane, false).replace(" → kept", " → on the plane")];
+    let mut out = vec![bounded_plane_line(&q.plane)];
     if let Some([alpha, beta]) = q.edges {
         out.push(format!(
             "edge coordinates α = {}, β = {} (inside when both in [0, 1]) → {}",
@@ -341,7 +338,7 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
         StepEvent::Test(i) => node.tests.get(i).map_or_else(String::new, |t| {
             format!(
                 "test {} {}: {}",
-                shape_name(&t.test),
+                t.test.kind(),
                 tree.object_name(t.object),
                 test_lines(&t.test, shadow).join("; ")
             )

@@ -21,16 +21,6 @@ pub enum SceneError {
     NoLesson { number: u32, valid: String },
 }
 
-impl SceneError {
-    /// The location of the fault in the file, when the fault is in its text.
-    pub fn location(&self) -> Option<&Located> {
-        match self {
-            SceneError::Invalid(located) => Some(located),
-            _ => None,
-        }
-    }
-}
-
 /// A message tied to a line and column of a scene file, shown with that line.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Located {

@@ -411,10 +411,11 @@ pub(super) fn parse(path: &Path, text: &str) -> Result<Scene, SceneError> {
         .map(|(name, spec)| spec.build(name.clone()))
         .collect();
     let mut objects = Vec::new();
+    let mut default_slot = None;
     let mut resolve = |kind: &str, index: usize, material: &Option<Spanned<MaterialRef>>| {
         let object_name = format!("{kind}#{}", index + 1);
         match material.as_ref().map(|m| (m.get_ref(), m.span())) {
-            None => Ok(default_material(&mut materials)),
+            None => Ok(default_material(&mut materials, &mut default_slot)),
             Some((MaterialRef::Named(name), span)) => file
                 .materials
                 .keys()
@@ -535,14 +536,13 @@ pub(super) fn parse(path: &Path, text: &str) -> Result<Scene, SceneError> {
     })
 }
 
-/// The material of objects that name none: matte white. Added once, on first use.
-fn default_material(materials: &mut Vec<Material>) -> usize {
-    const NAME: &str = "(default)";
-    if let Some(i) = materials.iter().position(|m| m.name == NAME) {
-        return i;
-    }
-    let spec: MaterialSpec =
-        toml::from_str("").expect("an empty material table takes every default");
-    materials.push(spec.build(NAME.to_string()));
-    materials.len() - 1
+/// The material of objects that name none: matte white. Added once, on first use; its
+/// index is kept in `slot` (a user's material may have any name, "(default)" too).
+fn default_material(materials: &mut Vec<Material>, slot: &mut Option<usize>) -> usize {
+    *slot.get_or_insert_with(|| {
+        let spec: MaterialSpec =
+            toml::from_str("").expect("an empty material table takes every default");
+        materials.push(spec.build("(default)".to_string()));
+        materials.len() - 1
+    })
 }

@@ -156,10 +156,16 @@ impl Scene {
 
     /// Check the text of a scene file with `--set` settings applied first.
     pub fn parse_with(path: &Path, text: &str, settings: &[Override]) -> Result<Scene, SceneError> {
+        // The file itself first, so that its own faults point into the text as written.
+        let scene = Scene::parse(path, text)?;
         if settings.is_empty() {
-            return Scene::parse(path, text);
+            return Ok(scene);
         }
-        Scene::parse(path, &overrides::apply(text, settings)?)
+        // The changed text is the file rewritten; name it so, so that a fault the change
+        // brings is not read as a line of the original.
+        let changes: Vec<&str> = settings.iter().map(|s| s.text.as_str()).collect();
+        let label = format!("{} with --set {}", path.display(), changes.join(" --set "));
+        Scene::parse(Path::new(&label), &overrides::apply(text, settings)?)
     }
 
     /// Check the text of a scene file; `path` names it in errors.

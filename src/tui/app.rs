@@ -6,7 +6,7 @@ use super::tree_view::TreeView;
 use crate::diagram::View;
 use crate::lesson::SceneSource;
 use crate::preview::{self, ColorMode, Pixels};
-use crate::raytree::Recording;
+use crate::raytree::{Recording, diff_recordings};
 use crate::render;
 use crate::scene::Scene;
 use ratatui::crossterm::event::{
@@ -48,9 +48,15 @@ impl Focus {
     }
 }
 
-/// The preview image traced for the current panel size.
-pub struct PreviewCache {
-    pub pixels: Pixels,
+/// What the bottom-left panel shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Notes {
+    /// Every number of the ray selected in the tree.
+    Details,
+    /// The lesson's text, probe pixels and exercises.
+    Lesson,
+    /// The pinned tree against the current one.
+    Comparison,
 }
 
 /// A full-resolution render running on its own thread.
@@ -100,7 +106,8 @@ pub struct App {
     pub focus: Focus,
     pub help: bool,
     pub details_scroll: u16,
-    pub preview: Option<PreviewCache>,
+    /// The preview traced for the current panel size.
+    pub preview: Option<Pixels>,
     pub color_mode: ColorMode,
     /// The last reload's error; the last good scene stays on screen meanwhile.
     pub reload_error: Option<String>,
@@ -108,12 +115,12 @@ pub struct App {
     pub message: Option<String>,
     pub render_job: Option<RenderJob>,
     pub quit: bool,
-    /// Whether the bottom-left panel shows the lesson text instead of the details.
-    pub show_lesson: bool,
+    /// What the bottom-left panel shows.
+    pub notes: Notes,
     /// A tree kept for comparison: after a reload it is compared with the new tree.
     pub pinned: Option<Recording>,
-    /// Whether the bottom-left panel shows the pinned tree's comparison with the current.
-    pub show_diff: bool,
+    /// The comparison of the pinned tree with the current one, made when either changes.
+    pub comparison: Option<String>,
     /// Whether the top-left panel shows the ray diagram instead of the preview.
     pub show_diagram: bool,
     pub diagram: DiagramView,
@@ -131,12 +138,16 @@ impl App {
         let path = source.path();
         let cursor = (scene.camera.width / 2, scene.camera.height / 2);
         let recording = Recording::of_pixel(&scene, cursor.0, cursor.1);
-        let show_lesson = scene.lesson.is_some();
+        let notes = if scene.lesson.is_some() {
+            Notes::Lesson
+        } else {
+            Notes::Details
+        };
         App {
-            show_lesson,
+            notes,
             show_diagram: false,
             pinned: None,
-            show_diff: false,
+            comparison: None,
             diagram: DiagramView::default(),
             probe: None,
             stamp: stamp(&path),
@@ -162,22 +173,27 @@ impl App {
 
     /// Pick a full-resolution pixel and trace its tree.
     pub fn pick(&mut self, x: u32, y: u32) {
-        let x = x.min(self.scene.camera.width - 1);
-        let y = y.min(self.scene.camera.height - 1);
         self.cursor = (x, y);
-        self.recording = Recording::of_pixel(&self.scene, x, y);
+        self.trace_cursor();
         self.tree_view = TreeView::default();
         self.step = 0;
         self.details_scroll = 0;
     }
 
-    /// Re-trace the tree after the scene changed, keeping what the student was looking at.
-    fn retrace(&mut self) {
-        let (x, y) = self.cursor;
-        let x = x.min(self.scene.camera.width - 1);
-        let y = y.min(self.scene.camera.height - 1);
+    /// Keep the cursor inside the image (which a reload may have shrunk) and trace its tree.
+    fn trace_cursor(&mut self) {
+        let cam = &self.scene.camera;
+        let (x, y) = (
+            self.cursor.0.min(cam.width - 1),
+            self.cursor.1.min(cam.height - 1),
+        );
         self.cursor = (x, y);
         self.recording = Recording::of_pixel(&self.scene, x, y);
+    }
+
+    /// Re-trace the tree after the scene changed, keeping what the student was looking at.
+    fn retrace(&mut self) {
+        self.trace_cursor();
         self.tree_view.retain(&self.recording.tree);
         self.step = self.step.min(self.recording.steps.len() - 1);
         self.preview = None;
@@ -210,15 +226,25 @@ impl App {
         }
     }
 
+    /// Compare the pinned tree with the current one and show the comparison.
+    fn compare_with_pinned(&mut self) {
+        if let Some(pinned) = &self.pinned {
+            let diff = diff_recordings(pinned, "the pinned tree", &self.recording, "the tree now");
+            self.comparison = Some(diff.text);
+            self.notes = Notes::Comparison;
+        }
+    }
+
     /// Pin the current tree for comparison, or let go of the pinned one.
     fn toggle_pin(&mut self) {
         if self.pinned.take().is_some() {
-            self.show_diff = false;
+            self.comparison = None;
+            self.notes = Notes::Details;
             self.message = Some("unpinned".to_string());
         } else {
             let (x, y) = self.cursor;
             self.pinned = Some(self.recording.clone());
-            self.show_diff = true;
+            self.compare_with_pinned();
             self.message = Some(format!(
                 "pinned the tree of pixel {x},{y}: edit and save the scene to compare"
             ));
@@ -250,11 +276,9 @@ impl App {
         let fresh = self
             .preview
             .as_ref()
-            .is_some_and(|p| (p.pixels.width, p.pixels.height) == (w, h));
+            .is_some_and(|p| (p.width, p.height) == (w, h));
         if !fresh {
-            self.preview = Some(PreviewCache {
-                pixels: preview::trace_small(&self.scene, w, h),
-            });
+            self.preview = Some(preview::trace_small(&self.scene, w, h));
         }
     }
 
@@ -290,7 +314,7 @@ impl App {
                 self.message = Some(format!("reloaded {}", self.path.display()));
                 self.retrace();
                 // With a pinned tree, show what the edit changed.
-                self.show_diff = self.pinned.is_some();
+                self.compare_with_pinned();
             }
             Err(e) => self.reload_error = Some(e.to_string()),
         }
@@ -323,7 +347,8 @@ impl App {
         }
     }
 
-    /// Start the full-resolution render in the background, saved beside the current folder.
+    /// Start the full-resolution render in the background, to `<scene name>.png` in the
+    /// current folder (replaced atomically if it exists); the status line shows the path.
     fn start_render(&mut self) {
         if self.render_job.is_some() {
             return;
@@ -332,7 +357,9 @@ impl App {
             .path
             .file_stem()
             .map_or("render".into(), |s| s.to_string_lossy().into_owned());
-        let output = PathBuf::from(format!("{stem}.png"));
+        let output = std::env::current_dir()
+            .unwrap_or_default()
+            .join(format!("{stem}.png"));
         let scene = self.scene.clone();
         let rows_done = Arc::new(AtomicU32::new(0));
         let counter = Arc::clone(&rows_done);
@@ -406,11 +433,10 @@ impl App {
             KeyCode::Char('d') => self.show_diagram = !self.show_diagram,
             KeyCode::Char('P') => self.toggle_pin(),
             KeyCode::Char('t') => {
-                if self.show_diff {
-                    self.show_diff = false;
-                } else {
-                    self.show_lesson = !self.show_lesson && self.scene.lesson.is_some();
-                }
+                self.notes = match self.notes {
+                    Notes::Details if self.scene.lesson.is_some() => Notes::Lesson,
+                    _ => Notes::Details,
+                };
                 self.details_scroll = 0;
             }
             _ => match self.focus {
@@ -525,7 +551,7 @@ impl App {
             }
             return;
         }
-        let Some(pixels) = self.preview.as_ref().map(|p| &p.pixels) else {
+        let Some(pixels) = self.preview.as_ref() else {
             return;
         };
         let (col, row) = (mouse.column, mouse.row);
@@ -555,7 +581,8 @@ impl App {
 
 /// The preview coordinate showing full-resolution coordinate `v` of `full`.
 fn scale(v: u32, full: u32, small: u32) -> u32 {
-    ((u64::from(v) * u64::from(small) / u64::from(full)) as u32).min(small - 1)
+    // The preview pixel holding the centre of pixel v: floor((v + 1/2) small / full).
+    (((2 * u64::from(v) + 1) * u64::from(small) / (2 * u64::from(full))) as u32).min(small - 1)
 }
 
 /// The full-resolution coordinate at the centre of preview coordinate `v` of `small`.
@@ -582,5 +609,20 @@ mod tests {
         }
         assert_eq!(centre(0, 40, 400), 5);
         assert_eq!(scale(399, 400, 40), 39);
+        // Every full-resolution pixel is marked in the preview pixel that holds its centre.
+        for (full, small) in [(400, 51), (300, 38), (7, 3)] {
+            for v in 0..full {
+                let at = scale(v, full, small);
+                let (lo, hi) = (
+                    f64::from(at) * f64::from(full) / f64::from(small),
+                    f64::from(at + 1) * f64::from(full) / f64::from(small),
+                );
+                let mid = f64::from(v) + 0.5;
+                assert!(
+                    lo <= mid && mid < hi,
+                    "pixel {v} of {full} in {at} of {small}"
+                );
+            }
+        }
     }
 }

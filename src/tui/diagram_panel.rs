@@ -8,7 +8,6 @@ use crate::trace::RayKind;
 use glam::DVec2;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use ratatui::style::Color;
 use ratatui::symbols::Marker;
 use ratatui::text::{Line as TextLine, Span};
 use ratatui::widgets::canvas::{Canvas, Circle, Context, Line};
@@ -135,7 +134,11 @@ fn draw_scene_figure(ctx: &mut Context, figure: &Figure) {
             radius,
             cut,
         } => {
-            let color = if *cut { Color::Gray } else { Color::DarkGray };
+            let color = if *cut {
+                theme::DIAGRAM_SCENE
+            } else {
+                theme::DIAGRAM_DIM
+            };
             ctx.draw(&Circle {
                 x: center.x,
                 y: center.y,
@@ -154,10 +157,10 @@ fn draw_scene_figure(ctx: &mut Context, figure: &Figure) {
                 y1: from.y,
                 x2: to.x,
                 y2: to.y,
-                color: Color::Gray,
+                color: theme::DIAGRAM_SCENE,
             });
             let mid = (*from + *to) / 2.0;
-            ctx.print(mid.x, mid.y, Span::styled(name.clone(), Color::DarkGray));
+            ctx.print(mid.x, mid.y, Span::styled(name.clone(), theme::DIAGRAM_DIM));
         }
         Figure::Light {
             name,
@@ -169,37 +172,31 @@ fn draw_scene_figure(ctx: &mut Context, figure: &Figure) {
             } else {
                 format!("✶ {name}")
             };
-            ctx.print(at.x, at.y, Span::styled(label, Color::LightYellow));
+            ctx.print(at.x, at.y, Span::styled(label, theme::DIAGRAM_LIGHT));
         }
-        Figure::Eye { at } => ctx.print(at.x, at.y, Span::styled("◉ eye", Color::White)),
+        Figure::Eye { at } => ctx.print(
+            at.x,
+            at.y,
+            Span::styled("◉ eye", theme::ray_color(RayKind::Primary, false)),
+        ),
         Figure::ImagePlane { from, to } => {
             ctx.draw(&Line {
                 x1: from.x,
                 y1: from.y,
                 x2: to.x,
                 y2: to.y,
-                color: Color::DarkGray,
+                color: theme::DIAGRAM_DIM,
             });
         }
         Figure::Ray(_) => {}
     }
 }
 
-fn ray_color(ray: &RaySegment) -> Color {
-    match ray.kind {
-        RayKind::Primary => Color::White,
-        RayKind::Reflected => Color::LightBlue,
-        RayKind::Refracted => Color::LightGreen,
-        RayKind::Shadow if ray.blocked => Color::LightRed,
-        RayKind::Shadow => Color::Gray,
-    }
-}
-
 fn draw_ray(ctx: &mut Context, ray: &RaySegment, selected: bool) {
     let color = if selected {
-        Color::Yellow
+        theme::DIAGRAM_SELECTED
     } else {
-        ray_color(ray)
+        theme::ray_color(ray.kind, ray.blocked)
     };
     // Projections of rays that leave the plane are dashed: the picture must not pass
     // them off as lying in it.
@@ -230,12 +227,12 @@ fn render_legend(inner: Rect, buf: &mut Buffer) {
         return;
     }
     let spans = [
-        ("━ primary ", Color::White),
-        ("━ reflected ", Color::LightBlue),
-        ("━ refracted ", Color::LightGreen),
-        ("━ shadow ", Color::Gray),
-        ("━ blocked ", Color::LightRed),
-        ("╍ ⊥ off the plane", Color::DarkGray),
+        ("━ primary ", theme::ray_color(RayKind::Primary, false)),
+        ("━ reflected ", theme::ray_color(RayKind::Reflected, false)),
+        ("━ refracted ", theme::ray_color(RayKind::Refracted, false)),
+        ("━ shadow ", theme::ray_color(RayKind::Shadow, false)),
+        ("━ blocked ", theme::ray_color(RayKind::Shadow, true)),
+        ("╍ ⊥ off the plane", theme::DIAGRAM_DIM),
     ];
     let line = TextLine::from(spans.map(|(t, c)| Span::styled(t, c)).to_vec());
     let row = Rect {

@@ -6,7 +6,7 @@ mod theme;
 mod tree_view;
 mod view;
 
-pub use app::{App, Focus};
+pub use app::{App, Focus, Notes};
 pub use diagram_panel::{DiagramLayout, DiagramView};
 pub use tree_view::{Row, TreeView};
 pub use view::{MIN_HEIGHT, MIN_WIDTH, Panels, inner};
@@ -58,9 +58,10 @@ const TEST_PANIC: &str = "RAYTREE_TEST_PANIC";
 
 fn event_loop(terminal: &mut Terminal, app: &mut App) -> Result<(), InspectError> {
     let mut last_poll = Instant::now();
+    let test_panic = std::env::var_os(TEST_PANIC).is_some();
     while !app.quit {
         terminal.draw(|frame| app.draw(frame))?;
-        if std::env::var_os(TEST_PANIC).is_some() {
+        if test_panic {
             panic!("{TEST_PANIC} is set: the inspector panics on purpose after its first frame");
         }
         if event::poll(TICK)? {

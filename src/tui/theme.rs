@@ -29,11 +29,24 @@ pub const CURSOR_MARK: Style = Style::new()
 
 /// The colour of each kind of ray in the tree.
 pub fn ray_kind(kind: crate::trace::RayKind) -> Style {
+    Style::new().fg(ray_color(kind, false))
+}
+
+/// The colour of a ray of `kind`, in the tree and in the diagram; a shadow ray that was
+/// blocked (wholly or partly) is red.
+pub fn ray_color(kind: crate::trace::RayKind, blocked: bool) -> Color {
     use crate::trace::RayKind;
     match kind {
-        RayKind::Primary => Style::new().fg(Color::White),
-        RayKind::Shadow => Style::new().fg(Color::Gray),
-        RayKind::Reflected => Style::new().fg(Color::LightBlue),
-        RayKind::Refracted => Style::new().fg(Color::LightGreen),
+        RayKind::Primary => Color::White,
+        RayKind::Reflected => Color::LightBlue,
+        RayKind::Refracted => Color::LightGreen,
+        RayKind::Shadow if blocked => Color::LightRed,
+        RayKind::Shadow => Color::Gray,
     }
 }
+
+/// Scene objects, labels and projected rays in the diagram.
+pub const DIAGRAM_SCENE: Color = Color::Gray;
+pub const DIAGRAM_DIM: Color = Color::DarkGray;
+pub const DIAGRAM_LIGHT: Color = Color::LightYellow;
+pub const DIAGRAM_SELECTED: Color = Color::Yellow;

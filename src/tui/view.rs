@@ -1,9 +1,9 @@
 //! Drawing the inspector: the layout and one function per panel.
 
-use super::app::{App, Focus};
+use super::app::{App, Focus, Notes};
 use super::theme;
 use crate::preview::{ColorMode, palette_index};
-use crate::raytree::{PSEUDO_CODE, diff_recordings, node_details, node_summary, step_text, vector};
+use crate::raytree::{PSEUDO_CODE, node_details, node_summary, step_text, vector};
 use crate::render::to_rgb8;
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -92,12 +92,10 @@ impl Widget for &App {
         };
         self.render_preview(panels.preview, buf);
         self.render_tree(panels.tree, buf);
-        if self.show_diff {
-            self.render_diff(panels.details, buf);
-        } else if self.show_lesson {
-            self.render_lesson(panels.details, buf);
-        } else {
-            self.render_details(panels.details, buf);
+        match self.notes {
+            Notes::Comparison => self.render_comparison(panels.details, buf),
+            Notes::Lesson => self.render_lesson(panels.details, buf),
+            Notes::Details => self.render_details(panels.details, buf),
         }
         self.render_steps(panels.steps, buf);
         self.render_status(panels.status, buf);
@@ -140,8 +138,7 @@ impl App {
         let block = panel(title, self.focus == Focus::Preview);
         let inside = block.inner(area);
         block.render(area, buf);
-        let Some(cache) = &self.preview else { return };
-        let pixels = &cache.pixels;
+        let Some(pixels) = &self.preview else { return };
         let (cx, cy) = self.cursor_in_preview(pixels);
         let color = |rgb: [u8; 3]| match self.color_mode {
             ColorMode::TrueColor => Color::Rgb(rgb[0], rgb[1], rgb[2]),
@@ -255,10 +252,9 @@ impl App {
             .render(area, buf);
     }
 
-    fn render_diff(&self, area: Rect, buf: &mut Buffer) {
-        let Some(pinned) = &self.pinned else { return };
-        let diff = diff_recordings(pinned, "the pinned tree", &self.recording, "the tree now");
-        let lines: Vec<Line> = diff.text.lines().map(Line::raw).collect();
+    fn render_comparison(&self, area: Rect, buf: &mut Buffer) {
+        let Some(text) = &self.comparison else { return };
+        let lines: Vec<Line> = text.lines().map(Line::raw).collect();
         Paragraph::new(lines)
             .block(panel(
                 " Pinned tree against now (P: unpin, t: back) ",
