@@ -45,7 +45,7 @@ impl Section {
             .and_then(|d| d.try_normalize())
             .unwrap_or(scene.camera.forward());
         let up = scene.camera.true_up();
-        let right = scene.camera.forward().cross(up);
+        let right = scene.camera.right();
         let across = match view {
             View::Side => up,
             View::Top => -right,
@@ -289,16 +289,11 @@ fn plane_line(point: DVec3, normal: DVec3, section: &Section) -> Option<(DVec3, 
 fn image_plane(scene: &Scene, tree: &RayTree, section: &Section) -> Option<Figure> {
     let cam = &scene.camera;
     let pixel_point = cam.eye + tree.root.direction?;
-    let (axis, half) = if section.y.dot(cam.true_up()).abs()
-        >= section.y.dot(cam.forward().cross(cam.true_up())).abs()
-    {
-        (cam.true_up(), (cam.fov.to_radians() / 2.0).tan())
+    let (half_width, half_height) = cam.half_extents();
+    let (axis, half) = if section.y.dot(cam.true_up()).abs() >= section.y.dot(cam.right()).abs() {
+        (cam.true_up(), half_height)
     } else {
-        let half_h = (cam.fov.to_radians() / 2.0).tan();
-        (
-            cam.forward().cross(cam.true_up()),
-            half_h * f64::from(cam.width) / f64::from(cam.height),
-        )
+        (cam.right(), half_width)
     };
     // The window's centre line along `axis`, shifted to pass through the pixel.
     let centre = cam.eye + cam.forward();

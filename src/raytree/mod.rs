@@ -14,7 +14,7 @@ pub use step::{PSEUDO_CODE, Step, StepEvent};
 pub use text::{fixed, node_details, node_summary, step_text, to_text, vector};
 
 use crate::geometry::ShapeTest;
-use crate::scene::Scene;
+use crate::scene::{Scene, ShadowPolicy};
 use crate::trace::{Blocker, Hit, LightTerm, RayKind, Refraction, trace_pixel};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -31,6 +31,8 @@ pub struct RayTree {
     /// Light names, indexed by the `light` fields below.
     pub lights: Vec<String>,
     pub max_depth: u32,
+    /// The scene's shadow policy: with `off` no shadow rays are cast.
+    pub shadows: ShadowPolicy,
     /// True when the tree reached [`MAX_NODES`] rays or [`MAX_TESTS`] object tests: the
     /// tracer went on (the colour is exact) but later rays or tests are not listed.
     pub truncated: bool,

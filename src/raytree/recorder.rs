@@ -61,6 +61,7 @@ impl<'s> TreeRecorder<'s> {
                 objects: scene.objects.iter().map(|o| o.name.clone()).collect(),
                 lights: scene.lights.iter().map(|l| l.name.clone()).collect(),
                 max_depth: scene.settings.max_depth,
+                shadows: scene.settings.shadows,
                 truncated: self.truncated,
                 root,
             },

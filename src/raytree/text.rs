@@ -3,6 +3,7 @@
 
 use super::{Outcome, RayNode, RayTree, Step, StepEvent};
 use crate::geometry::{DiscTest, PlaneTest, QuadTest, Roots, ShapeTest, SphereTest};
+use crate::scene::ShadowPolicy;
 use crate::trace::RayKind;
 use glam::DVec3;
 use std::fmt::Write;
@@ -124,7 +125,7 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
         out.push(format!("ambient {}", vector(ambient)));
     }
     for term in &node.lighting {
-        out.extend(light_lines(tree, node, term));
+        out.extend(light_lines(tree, term));
     }
     if let Some(r) = &node.refraction {
         out.push(format!(
@@ -285,7 +286,7 @@ fn shadow_lines(tree: &RayTree, node: &RayNode) -> Vec<String> {
     out
 }
 
-fn light_lines(tree: &RayTree, node: &RayNode, term: &crate::trace::LightTerm) -> Vec<String> {
+fn light_lines(tree: &RayTree, term: &crate::trace::LightTerm) -> Vec<String> {
     let name = tree.light_name(term.light);
     if term.n_dot_l <= 0.0 {
         return vec![format!(
@@ -293,11 +294,10 @@ fn light_lines(tree: &RayTree, node: &RayNode, term: &crate::trace::LightTerm) -
             fixed(term.n_dot_l)
         )];
     }
-    let cast = node.shadows.iter().any(|s| s.light == Some(term.light));
-    let visibility = if cast {
-        format!("visibility {}", fixed(term.visibility))
-    } else {
+    let visibility = if tree.shadows == ShadowPolicy::Off {
         "shadows off: visibility 1".to_string()
+    } else {
+        format!("visibility {}", fixed(term.visibility))
     };
     vec![
         format!(
@@ -374,7 +374,7 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
             )
         }),
         StepEvent::LightTerms(i) => node.lighting.get(i).map_or_else(String::new, |t| {
-            let lines: Vec<String> = light_lines(tree, node, t)
+            let lines: Vec<String> = light_lines(tree, t)
                 .iter()
                 .map(|l| l.trim().to_string())
                 .collect();

@@ -6,10 +6,10 @@ use glam::DVec3;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Camera {
     pub eye: DVec3,
-    pub look_at: DVec3,
-    pub up: DVec3,
+    look_at: DVec3,
+    up: DVec3,
     /// Vertical field of view, degrees.
-    pub fov: f64,
+    fov: f64,
     pub width: u32,
     pub height: u32,
     // The orthonormal frame, derived once: forward, right and true up.
@@ -62,6 +62,17 @@ impl Camera {
         self.forward
     }
 
+    /// The camera's right: forward × true up.
+    pub fn right(&self) -> DVec3 {
+        self.right
+    }
+
+    /// Half the image window's width and height at distance 1, as primary rays use them.
+    pub fn half_extents(&self) -> (f64, f64) {
+        let half_width = self.half_height * f64::from(self.width) / f64::from(self.height);
+        (half_width, self.half_height)
+    }
+
     pub fn true_up(&self) -> DVec3 {
         self.true_up
     }
@@ -71,8 +82,7 @@ impl Camera {
     /// Its direction runs from the eye to the pixel's point on the image plane at
     /// distance 1, unnormalised, as in the paper.
     pub fn primary_ray(&self, x: u32, y: u32) -> Ray {
-        let half_height = self.half_height;
-        let half_width = half_height * f64::from(self.width) / f64::from(self.height);
+        let (half_width, half_height) = self.half_extents();
         let u = ((f64::from(x) + 0.5) / f64::from(self.width) * 2.0 - 1.0) * half_width;
         let v = (1.0 - (f64::from(y) + 0.5) / f64::from(self.height) * 2.0) * half_height;
         Ray::new(self.eye, self.forward + u * self.right + v * self.true_up)
