@@ -3,10 +3,9 @@
 
 use glam::DVec3;
 use raytree::geometry::{Ray, ShapeTest};
-use raytree::raytree::{Outcome, RayNode, RayTree, TreeRecorder};
+use raytree::raytree::{Outcome, RayNode, RayTree, Recording};
 use raytree::render::render;
 use raytree::scene::Scene;
-use raytree::trace::{RayKind, trace};
 use std::path::Path;
 
 fn scene(text: &str) -> Scene {
@@ -51,16 +50,7 @@ fn assert_defined(scene: &Scene) {
 }
 
 fn trace_one(scene: &Scene, origin: DVec3, direction: DVec3) -> RayTree {
-    let mut rec = TreeRecorder::new(scene);
-    trace(
-        scene,
-        &Ray::new(origin, direction),
-        RayKind::Primary,
-        1,
-        1.0,
-        &mut rec,
-    );
-    rec.finish([0, 0]).tree
+    Recording::of_ray(scene, &Ray::new(origin, direction)).tree
 }
 
 #[test]

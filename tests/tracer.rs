@@ -2,10 +2,10 @@
 
 use glam::DVec3;
 use raytree::geometry::Ray;
-use raytree::raytree::{Outcome, RayNode, RayTree};
+use raytree::raytree::{Outcome, RayNode, RayTree, Recording};
 use raytree::render::{render, to_rgb8};
 use raytree::scene::Scene;
-use raytree::trace::{NoRecord, RayKind, trace, trace_pixel};
+use raytree::trace::{NoRecord, trace_pixel};
 use std::path::Path;
 
 fn scene(text: &str) -> Scene {
@@ -47,10 +47,8 @@ fn shadow_scene(policy: &str, blocker: &str, blocker_y: f64) -> Scene {
 
 /// Trace a ray straight down onto the floor at the origin.
 fn floor_tree(scene: &Scene) -> RayNode {
-    let mut rec = raytree::raytree::TreeRecorder::new(scene);
     let ray = Ray::new(DVec3::new(0.0, 1e-3, 0.3), DVec3::new(0.0, -1.0, -0.3));
-    trace(scene, &ray, RayKind::Primary, 1, 1.0, &mut rec);
-    let tree = rec.finish([0, 0]).tree;
+    let tree = Recording::of_ray(scene, &ray).tree;
     assert_eq!(tree.object_name(tree.root.hit.unwrap().object), "floor");
     tree.root
 }
@@ -125,16 +123,7 @@ fn glass_scene(ior: f64, reflection: f64) -> Scene {
 }
 
 fn trace_ray(scene: &Scene, origin: DVec3, direction: DVec3) -> RayTree {
-    let mut rec = raytree::raytree::TreeRecorder::new(scene);
-    trace(
-        scene,
-        &Ray::new(origin, direction),
-        RayKind::Primary,
-        1,
-        1.0,
-        &mut rec,
-    );
-    rec.finish([0, 0]).tree
+    Recording::of_ray(scene, &Ray::new(origin, direction)).tree
 }
 
 #[test]

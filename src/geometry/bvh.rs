@@ -120,12 +120,17 @@ fn choose_split(items: &mut [(u32, Aabb)], level: usize) -> usize {
     median_split(items)
 }
 
-/// Halve `items` at the median centre along the axis where the centres spread most.
-fn median_split(items: &mut [(u32, Aabb)]) -> usize {
-    let centres = items.iter().fold(Aabb::EMPTY, |b, (_, i)| {
+/// The box around the centres of the items' boxes.
+fn centre_bounds(items: &[(u32, Aabb)]) -> Aabb {
+    items.iter().fold(Aabb::EMPTY, |b, (_, i)| {
         let c = i.centre();
         b.union(Aabb { min: c, max: c })
-    });
+    })
+}
+
+/// Halve `items` at the median centre along the axis where the centres spread most.
+fn median_split(items: &mut [(u32, Aabb)]) -> usize {
+    let centres = centre_bounds(items);
     let extent = centres.max - centres.min;
     let axis = if extent.x >= extent.y && extent.x >= extent.z {
         0
@@ -159,10 +164,7 @@ fn slab_inverse(d: DVec3) -> DVec3 {
 /// ray that meets the node is proportional to each child's area times its object count).
 fn sah_split(items: &mut [(u32, Aabb)]) -> usize {
     const BINS: usize = 16;
-    let centres = items.iter().fold(Aabb::EMPTY, |b, (_, i)| {
-        let c = i.centre();
-        b.union(Aabb { min: c, max: c })
-    });
+    let centres = centre_bounds(items);
     let mut best: Option<(f64, usize, f64)> = None; // (cost, axis, plane)
     for axis in 0..3 {
         let (lo, hi) = (centres.min[axis], centres.max[axis]);

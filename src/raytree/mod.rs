@@ -13,9 +13,10 @@ pub use recorder::{MAX_NODES, MAX_TESTS, TreeRecorder};
 pub use step::{PSEUDO_CODE, Step, StepEvent};
 pub use text::{fixed, node_details, node_summary, step_text, to_text, vector};
 
+use crate::geometry::Ray;
 use crate::geometry::ShapeTest;
 use crate::scene::{Scene, ShadowPolicy};
-use crate::trace::{Blocker, Hit, LightTerm, RayKind, Refraction, trace_pixel};
+use crate::trace::{Blocker, Hit, LightTerm, RayKind, Refraction, trace, trace_pixel};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
@@ -125,6 +126,14 @@ impl Recording {
         let mut recorder = TreeRecorder::new(scene);
         trace_pixel(scene, x, y, &mut recorder);
         recorder.finish([x, y])
+    }
+
+    /// Trace any ray as if it were a primary ray (depth 1), for experiments and tests
+    /// that start a ray where no pixel does; the tree's pixel is reported as 0,0.
+    pub fn of_ray(scene: &Scene, ray: &Ray) -> Recording {
+        let mut recorder = TreeRecorder::new(scene);
+        trace(scene, ray, RayKind::Primary, 1, 1.0, &mut recorder);
+        recorder.finish([0, 0])
     }
 }
 
