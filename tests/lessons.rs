@@ -210,3 +210,19 @@ fn lesson_6_probe_reaches_the_depth_limit() {
     });
     assert!(cut, "some probe of lesson 6 shows a ray cut by max depth");
 }
+
+#[test]
+fn a_probe_outside_the_image_is_refused_where_it_is_written() {
+    let l = lesson::find(5).unwrap();
+    let text = l.text.replace("pixel = [212, 87]", "pixel = [400, 87]");
+    let err = Scene::parse(&l.path(), &text).unwrap_err().to_string();
+    assert!(
+        err.contains("probe pixel 400,87 is outside the 400x300 image"),
+        "{err}"
+    );
+    let line = text.lines().position(|l| l.contains("[400, 87]")).unwrap() + 1;
+    assert!(
+        err.starts_with(&format!("lessons/05-shadows.toml:{line}:")),
+        "{err}"
+    );
+}
