@@ -216,6 +216,10 @@ pub fn diagram_svg(scene: &Scene, tree: &RayTree, view: View) -> String {
                 color,
                 &format!(" stroke-width=\"1.5\"{dash}"),
             );
+            // Short rays go unlabelled: many leave each hit point.
+            if (ray.to - ray.from).length() * scale < 60.0 {
+                continue;
+            }
             let mark = if ray.projected { " ⊥" } else { "" };
             label(
                 &mut svg,

@@ -107,8 +107,10 @@ impl App {
                 });
                 let (chosen, others): (Vec<&RaySegment>, Vec<&RaySegment>) =
                     rays.partition(|r| r.node == selected);
+                // Scene units per cell, to leave out labels of rays too short to carry one.
+                let cell = (layout.x[1] - layout.x[0]) / f64::from(inner.width.max(1));
                 for ray in others.iter().chain(&chosen) {
-                    draw_ray(ctx, ray, ray.node == selected);
+                    draw_ray(ctx, ray, ray.node == selected, cell);
                 }
             })
             .render(area, buf);
@@ -192,7 +194,11 @@ fn draw_scene_figure(ctx: &mut Context, figure: &Figure) {
     }
 }
 
-fn draw_ray(ctx: &mut Context, ray: &RaySegment, selected: bool) {
+/// Rays shorter than this many cells are drawn without a label (unless selected): where
+/// many rays leave one point their labels would only cover each other.
+const LABEL_CELLS: f64 = 6.0;
+
+fn draw_ray(ctx: &mut Context, ray: &RaySegment, selected: bool, cell: f64) {
     let color = if selected {
         theme::DIAGRAM_SELECTED
     } else {
@@ -211,6 +217,9 @@ fn draw_ray(ctx: &mut Context, ray: &RaySegment, selected: bool) {
             y2: b.y,
             color,
         });
+    }
+    if !selected && (ray.to - ray.from).length() < LABEL_CELLS * cell {
+        return;
     }
     let mid = ray.from.lerp(ray.to, 0.5);
     let mark = if ray.projected { "⊥" } else { "" };
