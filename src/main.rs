@@ -53,6 +53,9 @@ enum Command {
     Inspect {
         #[command(flatten)]
         scene: SceneArgs,
+        /// Start on this pixel, in full-resolution image coordinates (default: the centre).
+        #[arg(long, value_name = "X,Y", value_parser = parse_pixel)]
+        pixel: Option<(u32, u32)>,
     },
     /// List the lessons.
     Lessons,
@@ -191,7 +194,7 @@ fn main() -> ExitCode {
             commands::preview(&scene.source(), cols, size.into())
         }
         Some(Command::Check { scene }) => commands::check(&scene.source()),
-        Some(Command::Inspect { scene }) => commands::inspect(scene.source()),
+        Some(Command::Inspect { scene, pixel }) => commands::inspect(scene.source(), pixel),
         Some(Command::Lessons) => commands::lessons(),
         Some(Command::Diagram {
             scene,
@@ -222,7 +225,7 @@ fn main() -> ExitCode {
                 size.into(),
             )
         }
-        Some(Command::Lesson { number }) => commands::inspect(SceneSource::Lesson(number)),
+        Some(Command::Lesson { number }) => commands::inspect(SceneSource::Lesson(number), None),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

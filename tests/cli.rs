@@ -447,3 +447,14 @@ fn a_huge_scene_file_is_refused_before_it_is_read() {
         stderr(&out)
     );
 }
+
+#[test]
+fn inspect_checks_its_starting_pixel() {
+    let out = raytree(&["inspect", "--lesson", "1", "--pixel", "400,0"]);
+    assert!(!out.status.success());
+    assert!(
+        stderr(&out).contains("pixel 400,0 is outside the 400x300 image"),
+        "{}",
+        stderr(&out)
+    );
+}

@@ -126,6 +126,23 @@ fn inspector_shows_the_picked_pixels_tree_and_gives_the_terminal_back() {
 }
 
 #[test]
+fn the_inspector_can_start_on_a_given_pixel() {
+    let tmux = Tmux::start("pixel", 100, 32);
+    let command = format!(
+        "{} inspect tests/scenes/whitted.toml --pixel 100,170; echo exited-$?",
+        env!("CARGO_BIN_EXE_raytree")
+    );
+    tmux.keys(&[&command, "Enter"]);
+    let screen = tmux.wait_for("Ray tree of pixel 100,170");
+    assert!(
+        screen.contains("[1] shadow d1 → sun: blocked by mirror"),
+        "{screen}"
+    );
+    tmux.keys(&["q"]);
+    tmux.wait_for("exited-0");
+}
+
+#[test]
 fn inspector_without_a_terminal_points_to_tree_and_preview() {
     let out = Command::new(env!("CARGO_BIN_EXE_raytree"))
         .args(["inspect", "tests/scenes/whitted.toml"])

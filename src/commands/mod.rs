@@ -294,9 +294,16 @@ fn print(text: &str) -> Result<(), CommandError> {
 }
 
 /// `raytree inspect` and `raytree lesson N`: the terminal UI on the scene.
-pub fn inspect(source: SceneSource) -> Result<(), CommandError> {
+pub fn inspect(source: SceneSource, pixel: Option<(u32, u32)>) -> Result<(), CommandError> {
     let scene = source.load()?;
-    let app = crate::tui::App::new(source, scene, ColorMode::from_env());
+    if let Some(pixel) = pixel {
+        // The same check as `tree`: a pixel outside the image is a usage error.
+        pixel_recording(&scene, pixel)?;
+    }
+    let mut app = crate::tui::App::new(source, scene, ColorMode::from_env());
+    if let Some((x, y)) = pixel {
+        app.pick(x, y);
+    }
     Ok(crate::tui::run(app)?)
 }
 
@@ -305,7 +312,7 @@ pub fn default_job() -> Result<(), CommandError> {
     let first = crate::lesson::all()
         .first()
         .map_or(1, |lesson| lesson.number);
-    inspect(SceneSource::Lesson(first))
+    inspect(SceneSource::Lesson(first), None)
 }
 
 /// `raytree lessons`: number and title of every lesson.
