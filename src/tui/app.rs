@@ -3,15 +3,11 @@
 
 use super::diagram_panel::DiagramView;
 use super::tree_view::TreeView;
-use crate::diagram::View;
 use crate::lesson::SceneSource;
 use crate::preview::{self, ColorMode, Pixels};
 use crate::raytree::{Recording, diff_recordings};
 use crate::render;
 use crate::scene::Scene;
-use ratatui::crossterm::event::{
-    KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
-};
 use ratatui::layout::Rect;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -29,7 +25,7 @@ pub enum Focus {
 }
 
 impl Focus {
-    fn next(self) -> Focus {
+    pub(super) fn next(self) -> Focus {
         match self {
             Focus::Preview => Focus::Tree,
             Focus::Tree => Focus::Steps,
@@ -38,7 +34,7 @@ impl Focus {
         }
     }
 
-    fn previous(self) -> Focus {
+    pub(super) fn previous(self) -> Focus {
         match self {
             Focus::Preview => Focus::Details,
             Focus::Tree => Focus::Preview,
@@ -127,11 +123,8 @@ pub struct App {
     /// The probe pixel jumped to last.
     pub probe: Option<usize>,
     /// The preview cell clicked last: a second click on it picks its other half.
-    last_click: Option<(u16, u16)>,
+    pub(super) last_click: Option<(u16, u16)>,
 }
-
-/// How far Shift moves the cursor.
-const BIG_STEP: u32 = 10;
 
 impl App {
     pub fn new(source: SceneSource, scene: Scene, color_mode: ColorMode) -> App {
@@ -181,7 +174,7 @@ impl App {
     }
 
     /// Keep the cursor inside the image (which a reload may have shrunk) and trace its tree.
-    fn trace_cursor(&mut self) {
+    pub(super) fn trace_cursor(&mut self) {
         let cam = &self.scene.camera;
         let (x, y) = (
             self.cursor.0.min(cam.width - 1),
@@ -192,7 +185,7 @@ impl App {
     }
 
     /// Re-trace the tree after the scene changed, keeping what the student was looking at.
-    fn retrace(&mut self) {
+    pub(super) fn retrace(&mut self) {
         self.trace_cursor();
         self.tree_view.retain(&self.recording.tree);
         self.step = self.step.min(self.recording.steps.len() - 1);
@@ -200,7 +193,7 @@ impl App {
     }
 
     /// Leave this lesson for the one `step` away (-1: previous, 1: next).
-    fn change_lesson(&mut self, step: i64) {
+    pub(super) fn change_lesson(&mut self, step: i64) {
         let Some(source) = self.source.neighbour(step) else {
             self.message = Some(match self.source {
                 SceneSource::Lesson(_) => "no more lessons that way".to_string(),
@@ -227,7 +220,7 @@ impl App {
     }
 
     /// Compare the pinned tree with the current one and show the comparison.
-    fn compare_with_pinned(&mut self) {
+    pub(super) fn compare_with_pinned(&mut self) {
         if let Some(pinned) = &self.pinned {
             let diff = diff_recordings(pinned, "the pinned tree", &self.recording, "the tree now");
             self.comparison = Some(diff.text);
@@ -236,7 +229,7 @@ impl App {
     }
 
     /// Pin the current tree for comparison, or let go of the pinned one.
-    fn toggle_pin(&mut self) {
+    pub(super) fn toggle_pin(&mut self) {
         if self.pinned.take().is_some() {
             self.comparison = None;
             self.notes = Notes::Details;
@@ -253,7 +246,7 @@ impl App {
     }
 
     /// Jump to the lesson's next probe pixel and show its note.
-    fn next_probe(&mut self) {
+    pub(super) fn next_probe(&mut self) {
         let Some(lesson) = &self.scene.lesson else {
             self.message = Some("this scene is not a lesson: it has no probe pixels".to_string());
             return;
@@ -349,7 +342,7 @@ impl App {
 
     /// Start the full-resolution render in the background, to `<scene name>.png` in the
     /// current folder (replaced atomically if it exists); the status line shows the path.
-    fn start_render(&mut self) {
+    pub(super) fn start_render(&mut self) {
         if self.render_job.is_some() {
             return;
         }
@@ -385,7 +378,7 @@ impl App {
         });
     }
 
-    fn move_cursor(&mut self, dx: i64, dy: i64) {
+    pub(super) fn move_cursor(&mut self, dx: i64, dy: i64) {
         let cam = &self.scene.camera;
         let x = (i64::from(self.cursor.0) + dx).clamp(0, i64::from(cam.width) - 1);
         let y = (i64::from(self.cursor.1) + dy).clamp(0, i64::from(cam.height) - 1);
@@ -401,181 +394,6 @@ impl App {
             self.tree_view.reveal(&self.recording.tree, node);
             self.details_scroll = 0;
         }
-    }
-
-    pub fn on_key(&mut self, key: KeyEvent) {
-        if key.kind == KeyEventKind::Release {
-            return;
-        }
-        let shift = key.modifiers.contains(KeyModifiers::SHIFT);
-        if self.help {
-            // Any key closes help; q still quits.
-            self.help = false;
-            if key.code == KeyCode::Char('q') {
-                self.quit = true;
-            }
-            return;
-        }
-        match key.code {
-            KeyCode::Char('q') | KeyCode::Esc => self.quit = true,
-            KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => self.quit = true,
-            KeyCode::Char('?') => self.help = true,
-            KeyCode::Tab => self.focus = self.focus.next(),
-            KeyCode::BackTab => self.focus = self.focus.previous(),
-            KeyCode::Char('n') => self.go_to_step(self.step + 1),
-            KeyCode::Char('p') => self.go_to_step(self.step.saturating_sub(1)),
-            KeyCode::Home => self.go_to_step(0),
-            KeyCode::End => self.go_to_step(usize::MAX),
-            KeyCode::Char('r') => self.start_render(),
-            KeyCode::Char('[') => self.change_lesson(-1),
-            KeyCode::Char(']') => self.change_lesson(1),
-            KeyCode::Char('g') => self.next_probe(),
-            KeyCode::Char('d') => self.show_diagram = !self.show_diagram,
-            KeyCode::Char('P') => self.toggle_pin(),
-            KeyCode::Char('t') => {
-                self.notes = match self.notes {
-                    Notes::Details if self.scene.lesson.is_some() => Notes::Lesson,
-                    _ => Notes::Details,
-                };
-                self.details_scroll = 0;
-            }
-            _ => match self.focus {
-                Focus::Preview if self.show_diagram => self.diagram_key(key.code),
-                Focus::Preview => self.preview_key(key.code, shift),
-                Focus::Tree => self.tree_key(key.code),
-                Focus::Steps => self.steps_key(key.code),
-                Focus::Details => self.details_key(key.code),
-            },
-        }
-    }
-
-    fn preview_key(&mut self, code: KeyCode, shift: bool) {
-        let step = |big: bool| if big || shift { i64::from(BIG_STEP) } else { 1 };
-        match code {
-            KeyCode::Left | KeyCode::Char('h') => self.move_cursor(-step(false), 0),
-            KeyCode::Right | KeyCode::Char('l') => self.move_cursor(step(false), 0),
-            KeyCode::Up | KeyCode::Char('k') => self.move_cursor(0, -step(false)),
-            KeyCode::Down | KeyCode::Char('j') => self.move_cursor(0, step(false)),
-            KeyCode::Char('H') => self.move_cursor(-step(true), 0),
-            KeyCode::Char('L') => self.move_cursor(step(true), 0),
-            KeyCode::Char('K') => self.move_cursor(0, -step(true)),
-            KeyCode::Char('J') => self.move_cursor(0, step(true)),
-            _ => {}
-        }
-    }
-
-    fn diagram_key(&mut self, code: KeyCode) {
-        let d = &mut self.diagram;
-        let step = 0.1 / d.zoom;
-        match code {
-            KeyCode::Left | KeyCode::Char('h') => d.pan.x -= step,
-            KeyCode::Right | KeyCode::Char('l') => d.pan.x += step,
-            KeyCode::Up | KeyCode::Char('k') => d.pan.y += step,
-            KeyCode::Down | KeyCode::Char('j') => d.pan.y -= step,
-            KeyCode::Char('+') | KeyCode::Char('=') => d.zoom *= 1.25,
-            KeyCode::Char('-') => d.zoom = (d.zoom / 1.25).max(0.05),
-            KeyCode::Char('0') => {
-                *d = DiagramView {
-                    view: d.view,
-                    ..DiagramView::default()
-                }
-            }
-            KeyCode::Char('v') => {
-                d.view = match d.view {
-                    View::Side => View::Top,
-                    View::Top => View::Side,
-                }
-            }
-            _ => {}
-        }
-    }
-
-    fn tree_key(&mut self, code: KeyCode) {
-        let tree = &self.recording.tree;
-        let selected = self.tree_view.selected;
-        match code {
-            KeyCode::Up | KeyCode::Char('k') => self.tree_view.move_by(tree, -1),
-            KeyCode::Down | KeyCode::Char('j') => self.tree_view.move_by(tree, 1),
-            KeyCode::Enter | KeyCode::Char(' ') => self.tree_view.toggle(selected),
-            KeyCode::Right | KeyCode::Char('l') => self.tree_view.expand(selected),
-            KeyCode::Left | KeyCode::Char('h') => {
-                if self.tree_view.is_expanded(selected) {
-                    self.tree_view.collapse(selected);
-                } else if let Some(parent) = TreeView::parent_of(tree, selected) {
-                    self.tree_view.selected = parent;
-                }
-            }
-            _ => return,
-        }
-        self.details_scroll = 0;
-    }
-
-    fn steps_key(&mut self, code: KeyCode) {
-        match code {
-            KeyCode::Right | KeyCode::Char('l') | KeyCode::Down | KeyCode::Char('j') => {
-                self.go_to_step(self.step + 1)
-            }
-            KeyCode::Left | KeyCode::Char('h') | KeyCode::Up | KeyCode::Char('k') => {
-                self.go_to_step(self.step.saturating_sub(1))
-            }
-            _ => {}
-        }
-    }
-
-    fn details_key(&mut self, code: KeyCode) {
-        match code {
-            KeyCode::Up | KeyCode::Char('k') => {
-                self.details_scroll = self.details_scroll.saturating_sub(1)
-            }
-            KeyCode::Down | KeyCode::Char('j') => {
-                self.details_scroll = self.details_scroll.saturating_add(1)
-            }
-            KeyCode::PageUp => self.details_scroll = self.details_scroll.saturating_sub(10),
-            KeyCode::PageDown => self.details_scroll = self.details_scroll.saturating_add(10),
-            _ => {}
-        }
-    }
-
-    /// A click on the preview picks the pixel under it; clicking the same cell again
-    /// picks its other half (a cell holds two pixels, top and bottom).
-    pub fn on_mouse(&mut self, mouse: MouseEvent, preview_inner: Rect) {
-        if mouse.kind != MouseEventKind::Down(MouseButton::Left) {
-            return;
-        }
-        if self.show_diagram {
-            // In the diagram a click selects the ray under it.
-            if let Some(node) = self.ray_at(preview_inner, mouse.column, mouse.row) {
-                self.tree_view.reveal(&self.recording.tree, node);
-                self.focus = Focus::Preview;
-                self.details_scroll = 0;
-            }
-            return;
-        }
-        let Some(pixels) = self.preview.as_ref() else {
-            return;
-        };
-        let (col, row) = (mouse.column, mouse.row);
-        if col < preview_inner.x || row < preview_inner.y {
-            return;
-        }
-        let (px, cell_y) = (
-            u32::from(col - preview_inner.x),
-            u32::from(row - preview_inner.y),
-        );
-        if px >= pixels.width || cell_y * 2 >= pixels.height {
-            return;
-        }
-        let (_, current) = self.cursor_in_preview(pixels);
-        let half = if self.last_click == Some((col, row)) && current == cell_y * 2 {
-            1
-        } else {
-            0
-        };
-        let py = (cell_y * 2 + half).min(pixels.height - 1);
-        let (x, y) = self.full_res_of(pixels, px, py);
-        self.focus = Focus::Preview;
-        self.last_click = Some((col, row));
-        self.pick(x, y);
     }
 }
 

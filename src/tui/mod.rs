@@ -2,6 +2,8 @@
 
 mod app;
 mod diagram_panel;
+mod help;
+mod input;
 mod theme;
 mod tree_view;
 mod view;
