@@ -66,6 +66,36 @@ pub fn render_until(
     })
 }
 
+/// What a finished render to a file traced.
+pub struct Rendering {
+    pub width: u32,
+    pub height: u32,
+    pub rays: RayCounter,
+    /// The time spent tracing, PNG encoding left out.
+    pub traced: std::time::Duration,
+}
+
+/// Render the scene and write it to `path` as a PNG, atomically, giving up (nothing
+/// written, an existing file kept) once `stop` is set. `row_done` counts rows.
+pub fn render_to_png(
+    scene: &Scene,
+    path: &Path,
+    row_done: &(dyn Fn() + Sync),
+    stop: &AtomicBool,
+) -> Result<Rendering, OutputError> {
+    let start = std::time::Instant::now();
+    let image = render_until(scene, row_done, stop)
+        .ok_or_else(|| OutputError::Interrupted(path.to_path_buf()))?;
+    let traced = start.elapsed();
+    write_png_unless(&image, path, stop)?;
+    Ok(Rendering {
+        width: image.width,
+        height: image.height,
+        rays: image.rays,
+        traced,
+    })
+}
+
 /// Encode the image as PNG and put it at `path` atomically: the bytes go to a
 /// temporary file beside it, which is renamed over `path` only once complete. On any
 /// error the temporary file is removed and an existing `path` is left as it was.
@@ -74,11 +104,7 @@ pub fn write_png(image: &Rendered, path: &Path) -> Result<(), OutputError> {
 }
 
 /// [`write_png`], abandoned (temporary file removed) if `stop` is set before the rename.
-pub fn write_png_unless(
-    image: &Rendered,
-    path: &Path,
-    stop: &AtomicBool,
-) -> Result<(), OutputError> {
+fn write_png_unless(image: &Rendered, path: &Path, stop: &AtomicBool) -> Result<(), OutputError> {
     use image::codecs::png::{CompressionType, FilterType, PngEncoder};
     use image::{ExtendedColorType, ImageEncoder};
     check_output(path, "png")?;

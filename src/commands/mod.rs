@@ -13,7 +13,6 @@ use std::io::{IsTerminal, Write};
 use std::path::Path;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
-use std::time::Instant;
 
 /// Why a command failed; `main` prints it and exits non-zero.
 #[derive(Debug, thiserror::Error)]
@@ -91,13 +90,10 @@ pub fn render(source: &SceneSource, output: &Path, size: Size) -> Result<(), Com
         signal_hook::flag::register(signal, Arc::clone(&stop))?;
     }
     let bar = progress_bar(u64::from(scene.camera.height));
-    let start = Instant::now();
-    let image = render::render_until(&scene, &|| bar.inc(1), &stop);
-    let traced = start.elapsed();
+    let done = render::render_to_png(&scene, output, &|| bar.inc(1), &stop);
     bar.finish_and_clear();
-    let image = image.ok_or_else(|| OutputError::Interrupted(output.to_path_buf()))?;
-    render::write_png_unless(&image, output, &stop)?;
-    let seconds = traced.as_secs_f64();
+    let image = done?;
+    let seconds = image.traced.as_secs_f64();
     let rays = image.rays;
     let kinds: Vec<String> = RayKind::ALL
         .iter()

@@ -363,10 +363,9 @@ impl App {
             let count_row = || {
                 counter.fetch_add(1, Ordering::Relaxed);
             };
-            let image = render::render_until(&scene, &count_row, &stopped)
-                .ok_or_else(|| crate::output::OutputError::Interrupted(target.clone()))
-                .map_err(|e| e.to_string())?;
-            render::write_png_unless(&image, &target, &stopped).map_err(|e| e.to_string())
+            render::render_to_png(&scene, &target, &count_row, &stopped)
+                .map(|_| ())
+                .map_err(|e| e.to_string())
         });
         self.message = None;
         self.render_job = Some(RenderJob {
