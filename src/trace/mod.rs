@@ -191,9 +191,9 @@ fn shade<R: Recorder>(scene: &Scene, ray: &Ray, hit: &Hit, depth: u32, rec: &mut
         let r_dot_v = reflected_light.dot(view);
         let diffuse = material.diffuse * n_dot_l * visibility * surface * light.color;
         // No highlight where the mirror direction points away from the viewer, even for
-        // shininess 0 (where 0^0 would give one).
-        let highlight = if r_dot_v > 0.0 {
-            r_dot_v.powf(material.shininess)
+        // shininess 0 (where 0^0 would give one), and none to compute for a matte surface.
+        let highlight = if r_dot_v > 0.0 && material.specular > 0.0 {
+            phong(r_dot_v, material.shininess)
         } else {
             0.0
         };
@@ -272,6 +272,17 @@ fn shade<R: Recorder>(scene: &Scene, ray: &Ray, hit: &Hit, depth: u32, rec: &mut
     color
 }
 
+/// (R·V)^shininess. Whole exponents, the usual case, by repeated squaring, which is
+/// several times faster than the general power and agrees with it to rounding.
+#[inline]
+fn phong(r_dot_v: f64, shininess: f64) -> f64 {
+    if shininess.fract() == 0.0 && shininess <= f64::from(i32::MAX) {
+        r_dot_v.powi(shininess as i32)
+    } else {
+        r_dot_v.powf(shininess)
+    }
+}
+
 /// Trace the shadow ray from `point` to a light at `point + to_light`: blockers lie at
 /// epsilon < t < 1. Returns the share of the light that arrives.
 fn shadow_ray<R: Recorder>(
@@ -321,4 +332,22 @@ fn shadow_ray<R: Recorder>(
     }
     rec.end_ray(visibility * color);
     visibility
+}
+
+#[cfg(test)]
+mod tests {
+    use super::phong;
+
+    #[test]
+    fn phong_agrees_with_the_general_power() {
+        for shininess in [0.0, 1.0, 10.0, 50.0, 125.0, 1425.0, 2.5, 32.7] {
+            for x in [0.01, 0.5, 0.9, 0.999, 1.0] {
+                let (fast, general) = (phong(x, shininess), f64::powf(x, shininess));
+                assert!(
+                    (fast - general).abs() <= 1e-12 * general.max(1e-300),
+                    "{x}^{shininess}"
+                );
+            }
+        }
+    }
 }
