@@ -78,6 +78,17 @@ impl Tmux {
     }
 }
 
+/// A tmux server with a shell that runs `raytree ARGS` and then says how it exited.
+fn run_inspector(name: &str, env: &str, args: &str) -> Tmux {
+    let tmux = Tmux::start(name, 100, 32);
+    let command = format!(
+        "{env} {} {args}; echo exited-$?",
+        env!("CARGO_BIN_EXE_raytree")
+    );
+    tmux.keys(&[&command, "Enter"]);
+    tmux
+}
+
 impl Drop for Tmux {
     fn drop(&mut self) {
         let _ = self.cmd(&["kill-server"]).status();
@@ -86,12 +97,7 @@ impl Drop for Tmux {
 
 #[test]
 fn inspector_shows_the_picked_pixels_tree_and_gives_the_terminal_back() {
-    let tmux = Tmux::start("keys", 100, 32);
-    let command = format!(
-        "{} inspect tests/scenes/whitted.toml; echo exited-$?",
-        env!("CARGO_BIN_EXE_raytree")
-    );
-    tmux.keys(&[&command, "Enter"]);
+    let tmux = run_inspector("keys", "", "inspect tests/scenes/whitted.toml");
     tmux.wait_for("Ray tree of pixel 200,150");
     assert_eq!(
         tmux.flag("alternate_on"),
@@ -127,12 +133,11 @@ fn inspector_shows_the_picked_pixels_tree_and_gives_the_terminal_back() {
 
 #[test]
 fn the_inspector_can_start_on_a_given_pixel() {
-    let tmux = Tmux::start("pixel", 100, 32);
-    let command = format!(
-        "{} inspect tests/scenes/whitted.toml --pixel 100,170; echo exited-$?",
-        env!("CARGO_BIN_EXE_raytree")
+    let tmux = run_inspector(
+        "pixel",
+        "",
+        "inspect tests/scenes/whitted.toml --pixel 100,170",
     );
-    tmux.keys(&[&command, "Enter"]);
     let screen = tmux.wait_for("Ray tree of pixel 100,170");
     assert!(
         screen.contains("[1] shadow d1 → sun: blocked by mirror"),
@@ -157,12 +162,11 @@ fn inspector_without_a_terminal_points_to_tree_and_preview() {
 
 #[test]
 fn a_panic_in_the_inspector_gives_the_terminal_back_and_says_why() {
-    let tmux = Tmux::start("panic", 100, 32);
-    let command = format!(
-        "RAYTREE_TEST_PANIC=1 {} inspect tests/scenes/whitted.toml; echo exited-$?",
-        env!("CARGO_BIN_EXE_raytree")
+    let tmux = run_inspector(
+        "panic",
+        "RAYTREE_TEST_PANIC=1",
+        "inspect tests/scenes/whitted.toml",
     );
-    tmux.keys(&[&command, "Enter"]);
     let screen = tmux.wait_for("exited-101");
     assert!(
         screen.contains("RAYTREE_TEST_PANIC is set"),

@@ -417,6 +417,15 @@ mod tests {
             .collect()
     }
 
+    fn build(shapes: &[Shape]) -> Bvh {
+        let items = shapes
+            .iter()
+            .enumerate()
+            .map(|(i, s)| (i as u32, s.bounds().unwrap()))
+            .collect();
+        Bvh::build(items)
+    }
+
     /// The nearest hit over all shapes, the slow way.
     fn brute_force(shapes: &[Shape], ray: &Ray) -> Option<(usize, f64)> {
         shapes
@@ -430,12 +439,7 @@ mod tests {
     fn finds_the_same_nearest_hit_as_testing_everything() {
         // 20,000 objects: the top of the tree is built on two threads.
         let shapes = spheres(20_000);
-        let items = shapes
-            .iter()
-            .enumerate()
-            .map(|(i, s)| (i as u32, s.bounds().unwrap()))
-            .collect();
-        let bvh = Bvh::build(items);
+        let bvh = build(&shapes);
         let mut tested_total = 0;
         for k in 0..200 {
             let angle = k as f64 * 0.37;
@@ -476,12 +480,7 @@ mod tests {
                 })
             })
             .collect();
-        let items = shapes
-            .iter()
-            .enumerate()
-            .map(|(i, s)| (i as u32, s.bounds().unwrap()))
-            .collect();
-        let bvh = Bvh::build(items);
+        let bvh = build(&shapes);
         let ray = Ray::new(DVec3::new(0.5, 0.0, 10.0), DVec3::new(-0.05, 0.0, -1.0));
         let mut visited = 0;
         bvh.traverse(&ray, 1e-9, f64::INFINITY, |_| {
