@@ -1,5 +1,5 @@
-//! Embeds every lesson file of `lessons/` in the binary, so that an installed raytree
-//! has its course wherever it runs.
+//! Embeds every lesson file of `lessons/` in the library, so that an installed raytree
+//! (and a teacher's crate that depends on it) has the course wherever it runs.
 
 use std::fmt::Write;
 use std::path::Path;
@@ -15,7 +15,7 @@ fn main() {
         .collect();
     files.sort();
     let mut code = String::from(
-        "/// (file name, text) of every lesson, in file-name order.\npub static EMBEDDED: &[(&str, &str)] = &[\n",
+        "/// Every lesson, in file-name order (which is the order of their numbers).\npub static LESSONS: &[LessonFile] = &[\n",
     );
     for path in &files {
         println!("cargo::rerun-if-changed={}", path.display());
@@ -25,16 +25,18 @@ fn main() {
             .expect("lesson file names are UTF-8");
         // The number in the name is the lesson's number: a file without one would
         // silently drop out of the course.
-        let numbered = name
+        let number = name
             .split_once('-')
-            .is_some_and(|(n, _)| n.len() == 2 && n.bytes().all(|b| b.is_ascii_digit()));
-        assert!(
-            numbered,
-            "lessons/{name}: a lesson file is named NN-slug.toml, NN its two-digit number"
-        );
+            .filter(|(n, _)| n.len() == 2 && n.bytes().all(|b| b.is_ascii_digit()))
+            .and_then(|(n, _)| n.parse::<u32>().ok())
+            .unwrap_or_else(|| {
+                panic!(
+                    "lessons/{name}: a lesson file is named NN-slug.toml, NN its two-digit number"
+                )
+            });
         writeln!(
             code,
-            "    ({name:?}, include_str!({:?})),",
+            "    LessonFile {{ number: {number}, file_name: {name:?}, text: include_str!({:?}) }},",
             path.display().to_string()
         )
         .expect("writing to a String");

@@ -4,22 +4,23 @@ use divan::{Bencher, black_box};
 use glam::DVec3;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
+use raytree::app::preview;
+use raytree::app::preview::ColorMode;
+use raytree::app::source::SceneSource;
+use raytree::app::tui::App;
 use raytree::geometry::{Accel, Ray, Shape, Span, Sphere};
-use raytree::lesson::SceneSource;
-use raytree::preview;
-use raytree::preview::ColorMode;
-use raytree::raytree::Recording;
 use raytree::scene::Scene;
 use raytree::trace::{NoRecord, trace_pixel};
-use raytree::tui::App;
-use std::path::Path;
+use raytree::tree::Recording;
 
 fn main() {
     divan::main();
 }
 
 fn classic() -> Scene {
-    Scene::load(Path::new("benches/scenes/classic.toml")).expect("the benchmark scene loads")
+    SceneSource::File("benches/scenes/classic.toml".into())
+        .load()
+        .expect("the benchmark scene loads")
 }
 
 /// Two facing mirrors and a glass sphere between them, at max depth 10: the deepest tree.
@@ -64,7 +65,8 @@ fn first_inspector_frame_120x40(bencher: Bencher) {
     bencher.bench(|| {
         let source = SceneSource::Lesson(12);
         let scene = source.load().unwrap();
-        let mut app = App::new(source, scene, ColorMode::TrueColor);
+        let mut app = App::new(source, scene, None, ColorMode::TrueColor);
+        app.resize(120, 40);
         let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
         terminal.draw(|frame| app.draw(frame)).unwrap();
     });

@@ -1,13 +1,13 @@
-//! The numbered lessons (`lessons/NN-slug.toml`), embedded in the binary, and where a
-//! command's scene comes from: a file or a lesson.
+//! The numbered lessons of the course (`lessons/NN-slug.toml`), embedded in the library.
+//!
+//! A lesson is a scene file with a `[lesson]` part. Here it is only text: where a lesson
+//! is read from when the inspector opens it (an editable copy in `./lessons/` first) is
+//! decided by the application layer.
 
 use crate::scene::{Override, Scene, SceneError};
-use std::path::{Path, PathBuf};
 
-include!(concat!(env!("OUT_DIR"), "/lessons.rs"));
-
-/// The folder lessons are edited in; a copy there is preferred to the embedded one so
-/// that edits show at once (and the inspector can watch them).
+/// The folder the lesson files live in, relative to the project (and to a class's
+/// working folder, where an editable copy may be).
 pub const FOLDER: &str = "lessons";
 
 /// One embedded lesson file.
@@ -15,99 +15,64 @@ pub const FOLDER: &str = "lessons";
 pub struct LessonFile {
     /// The number in the file name: `05-shadows.toml` is lesson 5.
     pub number: u32,
+    /// The file's name, such as `05-shadows.toml`.
     pub file_name: &'static str,
+    /// The file's text, as it was when the library was built.
     pub text: &'static str,
 }
 
+include!(concat!(env!("OUT_DIR"), "/lessons.rs"));
+
 impl LessonFile {
-    /// Where the editable copy would be.
-    pub fn path(&self) -> PathBuf {
-        Path::new(FOLDER).join(self.file_name)
+    /// The name errors give the lesson: its path in the project, `lessons/05-shadows.toml`.
+    pub fn name(&self) -> String {
+        format!("{FOLDER}/{}", self.file_name)
     }
 
-    /// The lesson's scene: the editable copy if there is one here, else the embedded text.
-    pub fn load(&self) -> Result<Scene, SceneError> {
-        self.load_with(&[])
+    /// The lesson's scene, parsed from the embedded text.
+    pub fn scene(&self) -> Result<Scene, SceneError> {
+        self.scene_with(&[])
     }
 
-    /// [`LessonFile::load`] with `--set` settings applied.
-    pub fn load_with(&self, settings: &[Override]) -> Result<Scene, SceneError> {
-        let path = self.path();
-        if path.is_file() {
-            Scene::load_with(&path, settings)
-        } else {
-            Scene::parse_with(&path, self.text, settings)
-        }
+    /// [`LessonFile::scene`] with `--set` settings applied.
+    pub fn scene_with(&self, settings: &[Override]) -> Result<Scene, SceneError> {
+        Scene::parse_with(&self.name(), self.text, settings)
     }
 }
 
 /// Every lesson, in order.
-pub fn all() -> Vec<LessonFile> {
-    EMBEDDED
-        .iter()
-        .filter_map(|&(file_name, text)| {
-            let number = file_name.split('-').next()?.parse().ok()?;
-            Some(LessonFile {
-                number,
-                file_name,
-                text,
-            })
-        })
-        .collect()
+pub fn all() -> &'static [LessonFile] {
+    LESSONS
+}
+
+/// There is no lesson with the number asked for.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "there is no lesson {number}; the lessons are {} (see `raytree lessons`)",
+    numbers()
+)]
+pub struct NoLesson {
+    /// The number asked for.
+    pub number: u32,
+}
+
+fn numbers() -> String {
+    let numbers: Vec<String> = LESSONS.iter().map(|l| l.number.to_string()).collect();
+    numbers.join(", ")
 }
 
 /// Lesson `number`, or an error that lists the lessons there are.
-pub fn find(number: u32) -> Result<LessonFile, SceneError> {
-    let lessons = all();
-    lessons
+pub fn find(number: u32) -> Result<LessonFile, NoLesson> {
+    LESSONS
         .iter()
         .find(|l| l.number == number)
         .copied()
-        .ok_or_else(|| {
-            let valid: Vec<String> = lessons.iter().map(|l| l.number.to_string()).collect();
-            SceneError::NoLesson {
-                number,
-                valid: valid.join(", "),
-            }
-        })
+        .ok_or(NoLesson { number })
 }
 
-/// Where a command's scene comes from.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum SceneSource {
-    File(PathBuf),
-    Lesson(u32),
-}
-
-impl SceneSource {
-    pub fn load(&self) -> Result<Scene, SceneError> {
-        self.load_with(&[])
-    }
-
-    /// The scene with `--set` settings applied.
-    pub fn load_with(&self, settings: &[Override]) -> Result<Scene, SceneError> {
-        match self {
-            SceneSource::File(path) => Scene::load_with(path, settings),
-            SceneSource::Lesson(n) => find(*n)?.load_with(settings),
-        }
-    }
-
-    /// The file to show and to watch for edits (for a lesson, its editable copy).
-    pub fn path(&self) -> PathBuf {
-        match self {
-            SceneSource::File(path) => path.clone(),
-            SceneSource::Lesson(n) => find(*n).map_or_else(|_| PathBuf::from(FOLDER), |l| l.path()),
-        }
-    }
-
-    /// The lesson before or after this one (`step` of -1 or 1), if this is a lesson.
-    pub fn neighbour(&self, step: i64) -> Option<SceneSource> {
-        let SceneSource::Lesson(n) = self else {
-            return None;
-        };
-        let lessons = all();
-        let at = lessons.iter().position(|l| l.number == *n)?;
-        let to = usize::try_from(at as i64 + step).ok()?;
-        lessons.get(to).map(|l| SceneSource::Lesson(l.number))
-    }
+/// The lesson `step` places before (negative) or after (positive) lesson `number`.
+pub fn neighbour(number: u32, step: i64) -> Option<LessonFile> {
+    let at = LESSONS.iter().position(|l| l.number == number)?;
+    let to = usize::try_from(at as i64 + step).ok()?;
+    LESSONS.get(to).copied()
 }

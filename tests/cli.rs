@@ -1,6 +1,6 @@
 //! The `raytree` binary as a user runs it: exit codes, messages and files.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output};
 
 fn raytree(args: &[&str]) -> Output {
@@ -19,12 +19,9 @@ fn stdout(out: &Output) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
-/// A fresh folder for one test's files.
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("raytree-cli-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+/// A fresh folder for one test's files, removed when the test ends.
+fn scratch() -> tempfile::TempDir {
+    tempfile::tempdir().unwrap()
 }
 
 const GOOD: &str = r#"[camera]
@@ -58,7 +55,8 @@ fn check_with(dir: &Path, from: &str, to: &str) -> String {
 
 #[test]
 fn bad_scenes_name_file_line_column_and_expectation() {
-    let dir = scratch("bad");
+    let scratch = scratch();
+    let dir = scratch.path();
     let file = dir.join("bad.toml").display().to_string();
     let cases = [
         (
@@ -119,7 +117,7 @@ fn bad_scenes_name_file_line_column_and_expectation() {
         ),
     ];
     for (from, to, at, message) in cases {
-        let err = check_with(&dir, from, to);
+        let err = check_with(dir, from, to);
         assert!(
             err.starts_with(&format!("error: {file}:{at}: {message}")),
             "{from} -> {to}:\n{err}"
@@ -129,14 +127,16 @@ fn bad_scenes_name_file_line_column_and_expectation() {
 
 #[test]
 fn error_shows_the_line_and_a_caret() {
-    let dir = scratch("caret");
-    let err = check_with(&dir, "radius = 1", "radius = 0");
+    let scratch = scratch();
+    let dir = scratch.path();
+    let err = check_with(dir, "radius = 1", "radius = 0");
     assert!(err.contains("15 | radius = 0\n   |          ^"), "{err}");
 }
 
 #[test]
 fn unreadable_scenes_get_a_clear_error() {
-    let dir = scratch("files");
+    let scratch = scratch();
+    let dir = scratch.path();
     let out = raytree(&["check", dir.to_str().unwrap()]);
     assert!(stderr(&out).contains("is a directory; expected a scene file"));
     let missing = dir.join("nope.toml");
@@ -155,7 +155,8 @@ fn unreadable_scenes_get_a_clear_error() {
 
 #[test]
 fn check_prints_a_summary() {
-    let dir = scratch("check");
+    let scratch = scratch();
+    let dir = scratch.path();
     let path = dir.join("good.toml");
     std::fs::write(&path, GOOD).unwrap();
     let out = raytree(&["check", path.to_str().unwrap()]);
@@ -169,7 +170,8 @@ fn check_prints_a_summary() {
 
 #[test]
 fn render_writes_a_png_of_the_requested_size() {
-    let dir = scratch("render");
+    let scratch = scratch();
+    let dir = scratch.path();
     let scene = dir.join("good.toml");
     std::fs::write(&scene, GOOD).unwrap();
     let png = dir.join("out.png");
@@ -191,7 +193,7 @@ fn render_writes_a_png_of_the_requested_size() {
     assert!(stderr(&out).contains("rendered 20x10"), "{}", stderr(&out));
     assert!(stderr(&out).contains("200 primary"), "{}", stderr(&out));
     // Nothing but the image is left in the folder.
-    let names: Vec<_> = std::fs::read_dir(&dir)
+    let names: Vec<_> = std::fs::read_dir(dir)
         .unwrap()
         .map(|e| e.unwrap().file_name())
         .collect();
@@ -200,7 +202,8 @@ fn render_writes_a_png_of_the_requested_size() {
 
 #[test]
 fn render_into_a_missing_folder_fails_and_keeps_the_old_output() {
-    let dir = scratch("missing");
+    let scratch = scratch();
+    let dir = scratch.path();
     let scene = dir.join("good.toml");
     std::fs::write(&scene, GOOD).unwrap();
     let old = dir.join("old.png");
@@ -234,7 +237,8 @@ fn render_into_a_missing_folder_fails_and_keeps_the_old_output() {
 
 #[test]
 fn render_refuses_paths_that_are_not_png_files() {
-    let dir = scratch("paths");
+    let scratch = scratch();
+    let dir = scratch.path();
     let scene = dir.join("good.toml");
     std::fs::write(&scene, GOOD).unwrap();
     let out = raytree(&[
@@ -257,7 +261,8 @@ fn render_refuses_paths_that_are_not_png_files() {
 
 #[test]
 fn tree_of_a_pixel_outside_the_image_is_an_error() {
-    let dir = scratch("pixel");
+    let scratch = scratch();
+    let dir = scratch.path();
     let scene = dir.join("good.toml");
     std::fs::write(&scene, GOOD).unwrap();
     let out = raytree(&["tree", scene.to_str().unwrap(), "--pixel", "40,0"]);
@@ -273,7 +278,8 @@ fn tree_of_a_pixel_outside_the_image_is_an_error() {
 
 #[test]
 fn tree_formats_describe_the_same_ray() {
-    let dir = scratch("formats");
+    let scratch = scratch();
+    let dir = scratch.path();
     let scene = dir.join("good.toml");
     std::fs::write(&scene, GOOD).unwrap();
     let s = scene.to_str().unwrap();
@@ -302,7 +308,8 @@ fn tree_formats_describe_the_same_ray() {
 
 #[test]
 fn preview_fits_the_requested_columns() {
-    let dir = scratch("preview");
+    let scratch = scratch();
+    let dir = scratch.path();
     let scene = dir.join("good.toml");
     std::fs::write(&scene, GOOD).unwrap();
     let text = stdout(&raytree(&[
@@ -322,45 +329,50 @@ fn preview_fits_the_requested_columns() {
     assert!(lines[0].trim().is_empty(), "background above it: {text}");
 }
 
-/// Start a long render over an existing output, send `signal` mid-way, and check that it
-/// stops with 130, leaves the old output as it was and no temporary file behind.
-fn interrupt_render(signal: &str) {
-    let dir = scratch(&format!("signal-{signal}"));
+/// Start a long render over an existing output, send `signal` once it says it has begun
+/// (its handlers are installed by then), and check that it stops with 128 + the signal,
+/// leaves the old output as it was and no temporary file behind.
+fn interrupt_render(signal: &str, code: i32) {
+    use std::io::{BufRead, BufReader};
+    let scratch = scratch();
+    let dir = scratch.path();
     let old = dir.join("out.png");
     std::fs::write(&old, b"the previous image").unwrap();
+    // The largest image there may be, of the benchmark scene: seconds of work on any
+    // machine, against the milliseconds the signal takes to arrive.
     let mut child = Command::new(env!("CARGO_BIN_EXE_raytree"))
         .args([
             "render",
             "benches/scenes/classic.toml",
             "--width",
-            "3000",
+            "8000",
             "--height",
-            "3000",
+            "5000",
             "-o",
         ])
         .arg(&old)
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(700));
-    assert!(
-        child.try_wait().unwrap().is_none(),
-        "the render is still running"
-    );
+    let mut stderr = BufReader::new(child.stderr.take().unwrap());
+    let mut first = String::new();
+    stderr.read_line(&mut first).unwrap();
+    assert!(first.starts_with("rendering 8000x5000"), "{first}");
     let killed = Command::new("kill")
         .args([&format!("-{signal}"), &child.id().to_string()])
         .status()
         .unwrap();
     assert!(killed.success());
-    let out = child.wait_with_output().unwrap();
-    assert_eq!(out.status.code(), Some(130), "{}", stderr(&out));
+    let mut rest = String::new();
+    std::io::Read::read_to_string(&mut stderr, &mut rest).unwrap();
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(code), "{rest}");
     assert!(
-        stderr(&out).contains("interrupted: nothing was written"),
-        "{}",
-        stderr(&out)
+        rest.contains(&format!("interrupted by SIG{signal}: nothing was written")),
+        "{rest}"
     );
     assert_eq!(std::fs::read(&old).unwrap(), b"the previous image");
-    let names: Vec<_> = std::fs::read_dir(&dir)
+    let names: Vec<_> = std::fs::read_dir(dir)
         .unwrap()
         .map(|e| e.unwrap().file_name())
         .collect();
@@ -369,17 +381,18 @@ fn interrupt_render(signal: &str) {
 
 #[test]
 fn sigterm_during_render_keeps_the_old_output() {
-    interrupt_render("TERM");
+    interrupt_render("TERM", 143);
 }
 
 #[test]
 fn ctrl_c_during_render_keeps_the_old_output() {
-    interrupt_render("INT");
+    interrupt_render("INT", 130);
 }
 
 #[test]
 fn one_thread_and_two_threads_paint_the_same_png() {
-    let dir = scratch("threads");
+    let scratch = scratch();
+    let dir = scratch.path();
     let mut images = Vec::new();
     for threads in ["1", "2"] {
         let png = dir.join(format!("t{threads}.png"));
@@ -421,7 +434,8 @@ fn output_in_a_folder_that_cannot_be_written_is_a_clean_error() {
 
 #[test]
 fn a_path_through_a_file_is_unreadable() {
-    let dir = scratch("through");
+    let scratch = scratch();
+    let dir = scratch.path();
     let file = dir.join("plain.toml");
     std::fs::write(&file, GOOD).unwrap();
     let out = raytree(&["check", file.join("inside.toml").to_str().unwrap()]);
@@ -435,10 +449,11 @@ fn a_path_through_a_file_is_unreadable() {
 
 #[test]
 fn a_huge_scene_file_is_refused_before_it_is_read() {
-    let dir = scratch("huge");
+    let scratch = scratch();
+    let dir = scratch.path();
     let file = dir.join("huge.toml");
     let f = std::fs::File::create(&file).unwrap();
-    f.set_len(raytree::scene::MAX_FILE_BYTES + 1).unwrap();
+    f.set_len(raytree::app::source::MAX_FILE_BYTES + 1).unwrap();
     let out = raytree(&["check", file.to_str().unwrap()]);
     assert!(!out.status.success());
     assert!(

@@ -2,14 +2,13 @@
 //! what happened.
 
 use glam::DVec3;
+use raytree::app::render::render;
 use raytree::geometry::{Ray, ShapeTest};
-use raytree::raytree::{Outcome, RayNode, RayTree, Recording};
-use raytree::render::render;
 use raytree::scene::Scene;
-use std::path::Path;
+use raytree::tree::{Outcome, RayNode, RayTree, Recording};
 
 fn scene(text: &str) -> Scene {
-    Scene::parse(Path::new("degenerate.toml"), text).unwrap_or_else(|e| panic!("{e}"))
+    Scene::parse("degenerate.toml", text).unwrap_or_else(|e| panic!("{e}"))
 }
 
 const CAMERA: &str = "[camera]\neye = [0, 1, 6]\nlook_at = [0, 0.5, 0]\nwidth = 32\nheight = 24\n";
@@ -225,13 +224,11 @@ fn a_tree_that_would_grow_without_bound_is_capped_and_marked() {
     );
     let tree = RayTree::of_pixel(&s, 4, 3);
     assert!(tree.truncated);
-    assert_eq!(tree.nodes().len(), raytree::raytree::MAX_NODES);
+    assert_eq!(tree.nodes().len(), raytree::tree::MAX_NODES);
     // The colour is still the renderer's: the tracer went on, only the tree stopped growing.
     let direct = raytree::trace::trace_pixel(&s, 4, 3, &mut raytree::trace::NoRecord);
     assert_eq!(tree.root.color, direct);
-    assert!(
-        raytree::raytree::to_text(&tree).contains("(truncated: a tree keeps at most 20000 rays")
-    );
+    assert!(raytree::tree::to_text(&tree).contains("(truncated: a tree keeps at most 20000 rays"));
 }
 
 #[test]
@@ -246,6 +243,6 @@ fn a_ray_through_thousands_of_overlapping_objects_keeps_a_bounded_record() {
     let s = scene(&text);
     let tree = RayTree::of_pixel(&s, 2, 2);
     let tests: usize = tree.nodes().iter().map(|n| n.tests.len()).sum();
-    assert_eq!(tests, raytree::raytree::MAX_TESTS);
+    assert_eq!(tests, raytree::tree::MAX_TESTS);
     assert!(tree.truncated);
 }

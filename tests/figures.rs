@@ -4,36 +4,41 @@ use insta::assert_snapshot;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::crossterm::event::{
-    KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
+    Event, KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
 };
-use ratatui::layout::Rect;
+use raytree::app::preview::ColorMode;
+use raytree::app::source::SceneSource;
+use raytree::app::svg;
+use raytree::app::tui::{Action, App, DiagramLayout, FileWatch, Msg, Notes, inner};
 use raytree::diagram::{self, Figure, Section, View};
-use raytree::lesson::SceneSource;
-use raytree::preview::ColorMode;
-use raytree::raytree::{RayTree, Recording, diff_recordings};
 use raytree::scene::{Override, Scene};
-use raytree::svg;
-use raytree::tui::{App, Panels, inner};
+use raytree::tree::{RayTree, Recording, diff_recordings};
 use std::process::Command;
 
 fn lesson(n: u32) -> Scene {
     SceneSource::Lesson(n).load().unwrap()
 }
 
-/// The inspector on lesson `n` at `pixel`, with the diagram shown.
+/// The inspector on lesson `n` at `pixel`, 120×40, with the diagram shown.
 fn diagram_app(n: u32, pixel: (u32, u32)) -> App {
-    let mut app = App::new(SceneSource::Lesson(n), lesson(n), ColorMode::TrueColor);
-    app.pick(pixel.0, pixel.1);
+    let mut app = App::new(
+        SceneSource::Lesson(n),
+        lesson(n),
+        Some(pixel),
+        ColorMode::TrueColor,
+    );
+    app.resize(120, 40);
     key(&mut app, KeyCode::Char('d'));
-    assert!(app.show_diagram);
+    assert!(app.diagram_shown());
     app
 }
 
 fn key(app: &mut App, code: KeyCode) {
-    app.on_key(KeyEvent::new(code, KeyModifiers::NONE));
+    app.key(KeyEvent::new(code, KeyModifiers::NONE));
 }
 
 fn screen(app: &mut App, w: u16, h: u16) -> String {
+    app.resize(w, h);
     let mut terminal = Terminal::new(TestBackend::new(w, h)).unwrap();
     terminal.draw(|frame| app.draw(frame)).unwrap();
     terminal.backend().to_string()
@@ -52,6 +57,7 @@ fn diagram_of_a_refraction_with_total_internal_reflection() {
     // Select the ray that is totally reflected inside the prism: it is highlighted and
     // labelled in full.
     let tir = app
+        .state()
         .recording
         .tree
         .nodes()
@@ -60,7 +66,7 @@ fn diagram_of_a_refraction_with_total_internal_reflection() {
         .and_then(|n| n.reflected.as_deref())
         .map(|n| n.id)
         .unwrap();
-    app.tree_view.reveal(&app.recording.tree.clone(), tir);
+    app.act(Action::SelectRay(tir));
     let text = screen(&mut app, 120, 40);
     // Only the diagram (the left half of the top panel) labels it in full.
     let diagram: String = text
@@ -81,9 +87,8 @@ fn diagram_of_a_blocked_shadow_ray() {
 #[test]
 fn a_click_on_a_ray_in_the_diagram_selects_it() {
     let mut app = diagram_app(8, (200, 130));
-    screen(&mut app, 120, 40);
-    let panel = inner(Panels::of(Rect::new(0, 0, 120, 40)).unwrap().preview);
-    let layout = app.diagram_layout(panel);
+    let panel = inner(app.areas().unwrap().preview);
+    let layout = app.diagram_layout().unwrap();
     // The middle of the primary ray, in cells.
     let primary = layout
         .figures
@@ -97,36 +102,33 @@ fn a_click_on_a_ray_in_the_diagram_selects_it() {
         + (primary.x - layout.x[0]) / (layout.x[1] - layout.x[0]) * panel.width as f64;
     let row = panel.y as f64
         + (layout.y[1] - primary.y) / (layout.y[1] - layout.y[0]) * panel.height as f64;
-    app.tree_view.selected = 3;
-    app.on_mouse(
-        MouseEvent {
-            kind: MouseEventKind::Down(MouseButton::Left),
-            column: col as u16,
-            row: row as u16,
-            modifiers: KeyModifiers::NONE,
-        },
-        panel,
-    );
-    assert_eq!(app.tree_view.selected, 0);
+    app.act(Action::SelectRay(3));
+    app.handle(Msg::Input(Event::Mouse(MouseEvent {
+        kind: MouseEventKind::Down(MouseButton::Left),
+        column: col as u16,
+        row: row as u16,
+        modifiers: KeyModifiers::NONE,
+    })));
+    assert_eq!(app.selected_ray(), 0);
 }
 
 #[test]
 fn zoom_pan_and_view_keys_change_the_diagram() {
     let mut app = diagram_app(5, (212, 87));
-    let panel = Rect::new(1, 1, 58, 19);
-    let fitted = app.diagram_layout(panel);
+    let layout = |app: &App| app.diagram_layout().unwrap();
+    let fitted = layout(&app);
     key(&mut app, KeyCode::Char('+'));
-    let zoomed = app.diagram_layout(panel);
-    let width = |l: &raytree::tui::DiagramLayout| l.x[1] - l.x[0];
+    let zoomed = layout(&app);
+    let width = |l: &DiagramLayout| l.x[1] - l.x[0];
     assert!((width(&fitted) / width(&zoomed) - 1.25).abs() < 1e-9);
     key(&mut app, KeyCode::Right);
-    assert!(app.diagram_layout(panel).x[0] > zoomed.x[0]);
+    assert!(layout(&app).x[0] > zoomed.x[0]);
     key(&mut app, KeyCode::Char('0'));
-    assert_eq!(app.diagram_layout(panel).x, fitted.x);
+    assert_eq!(layout(&app).x, fitted.x);
     key(&mut app, KeyCode::Char('v'));
-    assert_eq!(app.diagram.view, View::Top);
+    assert_eq!(app.diagram().view, View::Top);
     // The cursor stays put while the diagram takes the arrows.
-    assert_eq!(app.cursor, (212, 87));
+    assert_eq!(app.state().cursor, (212, 87));
 }
 
 #[test]
@@ -206,22 +208,20 @@ fn the_same_scene_twice_has_no_difference() {
 
 #[test]
 fn a_pinned_tree_is_compared_after_a_reload() {
-    let dir = std::path::Path::new("target/figures-test");
-    std::fs::create_dir_all(dir).unwrap();
-    let path = dir.join("pin.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("pin.toml");
     let text = std::fs::read_to_string("lessons/05-shadows.toml").unwrap();
     std::fs::write(&path, &text).unwrap();
-    let mut app = App::new(
-        SceneSource::File(path.clone()),
-        Scene::load(&path).unwrap(),
-        ColorMode::TrueColor,
-    );
-    app.pick(250, 60);
-    app.on_key(KeyEvent::new(KeyCode::Char('P'), KeyModifiers::SHIFT));
-    assert!(app.pinned.is_some());
+    let source = SceneSource::File(path.clone());
+    let mut watch = FileWatch::new(source.clone());
+    let scene = source.load().unwrap();
+    let mut app = App::new(source.clone(), scene, Some((250, 60)), ColorMode::TrueColor);
+    app.key(KeyEvent::new(KeyCode::Char('P'), KeyModifiers::SHIFT));
+    assert!(app.state().pinned.is_some());
     std::fs::write(&path, text.replace("[render]\n", "[render]\nepsilon = 0\n")).unwrap();
-    app.poll_file();
-    assert!(app.notes == raytree::tui::Notes::Comparison && app.reload_error.is_none());
+    let result = watch.poll().expect("the file changed");
+    app.handle(Msg::Reloaded { source, result });
+    assert!(app.notes() == Notes::Comparison && app.state().reload_error.is_none());
     let screen = screen(&mut app, 120, 40);
     assert!(screen.contains("Pinned tree against now"), "{screen}");
     assert!(screen.contains("first difference: step 10"), "{screen}");
@@ -291,9 +291,8 @@ fn diff_and_diagram_commands() {
         String::from_utf8_lossy(&out.stderr)
     );
 
-    let dir = std::env::temp_dir().join(format!("raytree-figures-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let svg_path = dir.join("fig.svg");
+    let dir = tempfile::tempdir().unwrap();
+    let svg_path = dir.path().join("fig.svg");
     let out = raytree(&[
         "diagram",
         "--lesson",
@@ -320,7 +319,7 @@ fn diff_and_diagram_commands() {
         "--pixel",
         "200,130",
         "-o",
-        dir.join("fig.png").to_str().unwrap(),
+        dir.path().join("fig.png").to_str().unwrap(),
     ]);
     assert!(
         String::from_utf8_lossy(&out.stderr)
@@ -330,5 +329,4 @@ fn diff_and_diagram_commands() {
         "tree", "--lesson", "5", "--pixel", "212,87", "--format", "svg",
     ]);
     assert!(String::from_utf8_lossy(&out.stdout).contains("[2] shadow d1 → right"));
-    std::fs::remove_dir_all(&dir).unwrap();
 }

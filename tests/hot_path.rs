@@ -1,13 +1,14 @@
 //! The renderer's hot path: it allocates nothing per ray, and the image it paints is the
 //! image the tree recorder describes, byte for byte.
 
-use raytree::raytree::RayTree;
-use raytree::render::{Rendered, render, to_rgb8, write_png};
+use raytree::app::output::OutputPath;
+use raytree::app::render::{Rendered, render, write_png};
+use raytree::app::source::SceneSource;
 use raytree::scene::Scene;
-use raytree::trace::{NoRecord, RayCounter, trace_pixel};
+use raytree::trace::{NoRecord, RayCounter, to_rgb8, trace_pixel};
+use raytree::tree::RayTree;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
-use std::path::Path;
 
 /// Counts the allocations of each thread (tests run side by side on several threads).
 struct Counting;
@@ -34,7 +35,9 @@ unsafe impl GlobalAlloc for Counting {
 static GLOBAL: Counting = Counting;
 
 fn scene(path: &str) -> Scene {
-    Scene::load(Path::new(path)).unwrap_or_else(|e| panic!("{e}"))
+    SceneSource::File(path.into())
+        .load()
+        .unwrap_or_else(|e| panic!("{e}"))
 }
 
 #[test]
@@ -50,7 +53,7 @@ fn tracing_allocates_nothing_per_ray() {
             i / 6 - 2
         );
     }
-    let big = Scene::parse(Path::new("big.toml"), &big).unwrap();
+    let big = Scene::parse("big.toml", &big).unwrap();
     for scene in [scene("lessons/12-whitted.toml").resized(64, 48), big] {
         let mut counter = RayCounter::default();
         let before = allocations();
@@ -76,8 +79,7 @@ fn tracing_allocates_nothing_per_ray() {
 
 #[test]
 fn the_renderers_png_is_the_tree_recorders_png() {
-    let dir = std::env::temp_dir().join(format!("raytree-hot-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = tempfile::tempdir().unwrap();
     for path in [
         "lessons/10-ray-tree.toml",
         "lessons/12-whitted.toml",
@@ -98,14 +100,14 @@ fn the_renderers_png_is_the_tree_recorders_png() {
             rgb,
             rays: fast.rays,
         };
-        let (a, b) = (dir.join("fast.png"), dir.join("slow.png"));
+        let output = |name: &str| OutputPath::new(&dir.path().join(name), "png").unwrap();
+        let (a, b) = (output("fast.png"), output("slow.png"));
         write_png(&fast, &a).unwrap();
         write_png(&slow, &b).unwrap();
         assert_eq!(
-            std::fs::read(&a).unwrap(),
-            std::fs::read(&b).unwrap(),
+            std::fs::read(a.path()).unwrap(),
+            std::fs::read(b.path()).unwrap(),
             "{path}"
         );
     }
-    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -2,15 +2,14 @@
 //! ray tree of every probe is a reviewed snapshot, the statement of what the lesson teaches.
 
 use raytree::geometry::ShapeTest;
-use raytree::lesson::{self, SceneSource};
-use raytree::raytree::{Outcome, RayNode, RayTree, to_text};
-use raytree::render::render;
+use raytree::lesson;
 use raytree::scene::{Scene, ShadowPolicy};
+use raytree::trace::{NoRecord, to_rgb8, trace_pixel};
+use raytree::tree::{Outcome, RayNode, RayTree, to_text};
 
 fn lesson_scene(number: u32) -> Scene {
-    SceneSource::Lesson(number)
-        .load()
-        .unwrap_or_else(|e| panic!("{e}"))
+    let lesson = lesson::find(number).unwrap_or_else(|e| panic!("{e}"));
+    lesson.scene().unwrap_or_else(|e| panic!("{e}"))
 }
 
 #[test]
@@ -18,8 +17,8 @@ fn there_are_twelve_lessons_numbered_like_their_files() {
     let lessons = lesson::all();
     let numbers: Vec<u32> = lessons.iter().map(|l| l.number).collect();
     assert_eq!(numbers, (1..=12).collect::<Vec<_>>());
-    for l in &lessons {
-        let scene = l.load().unwrap_or_else(|e| panic!("{e}"));
+    for l in lessons {
+        let scene = l.scene().unwrap_or_else(|e| panic!("{e}"));
         let part = scene
             .lesson
             .unwrap_or_else(|| panic!("{} has no [lesson]", l.file_name));
@@ -37,7 +36,7 @@ fn there_are_twelve_lessons_numbered_like_their_files() {
 #[test]
 fn embedded_lessons_are_the_files_in_the_lessons_folder() {
     for l in lesson::all() {
-        let on_disk = std::fs::read_to_string(l.path()).unwrap();
+        let on_disk = std::fs::read_to_string(l.name()).unwrap();
         assert_eq!(
             on_disk, l.text,
             "{} is embedded as it is on disk",
@@ -49,10 +48,12 @@ fn embedded_lessons_are_the_files_in_the_lessons_folder() {
 #[test]
 fn every_lesson_renders_its_objects_and_probes_them() {
     for l in lesson::all() {
-        let scene = l.load().unwrap();
-        let background = raytree::render::to_rgb8(scene.settings.background);
-        let small = render(&scene.resized(40, 30), &|| {});
-        let objects = small.rgb.chunks(3).filter(|p| *p != background).count();
+        let scene = l.scene().unwrap();
+        let background = to_rgb8(scene.settings.background);
+        let small = scene.resized(40, 30);
+        let objects = (0..40 * 30)
+            .filter(|i| to_rgb8(trace_pixel(&small, i % 40, i / 40, &mut NoRecord)) != background)
+            .count();
         assert!(
             objects > 40,
             "{}: the objects cover part of the image",
@@ -75,18 +76,8 @@ fn every_lesson_renders_its_objects_and_probes_them() {
 }
 
 #[test]
-fn the_embedded_copies_are_the_lessons() {
-    // `load` prefers ./lessons/ when it is there (as in this checkout): the embedded text
-    // must give the very same scene.
-    for l in lesson::all() {
-        let embedded = Scene::parse(&l.path(), l.text).unwrap_or_else(|e| panic!("{e}"));
-        assert_eq!(embedded, l.load().unwrap(), "{}", l.file_name);
-    }
-}
-
-#[test]
 fn an_unknown_lesson_lists_the_valid_ones() {
-    let err = SceneSource::Lesson(42).load().unwrap_err().to_string();
+    let err = lesson::find(42).unwrap_err().to_string();
     assert_eq!(
         err,
         "there is no lesson 42; the lessons are 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12 (see `raytree lessons`)"
@@ -96,7 +87,7 @@ fn an_unknown_lesson_lists_the_valid_ones() {
 #[test]
 fn probe_trees() {
     for l in lesson::all() {
-        let scene = l.load().unwrap();
+        let scene = l.scene().unwrap();
         for (i, probe) in scene.lesson.as_ref().unwrap().probes.iter().enumerate() {
             let tree = RayTree::of_pixel(&scene, probe.pixel.0, probe.pixel.1);
             let name = format!("lesson_{:02}_probe_{}", l.number, i + 1);
@@ -215,7 +206,7 @@ fn lesson_6_probe_reaches_the_depth_limit() {
 fn a_probe_outside_the_image_is_refused_where_it_is_written() {
     let l = lesson::find(5).unwrap();
     let text = l.text.replace("pixel = [212, 87]", "pixel = [400, 87]");
-    let err = Scene::parse(&l.path(), &text).unwrap_err().to_string();
+    let err = Scene::parse(&l.name(), &text).unwrap_err().to_string();
     assert!(
         err.contains("probe pixel 400,87 is outside the 400x300 image"),
         "{err}"

@@ -3,13 +3,12 @@
 
 use proptest::prelude::*;
 use raytree::lesson;
-use raytree::raytree::RayTree;
 use raytree::scene::{Scene, SceneError};
-use std::path::Path;
+use raytree::tree::RayTree;
 
 /// Parse and check the answer's shape: a scene, or an error that points into the text.
 fn parse(text: &str) -> Option<Scene> {
-    match Scene::parse(Path::new("fuzz.toml"), text) {
+    match Scene::parse("fuzz.toml", text) {
         Ok(scene) => Some(scene),
         Err(SceneError::Invalid(at)) => {
             let lines = text.split('\n').count();
@@ -33,7 +32,7 @@ fn trace_a_little(scene: &Scene) {
     for (x, y) in [(0, 0), (3, 2), (5, 3)] {
         let tree = RayTree::of_pixel(&small, x, y);
         assert!(tree.root.color.is_finite());
-        assert!(tree.nodes().len() <= raytree::raytree::MAX_NODES);
+        assert!(tree.nodes().len() <= raytree::tree::MAX_NODES);
     }
 }
 

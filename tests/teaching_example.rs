@@ -1,9 +1,7 @@
 //! The example docs/teaching.md points to: a teacher's own test that traces one pixel of
 //! their own scene into a ray tree, checks what the lesson claims, and snapshots the tree.
 
-use raytree::raytree::{Outcome, RayTree, to_text};
-use raytree::scene::Scene;
-use std::path::Path;
+use raytree::{Outcome, RayTree, Scene, to_text};
 
 const SCENE: &str = r#"
 [camera]
@@ -29,7 +27,7 @@ normal = [0, 1, 0]
 
 #[test]
 fn the_floor_under_the_roof_is_in_shadow() {
-    let scene = Scene::parse(Path::new("my-lesson.toml"), SCENE).expect("the scene is valid");
+    let scene = Scene::parse("my-lesson.toml", SCENE).expect("the scene is valid");
     // The floor point straight under the roof sphere and the lamp.
     let tree = RayTree::of_pixel(&scene, 40, 38);
     let hit = tree.root.hit.expect("the primary ray hits");

@@ -1,15 +1,15 @@
 //! The tracer's optics on small scenes written for each case.
 
 use glam::DVec3;
+use raytree::app::render::render;
+use raytree::app::source::SceneSource;
 use raytree::geometry::Ray;
-use raytree::raytree::{Outcome, RayNode, RayTree, Recording};
-use raytree::render::{render, to_rgb8};
 use raytree::scene::Scene;
-use raytree::trace::{NoRecord, trace_pixel};
-use std::path::Path;
+use raytree::trace::{NoRecord, to_rgb8, trace_pixel};
+use raytree::tree::{Outcome, RayNode, RayTree, Recording};
 
 fn scene(text: &str) -> Scene {
-    Scene::parse(Path::new("test.toml"), text).unwrap_or_else(|e| panic!("{e}"))
+    Scene::parse("test.toml", text).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// A floor point under a light, and a blocker between them whose material is `blocker`.
@@ -221,7 +221,9 @@ fn lesson_scenes() -> Vec<(String, Scene)> {
         .map(|p| {
             (
                 p.display().to_string(),
-                Scene::load(p).unwrap_or_else(|e| panic!("{e}")),
+                SceneSource::File(p.clone())
+                    .load()
+                    .unwrap_or_else(|e| panic!("{e}")),
             )
         })
         .collect()
@@ -295,7 +297,7 @@ fn json_uses_plain_field_names() {
 #[test]
 fn step_through_visits_every_ray_in_trace_order() {
     for (name, scene) in lesson_scenes() {
-        let rec = raytree::raytree::Recording::of_pixel(
+        let rec = raytree::tree::Recording::of_pixel(
             &scene,
             scene.camera.width / 2,
             scene.camera.height / 2,

@@ -3,13 +3,11 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use raytree::raytree::RayTree;
-use raytree::scene::Scene;
-use std::path::Path;
+use raytree::{RayTree, Scene};
 
 fuzz_target!(|data: &[u8]| {
     let text = String::from_utf8_lossy(data);
-    if let Ok(scene) = Scene::parse(Path::new("fuzz.toml"), &text) {
+    if let Ok(scene) = Scene::parse("fuzz.toml", &text) {
         let small = scene.resized(4, 3);
         let tree = RayTree::of_pixel(&small, 1, 1);
         assert!(tree.root.color.is_finite());

@@ -5,26 +5,34 @@ use super::{PARALLEL, Ray, Rejection, Span, tangent_basis};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
+/// An infinite plane through a point.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Plane {
+    /// A point of the plane.
     pub point: DVec3,
     /// Unit normal.
     pub normal: DVec3,
 }
 
+/// The paper's circle: the points of a plane within a radius of a centre.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Disc {
+    /// The centre.
     pub center: DVec3,
     /// Unit normal.
     pub normal: DVec3,
+    /// The radius.
     pub radius: f64,
 }
 
 /// A parallelogram: `corner + α·edge_u + β·edge_v` for α, β in [0, 1].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Quad {
+    /// The corner the edges start from.
     pub corner: DVec3,
+    /// The first edge (α runs along it).
     pub edge_u: DVec3,
+    /// The second edge (β runs along it).
     pub edge_v: DVec3,
 }
 
@@ -35,6 +43,7 @@ pub struct PlaneTest {
     pub d_dot_n: f64,
     /// None when the ray is parallel to the plane.
     pub t: Option<f64>,
+    /// Why the crossing was not kept (None: acceptable).
     pub rejected: Option<Rejection>,
 }
 
@@ -48,18 +57,22 @@ impl PlaneTest {
 /// A plane crossing followed by the distance check of a disc.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DiscTest {
+    /// The crossing with the disc's plane.
     pub plane: PlaneTest,
     /// Distance of the crossing point from the centre, when the plane was crossed.
     pub distance: Option<f64>,
+    /// Whether the crossing lies within the radius.
     pub inside: bool,
 }
 
 /// A plane crossing followed by the edge coordinates of a quad.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct QuadTest {
+    /// The crossing with the quad's plane.
     pub plane: PlaneTest,
     /// Coordinates (α, β) of the crossing point along the two edges.
     pub edges: Option<[f64; 2]>,
+    /// Whether both coordinates lie in [0, 1].
     pub inside: bool,
 }
 
@@ -109,12 +122,16 @@ impl Plane {
         (hit.test, hit.point.and(hit.test.t))
     }
 
+    /// Coordinates along two unit tangents of the normal, from the plane's point (for
+    /// checkers).
     pub fn surface_coordinates(&self, point: DVec3) -> (f64, f64) {
         plane_coordinates(point - self.point, self.normal)
     }
 }
 
 impl Disc {
+    /// Cross the disc's plane, then measure the distance from the centre. Returns the
+    /// numbers and the t kept, if any.
     #[inline(always)]
     pub fn test(&self, ray: &Ray, span: Span) -> (DiscTest, Option<f64>) {
         let hit = cross_plane(ray, self.center, self.normal, span);
@@ -128,6 +145,7 @@ impl Disc {
         (test, hit.test.t.filter(|_| inside))
     }
 
+    /// Coordinates along two unit tangents of the normal, from the centre (for checkers).
     pub fn surface_coordinates(&self, point: DVec3) -> (f64, f64) {
         plane_coordinates(point - self.center, self.normal)
     }
@@ -151,6 +169,8 @@ impl Quad {
         ]
     }
 
+    /// Cross the quad's plane, then find the edge coordinates α and β. Returns the
+    /// numbers and the t kept, if any.
     #[inline(always)]
     pub fn test(&self, ray: &Ray, span: Span) -> (QuadTest, Option<f64>) {
         let hit = cross_plane(ray, self.corner, self.normal(), span);

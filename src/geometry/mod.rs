@@ -4,12 +4,16 @@
 //! discriminant, a plane's d·n, a disc's distance from its centre, ...) along with
 //! the verdict, so that the tracer's recorder can show a student every number.
 
+mod accel;
+mod bounds;
 mod bvh;
 mod flat;
 mod ray;
 mod sphere;
 
-pub use bvh::{Aabb, Accel, Bvh, LINEAR_LIMIT};
+pub use accel::{Accel, LINEAR_LIMIT};
+pub use bounds::Aabb;
+pub use bvh::Bvh;
 pub use flat::{Disc, DiscTest, Plane, PlaneTest, Quad, QuadTest};
 pub use ray::Ray;
 pub use sphere::{Roots, Sphere, SphereTest};
@@ -22,7 +26,9 @@ use serde::{Deserialize, Serialize};
 /// at its light, t = 1).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Span {
+    /// Roots at or below this (in magnitude) are self-hits.
     pub min: f64,
+    /// Roots at or past this are beyond the end of the ray.
     pub max: f64,
 }
 
@@ -72,6 +78,7 @@ pub enum Rejection {
 }
 
 impl Rejection {
+    /// The reason in words, as the text tree gives it.
     pub fn describe(self) -> &'static str {
         match self {
             Rejection::BehindOrigin => "behind the origin",
@@ -95,9 +102,13 @@ pub fn tangent_basis(n: DVec3) -> (DVec3, DVec3) {
 /// Any of the paper's objects.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Shape {
+    /// A sphere: centre and radius.
     Sphere(Sphere),
+    /// The paper's circle: a disc with a centre, a normal and a radius.
     Disc(Disc),
+    /// An infinite plane.
     Plane(Plane),
+    /// A parallelogram spanned by two edges from a corner.
     Quad(Quad),
 }
 
@@ -105,9 +116,13 @@ pub enum Shape {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "shape", rename_all = "snake_case")]
 pub enum ShapeTest {
+    /// The quadratic of a sphere.
     Sphere(SphereTest),
+    /// A plane crossing and the distance from a disc's centre.
     Disc(DiscTest),
+    /// A plane crossing.
     Plane(PlaneTest),
+    /// A plane crossing and a quad's edge coordinates.
     Quad(QuadTest),
 }
 
@@ -145,6 +160,7 @@ impl Shape {
         }
     }
 
+    /// The kind of shape, as scene files and trees name it.
     pub fn kind(&self) -> &'static str {
         match self {
             Shape::Sphere(_) => "sphere",

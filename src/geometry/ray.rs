@@ -8,11 +8,14 @@ use serde::{Deserialize, Serialize};
 /// the paper's `a = d·d` is generally not 1 and a shadow blocker lies at 0 < t < 1.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Ray {
+    /// Where the ray starts (t = 0).
     pub origin: DVec3,
+    /// Where it goes: the point at t = 1 is origin + direction.
     pub direction: DVec3,
 }
 
 impl Ray {
+    /// The ray from `origin` along `direction`.
     pub fn new(origin: DVec3, direction: DVec3) -> Self {
         Ray { origin, direction }
     }

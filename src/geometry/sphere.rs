@@ -2,9 +2,12 @@ use super::{Ray, Rejection, Span};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
+/// A sphere.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Sphere {
+    /// The centre (the paper's l, m, n).
     pub center: DVec3,
+    /// The radius r.
     pub radius: f64,
 }
 
@@ -23,10 +26,15 @@ pub enum Roots {
 /// Every number of the paper's ray-sphere test, and what was made of them.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SphereTest {
+    /// a = d·d.
     pub a: f64,
+    /// b = 2 d·(o − c).
     pub b: f64,
+    /// c = |o − c|² − r².
     pub c: f64,
+    /// b² − 4ac.
     pub discriminant: f64,
+    /// What the discriminant said.
     pub outcome: Roots,
     /// [t0, t1] with t0 <= t1, when the discriminant is not negative.
     pub roots: Option<[f64; 2]>,
@@ -37,6 +45,7 @@ pub struct SphereTest {
 }
 
 impl SphereTest {
+    /// The t of the root kept.
     pub fn t(&self) -> Option<f64> {
         Some(self.roots?[self.kept?])
     }

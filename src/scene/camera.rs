@@ -5,12 +5,15 @@ use glam::DVec3;
 /// one unit in front of it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Camera {
+    /// The centre of projection, where every primary ray starts.
     pub eye: DVec3,
     look_at: DVec3,
     up: DVec3,
     /// Vertical field of view, degrees.
     fov: f64,
+    /// The image's width in pixels.
     pub width: u32,
+    /// The image's height in pixels.
     pub height: u32,
     // The orthonormal frame, derived once: forward, right and true up.
     forward: DVec3,
@@ -50,6 +53,7 @@ impl Camera {
         })
     }
 
+    /// The same camera with an image of another size (the field of view is kept).
     pub fn resized(&self, width: u32, height: u32) -> Camera {
         Camera {
             width,
@@ -58,6 +62,7 @@ impl Camera {
         }
     }
 
+    /// The unit view direction, from the eye towards `look_at`.
     pub fn forward(&self) -> DVec3 {
         self.forward
     }
@@ -73,6 +78,7 @@ impl Camera {
         (half_width, self.half_height)
     }
 
+    /// The camera's unit up, perpendicular to the view direction.
     pub fn true_up(&self) -> DVec3 {
         self.true_up
     }

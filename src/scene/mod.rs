@@ -1,31 +1,36 @@
-//! The scene: camera, render settings, lights, materials and objects, loaded from TOML.
+//! The scene: camera, render settings, lights, materials and objects, parsed from the
+//! text of a TOML scene file. Reading the file is the caller's business: a scene is
+//! parsed from text and a name for its errors.
 
+mod build;
 mod camera;
 mod error;
-mod file;
 mod overrides;
+mod spec;
 mod values;
 
 pub use camera::Camera;
 pub use error::{Located, SceneError};
-pub use file::{MAX_DEPTH, MAX_PIXELS, MAX_SIDE};
 pub use overrides::Override;
+pub use spec::{MAX_DEPTH, MAX_PIXELS, MAX_SIDE};
 pub use values::MAX_MAGNITUDE;
 
 use crate::geometry::{Accel, Shape};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
-use std::path::Path;
 
-/// The largest scene file read, so a mistaken path to a huge file fails at once.
-pub const MAX_FILE_BYTES: u64 = 16 * 1024 * 1024;
-
+/// Everything the tracer needs, checked.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
+    /// The eye and the image.
     pub camera: Camera,
+    /// The `[render]` settings.
     pub settings: Settings,
+    /// The point lights, in file order.
     pub lights: Vec<Light>,
+    /// The materials: the named ones, then inline ones and the default, as used.
     pub materials: Vec<Material>,
+    /// The objects: spheres, discs, planes, quads, each kind in file order.
     pub objects: Vec<Object>,
     /// Finds the objects a ray may hit: every object for small scenes, a BVH for large.
     pub accel: Accel,
@@ -33,13 +38,16 @@ pub struct Scene {
     pub lesson: Option<Lesson>,
 }
 
+/// The `[render]` settings.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Settings {
     /// The paper's threshold: a ray at this depth spawns no reflected or refracted ray.
     pub max_depth: u32,
+    /// The colour of rays that hit nothing.
     pub background: DVec3,
     /// The global ambient light.
     pub ambient: DVec3,
+    /// What a blocker on a shadow ray does.
     pub shadows: ShadowPolicy,
     /// Roots at or below this t are self-intersections and are not kept.
     pub epsilon: f64,
@@ -59,6 +67,7 @@ pub enum ShadowPolicy {
 }
 
 impl ShadowPolicy {
+    /// The policy as scene files write it.
     pub fn name(self) -> &'static str {
         match self {
             ShadowPolicy::Attenuate => "attenuate",
@@ -68,32 +77,50 @@ impl ShadowPolicy {
     }
 }
 
+/// A point light.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Light {
+    /// Its name, or `light#N`.
     pub name: String,
+    /// Where it is.
     pub position: DVec3,
     /// Colour times intensity.
     pub color: DVec3,
 }
 
+/// How a surface shades (docs/scene-format.md gives the defaults).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Material {
+    /// Its name: the `[materials.NAME]` key, `OBJECT.material` for an inline one, or
+    /// `(default)`.
     pub name: String,
+    /// The surface colour (unless a checker replaces it).
     pub color: DVec3,
+    /// The share of the global ambient light reflected.
     pub ambient: f64,
+    /// Lambert's coefficient kd.
     pub diffuse: f64,
+    /// Phong's coefficient ks.
     pub specular: f64,
+    /// Phong's exponent.
     pub shininess: f64,
     /// The paper's specular (reflection) coefficient for the reflected ray.
     pub reflection: f64,
+    /// The weight of the refracted ray, and the share of light a shadow ray keeps
+    /// through this object (capped at 1) under the `attenuate` policy.
     pub transmission: f64,
+    /// The index of refraction.
     pub ior: f64,
+    /// A checker pattern in place of the colour.
     pub checker: Option<Checker>,
 }
 
+/// Squares of two colours over the surface coordinates.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Checker {
+    /// The two colours.
     pub colors: [DVec3; 2],
+    /// A square's side, in scene units.
     pub size: f64,
 }
 
@@ -110,9 +137,12 @@ impl Material {
     }
 }
 
+/// An object of the scene.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Object {
+    /// Its name, or the kind and position: `sphere#2`.
     pub name: String,
+    /// Its geometry.
     pub shape: Shape,
     /// Index into `Scene::materials`.
     pub material: usize,
@@ -129,48 +159,46 @@ impl Object {
 /// The teaching part of a lesson file.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Lesson {
+    /// The lesson's number.
     pub number: u32,
+    /// Its title, one line.
     pub title: String,
+    /// The explanation, in paragraphs.
     pub text: String,
+    /// Pixels worth picking.
     pub probes: Vec<Probe>,
+    /// Things to try.
     pub exercises: Vec<String>,
 }
 
 /// A pixel worth looking at, in full-resolution image coordinates.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Probe {
+    /// The pixel.
     pub pixel: (u32, u32),
+    /// What to look for in its tree.
     pub note: String,
 }
 
 impl Scene {
-    /// Read and check a scene file.
-    pub fn load(path: &Path) -> Result<Scene, SceneError> {
-        Scene::load_with(path, &[])
+    /// Read and check the text of a scene file; `name` (its path, or a label) names it in
+    /// errors, which give the line and column of the fault.
+    pub fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
+        build::parse(name, text)
     }
 
-    /// Read a scene file with `--set` settings applied.
-    pub fn load_with(path: &Path, settings: &[Override]) -> Result<Scene, SceneError> {
-        Scene::parse_with(path, &file::read(path)?, settings)
-    }
-
-    /// Check the text of a scene file with `--set` settings applied first.
-    pub fn parse_with(path: &Path, text: &str, settings: &[Override]) -> Result<Scene, SceneError> {
-        // The file itself first, so that its own faults point into the text as written.
-        let scene = Scene::parse(path, text)?;
+    /// [`Scene::parse`] with `--set` settings applied to the text first.
+    pub fn parse_with(name: &str, text: &str, settings: &[Override]) -> Result<Scene, SceneError> {
+        // The text itself first, so that its own faults point into it as written.
+        let scene = Scene::parse(name, text)?;
         if settings.is_empty() {
             return Ok(scene);
         }
         // The changed text is the file rewritten; name it so, so that a fault the change
         // brings is not read as a line of the original.
         let changes: Vec<&str> = settings.iter().map(|s| s.text.as_str()).collect();
-        let label = format!("{} with --set {}", path.display(), changes.join(" --set "));
-        Scene::parse(Path::new(&label), &overrides::apply(text, settings)?)
-    }
-
-    /// Check the text of a scene file; `path` names it in errors.
-    pub fn parse(path: &Path, text: &str) -> Result<Scene, SceneError> {
-        file::parse(path, text)
+        let label = format!("{name} with --set {}", changes.join(" --set "));
+        Scene::parse(&label, &overrides::apply(text, settings)?)
     }
 
     /// The scene with its image at another size (the camera's field of view is kept).
@@ -181,6 +209,34 @@ impl Scene {
         }
     }
 
+    /// What a light inside a sphere means for the shadow rays of points outside it, which
+    /// all cross the sphere, under the scene's shadow policy.
+    fn light_inside(&self, light: &Light, sphere: &Object) -> String {
+        let inside = format!("light {} is inside sphere {}", light.name, sphere.name);
+        let transmission = self.material(sphere).transmission.min(1.0);
+        match self.settings.shadows {
+            ShadowPolicy::Off => format!(
+                "{inside}; shadows are off, so it lights every point facing it as if {} were not there",
+                sphere.name
+            ),
+            ShadowPolicy::Opaque => {
+                format!(
+                    "{inside}: under opaque shadows every shadow ray from outside it is blocked"
+                )
+            }
+            ShadowPolicy::Attenuate if transmission == 0.0 => format!(
+                "{inside}, which transmits nothing: every shadow ray from outside it is blocked"
+            ),
+            ShadowPolicy::Attenuate if transmission == 1.0 => format!(
+                "{inside}, which lets all light through: shadow rays from outside it pass it unchanged"
+            ),
+            ShadowPolicy::Attenuate => format!(
+                "{inside}: shadow rays from outside it are attenuated, keeping {transmission} of the light"
+            ),
+        }
+    }
+
+    /// The material of an object of this scene.
     pub fn material(&self, object: &Object) -> &Material {
         &self.materials[object.material]
     }
@@ -199,10 +255,7 @@ impl Scene {
                 if let Shape::Sphere(s) = object.shape
                     && (light.position - s.center).length() < s.radius
                 {
-                    warnings.push(format!(
-                        "light {} is inside sphere {}: shadow rays from outside are blocked",
-                        light.name, object.name
-                    ));
+                    warnings.push(self.light_inside(light, object));
                 }
             }
         }

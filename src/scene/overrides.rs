@@ -8,7 +8,9 @@ use toml::{Table, Value};
 /// One `key=value` setting: a dotted path into the scene file and a TOML value.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Override {
+    /// The dotted path into the scene file: `materials.glass.ior`, `spheres.0.radius`.
     pub key: String,
+    /// The value to put there.
     pub value: Value,
     /// As the user wrote it, for messages and labels.
     pub text: String,

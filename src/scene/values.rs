@@ -123,6 +123,63 @@ impl<'de> Deserialize<'de> for Rgb {
     }
 }
 
+/// A name (of an object, a light or a material): one line of printable text. A scene
+/// file is something students download, and names reach the terminal: a control
+/// character (an escape sequence that sets the title or the clipboard) is refused here.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+pub struct Name(pub String);
+
+impl<'de> Deserialize<'de> for Name {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        checked(d, |s: &String| {
+            if s.is_empty() {
+                return Err("expected a name, found an empty string".into());
+            }
+            refuse_controls(s, "a name", false)
+        })
+        .map(Name)
+    }
+}
+
+/// A lesson title: one line of printable text.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Title(pub String);
+
+impl<'de> Deserialize<'de> for Title {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        checked(d, |s: &String| {
+            refuse_controls(s, "a one-line title", false)
+        })
+        .map(Title)
+    }
+}
+
+/// Lesson text, a probe's note or an exercise: printable text in lines (tabs allowed).
+/// Windows line ends are read as plain ones.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Text(pub String);
+
+impl<'de> Deserialize<'de> for Text {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let text = String::deserialize(d)?.replace("\r\n", "\n");
+        refuse_controls(&text, "text", true).map_err(D::Error::custom)?;
+        Ok(Text(text))
+    }
+}
+
+/// Refuse every control character but, in multi-line `text`, line feeds and tabs.
+fn refuse_controls(s: &str, what: &str, lines: bool) -> Result<(), String> {
+    let allowed = |c: char| lines && (c == '\n' || c == '\t');
+    match s.chars().find(|&c| c.is_control() && !allowed(c)) {
+        None => Ok(()),
+        Some(c) => Err(format!(
+            "expected {what} without control characters, found {} in \"{}\"",
+            crate::printable::describe(c),
+            crate::printable::line(s)
+        )),
+    }
+}
+
 /// An unsigned integer in `MIN..=MAX`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub struct Bounded<const MIN: u32, const MAX: u32>(pub u32);

@@ -18,13 +18,18 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum RayKind {
+    /// From the eye through a pixel.
     Primary = 0,
+    /// From a hit point to a light.
     Shadow = 1,
+    /// In the mirror direction.
     Reflected = 2,
+    /// Through a transparent surface, bent by Snell's law.
     Refracted = 3,
 }
 
 impl RayKind {
+    /// Every kind, in the order of their numbers.
     pub const ALL: [RayKind; 4] = [
         RayKind::Primary,
         RayKind::Shadow,
@@ -32,6 +37,7 @@ impl RayKind {
         RayKind::Refracted,
     ];
 
+    /// The kind in words.
     pub fn name(self) -> &'static str {
         match self {
             RayKind::Primary => "primary",
@@ -45,8 +51,11 @@ impl RayKind {
 /// The nearest intersection RT_trace found, with the normal RT_shade uses.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Hit {
+    /// The object hit, an index into the scene's objects.
     pub object: usize,
+    /// The ray's parameter at the hit.
     pub t: f64,
+    /// The point hit: origin + t direction.
     pub point: DVec3,
     /// Unit normal turned to face the incoming ray.
     pub normal: DVec3,
@@ -59,7 +68,9 @@ pub struct Hit {
 /// An object between a point and a light.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Blocker {
+    /// The object, an index into the scene's objects.
     pub object: usize,
+    /// Where the shadow ray meets it: 0 < t < 1 between point and light.
     pub t: f64,
     /// The share of light it lets through under the shadow policy.
     pub transmission: f64,
@@ -68,6 +79,7 @@ pub struct Blocker {
 /// One light's contribution at a hit point.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LightTerm {
+    /// The light, an index into the scene's lights.
     pub light: usize,
     /// N·L with L the unit direction to the light.
     pub n_dot_l: f64,
@@ -75,19 +87,34 @@ pub struct LightTerm {
     pub visibility: f64,
     /// R·V, with R the mirror of L and V the unit direction to the viewer.
     pub r_dot_v: f64,
+    /// kd (N·L) visibility · surface colour · light colour.
     pub diffuse: DVec3,
+    /// ks (R·V)^shininess visibility · light colour.
     pub specular: DVec3,
 }
 
 /// Snell's law at a transparent hit, as RT_shade computed it.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Refraction {
+    /// The index of refraction the ray comes from.
     pub n1: f64,
+    /// The index it goes into.
     pub n2: f64,
+    /// cos θi = −d·n.
     pub cos_i: f64,
+    /// sin² θt = (n1/n2)² (1 − cos² θi).
     pub sin2_t: f64,
     /// Total internal reflection: no refracted ray; its share goes to the reflected ray.
     pub total_internal_reflection: bool,
+}
+
+/// Quantise a traced colour for an 8-bit image: each channel clamped to [0, 1] and
+/// rounded. The renderer's PNG holds exactly these bytes.
+#[inline]
+pub fn to_rgb8(color: DVec3) -> [u8; 3] {
+    // Adding 0.5 and truncating rounds the clamped, non-negative value to nearest.
+    let c = color.clamp(DVec3::ZERO, DVec3::ONE) * 255.0 + 0.5;
+    [c.x as u8, c.y as u8, c.z as u8]
 }
 
 /// The colour of pixel (x, y): `pixel = RT_trace(ray, 1)`.

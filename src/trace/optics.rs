@@ -20,6 +20,8 @@ pub struct Snell {
     pub direction: Option<DVec3>,
 }
 
+/// Snell's law: the refracted direction of unit `d` at unit normal `n` (facing the ray),
+/// from index `n1` into `n2`, with the numbers that decide it.
 #[inline]
 pub fn refract(d: DVec3, n: DVec3, n1: f64, n2: f64) -> Snell {
     let eta = n1 / n2;

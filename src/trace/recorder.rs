@@ -66,18 +66,22 @@ impl Recorder for NoRecord {}
 /// Counts the rays traced, by kind: the renderer's statistics, at the cost of an add.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct RayCounter {
+    /// Rays traced, indexed by `RayKind as usize`.
     pub counts: [u64; 4],
 }
 
 impl RayCounter {
+    /// The rays of one kind.
     pub fn get(&self, kind: RayKind) -> u64 {
         self.counts[kind as usize]
     }
 
+    /// Every ray.
     pub fn total(&self) -> u64 {
         self.counts.iter().sum()
     }
 
+    /// Add another counter's counts (of another part of the image).
     pub fn add(&mut self, other: &RayCounter) {
         for (mine, theirs) in self.counts.iter_mut().zip(other.counts) {
             *mine += theirs;

@@ -1,0 +1,69 @@
+//! `raytree check`: validate a scene and summarise it.
+
+use super::{CommandError, SceneArgs, print};
+use crate::printable;
+use crate::scene::Scene;
+
+/// Check a scene file and print a summary.
+#[derive(clap::Args, Debug)]
+pub struct Check {
+    #[command(flatten)]
+    scene: SceneArgs,
+}
+
+impl Check {
+    /// Run the command.
+    pub fn run(self) -> Result<(), CommandError> {
+        let scene = self.scene.source().load()?;
+        print(&summary(&scene))
+    }
+}
+
+/// The summary `check` prints: what the scene holds, then its warnings or `ok`.
+pub fn summary(scene: &Scene) -> String {
+    let mut kinds: Vec<(&str, usize)> = Vec::new();
+    for object in &scene.objects {
+        let kind = object.shape.kind();
+        match kinds.iter_mut().find(|(k, _)| *k == kind) {
+            Some((_, n)) => *n += 1,
+            None => kinds.push((kind, 1)),
+        }
+    }
+    let kinds: Vec<String> = kinds
+        .iter()
+        .map(|(k, n)| format!("{n} {k}{}", if *n == 1 { "" } else { "s" }))
+        .collect();
+    let mut out = String::new();
+    if let Some(lesson) = &scene.lesson {
+        out += &format!(
+            "lesson     {}: {}\n",
+            lesson.number,
+            printable::line(&lesson.title)
+        );
+    }
+    out += &format!(
+        "image      {}x{}\nobjects    {}{}\nlights     {}\nmaterials  {}\nmax depth  {}\nshadows    {}\nepsilon    {:e}\n",
+        scene.camera.width,
+        scene.camera.height,
+        scene.objects.len(),
+        if kinds.is_empty() {
+            String::new()
+        } else {
+            format!(" ({})", kinds.join(", "))
+        },
+        scene.lights.len(),
+        scene.materials.len(),
+        scene.settings.max_depth,
+        scene.settings.shadows.name(),
+        scene.settings.epsilon,
+    );
+    let warnings = scene.warnings();
+    if warnings.is_empty() {
+        out += "ok\n";
+    } else {
+        for w in warnings {
+            out += &format!("warning: {}\n", printable::line(&w));
+        }
+    }
+    out
+}

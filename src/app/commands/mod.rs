@@ -1,0 +1,182 @@
+//! The commands of the `raytree` binary, one file each. Each file holds the command's
+//! arguments (as clap reads them) and the function that runs it, so that the binary
+//! only wires them up and tests can run a command without a process.
+
+mod check;
+mod diagram;
+mod diff;
+mod inspect;
+mod lessons;
+mod preview;
+mod render;
+mod tree;
+
+pub use check::{Check, summary};
+pub use diagram::Diagram;
+pub use diff::Diff;
+pub use inspect::{Inspect, LessonCommand, default_job};
+pub use lessons::Lessons;
+pub use preview::Preview;
+pub use render::Render;
+pub use tree::{Tree, TreeFormat};
+
+use super::output::OutputError;
+use super::source::{LoadError, SceneSource};
+use super::tui::InspectError;
+use crate::scene::{MAX_PIXELS, MAX_SIDE, Scene};
+use crate::tree::Recording;
+use std::io::Write;
+use std::path::PathBuf;
+
+/// Why a command failed; `main` prints it and exits with [`CommandError::exit_code`].
+#[derive(Debug, thiserror::Error)]
+pub enum CommandError {
+    /// The scene could not be read or is not valid.
+    #[error("{0}")]
+    Load(#[from] LoadError),
+    /// The command line asks for something the scene cannot give (a pixel outside the
+    /// image, an image size past the limits, nothing to compare).
+    #[error("{0}")]
+    Usage(String),
+    /// An output file could not be written.
+    #[error("{0}")]
+    Output(#[from] OutputError),
+    /// A signal stopped the work before anything was written.
+    #[error("interrupted by {}: nothing was written, {} is as it was", signal_name(*.signal), .output.display())]
+    Interrupted {
+        /// The output that was being made.
+        output: PathBuf,
+        /// The signal's number.
+        signal: i32,
+    },
+    /// Standard output could not be written.
+    #[error("cannot write the output: {0}")]
+    Stdout(#[from] std::io::Error),
+    /// The tree could not be serialised.
+    #[error("cannot write the tree as JSON: {0}")]
+    Json(#[from] serde_json::Error),
+    /// The inspector could not run.
+    #[error("{0}")]
+    Inspect(#[from] InspectError),
+}
+
+impl CommandError {
+    /// The process exit code: 2 for a usage error (as for clap's own), 128 + the signal
+    /// for work stopped by a signal (as shells report it: 130 for Ctrl-C, 143 for
+    /// SIGTERM), 1 for every other failure.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CommandError::Usage(_) => 2,
+            CommandError::Interrupted { signal, .. } => u8::try_from(128 + signal).unwrap_or(1),
+            _ => 1,
+        }
+    }
+}
+
+fn signal_name(signal: i32) -> String {
+    match signal {
+        signal_hook::consts::SIGINT => "SIGINT".into(),
+        signal_hook::consts::SIGTERM => "SIGTERM".into(),
+        other => format!("signal {other}"),
+    }
+}
+
+/// The scene argument every command takes: a file, or `--lesson N`.
+#[derive(clap::Args, Clone, Debug)]
+#[group(required = true, multiple = false)]
+pub struct SceneArgs {
+    /// The scene file (TOML).
+    #[arg(value_name = "SCENE")]
+    path: Option<PathBuf>,
+    /// Use lesson N instead of a scene file (see `raytree lessons`).
+    #[arg(long, value_name = "N")]
+    lesson: Option<u32>,
+}
+
+impl SceneArgs {
+    /// Where the scene comes from.
+    pub fn source(&self) -> SceneSource {
+        match (&self.path, self.lesson) {
+            (Some(path), _) => SceneSource::File(path.clone()),
+            // clap requires one of the two.
+            (None, lesson) => SceneSource::Lesson(lesson.unwrap_or(1)),
+        }
+    }
+}
+
+/// `--width` / `--height`: another image size than the scene's.
+#[derive(clap::Args, Clone, Copy, Debug, Default)]
+pub struct SizeArgs {
+    /// Image width in pixels, instead of the scene's.
+    #[arg(long)]
+    width: Option<u32>,
+    /// Image height in pixels, instead of the scene's.
+    #[arg(long)]
+    height: Option<u32>,
+}
+
+impl SizeArgs {
+    /// The scene at the requested size, checked against the same limits as a scene file.
+    pub fn apply(self, scene: Scene) -> Result<Scene, CommandError> {
+        if self.width.is_none() && self.height.is_none() {
+            return Ok(scene);
+        }
+        let width = self.width.unwrap_or(scene.camera.width);
+        let height = self.height.unwrap_or(scene.camera.height);
+        let side_ok = |n: u32| (1..=MAX_SIDE).contains(&n);
+        if !side_ok(width) || !side_ok(height) {
+            return Err(CommandError::Usage(format!(
+                "--width and --height must be from 1 to {MAX_SIDE}, found {width}x{height}"
+            )));
+        }
+        if u64::from(width) * u64::from(height) > MAX_PIXELS {
+            return Err(CommandError::Usage(format!(
+                "the image {width}x{height} has more than {MAX_PIXELS} pixels"
+            )));
+        }
+        Ok(scene.resized(width, height))
+    }
+
+    /// The scene of `source` at the requested size.
+    pub fn load(self, source: &SceneSource) -> Result<Scene, CommandError> {
+        self.apply(source.load()?)
+    }
+}
+
+/// `--pixel X,Y`: a pixel in full-resolution image coordinates (0,0 is the top left).
+pub fn parse_pixel(text: &str) -> Result<(u32, u32), String> {
+    let expected = || {
+        format!(
+            "expected X,Y: two whole numbers from 0 (0,0 is the top left pixel), found \"{text}\""
+        )
+    };
+    let (x, y) = text.split_once(',').ok_or_else(expected)?;
+    let number = |s: &str| s.trim().parse::<u32>().map_err(|_| expected());
+    Ok((number(x)?, number(y)?))
+}
+
+/// The tree and steps of one pixel, after checking that the pixel is in the image.
+pub fn pixel_recording(scene: &Scene, (x, y): (u32, u32)) -> Result<Recording, CommandError> {
+    check_pixel(scene, (x, y))?;
+    Ok(Recording::of_pixel(scene, x, y))
+}
+
+/// A pixel outside the image is a usage error.
+fn check_pixel(scene: &Scene, (x, y): (u32, u32)) -> Result<(), CommandError> {
+    let (w, h) = (scene.camera.width, scene.camera.height);
+    if x >= w || y >= h {
+        return Err(CommandError::Usage(format!(
+            "pixel {x},{y} is outside the {w}x{h} image: x must be below {w} and y below {h}"
+        )));
+    }
+    Ok(())
+}
+
+/// Print to stdout; a closed pipe (`| head`) ends quietly.
+fn print(text: &str) -> Result<(), CommandError> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        other => Ok(other?),
+    }
+}

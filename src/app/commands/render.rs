@@ -1,0 +1,87 @@
+//! `raytree render`: the full-resolution image as a PNG.
+
+use super::{CommandError, SceneArgs, SizeArgs};
+use crate::app::output::{OutputError, OutputPath};
+use crate::app::render::render_to_png;
+use crate::trace::RayKind;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+/// Render the scene at full resolution to a PNG file.
+#[derive(clap::Args, Debug)]
+pub struct Render {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// The PNG file to write (written atomically: complete or not at all).
+    #[arg(short, long, value_name = "FILE.png")]
+    output: PathBuf,
+    #[command(flatten)]
+    size: SizeArgs,
+}
+
+impl Render {
+    /// Run the command.
+    pub fn run(self) -> Result<(), CommandError> {
+        let scene = self.size.load(&self.scene.source())?;
+        // Refuse a bad output path before spending time on the render.
+        let output = OutputPath::new(&self.output, "png")?;
+        // Ctrl-C, SIGTERM and the rest stop the render between rows; the temporary file,
+        // if it was begun, is removed and an existing output stays as it was.
+        let stop = Arc::new(AtomicBool::new(false));
+        let signal = Arc::new(AtomicUsize::new(0));
+        for number in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
+            signal_hook::flag::register(number, Arc::clone(&stop))?;
+            signal_hook::flag::register_usize(number, Arc::clone(&signal), number as usize)?;
+        }
+        eprintln!(
+            "rendering {}x{} to {}",
+            scene.camera.width,
+            scene.camera.height,
+            output.path().display()
+        );
+        let bar = progress_bar(u64::from(scene.camera.height));
+        let done = render_to_png(&scene, &output, &|| bar.inc(1), &stop);
+        bar.finish_and_clear();
+        let image = match done {
+            Err(OutputError::Interrupted(path)) => {
+                return Err(CommandError::Interrupted {
+                    output: path,
+                    signal: signal.load(Ordering::Relaxed) as i32,
+                });
+            }
+            other => other?,
+        };
+        let seconds = image.traced.as_secs_f64();
+        let rays = image.rays;
+        let kinds: Vec<String> = RayKind::ALL
+            .iter()
+            .map(|&k| format!("{} {}", rays.get(k), k.name()))
+            .collect();
+        eprintln!(
+            "rendered {}x{} in {:.3} s: {} rays ({}), {:.2} M rays/s → {}",
+            image.width,
+            image.height,
+            seconds,
+            rays.total(),
+            kinds.join(", "),
+            rays.total() as f64 / seconds.max(1e-9) / 1e6,
+            output.path().display()
+        );
+        Ok(())
+    }
+}
+
+fn progress_bar(rows: u64) -> indicatif::ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let bar = indicatif::ProgressBar::new(rows);
+    if let Ok(style) =
+        indicatif::ProgressStyle::with_template("tracing {bar:40} {pos}/{len} rows, {eta} left")
+    {
+        bar.set_style(style);
+    }
+    bar
+}

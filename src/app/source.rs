@@ -1,0 +1,167 @@
+//! Where a command's scene comes from, a file or a lesson, and reading scene files.
+
+use crate::lesson::{self, NoLesson};
+use crate::printable;
+use crate::scene::{Override, Scene, SceneError};
+use std::borrow::Cow;
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+/// The largest scene file read, so a mistaken path to a huge file fails at once.
+pub const MAX_FILE_BYTES: u64 = 16 * 1024 * 1024;
+
+/// Why a scene could not be had.
+#[derive(Debug, thiserror::Error)]
+pub enum LoadError {
+    /// The file could not be opened or read.
+    #[error("{}: cannot read the scene: {source}", shown(file))]
+    Read {
+        /// The file.
+        file: PathBuf,
+        /// What the system said.
+        #[source]
+        source: std::io::Error,
+    },
+    /// The file is not a scene file at all: a directory, too large, not text.
+    #[error("{}: {reason}", shown(file))]
+    NotAScene {
+        /// The file.
+        file: PathBuf,
+        /// What it is instead.
+        reason: String,
+    },
+    /// The text is not a valid scene.
+    #[error("{0}")]
+    Scene(#[from] SceneError),
+    /// `--lesson N` of a lesson there is not.
+    #[error("{0}")]
+    NoLesson(#[from] NoLesson),
+}
+
+/// A path as messages show it: a file name may hold control characters too.
+fn shown(path: &Path) -> Cow<'_, str> {
+    match path.to_string_lossy() {
+        Cow::Borrowed(text) => printable::line(text),
+        Cow::Owned(text) => Cow::Owned(printable::line(&text).into_owned()),
+    }
+}
+
+/// Where a command's scene comes from.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum SceneSource {
+    /// A scene file.
+    File(PathBuf),
+    /// Lesson N: its editable copy in `./lessons/` if there is one, else the embedded text.
+    Lesson(u32),
+}
+
+/// A scene's text and the name its errors give it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SceneText {
+    /// The file's path, as errors show it.
+    pub name: String,
+    /// The file's text.
+    pub text: Cow<'static, str>,
+}
+
+impl SceneText {
+    /// The scene, with `--set` settings applied.
+    pub fn parse(&self, settings: &[Override]) -> Result<Scene, SceneError> {
+        Scene::parse_with(&self.name, &self.text, settings)
+    }
+}
+
+impl SceneSource {
+    /// The scene's text: the file's, or the lesson's (from its editable copy if there is
+    /// one here).
+    pub fn read(&self) -> Result<SceneText, LoadError> {
+        let path = self.path();
+        let text = match self {
+            SceneSource::File(path) => Cow::Owned(read_scene_file(path)?),
+            SceneSource::Lesson(n) => {
+                let lesson = lesson::find(*n)?;
+                if path.is_file() {
+                    Cow::Owned(read_scene_file(&path)?)
+                } else {
+                    Cow::Borrowed(lesson.text)
+                }
+            }
+        };
+        Ok(SceneText {
+            name: path.to_string_lossy().into_owned(),
+            text,
+        })
+    }
+
+    /// The scene.
+    pub fn load(&self) -> Result<Scene, LoadError> {
+        self.load_with(&[])
+    }
+
+    /// The scene with `--set` settings applied.
+    pub fn load_with(&self, settings: &[Override]) -> Result<Scene, LoadError> {
+        Ok(self.read()?.parse(settings)?)
+    }
+
+    /// The file to show and to watch for edits (for a lesson, its editable copy).
+    pub fn path(&self) -> PathBuf {
+        match self {
+            SceneSource::File(path) => path.clone(),
+            SceneSource::Lesson(n) => lesson::find(*n).map_or_else(
+                |_| PathBuf::from(lesson::FOLDER),
+                |l| PathBuf::from(l.name()),
+            ),
+        }
+    }
+
+    /// The lesson before or after this one (`step` of -1 or 1), if this is a lesson.
+    pub fn neighbour(&self, step: i64) -> Option<SceneSource> {
+        let SceneSource::Lesson(n) = self else {
+            return None;
+        };
+        lesson::neighbour(*n, step).map(|l| SceneSource::Lesson(l.number))
+    }
+}
+
+/// Read a scene file's text, refusing directories, huge files and non-UTF-8 bytes.
+pub fn read_scene_file(path: &Path) -> Result<String, LoadError> {
+    let read_error = |source| LoadError::Read {
+        file: path.to_path_buf(),
+        source,
+    };
+    let fault = |reason: String| LoadError::NotAScene {
+        file: path.to_path_buf(),
+        reason,
+    };
+    let meta = std::fs::metadata(path).map_err(read_error)?;
+    if meta.is_dir() {
+        return Err(fault(
+            "is a directory; expected a scene file (.toml)".into(),
+        ));
+    }
+    let too_large = || {
+        fault(format!(
+            "is larger than {} MiB; a scene file is expected to be small text",
+            MAX_FILE_BYTES / (1024 * 1024)
+        ))
+    };
+    // Refuse a large file before reading any of it.
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(too_large());
+    }
+    let mut bytes = Vec::new();
+    // Read one byte past the limit to tell "at the limit" from "over it", even for
+    // files whose size the metadata does not know (pipes, /proc).
+    std::fs::File::open(path)
+        .and_then(|f| f.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes))
+        .map_err(read_error)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(too_large());
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        fault(format!(
+            "is not UTF-8 text (invalid byte at offset {}); expected a TOML scene file",
+            e.utf8_error().valid_up_to()
+        ))
+    })
+}

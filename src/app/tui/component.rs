@@ -1,0 +1,89 @@
+//! What every panel of the inspector is: a component that draws itself from the shared
+//! state it is given, lists the keys it takes, and handles the events routed to it.
+
+use super::state::State;
+use super::theme;
+use ratatui::buffer::Buffer;
+use ratatui::crossterm::event::KeyEvent;
+use ratatui::layout::{Position, Rect};
+use ratatui::text::Line;
+use ratatui::widgets::Block;
+
+/// What a component is given to draw and to handle an event.
+pub struct Context<'a> {
+    /// The scene, the picked pixel, its recording and the rest of the shared state.
+    pub state: &'a State,
+    /// The ray selected in the tree, which the details and the diagram show.
+    pub selected: usize,
+    /// Whether this component has the keys.
+    pub focused: bool,
+}
+
+/// What a component did with an event.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Handled {
+    /// Not its event: the next in line may take it.
+    No,
+    /// Taken; the component changed only its own view state.
+    Yes,
+    /// Taken, and the app is asked to act on it.
+    Do(Action),
+}
+
+/// What a component asks of the app, which owns the shared state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Action {
+    /// Pick this full-resolution pixel and trace its tree.
+    Pick(u32, u32),
+    /// Select this ray of the tree (and show its ancestors).
+    SelectRay(usize),
+    /// Show this step of the computation, and select its ray.
+    GoToStep(usize),
+}
+
+/// A key and what it does: a word or two for the key bar, a phrase for the help.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Hint {
+    /// The keys, as the user presses them.
+    pub keys: &'static str,
+    /// What they do, for the key bar.
+    pub short: &'static str,
+    /// What they do, for the help.
+    pub long: &'static str,
+}
+
+impl Hint {
+    /// A hint.
+    pub const fn new(keys: &'static str, short: &'static str, long: &'static str) -> Hint {
+        Hint { keys, short, long }
+    }
+}
+
+/// A panel of the inspector.
+pub trait Component {
+    /// Draw into `area`. Drawing computes nothing: what it shows was computed when an
+    /// event asked for it.
+    fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer);
+
+    /// The keys this component takes while it has the focus.
+    fn hints(&self) -> &'static [Hint];
+
+    /// A key, while this component has the focus.
+    fn on_key(&mut self, key: KeyEvent, ctx: &Context) -> Handled;
+
+    /// A click at `at`, inside the component's `area`.
+    fn on_click(&mut self, _at: Position, _area: Rect, _ctx: &Context) -> Handled {
+        Handled::No
+    }
+}
+
+/// A panel's frame: a border, yellow and bold when focused, and its title.
+pub fn panel<'a>(title: impl Into<Line<'a>>, focused: bool) -> Block<'a> {
+    Block::bordered()
+        .title(title.into().style(theme::TITLE))
+        .border_style(if focused {
+            theme::FOCUSED_BORDER
+        } else {
+            theme::BORDER
+        })
+}

@@ -1,0 +1,143 @@
+//! The preview panel: the scene traced small, two pixels to a cell, with the picked
+//! pixel marked; keys and clicks pick a pixel.
+
+use crate::app::preview::{ColorMode, palette_index};
+use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
+use crate::app::tui::theme;
+use ratatui::buffer::Buffer;
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use ratatui::layout::{Position, Rect};
+use ratatui::style::Color;
+use ratatui::widgets::Widget;
+
+/// How far Shift moves the cursor.
+const BIG_STEP: i64 = 10;
+
+/// The preview's view state.
+#[derive(Clone, Debug, Default)]
+pub struct PreviewPanel {
+    /// The cell clicked last: a second click on it picks its other half.
+    last_click: Option<Position>,
+}
+
+/// The panel's keys.
+const HINTS: &[Hint] = &[
+    Hint::new(
+        "hjkl",
+        "pixel",
+        "move the pixel (also the arrows; Shift: by 10)",
+    ),
+    Hint::new(
+        "click",
+        "pick",
+        "pick a pixel (again: the cell's other half)",
+    ),
+];
+
+impl Component for PreviewPanel {
+    fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
+        let state = ctx.state;
+        let block = panel(format!(" Preview: {} ", state.path_shown()), ctx.focused);
+        let inside = block.inner(area);
+        block.render(area, buf);
+        let Some(pixels) = &state.preview else { return };
+        let (cx, cy) = state.cursor_in_preview(pixels);
+        let color = |rgb: [u8; 3]| match state.color_mode {
+            ColorMode::TrueColor => Color::Rgb(rgb[0], rgb[1], rgb[2]),
+            _ => Color::Indexed(palette_index(rgb)),
+        };
+        // The picked pixel is painted in the colour opposite its own, so it shows on any
+        // background.
+        let shown = |x: u32, y: u32| {
+            let rgb = pixels.get(x, y);
+            if (x, y) == (cx, cy) {
+                rgb.map(|c| if c > 127 { 0 } else { 255 })
+            } else {
+                rgb
+            }
+        };
+        for row in 0..pixels.height.div_ceil(2) {
+            for x in 0..pixels.width {
+                let (col, line) = (inside.x + x as u16, inside.y + row as u16);
+                if col >= inside.right() || line >= inside.bottom() {
+                    continue;
+                }
+                let top = shown(x, row * 2);
+                let bottom = (row * 2 + 1 < pixels.height).then(|| shown(x, row * 2 + 1));
+                let cell = &mut buf[(col, line)];
+                if state.color_mode == ColorMode::Plain {
+                    let picked = x == cx && cy / 2 == row;
+                    cell.set_char(if picked { 'X' } else { '·' });
+                } else {
+                    cell.set_char('▀').set_fg(color(top));
+                    if let Some(bottom) = bottom {
+                        cell.set_bg(color(bottom));
+                    }
+                }
+            }
+        }
+        // Ticks on the border point at the picked pixel's column and row (not on the top
+        // border, which holds the title).
+        let (tick_x, tick_y) = (inside.x + cx as u16, inside.y + (cy / 2) as u16);
+        if tick_x < inside.right() {
+            buf[(tick_x, area.bottom() - 1)]
+                .set_char('▲')
+                .set_style(theme::CURSOR_MARK);
+        }
+        if tick_y < inside.bottom() {
+            buf[(area.x, tick_y)]
+                .set_char('▶')
+                .set_style(theme::CURSOR_MARK);
+            buf[(area.right() - 1, tick_y)]
+                .set_char('◀')
+                .set_style(theme::CURSOR_MARK);
+        }
+    }
+
+    fn hints(&self) -> &'static [Hint] {
+        HINTS
+    }
+
+    fn on_key(&mut self, key: KeyEvent, ctx: &Context) -> Handled {
+        let big = key.modifiers.contains(KeyModifiers::SHIFT);
+        let step = if big { BIG_STEP } else { 1 };
+        let (dx, dy) = match key.code {
+            KeyCode::Left | KeyCode::Char('h') => (-step, 0),
+            KeyCode::Right | KeyCode::Char('l') => (step, 0),
+            KeyCode::Up | KeyCode::Char('k') => (0, -step),
+            KeyCode::Down | KeyCode::Char('j') => (0, step),
+            KeyCode::Char('H') => (-BIG_STEP, 0),
+            KeyCode::Char('L') => (BIG_STEP, 0),
+            KeyCode::Char('K') => (0, -BIG_STEP),
+            KeyCode::Char('J') => (0, BIG_STEP),
+            _ => return Handled::No,
+        };
+        let cam = &ctx.state.scene.camera;
+        let (x, y) = ctx.state.cursor;
+        let x = (i64::from(x) + dx).clamp(0, i64::from(cam.width) - 1);
+        let y = (i64::from(y) + dy).clamp(0, i64::from(cam.height) - 1);
+        Handled::Do(Action::Pick(x as u32, y as u32))
+    }
+
+    /// A click picks the pixel under it; a second click on the same cell picks its other
+    /// half (a cell holds two pixels, top and bottom).
+    fn on_click(&mut self, at: Position, area: Rect, ctx: &Context) -> Handled {
+        let inside = crate::app::tui::layout::inner(area);
+        let Some(pixels) = &ctx.state.preview else {
+            return Handled::No;
+        };
+        if !inside.contains(at) {
+            return Handled::No;
+        }
+        let (px, cell_y) = (u32::from(at.x - inside.x), u32::from(at.y - inside.y));
+        if px >= pixels.width || cell_y * 2 >= pixels.height {
+            return Handled::No;
+        }
+        let (_, current) = ctx.state.cursor_in_preview(pixels);
+        let half = u32::from(self.last_click == Some(at) && current == cell_y * 2);
+        let py = (cell_y * 2 + half).min(pixels.height - 1);
+        self.last_click = Some(at);
+        let (x, y) = ctx.state.full_resolution(pixels, px, py);
+        Handled::Do(Action::Pick(x, y))
+    }
+}

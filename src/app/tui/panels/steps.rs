@@ -1,0 +1,98 @@
+//! The step-through panel: the paper's pseudo-code with the line of the current step
+//! marked, and what that step computed.
+
+use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
+use crate::app::tui::theme;
+use crate::tree::{PSEUDO_CODE, step_text};
+use ratatui::buffer::Buffer;
+use ratatui::crossterm::event::{KeyCode, KeyEvent};
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::Line;
+use ratatui::widgets::{Paragraph, Widget, Wrap};
+
+/// The step-through's view state: which step of the recording is shown.
+#[derive(Clone, Debug, Default)]
+pub struct StepsPanel {
+    /// Index into the recording's steps.
+    pub step: usize,
+}
+
+impl StepsPanel {
+    /// The action that moves `by` steps (negative: back), within the steps there are.
+    pub fn go(&self, by: isize, ctx: &Context) -> Action {
+        let last = ctx.state.recording.steps.len().saturating_sub(1);
+        Action::GoToStep(self.step.saturating_add_signed(by).min(last))
+    }
+}
+
+/// The panel's keys.
+const HINTS: &[Hint] = &[
+    Hint::new("→ ←", "step", "next / previous step (also ↓ ↑, l h, j k)"),
+    Hint::new("Home End", "first/last", "the first / last step"),
+];
+
+impl Component for StepsPanel {
+    fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
+        let recording = &ctx.state.recording;
+        let steps = &recording.steps;
+        let title = format!(" Step {} of {} (n/p) ", self.step + 1, steps.len());
+        let block = panel(title, ctx.focused);
+        let inside = block.inner(area);
+        block.render(area, buf);
+        let Some(step) = steps.get(self.step) else {
+            return;
+        };
+        let text = step_text(&recording.tree, step);
+        // The step's own text takes the bottom lines; the code scrolls above it.
+        let width = usize::from(inside.width.max(1));
+        let text_lines = (text.chars().count().div_ceil(width))
+            .clamp(1, usize::from(inside.height / 2).max(1)) as u16;
+        let [code_area, text_area] =
+            Layout::vertical([Constraint::Fill(1), Constraint::Length(text_lines)]).areas(inside);
+        let height = usize::from(code_area.height);
+        let first = step
+            .line
+            .saturating_sub(height / 2)
+            .min(PSEUDO_CODE.len().saturating_sub(height));
+        let lines: Vec<Line> = PSEUDO_CODE
+            .iter()
+            .enumerate()
+            .skip(first)
+            .take(height)
+            .map(|(i, code)| {
+                let style = if i == step.line {
+                    theme::CODE_CURRENT
+                } else {
+                    theme::CODE
+                };
+                // An arrow as well as the colour: the current line must show in monochrome too.
+                let mark = if i == step.line { "▶" } else { " " };
+                Line::styled(format!("{mark}{:>2} {code}", i + 1), style)
+            })
+            .collect();
+        Paragraph::new(lines).render(code_area, buf);
+        Paragraph::new(text)
+            .style(theme::STEP_TEXT)
+            .wrap(Wrap { trim: false })
+            .render(text_area, buf);
+    }
+
+    fn hints(&self) -> &'static [Hint] {
+        HINTS
+    }
+
+    fn on_key(&mut self, key: KeyEvent, ctx: &Context) -> Handled {
+        let action = match key.code {
+            KeyCode::Right | KeyCode::Char('l') | KeyCode::Down | KeyCode::Char('j') => {
+                self.go(1, ctx)
+            }
+            KeyCode::Left | KeyCode::Char('h') | KeyCode::Up | KeyCode::Char('k') => {
+                self.go(-1, ctx)
+            }
+            KeyCode::Home => Action::GoToStep(0),
+            KeyCode::End => self.go(isize::MAX, ctx),
+            _ => return Handled::No,
+        };
+        Handled::Do(action)
+    }
+}

@@ -1,0 +1,120 @@
+//! The ray tree panel: the picked pixel's rays, one line each, expanded and collapsed.
+
+use crate::app::tui::component::{Component, Context, Handled, Hint, panel};
+use crate::app::tui::layout::inner;
+use crate::app::tui::theme;
+use crate::app::tui::tree_list::{Row, TreeView};
+use crate::tree::{RayTree, node_summary};
+use ratatui::buffer::Buffer;
+use ratatui::crossterm::event::{KeyCode, KeyEvent};
+use ratatui::layout::{Position, Rect};
+use ratatui::text::Line;
+use ratatui::widgets::{Paragraph, Widget};
+
+/// The tree panel's view state: which rays are expanded and which is selected.
+#[derive(Clone, Debug, Default)]
+pub struct TreePanel {
+    /// The expansion and selection.
+    pub view: TreeView,
+}
+
+/// The rows that fit in `height` lines, scrolled so that the selected one shows.
+fn visible(view: &TreeView, tree: &RayTree, height: u16) -> Vec<Row> {
+    let rows = view.rows(tree);
+    let selected = rows.iter().position(|r| r.id == view.selected).unwrap_or(0);
+    let height = usize::from(height);
+    let first = selected.saturating_sub(height.saturating_sub(1));
+    rows.into_iter().skip(first).take(height).collect()
+}
+
+/// The panel's keys.
+const HINTS: &[Hint] = &[
+    Hint::new(
+        "↑↓",
+        "select",
+        "select a ray (also j k; a click selects too)",
+    ),
+    Hint::new("⏎", "expand", "expand or collapse the ray (also Space)"),
+    Hint::new(
+        "→ ←",
+        "open/up",
+        "expand; collapse, or go to the parent (also l h)",
+    ),
+];
+
+impl Component for TreePanel {
+    fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
+        let tree = &ctx.state.recording.tree;
+        let (x, y) = ctx.state.cursor;
+        let block = panel(format!(" Ray tree of pixel {x},{y} "), ctx.focused);
+        let inside = block.inner(area);
+        block.render(area, buf);
+        let lines: Vec<Line> = visible(&self.view, tree, inside.height)
+            .iter()
+            .filter_map(|row| {
+                let node = tree.node(row.id)?;
+                let marker = match (row.has_children, row.expanded) {
+                    (false, _) => "  ",
+                    (true, true) => "▾ ",
+                    (true, false) => "▸ ",
+                };
+                let text = format!(
+                    "{}{marker}[{}] {}",
+                    "  ".repeat(row.level),
+                    node.id,
+                    node_summary(tree, node)
+                );
+                let style = if row.id == self.view.selected {
+                    theme::SELECTED
+                } else {
+                    theme::ray_kind(node.kind)
+                };
+                Some(Line::styled(text, style))
+            })
+            .collect();
+        Paragraph::new(lines).render(inside, buf);
+    }
+
+    fn hints(&self) -> &'static [Hint] {
+        HINTS
+    }
+
+    fn on_key(&mut self, key: KeyEvent, ctx: &Context) -> Handled {
+        let tree = &ctx.state.recording.tree;
+        let selected = self.view.selected;
+        match key.code {
+            KeyCode::Up | KeyCode::Char('k') => self.view.move_by(tree, -1),
+            KeyCode::Down | KeyCode::Char('j') => self.view.move_by(tree, 1),
+            KeyCode::Enter | KeyCode::Char(' ') => self.view.toggle(selected),
+            KeyCode::Right | KeyCode::Char('l') => self.view.expand(selected),
+            KeyCode::Left | KeyCode::Char('h') => {
+                if self.view.is_expanded(selected) {
+                    self.view.collapse(selected);
+                } else if let Some(parent) = TreeView::parent_of(tree, selected) {
+                    self.view.selected = parent;
+                }
+            }
+            _ => return Handled::No,
+        }
+        Handled::Yes
+    }
+
+    /// A click selects the row under it; a click on the selected row expands or
+    /// collapses it.
+    fn on_click(&mut self, at: Position, area: Rect, ctx: &Context) -> Handled {
+        let inside = inner(area);
+        if !inside.contains(at) {
+            return Handled::No;
+        }
+        let rows = visible(&self.view, &ctx.state.recording.tree, inside.height);
+        let Some(row) = rows.get(usize::from(at.y - inside.y)) else {
+            return Handled::No;
+        };
+        if row.id == self.view.selected {
+            self.view.toggle(row.id);
+        } else {
+            self.view.selected = row.id;
+        }
+        Handled::Yes
+    }
+}

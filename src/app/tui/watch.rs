@@ -1,0 +1,176 @@
+//! Noticing that the scene file changed, by its content.
+//!
+//! A look at the file's stamp (size, times, inode) is cheap; the content is read only
+//! when the stamp changed, or when the last read was so soon after the file's
+//! modification that an edit within the same timestamp tick could have kept the stamp
+//! (the "racy" case). A change is what changes the content: an edit that keeps the size
+//! and sets the modification time back is seen (the change time moves), and a save that
+//! changes nothing is not a reload.
+
+use crate::app::source::{LoadError, SceneSource};
+use crate::scene::Scene;
+use std::hash::{DefaultHasher, Hash, Hasher};
+use std::path::PathBuf;
+use std::time::{Duration, SystemTime};
+
+/// Within this of its modification a file may still change without its stamp changing.
+const RACY: Duration = Duration::from_secs(2);
+
+/// What identifies a version of a file cheaply.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Stamp {
+    len: u64,
+    modified: Option<SystemTime>,
+    /// (change time in ns, inode): the change time moves on every write and every
+    /// change of the modification time, and cannot be set back.
+    #[cfg(unix)]
+    changed: (i64, i64, u64),
+}
+
+impl Stamp {
+    fn of(meta: &std::fs::Metadata) -> Stamp {
+        #[cfg(unix)]
+        use std::os::unix::fs::MetadataExt;
+        Stamp {
+            len: meta.len(),
+            modified: meta.modified().ok(),
+            #[cfg(unix)]
+            changed: (meta.ctime(), meta.ctime_nsec(), meta.ino()),
+        }
+    }
+}
+
+/// The watch on one scene source's file.
+pub struct FileWatch {
+    source: SceneSource,
+    path: PathBuf,
+    stamp: Option<Stamp>,
+    /// The digest of the text last loaded.
+    digest: Option<u64>,
+    /// The last read came so soon after the file's modification that the next look must
+    /// read it again.
+    racy: bool,
+}
+
+impl FileWatch {
+    /// Watch `source` from its file as it is now (the scene the inspector has).
+    pub fn new(source: SceneSource) -> FileWatch {
+        let mut watch = FileWatch {
+            path: source.path(),
+            source,
+            stamp: None,
+            digest: None,
+            racy: false,
+        };
+        watch.look();
+        watch
+    }
+
+    /// The file's new scene (or why it does not load) if its content changed since the
+    /// last look.
+    pub fn poll(&mut self) -> Option<Result<Box<Scene>, LoadError>> {
+        let text = self.look()?;
+        Some(text.and_then(|t| Ok(Box::new(t.parse(&[])?))))
+    }
+
+    /// Look at the file; the text, when it changed.
+    fn look(&mut self) -> Option<Result<crate::app::source::SceneText, LoadError>> {
+        // A file that is gone (an editor saving by renaming, a deleted copy) changes
+        // nothing: the last good scene stays until a file is there again.
+        let meta = std::fs::metadata(&self.path).ok()?;
+        let stamp = Stamp::of(&meta);
+        if Some(stamp) == self.stamp && !self.racy {
+            return None;
+        }
+        self.stamp = Some(stamp);
+        self.racy = meta
+            .modified()
+            .ok()
+            .and_then(|m| SystemTime::now().duration_since(m).ok())
+            .is_none_or(|age| age < RACY);
+        let text = match self.source.read() {
+            Ok(text) => text,
+            Err(e) => {
+                // Report a read error once, not on every look.
+                self.digest = None;
+                return Some(Err(e));
+            }
+        };
+        let mut hasher = DefaultHasher::new();
+        text.text.hash(&mut hasher);
+        let digest = hasher.finish();
+        if Some(digest) == self.digest {
+            return None;
+        }
+        self.digest = Some(digest);
+        Some(Ok(text))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SCENE: &str = "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\n[[spheres]]\ncenter = [0, 0, 0]\nradius = 1.5\n";
+
+    fn radius(result: Option<Result<Box<Scene>, LoadError>>) -> Option<f64> {
+        let scene = result?.expect("the scene loads");
+        match scene.objects[0].shape {
+            crate::geometry::Shape::Sphere(s) => Some(s.radius),
+            _ => None,
+        }
+    }
+
+    #[test]
+    fn a_same_length_edit_with_the_old_modification_time_is_seen() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("s.toml");
+        // An hour old, so that the watch has no reason to read it again but its stamp.
+        let old = SystemTime::now() - Duration::from_secs(3600);
+        let set_modified = |time| {
+            let file = std::fs::File::options().write(true).open(&path).unwrap();
+            file.set_modified(time).unwrap();
+        };
+        std::fs::write(&path, SCENE).unwrap();
+        set_modified(old);
+        let mut watch = FileWatch::new(SceneSource::File(path.clone()));
+        assert!(!watch.racy);
+        assert_eq!(radius(watch.poll()), None, "nothing changed yet");
+        // 1.5 → 1.3: the same length; then the old modification time put back.
+        std::fs::write(&path, SCENE.replace("1.5", "1.3")).unwrap();
+        set_modified(old);
+        assert_eq!(std::fs::metadata(&path).unwrap().modified().unwrap(), old);
+        assert_eq!(radius(watch.poll()), Some(1.3));
+        assert_eq!(radius(watch.poll()), None, "seen once");
+    }
+
+    #[test]
+    fn a_save_that_changes_nothing_is_not_a_reload() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("s.toml");
+        std::fs::write(&path, SCENE).unwrap();
+        let mut watch = FileWatch::new(SceneSource::File(path.clone()));
+        std::fs::write(&path, SCENE).unwrap();
+        assert_eq!(radius(watch.poll()), None);
+        std::fs::write(&path, SCENE.replace("1.5", "2.5")).unwrap();
+        assert_eq!(radius(watch.poll()), Some(2.5));
+    }
+
+    #[test]
+    fn a_broken_edit_is_reported_and_a_missing_file_is_not() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("s.toml");
+        std::fs::write(&path, SCENE).unwrap();
+        let mut watch = FileWatch::new(SceneSource::File(path.clone()));
+        std::fs::write(&path, SCENE.replace("1.5", "-1.5")).unwrap();
+        let error = watch.poll().unwrap().unwrap_err().to_string();
+        assert!(
+            error.contains("expected a number > 0, found -1.5"),
+            "{error}"
+        );
+        std::fs::remove_file(&path).unwrap();
+        assert!(watch.poll().is_none());
+        std::fs::write(&path, SCENE).unwrap();
+        assert_eq!(radius(watch.poll()), Some(1.5), "back again");
+    }
+}

@@ -1,0 +1,101 @@
+//! Axis-aligned boxes around the bounded shapes, for the bounding volume hierarchy.
+
+use super::Shape;
+use glam::DVec3;
+
+/// An axis-aligned box.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Aabb {
+    /// The corner with the smallest coordinates.
+    pub min: DVec3,
+    /// The corner with the largest coordinates.
+    pub max: DVec3,
+}
+
+impl Aabb {
+    pub(super) const EMPTY: Aabb = Aabb {
+        min: DVec3::INFINITY,
+        max: DVec3::NEG_INFINITY,
+    };
+
+    pub(super) fn union(self, other: Aabb) -> Aabb {
+        Aabb {
+            min: self.min.min(other.min),
+            max: self.max.max(other.max),
+        }
+    }
+
+    pub(super) fn centre(&self) -> DVec3 {
+        (self.min + self.max) / 2.0
+    }
+
+    /// The slab test: where the ray enters the box, if it is inside it somewhere in
+    /// [t_min, t_max].
+    #[inline(always)]
+    pub(super) fn entry(
+        &self,
+        origin: DVec3,
+        inverse: DVec3,
+        t_min: f64,
+        t_max: f64,
+    ) -> Option<f64> {
+        // Plain comparisons, not f64::min/max: `inverse` has no infinities (see
+        // `slab_inverse`), so no NaN can arise and the NaN-aware versions only cost time.
+        let (mut near, mut far) = (t_min, t_max);
+        for axis in 0..3 {
+            let t0 = (self.min[axis] - origin[axis]) * inverse[axis];
+            let t1 = (self.max[axis] - origin[axis]) * inverse[axis];
+            let (lo, hi) = if t0 < t1 { (t0, t1) } else { (t1, t0) };
+            near = if lo > near { lo } else { near };
+            far = if hi < far { hi } else { far };
+        }
+        (near <= far).then_some(near)
+    }
+
+    pub(super) fn area(&self) -> f64 {
+        let e = (self.max - self.min).max(DVec3::ZERO);
+        2.0 * (e.x * e.y + e.y * e.z + e.z * e.x)
+    }
+}
+
+impl Shape {
+    /// The box around the shape; None for the unbounded plane.
+    pub fn bounds(&self) -> Option<Aabb> {
+        let b = match self {
+            Shape::Sphere(s) => Aabb {
+                min: s.center - DVec3::splat(s.radius),
+                max: s.center + DVec3::splat(s.radius),
+            },
+            Shape::Disc(d) => {
+                // Along each axis a disc reaches r·sqrt(1 − n_axis²) from its centre.
+                let reach = (DVec3::ONE - d.normal * d.normal)
+                    .max(DVec3::ZERO)
+                    .powf(0.5)
+                    * d.radius;
+                Aabb {
+                    min: d.center - reach,
+                    max: d.center + reach,
+                }
+            }
+            Shape::Quad(q) => [q.edge_u, q.edge_v, q.edge_u + q.edge_v].iter().fold(
+                Aabb {
+                    min: q.corner,
+                    max: q.corner,
+                },
+                |b, &e| {
+                    b.union(Aabb {
+                        min: q.corner + e,
+                        max: q.corner + e,
+                    })
+                },
+            ),
+            Shape::Plane(_) => return None,
+        };
+        // Widen flat boxes a little so rounding cannot make a ray miss a face lying in them.
+        let pad = DVec3::splat(1e-9) * (b.max - b.min).max_element().max(1.0);
+        Some(Aabb {
+            min: b.min - pad,
+            max: b.max + pad,
+        })
+    }
+}

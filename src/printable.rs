@@ -1,0 +1,55 @@
+//! Text from a scene file made safe to print.
+//!
+//! Names, lesson text and the source lines quoted in errors come from files that students
+//! download; a control character among them (ESC starting a sequence that sets the
+//! terminal's title or writes the clipboard, BEL, a C1 code) must never reach a terminal
+//! raw. Everything that echoes such text to a terminal or into a figure passes it through
+//! here, which shows each control character as a visible `\u{..}` escape.
+
+use std::borrow::Cow;
+use std::fmt::Write;
+
+/// `text` as one line: every control character escaped, line breaks and tabs included.
+pub fn line(text: &str) -> Cow<'_, str> {
+    escape(text, |_| false)
+}
+
+/// `text` as lines: line feeds and tabs are kept, every other control character escaped.
+pub fn text(text: &str) -> Cow<'_, str> {
+    escape(text, |c| c == '\n' || c == '\t')
+}
+
+/// How a refused character is named in a message: `U+001B`.
+pub fn describe(c: char) -> String {
+    format!("the control character U+{:04X}", u32::from(c))
+}
+
+fn escape(text: &str, keep: impl Fn(char) -> bool) -> Cow<'_, str> {
+    let unsafe_char = |c: char| c.is_control() && !keep(c);
+    if !text.chars().any(unsafe_char) {
+        return Cow::Borrowed(text);
+    }
+    let mut out = String::with_capacity(text.len() + 8);
+    for c in text.chars() {
+        if unsafe_char(c) {
+            let _ = write!(out, "\\u{{{:x}}}", u32::from(c));
+        } else {
+            out.push(c);
+        }
+    }
+    Cow::Owned(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn control_characters_become_visible_escapes() {
+        assert_eq!(line("l\u{1b}]0;pwned\u{7}"), "l\\u{1b}]0;pwned\\u{7}");
+        assert_eq!(line("a\u{9b}2J"), "a\\u{9b}2J", "C1 CSI");
+        assert_eq!(line("two\nlines"), "two\\u{a}lines");
+        assert_eq!(text("two\nlines\tand\r"), "two\nlines\tand\\u{d}");
+        assert!(matches!(line("plain · text"), Cow::Borrowed(_)));
+    }
+}

@@ -1,0 +1,288 @@
+//! From the TOML form to a [`Scene`]: the checks that need more than one value (the
+//! image size, the camera frame, material names, quad edges, probes inside the image).
+
+use super::spec::{CameraSpec, LessonSpec, MAX_PIXELS, MaterialRef, MaterialSpec, SceneFile};
+use super::values::Name;
+use super::{
+    Camera, Checker, Lesson, Light, Located, Material, Object, Probe, Scene, SceneError, Settings,
+};
+use crate::geometry::{Accel, Disc, Plane, Quad, Shape, Sphere};
+use crate::printable;
+use std::collections::BTreeMap;
+use std::ops::Range;
+use toml::Spanned;
+
+/// Places messages in the text being read.
+struct Locator<'t> {
+    name: &'t str,
+    text: &'t str,
+}
+
+impl Locator<'_> {
+    fn at(&self, span: Range<usize>, message: String) -> SceneError {
+        SceneError::Invalid(Located::new(self.name, self.text, span, message))
+    }
+}
+
+/// Read and check scene text; `name` names it in errors.
+pub(super) fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
+    let here = Locator { name, text };
+    let file: SceneFile = toml::from_str(text)
+        .map_err(|e| here.at(e.span().unwrap_or(0..0), e.message().to_string()))?;
+    let camera = camera(&here, &file.camera)?;
+    let settings = Settings {
+        max_depth: file.render.max_depth.0,
+        background: file.render.background.0,
+        ambient: file.render.ambient.0,
+        shadows: file.render.shadows,
+        epsilon: file.render.epsilon.0,
+    };
+    let lights = file
+        .lights
+        .iter()
+        .enumerate()
+        .map(|(i, l)| Light {
+            name: name_or(&l.name, "light", i),
+            position: l.position.0,
+            color: l.color.0 * l.intensity.0,
+        })
+        .collect();
+    let mut materials = Materials::new(&here, &file.materials);
+    let objects = objects(&here, &file, &mut materials)?;
+    let lesson = file
+        .lesson
+        .map(|spec| lesson(&here, spec, (camera.width, camera.height)))
+        .transpose()?;
+    let shapes: Vec<Shape> = objects.iter().map(|o| o.shape).collect();
+    Ok(Scene {
+        camera,
+        settings,
+        lights,
+        materials: materials.list,
+        accel: Accel::build(&shapes),
+        objects,
+        lesson,
+    })
+}
+
+/// The given name, or the kind and 1-based position: `sphere#2`.
+fn name_or(name: &Option<Name>, kind: &str, index: usize) -> String {
+    name.as_ref()
+        .map_or_else(|| format!("{kind}#{}", index + 1), |n| n.0.clone())
+}
+
+fn camera(here: &Locator, spec: &Spanned<CameraSpec>) -> Result<Camera, SceneError> {
+    let camera_span = spec.span();
+    let spec = spec.get_ref();
+    // A default has no span of its own: point at the [camera] table then.
+    let or_camera = |span: Range<usize>| {
+        if span.is_empty() {
+            camera_span.clone()
+        } else {
+            span
+        }
+    };
+    let (width, height) = (spec.width.get_ref().0, spec.height.0);
+    if u64::from(width) * u64::from(height) > MAX_PIXELS {
+        return Err(here.at(
+            or_camera(spec.width.span()),
+            format!("the image {width}x{height} has more than {MAX_PIXELS} pixels"),
+        ));
+    }
+    Camera::new(
+        spec.eye.0,
+        spec.look_at.0,
+        spec.up.get_ref().0,
+        spec.fov.0,
+        width,
+        height,
+    )
+    .ok_or_else(|| {
+        here.at(
+            or_camera(spec.up.span()),
+            "expected up not parallel to the view direction look_at - eye, and look_at apart from eye".into(),
+        )
+    })
+}
+
+/// The scene's materials: the named ones of `[materials]`, then inline ones and the
+/// default as objects ask for them.
+struct Materials<'s> {
+    here: &'s Locator<'s>,
+    named: &'s BTreeMap<Name, MaterialSpec>,
+    list: Vec<Material>,
+    /// Where the default material went, once an object used it (a user's material may
+    /// have any name, "(default)" too, so it is found by index).
+    default: Option<usize>,
+}
+
+impl<'s> Materials<'s> {
+    fn new(here: &'s Locator<'s>, named: &'s BTreeMap<Name, MaterialSpec>) -> Self {
+        let list = named
+            .iter()
+            .map(|(name, spec)| material(spec, name.0.clone()))
+            .collect();
+        Materials {
+            here,
+            named,
+            list,
+            default: None,
+        }
+    }
+
+    /// The index of the material an object asks for; `object` names it for inline ones.
+    fn resolve(
+        &mut self,
+        object: &str,
+        reference: &Option<Spanned<MaterialRef>>,
+    ) -> Result<usize, SceneError> {
+        let Some(reference) = reference else {
+            return Ok(self.default_material());
+        };
+        match reference.get_ref() {
+            MaterialRef::Named(name) => self
+                .named
+                .keys()
+                .position(|k| k.0 == *name)
+                .ok_or_else(|| self.unknown(name, reference.span())),
+            MaterialRef::Inline(spec) => {
+                self.list.push(material(spec, format!("{object}.material")));
+                Ok(self.list.len() - 1)
+            }
+        }
+    }
+
+    fn unknown(&self, name: &str, span: Range<usize>) -> SceneError {
+        let known: Vec<&str> = self.named.keys().map(|k| k.0.as_str()).collect();
+        let listed = if known.is_empty() {
+            " (there are none)".to_string()
+        } else {
+            format!(": {}", known.join(", "))
+        };
+        self.here.at(
+            span,
+            format!(
+                "unknown material \"{}\"; expected one of the [materials] tables{listed}",
+                printable::line(name)
+            ),
+        )
+    }
+
+    /// Matte white, added once, on first use.
+    fn default_material(&mut self) -> usize {
+        *self.default.get_or_insert_with(|| {
+            let spec: MaterialSpec =
+                toml::from_str("").expect("an empty material table takes every default");
+            self.list.push(material(&spec, "(default)".to_string()));
+            self.list.len() - 1
+        })
+    }
+}
+
+fn material(spec: &MaterialSpec, name: String) -> Material {
+    Material {
+        name,
+        color: spec.color.0,
+        ambient: spec.ambient.0,
+        diffuse: spec.diffuse.0,
+        specular: spec.specular.0,
+        shininess: spec.shininess.0,
+        reflection: spec.reflection.0,
+        transmission: spec.transmission.0,
+        ior: spec.ior.0,
+        checker: spec.checker.as_ref().map(|c| Checker {
+            colors: [c.colors[0].0, c.colors[1].0],
+            size: c.size.0,
+        }),
+    }
+}
+
+/// The objects in the order spheres, discs, planes, quads, each kind in file order.
+fn objects(
+    here: &Locator,
+    file: &SceneFile,
+    materials: &mut Materials,
+) -> Result<Vec<Object>, SceneError> {
+    let mut objects = Vec::new();
+    let mut add = |kind: &str,
+                   index: usize,
+                   name: &Option<Name>,
+                   shape: Shape,
+                   material: &Option<Spanned<MaterialRef>>|
+     -> Result<(), SceneError> {
+        let name = name_or(name, kind, index);
+        let material = materials.resolve(&format!("{kind}#{}", index + 1), material)?;
+        objects.push(Object {
+            name,
+            shape,
+            material,
+        });
+        Ok(())
+    };
+    for (i, s) in file.spheres.iter().enumerate() {
+        let sphere = Sphere {
+            center: s.center.0,
+            radius: s.radius.0,
+        };
+        add("sphere", i, &s.name, Shape::Sphere(sphere), &s.material)?;
+    }
+    for (i, d) in file.discs.iter().enumerate() {
+        let disc = Disc {
+            center: d.center.0,
+            normal: d.normal.0.normalize(),
+            radius: d.radius.0,
+        };
+        add("disc", i, &d.name, Shape::Disc(disc), &d.material)?;
+    }
+    for (i, p) in file.planes.iter().enumerate() {
+        let plane = Plane {
+            point: p.point.0,
+            normal: p.normal.0.normalize(),
+        };
+        add("plane", i, &p.name, Shape::Plane(plane), &p.material)?;
+    }
+    for (i, q) in file.quads.iter().enumerate() {
+        let (u, v) = (q.edge_u.0, q.edge_v.get_ref().0);
+        if u.cross(v).length() <= 1e-12 * u.length() * v.length() {
+            return Err(here.at(
+                q.edge_v.span(),
+                "expected edge_v not parallel to edge_u (the quad would be a line)".into(),
+            ));
+        }
+        let quad = Quad {
+            corner: q.corner.0,
+            edge_u: u,
+            edge_v: v,
+        };
+        add("quad", i, &q.name, Shape::Quad(quad), &q.material)?;
+    }
+    Ok(objects)
+}
+
+fn lesson(
+    here: &Locator,
+    spec: LessonSpec,
+    (width, height): (u32, u32),
+) -> Result<Lesson, SceneError> {
+    let mut probes = Vec::new();
+    for probe in spec.probes {
+        let [x, y] = *probe.pixel.get_ref();
+        if x >= width || y >= height {
+            return Err(here.at(
+                probe.pixel.span(),
+                format!("probe pixel {x},{y} is outside the {width}x{height} image"),
+            ));
+        }
+        probes.push(Probe {
+            pixel: (x, y),
+            note: probe.note.0,
+        });
+    }
+    Ok(Lesson {
+        number: spec.number.0,
+        title: spec.title.0,
+        text: spec.text.0,
+        probes,
+        exercises: spec.exercises.into_iter().map(|e| e.0).collect(),
+    })
+}

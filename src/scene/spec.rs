@@ -1,0 +1,281 @@
+//! The TOML form of a scene, as serde reads it (documented in docs/scene-format.md).
+//! Every number, name and text is checked while it is read (see `values`), so that a bad
+//! value is reported at its own line and column; `build` turns the form into a `Scene`.
+
+use super::ShadowPolicy;
+use super::values::{Bounded, Direction, Name, NonNegative, Point, Positive, Rgb, Text, Title};
+use glam::DVec3;
+use serde::Deserialize;
+use serde::de::{Deserializer, MapAccess, Visitor};
+use std::collections::BTreeMap;
+use std::fmt;
+use toml::Spanned;
+
+/// The deepest recursion a scene may ask for (a pixel's tree has at most
+/// 2^(depth+1) rays besides shadow rays).
+pub const MAX_DEPTH: u32 = 16;
+/// The widest or tallest image.
+pub const MAX_SIDE: u32 = 16384;
+/// The most pixels an image may have: 40 million, 120 MB of RGB.
+pub const MAX_PIXELS: u64 = 40_000_000;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct SceneFile {
+    pub camera: Spanned<CameraSpec>,
+    #[serde(default)]
+    pub render: RenderSpec,
+    #[serde(default)]
+    pub lights: Vec<LightSpec>,
+    #[serde(default)]
+    pub materials: BTreeMap<Name, MaterialSpec>,
+    #[serde(default)]
+    pub spheres: Vec<SphereSpec>,
+    #[serde(default)]
+    pub discs: Vec<DiscSpec>,
+    #[serde(default)]
+    pub planes: Vec<PlaneSpec>,
+    #[serde(default)]
+    pub quads: Vec<QuadSpec>,
+    pub lesson: Option<LessonSpec>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct CameraSpec {
+    pub eye: Point,
+    pub look_at: Point,
+    #[serde(default = "default_up")]
+    pub up: Spanned<Direction>,
+    #[serde(default = "default_fov")]
+    pub fov: FieldOfView,
+    #[serde(default = "default_width")]
+    pub width: Spanned<Bounded<1, MAX_SIDE>>,
+    #[serde(default = "default_height")]
+    pub height: Bounded<1, MAX_SIDE>,
+}
+
+fn default_up() -> Spanned<Direction> {
+    Spanned::new(0..0, Direction(DVec3::Y))
+}
+fn default_fov() -> FieldOfView {
+    FieldOfView(45.0)
+}
+fn default_width() -> Spanned<Bounded<1, MAX_SIDE>> {
+    Spanned::new(0..0, Bounded(400))
+}
+fn default_height() -> Bounded<1, MAX_SIDE> {
+    Bounded(300)
+}
+
+/// A vertical field of view strictly between 0 and 180 degrees.
+pub(super) struct FieldOfView(pub f64);
+
+impl<'de> Deserialize<'de> for FieldOfView {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let Positive(fov) = Positive::deserialize(d)?;
+        if fov >= 180.0 {
+            return Err(serde::de::Error::custom(format!(
+                "expected a field of view below 180 degrees, found {fov}"
+            )));
+        }
+        Ok(FieldOfView(fov))
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RenderSpec {
+    #[serde(default = "default_depth")]
+    pub max_depth: Bounded<1, MAX_DEPTH>,
+    #[serde(default = "black")]
+    pub background: Rgb,
+    #[serde(default = "default_ambient")]
+    pub ambient: Rgb,
+    #[serde(default)]
+    pub shadows: ShadowPolicy,
+    #[serde(default = "default_epsilon")]
+    pub epsilon: NonNegative,
+}
+
+impl Default for RenderSpec {
+    fn default() -> Self {
+        RenderSpec {
+            max_depth: default_depth(),
+            background: black(),
+            ambient: default_ambient(),
+            shadows: ShadowPolicy::default(),
+            epsilon: default_epsilon(),
+        }
+    }
+}
+
+fn default_depth() -> Bounded<1, MAX_DEPTH> {
+    Bounded(5)
+}
+fn black() -> Rgb {
+    Rgb(DVec3::ZERO)
+}
+fn white() -> Rgb {
+    Rgb(DVec3::ONE)
+}
+fn default_ambient() -> Rgb {
+    Rgb(DVec3::splat(0.1))
+}
+fn default_epsilon() -> NonNegative {
+    NonNegative(1e-6)
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct LightSpec {
+    pub name: Option<Name>,
+    pub position: Point,
+    #[serde(default = "white")]
+    pub color: Rgb,
+    #[serde(default = "one")]
+    pub intensity: NonNegative,
+}
+
+fn one() -> NonNegative {
+    NonNegative(1.0)
+}
+
+/// A material; an empty table takes every default (the default material).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct MaterialSpec {
+    #[serde(default = "white")]
+    pub color: Rgb,
+    #[serde(default = "MaterialSpec::default_ambient")]
+    pub ambient: NonNegative,
+    #[serde(default = "MaterialSpec::default_diffuse")]
+    pub diffuse: NonNegative,
+    #[serde(default = "MaterialSpec::default_specular")]
+    pub specular: NonNegative,
+    #[serde(default = "MaterialSpec::default_shininess")]
+    pub shininess: NonNegative,
+    #[serde(default = "MaterialSpec::zero")]
+    pub reflection: NonNegative,
+    #[serde(default = "MaterialSpec::zero")]
+    pub transmission: NonNegative,
+    #[serde(default = "MaterialSpec::default_ior")]
+    pub ior: Positive,
+    pub checker: Option<CheckerSpec>,
+}
+
+impl MaterialSpec {
+    fn default_ambient() -> NonNegative {
+        NonNegative(1.0)
+    }
+    fn default_diffuse() -> NonNegative {
+        NonNegative(0.7)
+    }
+    fn default_specular() -> NonNegative {
+        NonNegative(0.3)
+    }
+    fn default_shininess() -> NonNegative {
+        NonNegative(32.0)
+    }
+    fn zero() -> NonNegative {
+        NonNegative(0.0)
+    }
+    fn default_ior() -> Positive {
+        Positive(1.0)
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct CheckerSpec {
+    pub colors: [Rgb; 2],
+    #[serde(default = "unit")]
+    pub size: Positive,
+}
+
+fn unit() -> Positive {
+    Positive(1.0)
+}
+
+/// `material = "name"` or an inline table `material = { color = [...], ... }`.
+pub(super) enum MaterialRef {
+    Named(String),
+    Inline(Box<MaterialSpec>),
+}
+
+impl<'de> Deserialize<'de> for MaterialRef {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct RefVisitor;
+        impl<'de> Visitor<'de> for RefVisitor {
+            type Value = MaterialRef;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a material name or an inline material table")
+            }
+            fn visit_str<E: serde::de::Error>(self, name: &str) -> Result<MaterialRef, E> {
+                Ok(MaterialRef::Named(name.to_string()))
+            }
+            fn visit_map<M: MapAccess<'de>>(self, map: M) -> Result<MaterialRef, M::Error> {
+                MaterialSpec::deserialize(serde::de::value::MapAccessDeserializer::new(map))
+                    .map(|m| MaterialRef::Inline(Box::new(m)))
+            }
+        }
+        d.deserialize_any(RefVisitor)
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct SphereSpec {
+    pub name: Option<Name>,
+    pub center: Point,
+    pub radius: Positive,
+    pub material: Option<Spanned<MaterialRef>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct DiscSpec {
+    pub name: Option<Name>,
+    pub center: Point,
+    pub normal: Direction,
+    pub radius: Positive,
+    pub material: Option<Spanned<MaterialRef>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct PlaneSpec {
+    pub name: Option<Name>,
+    pub point: Point,
+    pub normal: Direction,
+    pub material: Option<Spanned<MaterialRef>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct QuadSpec {
+    pub name: Option<Name>,
+    pub corner: Point,
+    pub edge_u: Direction,
+    pub edge_v: Spanned<Direction>,
+    pub material: Option<Spanned<MaterialRef>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct LessonSpec {
+    pub number: Bounded<1, 99>,
+    pub title: Title,
+    pub text: Text,
+    #[serde(default)]
+    pub probes: Vec<ProbeSpec>,
+    #[serde(default)]
+    pub exercises: Vec<Text>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct ProbeSpec {
+    pub pixel: Spanned<[u32; 2]>,
+    pub note: Text,
+}

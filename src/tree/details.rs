@@ -1,0 +1,266 @@
+//! Every number of one ray with the formula it came from: the details panel, the text
+//! tree, the step-through and the comparison of trees all read them from here.
+
+use super::format::{fixed, vector};
+use super::{Outcome, RayNode, RayTree};
+use crate::geometry::{DiscTest, PlaneTest, QuadTest, Roots, ShapeTest, SphereTest};
+use crate::scene::ShadowPolicy;
+use crate::trace::{LightTerm, RayKind};
+
+/// Every number of one ray, a line each, as the details panel and `tree` show them.
+pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
+    let mut out = Vec::new();
+    match (node.origin, node.direction) {
+        (Some(origin), Some(direction)) => {
+            out.push(format!(
+                "origin {}  direction {}",
+                vector(origin),
+                vector(direction)
+            ));
+        }
+        _ => out.push(format!(
+            "not traced: its parent is at depth {} = max depth",
+            node.depth - 1
+        )),
+    }
+    if matches!(node.kind, RayKind::Reflected | RayKind::Refracted) {
+        out.push(format!(
+            "weight {} (applied by the parent)",
+            fixed(node.weight)
+        ));
+    }
+    let shadow = node.kind == RayKind::Shadow;
+    if let Some(boxes) = node.boxes {
+        out.push(format!(
+            "bounding volume hierarchy: {boxes} boxes tested, {} objects in them",
+            node.tests.len()
+        ));
+    }
+    for test in &node.tests {
+        out.push(format!(
+            "test {} {}",
+            test.test.kind(),
+            tree.object_name(test.object)
+        ));
+        out.extend(
+            test_lines(&test.test, shadow)
+                .into_iter()
+                .map(|l| format!("  {l}")),
+        );
+    }
+    if shadow {
+        out.extend(shadow_lines(tree, node));
+    }
+    if let Some(hit) = &node.hit {
+        out.push(format!(
+            "nearest: {} at t = {}, {}",
+            tree.object_name(hit.object),
+            fixed(hit.t),
+            if hit.entering {
+                "entering (front side)"
+            } else {
+                "leaving (back side)"
+            }
+        ));
+        out.push(format!(
+            "  point {}  normal {}",
+            vector(hit.point),
+            vector(hit.normal)
+        ));
+    } else if node.outcome == Outcome::Miss {
+        out.push("nearest: none → background colour".to_string());
+    }
+    if let Some(ambient) = node.ambient {
+        out.push(format!("ambient {}", vector(ambient)));
+    }
+    for term in &node.lighting {
+        out.extend(light_lines(tree, term));
+    }
+    if let Some(r) = &node.refraction {
+        out.push(format!(
+            "refraction n1 = {}, n2 = {}, cos θi = {}, sin² θt = (n1/n2)² (1 − cos² θi) = {}",
+            fixed(r.n1),
+            fixed(r.n2),
+            fixed(r.cos_i),
+            fixed(r.sin2_t)
+        ));
+        if r.total_internal_reflection {
+            out.push(
+                "  sin² θt > 1: total internal reflection, no refracted ray; its share goes to the reflected ray"
+                    .to_string(),
+            );
+        }
+    }
+    if node.outcome != Outcome::Cut {
+        out.push(format!("colour returned {}", vector(node.color)));
+    }
+    out
+}
+
+/// The formula lines of one object test. On a shadow ray a kept root is a blocker.
+pub(super) fn test_lines(test: &ShapeTest, shadow: bool) -> Vec<String> {
+    match test {
+        ShapeTest::Sphere(s) => sphere_lines(s, shadow),
+        ShapeTest::Plane(p) => vec![plane_line(p, shadow)],
+        ShapeTest::Disc(d) => disc_lines(d, shadow),
+        ShapeTest::Quad(q) => quad_lines(q, shadow),
+    }
+}
+
+fn kept_word(shadow: bool) -> &'static str {
+    if shadow { "blocks at" } else { "kept" }
+}
+
+fn sphere_lines(s: &SphereTest, shadow: bool) -> Vec<String> {
+    let mut out = vec![format!(
+        "a = d·d = {}  b = 2 d·(o − c) = {}  c = |o − c|² − r² = {}",
+        fixed(s.a),
+        fixed(s.b),
+        fixed(s.c)
+    )];
+    let disc = format!("b² − 4ac = {}", fixed(s.discriminant));
+    let Some([t0, t1]) = s.roots else {
+        out.push(format!("{disc} < 0 → miss"));
+        return out;
+    };
+    out.push(match s.outcome {
+        Roots::Tangent => format!("{disc} = 0 → tangent: t0 = t1 = {}", fixed(t0)),
+        _ => format!(
+            "{disc} > 0 → two roots: t0 = {}, t1 = {}",
+            fixed(t0),
+            fixed(t1)
+        ),
+    });
+    let names = ["t0", "t1"];
+    let mut verdict: Vec<String> = s
+        .rejected
+        .iter()
+        .zip(names)
+        .filter_map(|(r, name)| r.map(|r| format!("{name} rejected: {}", r.describe())))
+        .collect();
+    match s.kept {
+        Some(i) => verdict.push(format!(
+            "{} {} = {} ({})",
+            kept_word(shadow),
+            names[i],
+            fixed([t0, t1][i]),
+            if i == 0 {
+                "nearest root"
+            } else {
+                "the nearer root t0 was rejected"
+            }
+        )),
+        None => verdict.push("no root kept".to_string()),
+    }
+    out.push(verdict.join("; "));
+    out
+}
+
+fn plane_line(p: &PlaneTest, shadow: bool) -> String {
+    let Some(t) = p.t else {
+        return format!(
+            "d·n = {} → parallel to the plane, no crossing",
+            fixed(p.d_dot_n)
+        );
+    };
+    let verdict = match p.rejected {
+        Some(r) => format!("rejected: {}", r.describe()),
+        None => kept_word(shadow).to_string(),
+    };
+    format!(
+        "d·n = {}  t = (p − o)·n / d·n = {} → {verdict}",
+        fixed(p.d_dot_n),
+        fixed(t)
+    )
+}
+
+/// The plane crossing of a disc or quad: a crossing is only a candidate until the bounds
+/// are checked.
+fn bounded_plane_line(p: &PlaneTest) -> String {
+    plane_line(p, false).replace(" → kept", " → on the plane")
+}
+
+fn bound_verdict(p: &PlaneTest, inside: bool, shadow: bool) -> String {
+    if inside {
+        format!(
+            "inside → {} t = {}",
+            kept_word(shadow),
+            fixed(p.t.unwrap_or_default())
+        )
+    } else {
+        "outside → miss".to_string()
+    }
+}
+
+fn disc_lines(d: &DiscTest, shadow: bool) -> Vec<String> {
+    let mut out = vec![bounded_plane_line(&d.plane)];
+    if let Some(distance) = d.distance {
+        out.push(format!(
+            "distance from the centre |p − c| = {} → {}",
+            fixed(distance),
+            bound_verdict(&d.plane, d.inside, shadow)
+        ));
+    }
+    out
+}
+
+fn quad_lines(q: &QuadTest, shadow: bool) -> Vec<String> {
+    let mut out = vec![bounded_plane_line(&q.plane)];
+    if let Some([alpha, beta]) = q.edges {
+        out.push(format!(
+            "edge coordinates α = {}, β = {} (inside when both in [0, 1]) → {}",
+            fixed(alpha),
+            fixed(beta),
+            bound_verdict(&q.plane, q.inside, shadow)
+        ));
+    }
+    out
+}
+
+fn shadow_lines(tree: &RayTree, node: &RayNode) -> Vec<String> {
+    let visibility: f64 = node.blockers.iter().map(|b| b.transmission).product();
+    let mut out: Vec<String> = node
+        .blockers
+        .iter()
+        .map(|b| {
+            format!(
+                "blocker {} at t = {} (0 < t < 1: between point and light) lets through {}",
+                tree.object_name(b.object),
+                fixed(b.t),
+                fixed(b.transmission)
+            )
+        })
+        .collect();
+    out.push(format!("visibility {}", fixed(visibility)));
+    out
+}
+
+pub(super) fn light_lines(tree: &RayTree, term: &LightTerm) -> Vec<String> {
+    let name = tree.light_name(term.light);
+    if term.n_dot_l <= 0.0 {
+        return vec![format!(
+            "light {name}: N·L = {} ≤ 0 → faces away, no shadow ray, no diffuse or specular",
+            fixed(term.n_dot_l)
+        )];
+    }
+    let visibility = if tree.shadows == ShadowPolicy::Off {
+        "shadows off: visibility 1".to_string()
+    } else {
+        format!("visibility {}", fixed(term.visibility))
+    };
+    vec![
+        format!(
+            "light {name}: N·L = {} > 0, {visibility}",
+            fixed(term.n_dot_l)
+        ),
+        format!(
+            "  diffuse = kd (N·L) vis · colour · light = {}",
+            vector(term.diffuse)
+        ),
+        format!(
+            "  specular = ks (R·V)^n vis · light, R·V = {} → {}",
+            fixed(term.r_dot_v),
+            vector(term.specular)
+        ),
+    ]
+}

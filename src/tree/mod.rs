@@ -1,0 +1,217 @@
+//! The binary ray tree of one pixel (the paper's Figure 7), built by [`TreeRecorder`]
+//! from the tracer's own computation, and its text and Graphviz forms (the tree derives
+//! serde's traits for JSON), the step-through of its computation and the comparison of
+//! two trees.
+
+mod details;
+mod diff;
+mod dot;
+mod format;
+mod recorder;
+mod step;
+mod text;
+
+pub use details::node_details;
+pub use diff::{TreeDiff, diff_recordings};
+pub use dot::to_dot;
+pub use format::{fixed, vector};
+pub use recorder::{MAX_NODES, MAX_TESTS, TreeRecorder};
+pub use step::{PSEUDO_CODE, Step, StepEvent, step_text};
+pub use text::{node_summary, to_text};
+
+use crate::geometry::Ray;
+use crate::geometry::ShapeTest;
+use crate::scene::{Scene, ShadowPolicy};
+use crate::trace::{Blocker, Hit, LightTerm, RayKind, Refraction, trace, trace_pixel};
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+
+/// One pixel's ray tree.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RayTree {
+    /// The pixel, in full-resolution image coordinates.
+    pub pixel: [u32; 2],
+    /// The image size the pixel belongs to.
+    pub image: [u32; 2],
+    /// Object names, indexed by the `object` fields below.
+    pub objects: Vec<String>,
+    /// Light names, indexed by the `light` fields below.
+    pub lights: Vec<String>,
+    /// The scene's recursion limit.
+    pub max_depth: u32,
+    /// The scene's shadow policy: with `off` no shadow rays are cast.
+    pub shadows: ShadowPolicy,
+    /// True when the tree reached [`MAX_NODES`] rays or [`MAX_TESTS`] object tests: the
+    /// tracer went on (the colour is exact) but later rays or tests are not listed.
+    pub truncated: bool,
+    /// The primary ray.
+    pub root: RayNode,
+}
+
+/// A ray of the tree and everything the tracer did with it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RayNode {
+    /// Position in the order the tracer began its rays (a pre-order walk of the tree).
+    pub id: usize,
+    /// Primary, shadow, reflected or refracted.
+    pub kind: RayKind,
+    /// 1 for the primary ray; a child is one deeper (shadow rays share their parent's).
+    pub depth: u32,
+    /// The coefficient the parent scales this ray's colour by.
+    pub weight: f64,
+    /// None for a ray cut by the depth limit: it was never built.
+    pub origin: Option<DVec3>,
+    /// The direction as traced (not normalised for primary and shadow rays).
+    pub direction: Option<DVec3>,
+    /// For a shadow ray, the light it runs to.
+    pub light: Option<usize>,
+    /// Every object test, in the order the tracer made them.
+    pub tests: Vec<ObjectTest>,
+    /// Boxes of the bounding volume hierarchy tested (large scenes only).
+    pub boxes: Option<u32>,
+    /// What became of the ray.
+    pub outcome: Outcome,
+    /// The nearest hit, for a ray that hit.
+    pub hit: Option<Hit>,
+    /// RT_shade's ambient term, for a ray that hit.
+    pub ambient: Option<DVec3>,
+    /// Each light's terms, for a ray that hit, in the order of the scene's lights.
+    pub lighting: Vec<LightTerm>,
+    /// The shadow rays cast from this ray's hit point.
+    pub shadows: Vec<RayNode>,
+    /// For a shadow ray, what stood between the point and the light.
+    pub blockers: Vec<Blocker>,
+    /// Snell's law at this ray's hit, when the surface transmits.
+    pub refraction: Option<Refraction>,
+    /// The reflected child.
+    pub reflected: Option<Box<RayNode>>,
+    /// The refracted child.
+    pub refracted: Option<Box<RayNode>>,
+    /// The colour returned to the parent (before the weight). For a shadow ray: the
+    /// light's colour times the share that got through.
+    pub color: DVec3,
+}
+
+/// One object test of a ray.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ObjectTest {
+    /// The object, an index into the tree's `objects`.
+    pub object: usize,
+    /// Every number the test computed.
+    pub test: ShapeTest,
+}
+
+/// What became of a ray.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Outcome {
+    /// The ray hit an object.
+    Hit,
+    /// Nothing was hit: the ray returns the background.
+    Miss,
+    /// Not traced: the parent was at the maximum depth.
+    Cut,
+    /// A shadow ray that reached its light.
+    Clear,
+    /// A shadow ray stopped entirely.
+    Blocked,
+    /// A shadow ray through transparent blockers: some light arrives.
+    Attenuated,
+}
+
+impl Outcome {
+    /// The outcome in words.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Outcome::Hit => "hit",
+            Outcome::Miss => "miss",
+            Outcome::Cut => "cut by max depth",
+            Outcome::Clear => "clear",
+            Outcome::Blocked => "blocked",
+            Outcome::Attenuated => "attenuated",
+        }
+    }
+}
+
+/// A pixel's tree and the steps that built it, in order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Recording {
+    /// The tree.
+    pub tree: RayTree,
+    /// The steps of its computation, in order.
+    pub steps: Vec<Step>,
+}
+
+impl Recording {
+    /// Trace pixel (x, y) of the scene's image with the tree recorder.
+    pub fn of_pixel(scene: &Scene, x: u32, y: u32) -> Recording {
+        let mut recorder = TreeRecorder::new(scene);
+        trace_pixel(scene, x, y, &mut recorder);
+        recorder.finish([x, y])
+    }
+
+    /// Trace any ray as if it were a primary ray (depth 1), for experiments and tests
+    /// that start a ray where no pixel does; the tree's pixel is reported as 0,0.
+    pub fn of_ray(scene: &Scene, ray: &Ray) -> Recording {
+        let mut recorder = TreeRecorder::new(scene);
+        trace(scene, ray, RayKind::Primary, 1, 1.0, &mut recorder);
+        recorder.finish([0, 0])
+    }
+}
+
+impl RayTree {
+    /// The tree of pixel (x, y) of the scene's image.
+    pub fn of_pixel(scene: &Scene, x: u32, y: u32) -> RayTree {
+        Recording::of_pixel(scene, x, y).tree
+    }
+
+    /// Every node, parents before children, in the order the tracer began them.
+    pub fn nodes(&self) -> Vec<&RayNode> {
+        let mut out = Vec::new();
+        self.root.walk(&mut out);
+        out
+    }
+
+    /// The node with this id.
+    pub fn node(&self, id: usize) -> Option<&RayNode> {
+        self.root.find(id)
+    }
+
+    /// The name of object `index` ("?" for none).
+    pub fn object_name(&self, index: usize) -> &str {
+        self.objects.get(index).map_or("?", String::as_str)
+    }
+
+    /// The name of light `index` ("?" for none).
+    pub fn light_name(&self, index: usize) -> &str {
+        self.lights.get(index).map_or("?", String::as_str)
+    }
+}
+
+impl RayNode {
+    /// The children in the order they were traced: shadow rays, reflected, refracted.
+    pub fn children(&self) -> impl Iterator<Item = &RayNode> {
+        self.shadows
+            .iter()
+            .chain(self.reflected.as_deref())
+            .chain(self.refracted.as_deref())
+    }
+
+    fn walk<'a>(&'a self, out: &mut Vec<&'a RayNode>) {
+        out.push(self);
+        for child in self.children() {
+            child.walk(out);
+        }
+    }
+
+    fn find(&self, id: usize) -> Option<&RayNode> {
+        if self.id == id {
+            return Some(self);
+        }
+        // Ids grow in pre-order: the subtree holding `id` is the last child starting at or before it.
+        self.children()
+            .take_while(|c| c.id <= id)
+            .last()
+            .and_then(|c| c.find(id))
+    }
+}

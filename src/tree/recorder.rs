@@ -1,0 +1,313 @@
+use super::step::line;
+use super::{ObjectTest, Outcome, RayNode, RayTree, Recording, Step, StepEvent};
+use crate::geometry::{Ray, ShapeTest};
+use crate::scene::Scene;
+use crate::trace::{Blocker, Hit, LightTerm, RayKind, Recorder, Refraction};
+use glam::DVec3;
+
+/// The most rays one tree keeps. Past it the tracer goes on (the colour stays exact)
+/// but the tree is marked truncated. Depth 16 with a mirror and a glass surface at every
+/// hit could otherwise ask for 2^17 rays and their shadow rays.
+pub const MAX_NODES: usize = 20_000;
+
+/// The most object tests one tree keeps, over all its rays: a ray in a large scene whose
+/// objects all overlap could otherwise record every object at every depth.
+pub const MAX_TESTS: usize = 200_000;
+
+/// Builds the ray tree of one pixel from the tracer's calls.
+pub struct TreeRecorder<'s> {
+    scene: &'s Scene,
+    /// The rays begun and not yet ended, innermost last.
+    open: Vec<RayNode>,
+    root: Option<RayNode>,
+    next_id: usize,
+    steps: Vec<Step>,
+    tests: usize,
+    /// How many begun rays are being skipped because the tree is full.
+    skipping: usize,
+    truncated: bool,
+}
+
+impl<'s> TreeRecorder<'s> {
+    /// A recorder for a pixel of `scene`.
+    pub fn new(scene: &'s Scene) -> Self {
+        TreeRecorder {
+            scene,
+            open: Vec::new(),
+            root: None,
+            next_id: 0,
+            steps: Vec::new(),
+            tests: 0,
+            skipping: 0,
+            truncated: false,
+        }
+    }
+
+    /// The finished tree of `pixel`. Call after the tracer returned.
+    pub fn finish(mut self, pixel: [u32; 2]) -> Recording {
+        let root = self
+            .root
+            .take()
+            .expect("the tracer ends every ray it begins");
+        self.steps.push(Step {
+            node: root.id,
+            line: line::PIXEL,
+            event: StepEvent::Pixel,
+        });
+        let scene = self.scene;
+        Recording {
+            tree: RayTree {
+                pixel,
+                image: [scene.camera.width, scene.camera.height],
+                objects: scene.objects.iter().map(|o| o.name.clone()).collect(),
+                lights: scene.lights.iter().map(|l| l.name.clone()).collect(),
+                max_depth: scene.settings.max_depth,
+                shadows: scene.settings.shadows,
+                truncated: self.truncated,
+                root,
+            },
+            steps: self.steps,
+        }
+    }
+
+    fn step(&mut self, line: usize, event: StepEvent) {
+        if let Some(node) = self.open.last() {
+            let node = node.id;
+            self.steps.push(Step { node, line, event });
+        }
+    }
+
+    /// The innermost open ray, unless the tree is full and rays are being skipped.
+    fn current(&mut self) -> Option<&mut RayNode> {
+        if self.skipping > 0 {
+            return None;
+        }
+        self.open.last_mut()
+    }
+
+    fn new_node(&mut self, kind: RayKind, depth: u32, weight: f64) -> RayNode {
+        let id = self.next_id;
+        self.next_id += 1;
+        RayNode {
+            id,
+            kind,
+            depth,
+            weight,
+            origin: None,
+            direction: None,
+            light: None,
+            tests: Vec::new(),
+            boxes: None,
+            outcome: Outcome::Miss,
+            hit: None,
+            ambient: None,
+            lighting: Vec::new(),
+            shadows: Vec::new(),
+            blockers: Vec::new(),
+            refraction: None,
+            reflected: None,
+            refracted: None,
+            color: DVec3::ZERO,
+        }
+    }
+
+    /// Hang a finished ray on the ray now innermost, or make it the root.
+    fn attach(&mut self, node: RayNode) {
+        let Some(parent) = self.open.last_mut() else {
+            self.root = Some(node);
+            return;
+        };
+        match node.kind {
+            RayKind::Shadow => parent.shadows.push(node),
+            RayKind::Reflected => parent.reflected = Some(Box::new(node)),
+            RayKind::Refracted => parent.refracted = Some(Box::new(node)),
+            RayKind::Primary => unreachable!("a primary ray has no parent"),
+        }
+    }
+
+    fn full(&self) -> bool {
+        self.next_id >= MAX_NODES
+    }
+}
+
+impl Recorder for TreeRecorder<'_> {
+    fn begin_ray(&mut self, kind: RayKind, depth: u32, ray: &Ray, weight: f64) {
+        if self.skipping > 0 || self.full() {
+            self.skipping += 1;
+            self.truncated = true;
+            return;
+        }
+        let mut node = self.new_node(kind, depth, weight);
+        node.origin = Some(ray.origin);
+        node.direction = Some(ray.direction);
+        if kind == RayKind::Shadow {
+            node.light = self
+                .open
+                .last()
+                .and_then(|parent| parent.lighting.last())
+                .map(|term| term.light);
+            node.outcome = Outcome::Clear;
+        }
+        let id = node.id;
+        let spawn_line = match kind {
+            RayKind::Reflected => Some(line::REFLECTED_RAY),
+            RayKind::Refracted => Some(line::REFRACTED_RAY),
+            _ => None,
+        };
+        self.open.push(node);
+        if let Some(spawn_line) = spawn_line {
+            self.steps.push(Step {
+                node: id,
+                line: spawn_line,
+                event: StepEvent::Spawn,
+            });
+        }
+        let begin_line = if kind == RayKind::Shadow {
+            line::SHADOW_RAY
+        } else {
+            line::TRACE
+        };
+        self.step(begin_line, StepEvent::Begin);
+    }
+
+    fn object_test(&mut self, object: usize, test: &ShapeTest) {
+        if self.skipping > 0 {
+            return;
+        }
+        if self.tests >= MAX_TESTS {
+            self.truncated = true;
+            return;
+        }
+        self.tests += 1;
+        let Some(node) = self.current() else { return };
+        node.tests.push(ObjectTest {
+            object,
+            test: *test,
+        });
+        let (index, shadow) = (node.tests.len() - 1, node.kind == RayKind::Shadow);
+        let test_line = if shadow { line::BLOCKED } else { line::NEAREST };
+        self.step(test_line, StepEvent::Test(index));
+    }
+
+    fn boxes(&mut self, count: u32) {
+        if let Some(node) = self.current() {
+            node.boxes = Some(count);
+        }
+    }
+
+    fn nearest(&mut self, hit: Option<&Hit>) {
+        let Some(node) = self.current() else { return };
+        node.hit = hit.copied();
+        node.outcome = if hit.is_some() {
+            Outcome::Hit
+        } else {
+            Outcome::Miss
+        };
+        let nearest_line = if hit.is_some() {
+            line::NORMAL
+        } else {
+            line::BACKGROUND
+        };
+        self.step(nearest_line, StepEvent::Nearest);
+    }
+
+    fn ambient(&mut self, term: DVec3) {
+        let Some(node) = self.current() else { return };
+        node.ambient = Some(term);
+        self.step(line::AMBIENT, StepEvent::Ambient);
+    }
+
+    fn light_start(&mut self, light: usize, n_dot_l: f64) {
+        let Some(node) = self.current() else { return };
+        // Filled in by `light` when the light faces the point.
+        node.lighting.push(LightTerm {
+            light,
+            n_dot_l,
+            visibility: 0.0,
+            r_dot_v: 0.0,
+            diffuse: DVec3::ZERO,
+            specular: DVec3::ZERO,
+        });
+        let index = node.lighting.len() - 1;
+        self.step(line::FACING, StepEvent::Facing(index));
+    }
+
+    fn blocker(&mut self, blocker: &Blocker) {
+        let Some(node) = self.current() else { return };
+        node.blockers.push(*blocker);
+        let visibility: f64 = node.blockers.iter().map(|b| b.transmission).product();
+        node.outcome = if visibility == 0.0 {
+            Outcome::Blocked
+        } else {
+            Outcome::Attenuated
+        };
+        let index = node.blockers.len() - 1;
+        self.step(line::BLOCKED, StepEvent::Blocker(index));
+    }
+
+    fn light(&mut self, term: &LightTerm) {
+        let Some(node) = self.current() else { return };
+        let Some(slot) = node.lighting.last_mut() else {
+            return;
+        };
+        *slot = *term;
+        let index = node.lighting.len() - 1;
+        self.step(line::LIGHT_TERMS, StepEvent::LightTerms(index));
+    }
+
+    fn refraction(&mut self, bend: &Refraction) {
+        let Some(node) = self.current() else { return };
+        node.refraction = Some(*bend);
+        self.step(line::TRANSPARENT, StepEvent::Snell);
+    }
+
+    fn cut(&mut self, kind: RayKind, depth: u32, weight: f64) {
+        if self.current().is_none() || self.full() {
+            self.truncated |= self.full();
+            return;
+        }
+        let mut node = self.new_node(kind, depth, weight);
+        node.outcome = Outcome::Cut;
+        self.steps.push(Step {
+            node: node.id,
+            line: line::DEPTH_LIMIT,
+            event: StepEvent::Cut,
+        });
+        self.attach(node);
+    }
+
+    fn end_ray(&mut self, color: DVec3) {
+        if self.skipping > 0 {
+            self.skipping -= 1;
+            return;
+        }
+        let Some(mut node) = self.open.pop() else {
+            return;
+        };
+        node.color = color;
+        let return_line = match node.outcome {
+            Outcome::Miss => line::BACKGROUND,
+            Outcome::Hit => line::RETURN,
+            _ => line::BLOCKED,
+        };
+        let (id, kind) = (node.id, node.kind);
+        self.steps.push(Step {
+            node: id,
+            line: return_line,
+            event: StepEvent::Return,
+        });
+        let add_line = match kind {
+            RayKind::Reflected => Some(line::ADD_REFLECTED),
+            RayKind::Refracted => Some(line::ADD_REFRACTED),
+            _ => None,
+        };
+        if let Some(add_line) = add_line {
+            self.steps.push(Step {
+                node: id,
+                line: add_line,
+                event: StepEvent::Accumulate,
+            });
+        }
+        self.attach(node);
+    }
+}

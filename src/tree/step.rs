@@ -1,0 +1,191 @@
+//! The step-through: the tracer's computation of one pixel as a sequence of steps, each
+//! tied to a line of the paper's pseudo-code and to the ray it concerns.
+
+use super::RayTree;
+use super::details::{light_lines, test_lines};
+use super::format::{fixed, vector};
+use crate::trace::RayKind;
+use serde::{Deserialize, Serialize};
+
+/// The paper's pseudo-code (Foley et al.), as the step-through shows it.
+pub const PSEUDO_CODE: [&str; 25] = [
+    "for each pixel: pixel = RT_trace(ray, 1)",
+    "RT_trace(ray, depth):",
+    "  find the nearest intersection of ray with an object",
+    "  if there is one:",
+    "    compute the surface normal at the intersection",
+    "    return RT_shade(nearest object, ray, intersection, normal, depth)",
+    "  else:",
+    "    return the background colour",
+    "RT_shade(object, ray, point, normal, depth):",
+    "  color = the global ambient term",
+    "  for each light:",
+    "    sRay = ray from point to the light",
+    "    if dot(normal, direction to light) > 0:",
+    "      compute how much light is blocked on sRay by opaque and transparent surfaces",
+    "      and use it to scale the diffuse and specular terms before adding them to color",
+    "  if depth < maxDepth:",
+    "    if object is reflective:",
+    "      rRay = ray from point in the reflection direction",
+    "      rColor = RT_trace(rRay, depth + 1)",
+    "      color += rColor scaled by the specular (reflection) coefficient",
+    "    if object is transparent:",
+    "      tRay = ray from point in the refraction direction",
+    "      tColor = RT_trace(tRay, depth + 1)",
+    "      color += tColor scaled by the transmission coefficient",
+    "  return color",
+];
+
+/// Lines of [`PSEUDO_CODE`] that steps point at.
+pub(super) mod line {
+    pub const PIXEL: usize = 0;
+    pub const TRACE: usize = 1;
+    pub const NEAREST: usize = 2;
+    pub const NORMAL: usize = 4;
+    pub const BACKGROUND: usize = 7;
+    pub const AMBIENT: usize = 9;
+    pub const SHADOW_RAY: usize = 11;
+    pub const FACING: usize = 12;
+    pub const BLOCKED: usize = 13;
+    pub const LIGHT_TERMS: usize = 14;
+    pub const DEPTH_LIMIT: usize = 15;
+    pub const REFLECTED_RAY: usize = 17;
+    pub const ADD_REFLECTED: usize = 19;
+    pub const TRANSPARENT: usize = 20;
+    pub const REFRACTED_RAY: usize = 21;
+    pub const ADD_REFRACTED: usize = 23;
+    pub const RETURN: usize = 24;
+}
+
+/// One step of the computation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Step {
+    /// The id of the ray the step concerns.
+    pub node: usize,
+    /// Index into [`PSEUDO_CODE`].
+    pub line: usize,
+    /// What happened.
+    pub event: StepEvent,
+}
+
+/// What happened at a step; the numbers are read from the node it names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StepEvent {
+    /// A reflected or refracted ray is built from the parent's hit.
+    Spawn,
+    /// RT_trace (or, for a shadow ray, the segment to the light) starts.
+    Begin,
+    /// The ray was tested against the object of `tests[i]`.
+    Test(usize),
+    /// The nearest hit was chosen (or there was none).
+    Nearest,
+    /// The ambient term.
+    Ambient,
+    /// `lighting[i]`: N·L decides whether the light faces the point.
+    Facing(usize),
+    /// `blockers[i]` stood on the shadow ray.
+    Blocker(usize),
+    /// `lighting[i]`: diffuse and specular, scaled by visibility.
+    LightTerms(usize),
+    /// `refraction`: Snell's law, and whether it is total internal reflection.
+    Snell,
+    /// The ray was not traced: depth limit.
+    Cut,
+    /// The ray returns its colour.
+    Return,
+    /// The parent adds this ray's weighted colour.
+    Accumulate,
+    /// The root's colour becomes the pixel.
+    Pixel,
+}
+
+/// What one step of the step-through did, in a line.
+pub fn step_text(tree: &RayTree, step: &Step) -> String {
+    let Some(node) = tree.node(step.node) else {
+        return String::new();
+    };
+    let shadow = node.kind == RayKind::Shadow;
+    match step.event {
+        StepEvent::Spawn => format!(
+            "{} ray from the hit point, weight {}",
+            node.kind.name(),
+            fixed(node.weight)
+        ),
+        StepEvent::Begin => format!(
+            "{} ray, depth {}: origin {} direction {}",
+            node.kind.name(),
+            node.depth,
+            vector(node.origin.unwrap_or_default()),
+            vector(node.direction.unwrap_or_default())
+        ),
+        StepEvent::Test(i) => node.tests.get(i).map_or_else(String::new, |t| {
+            format!(
+                "test {} {}: {}",
+                t.test.kind(),
+                tree.object_name(t.object),
+                test_lines(&t.test, shadow).join("; ")
+            )
+        }),
+        StepEvent::Nearest => match &node.hit {
+            Some(hit) => format!(
+                "nearest: {} at t = {}, normal {}",
+                tree.object_name(hit.object),
+                fixed(hit.t),
+                vector(hit.normal)
+            ),
+            None => "no object hit → background".to_string(),
+        },
+        StepEvent::Ambient => format!("ambient {}", vector(node.ambient.unwrap_or_default())),
+        StepEvent::Facing(i) => node.lighting.get(i).map_or_else(String::new, |t| {
+            format!(
+                "light {}: N·L = {}{}",
+                tree.light_name(t.light),
+                fixed(t.n_dot_l),
+                if t.n_dot_l > 0.0 {
+                    " > 0"
+                } else {
+                    " ≤ 0: skipped"
+                }
+            )
+        }),
+        StepEvent::Blocker(i) => node.blockers.get(i).map_or_else(String::new, |b| {
+            format!(
+                "blocked by {} at t = {}, lets through {}",
+                tree.object_name(b.object),
+                fixed(b.t),
+                fixed(b.transmission)
+            )
+        }),
+        StepEvent::LightTerms(i) => node.lighting.get(i).map_or_else(String::new, |t| {
+            let lines: Vec<String> = light_lines(tree, t)
+                .iter()
+                .map(|l| l.trim().to_string())
+                .collect();
+            lines.join("; ")
+        }),
+        StepEvent::Snell => node.refraction.map_or_else(String::new, |r| {
+            format!(
+                "Snell: n1 = {}, n2 = {}, cos θi = {}, sin² θt = {}{}",
+                fixed(r.n1),
+                fixed(r.n2),
+                fixed(r.cos_i),
+                fixed(r.sin2_t),
+                if r.total_internal_reflection {
+                    " > 1: total internal reflection"
+                } else {
+                    ""
+                }
+            )
+        }),
+        StepEvent::Cut => format!("depth limit: {} ray not traced", node.kind.name()),
+        StepEvent::Return => format!("return {}", vector(node.color)),
+        StepEvent::Accumulate => format!(
+            "color += {} × {} = {}",
+            fixed(node.weight),
+            vector(node.color),
+            vector(node.weight * node.color)
+        ),
+        StepEvent::Pixel => format!("pixel = {}", vector(node.color)),
+    }
+}

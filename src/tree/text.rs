@@ -1,0 +1,73 @@
+//! The ray tree as text a person reads: what `raytree tree` prints and the snapshot tests
+//! keep, and the one-line summary of a ray that every view of the tree shows.
+
+use super::details::node_details;
+use super::format::{fixed, vector};
+use super::{MAX_NODES, MAX_TESTS, Outcome, RayNode, RayTree};
+use crate::trace::RayKind;
+use std::fmt::Write;
+
+/// One line for a ray: its kind, depth, and what became of it.
+pub fn node_summary(tree: &RayTree, node: &RayNode) -> String {
+    let mut line = format!("{} d{}", node.kind.name(), node.depth);
+    if matches!(node.kind, RayKind::Reflected | RayKind::Refracted) {
+        let _ = write!(line, " w{}", fixed(node.weight));
+    }
+    if let Some(light) = node.light {
+        let _ = write!(line, " → {}", tree.light_name(light));
+    }
+    let _ = write!(line, ": {}", node.outcome.describe());
+    match node.outcome {
+        Outcome::Hit => {
+            if let Some(hit) = &node.hit {
+                let _ = write!(line, " {} t={}", tree.object_name(hit.object), fixed(hit.t));
+            }
+        }
+        Outcome::Blocked | Outcome::Attenuated => {
+            let names: Vec<String> = node
+                .blockers
+                .iter()
+                .map(|b| format!("{} t={}", tree.object_name(b.object), fixed(b.t)))
+                .collect();
+            let _ = write!(line, " by {}", names.join(", "));
+        }
+        _ => {}
+    }
+    if node.refraction.is_some_and(|r| r.total_internal_reflection) {
+        line.push_str(" [TIR]");
+    }
+    line
+}
+
+/// The whole tree, indented by depth in the tree: what `raytree tree` prints.
+pub fn to_text(tree: &RayTree) -> String {
+    let mut out = format!(
+        "pixel {},{} of {}x{} (max depth {}): colour {}\n",
+        tree.pixel[0],
+        tree.pixel[1],
+        tree.image[0],
+        tree.image[1],
+        tree.max_depth,
+        vector(tree.root.color)
+    );
+    if tree.truncated {
+        let _ = writeln!(
+            out,
+            "(truncated: a tree keeps at most {} rays and {} object tests)",
+            MAX_NODES, MAX_TESTS
+        );
+    }
+    write_node(&mut out, tree, &tree.root, 0);
+    out
+}
+
+fn write_node(out: &mut String, tree: &RayTree, node: &RayNode, level: usize) {
+    let pad = "    ".repeat(level);
+    let _ = writeln!(out, "{pad}[{}] {}", node.id, node_summary(tree, node));
+    for line in node_details(tree, node) {
+        let _ = writeln!(out, "{pad}  | {line}");
+    }
+    for child in node.children() {
+        write_node(out, tree, child, level + 1);
+    }
+}

@@ -1,0 +1,1 @@
+//! A teacher's crate that holds only tests: `../teaching_example.rs`.
