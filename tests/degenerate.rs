@@ -120,10 +120,11 @@ fn a_light_inside_a_sphere_is_shut_in() {
         "{CAMERA}[[lights]]\nposition = [0, 1, 0]\n[[spheres]]\nname = \"lamp shade\"\ncenter = [0, 1, 0]\nradius = 0.5\nmaterial = {{ transmission = 0.5 }}\n[[planes]]\nname = \"floor\"\npoint = [0, 0, 0]\nnormal = [0, 1, 0]\n"
     );
     let s = scene(&text);
-    assert!(
-        s.warnings()
-            .iter()
-            .any(|w| w.contains("inside sphere lamp shade"))
+    assert_eq!(
+        s.warnings(),
+        [
+            "light light#1 is inside sphere lamp shade: shadow rays from outside it are attenuated, keeping 0.5 of the light"
+        ]
     );
     // A floor point: its shadow ray passes the shade once (the light is inside it).
     let tree = trace_one(&s, DVec3::new(1.0, 2.0, 0.0), DVec3::new(0.0, -1.0, 0.0));
@@ -132,6 +133,82 @@ fn a_light_inside_a_sphere_is_shut_in() {
     assert_eq!(shadow.outcome, Outcome::Attenuated);
     assert_eq!(tree.root.lighting[0].visibility, 0.5);
     assert_defined(&s);
+    // The warning says what the trees say, whatever the shade and the policy.
+    let warning = |transmission: &str, policy: &str| {
+        let text = text
+            .replace(
+                "transmission = 0.5",
+                &format!("transmission = {transmission}"),
+            )
+            .replace(
+                "[[lights]]",
+                &format!("[render]\nshadows = \"{policy}\"\n[[lights]]"),
+            );
+        let s = scene(&text);
+        let tree = trace_one(&s, DVec3::new(1.0, 2.0, 0.0), DVec3::new(0.0, -1.0, 0.0));
+        let outcome = tree.root.shadows.first().map(|r| r.outcome);
+        (s.warnings().join(""), outcome)
+    };
+    let (w, outcome) = warning("0", "attenuate");
+    assert!(
+        w.contains("which transmits nothing: every shadow ray from outside it is blocked"),
+        "{w}"
+    );
+    assert_eq!(outcome, Some(Outcome::Blocked));
+    let (w, outcome) = warning("0.9", "opaque");
+    assert!(
+        w.contains("under opaque shadows every shadow ray from outside it is blocked"),
+        "{w}"
+    );
+    assert_eq!(outcome, Some(Outcome::Blocked));
+    let (w, outcome) = warning("1", "attenuate");
+    assert!(
+        w.contains("which lets all light through: shadow rays from outside it pass it unchanged"),
+        "{w}"
+    );
+    assert_eq!(outcome, Some(Outcome::Clear));
+    let (w, outcome) = warning("0.9", "off");
+    assert!(w.contains("shadows are off"), "{w}");
+    assert_eq!(outcome, None);
+}
+
+#[test]
+fn a_blocker_that_lets_all_light_through_leaves_the_shadow_ray_clear() {
+    let s = scene(&format!(
+        "{CAMERA}[[lights]]\nposition = [0, 4, 0]\n[[spheres]]\nname = \"air\"\ncenter = [0, 2, 0]\nradius = 0.5\nmaterial = {{ transmission = 1 }}\n[[planes]]\nname = \"floor\"\npoint = [0, 0, 0]\nnormal = [0, 1, 0]\n"
+    ));
+    let tree = trace_one(&s, DVec3::new(0.0, 1.0, 0.1), DVec3::new(0.0, -1.0, -0.1));
+    let shadow = &tree.root.shadows[0];
+    assert_eq!(shadow.blockers.len(), 1);
+    assert_eq!(shadow.blockers[0].transmission, 1.0);
+    assert_eq!(shadow.outcome, Outcome::Clear);
+    assert_eq!(tree.root.lighting[0].visibility, 1.0);
+    let text = raytree::to_text(&tree);
+    assert!(
+        text.contains("[1] shadow d1 → light#1: clear through air t="),
+        "{text}"
+    );
+}
+
+#[test]
+fn a_ray_that_touches_a_sphere_meets_its_outside() {
+    let s = scene(&format!(
+        "{CAMERA}[[spheres]]\nname = \"ball\"\ncenter = [0, 0, 0]\nradius = 1\n"
+    ));
+    // a = 1, b = −10, c = 25: the discriminant is exactly 0 at (0, 1, 0).
+    let tree = trace_one(&s, DVec3::new(0.0, 1.0, -5.0), DVec3::Z);
+    let ShapeTest::Sphere(test) = tree.root.tests[0].test else {
+        unreachable!()
+    };
+    assert_eq!(test.discriminant, 0.0);
+    let hit = tree.root.hit.unwrap();
+    assert!(hit.entering, "it never went in");
+    assert_eq!(hit.normal, DVec3::Y, "the outward normal");
+    let text = raytree::to_text(&tree);
+    assert!(
+        text.contains("nearest: ball at t = 5.0000, touching (tangent"),
+        "{text}"
+    );
 }
 
 #[test]

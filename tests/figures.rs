@@ -198,6 +198,50 @@ fn diff_of_an_ior_change_is_a_different_refraction() {
 }
 
 #[test]
+fn diff_pairs_rays_by_their_path_not_their_order() {
+    use raytree::tree::{Mark, pair_rays};
+    // Lesson 12's glass pixel with shadows off: every shadow ray goes, and with them the
+    // ids of every later ray; the reflected and refracted rays are still the same rays.
+    let a = recording(&lesson(12), (255, 150));
+    let set: Override = "render.shadows=off".parse().unwrap();
+    let b = recording(
+        &SceneSource::Lesson(12).load_with(&[set]).unwrap(),
+        (255, 150),
+    );
+    let rows = pair_rays(&a.tree, &b.tree);
+    for row in &rows {
+        let shadow = row
+            .path
+            .0
+            .last()
+            .is_some_and(|b| matches!(b, raytree::tree::Branch::Shadow(_)));
+        if shadow {
+            assert_eq!(row.mark, Mark::OnlyA, "{:?}", row.path);
+            assert!(row.a.is_some() && row.b.is_none());
+        } else {
+            let (x, y) = (row.a.unwrap(), row.b.unwrap());
+            assert_eq!(a.tree.path_of(x.id), b.tree.path_of(y.id), "paired by path");
+            assert!(matches!(row.mark, Mark::Same | Mark::Below | Mark::Differs));
+        }
+    }
+    // The primary ray computed the same numbers (its lights were unblocked either way),
+    // so it is marked as the same ray with differences below, not as different.
+    assert_eq!(rows[0].mark, Mark::Below);
+    assert!(rows.iter().any(|r| r.mark == Mark::OnlyA));
+    let text = diff_recordings(&a, "A", &b, "B").text;
+    let primary = text.lines().find(|l| l.contains("[0] primary")).unwrap();
+    assert!(primary.contains("  ↓  [0] primary"), "{primary}");
+    assert!(
+        text.contains("< only in A"),
+        "the legend says what the marks mean"
+    );
+    assert!(
+        rows.iter().all(|r| r.mark != Mark::OnlyB),
+        "B has no ray A lacks"
+    );
+}
+
+#[test]
 fn the_same_scene_twice_has_no_difference() {
     let a = lesson(12);
     let r = recording(&a, (255, 150));
@@ -224,7 +268,11 @@ fn a_pinned_tree_is_compared_after_a_reload() {
     assert!(app.notes() == Notes::Comparison && app.state().reload_error.is_none());
     let screen = screen(&mut app, 120, 40);
     assert!(screen.contains("Pinned tree against now"), "{screen}");
-    assert!(screen.contains("first difference: step 10"), "{screen}");
+    let comparison = app.state().comparison.as_deref().unwrap_or_default();
+    assert!(
+        comparison.contains("first difference: step 11"),
+        "{comparison}"
+    );
 }
 
 #[test]

@@ -182,3 +182,24 @@ fn a_panic_in_the_inspector_gives_the_terminal_back_and_says_why() {
     tmux.keys(&["echo cooked-$((6*7))", "Enter"]);
     tmux.wait_for("cooked-42");
 }
+
+#[test]
+fn a_scene_file_named_with_an_escape_sequence_cannot_set_the_title() {
+    let dir = tempfile::tempdir().unwrap();
+    let evil = dir.path().join("evil\u{1b}]2;pwned\u{7}.toml");
+    std::fs::copy("tests/scenes/whitted.toml", &evil).unwrap();
+    // The shell's glob hands the inspector the file's name, escapes and all.
+    let cd = format!("cd {} &&", dir.path().display());
+    let tmux = run_inspector("title", &cd, "inspect *.toml");
+    let screen = tmux.wait_for("Ray tree of pixel 200,150");
+    assert!(
+        screen.contains("evil\\u{1b}]2;pwned\\u{7}.toml"),
+        "{screen}"
+    );
+    assert!(
+        !tmux.flag("pane_title").contains("pwned"),
+        "the title is untouched"
+    );
+    tmux.keys(&["q"]);
+    tmux.wait_for("exited-0");
+}

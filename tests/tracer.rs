@@ -322,6 +322,46 @@ fn step_through_visits_every_ray_in_trace_order() {
 }
 
 #[test]
+fn each_lights_steps_follow_the_pseudo_code_down() {
+    use raytree::tree::StepEvent;
+    // 0-based lines of the pseudo-code: 11 `sRay = ray from point to the light`, 12 the
+    // facing test, 13 how much light is blocked on sRay, 14 the diffuse and specular terms.
+    let mut lights = 0;
+    for (name, scene) in lesson_scenes() {
+        for (x, y) in [(0, 0), (200, 150), (100, 220), (300, 100)] {
+            let steps = Recording::of_pixel(&scene, x, y).steps;
+            for (k, step) in steps.iter().enumerate() {
+                let StepEvent::LightRay(i) = step.event else {
+                    continue;
+                };
+                lights += 1;
+                // This light's steps: lines 11 to 14, up to the next light of the same ray
+                // (the ambient term comes before the lights, reflection after them).
+                let group: Vec<usize> = steps[k..]
+                    .iter()
+                    .take_while(|s| {
+                        (11..=14).contains(&s.line)
+                            && !(s.node == step.node
+                                && matches!(s.event, StepEvent::LightRay(j) if j != i))
+                    })
+                    .map(|s| s.line)
+                    .collect();
+                assert!(
+                    group.windows(2).all(|w| w[0] <= w[1]),
+                    "{name} pixel {x},{y}: lines {group:?} go back"
+                );
+                assert_eq!(&group[..2], [11, 12], "{name} pixel {x},{y}");
+                assert!(
+                    group[2..].iter().all(|&l| l == 13 || l == 14),
+                    "{name} pixel {x},{y}: {group:?}"
+                );
+            }
+        }
+    }
+    assert!(lights > 50, "{lights} lights stepped through");
+}
+
+#[test]
 fn large_scenes_go_through_the_hierarchy_and_trees_still_match_the_image() {
     let mut text = String::from(
         "[camera]\neye = [0, 3, 12]\nlook_at = [0, 0, 0]\nwidth = 48\nheight = 36\n[[lights]]\nposition = [5, 9, 5]\n[[planes]]\npoint = [0, 0, 0]\nnormal = [0, 1, 0]\nmaterial = { reflection = 0.3 }\n",

@@ -2,6 +2,7 @@
 //! its ray diagram (like Figures 4 and 6) as SVG text.
 
 use crate::diagram::{self, Figure, Section, View};
+use crate::printable;
 use crate::scene::Scene;
 use crate::trace::RayKind;
 use crate::tree::{Outcome, RayNode, RayTree, node_summary, vector};
@@ -20,9 +21,11 @@ fn kind_color(kind: RayKind, blocked: bool) -> &'static str {
     }
 }
 
-/// Escape text for an SVG text node or attribute.
+/// Escape text for an SVG text node or attribute. Control characters, which XML does not
+/// allow even as references, are shown as escapes.
 fn escape(text: &str) -> String {
-    text.replace('&', "&amp;")
+    printable::line(text)
+        .replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
         .replace('"', "&quot;")

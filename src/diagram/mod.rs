@@ -8,6 +8,7 @@ mod section;
 
 pub use section::{Section, View};
 
+use crate::printable;
 use crate::scene::Scene;
 use crate::trace::RayKind;
 use crate::tree::{Outcome, RayNode, RayTree};
@@ -89,13 +90,14 @@ pub fn figures(scene: &Scene, tree: &RayTree, section: &Section) -> Vec<Figure> 
     let scale = scene_scale(scene, tree);
     let mut out = Vec::new();
     for object in &scene.objects {
-        if let Some(f) = cut(&object.name, &object.shape, section, scale) {
+        let name = printable::line(&object.name);
+        if let Some(f) = cut(&name, &object.shape, section, scale) {
             out.push(f);
         }
     }
     for light in &scene.lights {
         out.push(Figure::Light {
-            name: light.name.clone(),
+            name: printable::line(&light.name).into_owned(),
             at: section.project(light.position),
             off_plane: section.height(light.position).abs() > OFF_PLANE * scale,
         });

@@ -9,7 +9,7 @@ mod recorder;
 pub use optics::{Snell, reflect, refract};
 pub use recorder::{NoRecord, RayCounter, Recorder};
 
-use crate::geometry::{Ray, Span};
+use crate::geometry::{Ray, Roots, ShapeTest, Span};
 use crate::scene::{Scene, ShadowPolicy};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -153,7 +153,8 @@ pub fn trace<R: Recorder>(
 
 fn nearest_hit<R: Recorder>(scene: &Scene, ray: &Ray, rec: &mut R) -> Option<Hit> {
     let span = Span::open(scene.settings.epsilon);
-    let mut nearest: Option<(usize, f64)> = None;
+    // The nearest (object, t) so far, and whether the ray only touches it.
+    let mut nearest: Option<(usize, f64, bool)> = None;
     let boxes = scene.accel.visit(
         ray,
         span,
@@ -162,22 +163,25 @@ fn nearest_hit<R: Recorder>(scene: &Scene, ray: &Ray, rec: &mut R) -> Option<Hit
             let (test, kept) = scene.objects[index].shape.test(ray, span);
             rec.object_test(index, &test);
             if let Some(t) = kept
-                && nearest.is_none_or(|(_, best)| t < best)
+                && nearest.is_none_or(|(_, best, _)| t < best)
             {
-                nearest = Some((index, t));
+                let tangent = matches!(test, ShapeTest::Sphere(s) if s.outcome == Roots::Tangent);
+                nearest = Some((index, t, tangent));
             }
-            Some(nearest.map_or(span.max, |(_, t)| t))
+            Some(nearest.map_or(span.max, |(_, t, _)| t))
         },
     );
     if let Some(boxes) = boxes {
         rec.boxes(boxes);
     }
     // Compute the surface normal at the intersection, turned towards the ray
-    nearest.map(|(object, t)| {
+    nearest.map(|(object, t, tangent)| {
         let shape = &scene.objects[object].shape;
         let point = ray.at(t);
         let normal = shape.normal_at(point);
-        let entering = ray.direction.dot(normal) < 0.0;
+        // A ray that touches a sphere (discriminant 0) never goes in: it meets the
+        // outside, whichever way rounding tips d·n.
+        let entering = tangent || ray.direction.dot(normal) < 0.0;
         Hit {
             object,
             t,

@@ -52,11 +52,17 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
         out.extend(shadow_lines(tree, node));
     }
     if let Some(hit) = &node.hit {
+        let tangent = node.tests.iter().any(|t| {
+            t.object == hit.object
+                && matches!(t.test, ShapeTest::Sphere(s) if s.outcome == Roots::Tangent && s.kept.is_some())
+        });
         out.push(format!(
             "nearest: {} at t = {}, {}",
             tree.object_name(hit.object),
             fixed(hit.t),
-            if hit.entering {
+            if tangent {
+                "touching (tangent: the ray grazes the outside, normal outward)"
+            } else if hit.entering {
                 "entering (front side)"
             } else {
                 "leaving (back side)"

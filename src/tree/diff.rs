@@ -1,54 +1,174 @@
 //! Two trees of the same pixel side by side, with the first difference marked: what an
 //! edit of the scene changed in the computation.
+//!
+//! Rays are paired by their path from the primary ray (primary → refracted → shadow to
+//! the sun …), so that a ray one tree has and the other has not shows as such and leaves
+//! the pairs after it alone.
 
-use super::{PSEUDO_CODE, RayNode, RayTree, Recording, node_details, node_summary, step_text};
+use super::path::{Branch, RayPath};
+use super::{PSEUDO_CODE, RayNode, RayTree, Recording, node_summary, step_text, vector};
+use crate::printable;
+use crate::trace::{Blocker, Hit, LightTerm};
 use std::fmt::Write;
 
 /// The comparison of two trees, as text.
 pub struct TreeDiff {
     /// The comparison, as `raytree diff` prints it.
     pub text: String,
-    /// The first step of the computation that differs, and the ray it concerns (in A, or
-    /// in B where A has no such step).
+    /// The first step of the computation that differs, and the ray it concerns (its id
+    /// in A, or in B where A has no such step).
     pub first: Option<(usize, usize)>,
 }
 
-/// A ray's summary line and details, the unit compared.
-fn lines(tree: &RayTree, node: &RayNode) -> Vec<String> {
-    let mut out = vec![node_summary(tree, node)];
-    out.extend(node_details(tree, node));
-    out
+/// How a pair of rays compares.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mark {
+    /// The ray and every ray below it are the same.
+    Same,
+    /// The ray's own numbers agree; a ray below it differs.
+    Below,
+    /// The ray's own numbers differ.
+    Differs,
+    /// Only tree A has this ray.
+    OnlyA,
+    /// Only tree B has this ray.
+    OnlyB,
 }
 
-/// Compare two recordings of a pixel: both trees' rays side by side (paired by id, the
-/// order the tracer began them), `≠` beside every ray that differs; then the first step
-/// of the computation, in the order the tracer did it, where the two part ways.
+impl Mark {
+    fn sign(self) -> char {
+        match self {
+            Mark::Same => '│',
+            Mark::Below => '↓',
+            Mark::Differs => '≠',
+            Mark::OnlyA => '<',
+            Mark::OnlyB => '>',
+        }
+    }
+}
+
+/// What the marks mean, under the table.
+const LEGEND: &str =
+    "│ same   ↓ same ray, a ray below it differs   ≠ differs   < only in A   > only in B";
+
+/// One row of the comparison: a path, the ray at it in each tree, and the mark.
+pub struct PairedRay<'a> {
+    /// Where the rays sit.
+    pub path: RayPath,
+    /// The ray of tree A there.
+    pub a: Option<&'a RayNode>,
+    /// The ray of tree B there.
+    pub b: Option<&'a RayNode>,
+    /// How they compare.
+    pub mark: Mark,
+}
+
+/// The rays of two trees paired by path, parents before children, each ray's children
+/// in the order shadow rays (by light), reflected, refracted.
+pub fn pair_rays<'a>(a: &'a RayTree, b: &'a RayTree) -> Vec<PairedRay<'a>> {
+    let mut rows = Vec::new();
+    pair(
+        a,
+        b,
+        Some(&a.root),
+        Some(&b.root),
+        RayPath::default(),
+        &mut rows,
+    );
+    rows
+}
+
+/// Pair the rays at `path` and below; returns whether everything there is the same.
+fn pair<'a>(
+    ta: &'a RayTree,
+    tb: &'a RayTree,
+    a: Option<&'a RayNode>,
+    b: Option<&'a RayNode>,
+    path: RayPath,
+    rows: &mut Vec<PairedRay<'a>>,
+) -> bool {
+    let at = rows.len();
+    rows.push(PairedRay {
+        path: path.clone(),
+        a,
+        b,
+        mark: Mark::Same,
+    });
+    let mut branches: Vec<Branch> = a
+        .into_iter()
+        .chain(b)
+        .flat_map(|n| n.children().filter_map(RayNode::branch))
+        .collect();
+    branches.sort();
+    branches.dedup();
+    let mut below_same = true;
+    for branch in branches {
+        let mut child_path = path.clone();
+        child_path.0.push(branch);
+        let (ca, cb) = (
+            a.and_then(|n| n.child(branch)),
+            b.and_then(|n| n.child(branch)),
+        );
+        below_same &= pair(ta, tb, ca, cb, child_path, rows);
+    }
+    let mark = match (a, b) {
+        (Some(x), Some(y)) if !same_numbers(ta, x, tb, y) => Mark::Differs,
+        (Some(_), Some(_)) if below_same => Mark::Same,
+        (Some(_), Some(_)) => Mark::Below,
+        (Some(_), None) => Mark::OnlyA,
+        _ => Mark::OnlyB,
+    };
+    rows[at].mark = mark;
+    mark == Mark::Same
+}
+
+/// Whether two rays computed the same numbers themselves, the objects and lights they
+/// name compared by name. The colour a ray returns is left out: it sums the ray's own
+/// terms, which are compared, and its children's colours, which are theirs.
+fn same_numbers(ta: &RayTree, a: &RayNode, tb: &RayTree, b: &RayNode) -> bool {
+    let object = |t: &RayTree, i: usize| t.object_name(i).to_string();
+    let light = |t: &RayTree, i: usize| t.light_name(i).to_string();
+    let hit =
+        |t: &RayTree, h: &Option<Hit>| h.map(|h| (object(t, h.object), Hit { object: 0, ..h }));
+    let tests = |t: &RayTree, n: &RayNode| {
+        n.tests
+            .iter()
+            .map(|x| (object(t, x.object), x.test))
+            .collect::<Vec<_>>()
+    };
+    let lighting = |t: &RayTree, n: &RayNode| {
+        n.lighting
+            .iter()
+            .map(|l| (light(t, l.light), LightTerm { light: 0, ..*l }))
+            .collect::<Vec<_>>()
+    };
+    let blockers = |t: &RayTree, n: &RayNode| {
+        n.blockers
+            .iter()
+            .map(|x| (object(t, x.object), Blocker { object: 0, ..*x }))
+            .collect::<Vec<_>>()
+    };
+    (a.kind, a.depth, a.weight, a.origin, a.direction)
+        == (b.kind, b.depth, b.weight, b.origin, b.direction)
+        && a.light.map(|l| light(ta, l)) == b.light.map(|l| light(tb, l))
+        && (a.outcome, a.boxes, a.ambient, a.refraction)
+            == (b.outcome, b.boxes, b.ambient, b.refraction)
+        && hit(ta, &a.hit) == hit(tb, &b.hit)
+        && tests(ta, a) == tests(tb, b)
+        && lighting(ta, a) == lighting(tb, b)
+        && blockers(ta, a) == blockers(tb, b)
+}
+
+/// Compare two recordings of a pixel: both trees' rays side by side, paired by their
+/// path from the primary ray and marked; then the first step of the computation, in the
+/// order the tracer did it, where the two part ways.
 pub fn diff_recordings(a: &Recording, a_label: &str, b: &Recording, b_label: &str) -> TreeDiff {
     let (ta, tb) = (&a.tree, &b.tree);
-    let (nodes_a, nodes_b) = (ta.nodes(), tb.nodes());
-    let count = nodes_a.len().max(nodes_b.len());
-    let summary = |tree: &RayTree, nodes: &[&RayNode], i: usize| {
-        nodes
-            .get(i)
-            .map(|n| {
-                format!(
-                    "{}[{}] {}",
-                    "  ".repeat(n.depth as usize - 1),
-                    n.id,
-                    node_summary(tree, n)
-                )
-            })
-            .unwrap_or_default()
-    };
-    let differs = |i: usize| match (nodes_a.get(i), nodes_b.get(i)) {
-        (Some(x), Some(y)) => lines(ta, x) != lines(tb, y),
-        _ => true,
-    };
-    // The first step whose line, ray or values differ.
+    // A step as the comparison sees it: its line of code, the ray's path and what it did.
     let step = |r: &Recording, k: usize| {
         r.steps
             .get(k)
-            .map(|s| (s.line, s.node, step_text(&r.tree, s)))
+            .map(|s| (s.line, r.tree.path_of(s.node), step_text(&r.tree, s)))
     };
     let first = (0..a.steps.len().max(b.steps.len()))
         .find(|&k| step(a, k) != step(b, k))
@@ -57,20 +177,41 @@ pub fn diff_recordings(a: &Recording, a_label: &str, b: &Recording, b_label: &st
             (k, node)
         });
 
-    let mut text = format!("A: {a_label}\nB: {b_label}\n");
+    let mut text = format!(
+        "A: {}\nB: {}\n",
+        printable::line(a_label),
+        printable::line(b_label)
+    );
     let _ = writeln!(
         text,
         "pixel {},{}: A colour {}, B colour {}",
         ta.pixel[0],
         ta.pixel[1],
-        super::vector(ta.root.color),
-        super::vector(tb.root.color)
+        vector(ta.root.color),
+        vector(tb.root.color)
     );
     let Some((k, node)) = first else {
         text += "the trees are the same\n";
         return TreeDiff { text, first };
     };
-    let left: Vec<String> = (0..count).map(|i| summary(ta, &nodes_a, i)).collect();
+    // The ray of the first difference, in whichever tree holds the step.
+    let first_path = match a.steps.get(k) {
+        Some(s) => ta.path_of(s.node),
+        None => b.steps.get(k).and_then(|s| tb.path_of(s.node)),
+    };
+    let rows = pair_rays(ta, tb);
+    let cell = |tree: &RayTree, node: Option<&RayNode>, path: &RayPath| {
+        node.map(|n| {
+            format!(
+                "{}[{}] {}",
+                "  ".repeat(path.0.len()),
+                n.id,
+                node_summary(tree, n)
+            )
+        })
+        .unwrap_or_default()
+    };
+    let left: Vec<String> = rows.iter().map(|r| cell(ta, r.a, &r.path)).collect();
     let width = left
         .iter()
         .map(|l| l.chars().count())
@@ -78,19 +219,28 @@ pub fn diff_recordings(a: &Recording, a_label: &str, b: &Recording, b_label: &st
         .unwrap_or(0)
         .min(72);
     let _ = writeln!(text, "\n  {:width$}     B", "A");
-    for (i, left) in left.iter().enumerate() {
-        let mark = if i == node { "▶" } else { " " };
-        let sign = if differs(i) { "≠" } else { "│" };
+    for (row, left) in rows.iter().zip(&left) {
+        let pointer = if Some(&row.path) == first_path.as_ref() {
+            "▶"
+        } else {
+            " "
+        };
         let padded: String = left.chars().take(width).collect();
         let _ = writeln!(
             text,
-            "{mark} {padded:width$}  {sign}  {}",
-            summary(tb, &nodes_b, i)
+            "{pointer} {padded:width$}  {}  {}",
+            row.mark.sign(),
+            cell(tb, row.b, &row.path)
         );
     }
+    let _ = writeln!(text, "  {LEGEND}");
+    let ray = first_path.map_or_else(String::new, |p| {
+        let tree = if a.steps.get(k).is_some() { ta } else { tb };
+        format!(": {}", p.describe(tree))
+    });
     let _ = writeln!(
         text,
-        "\nfirst difference: step {} of the computation, in ray [{node}]",
+        "\nfirst difference: step {} of the computation, in ray [{node}]{ray}",
         k + 1
     );
     for (label, r) in [("A", a), ("B", b)] {

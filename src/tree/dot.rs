@@ -1,6 +1,7 @@
 //! The ray tree as a Graphviz graph, for figures like the paper's Figure 7.
 
 use super::{RayNode, RayTree, node_summary, vector};
+use crate::printable;
 use crate::trace::RayKind;
 use std::fmt::Write;
 
@@ -19,11 +20,12 @@ pub fn to_dot(tree: &RayTree) -> String {
     out
 }
 
-/// A DOT string literal's content: backslashes, quotes and line breaks escaped.
+/// A DOT string literal's content: backslashes and quotes escaped, control characters
+/// (line breaks included) shown as escapes.
 fn escape(text: &str) -> String {
-    text.replace('\\', "\\\\")
+    printable::line(text)
+        .replace('\\', "\\\\")
         .replace('"', "\\\"")
-        .replace('\n', "\\n")
 }
 
 fn write_node(out: &mut String, tree: &RayTree, node: &RayNode) {

@@ -7,24 +7,28 @@ mod details;
 mod diff;
 mod dot;
 mod format;
+mod path;
 mod recorder;
 mod step;
 mod text;
 
 pub use details::node_details;
-pub use diff::{TreeDiff, diff_recordings};
+pub use diff::{Mark, PairedRay, TreeDiff, diff_recordings, pair_rays};
 pub use dot::to_dot;
 pub use format::{fixed, vector};
+pub use path::{Branch, RayPath};
 pub use recorder::{MAX_NODES, MAX_TESTS, TreeRecorder};
 pub use step::{PSEUDO_CODE, Step, StepEvent, step_text};
 pub use text::{node_summary, to_text};
 
 use crate::geometry::Ray;
 use crate::geometry::ShapeTest;
+use crate::printable;
 use crate::scene::{Scene, ShadowPolicy};
 use crate::trace::{Blocker, Hit, LightTerm, RayKind, Refraction, trace, trace_pixel};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
+use std::borrow::Cow;
 
 /// One pixel's ray tree.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -177,14 +181,21 @@ impl RayTree {
         self.root.find(id)
     }
 
-    /// The name of object `index` ("?" for none).
-    pub fn object_name(&self, index: usize) -> &str {
-        self.objects.get(index).map_or("?", String::as_str)
+    /// The name of object `index` ("?" for none), safe to print: every text form of the
+    /// tree names objects through here, so no control character in a name reaches a
+    /// terminal or a figure (the JSON form keeps names as they are).
+    pub fn object_name(&self, index: usize) -> Cow<'_, str> {
+        self.objects
+            .get(index)
+            .map_or(Cow::Borrowed("?"), |name| printable::line(name))
     }
 
-    /// The name of light `index` ("?" for none).
-    pub fn light_name(&self, index: usize) -> &str {
-        self.lights.get(index).map_or("?", String::as_str)
+    /// The name of light `index` ("?" for none), safe to print like
+    /// [`RayTree::object_name`].
+    pub fn light_name(&self, index: usize) -> Cow<'_, str> {
+        self.lights
+            .get(index)
+            .map_or(Cow::Borrowed("?"), |name| printable::line(name))
     }
 }
 

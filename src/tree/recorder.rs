@@ -162,8 +162,10 @@ impl Recorder for TreeRecorder<'_> {
                 event: StepEvent::Spawn,
             });
         }
+        // A shadow ray is built at line 12 (`sRay = ...`, the light's step) and traced
+        // by line 14, which computes how much of the light it lets through.
         let begin_line = if kind == RayKind::Shadow {
-            line::SHADOW_RAY
+            line::BLOCKED
         } else {
             line::TRACE
         };
@@ -229,6 +231,9 @@ impl Recorder for TreeRecorder<'_> {
             specular: DVec3::ZERO,
         });
         let index = node.lighting.len() - 1;
+        // The tracer builds the direction to the light (the pseudo-code's sRay), then
+        // tests it against the normal: two lines, in the pseudo-code's order.
+        self.step(line::SHADOW_RAY, StepEvent::LightRay(index));
         self.step(line::FACING, StepEvent::Facing(index));
     }
 
@@ -236,10 +241,13 @@ impl Recorder for TreeRecorder<'_> {
         let Some(node) = self.current() else { return };
         node.blockers.push(*blocker);
         let visibility: f64 = node.blockers.iter().map(|b| b.transmission).product();
+        // Named by what arrives: a blocker that lets all light through leaves it clear.
         node.outcome = if visibility == 0.0 {
             Outcome::Blocked
-        } else {
+        } else if visibility < 1.0 {
             Outcome::Attenuated
+        } else {
+            Outcome::Clear
         };
         let index = node.blockers.len() - 1;
         self.step(line::BLOCKED, StepEvent::Blocker(index));

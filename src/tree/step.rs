@@ -4,6 +4,7 @@
 use super::RayTree;
 use super::details::{light_lines, test_lines};
 use super::format::{fixed, vector};
+use crate::scene::ShadowPolicy;
 use crate::trace::RayKind;
 use serde::{Deserialize, Serialize};
 
@@ -82,6 +83,8 @@ pub enum StepEvent {
     Nearest,
     /// The ambient term.
     Ambient,
+    /// `lighting[i]`: the ray from the point to the light (the pseudo-code's sRay).
+    LightRay(usize),
     /// `lighting[i]`: N·L decides whether the light faces the point.
     Facing(usize),
     /// `blockers[i]` stood on the shadow ray.
@@ -137,6 +140,21 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
             None => "no object hit → background".to_string(),
         },
         StepEvent::Ambient => format!("ambient {}", vector(node.ambient.unwrap_or_default())),
+        StepEvent::LightRay(i) => node.lighting.get(i).map_or_else(String::new, |t| {
+            let name = tree.light_name(t.light);
+            let shadow = node.shadows.iter().find(|s| s.light == Some(t.light));
+            match shadow.and_then(|s| Some((s.origin?, s.direction?))) {
+                Some((origin, direction)) => format!(
+                    "sRay to light {name}: origin {} direction {} (t = 1 at the light)",
+                    vector(origin),
+                    vector(direction)
+                ),
+                None if tree.shadows == ShadowPolicy::Off => {
+                    format!("light {name}: shadows are off, so no sRay is traced")
+                }
+                None => format!("sRay to light {name}: from the point towards the light"),
+            }
+        }),
         StepEvent::Facing(i) => node.lighting.get(i).map_or_else(String::new, |t| {
             format!(
                 "light {}: N·L = {}{}",

@@ -23,13 +23,19 @@ pub fn node_summary(tree: &RayTree, node: &RayNode) -> String {
                 let _ = write!(line, " {} t={}", tree.object_name(hit.object), fixed(hit.t));
             }
         }
-        Outcome::Blocked | Outcome::Attenuated => {
+        _ if !node.blockers.is_empty() => {
             let names: Vec<String> = node
                 .blockers
                 .iter()
                 .map(|b| format!("{} t={}", tree.object_name(b.object), fixed(b.t)))
                 .collect();
-            let _ = write!(line, " by {}", names.join(", "));
+            // A clear ray with blockers passed through objects that let all light through.
+            let how = if node.outcome == Outcome::Clear {
+                "through"
+            } else {
+                "by"
+            };
+            let _ = write!(line, " {how} {}", names.join(", "));
         }
         _ => {}
     }

@@ -18,7 +18,7 @@ pub use inspect::{Inspect, LessonCommand, default_job};
 pub use lessons::Lessons;
 pub use preview::Preview;
 pub use render::Render;
-pub use tree::{Tree, TreeFormat};
+pub use tree::{Tree, TreeFormat, to_json};
 
 use super::output::OutputError;
 use super::source::{LoadError, SceneSource};

@@ -2,7 +2,10 @@
 
 use super::{CommandError, SceneArgs, SizeArgs, parse_pixel, pixel_recording, print};
 use crate::app::svg::tree_svg;
-use crate::tree::{to_dot, to_text};
+use crate::tree::{RayTree, to_dot, to_text};
+use serde::Serialize;
+use serde_json::ser::{Formatter, PrettyFormatter};
+use std::io;
 
 /// Print one pixel's binary ray tree.
 #[derive(clap::Args, Debug)]
@@ -39,10 +42,78 @@ impl Tree {
         let tree = pixel_recording(&scene, self.pixel)?.tree;
         let text = match self.format {
             TreeFormat::Text => to_text(&tree),
-            TreeFormat::Json => serde_json::to_string_pretty(&tree)? + "\n",
+            TreeFormat::Json => to_json(&tree)? + "\n",
             TreeFormat::Dot => to_dot(&tree),
             TreeFormat::Svg => tree_svg(&tree),
         };
         print(&text)
+    }
+}
+
+/// The tree as indented JSON, every number at full precision. JSON obliges a writer to
+/// escape only the C0 control characters; DEL and the C1 codes are escaped here too, so
+/// that the output is as safe to print as the other forms.
+pub fn to_json(tree: &RayTree) -> Result<String, serde_json::Error> {
+    let mut out = Vec::new();
+    let mut serializer =
+        serde_json::Serializer::with_formatter(&mut out, TerminalSafe(PrettyFormatter::new()));
+    tree.serialize(&mut serializer)?;
+    // The serializer writes UTF-8: strings come from `&str`, the rest is ASCII.
+    Ok(String::from_utf8(out).expect("serde_json writes UTF-8"))
+}
+
+/// serde_json's pretty layout, with DEL and C1 written as `\u` escapes.
+struct TerminalSafe<'a>(PrettyFormatter<'a>);
+
+impl Formatter for TerminalSafe<'_> {
+    fn write_string_fragment<W: ?Sized + io::Write>(
+        &mut self,
+        writer: &mut W,
+        fragment: &str,
+    ) -> io::Result<()> {
+        let mut rest = fragment;
+        while let Some(at) = rest.find(|c: char| ('\u{7f}'..='\u{9f}').contains(&c)) {
+            writer.write_all(&rest.as_bytes()[..at])?;
+            let c = rest[at..].chars().next().expect("found at a char boundary");
+            write!(writer, "\\u{:04x}", u32::from(c))?;
+            rest = &rest[at + c.len_utf8()..];
+        }
+        writer.write_all(rest.as_bytes())
+    }
+
+    fn begin_array<W: ?Sized + io::Write>(&mut self, w: &mut W) -> io::Result<()> {
+        self.0.begin_array(w)
+    }
+    fn end_array<W: ?Sized + io::Write>(&mut self, w: &mut W) -> io::Result<()> {
+        self.0.end_array(w)
+    }
+    fn begin_array_value<W: ?Sized + io::Write>(
+        &mut self,
+        w: &mut W,
+        first: bool,
+    ) -> io::Result<()> {
+        self.0.begin_array_value(w, first)
+    }
+    fn end_array_value<W: ?Sized + io::Write>(&mut self, w: &mut W) -> io::Result<()> {
+        self.0.end_array_value(w)
+    }
+    fn begin_object<W: ?Sized + io::Write>(&mut self, w: &mut W) -> io::Result<()> {
+        self.0.begin_object(w)
+    }
+    fn end_object<W: ?Sized + io::Write>(&mut self, w: &mut W) -> io::Result<()> {
+        self.0.end_object(w)
+    }
+    fn begin_object_key<W: ?Sized + io::Write>(
+        &mut self,
+        w: &mut W,
+        first: bool,
+    ) -> io::Result<()> {
+        self.0.begin_object_key(w, first)
+    }
+    fn begin_object_value<W: ?Sized + io::Write>(&mut self, w: &mut W) -> io::Result<()> {
+        self.0.begin_object_value(w)
+    }
+    fn end_object_value<W: ?Sized + io::Write>(&mut self, w: &mut W) -> io::Result<()> {
+        self.0.end_object_value(w)
     }
 }

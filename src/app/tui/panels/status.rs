@@ -9,7 +9,7 @@ use crate::tree::vector;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Clear, Gauge, Paragraph, Widget};
+use ratatui::widgets::{Block, Clear, Gauge, Paragraph, Widget, Wrap};
 
 /// The status line.
 pub fn draw_status(state: &State, area: Rect, buf: &mut Buffer) {
@@ -63,9 +63,15 @@ pub fn draw_keys(hints: &[Hint], area: Rect, buf: &mut Buffer) {
     Paragraph::new(Line::from(spans)).render(area, buf);
 }
 
-/// The reload error, over the bottom of `area`, while the last good scene stays.
+/// The reload error, over the bottom of `area`, while the last good scene stays. Long
+/// lines wrap: the message must be read whole.
 pub fn draw_reload_error(error: &str, area: Rect, buf: &mut Buffer) {
-    let height = (error.lines().count() as u16 + 3).min(area.height);
+    let width = usize::from(area.width.saturating_sub(2).max(1));
+    let rows: usize = error
+        .lines()
+        .map(|l| l.chars().count().div_ceil(width).max(1))
+        .sum();
+    let height = (rows as u16 + 3).min(area.height);
     let popup = Rect {
         y: area.bottom() - height,
         height,
@@ -83,5 +89,6 @@ pub fn draw_reload_error(error: &str, area: Rect, buf: &mut Buffer) {
                 .title(" Reload failed ")
                 .border_style(theme::ERROR),
         )
+        .wrap(Wrap { trim: false })
         .render(popup, buf);
 }
