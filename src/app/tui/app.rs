@@ -4,12 +4,12 @@
 //! and the preview from the preview tracer, when an event asks for them.
 
 use super::component::{Action, Component, Context, Handled};
-use super::focus::{Focus, Notes};
+use super::focus::Focus;
 use super::layout::{Areas, inner};
 use super::message::{Effect, Msg};
 use super::panels::Panels;
-use super::panels::details::DetailsPanel;
 use super::panels::diagram::{DiagramLayout, DiagramPanel};
+use super::panels::notes::{Notes, NotesPanel};
 use super::panels::scroll::Scroll;
 use super::panels::steps::StepsPanel;
 use super::panels::tree::TreePanel;
@@ -29,7 +29,6 @@ pub struct App {
     state: State,
     panels: Panels,
     focus: Focus,
-    notes: Notes,
     /// Whether the diagram takes the preview's place.
     diagram: bool,
     /// The help, when open, and how far it is scrolled.
@@ -55,9 +54,14 @@ impl App {
         };
         App {
             state: State::new(source, scene, pixel, color_mode),
-            panels: Panels::default(),
+            panels: Panels {
+                preview: Default::default(),
+                diagram: Default::default(),
+                tree: Default::default(),
+                notes: NotesPanel::showing(notes),
+                steps: Default::default(),
+            },
             focus: Focus::Preview,
-            notes,
             diagram: false,
             help: None,
             screen: Rect::default(),
@@ -78,7 +82,7 @@ impl App {
 
     /// What the bottom-left panel shows.
     pub fn notes(&self) -> Notes {
-        self.notes
+        self.panels.notes.shows
     }
 
     /// The ray selected in the tree.
@@ -193,11 +197,7 @@ impl App {
             Focus::Preview if self.diagram => self.panels.diagram.on_key(key, &ctx),
             Focus::Preview => self.panels.preview.on_key(key, &ctx),
             Focus::Tree => self.panels.tree.on_key(key, &ctx),
-            Focus::Notes => match self.notes {
-                Notes::Details => self.panels.details.on_key(key, &ctx),
-                Notes::Lesson => self.panels.lesson.on_key(key, &ctx),
-                Notes::Comparison => self.panels.compare.on_key(key, &ctx),
-            },
+            Focus::Notes => self.panels.notes.on_key(key, &ctx),
             Focus::Steps => self.panels.steps.on_key(key, &ctx),
         };
         match handled {
@@ -238,11 +238,11 @@ impl App {
             }
             KeyCode::Char('P') => self.toggle_pin(),
             KeyCode::Char('t') => {
-                self.notes = match self.notes {
-                    Notes::Details if self.state.scene.lesson.is_some() => Notes::Lesson,
+                let lesson = self.state.scene.lesson.is_some();
+                self.show_notes(match self.notes() {
+                    Notes::Details if lesson => Notes::Lesson,
                     _ => Notes::Details,
-                };
-                self.reset_notes_scroll();
+                });
             }
             _ => {}
         }
@@ -279,7 +279,7 @@ impl App {
                     .tree
                     .view
                     .reveal(&self.state.recording.tree, node);
-                self.panels.details.scroll = Default::default();
+                self.scroll_details_up();
             }
             Action::GoToStep(index) => {
                 self.panels.steps.step = index;
@@ -296,7 +296,7 @@ impl App {
         self.state.pick(x, y);
         self.panels.tree = TreePanel::default();
         self.panels.steps = StepsPanel::default();
-        self.panels.details = DetailsPanel::default();
+        self.scroll_details_up();
     }
 
     /// After the scene changed under the same pixel: keep what the student looked at
@@ -310,7 +310,7 @@ impl App {
             .step
             .min(recording.steps.len().saturating_sub(1));
         if self.state.pinned.is_some() {
-            self.notes = Notes::Comparison;
+            self.show_notes(Notes::Comparison);
         }
         self.refresh_preview();
     }
@@ -329,10 +329,16 @@ impl App {
         self.state.trace_preview(w, h);
     }
 
-    fn reset_notes_scroll(&mut self) {
-        self.panels.details.scroll = Default::default();
-        self.panels.lesson.scroll = Default::default();
-        self.panels.compare.scroll = Default::default();
+    /// Show `notes` in the bottom-left panel, from the top.
+    fn show_notes(&mut self, notes: Notes) {
+        self.panels.notes = NotesPanel::showing(notes);
+    }
+
+    /// Details are of the selected ray: another ray's start at their top.
+    fn scroll_details_up(&mut self) {
+        if self.notes() == Notes::Details {
+            self.show_notes(Notes::Details);
+        }
     }
 
     fn start_render(&mut self) {
@@ -368,12 +374,12 @@ impl App {
     }
 
     fn toggle_pin(&mut self) {
-        self.notes = if self.state.toggle_pin() {
+        let pinned = self.state.toggle_pin();
+        self.show_notes(if pinned {
             Notes::Comparison
         } else {
             Notes::Details
-        };
-        self.reset_notes_scroll();
+        });
     }
 
     fn next_probe(&mut self) {
@@ -393,7 +399,6 @@ impl App {
             state: &self.state,
             panels: &self.panels,
             focus: self.focus,
-            notes: self.notes,
             diagram: self.diagram,
             help: self.help,
         };

@@ -1,4 +1,4 @@
-//! Which panel has the keys, and what the bottom-left panel shows.
+//! Which panel has the keys.
 
 /// The panel that has the keys, in the order Tab visits them (reading order).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -21,15 +21,4 @@ impl Focus {
         let at = Focus::ORDER.iter().position(|&f| f == self).unwrap_or(0);
         Focus::ORDER[(at as isize + by).rem_euclid(4) as usize]
     }
-}
-
-/// What the bottom-left panel shows.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Notes {
-    /// Every number of the ray selected in the tree.
-    Details,
-    /// The lesson's text, probe pixels and exercises.
-    Lesson,
-    /// The pinned tree against the current one.
-    Comparison,
 }

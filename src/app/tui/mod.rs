@@ -21,10 +21,11 @@ mod watch;
 
 pub use app::App;
 pub use component::{Action, Component, Context, Handled, Hint};
-pub use focus::{Focus, Notes};
+pub use focus::Focus;
 pub use layout::{Areas, MIN_HEIGHT, MIN_WIDTH, inner};
 pub use message::{Effect, Msg};
 pub use panels::diagram::{DiagramLayout, DiagramPanel};
+pub use panels::notes::Notes;
 pub use state::State;
 pub use tree_list::{Row, TreeView};
 pub use watch::FileWatch;

@@ -3,7 +3,7 @@
 //! the overlays.
 
 use super::component::{Component, Context, Hint};
-use super::focus::{Focus, Notes};
+use super::focus::Focus;
 use super::layout::{Areas, MIN_HEIGHT, MIN_WIDTH};
 use super::panels::scroll::Scroll;
 use super::panels::{Panels, help, status};
@@ -47,8 +47,6 @@ pub struct Screen<'a> {
     pub panels: &'a Panels,
     /// The panel that has the keys.
     pub focus: Focus,
-    /// What the bottom-left panel shows.
-    pub notes: Notes,
     /// Whether the diagram takes the preview's place.
     pub diagram: bool,
     /// The help, when open, and how far it is scrolled.
@@ -63,7 +61,7 @@ impl Screen<'_> {
             Focus::Preview if self.diagram => panels.diagram.hints(),
             Focus::Preview => panels.preview.hints(),
             Focus::Tree => panels.tree.hints(),
-            Focus::Notes => panels.details.hints(),
+            Focus::Notes => panels.notes.hints(),
             Focus::Steps => panels.steps.hints(),
         }
     }
@@ -87,12 +85,7 @@ impl Widget for Screen<'_> {
             panels.preview.draw(&at(Focus::Preview), areas.preview, buf);
         }
         panels.tree.draw(&at(Focus::Tree), areas.tree, buf);
-        let notes = at(Focus::Notes);
-        match self.notes {
-            Notes::Details => panels.details.draw(&notes, areas.notes, buf),
-            Notes::Lesson => panels.lesson.draw(&notes, areas.notes, buf),
-            Notes::Comparison => panels.compare.draw(&notes, areas.notes, buf),
-        }
+        panels.notes.draw(&at(Focus::Notes), areas.notes, buf);
         panels.steps.draw(&at(Focus::Steps), areas.steps, buf);
         status::draw_status(self.state, areas.status, buf);
         let mut bar: Vec<Hint> = self.focused_hints().to_vec();
@@ -106,7 +99,7 @@ impl Widget for Screen<'_> {
                 ("Everywhere", GLOBAL),
                 ("Preview", panels.preview.hints()),
                 ("Ray tree", panels.tree.hints()),
-                ("Lesson, details, comparison", panels.details.hints()),
+                ("Lesson, details, comparison", panels.notes.hints()),
                 ("Steps", panels.steps.hints()),
                 ("Ray diagram (d)", panels.diagram.hints()),
             ];

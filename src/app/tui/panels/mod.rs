@@ -1,10 +1,8 @@
 //! The inspector's panels, one component each, and the overlays and bars around them.
 
-pub mod compare;
-pub mod details;
 pub mod diagram;
 pub mod help;
-pub mod lesson;
+pub mod notes;
 pub mod preview;
 pub mod scroll;
 pub mod status;
@@ -12,7 +10,6 @@ pub mod steps;
 pub mod tree;
 
 /// The panels, each with its own view state.
-#[derive(Default)]
 pub struct Panels {
     /// The preview.
     pub preview: preview::PreviewPanel,
@@ -20,12 +17,8 @@ pub struct Panels {
     pub diagram: diagram::DiagramPanel,
     /// The ray tree.
     pub tree: tree::TreePanel,
-    /// The selected ray's numbers.
-    pub details: details::DetailsPanel,
-    /// The lesson.
-    pub lesson: lesson::LessonPanel,
-    /// The pinned tree against the current one.
-    pub compare: compare::ComparePanel,
+    /// The lesson, the selected ray's numbers or the comparison.
+    pub notes: notes::NotesPanel,
     /// The step-through.
     pub steps: steps::StepsPanel,
 }

@@ -1,0 +1,161 @@
+//! The bottom-left panel: the lesson, the details of the selected ray, or the pinned
+//! tree against the current one, whichever it is showing; one scrolled text panel.
+
+use super::scroll::{self, Scroll};
+use crate::app::tui::component::{Component, Context, Handled, Hint, panel};
+use crate::app::tui::theme;
+use crate::tree::node_details;
+use ratatui::buffer::Buffer;
+use ratatui::crossterm::event::KeyEvent;
+use ratatui::layout::Rect;
+use ratatui::style::Style;
+use ratatui::text::Line;
+use ratatui::widgets::{Paragraph, Widget, Wrap};
+
+/// What the panel shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Notes {
+    /// Every number of the ray selected in the tree.
+    Details,
+    /// The lesson's text, probe pixels and exercises.
+    Lesson,
+    /// The pinned tree against the current one.
+    Comparison,
+}
+
+/// The panel's view state.
+#[derive(Clone, Debug)]
+pub struct NotesPanel {
+    /// What it shows.
+    pub shows: Notes,
+    /// How far that is scrolled.
+    pub scroll: Scroll,
+}
+
+impl NotesPanel {
+    /// The panel showing `shows`, from its top.
+    pub fn showing(shows: Notes) -> NotesPanel {
+        NotesPanel {
+            shows,
+            scroll: Scroll::default(),
+        }
+    }
+}
+
+impl Component for NotesPanel {
+    fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
+        let Some((title, lines)) = (match self.shows {
+            Notes::Details => details(ctx),
+            Notes::Lesson => lesson(ctx),
+            Notes::Comparison => comparison(ctx),
+        }) else {
+            return;
+        };
+        Paragraph::new(lines)
+            .block(panel(title, ctx.focused))
+            .wrap(Wrap { trim: false })
+            .scroll((self.scroll.0, 0))
+            .render(area, buf);
+    }
+
+    fn hints(&self) -> &'static [Hint] {
+        scroll::HINTS
+    }
+
+    fn on_key(&mut self, key: KeyEvent, _ctx: &Context) -> Handled {
+        self.scroll.on_key(key)
+    }
+}
+
+/// Every number of the selected ray.
+fn details<'a>(ctx: &Context) -> Option<(String, Vec<Line<'a>>)> {
+    let tree = &ctx.state.recording.tree;
+    let node = tree.node(ctx.selected)?;
+    let title = format!(" Details of [{}] {} ray ", node.id, node.kind.name());
+    let lines = node_details(tree, node)
+        .into_iter()
+        .map(Line::from)
+        .collect();
+    Some((title, lines))
+}
+
+/// The comparison of the pinned tree with the current one.
+fn comparison<'a>(ctx: &Context) -> Option<(String, Vec<Line<'a>>)> {
+    let text = ctx.state.comparison.as_ref()?;
+    let lines = text.lines().map(|l| Line::raw(l.to_string())).collect();
+    Some((
+        " Pinned tree against now (P: unpin, t: back) ".to_string(),
+        lines,
+    ))
+}
+
+/// The lesson's text, its probe pixels and its exercises.
+fn lesson<'a>(ctx: &Context) -> Option<(String, Vec<Line<'a>>)> {
+    let lesson = ctx.state.scene.lesson.as_ref()?;
+    let title = format!(" Lesson {}: {} (t: details) ", lesson.number, lesson.title);
+    let mut lines: Vec<Line> = reflow(&lesson.text).into_iter().map(Line::raw).collect();
+    if !lesson.probes.is_empty() {
+        lines.push(Line::raw(""));
+        lines.push(Line::styled(
+            "Probe pixels (g jumps to the next):",
+            theme::TITLE,
+        ));
+        for (i, probe) in lesson.probes.iter().enumerate() {
+            let style = if ctx.state.probe == Some(i) {
+                theme::SELECTED
+            } else {
+                Style::new()
+            };
+            let (x, y) = probe.pixel;
+            lines.push(Line::styled(
+                format!("{}. {x},{y}: {}", i + 1, probe.note),
+                style,
+            ));
+        }
+    }
+    if !lesson.exercises.is_empty() {
+        lines.push(Line::raw(""));
+        lines.push(Line::styled("Exercises:", theme::TITLE));
+        for (i, exercise) in lesson.exercises.iter().enumerate() {
+            lines.push(Line::raw(format!("{}. {exercise}", i + 1)));
+        }
+    }
+    Some((title, lines))
+}
+
+/// The file wraps its paragraphs for an editor; join them again so the panel can wrap
+/// them to its own width. Indented lines (formulas) are kept as they are.
+fn reflow(text: &str) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    let mut joining = false;
+    for line in text.trim().lines() {
+        if line.trim().is_empty() {
+            out.push(String::new());
+            joining = false;
+        } else if line.starts_with(char::is_whitespace) {
+            out.push(line.to_string());
+            joining = false;
+        } else if joining && let Some(last) = out.last_mut() {
+            last.push(' ');
+            last.push_str(line.trim());
+        } else {
+            out.push(line.trim().to_string());
+            joining = true;
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::reflow;
+
+    #[test]
+    fn reflow_joins_paragraph_lines_and_keeps_formulas() {
+        let text = "One two\nthree.\n\n    a = d·d\nFour\nfive.\n";
+        assert_eq!(
+            reflow(text),
+            ["One two three.", "", "    a = d·d", "Four five."]
+        );
+    }
+}
