@@ -473,3 +473,78 @@ fn inspect_checks_its_starting_pixel() {
         stderr(&out)
     );
 }
+
+/// Run `raytree ARGS` for at most ten seconds.
+fn raytree_within_seconds(args: &[&str]) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args(args)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = std::time::Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if start.elapsed() > std::time::Duration::from_secs(10) {
+            child.kill().unwrap();
+            panic!("raytree {args:?} blocked");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.wait_with_output().unwrap()
+}
+
+#[test]
+fn only_regular_files_are_read_as_scenes() {
+    let scratch = scratch();
+    let fifo = scratch.path().join("scene.toml");
+    let made = Command::new("mkfifo").arg(&fifo).status().unwrap();
+    assert!(made.success());
+    // Nothing writes to the FIFO: opening it the plain way would wait for ever.
+    let out = raytree_within_seconds(&["check", fifo.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        stderr(&out).contains("scene.toml: is a FIFO (named pipe); expected a scene file"),
+        "{}",
+        stderr(&out)
+    );
+    let out = raytree_within_seconds(&["tree", "/dev/null", "--pixel", "0,0"]);
+    assert!(
+        stderr(&out).contains("/dev/null: is a device; expected a scene file"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
+fn a_direction_too_short_to_normalise_is_named_as_such() {
+    let scratch = scratch();
+    let err = check_with(
+        scratch.path(),
+        "look_at = [0, 0, 0]",
+        "look_at = [0, 0, 0]\nup = [1e-300, 0, 0]",
+    );
+    assert!(
+        err.contains("expected a direction, found [1e-300, 0.0, 0.0], too short to normalise"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_set_key_past_the_limits_is_refused() {
+    let key = vec!["a"; 20_000].join(".");
+    let out = raytree(&[
+        "diff",
+        "--lesson",
+        "1",
+        "--pixel",
+        "1,1",
+        "--set",
+        &format!("{key}=1"),
+    ]);
+    assert_eq!(out.status.code(), Some(2), "a usage error, not a crash");
+    assert!(
+        stderr(&out).contains("expected a key of at most 8 dotted parts"),
+        "{}",
+        stderr(&out)
+    );
+}

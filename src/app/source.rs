@@ -123,7 +123,8 @@ impl SceneSource {
     }
 }
 
-/// Read a scene file's text, refusing directories, huge files and non-UTF-8 bytes.
+/// Read a scene file's text, refusing anything but a regular file (a FIFO would block
+/// the reader until something writes to it), huge files and non-UTF-8 bytes.
 pub fn read_scene_file(path: &Path) -> Result<String, LoadError> {
     let read_error = |source| LoadError::Read {
         file: path.to_path_buf(),
@@ -133,11 +134,13 @@ pub fn read_scene_file(path: &Path) -> Result<String, LoadError> {
         file: path.to_path_buf(),
         reason,
     };
-    let meta = std::fs::metadata(path).map_err(read_error)?;
-    if meta.is_dir() {
-        return Err(fault(
-            "is a directory; expected a scene file (.toml)".into(),
-        ));
+    let file = open_without_blocking(path).map_err(read_error)?;
+    let meta = file.metadata().map_err(read_error)?;
+    if !meta.is_file() {
+        return Err(fault(format!(
+            "is {}; expected a scene file (.toml), a regular file",
+            kind_of(&meta)
+        )));
     }
     let too_large = || {
         fault(format!(
@@ -151,9 +154,9 @@ pub fn read_scene_file(path: &Path) -> Result<String, LoadError> {
     }
     let mut bytes = Vec::new();
     // Read one byte past the limit to tell "at the limit" from "over it", even for
-    // files whose size the metadata does not know (pipes, /proc).
-    std::fs::File::open(path)
-        .and_then(|f| f.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes))
+    // files whose size the metadata does not know (/proc).
+    file.take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
         .map_err(read_error)?;
     if bytes.len() as u64 > MAX_FILE_BYTES {
         return Err(too_large());
@@ -164,4 +167,37 @@ pub fn read_scene_file(path: &Path) -> Result<String, LoadError> {
             e.utf8_error().valid_up_to()
         ))
     })
+}
+
+/// Open for reading without waiting: a FIFO opens at once (and is then refused as not a
+/// regular file) instead of blocking until a writer comes.
+fn open_without_blocking(path: &Path) -> std::io::Result<std::fs::File> {
+    let mut options = std::fs::OpenOptions::new();
+    options.read(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        options.custom_flags(libc::O_NONBLOCK);
+    }
+    options.open(path)
+}
+
+/// What a file that is not a regular one is, for messages.
+fn kind_of(meta: &std::fs::Metadata) -> &'static str {
+    if meta.is_dir() {
+        return "a directory";
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        let kind = meta.file_type();
+        if kind.is_fifo() {
+            return "a FIFO (named pipe)";
+        } else if kind.is_socket() {
+            return "a socket";
+        } else if kind.is_char_device() || kind.is_block_device() {
+            return "a device";
+        }
+    }
+    "not a regular file"
 }

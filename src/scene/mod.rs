@@ -11,7 +11,7 @@ mod values;
 
 pub use camera::Camera;
 pub use error::{Located, SceneError};
-pub use overrides::Override;
+pub use overrides::{MAX_KEY_LENGTH, MAX_KEY_PARTS, Override};
 pub use spec::{MAX_DEPTH, MAX_PIXELS, MAX_SIDE};
 pub use values::MAX_MAGNITUDE;
 

@@ -2,8 +2,14 @@
 //! `render.epsilon=0`, `render.shadows=opaque` or `spheres.0.radius=2`.
 
 use super::SceneError;
+use crate::printable;
 use std::str::FromStr;
 use toml::{Table, Value};
+
+/// The most dotted parts a `--set` key may have.
+pub const MAX_KEY_PARTS: usize = 8;
+/// The longest `--set` key, in bytes.
+pub const MAX_KEY_LENGTH: usize = 256;
 
 /// One `key=value` setting: a dotted path into the scene file and a TOML value.
 #[derive(Clone, Debug, PartialEq)]
@@ -26,7 +32,17 @@ impl FromStr for Override {
         let key = key.trim();
         if key.is_empty() || key.split('.').any(str::is_empty) {
             return Err(format!(
-                "expected a dotted key such as render.epsilon, found \"{key}\""
+                "expected a dotted key such as render.epsilon, found \"{}\"",
+                printable::line(key)
+            ));
+        }
+        // No scene key is deeper than four parts (materials.glass.checker.size); the
+        // limits keep a mistaken key from building a deep table.
+        let parts = key.split('.').count();
+        if parts > MAX_KEY_PARTS || key.len() > MAX_KEY_LENGTH {
+            return Err(format!(
+                "expected a key of at most {MAX_KEY_PARTS} dotted parts and {MAX_KEY_LENGTH} characters, found {parts} parts and {} characters",
+                key.len()
             ));
         }
         // A TOML value if it reads as one; otherwise the text itself, so that
@@ -128,6 +144,17 @@ mod tests {
         assert!(matches!(o.value, Value::Array(_)));
         assert!("epsilon".parse::<Override>().is_err());
         assert!("render..x=1".parse::<Override>().is_err());
+        let deep = format!("{}=1", vec!["a"; 20_000].join("."));
+        let err = deep.parse::<Override>().unwrap_err();
+        assert!(err.contains("at most 8 dotted parts"), "{err}");
+        assert!(err.contains("found 20000 parts"), "{err}");
+        assert!("a.b.c.d.e.f.g.h=1".parse::<Override>().is_ok());
+        let long = format!("{}=1", "k".repeat(300));
+        assert!(
+            long.parse::<Override>()
+                .unwrap_err()
+                .contains("256 characters")
+        );
     }
 
     #[test]

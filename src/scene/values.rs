@@ -93,8 +93,17 @@ impl<'de> Deserialize<'de> for Direction {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         checked(d, |v: &[f64; 3]| {
             finite_vector(v)?;
-            if DVec3::from_array(*v).length_squared() == 0.0 {
+            let length_squared = DVec3::from_array(*v).length_squared();
+            if v.iter().all(|&c| c == 0.0) {
                 return Err("expected a direction, found the zero vector [0, 0, 0]".into());
+            }
+            // Below this the length's square is not a normal number and cannot be
+            // normalised reliably (for [1e-300, 0, 0] it is 0).
+            if length_squared < f64::MIN_POSITIVE {
+                return Err(format!(
+                    "expected a direction, found [{:?}, {:?}, {:?}], too short to normalise (its length must be at least 1.5e-154)",
+                    v[0], v[1], v[2]
+                ));
             }
             Ok(())
         })
@@ -231,6 +240,12 @@ mod tests {
         );
         assert!(error("radius = 1e300").contains("magnitude at most"));
         assert!(error("normal = [0, 0, 0]").contains("zero vector"));
+        assert_eq!(
+            error("normal = [1e-300, 0, 0]"),
+            "expected a direction, found [1e-300, 0.0, 0.0], too short to normalise (its length must be at least 1.5e-154)"
+        );
+        let p: Probe = toml::from_str("normal = [1e-150, 0, 0]").unwrap();
+        assert!(p.normal.unwrap().0.normalize().is_finite());
         assert!(error("depth = 17").contains("from 1 to 16"));
         let p: Probe = toml::from_str("depth = 16").unwrap();
         assert_eq!(p.depth, Some(Bounded(16)));

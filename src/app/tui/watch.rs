@@ -157,6 +157,20 @@ mod tests {
     }
 
     #[test]
+    fn a_scene_replaced_by_a_fifo_is_refused_without_blocking() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("s.toml");
+        std::fs::write(&path, SCENE).unwrap();
+        let mut watch = FileWatch::new(SceneSource::File(path.clone()));
+        std::fs::remove_file(&path).unwrap();
+        let made = std::process::Command::new("mkfifo").arg(&path).status();
+        assert!(made.unwrap().success());
+        // Nothing writes to it: a plain open would wait for ever.
+        let error = watch.poll().unwrap().unwrap_err().to_string();
+        assert!(error.contains("is a FIFO (named pipe)"), "{error}");
+    }
+
+    #[test]
     fn a_broken_edit_is_reported_and_a_missing_file_is_not() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("s.toml");
