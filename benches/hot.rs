@@ -67,6 +67,8 @@ fn first_inspector_frame_120x40(bencher: Bencher) {
         let scene = source.load().unwrap();
         let mut app = App::new(source, scene, None, ColorMode::TrueColor);
         app.resize(120, 40);
+        // The tree and the preview, as the background's workers would trace them.
+        app.work_here();
         let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
         terminal.draw(|frame| app.draw(frame)).unwrap();
     });

@@ -33,12 +33,15 @@ fn diagram_app(n: u32, pixel: (u32, u32)) -> App {
     app
 }
 
+/// A key, and the jobs it asks for done here (as the background would).
 fn key(app: &mut App, code: KeyCode) {
     app.key(KeyEvent::new(code, KeyModifiers::NONE));
+    app.work_here();
 }
 
 fn screen(app: &mut App, w: u16, h: u16) -> String {
     app.resize(w, h);
+    app.work_here();
     let mut terminal = Terminal::new(TestBackend::new(w, h)).unwrap();
     terminal.draw(|frame| app.draw(frame)).unwrap();
     terminal.backend().to_string()
@@ -59,6 +62,8 @@ fn diagram_of_a_refraction_with_total_internal_reflection() {
     let tir = app
         .state()
         .recording
+        .as_ref()
+        .unwrap()
         .tree
         .nodes()
         .into_iter()
@@ -103,6 +108,7 @@ fn a_click_on_a_ray_in_the_diagram_selects_it() {
     let row = panel.y as f64
         + (layout.y[1] - primary.y) / (layout.y[1] - layout.y[0]) * panel.height as f64;
     app.act(Action::SelectRay(3));
+    assert_eq!(app.selected_ray(), 3);
     app.handle(Msg::Input(Event::Mouse(MouseEvent {
         kind: MouseEventKind::Down(MouseButton::Left),
         column: col as u16,
@@ -260,11 +266,13 @@ fn a_pinned_tree_is_compared_after_a_reload() {
     let mut watch = FileWatch::new(source.clone());
     let scene = source.load().unwrap();
     let mut app = App::new(source.clone(), scene, Some((250, 60)), ColorMode::TrueColor);
+    app.work_here();
     app.key(KeyEvent::new(KeyCode::Char('P'), KeyModifiers::SHIFT));
     assert!(app.state().pinned.is_some());
     std::fs::write(&path, text.replace("[render]\n", "[render]\nepsilon = 0\n")).unwrap();
     let result = watch.poll().expect("the file changed");
     app.handle(Msg::Reloaded { source, result });
+    app.work_here();
     assert!(app.notes() == Notes::Comparison && app.state().reload_error.is_none());
     let screen = screen(&mut app, 120, 40);
     assert!(screen.contains("Pinned tree against now"), "{screen}");

@@ -8,31 +8,47 @@ use ratatui::crossterm::event::{
 };
 use raytree::app::preview::ColorMode;
 use raytree::app::source::SceneSource;
-use raytree::app::tui::{App, Effect, FileWatch, Focus, Msg, inner};
+use raytree::app::tui::{App, Effect, FileWatch, Focus, Msg, Progress, TREE_BUDGET, inner};
+use raytree::tree::Recording;
 use std::path::{Path, PathBuf};
 
 const SCENE: &str = "tests/scenes/whitted.toml";
 
+/// The inspector on a scene file, its first tree traced (the jobs the background would
+/// do run here, after every event: see `App::work_here`).
 fn app_for(path: &Path) -> App {
     let source = SceneSource::File(PathBuf::from(path));
     let scene = source.load().unwrap_or_else(|e| panic!("{e}"));
-    App::new(source, scene, None, ColorMode::TrueColor)
+    let mut app = App::new(source, scene, None, ColorMode::TrueColor);
+    app.work_here();
+    app
 }
 
-fn press(app: &mut App, keys: &[KeyCode]) {
+/// Press keys; what the app asks for besides tracing.
+fn press(app: &mut App, keys: &[KeyCode]) -> Vec<Effect> {
+    let mut effects = Vec::new();
     for &code in keys {
         app.key(KeyEvent::new(code, KeyModifiers::NONE));
+        effects.extend(app.work_here());
     }
+    effects
 }
 
 fn shift(app: &mut App, c: char, times: usize) {
     for _ in 0..times {
         app.key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::SHIFT));
+        app.work_here();
     }
+}
+
+/// The tree and steps on screen.
+fn recording(app: &App) -> &Recording {
+    app.state().recording.as_ref().expect("a tree is traced")
 }
 
 fn screen(app: &mut App, width: u16, height: u16) -> String {
     app.resize(width, height);
+    app.work_here();
     let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
     terminal.draw(|frame| app.draw(frame)).unwrap();
     terminal.backend().to_string()
@@ -45,6 +61,7 @@ fn click(app: &mut App, column: u16, row: u16) {
         row,
         modifiers: KeyModifiers::NONE,
     })));
+    app.work_here();
 }
 
 use KeyCode::{Char, Down, Enter, Tab};
@@ -108,7 +125,7 @@ fn blocked_shadow_details() {
     shift(&mut app, 'J', 2);
     assert_eq!(app.state().cursor, (100, 170));
     press(&mut app, &[Tab, Down]);
-    let tree = &app.state().recording.tree;
+    let tree = &recording(&app).tree;
     let node = tree.node(app.selected_ray()).unwrap();
     assert_eq!(node.outcome, raytree::Outcome::Blocked);
     assert_snapshot!("blocked_shadow_120x40", screen(&mut app, 120, 40));
@@ -121,7 +138,7 @@ fn midway_through_the_steps() {
     pick_glass(&mut app);
     press(&mut app, &[Char('n'); 12]);
     assert_eq!(app.step(), 12);
-    let step = app.state().recording.steps[12];
+    let step = recording(&app).steps[12];
     assert_eq!(
         app.selected_ray(),
         step.node,
@@ -131,7 +148,7 @@ fn midway_through_the_steps() {
     press(&mut app, &[Char('p'), Char('p')]);
     assert_eq!(app.step(), 10);
     press(&mut app, &[KeyCode::End]);
-    assert_eq!(app.step(), app.state().recording.steps.len() - 1);
+    assert_eq!(app.step(), recording(&app).steps.len() - 1);
     assert_snapshot!("steps_end_80x24", screen(&mut app, 80, 24));
 }
 
@@ -145,11 +162,10 @@ fn help_lists_the_keys() {
     press(&mut app, &[KeyCode::PageDown, KeyCode::PageDown]);
     assert!(app.help_open());
     assert!(screen(&mut app, 80, 24).contains("select the ray under the pointer"));
-    press(&mut app, &[Char('x')]);
+    let effects = press(&mut app, &[Char('x')]);
     assert!(!app.help_open(), "any key closes help");
-    assert!(app.take_effects().is_empty(), "and does not quit");
-    press(&mut app, &[Char('q')]);
-    assert_eq!(app.take_effects(), [Effect::Quit]);
+    assert!(effects.is_empty(), "and does not quit");
+    assert_eq!(press(&mut app, &[Char('q')]), [Effect::Quit]);
 }
 
 #[test]
@@ -175,6 +191,7 @@ fn reload(app: &mut App, watch: &mut FileWatch) {
     let result = watch.poll().expect("the file changed");
     let source = app.state().source.clone();
     app.handle(Msg::Reloaded { source, result });
+    app.work_here();
 }
 
 #[test]
@@ -192,15 +209,11 @@ fn broken_edit_keeps_the_last_good_scene_and_shows_the_error() {
     let mut app = app_for(&path);
     let mut watch = FileWatch::new(app.state().source.clone());
     pick_glass(&mut app);
-    let before = app.state().recording.tree.clone();
+    let before = recording(&app).tree.clone();
     std::fs::write(&path, good.replace("radius = 0.8", "radius = -0.8")).unwrap();
     reload(&mut app, &mut watch);
     assert!(app.state().reload_error.is_some());
-    assert_eq!(
-        app.state().recording.tree,
-        before,
-        "the last good scene stays"
-    );
+    assert_eq!(recording(&app).tree, before, "the last good scene stays");
     assert_eq!(app.state().cursor, (250, 180));
     // The screen names the scratch folder, random in its last six letters.
     let shown =
@@ -211,11 +224,7 @@ fn broken_edit_keeps_the_last_good_scene_and_shows_the_error() {
     reload(&mut app, &mut watch);
     assert!(app.state().reload_error.is_none());
     assert_eq!(app.state().cursor, (250, 180));
-    assert_ne!(
-        app.state().recording.tree,
-        before,
-        "the new scene is traced"
-    );
+    assert_ne!(recording(&app).tree, before, "the new scene is traced");
 }
 
 #[test]
@@ -243,7 +252,7 @@ fn arrows_move_the_cursor_and_stop_at_the_edge() {
     shift(&mut app, 'K', 100);
     assert_eq!(app.state().cursor, (198, 0));
     // The tree always belongs to the picked pixel.
-    assert_eq!(app.state().recording.tree.pixel, [198, 0]);
+    assert_eq!(recording(&app).tree.pixel, [198, 0]);
 }
 
 #[test]
@@ -294,6 +303,7 @@ fn the_picked_pixel_is_painted_in_its_opposite_colour() {
     use ratatui::style::Color;
     let mut app = app_for(Path::new(SCENE));
     app.resize(120, 40);
+    app.work_here();
     let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
     terminal.draw(|frame| app.draw(frame)).unwrap();
     let pixels = app.state().preview.as_ref().unwrap();
@@ -313,16 +323,92 @@ fn the_picked_pixel_is_painted_in_its_opposite_colour() {
 }
 
 #[test]
-fn drawing_traces_nothing() {
-    // The preview is traced when the size is known (a resize), not when a frame is drawn.
-    let mut app = app_for(Path::new(SCENE));
-    assert!(app.state().preview.is_none());
+fn the_ui_computes_nothing_events_ask_for_jobs() {
+    // Opening the inspector, picking a pixel and resizing only ask for work; the workers
+    // (here: `work_here`) do it, and the app takes their answers.
+    let source = SceneSource::File(PathBuf::from(SCENE));
+    let scene = source.load().unwrap();
+    let mut app = App::new(source, scene, None, ColorMode::TrueColor);
+    assert!(app.state().recording.is_none(), "nothing traced yet");
+    app.resize(120, 40);
     let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
     terminal.draw(|frame| app.draw(frame)).unwrap();
     assert!(
-        app.state().preview.is_none(),
-        "draw took &self and traced nothing"
+        terminal
+            .backend()
+            .to_string()
+            .contains("tracing pixel 200,150…")
     );
+    let effects = app.take_effects();
+    let jobs: Vec<&str> = effects
+        .iter()
+        .map(|e| match e {
+            Effect::Tree(job) => {
+                assert_eq!((job.pixel, job.budget), ((200, 150), Some(TREE_BUDGET)));
+                "tree"
+            }
+            Effect::Preview(_) => "preview",
+            _ => "other",
+        })
+        .collect();
+    assert_eq!(jobs, ["tree", "preview"]);
+    assert!(app.state().recording.is_none() && app.state().preview.is_none());
+    // An answer to a job that is no longer the newest is dropped.
+    let Effect::Tree(first) = &effects[0] else {
+        unreachable!()
+    };
+    let stale = Msg::tree(first, first.run(&Progress::default()));
+    press(&mut app, &[KeyCode::Right]);
+    assert_eq!(recording(&app).tree.pixel, [201, 150]);
+    app.handle(stale);
+    assert_eq!(
+        recording(&app).tree.pixel,
+        [201, 150],
+        "the stale tree is ignored"
+    );
+}
+
+#[test]
+fn a_pixel_past_the_work_budget_stops_and_says_so_and_f_traces_it_all() {
+    // Glass inside glass inside a mirror, at the deepest max depth, with many lights.
+    let mut text = String::from(
+        "[camera]\neye = [0, 0, 0]\nlook_at = [0, 0, -1]\nwidth = 8\nheight = 6\n[render]\nmax_depth = 16\n[materials.glass]\nreflection = 0.4\ntransmission = 0.6\nior = 1.0\n",
+    );
+    for r in [3, 4, 5, 6, 7] {
+        text += &format!("[[spheres]]\ncenter = [0, 0, 0]\nradius = {r}\nmaterial = \"glass\"\n");
+    }
+    text += "[[spheres]]\ncenter = [0, 0, 0]\nradius = 10\nmaterial = { reflection = 1.0 }\n";
+    for i in 0..100 {
+        text += &format!("[[lights]]\nposition = [{}, 1, 1]\n", f64::from(i) * 0.1);
+    }
+    let scene = raytree::Scene::parse("bomb.toml", &text).unwrap();
+    let source = SceneSource::File(PathBuf::from("bomb.toml"));
+    let mut app = App::new(source, scene, Some((4, 3)), ColorMode::TrueColor);
+    app.work_here();
+    let tree = &recording(&app).tree;
+    assert!(tree.unfinished, "the budget stopped it");
+    // Drawn without its preview, which is not the point here (and costs a while).
     app.resize(120, 40);
-    assert!(app.state().preview.is_some());
+    app.take_effects();
+    let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
+    terminal.draw(|frame| app.draw(frame)).unwrap();
+    let text = terminal.backend().to_string();
+    assert!(text.contains("(cut by the work budget; F: all)"), "{text}");
+    assert!(
+        text.contains("(stopped at the work budget, not the image's)"),
+        "{text}"
+    );
+    app.key(KeyEvent::new(Char('F'), KeyModifiers::SHIFT));
+    let effects = app.take_effects();
+    let Some(Effect::Tree(job)) = effects.first() else {
+        panic!("F asks for a tree: {effects:?}")
+    };
+    assert_eq!(job.budget, None, "the full computation");
+    // Calling it off stops it at once (the worker does so when another pixel is asked for).
+    let progress = Progress::default();
+    progress
+        .cancel
+        .store(true, std::sync::atomic::Ordering::Relaxed);
+    let recording = job.run(&progress);
+    assert!(recording.tree.unfinished && recording.tree.nodes().len() < 10);
 }

@@ -203,3 +203,135 @@ fn a_scene_file_named_with_an_escape_sequence_cannot_set_the_title() {
     tmux.keys(&["q"]);
     tmux.wait_for("exited-0");
 }
+
+/// The process id of the inspector the tmux shell runs.
+fn inspector_pid(tmux: &Tmux) -> String {
+    let shell = tmux.flag("pane_pid");
+    let out = Command::new("pgrep")
+        .args(["-P", &shell])
+        .output()
+        .expect("pgrep is installed (procps)");
+    String::from_utf8_lossy(&out.stdout).trim().to_string()
+}
+
+/// Send `signal` to the inspector and check that it ends with 128 + its number and gives
+/// the terminal back: main screen, cursor shown, mouse capture off, typed input echoed.
+fn signal_ends_the_inspector(signal: &str, code: i32) {
+    let tmux = run_inspector(signal, "", "inspect tests/scenes/whitted.toml");
+    tmux.wait_for("Ray tree of pixel 200,150");
+    assert_eq!(tmux.flag("alternate_on"), "1");
+    assert_eq!(
+        tmux.flag("cursor_flag"),
+        "0",
+        "the inspector hides the cursor"
+    );
+    let pid = inspector_pid(&tmux);
+    let killed = Command::new("kill")
+        .args([&format!("-{signal}"), &pid])
+        .status()
+        .unwrap();
+    assert!(killed.success(), "kill -{signal} {pid}");
+    tmux.wait_for(&format!("exited-{code}"));
+    assert_eq!(
+        tmux.flag("alternate_on"),
+        "0",
+        "{signal}: back on the main screen"
+    );
+    assert_eq!(tmux.flag("cursor_flag"), "1", "{signal}: the cursor shows");
+    assert_eq!(
+        tmux.flag("mouse_any_flag"),
+        "0",
+        "{signal}: mouse capture off"
+    );
+    tmux.keys(&["echo cooked-$((6*7))", "Enter"]);
+    tmux.wait_for("cooked-42");
+}
+
+#[test]
+fn sigterm_ends_the_inspector_and_gives_the_terminal_back() {
+    signal_ends_the_inspector("TERM", 143);
+}
+
+#[test]
+fn sighup_ends_the_inspector_and_gives_the_terminal_back() {
+    signal_ends_the_inspector("HUP", 129);
+}
+
+#[test]
+fn sigint_ends_the_inspector_and_gives_the_terminal_back() {
+    signal_ends_the_inspector("INT", 130);
+}
+
+#[test]
+fn sigquit_ends_the_inspector_and_gives_the_terminal_back() {
+    signal_ends_the_inspector("QUIT", 131);
+}
+
+#[test]
+fn a_key_pressed_during_a_resize_storm_is_handled_at_once() {
+    let tmux = run_inspector("storm", "", "inspect tests/scenes/whitted.toml");
+    tmux.wait_for("Ray tree of pixel 200,150");
+    // Each key arrives with a resize (one tmux command): the terminal reports both at
+    // the same moment. crossterm's default input source, edge-triggered, could drop the
+    // key's readiness when it returned the resize first, so that the key waited for the
+    // next one; raytree reads through its level-triggered /dev/tty source instead.
+    for i in 0..30 {
+        let width = if i % 2 == 0 { "90" } else { "110" };
+        let ok = tmux
+            .cmd(&[
+                "send-keys",
+                "-t",
+                "0",
+                "l",
+                ";",
+                "resize-window",
+                "-t",
+                "0",
+                "-x",
+                width,
+                "-y",
+                "32",
+            ])
+            .status()
+            .unwrap()
+            .success();
+        assert!(ok);
+    }
+    // No key comes after the last: it must have been handled on its own.
+    tmux.wait_for("Ray tree of pixel 230,150");
+    tmux.keys(&["q"]);
+    tmux.wait_for("exited-0");
+}
+
+#[test]
+fn a_pixel_that_would_take_minutes_draws_at_once_and_q_quits() {
+    // Ten glass spheres inside one another, inside a mirror, at depth 16, with 200
+    // lights: a pixel's whole tree would take minutes.
+    let dir = tempfile::tempdir().unwrap();
+    let mut text = String::from(
+        "[camera]\neye = [0, 0, 0]\nlook_at = [0, 0, -1]\n[render]\nmax_depth = 16\n[materials.glass]\nreflection = 0.4\ntransmission = 0.6\nior = 1.2\n",
+    );
+    for r in 1..=10 {
+        text += &format!("[[spheres]]\ncenter = [0, 0, 0]\nradius = {r}\nmaterial = \"glass\"\n");
+    }
+    text += "[[spheres]]\ncenter = [0, 0, 0]\nradius = 12\nmaterial = { reflection = 1.0 }\n";
+    for i in 0..200 {
+        let (x, y) = (f64::from(i % 20) * 0.05, f64::from(i / 20) * 0.05);
+        text += &format!("[[lights]]\nposition = [{x}, {y}, 0.5]\n");
+    }
+    let path = dir.path().join("bomb.toml");
+    std::fs::write(&path, text).unwrap();
+    let tmux = run_inspector("bomb", "", &format!("inspect {}", path.display()));
+    tmux.wait_for("Ray tree of pixel 200,150");
+    // The whole tree, asked for: it runs on a worker, and the keys still answer.
+    tmux.keys(&["F"]);
+    tmux.wait_for("tracing pixel 200,150:");
+    let asked = Instant::now();
+    tmux.keys(&["q"]);
+    tmux.wait_for("exited-0");
+    assert!(
+        asked.elapsed() < Duration::from_secs(2),
+        "quit after {:?}",
+        asked.elapsed()
+    );
+}

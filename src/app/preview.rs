@@ -2,10 +2,12 @@
 //! characters, two pixels to a terminal cell (top pixel as foreground of '▀', bottom
 //! pixel as background).
 
+use crate::geometry::Ray;
 use crate::scene::Scene;
-use crate::trace::{NoRecord, to_rgb8, trace_pixel};
+use crate::trace::{RayKind, Recorder, to_rgb8, trace_pixel};
 use rayon::prelude::*;
 use std::fmt::Write;
+use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 
 /// How colours reach the terminal.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -32,6 +34,7 @@ impl ColorMode {
 }
 
 /// A small image in 8-bit RGB.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Pixels {
     /// Width in pixels.
     pub width: u32,
@@ -39,6 +42,8 @@ pub struct Pixels {
     pub height: u32,
     /// The pixels, row after row.
     pub rgb: Vec<[u8; 3]>,
+    /// How many pixels the work budget stopped (their colour is what was traced by then).
+    pub unfinished: usize,
 }
 
 impl Pixels {
@@ -65,14 +70,82 @@ pub fn fit(scene: &Scene, cols: u32, rows: u32) -> (u32, u32) {
     (width as u32, height as u32)
 }
 
-/// Trace the scene at `width` × `height` pixels.
+/// Trace the scene at `width` × `height` pixels, every pixel in full.
 pub fn trace_small(scene: &Scene, width: u32, height: u32) -> Pixels {
+    trace_small_within(scene, width, height, &Limits::default())
+}
+
+/// What a preview may cost, and how to follow and stop it from another thread.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Limits<'a> {
+    /// The most rays one pixel may trace; None: no limit.
+    pub rays_per_pixel: Option<u64>,
+    /// Set from outside to stop: the pixels left are not traced.
+    pub cancel: Option<&'a AtomicBool>,
+    /// Rows finished so far.
+    pub rows_done: Option<&'a AtomicU32>,
+}
+
+/// [`trace_small`] within `limits`: rows in parallel, each pixel through the tracer with a
+/// recorder that stops it at the budget (a scene whose pixel would take minutes still
+/// previews in a moment; [`Pixels::unfinished`] counts the pixels it stopped).
+pub fn trace_small_within(scene: &Scene, width: u32, height: u32, limits: &Limits) -> Pixels {
     let small = scene.resized(width, height);
-    let rgb = (0..width * height)
+    let rows: Vec<(Vec<[u8; 3]>, usize)> = (0..height)
         .into_par_iter()
-        .map(|i| to_rgb8(trace_pixel(&small, i % width, i / width, &mut NoRecord)))
+        .map(|y| {
+            let mut unfinished = 0;
+            let row = (0..width)
+                .map(|x| {
+                    let mut budget = Budget {
+                        rays: 0,
+                        limits,
+                        stopped: false,
+                    };
+                    let color = trace_pixel(&small, x, y, &mut budget);
+                    unfinished += usize::from(budget.stopped);
+                    to_rgb8(color)
+                })
+                .collect();
+            if let Some(done) = limits.rows_done {
+                done.fetch_add(1, Ordering::Relaxed);
+            }
+            (row, unfinished)
+        })
         .collect();
-    Pixels { width, height, rgb }
+    Pixels {
+        width,
+        height,
+        unfinished: rows.iter().map(|(_, n)| n).sum(),
+        rgb: rows.into_iter().flat_map(|(row, _)| row).collect(),
+    }
+}
+
+/// Counts a pixel's rays and stops the tracer at the budget or when called off.
+struct Budget<'a> {
+    rays: u64,
+    limits: &'a Limits<'a>,
+    stopped: bool,
+}
+
+impl Recorder for Budget<'_> {
+    #[inline]
+    fn begin_ray(&mut self, _: RayKind, _: u32, _: &Ray, _: f64) {
+        self.rays += 1;
+    }
+
+    #[inline]
+    fn keep_going(&mut self) -> bool {
+        if !self.stopped {
+            let spent = self.limits.rays_per_pixel.is_some_and(|b| self.rays >= b);
+            let called_off = self
+                .limits
+                .cancel
+                .is_some_and(|c| c.load(Ordering::Relaxed));
+            self.stopped = spent || called_off;
+        }
+        !self.stopped
+    }
 }
 
 /// The pixels as lines of half blocks with colour escapes.
@@ -163,6 +236,7 @@ mod tests {
             width: 1,
             height: 3,
             rgb: vec![[255, 0, 0], [0, 0, 255], [0, 255, 0]],
+            unfinished: 0,
         };
         let text = to_ansi(&pixels, ColorMode::TrueColor);
         assert_eq!(
@@ -177,6 +251,7 @@ mod tests {
             width: 2,
             height: 2,
             rgb: vec![[0, 0, 0], [255, 255, 255], [0, 0, 0], [255, 255, 255]],
+            unfinished: 0,
         };
         assert_eq!(to_ansi(&pixels, ColorMode::Plain), " @\n");
     }

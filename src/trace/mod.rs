@@ -208,6 +208,9 @@ fn shade<R: Recorder>(scene: &Scene, ray: &Ray, hit: &Hit, depth: u32, rec: &mut
     let mut color = ambient;
 
     for (index, light) in scene.lights.iter().enumerate() {
+        if !rec.keep_going() {
+            return color;
+        }
         let to_light = light.position - hit.point;
         // A light exactly at the point lights nothing: it has no direction.
         let l = to_light.try_normalize().unwrap_or(DVec3::ZERO);
@@ -274,6 +277,9 @@ fn shade<R: Recorder>(scene: &Scene, ray: &Ray, hit: &Hit, depth: u32, rec: &mut
         return color;
     }
 
+    if !rec.keep_going() {
+        return color;
+    }
     if reflection_weight > 0.0 {
         // rRay = ray from point in the reflection direction
         let r_ray = Ray::new(hit.point, reflect(d, hit.normal));
@@ -287,7 +293,9 @@ fn shade<R: Recorder>(scene: &Scene, ray: &Ray, hit: &Hit, depth: u32, rec: &mut
         );
         color += reflection_weight * r_color;
     }
-    if let Some(direction) = bend.and_then(|b| b.direction) {
+    if let Some(direction) = bend.and_then(|b| b.direction)
+        && rec.keep_going()
+    {
         // tRay = ray from point in the refraction direction
         let t_ray = Ray::new(hit.point, direction);
         let t_color = trace(

@@ -56,6 +56,14 @@ pub trait Recorder {
     /// colour scaled by its visibility).
     #[inline(always)]
     fn end_ray(&mut self, color: DVec3) {}
+
+    /// Asked before each further ray (a light's shadow ray, a reflected or refracted
+    /// ray): false stops the tracer, which then returns what it has so far. A recorder
+    /// on a work budget, or whose work was called off, says so; the renderer's never.
+    #[inline(always)]
+    fn keep_going(&mut self) -> bool {
+        true
+    }
 }
 
 /// Records nothing: the renderer's recorder.

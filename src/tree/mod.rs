@@ -17,7 +17,7 @@ pub use diff::{Mark, PairedRay, TreeDiff, diff_recordings, pair_rays};
 pub use dot::to_dot;
 pub use format::{fixed, vector};
 pub use path::{Branch, RayPath};
-pub use recorder::{MAX_NODES, MAX_TESTS, TreeRecorder};
+pub use recorder::{MAX_NODES, MAX_TESTS, TreeRecorder, Work};
 pub use step::{PSEUDO_CODE, Step, StepEvent, step_text};
 pub use text::{node_summary, to_text};
 
@@ -48,6 +48,11 @@ pub struct RayTree {
     /// True when the tree reached [`MAX_NODES`] rays or [`MAX_TESTS`] object tests: the
     /// tracer went on (the colour is exact) but later rays or tests are not listed.
     pub truncated: bool,
+    /// True when the tracer stopped before the pixel's computation ended, because the
+    /// recording's work budget was spent (see [`Work`]): later rays were not traced and
+    /// the colour is not the image's.
+    #[serde(default)]
+    pub unfinished: bool,
     /// The primary ray.
     pub root: RayNode,
 }
@@ -149,7 +154,12 @@ pub struct Recording {
 impl Recording {
     /// Trace pixel (x, y) of the scene's image with the tree recorder.
     pub fn of_pixel(scene: &Scene, x: u32, y: u32) -> Recording {
-        let mut recorder = TreeRecorder::new(scene);
+        Recording::of_pixel_within(scene, x, y, Work::default())
+    }
+
+    /// [`Recording::of_pixel`] within the limits of `work`.
+    pub fn of_pixel_within(scene: &Scene, x: u32, y: u32, work: Work) -> Recording {
+        let mut recorder = TreeRecorder::within(scene, work);
         trace_pixel(scene, x, y, &mut recorder);
         recorder.finish([x, y])
     }

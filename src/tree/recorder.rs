@@ -4,6 +4,7 @@ use crate::geometry::{Ray, ShapeTest};
 use crate::scene::Scene;
 use crate::trace::{Blocker, Hit, LightTerm, RayKind, Recorder, Refraction};
 use glam::DVec3;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 /// The most rays one tree keeps. Past it the tracer goes on (the colour stays exact)
 /// but the tree is marked truncated. Depth 16 with a mirror and a glass surface at every
@@ -14,9 +15,30 @@ pub const MAX_NODES: usize = 20_000;
 /// objects all overlap could otherwise record every object at every depth.
 pub const MAX_TESTS: usize = 200_000;
 
+/// Limits on the work of one recording, and a way to follow it and call it off from
+/// another thread (the inspector's worker): a pixel whose tree would take minutes stops
+/// at its budget instead.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Work<'a> {
+    /// The most rays to trace, shadow rays included; None: no limit.
+    pub budget: Option<u64>,
+    /// Set from outside to stop the tracer before its next ray.
+    pub cancel: Option<&'a AtomicBool>,
+    /// The rays traced so far, brought up to date every few thousand rays.
+    pub traced: Option<&'a AtomicU64>,
+}
+
+/// How often the rays traced are published to [`Work::traced`].
+const PUBLISH_EVERY: u64 = 4096;
+
 /// Builds the ray tree of one pixel from the tracer's calls.
 pub struct TreeRecorder<'s> {
     scene: &'s Scene,
+    work: Work<'s>,
+    /// Rays begun, shadow rays included.
+    rays: u64,
+    /// The tracer was told to stop: the budget was spent or the work called off.
+    stopped: bool,
     /// The rays begun and not yet ended, innermost last.
     open: Vec<RayNode>,
     root: Option<RayNode>,
@@ -29,10 +51,18 @@ pub struct TreeRecorder<'s> {
 }
 
 impl<'s> TreeRecorder<'s> {
-    /// A recorder for a pixel of `scene`.
+    /// A recorder for a pixel of `scene`, with no limit on its work.
     pub fn new(scene: &'s Scene) -> Self {
+        TreeRecorder::within(scene, Work::default())
+    }
+
+    /// A recorder that stops the tracer once `work` says so.
+    pub fn within(scene: &'s Scene, work: Work<'s>) -> Self {
         TreeRecorder {
             scene,
+            work,
+            rays: 0,
+            stopped: false,
             open: Vec::new(),
             root: None,
             next_id: 0,
@@ -64,6 +94,7 @@ impl<'s> TreeRecorder<'s> {
                 max_depth: scene.settings.max_depth,
                 shadows: scene.settings.shadows,
                 truncated: self.truncated,
+                unfinished: self.stopped,
                 root,
             },
             steps: self.steps,
@@ -131,7 +162,22 @@ impl<'s> TreeRecorder<'s> {
 }
 
 impl Recorder for TreeRecorder<'_> {
+    fn keep_going(&mut self) -> bool {
+        if !self.stopped {
+            let spent = self.work.budget.is_some_and(|b| self.rays >= b);
+            let called_off = self.work.cancel.is_some_and(|c| c.load(Ordering::Relaxed));
+            self.stopped = spent || called_off;
+        }
+        !self.stopped
+    }
+
     fn begin_ray(&mut self, kind: RayKind, depth: u32, ray: &Ray, weight: f64) {
+        self.rays += 1;
+        if let Some(traced) = self.work.traced
+            && self.rays.is_multiple_of(PUBLISH_EVERY)
+        {
+            traced.store(self.rays, Ordering::Relaxed);
+        }
         if self.skipping > 0 || self.full() {
             self.skipping += 1;
             self.truncated = true;

@@ -56,6 +56,11 @@ pub fn to_text(tree: &RayTree) -> String {
         tree.max_depth,
         vector(tree.root.color)
     );
+    if tree.unfinished {
+        out.push_str(
+            "(unfinished: the tracer stopped at its work budget; later rays were not traced and the colour is not the image's)\n",
+        );
+    }
     if tree.truncated {
         let _ = writeln!(
             out,

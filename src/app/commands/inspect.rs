@@ -49,5 +49,8 @@ fn inspect(source: SceneSource, pixel: Option<(u32, u32)>) -> Result<(), Command
         // The same check as `tree`: a pixel outside the image is a usage error.
         check_pixel(&scene, pixel)?;
     }
-    Ok(tui::run(source, scene, pixel, ColorMode::from_env())?)
+    match tui::run(source, scene, pixel, ColorMode::from_env())? {
+        None => Ok(()),
+        Some(signal) => Err(CommandError::Stopped { signal }),
+    }
 }

@@ -49,6 +49,12 @@ pub enum CommandError {
         /// The signal's number.
         signal: i32,
     },
+    /// A signal ended the inspector (the terminal was given back first).
+    #[error("stopped by {}", signal_name(*.signal))]
+    Stopped {
+        /// The signal's number.
+        signal: i32,
+    },
     /// Standard output could not be written.
     #[error("cannot write the output: {0}")]
     Stdout(#[from] std::io::Error),
@@ -67,16 +73,21 @@ impl CommandError {
     pub fn exit_code(&self) -> u8 {
         match self {
             CommandError::Usage(_) => 2,
-            CommandError::Interrupted { signal, .. } => u8::try_from(128 + signal).unwrap_or(1),
+            CommandError::Interrupted { signal, .. } | CommandError::Stopped { signal } => {
+                u8::try_from(128 + signal).unwrap_or(1)
+            }
             _ => 1,
         }
     }
 }
 
 fn signal_name(signal: i32) -> String {
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
     match signal {
-        signal_hook::consts::SIGINT => "SIGINT".into(),
-        signal_hook::consts::SIGTERM => "SIGTERM".into(),
+        SIGINT => "SIGINT".into(),
+        SIGTERM => "SIGTERM".into(),
+        SIGHUP => "SIGHUP".into(),
+        SIGQUIT => "SIGQUIT".into(),
         other => format!("signal {other}"),
     }
 }

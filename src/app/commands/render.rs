@@ -27,11 +27,12 @@ impl Render {
         let scene = self.size.load(&self.scene.source())?;
         // Refuse a bad output path before spending time on the render.
         let output = OutputPath::new(&self.output, "png")?;
-        // Ctrl-C, SIGTERM and the rest stop the render between rows; the temporary file,
-        // if it was begun, is removed and an existing output stays as it was.
+        // Ctrl-C, SIGTERM, SIGHUP and SIGQUIT stop the render between rows; the temporary
+        // file, if it was begun, is removed and an existing output stays as it was.
         let stop = Arc::new(AtomicBool::new(false));
         let signal = Arc::new(AtomicUsize::new(0));
-        for number in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
+        use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
+        for number in [SIGINT, SIGTERM, SIGHUP, SIGQUIT] {
             signal_hook::flag::register(number, Arc::clone(&stop))?;
             signal_hook::flag::register_usize(number, Arc::clone(&signal), number as usize)?;
         }

@@ -1,18 +1,24 @@
-//! What the inspector hears (input, and the results of background work) and what it asks
-//! the background to do. The app turns messages into state and effects; the event loop
-//! carries them between the app and the background.
+//! What the inspector hears (input, signals, and the results of background work) and
+//! what it asks the background to do. The app turns messages into state and effects; the
+//! event loop carries them between the app and the background.
 
+use super::jobs::{PreviewJob, TreeJob};
 use crate::app::output::OutputPath;
+use crate::app::preview::Pixels;
 use crate::app::source::{LoadError, SceneSource};
 use crate::scene::Scene;
+use crate::tree::Recording;
 use ratatui::crossterm::event::Event;
 use std::path::PathBuf;
+use std::sync::Arc;
 
 /// Something for the app to take in.
 #[derive(Debug)]
 pub enum Msg {
     /// A key, a click or a new terminal size.
     Input(Event),
+    /// A signal that ends the inspector (SIGTERM, SIGHUP, SIGINT, SIGQUIT).
+    Signal(i32),
     /// The watched scene file changed: the scene it now holds, or why it does not load.
     Reloaded {
         /// The source that was watched (a reload of a lesson left since is ignored).
@@ -20,6 +26,24 @@ pub enum Msg {
         /// The new scene, or the error.
         result: Result<Box<Scene>, LoadError>,
     },
+    /// A tree job's answer.
+    TreeTraced {
+        /// The job's id.
+        id: u64,
+        /// The pixel's tree and steps.
+        recording: Box<Recording>,
+    },
+    /// A preview job's answer.
+    PreviewTraced {
+        /// The job's id.
+        id: u64,
+        /// The preview.
+        pixels: Box<Pixels>,
+    },
+    /// How far the running tree job is: rays traced.
+    TreeProgress(u64),
+    /// How far the running preview job is: its share of rows done.
+    PreviewProgress(f64),
     /// A background render has done this share of its rows.
     RenderProgress(f64),
     /// A background render ended: the file written, or why not.
@@ -29,10 +53,14 @@ pub enum Msg {
 /// Something the app asks of the background.
 #[derive(Debug, PartialEq)]
 pub enum Effect {
+    /// Trace a pixel's tree (calling off an older tree job).
+    Tree(TreeJob),
+    /// Trace the preview (calling off an older preview job).
+    Preview(PreviewJob),
     /// Render the scene at full resolution to a PNG file.
     Render {
         /// The scene as it is on screen.
-        scene: Box<Scene>,
+        scene: Arc<Scene>,
         /// The checked output file.
         output: OutputPath,
     },
@@ -40,4 +68,22 @@ pub enum Effect {
     Watch(SceneSource),
     /// Leave the inspector.
     Quit,
+}
+
+impl Msg {
+    /// The answer to a tree job.
+    pub fn tree(job: &TreeJob, recording: Recording) -> Msg {
+        Msg::TreeTraced {
+            id: job.id,
+            recording: Box::new(recording),
+        }
+    }
+
+    /// The answer to a preview job.
+    pub fn preview(job: &PreviewJob, pixels: Pixels) -> Msg {
+        Msg::PreviewTraced {
+            id: job.id,
+            pixels: Box::new(pixels),
+        }
+    }
 }

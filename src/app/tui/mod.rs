@@ -9,6 +9,7 @@ mod app;
 mod background;
 mod component;
 mod focus;
+mod jobs;
 mod layout;
 mod message;
 mod panels;
@@ -22,6 +23,7 @@ mod watch;
 pub use app::App;
 pub use component::{Action, Component, Context, Handled, Hint};
 pub use focus::Focus;
+pub use jobs::{PREVIEW_BUDGET, PreviewJob, Progress, TREE_BUDGET, TreeJob};
 pub use layout::{Areas, MIN_HEIGHT, MIN_WIDTH, inner};
 pub use message::{Effect, Msg};
 pub use panels::diagram::{DiagramLayout, DiagramPanel};
@@ -35,8 +37,11 @@ use crate::app::source::SceneSource;
 use crate::scene::Scene;
 use background::Background;
 use ratatui::crossterm::event;
+use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
+use signal_hook::iterator::Signals;
 use std::io::IsTerminal;
 use std::sync::mpsc::{Receiver, Sender, channel};
+use std::time::Duration;
 
 /// Why the inspector could not run.
 #[derive(Debug, thiserror::Error)]
@@ -57,19 +62,28 @@ pub enum InspectError {
 /// can check that the terminal is restored (tests/terminal.rs).
 const TEST_PANIC: &str = "RAYTREE_TEST_PANIC";
 
-/// Run the inspector on `scene` until the user quits. The terminal is restored on every
-/// exit, including a panic.
+/// The signals that end the inspector as `q` does: the terminal is given back first.
+const ENDING: [i32; 4] = [SIGTERM, SIGHUP, SIGINT, SIGQUIT];
+
+/// How long the event loop has to end after a signal before the signal's thread gives
+/// the terminal back itself and exits.
+const SIGNAL_GRACE: Duration = Duration::from_secs(3);
+
+/// Run the inspector on `scene` until the user quits, or a signal (SIGTERM, SIGHUP,
+/// SIGINT, SIGQUIT) ends it: then the signal's number. The terminal is restored on
+/// every way out, including a panic.
 pub fn run(
     source: SceneSource,
     scene: Scene,
     pixel: Option<(u32, u32)>,
     color_mode: ColorMode,
-) -> Result<(), InspectError> {
+) -> Result<Option<i32>, InspectError> {
     if !std::io::stdin().is_terminal() || !std::io::stdout().is_terminal() {
         return Err(InspectError::NotATerminal);
     }
-    let mut terminal = terminal::enter()?;
     let (tx, rx) = channel();
+    catch_signals(tx.clone())?;
+    let mut terminal = terminal::enter()?;
     let mut background = Background::start(tx.clone(), &source);
     read_input(tx);
     let mut app = App::new(source, scene, pixel, color_mode);
@@ -85,6 +99,21 @@ pub fn run(
     result
 }
 
+/// The ending signals become messages; should the loop not end within the grace time,
+/// the signal's thread restores the terminal and exits with 128 + the signal.
+fn catch_signals(tx: Sender<Msg>) -> Result<(), InspectError> {
+    let mut signals = Signals::new(ENDING)?;
+    std::thread::spawn(move || {
+        if let Some(signal) = signals.forever().next() {
+            let _ = tx.send(Msg::Signal(signal));
+            std::thread::sleep(SIGNAL_GRACE);
+            terminal::leave();
+            std::process::exit(128 + signal);
+        }
+    });
+    Ok(())
+}
+
 /// Terminal input on a thread of its own, so that the event loop waits on one channel
 /// for input and background results alike, and never polls.
 fn read_input(tx: Sender<Msg>) {
@@ -97,14 +126,22 @@ fn read_input(tx: Sender<Msg>) {
     });
 }
 
+/// Draw, wait for messages, hand them to the app and its effects to the background,
+/// until the app quits (None) or a signal ends it (its number).
 fn event_loop(
     terminal: &mut terminal::Terminal,
     app: &mut App,
     background: &mut Background,
     rx: &Receiver<Msg>,
-) -> Result<(), InspectError> {
+) -> Result<Option<i32>, InspectError> {
     let test_panic = std::env::var_os(TEST_PANIC).is_some();
     loop {
+        for effect in app.take_effects() {
+            match effect {
+                Effect::Quit => return Ok(None),
+                other => background.perform(other),
+            }
+        }
         terminal.draw(|frame| app.draw(frame))?;
         if test_panic {
             panic!("{TEST_PANIC} is set: the inspector panics on purpose after its first frame");
@@ -112,17 +149,13 @@ fn event_loop(
         // Wait for something to happen, then take whatever else is waiting before the
         // next frame: a burst of keys or resizes is drawn once.
         let Ok(first) = rx.recv() else {
-            return Ok(());
+            return Ok(None);
         };
-        app.handle(first);
-        while let Ok(more) = rx.try_recv() {
-            app.handle(more);
-        }
-        for effect in app.take_effects() {
-            match effect {
-                Effect::Quit => return Ok(()),
-                other => background.perform(other),
+        for msg in std::iter::once(first).chain(rx.try_iter()) {
+            if let Msg::Signal(signal) = msg {
+                return Ok(Some(signal));
             }
+            app.handle(msg);
         }
     }
 }

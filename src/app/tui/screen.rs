@@ -28,6 +28,11 @@ const GLOBAL: &[Hint] = &[
         "pin this tree: after an edit of the scene, compare",
     ),
     Hint::new(
+        "F",
+        "full tree",
+        "trace the pixel's whole tree, past the work budget",
+    ),
+    Hint::new(
         "r",
         "render",
         "render the full image to PNG in the background",
@@ -37,7 +42,7 @@ const GLOBAL: &[Hint] = &[
 ];
 
 /// The global keys the key bar has room for, after the focused panel's.
-const GLOBAL_BAR: [usize; 4] = [0, 1, 9, 10];
+const GLOBAL_BAR: [&str; 4] = ["Tab", "n p", "?", "q Esc"];
 
 /// What a frame shows: the app's state and panels, seen from `&App`.
 pub struct Screen<'a> {
@@ -89,7 +94,7 @@ impl Widget for Screen<'_> {
         panels.steps.draw(&at(Focus::Steps), areas.steps, buf);
         status::draw_status(self.state, areas.status, buf);
         let mut bar: Vec<Hint> = self.focused_hints().to_vec();
-        bar.extend(GLOBAL_BAR.iter().map(|&i| GLOBAL[i]));
+        bar.extend(GLOBAL.iter().filter(|h| GLOBAL_BAR.contains(&h.keys)));
         status::draw_keys(&bar, areas.keys, buf);
         if let Some(error) = &self.state.reload_error {
             status::draw_reload_error(error, areas.notes.union(areas.steps), buf);

@@ -3,12 +3,13 @@
 
 use super::message::Effect;
 use crate::app::output::OutputPath;
-use crate::app::preview::{self, ColorMode, Pixels};
+use crate::app::preview::{ColorMode, Pixels};
 use crate::app::source::SceneSource;
 use crate::printable;
 use crate::scene::Scene;
 use crate::tree::{Recording, diff_recordings};
 use std::path::PathBuf;
+use std::sync::Arc;
 
 /// What every panel may read.
 pub struct State {
@@ -17,13 +18,18 @@ pub struct State {
     /// The scene file, as the titles name it.
     pub path: PathBuf,
     /// The scene on screen: the last one that loaded.
-    pub scene: Scene,
+    pub scene: Arc<Scene>,
     /// The picked pixel, in full-resolution image coordinates.
     pub cursor: (u32, u32),
-    /// The picked pixel's tree and steps.
-    pub recording: Recording,
+    /// The tree and steps of the pixel traced last (the picked one, once its job is
+    /// done); None until the first tree arrives.
+    pub recording: Option<Recording>,
     /// The preview, traced for the preview panel's size.
     pub preview: Option<Pixels>,
+    /// The tree job asked for last, while it runs, and the rays it has traced so far.
+    pub tree_job: Option<(u64, u64)>,
+    /// The preview job asked for last, while it runs, and its share of rows done.
+    pub preview_job: Option<(u64, f64)>,
     /// How colours reach the terminal.
     pub color_mode: ColorMode,
     /// A tree kept for comparison: after a reload it is compared with the new tree.
@@ -41,7 +47,8 @@ pub struct State {
 }
 
 impl State {
-    /// The state of a freshly opened scene, on `pixel` (default: the image's centre).
+    /// The state of a freshly opened scene, on `pixel` (default: the image's centre),
+    /// before anything is traced.
     pub fn new(
         source: SceneSource,
         scene: Scene,
@@ -49,14 +56,15 @@ impl State {
         color_mode: ColorMode,
     ) -> State {
         let cursor = pixel.unwrap_or((scene.camera.width / 2, scene.camera.height / 2));
-        let recording = Recording::of_pixel(&scene, cursor.0, cursor.1);
         State {
             path: source.path(),
             source,
-            scene,
+            scene: Arc::new(scene),
             cursor,
-            recording,
+            recording: None,
             preview: None,
+            tree_job: None,
+            preview_job: None,
             color_mode,
             pinned: None,
             comparison: None,
@@ -72,39 +80,20 @@ impl State {
         printable::line(&self.path.to_string_lossy()).into_owned()
     }
 
-    /// Pick a full-resolution pixel (kept inside the image) and trace its tree.
-    pub fn pick(&mut self, x: u32, y: u32) {
+    /// The nearest pixel of the image to (x, y).
+    pub fn clamp(&self, x: u32, y: u32) -> (u32, u32) {
         let cam = &self.scene.camera;
-        self.cursor = (x.min(cam.width - 1), y.min(cam.height - 1));
-        self.recording = Recording::of_pixel(&self.scene, self.cursor.0, self.cursor.1);
-    }
-
-    /// Take a newly loaded scene: the same pixel (inside the new image) is traced again,
-    /// and a pinned tree is compared with the new one.
-    pub fn replace_scene(&mut self, scene: Scene) {
-        self.scene = scene;
-        self.reload_error = None;
-        self.preview = None;
-        self.pick(self.cursor.0, self.cursor.1);
-        self.compare_with_pinned();
-    }
-
-    /// Trace the preview at `width` × `height` pixels, unless it is that size already.
-    pub fn trace_preview(&mut self, width: u32, height: u32) {
-        let fresh = self
-            .preview
-            .as_ref()
-            .is_some_and(|p| (p.width, p.height) == (width, height));
-        if !fresh {
-            self.preview = Some(preview::trace_small(&self.scene, width, height));
-        }
+        (x.min(cam.width - 1), y.min(cam.height - 1))
     }
 
     /// Compare the pinned tree, if any, with the current one.
     pub fn compare_with_pinned(&mut self) {
-        self.comparison = self.pinned.as_ref().map(|pinned| {
-            diff_recordings(pinned, "the pinned tree", &self.recording, "the tree now").text
-        });
+        self.comparison = match (&self.pinned, &self.recording) {
+            (Some(pinned), Some(now)) => {
+                Some(diff_recordings(pinned, "the pinned tree", now, "the tree now").text)
+            }
+            _ => None,
+        };
     }
 
     /// Pin the current tree for comparison, or let go of the pinned one; true when a tree
@@ -115,8 +104,12 @@ impl State {
             self.message = Some("unpinned".to_string());
             return false;
         }
-        let (x, y) = self.cursor;
-        self.pinned = Some(self.recording.clone());
+        let Some(recording) = &self.recording else {
+            self.message = Some("no tree to pin yet: it is being traced".to_string());
+            return false;
+        };
+        let [x, y] = recording.tree.pixel;
+        self.pinned = Some(recording.clone());
         self.compare_with_pinned();
         self.message = Some(format!(
             "pinned the tree of pixel {x},{y}: edit and save the scene to compare"
@@ -161,7 +154,7 @@ impl State {
                 self.render_progress = Some(0.0);
                 self.message = None;
                 Some(Effect::Render {
-                    scene: Box::new(self.scene.clone()),
+                    scene: Arc::clone(&self.scene),
                     output,
                 })
             }

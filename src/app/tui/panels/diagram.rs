@@ -49,9 +49,14 @@ pub struct DiagramLayout {
 impl DiagramPanel {
     /// Where the figures of the current tree go in a panel whose inside is `inner`.
     pub fn layout(&self, ctx: &Context, inner: Rect) -> DiagramLayout {
-        let (scene, tree) = (&ctx.state.scene, &ctx.state.recording.tree);
-        let section = Section::through(scene, tree, self.view);
-        let figures = diagram::figures(scene, tree, &section);
+        let scene = &ctx.state.scene;
+        let figures = match &ctx.state.recording {
+            Some(recording) => {
+                let section = Section::through(scene, &recording.tree, self.view);
+                diagram::figures(scene, &recording.tree, &section)
+            }
+            None => Vec::new(),
+        };
         let (lo, hi) = diagram::ray_bounds(&figures);
         let size = hi - lo;
         let centre = (lo + hi) / 2.0 + self.pan * size;

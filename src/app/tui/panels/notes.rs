@@ -69,7 +69,7 @@ impl Component for NotesPanel {
 
 /// Every number of the selected ray.
 fn details<'a>(ctx: &Context) -> Option<(String, Vec<Line<'a>>)> {
-    let tree = &ctx.state.recording.tree;
+    let tree = &ctx.state.recording.as_ref()?.tree;
     let node = tree.node(ctx.selected)?;
     let title = format!(" Details of [{}] {} ray ", node.id, node.kind.name());
     let lines = node_details(tree, node)

@@ -13,15 +13,28 @@ use ratatui::widgets::{Block, Clear, Gauge, Paragraph, Widget, Wrap};
 
 /// The status line.
 pub fn draw_status(state: &State, area: Rect, buf: &mut Buffer) {
-    let (x, y) = state.cursor;
-    let color = state.recording.tree.root.color;
-    let [r, g, b] = to_rgb8(color);
-    let mut spans = vec![Span::raw(format!(
-        " pixel {x},{y} of {}x{}  colour {} = rgb {r},{g},{b} ",
-        state.scene.camera.width,
-        state.scene.camera.height,
-        vector(color)
-    ))];
+    let (width, height) = (state.scene.camera.width, state.scene.camera.height);
+    let pixel = match &state.recording {
+        Some(recording) => {
+            let tree = &recording.tree;
+            let [x, y] = tree.pixel;
+            let color = tree.root.color;
+            let [r, g, b] = to_rgb8(color);
+            let mut text = format!(
+                " pixel {x},{y} of {width}x{height}  colour {} = rgb {r},{g},{b} ",
+                vector(color)
+            );
+            if tree.unfinished {
+                text += "(stopped at the work budget, not the image's) ";
+            }
+            text
+        }
+        None => {
+            let (x, y) = state.cursor;
+            format!(" pixel {x},{y} of {width}x{height}  tracing… ")
+        }
+    };
+    let mut spans = vec![Span::raw(pixel)];
     if let Some(error) = &state.reload_error {
         let first = error.lines().next().unwrap_or_default();
         spans.push(Span::styled(

@@ -20,7 +20,8 @@ pub struct StepsPanel {
 impl StepsPanel {
     /// The action that moves `by` steps (negative: back), within the steps there are.
     pub fn go(&self, by: isize, ctx: &Context) -> Action {
-        let last = ctx.state.recording.steps.len().saturating_sub(1);
+        let count = ctx.state.recording.as_ref().map_or(0, |r| r.steps.len());
+        let last = count.saturating_sub(1);
         Action::GoToStep(self.step.saturating_add_signed(by).min(last))
     }
 }
@@ -33,7 +34,10 @@ const HINTS: &[Hint] = &[
 
 impl Component for StepsPanel {
     fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
-        let recording = &ctx.state.recording;
+        let Some(recording) = &ctx.state.recording else {
+            panel(" Steps ", ctx.focused).render(area, buf);
+            return;
+        };
         let steps = &recording.steps;
         let title = format!(" Step {} of {} (n/p) ", self.step + 1, steps.len());
         let block = panel(title, ctx.focused);

@@ -2,6 +2,7 @@
 
 use crate::app::tui::component::{Component, Context, Handled, Hint, panel};
 use crate::app::tui::layout::inner;
+use crate::app::tui::state::State;
 use crate::app::tui::theme;
 use crate::app::tui::tree_list::{Row, TreeView};
 use crate::tree::{RayTree, node_summary};
@@ -44,9 +45,23 @@ const HINTS: &[Hint] = &[
 
 impl Component for TreePanel {
     fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
-        let tree = &ctx.state.recording.tree;
-        let (x, y) = ctx.state.cursor;
-        let block = panel(format!(" Ray tree of pixel {x},{y} "), ctx.focused);
+        let state = ctx.state;
+        let Some(tree) = state.recording.as_ref().map(|r| &r.tree) else {
+            let (x, y) = state.cursor;
+            let block = panel(format!(" Ray tree of pixel {x},{y} "), ctx.focused);
+            let inside = block.inner(area);
+            block.render(area, buf);
+            Paragraph::new(tracing(state)).render(inside, buf);
+            return;
+        };
+        let [x, y] = tree.pixel;
+        let mut title = format!(" Ray tree of pixel {x},{y} ");
+        if state.tree_job.is_some() {
+            title += &format!("({}) ", tracing(state));
+        } else if tree.unfinished {
+            title += "(cut by the work budget; F: all) ";
+        }
+        let block = panel(title, ctx.focused);
         let inside = block.inner(area);
         block.render(area, buf);
         let lines: Vec<Line> = visible(&self.view, tree, inside.height)
@@ -80,7 +95,9 @@ impl Component for TreePanel {
     }
 
     fn on_key(&mut self, key: KeyEvent, ctx: &Context) -> Handled {
-        let tree = &ctx.state.recording.tree;
+        let Some(tree) = ctx.state.recording.as_ref().map(|r| &r.tree) else {
+            return Handled::No;
+        };
         let selected = self.view.selected;
         match key.code {
             KeyCode::Up | KeyCode::Char('k') => self.view.move_by(tree, -1),
@@ -106,7 +123,10 @@ impl Component for TreePanel {
         if !inside.contains(at) {
             return Handled::No;
         }
-        let rows = visible(&self.view, &ctx.state.recording.tree, inside.height);
+        let Some(recording) = &ctx.state.recording else {
+            return Handled::No;
+        };
+        let rows = visible(&self.view, &recording.tree, inside.height);
         let Some(row) = rows.get(usize::from(at.y - inside.y)) else {
             return Handled::No;
         };
@@ -116,5 +136,14 @@ impl Component for TreePanel {
             self.view.selected = row.id;
         }
         Handled::Yes
+    }
+}
+
+/// What the tree job is doing: "tracing pixel 12,40…", with the rays so far once many.
+fn tracing(state: &State) -> String {
+    let (x, y) = state.cursor;
+    match state.tree_job {
+        Some((_, rays)) if rays > 0 => format!("tracing pixel {x},{y}: {rays} rays…"),
+        _ => format!("tracing pixel {x},{y}…"),
     }
 }

@@ -3,26 +3,26 @@
 //! Nothing here draws pixels or computes optics: trees come from the tracer's recorder
 //! and the preview from the preview tracer, when an event asks for them.
 
-use super::component::{Action, Component, Context, Handled};
+mod input;
+mod work;
+
+use super::component::Context;
 use super::focus::Focus;
+use super::jobs::TREE_BUDGET;
 use super::layout::{Areas, inner};
 use super::message::{Effect, Msg};
 use super::panels::Panels;
 use super::panels::diagram::{DiagramLayout, DiagramPanel};
 use super::panels::notes::{Notes, NotesPanel};
 use super::panels::scroll::Scroll;
-use super::panels::steps::StepsPanel;
-use super::panels::tree::TreePanel;
 use super::screen::Screen;
 use super::state::State;
-use crate::app::preview::{self, ColorMode};
+use crate::app::preview::ColorMode;
 use crate::app::source::SceneSource;
 use crate::scene::Scene;
-use crate::tree::Recording;
-use ratatui::crossterm::event::{
-    Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseButton, MouseEventKind,
-};
+use ratatui::crossterm::event::{Event, KeyEvent, MouseButton, MouseEventKind};
 use ratatui::layout::{Position, Rect};
+use std::sync::Arc;
 
 /// The inspector.
 pub struct App {
@@ -37,10 +37,13 @@ pub struct App {
     screen: Rect,
     areas: Option<Areas>,
     effects: Vec<Effect>,
+    /// The ids given to jobs so far.
+    jobs: u64,
 }
 
 impl App {
-    /// The inspector on `scene`, on `pixel` (default: the image's centre).
+    /// The inspector on `scene`, on `pixel` (default: the image's centre). Its first
+    /// effect asks for the pixel's tree; the preview is asked for once the size is known.
     pub fn new(
         source: SceneSource,
         scene: Scene,
@@ -52,7 +55,7 @@ impl App {
         } else {
             Notes::Details
         };
-        App {
+        let mut app = App {
             state: State::new(source, scene, pixel, color_mode),
             panels: Panels {
                 preview: Default::default(),
@@ -67,7 +70,10 @@ impl App {
             screen: Rect::default(),
             areas: None,
             effects: Vec::new(),
-        }
+            jobs: 0,
+        };
+        app.trace_tree(Some(TREE_BUDGET));
+        app
     }
 
     /// The shared state: the scene, the picked pixel and its recording.
@@ -148,13 +154,42 @@ impl App {
                 }
                 match result {
                     Ok(scene) => {
-                        self.state.replace_scene(*scene);
-                        self.after_new_scene();
+                        self.state.scene = Arc::from(scene);
+                        self.state.reload_error = None;
                         self.state.message = Some(format!("reloaded {}", self.state.path_shown()));
+                        // The same pixel, inside the new image, and a fresh preview (the
+                        // old one shows until it comes).
+                        let (x, y) = self.state.cursor;
+                        self.pick(x, y);
+                        self.trace_preview(true);
                     }
                     Err(e) => self.state.reload_error = Some(e.to_string()),
                 }
             }
+            Msg::TreeTraced { id, recording } => {
+                if self.state.tree_job.is_some_and(|(job, _)| job == id) {
+                    self.state.tree_job = None;
+                    self.take_tree(*recording);
+                }
+            }
+            Msg::PreviewTraced { id, pixels } => {
+                if self.state.preview_job.is_some_and(|(job, _)| job == id) {
+                    self.state.preview_job = None;
+                    self.state.preview = Some(*pixels);
+                }
+            }
+            Msg::TreeProgress(rays) => {
+                if let Some((_, traced)) = &mut self.state.tree_job {
+                    *traced = rays;
+                }
+            }
+            Msg::PreviewProgress(share) => {
+                if let Some((_, done)) = &mut self.state.preview_job {
+                    *done = share;
+                }
+            }
+            // The event loop handles signals; the app only hears of them in tests.
+            Msg::Signal(_) => self.effects.push(Effect::Quit),
             Msg::RenderProgress(fraction) => self.state.render_progress = Some(fraction),
             Msg::Rendered(result) => {
                 self.state.render_progress = None;
@@ -175,158 +210,7 @@ impl App {
     pub fn resize(&mut self, width: u16, height: u16) {
         self.screen = Rect::new(0, 0, width, height);
         self.areas = Areas::of(self.screen);
-        self.refresh_preview();
-    }
-
-    fn on_key(&mut self, key: KeyEvent) {
-        if key.kind == KeyEventKind::Release {
-            return;
-        }
-        if let Some(scroll) = &mut self.help {
-            // The help scrolls; any other key closes it, and q still quits.
-            if scroll.on_key(key) == Handled::No {
-                self.help = None;
-                if key.code == KeyCode::Char('q') {
-                    self.effects.push(Effect::Quit);
-                }
-            }
-            return;
-        }
-        let ctx = context(&self.state, &self.panels, true);
-        let handled = match self.focus {
-            Focus::Preview if self.diagram => self.panels.diagram.on_key(key, &ctx),
-            Focus::Preview => self.panels.preview.on_key(key, &ctx),
-            Focus::Tree => self.panels.tree.on_key(key, &ctx),
-            Focus::Notes => self.panels.notes.on_key(key, &ctx),
-            Focus::Steps => self.panels.steps.on_key(key, &ctx),
-        };
-        match handled {
-            Handled::No => self.global_key(key),
-            Handled::Yes => {}
-            Handled::Do(action) => self.act(action),
-        }
-    }
-
-    fn global_key(&mut self, key: KeyEvent) {
-        let ctx = self.context(false);
-        let step = |by| self.panels.steps.go(by, &ctx);
-        let action = match key.code {
-            KeyCode::Char('n') => Some(step(1)),
-            KeyCode::Char('p') => Some(step(-1)),
-            KeyCode::Home => Some(Action::GoToStep(0)),
-            KeyCode::End => Some(step(isize::MAX)),
-            _ => None,
-        };
-        if let Some(action) = action {
-            return self.act(action);
-        }
-        match key.code {
-            KeyCode::Char('q') | KeyCode::Esc => self.effects.push(Effect::Quit),
-            KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => {
-                self.effects.push(Effect::Quit)
-            }
-            KeyCode::Char('?') => self.help = Some(Scroll::default()),
-            KeyCode::Tab => self.focus = self.focus.next(1),
-            KeyCode::BackTab => self.focus = self.focus.next(-1),
-            KeyCode::Char('r') => self.start_render(),
-            KeyCode::Char('[') => self.change_lesson(-1),
-            KeyCode::Char(']') => self.change_lesson(1),
-            KeyCode::Char('g') => self.next_probe(),
-            KeyCode::Char('d') => {
-                self.diagram = !self.diagram;
-                self.refresh_preview();
-            }
-            KeyCode::Char('P') => self.toggle_pin(),
-            KeyCode::Char('t') => {
-                let lesson = self.state.scene.lesson.is_some();
-                self.show_notes(match self.notes() {
-                    Notes::Details if lesson => Notes::Lesson,
-                    _ => Notes::Details,
-                });
-            }
-            _ => {}
-        }
-    }
-
-    /// A click selects the panel under it and hands it the click.
-    fn on_click(&mut self, at: Position) {
-        let Some(areas) = self.areas else { return };
-        let ctx = context(&self.state, &self.panels, true);
-        let handled = if areas.preview.contains(at) {
-            self.focus = Focus::Preview;
-            if self.diagram {
-                self.panels.diagram.on_click(at, areas.preview, &ctx)
-            } else {
-                self.panels.preview.on_click(at, areas.preview, &ctx)
-            }
-        } else if areas.tree.contains(at) {
-            self.focus = Focus::Tree;
-            self.panels.tree.on_click(at, areas.tree, &ctx)
-        } else {
-            Handled::No
-        };
-        if let Handled::Do(action) = handled {
-            self.act(action);
-        }
-    }
-
-    /// Do what a panel asks: pick a pixel, select a ray, go to a step.
-    pub fn act(&mut self, action: Action) {
-        match action {
-            Action::Pick(x, y) => self.pick(x, y),
-            Action::SelectRay(node) => {
-                self.panels
-                    .tree
-                    .view
-                    .reveal(&self.state.recording.tree, node);
-                self.scroll_details_up();
-            }
-            Action::GoToStep(index) => {
-                self.panels.steps.step = index;
-                if let Some(step) = self.state.recording.steps.get(index) {
-                    let node = step.node;
-                    self.act(Action::SelectRay(node));
-                }
-            }
-        }
-    }
-
-    /// Pick a full-resolution pixel: its tree, from the top.
-    fn pick(&mut self, x: u32, y: u32) {
-        self.state.pick(x, y);
-        self.panels.tree = TreePanel::default();
-        self.panels.steps = StepsPanel::default();
-        self.scroll_details_up();
-    }
-
-    /// After the scene changed under the same pixel: keep what the student looked at
-    /// where it still exists, and show what a pinned tree says of the change.
-    fn after_new_scene(&mut self) {
-        let recording: &Recording = &self.state.recording;
-        self.panels.tree.view.retain(&recording.tree);
-        self.panels.steps.step = self
-            .panels
-            .steps
-            .step
-            .min(recording.steps.len().saturating_sub(1));
-        if self.state.pinned.is_some() {
-            self.show_notes(Notes::Comparison);
-        }
-        self.refresh_preview();
-    }
-
-    /// Trace the preview for its panel, when it shows.
-    fn refresh_preview(&mut self) {
-        let Some(areas) = self.areas.filter(|_| !self.diagram) else {
-            return;
-        };
-        let inside = inner(areas.preview);
-        let (w, h) = preview::fit(
-            &self.state.scene,
-            u32::from(inside.width),
-            u32::from(inside.height),
-        );
-        self.state.trace_preview(w, h);
+        self.trace_preview(false);
     }
 
     /// Show `notes` in the bottom-left panel, from the top.

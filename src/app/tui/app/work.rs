@@ -1,0 +1,118 @@
+//! The work the app asks of the background: the picked pixel's tree and the preview, and
+//! what it does with the answers.
+
+use super::App;
+use crate::app::preview::{self, Pixels};
+use crate::app::tui::jobs::{PreviewJob, Progress, TREE_BUDGET, TreeJob};
+use crate::app::tui::layout::inner;
+use crate::app::tui::message::{Effect, Msg};
+use crate::app::tui::panels::notes::Notes;
+use crate::app::tui::panels::steps::StepsPanel;
+use crate::app::tui::panels::tree::TreePanel;
+use crate::tree::Recording;
+use std::sync::Arc;
+
+impl App {
+    /// Do the tree and preview jobs asked for on this thread, as the background's
+    /// workers would, until none is left; return the other effects. For tests and
+    /// benchmarks that drive the app without its threads.
+    pub fn work_here(&mut self) -> Vec<Effect> {
+        let mut others = Vec::new();
+        loop {
+            let effects = self.take_effects();
+            if effects.is_empty() {
+                return others;
+            }
+            for effect in effects {
+                match effect {
+                    Effect::Tree(job) => {
+                        let recording = job.run(&Progress::default());
+                        self.handle(Msg::tree(&job, recording));
+                    }
+                    Effect::Preview(job) => {
+                        let pixels = job.run(&Progress::default());
+                        self.handle(Msg::preview(&job, pixels));
+                    }
+                    other => others.push(other),
+                }
+            }
+        }
+    }
+
+    /// Pick a full-resolution pixel (kept inside the image) and ask for its tree.
+    pub(super) fn pick(&mut self, x: u32, y: u32) {
+        self.state.cursor = self.state.clamp(x, y);
+        self.trace_tree(Some(TREE_BUDGET));
+    }
+
+    /// Ask for the picked pixel's tree, within `budget` rays (None: all of it).
+    pub(super) fn trace_tree(&mut self, budget: Option<u64>) {
+        let id = self.job_id();
+        self.state.tree_job = Some((id, 0));
+        self.effects.push(Effect::Tree(TreeJob {
+            id,
+            scene: Arc::clone(&self.state.scene),
+            pixel: self.state.cursor,
+            budget,
+        }));
+    }
+
+    /// A tree arrived. Another pixel's starts at its top; the same pixel's after an edit
+    /// keeps what the student looked at where it still exists, and a pinned tree is
+    /// compared with it.
+    pub(super) fn take_tree(&mut self, recording: Recording) {
+        let same_pixel = self
+            .state
+            .recording
+            .as_ref()
+            .is_some_and(|old| old.tree.pixel == recording.tree.pixel);
+        if same_pixel {
+            self.panels.tree.view.retain(&recording.tree);
+            let last = recording.steps.len().saturating_sub(1);
+            self.panels.steps.step = self.panels.steps.step.min(last);
+        } else {
+            self.panels.tree = TreePanel::default();
+            self.panels.steps = StepsPanel::default();
+            self.scroll_details_up();
+        }
+        self.state.recording = Some(recording);
+        self.state.compare_with_pinned();
+        if same_pixel && self.state.pinned.is_some() {
+            self.show_notes(Notes::Comparison);
+        }
+    }
+
+    fn job_id(&mut self) -> u64 {
+        self.jobs += 1;
+        self.jobs
+    }
+
+    /// Ask for the preview at its panel's size, when it shows and is not that already
+    /// (or, `anew`, whatever it is).
+    pub(super) fn trace_preview(&mut self, anew: bool) {
+        let Some(areas) = self.areas.filter(|_| !self.diagram) else {
+            return;
+        };
+        let inside = inner(areas.preview);
+        let (width, height) = preview::fit(
+            &self.state.scene,
+            u32::from(inside.width),
+            u32::from(inside.height),
+        );
+        let fits = |p: &Pixels| (p.width, p.height) == (width, height);
+        if !anew
+            && self.state.preview.as_ref().is_some_and(fits)
+            && self.state.preview_job.is_none()
+        {
+            return;
+        }
+        let id = self.job_id();
+        self.state.preview_job = Some((id, 0.0));
+        self.effects.push(Effect::Preview(PreviewJob {
+            id,
+            scene: Arc::clone(&self.state.scene),
+            width,
+            height,
+        }));
+    }
+}

@@ -1,0 +1,81 @@
+//! The work the inspector asks for: a pixel's tree and steps, and the preview. A job
+//! runs on a background worker (newest wins: a newer job of its kind calls the older one
+//! off), or, in tests, where it is asked for; the same `run` either way.
+
+use crate::app::preview::{Limits, Pixels, trace_small_within};
+use crate::scene::Scene;
+use crate::tree::{Recording, Work};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicU32, AtomicU64};
+
+/// The most rays a tree is traced with, shadow rays included, unless the full
+/// computation is asked for (`F`). An ordinary pixel needs a few hundred; a pixel of
+/// glass inside glass inside a mirror at depth 16, with hundreds of lights, would need
+/// billions.
+pub const TREE_BUDGET: u64 = 1_000_000;
+
+/// The most rays a preview pixel is traced with: the preview shows a scene at once,
+/// however costly its pixels; a pixel stopped at the budget keeps what it had.
+pub const PREVIEW_BUDGET: u64 = 2_000;
+
+/// Which pixel's tree to trace, within what budget.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TreeJob {
+    /// Tells the answer to this job from the answer to an older one.
+    pub id: u64,
+    /// The scene on screen.
+    pub scene: Arc<Scene>,
+    /// The pixel, in full-resolution image coordinates.
+    pub pixel: (u32, u32),
+    /// The most rays to trace; None: the full computation.
+    pub budget: Option<u64>,
+}
+
+/// The preview to trace, at a size that fits its panel.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PreviewJob {
+    /// Tells the answer to this job from the answer to an older one.
+    pub id: u64,
+    /// The scene on screen.
+    pub scene: Arc<Scene>,
+    /// Width in preview pixels.
+    pub width: u32,
+    /// Height in preview pixels.
+    pub height: u32,
+}
+
+/// Where a running job says how far it is: rays traced for a tree, rows for a preview.
+#[derive(Debug, Default)]
+pub struct Progress {
+    /// Set to call the job off.
+    pub cancel: AtomicBool,
+    /// Rays a tree job has traced.
+    pub rays: AtomicU64,
+    /// Rows a preview job has finished.
+    pub rows: AtomicU32,
+}
+
+impl TreeJob {
+    /// Trace the tree; `progress` follows it and can call it off.
+    pub fn run(&self, progress: &Progress) -> Recording {
+        let work = Work {
+            budget: self.budget,
+            cancel: Some(&progress.cancel),
+            traced: Some(&progress.rays),
+        };
+        let (x, y) = self.pixel;
+        Recording::of_pixel_within(&self.scene, x, y, work)
+    }
+}
+
+impl PreviewJob {
+    /// Trace the preview; `progress` follows it and can call it off.
+    pub fn run(&self, progress: &Progress) -> Pixels {
+        let limits = Limits {
+            rays_per_pixel: Some(PREVIEW_BUDGET),
+            cancel: Some(&progress.cancel),
+            rows_done: Some(&progress.rows),
+        };
+        trace_small_within(&self.scene, self.width, self.height, &limits)
+    }
+}
