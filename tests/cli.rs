@@ -390,6 +390,66 @@ fn ctrl_c_during_render_keeps_the_old_output() {
 }
 
 #[test]
+fn sighup_during_render_keeps_the_old_output() {
+    interrupt_render("HUP", 129);
+}
+
+#[test]
+fn sigquit_during_render_keeps_the_old_output() {
+    interrupt_render("QUIT", 131);
+}
+
+#[cfg(unix)]
+#[test]
+fn outputs_keep_an_old_files_mode_and_give_a_new_one_the_umasks() {
+    use std::os::unix::fs::PermissionsExt;
+    let scratch = scratch();
+    let dir = scratch.path();
+    let mode = |name: &str| {
+        std::fs::metadata(dir.join(name))
+            .unwrap()
+            .permissions()
+            .mode()
+            & 0o777
+    };
+    // A new file under umask 077 is private; under 022 readable by all.
+    for (umask, expected) in [("077", 0o600), ("022", 0o644)] {
+        let name = format!("new-{umask}.png");
+        let script = format!(
+            "umask {umask}; exec {} render --lesson 1 --width 8 --height 6 -o {name}",
+            env!("CARGO_BIN_EXE_raytree")
+        );
+        let out = Command::new("sh")
+            .args(["-c", &script])
+            .current_dir(dir)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", stderr(&out));
+        assert_eq!(mode(&name), expected, "umask {umask}");
+    }
+    // An existing file keeps its mode (and a hard link to it keeps the old bytes).
+    let old = dir.join("old.png");
+    std::fs::write(&old, b"old").unwrap();
+    std::fs::set_permissions(&old, std::fs::Permissions::from_mode(0o640)).unwrap();
+    std::fs::hard_link(&old, dir.join("other-name.png")).unwrap();
+    let out = raytree(&[
+        "render",
+        "--lesson",
+        "1",
+        "--width",
+        "8",
+        "--height",
+        "6",
+        "-o",
+        old.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert_eq!(mode("old.png"), 0o640);
+    assert_eq!(&std::fs::read(&old).unwrap()[..4], b"\x89PNG");
+    assert_eq!(std::fs::read(dir.join("other-name.png")).unwrap(), b"old");
+}
+
+#[test]
 fn one_thread_and_two_threads_paint_the_same_png() {
     let scratch = scratch();
     let dir = scratch.path();

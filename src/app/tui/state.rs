@@ -2,7 +2,7 @@
 //! preview, the pinned tree. The app owns it; components read it.
 
 use super::message::Effect;
-use crate::app::output::OutputPath;
+use crate::app::output::{OutputPath, free_name};
 use crate::app::preview::{ColorMode, Pixels};
 use crate::app::source::SceneSource;
 use crate::printable;
@@ -135,9 +135,10 @@ impl State {
         Some((index, probe.pixel))
     }
 
-    /// The full-resolution render of the scene on screen, to `<scene name>.png` in the
-    /// current folder (replaced atomically if it exists; the status line shows the path).
-    /// None while one runs, or with a message when the file cannot be written.
+    /// The full-resolution render of the scene on screen, to a new file in the current
+    /// folder: `<scene name>.png`, or `<scene name>-2.png` and so on if that is taken
+    /// (nothing is replaced; the status line shows the path). None while one runs, or
+    /// with a message when the file cannot be written.
     pub fn render_request(&mut self) -> Option<Effect> {
         if self.render_progress.is_some() {
             return None;
@@ -146,13 +147,12 @@ impl State {
             .path
             .file_stem()
             .map_or("render".into(), |s| s.to_string_lossy().into_owned());
-        let path = std::env::current_dir()
-            .unwrap_or_default()
-            .join(format!("{stem}.png"));
-        match OutputPath::new(&path, "png") {
+        let folder = std::env::current_dir().unwrap_or_default();
+        let path = free_name(&folder, &stem, "png");
+        match OutputPath::new_file(&path, "png") {
             Ok(output) => {
                 self.render_progress = Some(0.0);
-                self.message = None;
+                self.message = Some(format!("rendering to {}", path.display()));
                 Some(Effect::Render {
                     scene: Arc::clone(&self.scene),
                     output,
