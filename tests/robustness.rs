@@ -182,3 +182,55 @@ fn deeply_nested_text_is_an_error_not_a_crash() {
         assert!(parse(&text).is_none());
     }
 }
+
+/// The error of `text`, which must be located.
+fn located(text: &str) -> raytree::scene::Located {
+    match Scene::parse("big.toml", text) {
+        Err(SceneError::Invalid(at)) => at,
+        other => panic!("expected a located error, found {other:?}"),
+    }
+}
+
+const CAMERA: &str = "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\n";
+
+#[test]
+fn every_count_limit_is_refused_where_it_is_passed() {
+    use raytree::scene::{MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_TABLES, MAX_TEXT_BYTES};
+    // Tables: counted before the parser builds its document, so a file of millions of
+    // tiny tables costs no memory; the error is at the first table past the limit.
+    let text = format!(
+        "{CAMERA}{}",
+        "[[spheres]]\ncenter = [0, 0, 0]\nradius = 1\n".repeat(MAX_TABLES)
+    );
+    let at = located(&text);
+    assert_eq!((at.line, at.column), (4 + 3 * (MAX_TABLES - 1), 1));
+    assert!(at.message.contains(&format!("at most {MAX_TABLES} tables")));
+
+    let light = "[[lights]]\nposition = [0, 0, 9]\n";
+    let at = located(&format!("{CAMERA}{}", light.repeat(MAX_LIGHTS + 1)));
+    assert_eq!(at.line, 4 + 2 * MAX_LIGHTS, "the light past the limit");
+    assert!(
+        at.message.contains("at most 10000 lights, found 10001"),
+        "{}",
+        at.message
+    );
+    assert!(Scene::parse("ok.toml", &format!("{CAMERA}{}", light.repeat(MAX_LIGHTS))).is_ok());
+
+    let lesson = "[lesson]\nnumber = 1\ntitle = \"t\"\ntext = \"t\"\n";
+    let probes = vec!["{ pixel = [1, 1], note = \"n\" }"; MAX_PROBES + 1].join(",\n");
+    let at = located(&format!("{CAMERA}{lesson}probes = [\n{probes}\n]\n"));
+    assert_eq!(at.line, 9 + MAX_PROBES, "the probe past the limit");
+    assert!(at.message.contains("at most 100 probe pixels, found 101"));
+
+    let exercises = vec!["\"e\""; MAX_EXERCISES + 1].join(",\n");
+    let at = located(&format!("{CAMERA}{lesson}exercises = [\n{exercises}\n]\n"));
+    assert_eq!(at.line, 9 + MAX_EXERCISES);
+    assert!(at.message.contains("at most 100 exercises, found 101"));
+
+    let long = "a".repeat(MAX_TEXT_BYTES + 1);
+    let at = located(&format!(
+        "{CAMERA}[lesson]\nnumber = 1\ntitle = \"t\"\ntext = \"{long}\"\n"
+    ));
+    assert_eq!((at.line, at.column), (7, 8));
+    assert_eq!(at.message, "expected text of at most 64 KiB, found 65 KiB");
+}

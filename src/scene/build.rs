@@ -1,6 +1,7 @@
 //! From the TOML form to a [`Scene`]: the checks that need more than one value (the
 //! image size, the camera frame, material names, quad edges, probes inside the image).
 
+use super::limits::{MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_TABLES, too_many_tables};
 use super::spec::{CameraSpec, LessonSpec, MAX_PIXELS, MaterialRef, MaterialSpec, SceneFile};
 use super::values::Name;
 use super::{
@@ -27,6 +28,14 @@ impl Locator<'_> {
 /// Read and check scene text; `name` names it in errors.
 pub(super) fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
     let here = Locator { name, text };
+    if let Some(at) = too_many_tables(text) {
+        return Err(here.at(
+            at..at,
+            format!(
+                "expected at most {MAX_TABLES} tables (objects, lights, materials, inline tables) in a scene, found more"
+            ),
+        ));
+    }
     let file: SceneFile = toml::from_str(text)
         .map_err(|e| here.at(e.span().unwrap_or(0..0), e.message().to_string()))?;
     let camera = camera(&here, &file.camera)?;
@@ -37,9 +46,19 @@ pub(super) fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
         shadows: file.render.shadows,
         epsilon: file.render.epsilon.0,
     };
+    if let Some(extra) = file.lights.get(MAX_LIGHTS) {
+        return Err(here.at(
+            extra.span(),
+            format!(
+                "expected at most {MAX_LIGHTS} lights, found {}",
+                file.lights.len()
+            ),
+        ));
+    }
     let lights = file
         .lights
         .iter()
+        .map(Spanned::get_ref)
         .enumerate()
         .map(|(i, l)| Light {
             name: name_or(&l.name, "light", i),
@@ -264,6 +283,24 @@ fn lesson(
     spec: LessonSpec,
     (width, height): (u32, u32),
 ) -> Result<Lesson, SceneError> {
+    if let Some(extra) = spec.probes.get(MAX_PROBES) {
+        return Err(here.at(
+            extra.pixel.span(),
+            format!(
+                "expected at most {MAX_PROBES} probe pixels, found {}",
+                spec.probes.len()
+            ),
+        ));
+    }
+    if let Some(extra) = spec.exercises.get(MAX_EXERCISES) {
+        return Err(here.at(
+            extra.span(),
+            format!(
+                "expected at most {MAX_EXERCISES} exercises, found {}",
+                spec.exercises.len()
+            ),
+        ));
+    }
     let mut probes = Vec::new();
     for probe in spec.probes {
         let [x, y] = *probe.pixel.get_ref();
@@ -283,6 +320,10 @@ fn lesson(
         title: spec.title.0,
         text: spec.text.0,
         probes,
-        exercises: spec.exercises.into_iter().map(|e| e.0).collect(),
+        exercises: spec
+            .exercises
+            .into_iter()
+            .map(|e| e.into_inner().0)
+            .collect(),
     })
 }

@@ -63,6 +63,10 @@ fn floor_char_boundary(text: &str, mut index: usize) -> usize {
     index
 }
 
+/// The most characters of the offending line an error shows: a long line (a whole
+/// scene on one line) is cut to a window around the column.
+const SHOWN: usize = 100;
+
 impl fmt::Display for Located {
     /// `name:line:column: message`, then the line with a caret under the column. Every
     /// part that comes from the text is escaped: the line may hold a control character.
@@ -75,13 +79,26 @@ impl fmt::Display for Located {
             self.column,
             printable::line(&self.message)
         )?;
-        let gutter = self.line.to_string().len();
+        // The window of the line shown: all of it, or SHOWN characters around the column.
+        let chars: Vec<char> = self.source_line.chars().collect();
+        let at = (self.column - 1).min(chars.len());
+        let start = at
+            .saturating_sub(SHOWN / 2)
+            .min(chars.len().saturating_sub(SHOWN));
+        let end = (start + SHOWN).min(chars.len());
+        let cut = |from: usize, to: usize| -> String { chars[from..to].iter().collect() };
+        let (lead, tail) = (
+            if start > 0 { "…" } else { "" },
+            if end < chars.len() { "…" } else { "" },
+        );
+        let before = format!("{lead}{}", printable::line(&cut(start, at)));
+        let shown = format!("{before}{}{tail}", printable::line(&cut(at, end)));
         // The caret goes under the column as printed, after escapes widened the line.
-        let before: String = self.source_line.chars().take(self.column - 1).collect();
-        let column = printable::line(&before).chars().count() + 1;
-        writeln!(f, "{:gutter$} |", "")?;
-        writeln!(f, "{} | {}", self.line, printable::line(&self.source_line))?;
-        write!(f, "{:gutter$} | {:>column$}", "", "^")
+        let caret = " ".repeat(before.chars().count());
+        let gutter = " ".repeat(self.line.to_string().len());
+        writeln!(f, "{gutter} |")?;
+        writeln!(f, "{} | {shown}", self.line)?;
+        write!(f, "{gutter} | {caret}^")
     }
 }
 
@@ -99,6 +116,23 @@ mod tests {
             at.to_string(),
             "s.toml:2:5: bad\n  |\n2 | bé = 2\n  |     ^"
         );
+    }
+
+    #[test]
+    fn a_long_line_is_shown_around_the_column() {
+        let text = format!("x = [{}9]", "0, ".repeat(2_000_000));
+        let at = Located::new("s.toml", &text, text.len() - 2..text.len() - 1, "bad");
+        assert_eq!(at.column, text.len() - 1);
+        let shown = at.to_string();
+        let lines: Vec<&str> = shown.lines().collect();
+        assert!(lines[2].chars().count() < 120, "{}", lines[2]);
+        assert!(
+            lines[2].starts_with("1 | …") && lines[2].ends_with("9]"),
+            "{}",
+            lines[2]
+        );
+        let caret = lines[3].chars().position(|c| c == '^').unwrap();
+        assert_eq!(lines[2].chars().nth(caret), Some('9'), "{shown}");
     }
 
     #[test]

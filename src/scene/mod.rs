@@ -5,12 +5,14 @@
 mod build;
 mod camera;
 mod error;
+mod limits;
 mod overrides;
 mod spec;
 mod values;
 
 pub use camera::Camera;
 pub use error::{Located, SceneError};
+pub use limits::{MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_TABLES, MAX_TEXT_BYTES};
 pub use overrides::{MAX_KEY_LENGTH, MAX_KEY_PARTS, Override};
 pub use spec::{MAX_DEPTH, MAX_PIXELS, MAX_SIDE};
 pub use values::MAX_MAGNITUDE;

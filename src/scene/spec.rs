@@ -26,7 +26,7 @@ pub(super) struct SceneFile {
     #[serde(default)]
     pub render: RenderSpec,
     #[serde(default)]
-    pub lights: Vec<LightSpec>,
+    pub lights: Vec<Spanned<LightSpec>>,
     #[serde(default)]
     pub materials: BTreeMap<Name, MaterialSpec>,
     #[serde(default)]
@@ -270,7 +270,7 @@ pub(super) struct LessonSpec {
     #[serde(default)]
     pub probes: Vec<ProbeSpec>,
     #[serde(default)]
-    pub exercises: Vec<Text>,
+    pub exercises: Vec<Spanned<Text>>,
 }
 
 #[derive(Deserialize)]

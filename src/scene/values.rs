@@ -1,6 +1,7 @@
 //! Numbers of a scene file, checked while they are read so that a bad value is
 //! reported at its own line and column.
 
+use super::limits::MAX_TEXT_BYTES;
 use glam::DVec3;
 use serde::de::{Deserializer, Error};
 use serde::{Deserialize, Serialize};
@@ -171,6 +172,13 @@ pub struct Text(pub String);
 impl<'de> Deserialize<'de> for Text {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let text = String::deserialize(d)?.replace("\r\n", "\n");
+        if text.len() > MAX_TEXT_BYTES {
+            return Err(D::Error::custom(format!(
+                "expected text of at most {} KiB, found {} KiB",
+                MAX_TEXT_BYTES / 1024,
+                text.len().div_ceil(1024)
+            )));
+        }
         refuse_controls(&text, "text", true).map_err(D::Error::custom)?;
         Ok(Text(text))
     }
