@@ -61,6 +61,18 @@ impl Tmux {
         String::from_utf8_lossy(&out.stdout).trim().to_string()
     }
 
+    /// Wait until the pane's flag `name` reads `value`, for at most 20 s.
+    fn wait_for_flag(&self, name: &str, value: &str) {
+        let start = Instant::now();
+        while self.flag(name) != value {
+            assert!(
+                start.elapsed() < Duration::from_secs(20),
+                "{name} never became {value}"
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+
     /// Wait until the screen shows `text`, for at most 20 s (a cold debug binary is slow).
     fn wait_for(&self, text: &str) -> String {
         let start = Instant::now();
@@ -138,11 +150,9 @@ fn the_inspector_can_start_on_a_given_pixel() {
         "",
         "inspect tests/scenes/whitted.toml --pixel 100,170",
     );
-    let screen = tmux.wait_for("Ray tree of pixel 100,170");
-    assert!(
-        screen.contains("[1] shadow d1 → sun: blocked by mirror"),
-        "{screen}"
-    );
+    // The title shows at once; the tree as soon as the worker has traced it.
+    tmux.wait_for("Ray tree of pixel 100,170");
+    tmux.wait_for("[1] shadow d1 → sun: blocked by mirror");
     tmux.keys(&["q"]);
     tmux.wait_for("exited-0");
 }
