@@ -229,12 +229,9 @@ fn inspector_pid(tmux: &Tmux) -> String {
 fn signal_ends_the_inspector(signal: &str, code: i32) {
     let tmux = run_inspector(signal, "", "inspect tests/scenes/whitted.toml");
     tmux.wait_for("Ray tree of pixel 200,150");
-    assert_eq!(tmux.flag("alternate_on"), "1");
-    assert_eq!(
-        tmux.flag("cursor_flag"),
-        "0",
-        "the inspector hides the cursor"
-    );
+    tmux.wait_for_flag("alternate_on", "1");
+    // The cursor is hidden just after the first frame is drawn.
+    tmux.wait_for_flag("cursor_flag", "0");
     let pid = inspector_pid(&tmux);
     let killed = Command::new("kill")
         .args([&format!("-{signal}"), &pid])
