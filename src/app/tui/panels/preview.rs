@@ -3,6 +3,7 @@
 
 use crate::app::preview::{ColorMode, palette_index};
 use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
+use crate::app::tui::jobs::PREVIEW_BUDGET;
 use crate::app::tui::theme;
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
@@ -37,7 +38,20 @@ const HINTS: &[Hint] = &[
 impl Component for PreviewPanel {
     fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
         let state = ctx.state;
-        let block = panel(format!(" Preview: {} ", state.path_shown()), ctx.focused);
+        let mut title = format!(" Preview: {} ", state.path_shown());
+        match (&state.preview_job, &state.preview) {
+            (Some((_, done)), _) if *done > 0.0 => {
+                title += &format!("(tracing {:.0}%) ", done * 100.0)
+            }
+            (None, Some(pixels)) if pixels.unfinished > 0 => {
+                title += &format!(
+                    "({} pixels stopped at {PREVIEW_BUDGET} rays) ",
+                    pixels.unfinished
+                );
+            }
+            _ => {}
+        }
+        let block = panel(title, ctx.focused);
         let inside = block.inner(area);
         block.render(area, buf);
         let Some(pixels) = &state.preview else { return };
