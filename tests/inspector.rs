@@ -412,3 +412,25 @@ fn a_pixel_past_the_work_budget_stops_and_says_so_and_f_traces_it_all() {
     let recording = job.run(&progress);
     assert!(recording.tree.unfinished && recording.tree.nodes().len() < 10);
 }
+
+#[test]
+fn the_next_lesson_is_opened_off_the_ui_thread_and_switched_to() {
+    let source = SceneSource::Lesson(4);
+    let scene = source.load().unwrap();
+    let mut app = App::new(source, scene, None, ColorMode::TrueColor);
+    app.work_here();
+    app.key(KeyEvent::new(Char(']'), KeyModifiers::NONE));
+    // The key asks for the lesson; the scene is the old one until it is loaded.
+    assert_eq!(app.state().scene.lesson.as_ref().unwrap().number, 4);
+    let effects = app.take_effects();
+    assert_eq!(effects, [Effect::Open(SceneSource::Lesson(5))]);
+    let result = SceneSource::Lesson(5).load().map(Box::new);
+    app.handle(Msg::Opened {
+        source: SceneSource::Lesson(5),
+        result,
+    });
+    let others = app.work_here();
+    assert_eq!(others, [Effect::Watch(SceneSource::Lesson(5))]);
+    assert_eq!(app.state().scene.lesson.as_ref().unwrap().number, 5);
+    assert_eq!(recording(&app).tree.pixel, [200, 150]);
+}

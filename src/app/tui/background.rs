@@ -66,6 +66,13 @@ impl Background {
             Effect::Tree(job) => self.trees.submit(job),
             Effect::Preview(job) => self.previews.submit(job),
             Effect::Watch(source) => self.watch(source),
+            Effect::Open(source) => {
+                let tx = self.tx.clone();
+                std::thread::spawn(move || {
+                    let result = source.load().map(Box::new);
+                    let _ = tx.send(Msg::Opened { source, result });
+                });
+            }
             Effect::Render { scene, output } => {
                 if self
                     .render

@@ -26,6 +26,13 @@ pub enum Msg {
         /// The new scene, or the error.
         result: Result<Box<Scene>, LoadError>,
     },
+    /// A scene asked for with [`Effect::Open`], loaded (or why not).
+    Opened {
+        /// Where it came from.
+        source: SceneSource,
+        /// The scene, or the error.
+        result: Result<Box<Scene>, LoadError>,
+    },
     /// A tree job's answer.
     TreeTraced {
         /// The job's id.
@@ -64,6 +71,8 @@ pub enum Effect {
         /// The checked output file.
         output: OutputPath,
     },
+    /// Load this source (another lesson) to switch to it.
+    Open(SceneSource),
     /// Watch this source's file for changes from now on (and no other).
     Watch(SceneSource),
     /// Leave the inspector.

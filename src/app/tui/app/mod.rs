@@ -37,8 +37,6 @@ pub struct App {
     screen: Rect,
     areas: Option<Areas>,
     effects: Vec<Effect>,
-    /// The ids given to jobs so far.
-    jobs: u64,
 }
 
 impl App {
@@ -70,7 +68,6 @@ impl App {
             screen: Rect::default(),
             areas: None,
             effects: Vec::new(),
-            jobs: 0,
         };
         app.trace_tree(Some(TREE_BUDGET));
         app
@@ -166,6 +163,10 @@ impl App {
                     Err(e) => self.state.reload_error = Some(e.to_string()),
                 }
             }
+            Msg::Opened { source, result } => match result {
+                Ok(scene) => self.switch_to(source, *scene),
+                Err(e) => self.state.message = Some(e.to_string()),
+            },
             Msg::TreeTraced { id, recording } => {
                 if self.state.tree_job.is_some_and(|(job, _)| job == id) {
                     self.state.tree_job = None;
@@ -242,19 +243,22 @@ impl App {
             });
             return;
         };
-        match source.load() {
-            Ok(scene) => {
-                let mut fresh = App::new(source.clone(), scene, None, self.state.color_mode);
-                // The running render and the focus belong to the session, not the scene.
-                fresh.state.render_progress = self.state.render_progress;
-                fresh.focus = self.focus;
-                fresh.effects = std::mem::take(&mut self.effects);
-                fresh.effects.push(Effect::Watch(source));
-                fresh.resize(self.screen.width, self.screen.height);
-                *self = fresh;
-            }
-            Err(e) => self.state.message = Some(e.to_string()),
-        }
+        self.state.message = Some(format!("opening {}…", source.path().display()));
+        self.effects.push(Effect::Open(source));
+    }
+
+    /// Switch to a scene that was opened: a fresh start on it, keeping the session's
+    /// running render and focus.
+    fn switch_to(&mut self, source: SceneSource, scene: Scene) {
+        let mut fresh = App::new(source.clone(), scene, None, self.state.color_mode);
+        fresh.state.render_progress = self.state.render_progress;
+        fresh.focus = self.focus;
+        fresh
+            .effects
+            .splice(0..0, std::mem::take(&mut self.effects));
+        fresh.effects.push(Effect::Watch(source));
+        fresh.resize(self.screen.width, self.screen.height);
+        *self = fresh;
     }
 
     fn toggle_pin(&mut self) {

@@ -11,6 +11,7 @@ use crate::app::tui::panels::steps::StepsPanel;
 use crate::app::tui::panels::tree::TreePanel;
 use crate::tree::Recording;
 use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 impl App {
     /// Do the tree and preview jobs asked for on this thread, as the background's
@@ -33,6 +34,10 @@ impl App {
                         let pixels = job.run(&Progress::default());
                         self.handle(Msg::preview(&job, pixels));
                     }
+                    Effect::Open(source) => {
+                        let result = source.load().map(Box::new);
+                        self.handle(Msg::Opened { source, result });
+                    }
                     other => others.push(other),
                 }
             }
@@ -47,7 +52,7 @@ impl App {
 
     /// Ask for the picked pixel's tree, within `budget` rays (None: all of it).
     pub(super) fn trace_tree(&mut self, budget: Option<u64>) {
-        let id = self.job_id();
+        let id = job_id();
         self.state.tree_job = Some((id, 0));
         self.effects.push(Effect::Tree(TreeJob {
             id,
@@ -82,11 +87,6 @@ impl App {
         }
     }
 
-    fn job_id(&mut self) -> u64 {
-        self.jobs += 1;
-        self.jobs
-    }
-
     /// Ask for the preview at its panel's size, when it shows and is not that already
     /// (or, `anew`, whatever it is).
     pub(super) fn trace_preview(&mut self, anew: bool) {
@@ -106,7 +106,7 @@ impl App {
         {
             return;
         }
-        let id = self.job_id();
+        let id = job_id();
         self.state.preview_job = Some((id, 0.0));
         self.effects.push(Effect::Preview(PreviewJob {
             id,
@@ -115,4 +115,11 @@ impl App {
             height,
         }));
     }
+}
+
+/// A new job's id: unique in the process, so that the answer to a job of a scene left
+/// since is never taken for the answer to a job of the scene now.
+fn job_id() -> u64 {
+    static NEXT: AtomicU64 = AtomicU64::new(1);
+    NEXT.fetch_add(1, Ordering::Relaxed)
 }
