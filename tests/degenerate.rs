@@ -206,7 +206,7 @@ fn a_ray_that_touches_a_sphere_meets_its_outside() {
     assert_eq!(hit.normal, DVec3::Y, "the outward normal");
     let text = raytree::to_text(&tree);
     assert!(
-        text.contains("nearest: ball at t = 5.0000, touching (tangent"),
+        text.contains("nearest: ball at t = 5.000, touching (tangent"),
         "{text}"
     );
 }

@@ -176,7 +176,12 @@ fn diff_finds_shadow_acne_as_a_self_hit_at_a_tiny_t() {
     );
     let (_, node) = diff.first.unwrap();
     assert_eq!(node, 1, "the first shadow ray");
-    assert!(diff.text.contains("blocks at t1 = 0.0000"), "{}", diff.text);
+    // The self-hit's t is rounding noise, and its digits show it for what it is.
+    assert!(
+        diff.text.contains("blocks at t1 = 1.356e-15"),
+        "{}",
+        diff.text
+    );
     assert_snapshot!("diff_acne", diff.text);
 }
 
@@ -192,12 +197,12 @@ fn diff_of_an_ior_change_is_a_different_refraction() {
         "B",
     );
     assert!(
-        diff.text.contains("Snell: n1 = 1.0000, n2 = 1.5000"),
+        diff.text.contains("Snell: n1 = 1.000, n2 = 1.500"),
         "{}",
         diff.text
     );
     assert!(
-        diff.text.contains("Snell: n1 = 1.0000, n2 = 1.0000"),
+        diff.text.contains("Snell: n1 = 1.000, n2 = 1.000"),
         "{}",
         diff.text
     );
@@ -324,7 +329,7 @@ fn diff_and_diagram_commands() {
         "{text}"
     );
     assert!(
-        text.contains("blocked by glass at t = 0.0619, lets through 0.0000"),
+        text.contains("blocked by glass at t = 0.06195, lets through 0"),
         "{text}"
     );
     let out = raytree(&["diff", "--lesson", "9", "--pixel", "105,192"]);

@@ -125,7 +125,7 @@ fn inspector_shows_the_picked_pixels_tree_and_gives_the_terminal_back() {
     tmux.keys(&["L", "L", "L", "L", "L", "J", "J", "J"]);
     let screen = tmux.wait_for("Ray tree of pixel 250,180");
     assert!(
-        screen.contains("[0] primary d1: hit glass t=3.8102"),
+        screen.contains("[0] primary d1: hit glass t=3.810"),
         "{screen}"
     );
     assert!(screen.contains("pixel 250,180 of 400x300"), "{screen}");

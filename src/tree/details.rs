@@ -1,7 +1,7 @@
 //! Every number of one ray with the formula it came from: the details panel, the text
 //! tree, the step-through and the comparison of trees all read them from here.
 
-use super::format::{fixed, vector};
+use super::format::{number, vector};
 use super::{Outcome, RayNode, RayTree};
 use crate::geometry::{DiscTest, PlaneTest, QuadTest, Roots, ShapeTest, SphereTest};
 use crate::scene::ShadowPolicy;
@@ -26,7 +26,7 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
     if matches!(node.kind, RayKind::Reflected | RayKind::Refracted) {
         out.push(format!(
             "weight {} (applied by the parent)",
-            fixed(node.weight)
+            number(node.weight)
         ));
     }
     let shadow = node.kind == RayKind::Shadow;
@@ -59,7 +59,7 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
         out.push(format!(
             "nearest: {} at t = {}, {}",
             tree.object_name(hit.object),
-            fixed(hit.t),
+            number(hit.t),
             if tangent {
                 "touching (tangent: the ray grazes the outside, normal outward)"
             } else if hit.entering {
@@ -85,10 +85,10 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
     if let Some(r) = &node.refraction {
         out.push(format!(
             "refraction n1 = {}, n2 = {}, cos θi = {}, sin² θt = (n1/n2)² (1 − cos² θi) = {}",
-            fixed(r.n1),
-            fixed(r.n2),
-            fixed(r.cos_i),
-            fixed(r.sin2_t)
+            number(r.n1),
+            number(r.n2),
+            number(r.cos_i),
+            number(r.sin2_t)
         ));
         if r.total_internal_reflection {
             out.push(
@@ -120,21 +120,21 @@ fn kept_word(shadow: bool) -> &'static str {
 fn sphere_lines(s: &SphereTest, shadow: bool) -> Vec<String> {
     let mut out = vec![format!(
         "a = d·d = {}  b = 2 d·(o − c) = {}  c = |o − c|² − r² = {}",
-        fixed(s.a),
-        fixed(s.b),
-        fixed(s.c)
+        number(s.a),
+        number(s.b),
+        number(s.c)
     )];
-    let disc = format!("b² − 4ac = {}", fixed(s.discriminant));
+    let disc = format!("b² − 4ac = {}", number(s.discriminant));
     let Some([t0, t1]) = s.roots else {
         out.push(format!("{disc} < 0 → miss"));
         return out;
     };
     out.push(match s.outcome {
-        Roots::Tangent => format!("{disc} = 0 → tangent: t0 = t1 = {}", fixed(t0)),
+        Roots::Tangent => format!("{disc} = 0 → tangent: t0 = t1 = {}", number(t0)),
         _ => format!(
             "{disc} > 0 → two roots: t0 = {}, t1 = {}",
-            fixed(t0),
-            fixed(t1)
+            number(t0),
+            number(t1)
         ),
     });
     let names = ["t0", "t1"];
@@ -149,7 +149,7 @@ fn sphere_lines(s: &SphereTest, shadow: bool) -> Vec<String> {
             "{} {} = {} ({})",
             kept_word(shadow),
             names[i],
-            fixed([t0, t1][i]),
+            number([t0, t1][i]),
             if i == 0 {
                 "nearest root"
             } else {
@@ -166,7 +166,7 @@ fn plane_line(p: &PlaneTest, shadow: bool) -> String {
     let Some(t) = p.t else {
         return format!(
             "d·n = {} → parallel to the plane, no crossing",
-            fixed(p.d_dot_n)
+            number(p.d_dot_n)
         );
     };
     let verdict = match p.rejected {
@@ -175,8 +175,8 @@ fn plane_line(p: &PlaneTest, shadow: bool) -> String {
     };
     format!(
         "d·n = {}  t = (p − o)·n / d·n = {} → {verdict}",
-        fixed(p.d_dot_n),
-        fixed(t)
+        number(p.d_dot_n),
+        number(t)
     )
 }
 
@@ -191,7 +191,7 @@ fn bound_verdict(p: &PlaneTest, inside: bool, shadow: bool) -> String {
         format!(
             "inside → {} t = {}",
             kept_word(shadow),
-            fixed(p.t.unwrap_or_default())
+            number(p.t.unwrap_or_default())
         )
     } else {
         "outside → miss".to_string()
@@ -203,7 +203,7 @@ fn disc_lines(d: &DiscTest, shadow: bool) -> Vec<String> {
     if let Some(distance) = d.distance {
         out.push(format!(
             "distance from the centre |p − c| = {} → {}",
-            fixed(distance),
+            number(distance),
             bound_verdict(&d.plane, d.inside, shadow)
         ));
     }
@@ -215,8 +215,8 @@ fn quad_lines(q: &QuadTest, shadow: bool) -> Vec<String> {
     if let Some([alpha, beta]) = q.edges {
         out.push(format!(
             "edge coordinates α = {}, β = {} (inside when both in [0, 1]) → {}",
-            fixed(alpha),
-            fixed(beta),
+            number(alpha),
+            number(beta),
             bound_verdict(&q.plane, q.inside, shadow)
         ));
     }
@@ -232,12 +232,12 @@ fn shadow_lines(tree: &RayTree, node: &RayNode) -> Vec<String> {
             format!(
                 "blocker {} at t = {} (0 < t < 1: between point and light) lets through {}",
                 tree.object_name(b.object),
-                fixed(b.t),
-                fixed(b.transmission)
+                number(b.t),
+                number(b.transmission)
             )
         })
         .collect();
-    out.push(format!("visibility {}", fixed(visibility)));
+    out.push(format!("visibility {}", number(visibility)));
     out
 }
 
@@ -246,18 +246,18 @@ pub(super) fn light_lines(tree: &RayTree, term: &LightTerm) -> Vec<String> {
     if term.n_dot_l <= 0.0 {
         return vec![format!(
             "light {name}: N·L = {} ≤ 0 → faces away, no shadow ray, no diffuse or specular",
-            fixed(term.n_dot_l)
+            number(term.n_dot_l)
         )];
     }
     let visibility = if tree.shadows == ShadowPolicy::Off {
         "shadows off: visibility 1".to_string()
     } else {
-        format!("visibility {}", fixed(term.visibility))
+        format!("visibility {}", number(term.visibility))
     };
     vec![
         format!(
             "light {name}: N·L = {} > 0, {visibility}",
-            fixed(term.n_dot_l)
+            number(term.n_dot_l)
         ),
         format!(
             "  diffuse = kd (N·L) vis · colour · light = {}",
@@ -265,7 +265,7 @@ pub(super) fn light_lines(tree: &RayTree, term: &LightTerm) -> Vec<String> {
         ),
         format!(
             "  specular = ks (R·V)^n vis · light, R·V = {} → {}",
-            fixed(term.r_dot_v),
+            number(term.r_dot_v),
             vector(term.specular)
         ),
     ]

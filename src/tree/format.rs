@@ -1,23 +1,41 @@
-//! How the numbers of a tree are written, the same in every text form.
+//! How the numbers of a tree are written, the same in every text form: the inspector,
+//! the text tree, `diff` and the SVG figures.
+//!
+//! Four significant digits, so that a small number keeps its digits: the shadow ray that
+//! hits its own surface at t = 3.250e-16 says so, where four decimals would print 0.0000.
+//! Below 1e-3 in magnitude a number is written in scientific notation. The JSON form
+//! keeps every digit.
 
 use glam::DVec3;
 
-/// Digits after the decimal point: enough to follow the arithmetic, few enough that
-/// the text is the same on every machine.
-const DECIMALS: usize = 4;
+/// Significant digits shown.
+const DIGITS: i32 = 4;
 
-/// A number to the fixed precision, with no "-0.0000".
-pub fn fixed(x: f64) -> String {
-    let text = format!("{x:.DECIMALS$}");
-    match text.strip_prefix('-') {
-        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
-        _ => text,
+/// A number to four significant digits: `3.810`, `-10.02`, `132.6`, `12346`, `0.09840`,
+/// `3.250e-16`; zero as `0`, with no `-0`.
+pub fn number(x: f64) -> String {
+    if x == 0.0 {
+        return "0".to_string();
     }
+    if !x.is_finite() {
+        return x.to_string();
+    }
+    // The exponent of the number as rounded, so that 9.99996 counts as 10.00.
+    let scientific = format!("{:.*e}", (DIGITS - 1) as usize, x);
+    let exponent: i32 = scientific
+        .split_once('e')
+        .and_then(|(_, e)| e.parse().ok())
+        .unwrap_or(0);
+    if exponent < -3 {
+        return scientific;
+    }
+    let decimals = (DIGITS - 1 - exponent).max(0) as usize;
+    format!("{x:.decimals$}")
 }
 
 /// A vector as `(x, y, z)`.
 pub fn vector(v: DVec3) -> String {
-    format!("({}, {}, {})", fixed(v.x), fixed(v.y), fixed(v.z))
+    format!("({}, {}, {})", number(v.x), number(v.y), number(v.z))
 }
 
 #[cfg(test)]
@@ -25,9 +43,24 @@ mod tests {
     use super::*;
 
     #[test]
-    fn fixed_precision_has_no_negative_zero() {
-        assert_eq!(fixed(-0.00001), "0.0000");
-        assert_eq!(fixed(-1.5), "-1.5000");
-        assert_eq!(fixed(2.0), "2.0000");
+    fn four_significant_digits_and_small_numbers_in_scientific_notation() {
+        assert_eq!(number(3.8102), "3.810");
+        assert_eq!(number(-10.0199), "-10.02");
+        assert_eq!(number(132.6253), "132.6");
+        assert_eq!(number(12345.678), "12346");
+        assert_eq!(number(0.0984), "0.09840");
+        assert_eq!(number(0.001), "0.001000");
+        assert_eq!(number(0.000999), "9.990e-4");
+        assert_eq!(number(3.250349275676584e-16), "3.250e-16");
+        assert_eq!(number(-1.5543122344752192e-15), "-1.554e-15");
+        assert_eq!(number(1.0), "1.000");
+        assert_eq!(
+            number(9.99996),
+            "10.00",
+            "rounding that reaches the next power"
+        );
+        assert_eq!(number(0.0), "0");
+        assert_eq!(number(-0.0), "0", "no negative zero");
+        assert_eq!(vector(DVec3::new(0.0, 1.6, -0.9036)), "(0, 1.600, -0.9036)");
     }
 }

@@ -15,7 +15,7 @@ mod text;
 pub use details::node_details;
 pub use diff::{Mark, PairedRay, TreeDiff, diff_recordings, pair_rays};
 pub use dot::to_dot;
-pub use format::{fixed, vector};
+pub use format::{number, vector};
 pub use path::{Branch, RayPath};
 pub use recorder::{MAX_NODES, MAX_TESTS, TreeRecorder, Work};
 pub use step::{PSEUDO_CODE, Step, StepEvent, step_text};

@@ -3,7 +3,7 @@
 
 use super::RayTree;
 use super::details::{light_lines, test_lines};
-use super::format::{fixed, vector};
+use super::format::{number, vector};
 use crate::scene::ShadowPolicy;
 use crate::trace::RayKind;
 use serde::{Deserialize, Serialize};
@@ -113,7 +113,7 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
         StepEvent::Spawn => format!(
             "{} ray from the hit point, weight {}",
             node.kind.name(),
-            fixed(node.weight)
+            number(node.weight)
         ),
         StepEvent::Begin => format!(
             "{} ray, depth {}: origin {} direction {}",
@@ -134,7 +134,7 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
             Some(hit) => format!(
                 "nearest: {} at t = {}, normal {}",
                 tree.object_name(hit.object),
-                fixed(hit.t),
+                number(hit.t),
                 vector(hit.normal)
             ),
             None => "no object hit → background".to_string(),
@@ -159,7 +159,7 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
             format!(
                 "light {}: N·L = {}{}",
                 tree.light_name(t.light),
-                fixed(t.n_dot_l),
+                number(t.n_dot_l),
                 if t.n_dot_l > 0.0 {
                     " > 0"
                 } else {
@@ -171,8 +171,8 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
             format!(
                 "blocked by {} at t = {}, lets through {}",
                 tree.object_name(b.object),
-                fixed(b.t),
-                fixed(b.transmission)
+                number(b.t),
+                number(b.transmission)
             )
         }),
         StepEvent::LightTerms(i) => node.lighting.get(i).map_or_else(String::new, |t| {
@@ -185,10 +185,10 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
         StepEvent::Snell => node.refraction.map_or_else(String::new, |r| {
             format!(
                 "Snell: n1 = {}, n2 = {}, cos θi = {}, sin² θt = {}{}",
-                fixed(r.n1),
-                fixed(r.n2),
-                fixed(r.cos_i),
-                fixed(r.sin2_t),
+                number(r.n1),
+                number(r.n2),
+                number(r.cos_i),
+                number(r.sin2_t),
                 if r.total_internal_reflection {
                     " > 1: total internal reflection"
                 } else {
@@ -200,7 +200,7 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
         StepEvent::Return => format!("return {}", vector(node.color)),
         StepEvent::Accumulate => format!(
             "color += {} × {} = {}",
-            fixed(node.weight),
+            number(node.weight),
             vector(node.color),
             vector(node.weight * node.color)
         ),

@@ -2,7 +2,7 @@
 //! keep, and the one-line summary of a ray that every view of the tree shows.
 
 use super::details::node_details;
-use super::format::{fixed, vector};
+use super::format::{number, vector};
 use super::{MAX_NODES, MAX_TESTS, Outcome, RayNode, RayTree};
 use crate::trace::RayKind;
 use std::fmt::Write;
@@ -11,7 +11,7 @@ use std::fmt::Write;
 pub fn node_summary(tree: &RayTree, node: &RayNode) -> String {
     let mut line = format!("{} d{}", node.kind.name(), node.depth);
     if matches!(node.kind, RayKind::Reflected | RayKind::Refracted) {
-        let _ = write!(line, " w{}", fixed(node.weight));
+        let _ = write!(line, " w{}", number(node.weight));
     }
     if let Some(light) = node.light {
         let _ = write!(line, " → {}", tree.light_name(light));
@@ -20,14 +20,19 @@ pub fn node_summary(tree: &RayTree, node: &RayNode) -> String {
     match node.outcome {
         Outcome::Hit => {
             if let Some(hit) = &node.hit {
-                let _ = write!(line, " {} t={}", tree.object_name(hit.object), fixed(hit.t));
+                let _ = write!(
+                    line,
+                    " {} t={}",
+                    tree.object_name(hit.object),
+                    number(hit.t)
+                );
             }
         }
         _ if !node.blockers.is_empty() => {
             let names: Vec<String> = node
                 .blockers
                 .iter()
-                .map(|b| format!("{} t={}", tree.object_name(b.object), fixed(b.t)))
+                .map(|b| format!("{} t={}", tree.object_name(b.object), number(b.t)))
                 .collect();
             // A clear ray with blockers passed through objects that let all light through.
             let how = if node.outcome == Outcome::Clear {
