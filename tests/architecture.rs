@@ -93,7 +93,7 @@ fn the_inspectors_modules_import_each_other_without_a_circle() {
         .map(|(file, text)| (module(file), imports(file, text, &known)))
         .collect();
     // The parser sees what the files say.
-    assert!(graph["app::work"].contains("panels::tree"), "{graph:?}");
+    assert!(graph["app"].contains("panels::notes"), "{graph:?}");
     assert!(graph["app::input"].contains("app"), "{graph:?}");
     assert!(graph["screen"].contains("panels::help"), "{graph:?}");
     assert!(graph["panels::tree"].contains("tree_list"), "{graph:?}");

@@ -272,7 +272,7 @@ fn a_pinned_tree_is_compared_after_a_reload() {
     let scene = source.load().unwrap();
     let mut app = App::new(source.clone(), scene, Some((250, 60)), ColorMode::TrueColor);
     app.work_here();
-    app.key(KeyEvent::new(KeyCode::Char('P'), KeyModifiers::SHIFT));
+    app.key(KeyEvent::new(KeyCode::Char('c'), KeyModifiers::NONE));
     assert!(app.state().pinned.is_some());
     std::fs::write(&path, text.replace("[render]\n", "[render]\nepsilon = 0\n")).unwrap();
     let result = watch.poll().expect("the file changed");

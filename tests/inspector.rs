@@ -434,3 +434,66 @@ fn the_next_lesson_is_opened_off_the_ui_thread_and_switched_to() {
     assert_eq!(app.state().scene.lesson.as_ref().unwrap().number, 5);
     assert_eq!(recording(&app).tree.pixel, [200, 150]);
 }
+
+#[test]
+fn the_steps_follow_the_selected_ray_and_the_tree_stays_open_from_pixel_to_pixel() {
+    let mut app = app_for(Path::new(SCENE));
+    pick_glass(&mut app);
+    press(&mut app, &[Tab]);
+    // Select the refracted ray: the step-through jumps to its first step.
+    let refracted = recording(&app).tree.root.refracted.as_deref().unwrap().id;
+    app.act(raytree::app::tui::Action::SelectRay(refracted));
+    let step = recording(&app).steps[app.step()];
+    assert_eq!(step.node, refracted);
+    assert_eq!(
+        app.step(),
+        recording(&app)
+            .steps
+            .iter()
+            .position(|s| s.node == refracted)
+            .unwrap()
+    );
+    // Stepping moves the selection to the step's ray.
+    press(&mut app, &[Char('n'), Char('n'), Char('n')]);
+    let stepped = recording(&app).steps[app.step()].node;
+    assert_eq!(app.selected_ray(), stepped);
+    // N and P walk the rays in the order traced.
+    app.act(raytree::app::tui::Action::SelectRay(refracted));
+    app.key(KeyEvent::new(Char('N'), KeyModifiers::SHIFT));
+    assert_eq!(app.selected_ray(), refracted + 1);
+    app.key(KeyEvent::new(Char('P'), KeyModifiers::SHIFT));
+    assert_eq!(app.selected_ray(), refracted);
+    // Everything open, then the next pixel: still everything open, the same ray selected.
+    app.key(KeyEvent::new(Char('*'), KeyModifiers::SHIFT));
+    let all = |app: &mut App| screen(app, 120, 80).matches("] ").count();
+    let open_here = all(&mut app);
+    press(&mut app, &[Tab, Tab, Tab, KeyCode::Right]);
+    assert_eq!(app.state().cursor, (251, 180));
+    let path = |app: &App| recording(app).tree.path_of(app.selected_ray());
+    assert_eq!(
+        path(&app),
+        Some(raytree::tree::RayPath(vec![
+            raytree::tree::Branch::Refracted
+        ]))
+    );
+    assert!(all(&mut app) >= open_here - 2, "the tree stayed open");
+    // `-` closes it to the primary ray.
+    press(&mut app, &[Tab, Char('-')]);
+    assert_eq!(app.selected_ray(), 0);
+    let text = screen(&mut app, 120, 40);
+    assert!(text.contains("▸ [0] primary"), "{text}");
+    assert!(!text.contains("[1] shadow d1"), "{text}");
+}
+
+#[test]
+fn a_probe_opens_its_whole_tree() {
+    let source = SceneSource::Lesson(12);
+    let scene = source.load().unwrap();
+    let mut app = App::new(source, scene, None, ColorMode::TrueColor);
+    app.work_here();
+    press(&mut app, &[Char('g')]);
+    let rays = recording(&app).tree.nodes().len();
+    let shown = screen(&mut app, 160, 200);
+    let rows = shown.matches("] ").count();
+    assert!(rows >= rays.min(150), "{rows} of {rays} rays shown");
+}

@@ -322,6 +322,27 @@ fn step_through_visits_every_ray_in_trace_order() {
 }
 
 #[test]
+fn the_color_plus_equals_step_belongs_to_the_ray_that_adds() {
+    use raytree::tree::StepEvent;
+    let mut adds = 0;
+    for (name, scene) in lesson_scenes() {
+        let rec = Recording::of_pixel(&scene, scene.camera.width / 2, scene.camera.height / 2);
+        for step in &rec.steps {
+            if let StepEvent::Accumulate(child) = step.event {
+                let parent = rec.tree.node(step.node).unwrap();
+                assert!(
+                    parent.children().any(|c| c.id == child),
+                    "{name}: [{}] adds [{child}], not its child",
+                    parent.id
+                );
+                adds += 1;
+            }
+        }
+    }
+    assert!(adds > 5, "{adds} additions seen");
+}
+
+#[test]
 fn each_lights_steps_follow_the_pseudo_code_down() {
     use raytree::tree::StepEvent;
     // 0-based lines of the pseudo-code: 11 `sRay = ray from point to the light`, 12 the

@@ -355,11 +355,14 @@ impl Recorder for TreeRecorder<'_> {
             RayKind::Refracted => Some(line::ADD_REFRACTED),
             _ => None,
         };
-        if let Some(add_line) = add_line {
+        // The parent adds the child's share: the step is the parent's.
+        if let Some(add_line) = add_line
+            && let Some(parent) = self.open.last()
+        {
             self.steps.push(Step {
-                node: id,
+                node: parent.id,
                 line: add_line,
-                event: StepEvent::Accumulate,
+                event: StepEvent::Accumulate(id),
             });
         }
         self.attach(node);

@@ -97,8 +97,8 @@ pub enum StepEvent {
     Cut,
     /// The ray returns its colour.
     Return,
-    /// The parent adds this ray's weighted colour.
-    Accumulate,
+    /// The ray adds the weighted colour of its child, the ray with this id.
+    Accumulate(usize),
     /// The root's colour becomes the pixel.
     Pixel,
 }
@@ -198,12 +198,16 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
         }),
         StepEvent::Cut => format!("depth limit: {} ray not traced", node.kind.name()),
         StepEvent::Return => format!("return {}", vector(node.color)),
-        StepEvent::Accumulate => format!(
-            "color += {} × {} = {}",
-            number(node.weight),
-            vector(node.color),
-            vector(node.weight * node.color)
-        ),
+        StepEvent::Accumulate(child) => tree.node(child).map_or_else(String::new, |c| {
+            format!(
+                "color += {} × {} of [{}] {} = {}",
+                number(c.weight),
+                vector(c.color),
+                c.id,
+                c.kind.name(),
+                vector(c.weight * c.color)
+            )
+        }),
         StepEvent::Pixel => format!("pixel = {}", vector(node.color)),
     }
 }

@@ -17,15 +17,20 @@ use ratatui::widgets::{Paragraph, Widget, Wrap};
 const GLOBAL: &[Hint] = &[
     Hint::new("Tab", "panel", "next panel (Shift+Tab: previous)"),
     Hint::new("n p", "step", "step forward / back through the computation"),
+    Hint::new(
+        "N P",
+        "ray",
+        "select the next / previous ray, in the order traced",
+    ),
     Hint::new("Home End", "first/last", "the first / last step"),
     Hint::new("t", "notes", "lesson text / details of the selected ray"),
     Hint::new("g", "probe", "jump to the lesson's next probe pixel"),
     Hint::new("[ ]", "lesson", "previous / next lesson"),
     Hint::new("d", "diagram", "ray diagram / preview"),
     Hint::new(
-        "P",
-        "pin",
-        "pin this tree: after an edit of the scene, compare",
+        "c",
+        "compare",
+        "pin this tree: after an edit of the scene, compare (again: unpin)",
     ),
     Hint::new(
         "F",
@@ -80,7 +85,7 @@ impl Widget for Screen<'_> {
         };
         let at = |focus: Focus| Context {
             state: self.state,
-            selected: self.panels.tree.view.selected,
+            selected: self.panels.selected(self.state),
             focused: self.focus == focus,
         };
         let panels = self.panels;

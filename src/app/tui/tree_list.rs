@@ -1,6 +1,10 @@
 //! Which rays of a tree are shown, expanded and selected: a tree-list model with no UI.
+//!
+//! Rays are named by their path from the primary ray (primary → refracted → shadow to the
+//! sun), not by their id in one tree: what is open and what is selected stays so when
+//! the student moves to the next pixel or saves an edit, wherever those rays still exist.
 
-use crate::tree::{RayNode, RayTree};
+use crate::tree::{RayNode, RayPath, RayTree};
 use std::collections::BTreeSet;
 
 /// One visible line of the tree panel.
@@ -16,20 +20,19 @@ pub struct Row {
     pub expanded: bool,
 }
 
-/// The expanded rays and the selected one.
+/// The expanded rays and the selected one, by path.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct TreeView {
-    expanded: BTreeSet<usize>,
-    /// The selected ray's id.
-    pub selected: usize,
+    expanded: BTreeSet<RayPath>,
+    selected: RayPath,
 }
 
 impl Default for TreeView {
     /// The primary ray expanded, so its shadow, reflected and refracted rays show.
     fn default() -> Self {
         TreeView {
-            expanded: BTreeSet::from([0]),
-            selected: 0,
+            expanded: BTreeSet::from([RayPath::default()]),
+            selected: RayPath::default(),
         }
     }
 }
@@ -38,90 +41,150 @@ impl TreeView {
     /// The lines to draw, parents before children.
     pub fn rows(&self, tree: &RayTree) -> Vec<Row> {
         let mut rows = Vec::new();
-        self.push_rows(&tree.root, 0, &mut rows);
+        self.push_rows(&tree.root, &mut RayPath::default(), &mut rows);
         rows
     }
 
-    fn push_rows(&self, node: &RayNode, level: usize, rows: &mut Vec<Row>) {
+    fn push_rows(&self, node: &RayNode, path: &mut RayPath, rows: &mut Vec<Row>) {
         let has_children = node.children().next().is_some();
-        let expanded = has_children && self.expanded.contains(&node.id);
+        let expanded = has_children && self.expanded.contains(path);
         rows.push(Row {
             id: node.id,
-            level,
+            level: path.0.len(),
             has_children,
             expanded,
         });
         if expanded {
             for child in node.children() {
-                self.push_rows(child, level + 1, rows);
+                path.0.extend(child.branch());
+                self.push_rows(child, path, rows);
+                path.0.pop();
             }
         }
     }
 
-    /// Whether the ray's children show.
-    pub fn is_expanded(&self, id: usize) -> bool {
-        self.expanded.contains(&id)
+    /// The id of the selected ray in `tree`: the ray at the selected path, or the
+    /// nearest ancestor this tree has.
+    pub fn selected(&self, tree: &RayTree) -> usize {
+        let mut path = self.selected.clone();
+        loop {
+            if let Some(node) = tree.at_path(&path) {
+                return node.id;
+            }
+            if path.0.pop().is_none() {
+                return tree.root.id;
+            }
+        }
+    }
+
+    /// Select the ray `id` of `tree` and expand its ancestors so that it is visible.
+    pub fn reveal(&mut self, tree: &RayTree, id: usize) {
+        let Some(path) = tree.path_of(id) else { return };
+        for len in 0..path.0.len() {
+            self.expanded.insert(RayPath(path.0[..len].to_vec()));
+        }
+        self.selected = path;
+    }
+
+    /// Whether the ray `id`'s children show.
+    pub fn is_expanded(&self, tree: &RayTree, id: usize) -> bool {
+        tree.path_of(id).is_some_and(|p| self.expanded.contains(&p))
     }
 
     /// Expand a collapsed ray, collapse an expanded one.
-    pub fn toggle(&mut self, id: usize) {
-        if !self.expanded.remove(&id) {
-            self.expanded.insert(id);
+    pub fn toggle(&mut self, tree: &RayTree, id: usize) {
+        if let Some(path) = tree.path_of(id)
+            && !self.expanded.remove(&path)
+        {
+            self.expanded.insert(path);
         }
     }
 
     /// Show the ray's children.
-    pub fn expand(&mut self, id: usize) {
-        self.expanded.insert(id);
+    pub fn expand(&mut self, tree: &RayTree, id: usize) {
+        self.expanded.extend(tree.path_of(id));
     }
 
     /// Hide the ray's children.
-    pub fn collapse(&mut self, id: usize) {
-        self.expanded.remove(&id);
-    }
-
-    /// Select `id` and expand its ancestors so that it is visible.
-    pub fn reveal(&mut self, tree: &RayTree, id: usize) {
-        if let Some(path) = path_to(&tree.root, id) {
-            self.expanded.extend(&path[..path.len() - 1]);
-            self.selected = id;
+    pub fn collapse(&mut self, tree: &RayTree, id: usize) {
+        if let Some(path) = tree.path_of(id) {
+            self.expanded.remove(&path);
         }
     }
 
-    /// Move the selection `delta` visible rows up or down.
-    pub fn move_by(&mut self, tree: &RayTree, delta: isize) {
+    /// Show every ray of `tree`.
+    pub fn expand_all(&mut self, tree: &RayTree) {
+        for node in tree.nodes() {
+            if node.children().next().is_some() {
+                self.expanded.extend(tree.path_of(node.id));
+            }
+        }
+    }
+
+    /// Show only the primary ray, and select it.
+    pub fn collapse_all(&mut self) {
+        self.expanded.clear();
+        self.selected = RayPath::default();
+    }
+
+    /// The ray `delta` visible rows up or down from the selected one.
+    pub fn moved_by(&self, tree: &RayTree, delta: isize) -> usize {
         let rows = self.rows(tree);
-        let at = rows.iter().position(|r| r.id == self.selected).unwrap_or(0);
+        let selected = self.selected(tree);
+        let at = rows.iter().position(|r| r.id == selected).unwrap_or(0);
         let to = at
             .saturating_add_signed(delta)
             .min(rows.len().saturating_sub(1));
-        self.selected = rows.get(to).map_or(0, |r| r.id);
+        rows.get(to).map_or(0, |r| r.id)
     }
 
-    /// The parent of the selected ray, for "collapse or go up".
+    /// The parent of ray `id`, for "collapse or go up".
     pub fn parent_of(tree: &RayTree, id: usize) -> Option<usize> {
-        let path = path_to(&tree.root, id)?;
-        (path.len() >= 2).then(|| path[path.len() - 2])
-    }
-
-    /// Keep what still exists after the tree was rebuilt (another pixel, a reload).
-    pub fn retain(&mut self, tree: &RayTree) {
-        let count = tree.nodes().len();
-        self.expanded.retain(|&id| id < count);
-        if self.selected >= count {
-            self.selected = 0;
-        }
+        let mut path = tree.path_of(id)?;
+        path.0.pop()?;
+        tree.at_path(&path).map(|n| n.id)
     }
 }
 
-/// The ids from the root down to `id`.
-fn path_to(node: &RayNode, id: usize) -> Option<Vec<usize>> {
-    if node.id == id {
-        return Some(vec![id]);
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tree::Recording;
+
+    fn tree(pixel: (u32, u32)) -> RayTree {
+        let scene = crate::app::source::SceneSource::File("tests/scenes/whitted.toml".into())
+            .load()
+            .unwrap();
+        Recording::of_pixel(&scene, pixel.0, pixel.1).tree
     }
-    node.children().find_map(|child| {
-        let mut path = path_to(child, id)?;
-        path.insert(0, node.id);
-        Some(path)
-    })
+
+    #[test]
+    fn expansion_and_selection_follow_paths_from_pixel_to_pixel() {
+        // Two neighbouring pixels of the glass sphere: the same rays, other ids maybe.
+        let (a, b) = (tree((250, 180)), tree((251, 180)));
+        let mut view = TreeView::default();
+        let refracted = a.root.refracted.as_deref().unwrap();
+        let deep = refracted.refracted.as_deref().unwrap();
+        view.reveal(&a, deep.id);
+        assert_eq!(view.selected(&a), deep.id);
+        // On the next pixel the same ray is selected and its ancestors are open.
+        let same = b.at_path(&a.path_of(deep.id).unwrap()).unwrap();
+        assert_eq!(view.selected(&b), same.id);
+        let shown: Vec<usize> = view.rows(&b).iter().map(|r| r.id).collect();
+        assert!(shown.contains(&same.id), "{shown:?}");
+        // Where the path ends early, the nearest ancestor is selected.
+        let sky = tree((5, 5));
+        assert_eq!(view.selected(&sky), sky.root.id);
+    }
+
+    #[test]
+    fn everything_expands_and_collapses_to_the_root() {
+        let t = tree((250, 180));
+        let mut view = TreeView::default();
+        view.expand_all(&t);
+        assert_eq!(view.rows(&t).len(), t.nodes().len(), "every ray shows");
+        view.collapse_all();
+        assert_eq!(view.rows(&t).len(), 1, "only the primary ray");
+        assert_eq!(view.selected(&t), 0);
+    }
 }

@@ -69,7 +69,9 @@ impl App {
                 self.diagram = !self.diagram;
                 self.trace_preview(false);
             }
-            KeyCode::Char('P') => self.toggle_pin(),
+            KeyCode::Char('c') => self.toggle_pin(),
+            KeyCode::Char('N') => self.select_next_ray(1),
+            KeyCode::Char('P') => self.select_next_ray(-1),
             KeyCode::Char('F') => {
                 self.trace_tree(None);
                 let (x, y) = self.state.cursor;
@@ -114,20 +116,43 @@ impl App {
     pub fn act(&mut self, action: Action) {
         match action {
             Action::Pick(x, y) => self.pick(x, y),
+            // A ray selected: its steps start, unless the step shown is one of its own.
             Action::SelectRay(node) => {
-                if let Some(recording) = &self.state.recording {
-                    self.panels.tree.view.reveal(&recording.tree, node);
+                let Some(recording) = &self.state.recording else {
+                    return;
+                };
+                self.panels.tree.view.reveal(&recording.tree, node);
+                let steps = &recording.steps;
+                let shown = steps.get(self.panels.steps.step).map(|s| s.node);
+                if shown != Some(node)
+                    && let Some(first) = steps.iter().position(|s| s.node == node)
+                {
+                    self.panels.steps.step = first;
+                }
+                self.scroll_details_up();
+            }
+            // A step shown: its ray is selected.
+            Action::GoToStep(index) => {
+                self.panels.steps.step = index;
+                let Some(recording) = &self.state.recording else {
+                    return;
+                };
+                if let Some(step) = recording.steps.get(index) {
+                    self.panels.tree.view.reveal(&recording.tree, step.node);
                     self.scroll_details_up();
                 }
             }
-            Action::GoToStep(index) => {
-                self.panels.steps.step = index;
-                let steps = self.state.recording.as_ref().map(|r| &r.steps[..]);
-                if let Some(step) = steps.and_then(|s| s.get(index)) {
-                    let node = step.node;
-                    self.act(Action::SelectRay(node));
-                }
-            }
         }
+    }
+
+    /// Select the ray after (or before) the selected one, in the order they were traced.
+    fn select_next_ray(&mut self, by: isize) {
+        let Some(recording) = &self.state.recording else {
+            return;
+        };
+        let count = recording.tree.nodes().len();
+        let at = self.panels.selected(&self.state);
+        let to = at.saturating_add_signed(by).min(count.saturating_sub(1));
+        self.act(Action::SelectRay(to));
     }
 }

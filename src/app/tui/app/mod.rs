@@ -33,6 +33,8 @@ pub struct App {
     diagram: bool,
     /// The help, when open, and how far it is scrolled.
     help: Option<Scroll>,
+    /// Expand every ray of the next tree that arrives (a probe's).
+    open_everything: bool,
     /// The terminal's size, and the panels' areas in it (None: too small).
     screen: Rect,
     areas: Option<Areas>,
@@ -65,6 +67,7 @@ impl App {
             focus: Focus::Preview,
             diagram: false,
             help: None,
+            open_everything: false,
             screen: Rect::default(),
             areas: None,
             effects: Vec::new(),
@@ -90,7 +93,7 @@ impl App {
 
     /// The ray selected in the tree.
     pub fn selected_ray(&self) -> usize {
-        self.panels.tree.view.selected
+        self.panels.selected(&self.state)
     }
 
     /// The step of the computation shown.
@@ -270,10 +273,13 @@ impl App {
         });
     }
 
+    /// Jump to the lesson's next probe pixel, with its tree open: its note talks of rays
+    /// anywhere in it.
     fn next_probe(&mut self) {
         if let Some((index, (x, y))) = self.state.next_probe() {
             self.pick(x, y);
             self.state.probe = Some(index);
+            self.open_everything = true;
         }
     }
 
@@ -298,7 +304,7 @@ impl App {
 fn context<'a>(state: &'a State, panels: &Panels, focused: bool) -> Context<'a> {
     Context {
         state,
-        selected: panels.tree.view.selected,
+        selected: panels.selected(state),
         focused,
     }
 }

@@ -7,8 +7,6 @@ use crate::app::tui::jobs::{PreviewJob, Progress, TREE_BUDGET, TreeJob};
 use crate::app::tui::layout::inner;
 use crate::app::tui::message::{Effect, Msg};
 use crate::app::tui::panels::notes::Notes;
-use crate::app::tui::panels::steps::StepsPanel;
-use crate::app::tui::panels::tree::TreePanel;
 use crate::tree::Recording;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -62,24 +60,33 @@ impl App {
         }));
     }
 
-    /// A tree arrived. Another pixel's starts at its top; the same pixel's after an edit
-    /// keeps what the student looked at where it still exists, and a pinned tree is
-    /// compared with it.
+    /// A tree arrived. What is open and selected stays so, by path, wherever the new
+    /// tree has those rays: on the next pixel the same rays are in view. Another pixel's
+    /// steps start at the selected ray's first step; the same pixel's after an edit stay
+    /// where they were, and a pinned tree is compared with it.
     pub(super) fn take_tree(&mut self, recording: Recording) {
         let same_pixel = self
             .state
             .recording
             .as_ref()
             .is_some_and(|old| old.tree.pixel == recording.tree.pixel);
-        if same_pixel {
-            self.panels.tree.view.retain(&recording.tree);
-            let last = recording.steps.len().saturating_sub(1);
-            self.panels.steps.step = self.panels.steps.step.min(last);
-        } else {
-            self.panels.tree = TreePanel::default();
-            self.panels.steps = StepsPanel::default();
-            self.scroll_details_up();
+        if std::mem::take(&mut self.open_everything) {
+            self.panels.tree.view.expand_all(&recording.tree);
         }
+        let selected = self.panels.tree.view.selected(&recording.tree);
+        self.panels.steps.step = if same_pixel {
+            self.panels
+                .steps
+                .step
+                .min(recording.steps.len().saturating_sub(1))
+        } else {
+            self.scroll_details_up();
+            recording
+                .steps
+                .iter()
+                .position(|s| s.node == selected)
+                .unwrap_or(0)
+        };
         self.state.recording = Some(recording);
         self.state.compare_with_pinned();
         if same_pixel && self.state.pinned.is_some() {

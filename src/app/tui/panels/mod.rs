@@ -9,6 +9,8 @@ pub mod status;
 pub mod steps;
 pub mod tree;
 
+use super::state::State;
+
 /// The panels, each with its own view state.
 pub struct Panels {
     /// The preview.
@@ -21,4 +23,14 @@ pub struct Panels {
     pub notes: notes::NotesPanel,
     /// The step-through.
     pub steps: steps::StepsPanel,
+}
+
+impl Panels {
+    /// The ray selected in the tree panel, in the tree on screen (0 before there is one).
+    pub fn selected(&self, state: &State) -> usize {
+        state
+            .recording
+            .as_ref()
+            .map_or(0, |r| self.tree.view.selected(&r.tree))
+    }
 }

@@ -84,7 +84,7 @@ fn comparison<'a>(ctx: &Context) -> Option<(String, Vec<Line<'a>>)> {
     let text = ctx.state.comparison.as_ref()?;
     let lines = text.lines().map(|l| Line::raw(l.to_string())).collect();
     Some((
-        " Pinned tree against now (P: unpin, t: back) ".to_string(),
+        " Pinned tree against now (c: unpin, t: back) ".to_string(),
         lines,
     ))
 }

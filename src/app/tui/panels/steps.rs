@@ -39,13 +39,21 @@ impl Component for StepsPanel {
             return;
         };
         let steps = &recording.steps;
-        let title = format!(" Step {} of {} (n/p) ", self.step + 1, steps.len());
+        let Some(step) = steps.get(self.step) else {
+            panel(" Steps ", ctx.focused).render(area, buf);
+            return;
+        };
+        // The step names the ray it is in: where the recursion is.
+        let ray = recording
+            .tree
+            .node(step.node)
+            .map_or_else(String::new, |n| {
+                format!(" · in [{}] {} d{}", n.id, n.kind.name(), n.depth)
+            });
+        let title = format!(" Step {} of {}{ray} (n/p) ", self.step + 1, steps.len());
         let block = panel(title, ctx.focused);
         let inside = block.inner(area);
         block.render(area, buf);
-        let Some(step) = steps.get(self.step) else {
-            return;
-        };
         let text = step_text(&recording.tree, step);
         // The step's own text takes the bottom lines; the code scrolls above it.
         let width = usize::from(inside.width.max(1));

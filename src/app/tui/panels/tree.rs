@@ -1,6 +1,6 @@
 //! The ray tree panel: the picked pixel's rays, one line each, expanded and collapsed.
 
-use crate::app::tui::component::{Component, Context, Handled, Hint, panel};
+use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
 use crate::app::tui::layout::inner;
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
@@ -22,7 +22,8 @@ pub struct TreePanel {
 /// The rows that fit in `height` lines, scrolled so that the selected one shows.
 fn visible(view: &TreeView, tree: &RayTree, height: u16) -> Vec<Row> {
     let rows = view.rows(tree);
-    let selected = rows.iter().position(|r| r.id == view.selected).unwrap_or(0);
+    let chosen = view.selected(tree);
+    let selected = rows.iter().position(|r| r.id == chosen).unwrap_or(0);
     let height = usize::from(height);
     let first = selected.saturating_sub(height.saturating_sub(1));
     rows.into_iter().skip(first).take(height).collect()
@@ -40,6 +41,11 @@ const HINTS: &[Hint] = &[
         "→ ←",
         "open/up",
         "expand; collapse, or go to the parent (also l h)",
+    ),
+    Hint::new(
+        "* -",
+        "all/none",
+        "expand every ray / collapse to the primary ray",
     ),
 ];
 
@@ -79,7 +85,7 @@ impl Component for TreePanel {
                     node.id,
                     node_summary(tree, node)
                 );
-                let style = if row.id == self.view.selected {
+                let style = if row.id == ctx.selected {
                     theme::SELECTED
                 } else {
                     theme::ray_kind(node.kind)
@@ -98,18 +104,25 @@ impl Component for TreePanel {
         let Some(tree) = ctx.state.recording.as_ref().map(|r| &r.tree) else {
             return Handled::No;
         };
-        let selected = self.view.selected;
+        let selected = ctx.selected;
+        // Moving the selection is the app's to do: the steps follow the ray.
+        let select = |id| Handled::Do(Action::SelectRay(id));
         match key.code {
-            KeyCode::Up | KeyCode::Char('k') => self.view.move_by(tree, -1),
-            KeyCode::Down | KeyCode::Char('j') => self.view.move_by(tree, 1),
-            KeyCode::Enter | KeyCode::Char(' ') => self.view.toggle(selected),
-            KeyCode::Right | KeyCode::Char('l') => self.view.expand(selected),
+            KeyCode::Up | KeyCode::Char('k') => return select(self.view.moved_by(tree, -1)),
+            KeyCode::Down | KeyCode::Char('j') => return select(self.view.moved_by(tree, 1)),
+            KeyCode::Enter | KeyCode::Char(' ') => self.view.toggle(tree, selected),
+            KeyCode::Right | KeyCode::Char('l') => self.view.expand(tree, selected),
             KeyCode::Left | KeyCode::Char('h') => {
-                if self.view.is_expanded(selected) {
-                    self.view.collapse(selected);
+                if self.view.is_expanded(tree, selected) {
+                    self.view.collapse(tree, selected);
                 } else if let Some(parent) = TreeView::parent_of(tree, selected) {
-                    self.view.selected = parent;
+                    return select(parent);
                 }
+            }
+            KeyCode::Char('*') => self.view.expand_all(tree),
+            KeyCode::Char('-') => {
+                self.view.collapse_all();
+                return select(tree.root.id);
             }
             _ => return Handled::No,
         }
@@ -130,12 +143,12 @@ impl Component for TreePanel {
         let Some(row) = rows.get(usize::from(at.y - inside.y)) else {
             return Handled::No;
         };
-        if row.id == self.view.selected {
-            self.view.toggle(row.id);
+        if row.id == ctx.selected {
+            self.view.toggle(&recording.tree, row.id);
+            Handled::Yes
         } else {
-            self.view.selected = row.id;
+            Handled::Do(Action::SelectRay(row.id))
         }
-        Handled::Yes
     }
 }
 
