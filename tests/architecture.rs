@@ -95,7 +95,7 @@ fn the_inspectors_modules_import_each_other_without_a_circle() {
     // The parser sees what the files say.
     assert!(graph["app"].contains("panels::notes"), "{graph:?}");
     assert!(graph["app::input"].contains("app"), "{graph:?}");
-    assert!(graph["screen"].contains("panels::help"), "{graph:?}");
+    assert!(graph["screen"].contains("panels::overlay"), "{graph:?}");
     assert!(graph["panels::tree"].contains("tree_list"), "{graph:?}");
     assert!(graph["component"].contains("theme"), "{graph:?}");
     // A module may import its parent's items (a panel the panels module's `Scroll`); a

@@ -1,15 +1,16 @@
 //! Seeing the rays: the inspector's ray diagram, comparing trees, and SVG figures.
 
+mod common;
+
+use common::{press, screen};
 use insta::assert_snapshot;
-use ratatui::Terminal;
-use ratatui::backend::TestBackend;
 use ratatui::crossterm::event::{
-    Event, KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
+    Event, KeyCode, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
 };
 use raytree::app::preview::ColorMode;
 use raytree::app::source::SceneSource;
 use raytree::app::svg;
-use raytree::app::tui::{Action, App, DiagramLayout, FileWatch, Msg, Notes, inner};
+use raytree::app::tui::{Action, App, DiagramLayout, Msg, inner};
 use raytree::diagram::{self, Figure, Section, View};
 use raytree::scene::{Override, Scene};
 use raytree::tree::{RayTree, Recording, diff_recordings};
@@ -35,16 +36,7 @@ fn diagram_app(n: u32, pixel: (u32, u32)) -> App {
 
 /// A key, and the jobs it asks for done here (as the background would).
 fn key(app: &mut App, code: KeyCode) {
-    app.key(KeyEvent::new(code, KeyModifiers::NONE));
-    app.work_here();
-}
-
-fn screen(app: &mut App, w: u16, h: u16) -> String {
-    app.resize(w, h);
-    app.work_here();
-    let mut terminal = Terminal::new(TestBackend::new(w, h)).unwrap();
-    terminal.draw(|frame| app.draw(frame)).unwrap();
-    terminal.backend().to_string()
+    press(app, &[code]);
 }
 
 #[test]
@@ -131,7 +123,7 @@ fn zoom_pan_and_view_keys_change_the_diagram() {
     assert!(layout(&app).x[0] > zoomed.x[0]);
     key(&mut app, KeyCode::Char('0'));
     assert_eq!(layout(&app).x, fitted.x);
-    key(&mut app, KeyCode::Char('v'));
+    key(&mut app, KeyCode::Char('s'));
     assert_eq!(app.diagram().view, View::Top);
     // The cursor stays put while the diagram takes the arrows.
     assert_eq!(app.state().cursor, (212, 87));
@@ -262,33 +254,6 @@ fn the_same_scene_twice_has_no_difference() {
 }
 
 #[test]
-fn a_pinned_tree_is_compared_after_a_reload() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("pin.toml");
-    let text = std::fs::read_to_string("lessons/05-shadows.toml").unwrap();
-    std::fs::write(&path, &text).unwrap();
-    let source = SceneSource::File(path.clone());
-    let mut watch = FileWatch::new(source.clone());
-    let scene = source.load().unwrap();
-    let mut app = App::new(source.clone(), scene, Some((250, 60)), ColorMode::TrueColor);
-    app.work_here();
-    app.key(KeyEvent::new(KeyCode::Char('c'), KeyModifiers::NONE));
-    assert!(app.state().pinned.is_some());
-    std::fs::write(&path, text.replace("[render]\n", "[render]\nepsilon = 0\n")).unwrap();
-    let result = watch.poll().expect("the file changed");
-    app.handle(Msg::Reloaded { source, result });
-    app.work_here();
-    assert!(app.notes() == Notes::Comparison && app.state().reload_error.is_none());
-    let screen = screen(&mut app, 120, 40);
-    assert!(screen.contains("Pinned tree against now"), "{screen}");
-    let comparison = app.state().comparison.as_deref().unwrap_or_default();
-    assert!(
-        comparison.contains("first difference: step 11"),
-        "{comparison}"
-    );
-}
-
-#[test]
 fn svg_figures() {
     let scene = lesson(5);
     let tree = RayTree::of_pixel(&scene, 212, 87);
@@ -301,7 +266,63 @@ fn svg_figures() {
         figure.matches("<text").count(),
         figure.matches("</text>").count()
     );
+    assert_everything_inside(&figure);
+    assert!(
+        figure.contains("sun (off the plane, beyond the view)"),
+        "{figure}"
+    );
     assert_snapshot!("diagram_svg", figure);
+    // Every lesson's probes: nothing is drawn outside the viewBox, whatever the scene.
+    for lesson in raytree::lesson::all() {
+        let scene = lesson.scene().unwrap();
+        for probe in &scene.lesson.as_ref().unwrap().probes {
+            let tree = RayTree::of_pixel(&scene, probe.pixel.0, probe.pixel.1);
+            for view in [View::Side, View::Top] {
+                assert_everything_inside(&svg::diagram_svg(&scene, &tree, view));
+            }
+        }
+    }
+}
+
+/// The number after `name="` in an SVG element.
+fn attribute(element: &str, name: &str) -> Option<f64> {
+    let start = element.find(&format!(" {name}=\""))? + name.len() + 3;
+    let end = start + element[start..].find('"')?;
+    element[start..end].parse().ok()
+}
+
+/// Every line, mark and label of a diagram SVG lies inside its viewBox (a label's width
+/// taken at 7.5 px a character); circles of objects may reach past it, and are clipped.
+fn assert_everything_inside(svg: &str) {
+    let first = svg.lines().next().unwrap();
+    let width = attribute(first, "width").unwrap();
+    let height = attribute(first, "height").unwrap();
+    let inside = |x: f64, y: f64| (0.0..=width).contains(&x) && (0.0..=height).contains(&y);
+    for element in svg.lines().skip(1) {
+        if element.starts_with("<line") {
+            for (x, y) in [("x1", "y1"), ("x2", "y2")] {
+                let (x, y) = (
+                    attribute(element, x).unwrap(),
+                    attribute(element, y).unwrap(),
+                );
+                assert!(inside(x, y), "{element}");
+            }
+        } else if element.starts_with("<circle") && attribute(element, "r") == Some(5.0) {
+            let (x, y) = (
+                attribute(element, "cx").unwrap(),
+                attribute(element, "cy").unwrap(),
+            );
+            assert!(inside(x, y), "{element}");
+        } else if element.starts_with("<text") {
+            let (x, y) = (
+                attribute(element, "x").unwrap(),
+                attribute(element, "y").unwrap(),
+            );
+            let text = &element[element.find('>').unwrap() + 1..element.rfind("</text>").unwrap()];
+            let right = x + 7.5 * text.chars().count() as f64;
+            assert!(inside(x, y) && right <= width + 1e-9, "{element}");
+        }
+    }
 }
 
 fn raytree(args: &[&str]) -> std::process::Output {

@@ -1,11 +1,12 @@
 //! Whole inspector screens on ratatui's TestBackend, driven by key events.
 
+mod common;
+
+use common::{app_for, click, press, screen, shift};
 use insta::assert_snapshot;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
-use ratatui::crossterm::event::{
-    Event, KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
-};
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use raytree::app::preview::ColorMode;
 use raytree::app::source::SceneSource;
 use raytree::app::tui::{App, Effect, FileWatch, Focus, Msg, Progress, TREE_BUDGET, inner};
@@ -14,64 +15,12 @@ use std::path::{Path, PathBuf};
 
 const SCENE: &str = "tests/scenes/whitted.toml";
 
-/// The inspector on a scene file, its first tree traced (the jobs the background would
-/// do run here, after every event: see `App::work_here`).
-fn app_for(path: &Path) -> App {
-    let source = SceneSource::File(PathBuf::from(path));
-    let scene = source.load().unwrap_or_else(|e| panic!("{e}"));
-    let mut app = App::new(source, scene, None, ColorMode::TrueColor);
-    app.work_here();
-    app
-}
-
-/// Press keys; what the app asks for besides tracing.
-fn press(app: &mut App, keys: &[KeyCode]) -> Vec<Effect> {
-    let mut effects = Vec::new();
-    for &code in keys {
-        app.key(KeyEvent::new(code, KeyModifiers::NONE));
-        effects.extend(app.work_here());
-    }
-    effects
-}
-
-fn shift(app: &mut App, c: char, times: usize) {
-    for _ in 0..times {
-        app.key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::SHIFT));
-        app.work_here();
-    }
-}
-
 /// The tree and steps on screen.
 fn recording(app: &App) -> &Recording {
     app.state().recording.as_ref().expect("a tree is traced")
 }
 
-fn screen(app: &mut App, width: u16, height: u16) -> String {
-    app.resize(width, height);
-    app.work_here();
-    let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
-    terminal.draw(|frame| app.draw(frame)).unwrap();
-    terminal.backend().to_string()
-}
-
-fn click(app: &mut App, column: u16, row: u16) {
-    app.handle(Msg::Input(Event::Mouse(MouseEvent {
-        kind: MouseEventKind::Down(MouseButton::Left),
-        column,
-        row,
-        modifiers: KeyModifiers::NONE,
-    })));
-    app.work_here();
-}
-
 use KeyCode::{Char, Down, Enter, Tab};
-
-#[test]
-fn start_screen() {
-    let mut app = app_for(Path::new(SCENE));
-    assert_snapshot!("start_80x24", screen(&mut app, 80, 24));
-    assert_snapshot!("start_120x40", screen(&mut app, 120, 40));
-}
 
 /// From the centre (200,150) to the glass sphere at (250,180) with Shift+L and Shift+J.
 fn pick_glass(app: &mut App) {
@@ -98,23 +47,33 @@ fn reflected_and_refracted_children_expanded() {
 #[test]
 fn tab_visits_the_panels_in_reading_order() {
     let mut app = app_for(Path::new(SCENE));
-    let mut seen = vec![app.focus()];
-    for _ in 0..4 {
-        press(&mut app, &[Tab]);
-        seen.push(app.focus());
-    }
+    let order = |app: &mut App, width, height, count| {
+        screen(app, width, height);
+        let mut seen = vec![app.focus()];
+        for _ in 0..count {
+            press(app, &[Tab]);
+            seen.push(app.focus());
+        }
+        seen
+    };
     assert_eq!(
-        seen,
+        order(&mut app, 120, 40, 4),
         [
             Focus::Preview,
             Focus::Tree,
-            Focus::Notes,
-            Focus::Steps,
+            Focus::Details,
+            Focus::Tabs,
             Focus::Preview
         ]
     );
     app.key(KeyEvent::new(KeyCode::BackTab, KeyModifiers::SHIFT));
-    assert_eq!(app.focus(), Focus::Steps);
+    assert_eq!(app.focus(), Focus::Tabs);
+    press(&mut app, &[Tab]);
+    // At 80×24 the details are a tab, and Tab skips them.
+    assert_eq!(
+        order(&mut app, 80, 24, 3),
+        [Focus::Preview, Focus::Tree, Focus::Tabs, Focus::Preview]
+    );
 }
 
 #[test]
@@ -261,23 +220,17 @@ fn a_click_picks_the_pixel_under_it_and_a_second_click_its_other_half() {
     screen(&mut app, 120, 40);
     let preview = inner(app.areas().unwrap().preview);
     let pixels = app.state().preview.as_ref().unwrap();
-    // A 4:3 image in a 58×19-cell panel: 51×38 preview pixels.
-    assert_eq!((pixels.width, pixels.height), (51, 38));
+    // A 4:3 image in a 70-cell-wide panel: 70×53 preview pixels.
+    assert_eq!((pixels.width, pixels.height), (70, 53));
     let (col, row) = (preview.x + 10, preview.y + 5);
     click(&mut app, col, row);
-    assert_eq!(
-        app.state().cursor,
-        (82, 82),
-        "the centre of preview pixel (10, 10)"
-    );
+    // The centre of preview pixel (10, 10): ((10 + ½) 400/70, (10 + ½) 300/53).
+    assert_eq!(app.state().cursor, (60, 59));
     click(&mut app, col, row);
-    assert_eq!(
-        app.state().cursor,
-        (82, 90),
-        "the bottom half: preview pixel (10, 11)"
-    );
+    // The bottom half, preview pixel (10, 11): (11 + ½) 300/53 = 65.09.
+    assert_eq!(app.state().cursor, (60, 65));
     click(&mut app, col, row);
-    assert_eq!(app.state().cursor, (82, 82), "and back to the top half");
+    assert_eq!(app.state().cursor, (60, 59), "and back to the top half");
 }
 
 #[test]
@@ -393,7 +346,10 @@ fn a_pixel_past_the_work_budget_stops_and_says_so_and_f_traces_it_all() {
     let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
     terminal.draw(|frame| app.draw(frame)).unwrap();
     let text = terminal.backend().to_string();
-    assert!(text.contains("(cut by the work budget; F: all)"), "{text}");
+    assert!(
+        text.contains("cut by the work budget: F traces all of it"),
+        "{text}"
+    );
     assert!(
         text.contains("(stopped at the work budget, not the image's)"),
         "{text}"

@@ -152,7 +152,10 @@ fn the_inspector_can_start_on_a_given_pixel() {
     );
     // The title shows at once; the tree as soon as the worker has traced it.
     tmux.wait_for("Ray tree of pixel 100,170");
-    tmux.wait_for("[1] shadow d1 → sun: blocked by mirror");
+    tmux.wait_for("[1] shadow d1 → sun: blo");
+    // Its details: the tree's second ray is the shadow ray the mirror blocks.
+    tmux.keys(&["Tab", "Down"]);
+    tmux.wait_for("blocks at t0 = 0.09878 (nearest root)");
     tmux.keys(&["q"]);
     tmux.wait_for("exited-0");
 }
@@ -341,4 +344,75 @@ fn a_pixel_that_would_take_minutes_draws_at_once_and_q_quits() {
         "quit after {:?}",
         asked.elapsed()
     );
+}
+
+#[test]
+fn esc_never_quits_the_inspector() {
+    let tmux = run_inspector("esc", "", "inspect tests/scenes/whitted.toml");
+    tmux.wait_for("Ray tree of pixel 200,150");
+    // One key at a time, as a person types: an escape byte with the next key straight
+    // after it reads as Alt and that key.
+    for key in ["Escape", "2", "z", "Escape", "?"] {
+        tmux.keys(&[key]);
+        std::thread::sleep(Duration::from_millis(150));
+    }
+    // Still running, the zoom given back: the help opens over it, Esc closes that too.
+    tmux.wait_for("Keys (");
+    tmux.keys(&["Escape"]);
+    let screen = tmux.wait_for("[1] Preview");
+    assert!(
+        screen.contains("Ray tree of pixel 200,150"),
+        "not zoomed: {screen}"
+    );
+    assert!(!screen.contains("exited-"), "{screen}");
+    tmux.keys(&["q"]);
+    tmux.wait_for("exited-0");
+}
+
+#[test]
+fn a_mouse_click_on_a_tree_row_selects_it() {
+    let tmux = run_inspector(
+        "click",
+        "",
+        "inspect tests/scenes/whitted.toml --pixel 250,180",
+    );
+    let screen = tmux.wait_for("[3] reflected d2");
+    // Where the row is on the screen, 1-based for the terminal's mouse report.
+    let (row, line) = screen
+        .lines()
+        .enumerate()
+        .find(|(_, l)| l.contains("[3] reflected d2"))
+        .unwrap();
+    let column = line[..line.find("[3] reflected").unwrap()].chars().count() + 1;
+    let (x, y) = (column + 2, row + 1);
+    // A left press and release, as an xterm reports them in SGR mode.
+    let click = format!("\x1b[<0;{x};{y}M\x1b[<0;{x};{y}m");
+    assert!(
+        tmux.cmd(&["send-keys", "-t", "0", "-l", &click])
+            .status()
+            .unwrap()
+            .success()
+    );
+    tmux.wait_for("Details of [3] reflected ray");
+    tmux.keys(&["q"]);
+    tmux.wait_for("exited-0");
+}
+
+#[test]
+fn without_colour_the_preview_is_a_brightness_ramp() {
+    let tmux = run_inspector("nocolor", "NO_COLOR=1", "inspect tests/scenes/whitted.toml");
+    let screen = tmux.wait_for("Ray tree of pixel 200,150");
+    // Half blocks need colour; without it each cell is a character of the ramp.
+    let screen = if screen.contains('▀') {
+        std::thread::sleep(Duration::from_millis(500));
+        tmux.screen()
+    } else {
+        screen
+    };
+    assert!(!screen.contains('▀'), "{screen}");
+    let ramp = |l: &&str| l.chars().filter(|c| " .:-=+*#%@".contains(*c)).count() > 40;
+    assert!(screen.lines().filter(ramp).count() >= 10, "{screen}");
+    assert!(screen.contains("=+") || screen.contains("+="), "{screen}");
+    tmux.keys(&["q"]);
+    tmux.wait_for("exited-0");
 }

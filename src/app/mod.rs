@@ -6,8 +6,11 @@
 
 pub mod commands;
 pub mod output;
+pub mod palette;
 pub mod preview;
+pub mod reference;
 pub mod render;
 pub mod source;
 pub mod svg;
 pub mod tui;
+pub mod view;

@@ -1,8 +1,9 @@
 //! Whole images: every pixel through the same tracer, rows in parallel, PNG out.
 
 use super::output::{OutputError, OutputPath};
+use super::view::{Facts, Scale, View};
 use crate::scene::Scene;
-use crate::trace::{RayCounter, to_rgb8, trace_pixel};
+use crate::trace::{RayCounter, Survey, to_rgb8, trace_pixel};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -31,19 +32,92 @@ pub fn render_until(
     row_done: &(dyn Fn() + Sync),
     stop: &AtomicBool,
 ) -> Option<Rendered> {
-    let (width, height) = (scene.camera.width, scene.camera.height);
-    let mut rgb = vec![0u8; width as usize * height as usize * 3];
-    let rays = rgb
-        .par_chunks_mut(width as usize * 3)
+    let (pixels, rays) = per_pixel(scene, row_done, stop, |x, y, counter| {
+        to_rgb8(trace_pixel(scene, x, y, counter))
+    })?;
+    Some(image(scene, pixels, rays))
+}
+
+/// The image in `view`, with its legend; None once `stop` is set. The image itself
+/// takes the renderer's own recorder, which only counts.
+pub fn render_in(
+    scene: &Scene,
+    view: View,
+    row_done: &(dyn Fn() + Sync),
+    stop: &AtomicBool,
+) -> Option<(Rendered, String)> {
+    if view == View::Shaded {
+        let image = render_until(scene, row_done, stop)?;
+        Some((image, view.legend(Scale::default())))
+    } else {
+        render_view(scene, view, row_done, stop)
+    }
+}
+
+/// The image in one of the debug views, at full resolution: every pixel traced by the
+/// same tracer with its counting recorder, its survey painted as the view paints it, on
+/// the scale of the whole image; with the legend that says what the colours mean. None
+/// if `stop` was set.
+pub fn render_view(
+    scene: &Scene,
+    view: View,
+    row_done: &(dyn Fn() + Sync),
+    stop: &AtomicBool,
+) -> Option<(Rendered, String)> {
+    let survey = |x, y, rays: &mut RayCounter| {
+        let mut survey = Survey::default();
+        let color = trace_pixel(scene, x, y, &mut survey);
+        rays.add(&survey.rays);
+        let mut facts = Facts::default();
+        facts.add(&survey);
+        (to_rgb8(color), facts)
+    };
+    let unscaled = Scale::default();
+    match view {
+        View::Shaded | View::Normals => {
+            let (pixels, rays) = per_pixel(scene, row_done, stop, |x, y, rays| {
+                let (shaded, facts) = survey(x, y, rays);
+                view.color(&facts, shaded, unscaled)
+            })?;
+            Some((image(scene, pixels, rays), view.legend(unscaled)))
+        }
+        // The scale is the whole image's: keep each pixel's reading, paint at the end.
+        _ => {
+            let (readings, rays) = per_pixel(scene, row_done, stop, |x, y, rays| {
+                view.reading(&survey(x, y, rays).1)
+                    .map_or(f32::NAN, |r| r as f32)
+            })?;
+            let known = readings.iter().filter(|r| !r.is_nan());
+            let scale = view.scale(known.map(|&r| f64::from(r)), scene.lights.len());
+            let painted = readings
+                .into_iter()
+                .map(|r| view.scaled_color((!r.is_nan()).then_some(f64::from(r)), scale))
+                .collect();
+            Some((image(scene, painted, rays), view.legend(scale)))
+        }
+    }
+}
+
+/// What `pixel` gives for every pixel, rows traced in parallel into one buffer, with
+/// the ray counts summed; None once `stop` is set (rows not yet begun are skipped).
+fn per_pixel<T: Copy + Default + Send>(
+    scene: &Scene,
+    row_done: &(dyn Fn() + Sync),
+    stop: &AtomicBool,
+    pixel: impl Fn(u32, u32, &mut RayCounter) -> T + Sync,
+) -> Option<(Vec<T>, RayCounter)> {
+    let (width, height) = (scene.camera.width as usize, scene.camera.height as usize);
+    let mut pixels = vec![T::default(); width * height];
+    let rays = pixels
+        .par_chunks_mut(width)
         .enumerate()
         .map(|(y, row)| {
             let mut counter = RayCounter::default();
             if stop.load(Ordering::Relaxed) {
                 return counter;
             }
-            for (x, pixel) in row.chunks_exact_mut(3).enumerate() {
-                let color = trace_pixel(scene, x as u32, y as u32, &mut counter);
-                pixel.copy_from_slice(&to_rgb8(color));
+            for (x, out) in row.iter_mut().enumerate() {
+                *out = pixel(x as u32, y as u32, &mut counter);
             }
             row_done();
             counter
@@ -52,12 +126,16 @@ pub fn render_until(
             a.add(&b);
             a
         });
-    (!stop.load(Ordering::Relaxed)).then_some(Rendered {
-        width,
-        height,
-        rgb,
+    (!stop.load(Ordering::Relaxed)).then_some((pixels, rays))
+}
+
+fn image(scene: &Scene, pixels: Vec<[u8; 3]>, rays: RayCounter) -> Rendered {
+    Rendered {
+        width: scene.camera.width,
+        height: scene.camera.height,
+        rgb: pixels.into_flattened(),
         rays,
-    })
+    }
 }
 
 /// What a finished render to a file traced.
@@ -70,18 +148,21 @@ pub struct Rendering {
     pub rays: RayCounter,
     /// The time spent tracing, PNG encoding left out.
     pub traced: std::time::Duration,
+    /// What the colours mean, for a debug view.
+    pub legend: String,
 }
 
-/// Render the scene and write it to `path` as a PNG, atomically, giving up (nothing
-/// written, an existing file kept) once `stop` is set. `row_done` counts rows.
+/// Render the scene in `view` and write it to `path` as a PNG, atomically, giving up
+/// (nothing written, an existing file kept) once `stop` is set. `row_done` counts rows.
 pub fn render_to_png(
     scene: &Scene,
+    view: View,
     path: &OutputPath,
     row_done: &(dyn Fn() + Sync),
     stop: &AtomicBool,
 ) -> Result<Rendering, OutputError> {
     let start = std::time::Instant::now();
-    let image = render_until(scene, row_done, stop)
+    let (image, legend) = render_in(scene, view, row_done, stop)
         .ok_or_else(|| OutputError::Interrupted(path.path().to_path_buf()))?;
     let traced = start.elapsed();
     write_png_unless(&image, path, stop)?;
@@ -90,6 +171,7 @@ pub fn render_to_png(
         height: image.height,
         rays: image.rays,
         traced,
+        legend,
     })
 }
 

@@ -14,17 +14,19 @@ pub const MAX_FILE_BYTES: u64 = 16 * 1024 * 1024;
 #[derive(Debug, thiserror::Error)]
 pub enum LoadError {
     /// The file could not be opened or read.
-    #[error("{}: cannot read the scene: {source}", shown(file))]
+    #[error("{}: cannot read the {what}: {source}", shown(file))]
     Read {
         /// The file.
         file: PathBuf,
+        /// What it was read as: "scene", "reference image".
+        what: &'static str,
         /// What the system said.
         #[source]
         source: std::io::Error,
     },
-    /// The file is not a scene file at all: a directory, too large, not text.
+    /// The file is not what it should be: a directory, too large, not text, not a PNG.
     #[error("{}: {reason}", shown(file))]
-    NotAScene {
+    Unfit {
         /// The file.
         file: PathBuf,
         /// What it is instead.
@@ -123,14 +125,33 @@ impl SceneSource {
     }
 }
 
-/// Read a scene file's text, refusing anything but a regular file (a FIFO would block
-/// the reader until something writes to it), huge files and non-UTF-8 bytes.
+/// Read a scene file's text, refusing anything but a small regular file of UTF-8 text.
 pub fn read_scene_file(path: &Path) -> Result<String, LoadError> {
+    let bytes = read_regular_file(path, MAX_FILE_BYTES, "scene", "a scene file (.toml)")?;
+    String::from_utf8(bytes).map_err(|e| LoadError::Unfit {
+        file: path.to_path_buf(),
+        reason: format!(
+            "is not UTF-8 text (invalid byte at offset {}); expected a TOML scene file",
+            e.utf8_error().valid_up_to()
+        ),
+    })
+}
+
+/// Read a whole regular file of at most `limit` bytes, refusing anything else (a FIFO
+/// would block the reader until something writes to it) and larger files. `what` is
+/// what it is read as ("scene"), `expected` what it should be ("a scene file (.toml)").
+pub fn read_regular_file(
+    path: &Path,
+    limit: u64,
+    what: &'static str,
+    expected: &str,
+) -> Result<Vec<u8>, LoadError> {
     let read_error = |source| LoadError::Read {
         file: path.to_path_buf(),
+        what,
         source,
     };
-    let fault = |reason: String| LoadError::NotAScene {
+    let fault = |reason: String| LoadError::Unfit {
         file: path.to_path_buf(),
         reason,
     };
@@ -138,35 +159,30 @@ pub fn read_scene_file(path: &Path) -> Result<String, LoadError> {
     let meta = file.metadata().map_err(read_error)?;
     if !meta.is_file() {
         return Err(fault(format!(
-            "is {}; expected a scene file (.toml), a regular file",
+            "is {}; expected {expected}, a regular file",
             kind_of(&meta)
         )));
     }
     let too_large = || {
         fault(format!(
-            "is larger than {} MiB; a scene file is expected to be small text",
-            MAX_FILE_BYTES / (1024 * 1024)
+            "is larger than {} MiB, the most read as a {what}; expected {expected}",
+            limit / (1024 * 1024)
         ))
     };
     // Refuse a large file before reading any of it.
-    if meta.len() > MAX_FILE_BYTES {
+    if meta.len() > limit {
         return Err(too_large());
     }
     let mut bytes = Vec::new();
     // Read one byte past the limit to tell "at the limit" from "over it", even for
     // files whose size the metadata does not know (/proc).
-    file.take(MAX_FILE_BYTES + 1)
+    file.take(limit + 1)
         .read_to_end(&mut bytes)
         .map_err(read_error)?;
-    if bytes.len() as u64 > MAX_FILE_BYTES {
+    if bytes.len() as u64 > limit {
         return Err(too_large());
     }
-    String::from_utf8(bytes).map_err(|e| {
-        fault(format!(
-            "is not UTF-8 text (invalid byte at offset {}); expected a TOML scene file",
-            e.utf8_error().valid_up_to()
-        ))
-    })
+    Ok(bytes)
 }
 
 /// Open for reading without waiting: a FIFO opens at once (and is then refused as not a

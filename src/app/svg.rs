@@ -1,6 +1,7 @@
 //! Figures for slides and handouts: a pixel's ray tree (like the paper's Figure 7) and
 //! its ray diagram (like Figures 4 and 6) as SVG text.
 
+use crate::diagram::labels::{self, LabelRequest};
 use crate::diagram::{self, Figure, Section, View};
 use crate::printable;
 use crate::scene::Scene;
@@ -129,13 +130,19 @@ pub fn tree_svg(tree: &RayTree) -> String {
 }
 
 /// The ray diagram: the section through the pixel's primary ray, fitted to the rays.
+/// Everything drawn lies inside the viewBox: segments are clipped to it, a light or the
+/// eye beyond it is marked on its edge (toward it), and labels are placed so that none
+/// covers another (those without room are left out).
 pub fn diagram_svg(scene: &Scene, tree: &RayTree, view: View) -> String {
     const WIDTH: f64 = 900.0;
+    // A label's character cell at font-size 12 in a monospaced font.
+    const CELL: DVec2 = DVec2::new(7.5, 15.0);
     let section = Section::through(scene, tree, view);
     let figures = diagram::figures(scene, tree, &section);
     let (lo, hi) = diagram::ray_bounds(&figures);
     let scale = WIDTH / (hi.x - lo.x);
     let height = ((hi.y - lo.y) * scale).clamp(300.0, 1400.0);
+    let size = DVec2::new(WIDTH, height);
     // Scene units to SVG pixels; y grows downwards in SVG.
     let map = |p: DVec2| DVec2::new((p.x - lo.x) * scale, height - (p.y - lo.y) * scale);
     let view_name = match view {
@@ -151,23 +158,16 @@ pub fn diagram_svg(scene: &Scene, tree: &RayTree, view: View) -> String {
         tree.pixel[1]
     );
     let line = |svg: &mut String, a: DVec2, b: DVec2, color: &str, extra: &str| {
-        let (a, b) = (map(a), map(b));
-        let _ = writeln!(
-            svg,
-            "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"{color}\"{extra}/>",
-            a.x, a.y, b.x, b.y
-        );
+        if let Some((a, b)) = clip(map(a), map(b), size) {
+            let _ = writeln!(
+                svg,
+                "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"{color}\"{extra}/>",
+                a.x, a.y, b.x, b.y
+            );
+        }
     };
-    let label = |svg: &mut String, at: DVec2, text: &str, color: &str| {
-        let p = map(at);
-        let _ = writeln!(
-            svg,
-            "<text x=\"{:.1}\" y=\"{:.1}\" {FONT} font-size=\"12\" fill=\"{color}\">{}</text>",
-            p.x + 4.0,
-            p.y - 4.0,
-            escape(text)
-        );
-    };
+    // Labels, the most important first: (text, the point it names, colour).
+    let mut labels: Vec<(u8, String, DVec2, &str)> = Vec::new();
     for figure in &figures {
         match figure {
             Figure::Circle {
@@ -177,6 +177,11 @@ pub fn diagram_svg(scene: &Scene, tree: &RayTree, view: View) -> String {
                 cut,
             } => {
                 let c = map(*center);
+                let r = radius * scale;
+                // A circle wholly outside the view is not drawn at all.
+                if c.x + r < 0.0 || c.y + r < 0.0 || c.x - r > WIDTH || c.y - r > height {
+                    continue;
+                }
                 let dash = if *cut {
                     ""
                 } else {
@@ -184,16 +189,14 @@ pub fn diagram_svg(scene: &Scene, tree: &RayTree, view: View) -> String {
                 };
                 let _ = writeln!(
                     svg,
-                    "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"{:.1}\" fill=\"none\" stroke=\"#555\"{dash}/>",
-                    c.x,
-                    c.y,
-                    radius * scale
+                    "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"{r:.1}\" fill=\"none\" stroke=\"#555\"{dash}/>",
+                    c.x, c.y
                 );
-                label(&mut svg, *center + DVec2::new(0.0, *radius), name, "#555");
+                labels.push((3, name.clone(), *center + DVec2::new(0.0, *radius), "#555"));
             }
             Figure::Segment { name, from, to, .. } => {
                 line(&mut svg, *from, *to, "#555", " stroke-width=\"2\"");
-                label(&mut svg, (*from + *to) / 2.0, name, "#555");
+                labels.push((3, name.clone(), (*from + *to) / 2.0, "#555"));
             }
             Figure::ImagePlane { from, to } => {
                 line(&mut svg, *from, *to, "#aaa", " stroke-dasharray=\"2,3\"")
@@ -217,50 +220,149 @@ pub fn diagram_svg(scene: &Scene, tree: &RayTree, view: View) -> String {
                 &format!(" stroke-width=\"1.5\"{dash}"),
             );
             // Short rays go unlabelled: many leave each hit point.
-            if (ray.to - ray.from).length() * scale < 60.0 {
-                continue;
+            if (ray.to - ray.from).length() * scale >= 60.0 {
+                let mark = if ray.projected { " ⊥" } else { "" };
+                let text = format!("[{}] {}{mark}", ray.node, ray.kind.name());
+                labels.push((4, text, ray.from.lerp(ray.to, 0.5), color));
             }
-            let mark = if ray.projected { " ⊥" } else { "" };
-            label(
-                &mut svg,
-                ray.from.lerp(ray.to, 0.5),
-                &format!("[{}] {}{mark}", ray.node, ray.kind.name()),
-                color,
-            );
         }
     }
     for figure in &figures {
-        match figure {
+        let (name, at, fill, ink, priority, off_plane) = match figure {
             Figure::Light {
                 name,
                 at,
                 off_plane,
-            } => {
-                let p = map(*at);
-                let _ = writeln!(
-                    svg,
-                    "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"5\" fill=\"#e6b800\"/>",
-                    p.x, p.y
-                );
-                let text = if *off_plane {
-                    format!("{name} (off the plane)")
-                } else {
-                    name.clone()
-                };
-                label(&mut svg, *at, &text, "#8a6d00");
+            } => (name.clone(), *at, "#e6b800", "#8a6d00", 2, *off_plane),
+            Figure::Eye { at } => ("eye".to_string(), *at, "#222", "#222", 1, false),
+            _ => continue,
+        };
+        // Beyond the view: marked on its edge, on the way to it from the view's centre.
+        let (p, beyond) = onto_view(map(at), size);
+        let _ = writeln!(
+            svg,
+            "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"5\" fill=\"{fill}\"/>",
+            p.x, p.y
+        );
+        let text = match (off_plane, beyond) {
+            (false, false) => name,
+            (true, false) => format!("{name} (off the plane)"),
+            (false, true) => format!("{name} (beyond the view)"),
+            (true, true) => format!("{name} (off the plane, beyond the view)"),
+        };
+        // The label goes by the mark, wherever that is.
+        let at = DVec2::new(p.x / scale + lo.x, (height - p.y) / scale + lo.y);
+        labels.push((priority, text, at, ink));
+    }
+    labels.sort_by_key(|(priority, ..)| *priority);
+    let grid = (size / CELL).floor();
+    let requests: Vec<LabelRequest> = labels
+        .iter()
+        .map(|(_, text, at, _)| {
+            let cell = ((map(*at) + DVec2::new(6.0, -6.0)) / CELL).floor();
+            LabelRequest {
+                width: text.chars().count() as i32,
+                anchor: (cell.x as i32, cell.y as i32),
             }
-            Figure::Eye { at } => {
-                let p = map(*at);
-                let _ = writeln!(
-                    svg,
-                    "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"5\" fill=\"#222\"/>",
-                    p.x, p.y
-                );
-                label(&mut svg, *at, "eye", "#222");
-            }
-            _ => {}
+        })
+        .collect();
+    let places = labels::place(&requests, grid.x as i32, grid.y as i32);
+    for ((_, text, _, color), spot) in labels.iter().zip(places) {
+        if let Some((x, y)) = spot {
+            // SVG text sits on its baseline: the cell's bottom, less the descent.
+            let _ = writeln!(
+                svg,
+                "<text x=\"{:.1}\" y=\"{:.1}\" {FONT} font-size=\"12\" fill=\"{color}\">{}</text>",
+                f64::from(x) * CELL.x,
+                f64::from(y + 1) * CELL.y - 3.0,
+                escape(text)
+            );
         }
     }
     svg.push_str("</g>\n</svg>\n");
     svg
+}
+
+/// The part of segment a–b inside the rectangle from the origin to `size`
+/// (Liang–Barsky), or None when none of it is.
+fn clip(a: DVec2, b: DVec2, size: DVec2) -> Option<(DVec2, DVec2)> {
+    let d = b - a;
+    let (mut t0, mut t1) = (0.0_f64, 1.0_f64);
+    for (p, q) in [
+        (-d.x, a.x),
+        (d.x, size.x - a.x),
+        (-d.y, a.y),
+        (d.y, size.y - a.y),
+    ] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+        } else {
+            let r = q / p;
+            if p < 0.0 {
+                t0 = t0.max(r);
+            } else {
+                t1 = t1.min(r);
+            }
+        }
+    }
+    (t0 <= t1).then(|| (a + t0 * d, a + t1 * d))
+}
+
+/// `p` if it lies in the view (the rectangle from the origin to `size`, less a margin for
+/// a mark); else the point of the view's edge on the way from its centre to `p`, and true.
+fn onto_view(p: DVec2, size: DVec2) -> (DVec2, bool) {
+    const MARGIN: f64 = 6.0;
+    let lo = DVec2::splat(MARGIN);
+    let hi = size - MARGIN;
+    if p.cmpge(lo).all() && p.cmple(hi).all() {
+        return (p, false);
+    }
+    let centre = size / 2.0;
+    let d = p - centre;
+    let half = centre - MARGIN;
+    // The largest share of d that stays inside, along each axis.
+    let share = [(d.x, half.x), (d.y, half.y)]
+        .into_iter()
+        .filter(|(v, _)| *v != 0.0)
+        .map(|(v, h)| h / v.abs())
+        .fold(1.0_f64, f64::min);
+    (centre + d * share, true)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{clip, onto_view};
+    use glam::DVec2;
+
+    #[test]
+    fn segments_are_clipped_to_the_view() {
+        let size = DVec2::new(100.0, 50.0);
+        let inside = (DVec2::new(10.0, 10.0), DVec2::new(20.0, 30.0));
+        assert_eq!(clip(inside.0, inside.1, size), Some(inside));
+        let across = clip(DVec2::new(-50.0, 25.0), DVec2::new(150.0, 25.0), size);
+        assert_eq!(
+            across,
+            Some((DVec2::new(0.0, 25.0), DVec2::new(100.0, 25.0)))
+        );
+        assert_eq!(
+            clip(DVec2::new(-5.0, -5.0), DVec2::new(-1.0, 60.0), size),
+            None
+        );
+    }
+
+    #[test]
+    fn a_point_beyond_the_view_is_marked_on_its_edge() {
+        let size = DVec2::new(100.0, 50.0);
+        assert_eq!(
+            onto_view(DVec2::new(30.0, 20.0), size),
+            (DVec2::new(30.0, 20.0), false)
+        );
+        let (p, beyond) = onto_view(DVec2::new(-6413.0, 25.0), size);
+        assert!(beyond);
+        assert!((p - DVec2::new(6.0, 25.0)).length() < 1e-9, "{p}");
+        let (p, _) = onto_view(DVec2::new(50.0, -374.0), size);
+        assert!((p - DVec2::new(50.0, 6.0)).length() < 1e-9, "{p}");
+    }
 }

@@ -4,6 +4,7 @@
 //! figures; it computes geometry for drawing only, never optics.
 
 mod cut;
+pub mod labels;
 mod section;
 
 pub use section::{Section, View};

@@ -5,9 +5,11 @@
 
 mod optics;
 mod recorder;
+mod survey;
 
 pub use optics::{Snell, reflect, refract};
 pub use recorder::{NoRecord, RayCounter, Recorder};
+pub use survey::Survey;
 
 use crate::geometry::{Ray, Roots, ShapeTest, Span};
 use crate::scene::{Scene, ShadowPolicy};

@@ -224,7 +224,7 @@ fn quad_lines(q: &QuadTest, shadow: bool) -> Vec<String> {
 }
 
 fn shadow_lines(tree: &RayTree, node: &RayNode) -> Vec<String> {
-    let visibility: f64 = node.blockers.iter().map(|b| b.transmission).product();
+    let visibility = node.visibility();
     let mut out: Vec<String> = node
         .blockers
         .iter()

@@ -9,6 +9,7 @@ mod dot;
 mod format;
 mod path;
 mod recorder;
+mod share;
 mod step;
 mod text;
 
@@ -149,6 +150,8 @@ pub struct Recording {
     pub tree: RayTree,
     /// The steps of its computation, in order.
     pub steps: Vec<Step>,
+    /// What each ray brings to the pixel, by ray id ([`RayTree::shares`]).
+    pub shares: Vec<DVec3>,
 }
 
 impl Recording {
@@ -210,6 +213,12 @@ impl RayTree {
 }
 
 impl RayNode {
+    /// For a shadow ray, the share of its light that arrives: the product of what each
+    /// blocker lets through (1 with no blocker).
+    pub fn visibility(&self) -> f64 {
+        self.blockers.iter().map(|b| b.transmission).product()
+    }
+
     /// The children in the order they were traced: shadow rays, reflected, refracted.
     pub fn children(&self) -> impl Iterator<Item = &RayNode> {
         self.shadows

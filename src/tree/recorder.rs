@@ -85,18 +85,20 @@ impl<'s> TreeRecorder<'s> {
             event: StepEvent::Pixel,
         });
         let scene = self.scene;
+        let tree = RayTree {
+            pixel,
+            image: [scene.camera.width, scene.camera.height],
+            objects: scene.objects.iter().map(|o| o.name.clone()).collect(),
+            lights: scene.lights.iter().map(|l| l.name.clone()).collect(),
+            max_depth: scene.settings.max_depth,
+            shadows: scene.settings.shadows,
+            truncated: self.truncated,
+            unfinished: self.stopped,
+            root,
+        };
         Recording {
-            tree: RayTree {
-                pixel,
-                image: [scene.camera.width, scene.camera.height],
-                objects: scene.objects.iter().map(|o| o.name.clone()).collect(),
-                lights: scene.lights.iter().map(|l| l.name.clone()).collect(),
-                max_depth: scene.settings.max_depth,
-                shadows: scene.settings.shadows,
-                truncated: self.truncated,
-                unfinished: self.stopped,
-                root,
-            },
+            shares: tree.shares(),
+            tree,
             steps: self.steps,
         }
     }
@@ -286,7 +288,7 @@ impl Recorder for TreeRecorder<'_> {
     fn blocker(&mut self, blocker: &Blocker) {
         let Some(node) = self.current() else { return };
         node.blockers.push(*blocker);
-        let visibility: f64 = node.blockers.iter().map(|b| b.transmission).product();
+        let visibility = node.visibility();
         // Named by what arrives: a blocker that lets all light through leaves it clear.
         node.outcome = if visibility == 0.0 {
             Outcome::Blocked

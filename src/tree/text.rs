@@ -4,10 +4,13 @@
 use super::details::node_details;
 use super::format::{number, vector};
 use super::{MAX_NODES, MAX_TESTS, Outcome, RayNode, RayTree};
+use crate::geometry::ShapeTest;
 use crate::trace::RayKind;
 use std::fmt::Write;
 
-/// One line for a ray: its kind, depth, and what became of it.
+/// One line for a ray: its kind, depth, and what became of it, with its key numbers: the
+/// hit's t (and a sphere's discriminant Δ), a shadow ray's visibility, the indices of
+/// refraction at a transparent hit (and total internal reflection).
 pub fn node_summary(tree: &RayTree, node: &RayNode) -> String {
     let mut line = format!("{} d{}", node.kind.name(), node.depth);
     if matches!(node.kind, RayKind::Reflected | RayKind::Refracted) {
@@ -26,6 +29,13 @@ pub fn node_summary(tree: &RayTree, node: &RayNode) -> String {
                     tree.object_name(hit.object),
                     number(hit.t)
                 );
+                let sphere = node.tests.iter().rev().find_map(|t| match t.test {
+                    ShapeTest::Sphere(s) if t.object == hit.object => Some(s),
+                    _ => None,
+                });
+                if let Some(sphere) = sphere {
+                    let _ = write!(line, " Δ={}", number(sphere.discriminant));
+                }
             }
         }
         _ if !node.blockers.is_empty() => {
@@ -44,8 +54,19 @@ pub fn node_summary(tree: &RayTree, node: &RayNode) -> String {
         }
         _ => {}
     }
-    if node.refraction.is_some_and(|r| r.total_internal_reflection) {
-        line.push_str(" [TIR]");
+    if node.kind == RayKind::Shadow && node.outcome != Outcome::Cut {
+        let _ = write!(line, " vis={}", number(node.visibility()));
+    }
+    if let Some(refraction) = node.refraction {
+        let _ = write!(
+            line,
+            " n {}→{}",
+            number(refraction.n1),
+            number(refraction.n2)
+        );
+        if refraction.total_internal_reflection {
+            line.push_str(" [TIR]");
+        }
     }
     line
 }

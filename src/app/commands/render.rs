@@ -3,6 +3,7 @@
 use super::{CommandError, SceneArgs, SizeArgs};
 use crate::app::output::{OutputError, OutputPath};
 use crate::app::render::render_to_png;
+use crate::app::view::View;
 use crate::trace::RayKind;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -19,6 +20,10 @@ pub struct Render {
     output: PathBuf,
     #[command(flatten)]
     size: SizeArgs,
+    /// What to paint: the image, or one of the debug views (the primary hit's normal or
+    /// depth, the rays in each pixel's tree, the lights reaching each hit).
+    #[arg(long, value_enum, default_value_t = View::Shaded)]
+    view: View,
 }
 
 impl Render {
@@ -37,13 +42,17 @@ impl Render {
             signal_hook::flag::register_usize(number, Arc::clone(&signal), number as usize)?;
         }
         eprintln!(
-            "rendering {}x{} to {}",
+            "rendering {}{}x{} to {}",
+            match self.view {
+                View::Shaded => String::new(),
+                view => format!("the {} view, ", view.name()),
+            },
             scene.camera.width,
             scene.camera.height,
             output.path().display()
         );
         let bar = progress_bar(u64::from(scene.camera.height));
-        let done = render_to_png(&scene, &output, &|| bar.inc(1), &stop);
+        let done = render_to_png(&scene, self.view, &output, &|| bar.inc(1), &stop);
         bar.finish_and_clear();
         let image = match done {
             Err(OutputError::Interrupted(path)) => {
@@ -70,6 +79,9 @@ impl Render {
             rays.total() as f64 / seconds.max(1e-9) / 1e6,
             output.path().display()
         );
+        if self.view != View::Shaded {
+            eprintln!("{}", image.legend);
+        }
         Ok(())
     }
 }

@@ -1,13 +1,15 @@
-//! Work off the UI thread: the pixel's tree, the preview, the full-resolution render and
-//! the watch on the scene file. Each runs on a thread of its own and reports to the event
-//! loop as a [`Msg`]; the UI thread only ever waits for messages and draws.
+//! Work off the UI thread: the pixel's tree, the preview, the comparison with a
+//! reference image, the full-resolution render and the watch on the scene file. Each
+//! runs on a thread of its own and reports to the event loop as a [`Msg`]; the UI thread
+//! only ever waits for messages and draws.
 
-use super::jobs::{PreviewJob, Progress, TreeJob};
+use super::jobs::{DifferenceJob, PreviewJob, Progress, TreeJob};
 use super::message::{Effect, Msg};
 use super::watch::FileWatch;
 use crate::app::output::OutputPath;
-use crate::app::render::{render_until, write_png};
+use crate::app::render::{render_in, write_png};
 use crate::app::source::SceneSource;
+use crate::app::view::View;
 use crate::scene::Scene;
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 use std::sync::mpsc::Sender;
@@ -25,6 +27,7 @@ pub struct Background {
     tx: Sender<Msg>,
     trees: Worker<TreeJob>,
     previews: Worker<PreviewJob>,
+    differences: Worker<DifferenceJob>,
     watch: Option<Arc<AtomicBool>>,
     render: Option<RenderJob>,
 }
@@ -49,10 +52,19 @@ impl Background {
                 || Msg::preview(job, job.run(progress)),
             )
         });
+        let differences = Worker::start(tx.clone(), |job: &DifferenceJob, progress, _| {
+            // Called off, it answers nothing the app would take.
+            let result = job.run(progress).unwrap_or_else(|| Err(String::new()));
+            Msg::Compared {
+                id: job.id,
+                result: Box::new(result),
+            }
+        });
         let mut background = Background {
             tx,
             trees,
             previews,
+            differences,
             watch: None,
             render: None,
         };
@@ -65,6 +77,7 @@ impl Background {
         match effect {
             Effect::Tree(job) => self.trees.submit(job),
             Effect::Preview(job) => self.previews.submit(job),
+            Effect::Compare(job) => self.differences.submit(job),
             Effect::Watch(source) => self.watch(source),
             Effect::Open(source) => {
                 let tx = self.tx.clone();
@@ -73,7 +86,11 @@ impl Background {
                     let _ = tx.send(Msg::Opened { source, result });
                 });
             }
-            Effect::Render { scene, output } => {
+            Effect::Render {
+                scene,
+                view,
+                output,
+            } => {
                 if self
                     .render
                     .as_ref()
@@ -81,7 +98,7 @@ impl Background {
                 {
                     return;
                 }
-                self.render = Some(RenderJob::start(scene, output, self.tx.clone()));
+                self.render = Some(RenderJob::start(scene, view, output, self.tx.clone()));
             }
             Effect::Quit => {}
         }
@@ -124,6 +141,7 @@ impl Background {
         }
         self.trees.stop();
         self.previews.stop();
+        self.differences.stop();
         if let Some(render) = self.render.take() {
             render.stop();
         }
@@ -256,7 +274,7 @@ struct RenderJob {
 }
 
 impl RenderJob {
-    fn start(scene: Arc<Scene>, output: OutputPath, tx: Sender<Msg>) -> RenderJob {
+    fn start(scene: Arc<Scene>, view: View, output: OutputPath, tx: Sender<Msg>) -> RenderJob {
         let stop = Arc::new(AtomicBool::new(false));
         let phase = Arc::new(Mutex::new(Phase::Tracing));
         let (stopped, writing) = (Arc::clone(&stop), Arc::clone(&phase));
@@ -271,7 +289,7 @@ impl RenderJob {
                     let _ = tx.send(Msg::RenderProgress(f64::from(n) / f64::from(rows)));
                 }
             };
-            let Some(image) = render_until(&scene, &row_done, &stopped) else {
+            let Some((image, _)) = render_in(&scene, view, &row_done, &stopped) else {
                 return;
             };
             {

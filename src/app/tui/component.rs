@@ -1,13 +1,14 @@
 //! What every panel of the inspector is: a component that draws itself from the shared
 //! state it is given, lists the keys it takes, and handles the events routed to it.
 
+use super::fit;
 use super::state::State;
 use super::theme;
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::KeyEvent;
 use ratatui::layout::{Position, Rect};
-use ratatui::text::Line;
-use ratatui::widgets::Block;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, BorderType};
 
 /// What a component is given to draw and to handle an event.
 pub struct Context<'a> {
@@ -17,6 +18,8 @@ pub struct Context<'a> {
     pub selected: usize,
     /// Whether this component has the keys.
     pub focused: bool,
+    /// The number key that focuses it, shown in its title (a tab's is in the tab bar).
+    pub number: Option<char>,
 }
 
 /// What a component did with an event.
@@ -77,13 +80,37 @@ pub trait Component {
     }
 }
 
-/// A panel's frame: a border, yellow and bold when focused, and its title.
-pub fn panel<'a>(title: impl Into<Line<'a>>, focused: bool) -> Block<'a> {
-    Block::bordered()
-        .title(title.into().style(theme::TITLE))
-        .border_style(if focused {
-            theme::FOCUSED_BORDER
-        } else {
-            theme::BORDER
-        })
+/// A component's frame in `area`: its title after the number key that focuses it, cut
+/// with an ellipsis if the border has no room for all of it.
+pub fn panel<'a>(title: &str, ctx: &Context, area: Rect) -> Block<'a> {
+    let title = match ctx.number {
+        Some(number) => format!(" [{number}]{title}"),
+        None => title.to_string(),
+    };
+    // The corners and the focus marker take three cells of the border.
+    let room = usize::from(area.width.saturating_sub(3));
+    let mut title = fit::clip(&title, room).into_owned();
+    if title.ends_with('…') {
+        title.push(' ');
+    }
+    frame(title, ctx.focused)
+}
+
+/// A frame. The focused one is unmistakable with or without colour: a thick yellow
+/// border and a title in reverse video behind a `▶` marker.
+pub fn frame<'a>(title: impl Into<Line<'a>>, focused: bool) -> Block<'a> {
+    let title: Line<'a> = title.into();
+    if focused {
+        // Titles begin and end with a space, so the marker sits in the border's line.
+        let mut marked = Line::from(Span::raw("▶"));
+        marked.spans.extend(title.spans);
+        Block::bordered()
+            .border_type(BorderType::Thick)
+            .title(marked.style(theme::FOCUSED_TITLE))
+            .border_style(theme::FOCUSED_BORDER)
+    } else {
+        Block::bordered()
+            .title(title.style(theme::TITLE))
+            .border_style(theme::BORDER)
+    }
 }

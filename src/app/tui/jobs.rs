@@ -3,6 +3,8 @@
 //! off), or, in tests, where it is asked for; the same `run` either way.
 
 use crate::app::preview::{Limits, Pixels, trace_small_within};
+use crate::app::reference::{Difference, ReferenceImage};
+use crate::app::render::render_until;
 use crate::scene::Scene;
 use crate::tree::{Recording, Work};
 use std::sync::Arc;
@@ -44,6 +46,17 @@ pub struct PreviewJob {
     pub height: u32,
 }
 
+/// raytree's image of the scene to compare with a reference image.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DifferenceJob {
+    /// Tells the answer to this job from the answer to an older one.
+    pub id: u64,
+    /// The scene on screen.
+    pub scene: Arc<Scene>,
+    /// The image to compare raytree's with.
+    pub reference: Arc<ReferenceImage>,
+}
+
 /// Where a running job says how far it is: rays traced for a tree, rows for a preview.
 #[derive(Debug, Default)]
 pub struct Progress {
@@ -51,7 +64,7 @@ pub struct Progress {
     pub cancel: AtomicBool,
     /// Rays a tree job has traced.
     pub rays: AtomicU64,
-    /// Rows a preview job has finished.
+    /// Rows a preview or difference job has finished.
     pub rows: AtomicU32,
 }
 
@@ -77,5 +90,18 @@ impl PreviewJob {
             rows_done: Some(&progress.rows),
         };
         trace_small_within(&self.scene, self.width, self.height, &limits)
+    }
+}
+
+impl DifferenceJob {
+    /// Render the scene and compare it with the reference; None if called off.
+    pub fn run(&self, progress: &Progress) -> Option<Result<Difference, String>> {
+        let row_done = || {
+            progress
+                .rows
+                .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        };
+        let ours = render_until(&self.scene, &row_done, &progress.cancel)?;
+        Some(self.reference.compare(&ours))
     }
 }

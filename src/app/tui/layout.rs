@@ -1,5 +1,12 @@
 //! Where each panel of the inspector goes on the screen.
+//!
+//! A large screen (at least 90 × 26) puts the preview top left at the image's aspect, as
+//! wide as three fifths of the screen, with the tabbed panel (steps, lesson, comparison)
+//! under it; the tree and the selected ray's details share the right. The comparison,
+//! when it shows, takes the full width under them. A small screen gives the preview the
+//! whole left, and the details become a tab beside the tree. `z` gives one panel all of it.
 
+use super::focus::{Focus, Tab};
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::widgets::Block;
 
@@ -8,51 +15,142 @@ pub const MIN_WIDTH: u16 = 60;
 /// The smallest terminal the layout fits in.
 pub const MIN_HEIGHT: u16 = 16;
 
-/// The panels' areas, in reading order: preview (or diagram) and tree on top, notes and
-/// steps below, then the status line and the key bar.
+/// The smallest large screen.
+const LARGE: (u16, u16) = (90, 26);
+/// The fewest rows the tabbed panel has on a large screen.
+const TABS_ROWS: u16 = 9;
+
+/// The panels' areas. A panel that is not on screen has an empty area.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Areas {
-    /// The preview or the ray diagram, top left.
+    /// The preview or the ray diagram.
     pub preview: Rect,
-    /// The ray tree, top right.
+    /// The ray tree.
     pub tree: Rect,
-    /// The lesson, the details of the selected ray or the comparison, bottom left.
-    pub notes: Rect,
-    /// The step-through, bottom right.
-    pub steps: Rect,
+    /// The selected ray's numbers; empty on a small screen, where they are a tab.
+    pub details: Rect,
+    /// The tabbed panel.
+    pub tabs: Rect,
     /// The status line.
     pub status: Rect,
     /// The key bar.
     pub keys: Rect,
 }
 
+/// What the layout depends on besides the screen's size.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Arrangement {
+    /// The image's width over its height.
+    pub aspect: f64,
+    /// The tab the tabbed panel shows (the comparison takes the full width).
+    pub tab: Tab,
+    /// The panel zoomed to the whole screen, if any.
+    pub zoomed: Option<Focus>,
+    /// Rows the status line needs (a long message wraps).
+    pub status_rows: u16,
+}
+
 impl Areas {
     /// None when the terminal is too small for a usable layout.
-    pub fn of(area: Rect) -> Option<Areas> {
+    pub fn of(area: Rect, arrangement: Arrangement) -> Option<Areas> {
         if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
             return None;
         }
+        let status_rows = arrangement.status_rows.clamp(1, 4);
         let [body, status, keys] = Layout::vertical([
             Constraint::Fill(1),
-            Constraint::Length(1),
+            Constraint::Length(status_rows),
             Constraint::Length(1),
         ])
         .areas(area);
-        let [left, right] =
-            Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)])
-                .areas(body);
-        let [preview, notes] =
-            Layout::vertical([Constraint::Percentage(55), Constraint::Percentage(45)]).areas(left);
-        let [tree, steps] =
-            Layout::vertical([Constraint::Percentage(55), Constraint::Percentage(45)]).areas(right);
+        let mut areas = if body.width >= LARGE.0 && body.height + 2 >= LARGE.1 {
+            large(body, arrangement)
+        } else {
+            small(body)
+        };
+        if let Some(zoomed) = arrangement.zoomed {
+            let only = |_: Rect, is: bool| if is { body } else { Rect::ZERO };
+            let details_apart = !areas.details.is_empty();
+            areas = Areas {
+                preview: only(areas.preview, zoomed == Focus::Preview),
+                tree: only(areas.tree, zoomed == Focus::Tree),
+                details: only(areas.details, zoomed == Focus::Details && details_apart),
+                tabs: only(
+                    areas.tabs,
+                    zoomed == Focus::Tabs || (zoomed == Focus::Details && !details_apart),
+                ),
+                ..areas
+            };
+        }
         Some(Areas {
-            preview,
-            tree,
-            notes,
-            steps,
             status,
             keys,
+            ..areas
         })
+    }
+
+    /// Whether the details have a panel of their own (else they are a tab).
+    pub fn details_apart(&self) -> bool {
+        !self.details.is_empty()
+    }
+}
+
+fn large(body: Rect, arrangement: Arrangement) -> Areas {
+    // The preview as tall as the image's aspect asks (a cell is two pixels high), leaving
+    // the tabbed panel its rows; no wider than the image is then, the rest going right.
+    let widest = body.width * 3 / 5;
+    let inner_width = f64::from(widest.saturating_sub(2));
+    let image_rows = (inner_width / arrangement.aspect / 2.0).ceil() as u16 + 2;
+    // The comparison, two trees side by side over the full width, takes half the height.
+    let wide_tabs = arrangement.tab == Tab::Compare;
+    let tabs_rows = if wide_tabs {
+        TABS_ROWS.max(body.height / 2)
+    } else {
+        TABS_ROWS
+    };
+    let preview_rows = image_rows.min(body.height.saturating_sub(tabs_rows));
+    let image_columns =
+        (f64::from(preview_rows.saturating_sub(2)) * 2.0 * arrangement.aspect).ceil() as u16;
+    let left_width = widest.min(image_columns + 2);
+    let [top, bottom] =
+        Layout::vertical([Constraint::Length(preview_rows), Constraint::Fill(1)]).areas(body);
+    let [preview, _] =
+        Layout::horizontal([Constraint::Length(left_width), Constraint::Fill(1)]).areas(top);
+    let (right, tabs) = if wide_tabs {
+        let [_, right] =
+            Layout::horizontal([Constraint::Length(left_width), Constraint::Fill(1)]).areas(top);
+        (right, bottom)
+    } else {
+        let [left, right] =
+            Layout::horizontal([Constraint::Length(left_width), Constraint::Fill(1)]).areas(body);
+        let [_, tabs] =
+            Layout::vertical([Constraint::Length(preview_rows), Constraint::Fill(1)]).areas(left);
+        (right, tabs)
+    };
+    let [tree, details] =
+        Layout::vertical([Constraint::Percentage(45), Constraint::Percentage(55)]).areas(right);
+    Areas {
+        preview,
+        tree,
+        details,
+        tabs,
+        status: Rect::ZERO,
+        keys: Rect::ZERO,
+    }
+}
+
+fn small(body: Rect) -> Areas {
+    let [preview, right] =
+        Layout::horizontal([Constraint::Percentage(55), Constraint::Percentage(45)]).areas(body);
+    let [tree, tabs] =
+        Layout::vertical([Constraint::Percentage(45), Constraint::Percentage(55)]).areas(right);
+    Areas {
+        preview,
+        tree,
+        details: Rect::ZERO,
+        tabs,
+        status: Rect::ZERO,
+        keys: Rect::ZERO,
     }
 }
 

@@ -2,10 +2,12 @@
 //! what it asks the background to do. The app turns messages into state and effects; the
 //! event loop carries them between the app and the background.
 
-use super::jobs::{PreviewJob, TreeJob};
+use super::jobs::{DifferenceJob, PreviewJob, TreeJob};
 use crate::app::output::OutputPath;
 use crate::app::preview::Pixels;
+use crate::app::reference::Difference;
 use crate::app::source::{LoadError, SceneSource};
+use crate::app::view::View;
 use crate::scene::Scene;
 use crate::tree::Recording;
 use ratatui::crossterm::event::Event;
@@ -47,6 +49,14 @@ pub enum Msg {
         /// The preview.
         pixels: Box<Pixels>,
     },
+    /// A difference job's answer: where raytree's image differs from the reference, or
+    /// why they cannot be compared (the edited scene renders another size).
+    Compared {
+        /// The job's id.
+        id: u64,
+        /// The difference, or why there is none.
+        result: Box<Result<Difference, String>>,
+    },
     /// How far the running tree job is: rays traced.
     TreeProgress(u64),
     /// How far the running preview job is: its share of rows done.
@@ -64,10 +74,14 @@ pub enum Effect {
     Tree(TreeJob),
     /// Trace the preview (calling off an older preview job).
     Preview(PreviewJob),
+    /// Render the scene and compare it with the reference (calling off an older one).
+    Compare(DifferenceJob),
     /// Render the scene at full resolution to a PNG file.
     Render {
         /// The scene as it is on screen.
         scene: Arc<Scene>,
+        /// The view the preview shows.
+        view: View,
         /// The checked output file.
         output: OutputPath,
     },

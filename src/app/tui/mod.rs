@@ -8,11 +8,13 @@
 mod app;
 mod background;
 mod component;
+mod fit;
 mod focus;
 mod jobs;
 mod layout;
 mod message;
 mod panels;
+mod picture;
 mod screen;
 mod state;
 mod terminal;
@@ -22,17 +24,18 @@ mod watch;
 
 pub use app::App;
 pub use component::{Action, Component, Context, Handled, Hint};
-pub use focus::Focus;
-pub use jobs::{PREVIEW_BUDGET, PreviewJob, Progress, TREE_BUDGET, TreeJob};
+pub use focus::{Focus, Tab};
+pub use jobs::{DifferenceJob, PREVIEW_BUDGET, PreviewJob, Progress, TREE_BUDGET, TreeJob};
 pub use layout::{Areas, MIN_HEIGHT, MIN_WIDTH, inner};
 pub use message::{Effect, Msg};
 pub use panels::diagram::{DiagramLayout, DiagramPanel};
-pub use panels::notes::Notes;
+pub use picture::{Picture, Shows};
 pub use state::State;
 pub use tree_list::{Row, TreeView};
 pub use watch::FileWatch;
 
 use crate::app::preview::ColorMode;
+use crate::app::reference::ReferenceImage;
 use crate::app::source::SceneSource;
 use crate::scene::Scene;
 use background::Background;
@@ -77,6 +80,7 @@ pub fn run(
     scene: Scene,
     pixel: Option<(u32, u32)>,
     color_mode: ColorMode,
+    reference: Option<ReferenceImage>,
 ) -> Result<Option<i32>, InspectError> {
     if !std::io::stdin().is_terminal() || !std::io::stdout().is_terminal() {
         return Err(InspectError::NotATerminal);
@@ -87,6 +91,9 @@ pub fn run(
     let mut background = Background::start(tx.clone(), &source);
     read_input(tx);
     let mut app = App::new(source, scene, pixel, color_mode);
+    if let Some(reference) = reference {
+        app.compare_with(reference);
+    }
     let result = terminal
         .size()
         .map_err(InspectError::from)

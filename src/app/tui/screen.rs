@@ -3,14 +3,18 @@
 //! the overlays.
 
 use super::component::{Component, Context, Hint};
-use super::focus::Focus;
-use super::layout::{Areas, MIN_HEIGHT, MIN_WIDTH};
+use super::focus::{Focus, Tab};
+use super::layout::{Areas, Arrangement, MIN_HEIGHT, MIN_WIDTH};
+use super::panels::overlay::{self, Overlay};
 use super::panels::scroll::Scroll;
-use super::panels::{Panels, help, status};
+use super::panels::{Panels, status};
 use super::state::State;
 use super::theme;
+use crate::app::preview::ColorMode;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
+use ratatui::style::{Color, Modifier};
+use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Widget, Wrap};
 
 /// The keys that work whatever has the focus.
@@ -23,10 +27,30 @@ const GLOBAL: &[Hint] = &[
         "select the next / previous ray, in the order traced",
     ),
     Hint::new("Home End", "first/last", "the first / last step"),
-    Hint::new("t", "notes", "lesson text / details of the selected ray"),
+    Hint::new(
+        "1-6",
+        "panel",
+        "preview, tree, details, steps, lesson, comparison",
+    ),
+    Hint::new("t", "tab", "the next tab: steps, lesson, comparison"),
+    Hint::new(
+        "z",
+        "zoom",
+        "the focused panel on the whole screen, and back (also Esc)",
+    ),
     Hint::new("g", "probe", "jump to the lesson's next probe pixel"),
     Hint::new("[ ]", "lesson", "previous / next lesson"),
     Hint::new("d", "diagram", "ray diagram / preview"),
+    Hint::new(
+        "v",
+        "view",
+        "the preview's view: shaded, normals, depth, rays, shadows (and reference)",
+    ),
+    Hint::new(
+        "w",
+        "worst",
+        "pick the pixel that differs most from the reference image",
+    ),
     Hint::new(
         "c",
         "compare",
@@ -43,11 +67,17 @@ const GLOBAL: &[Hint] = &[
         "render the full image to PNG in the background",
     ),
     Hint::new("?", "help", "this help"),
-    Hint::new("q Esc", "quit", "quit"),
+    Hint::new("m", "messages", "the recent messages and reload errors"),
+    Hint::new(
+        "Esc",
+        "close",
+        "close the help, the messages or the zoom (Esc never quits)",
+    ),
+    Hint::new("q", "quit", "quit (also Ctrl-C)"),
 ];
 
 /// The global keys the key bar has room for, after the focused panel's.
-const GLOBAL_BAR: [&str; 4] = ["Tab", "n p", "?", "q Esc"];
+const GLOBAL_BAR: [&str; 4] = ["Tab", "n p", "?", "q"];
 
 /// What a frame shows: the app's state and panels, seen from `&App`.
 pub struct Screen<'a> {
@@ -57,29 +87,37 @@ pub struct Screen<'a> {
     pub panels: &'a Panels,
     /// The panel that has the keys.
     pub focus: Focus,
+    /// What the tabbed panel shows.
+    pub tab: Tab,
+    /// The tabs there are.
+    pub tabs: Vec<Tab>,
+    /// What the layout depends on.
+    pub arrangement: Arrangement,
     /// Whether the diagram takes the preview's place.
     pub diagram: bool,
-    /// The help, when open, and how far it is scrolled.
-    pub help: Option<Scroll>,
+    /// The overlay open, and how far it is scrolled.
+    pub overlay: Option<(Overlay, Scroll)>,
 }
 
 impl Screen<'_> {
-    /// The focused panel's keys.
-    fn focused_hints(&self) -> &'static [Hint] {
+    /// The panel `focus` names, the tabbed one as its shown tab.
+    fn component(&self, focus: Focus) -> &dyn Component {
         let panels = self.panels;
-        match self.focus {
-            Focus::Preview if self.diagram => panels.diagram.hints(),
-            Focus::Preview => panels.preview.hints(),
-            Focus::Tree => panels.tree.hints(),
-            Focus::Notes => panels.notes.hints(),
-            Focus::Steps => panels.steps.hints(),
+        match (focus, self.tab) {
+            (Focus::Preview, _) if self.diagram => &panels.diagram,
+            (Focus::Preview, _) => &panels.preview,
+            (Focus::Tree, _) => &panels.tree,
+            (Focus::Details, _) | (Focus::Tabs, Tab::Details) => &panels.details,
+            (Focus::Tabs, Tab::Steps) => &panels.steps,
+            (Focus::Tabs, Tab::Lesson) => &panels.lesson,
+            (Focus::Tabs, Tab::Compare) => &panels.compare,
         }
     }
 }
 
 impl Widget for Screen<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
-        let Some(areas) = Areas::of(area) else {
+        let Some(areas) = Areas::of(area, self.arrangement) else {
             too_small(area, buf);
             return;
         };
@@ -87,35 +125,97 @@ impl Widget for Screen<'_> {
             state: self.state,
             selected: self.panels.selected(self.state),
             focused: self.focus == focus,
+            number: match focus {
+                Focus::Preview => Some('1'),
+                Focus::Tree => Some('2'),
+                Focus::Details => Some('3'),
+                Focus::Tabs => None,
+            },
         };
-        let panels = self.panels;
-        if self.diagram {
-            panels.diagram.draw(&at(Focus::Preview), areas.preview, buf);
-        } else {
-            panels.preview.draw(&at(Focus::Preview), areas.preview, buf);
+        for (focus, panel) in [
+            (Focus::Preview, areas.preview),
+            (Focus::Tree, areas.tree),
+            (Focus::Details, areas.details),
+            (Focus::Tabs, areas.tabs),
+        ] {
+            if !panel.is_empty() {
+                self.component(focus).draw(&at(focus), panel, buf);
+            }
         }
-        panels.tree.draw(&at(Focus::Tree), areas.tree, buf);
-        panels.notes.draw(&at(Focus::Notes), areas.notes, buf);
-        panels.steps.draw(&at(Focus::Steps), areas.steps, buf);
+        if !areas.tabs.is_empty() {
+            draw_tab_bar(&self.tabs, self.tab, areas.tabs, buf);
+        }
         status::draw_status(self.state, areas.status, buf);
-        let mut bar: Vec<Hint> = self.focused_hints().to_vec();
+        let mut bar: Vec<Hint> = self.component(self.focus).hints().to_vec();
         bar.extend(GLOBAL.iter().filter(|h| GLOBAL_BAR.contains(&h.keys)));
         status::draw_keys(&bar, areas.keys, buf);
         if let Some(error) = &self.state.reload_error {
-            status::draw_reload_error(error, areas.notes.union(areas.steps), buf);
+            // Across the whole width, over the bottom of the panels: it must be read whole.
+            let panels = Rect {
+                height: areas.status.y - area.y,
+                ..area
+            };
+            status::draw_reload_error(error, panels, buf);
         }
-        if let Some(scroll) = self.help {
+        let panels = self.panels;
+        if let Some((overlay, scroll)) = self.overlay {
             let sections: [(&str, &[Hint]); 6] = [
                 ("Everywhere", GLOBAL),
-                ("Preview", panels.preview.hints()),
-                ("Ray tree", panels.tree.hints()),
-                ("Lesson, details, comparison", panels.notes.hints()),
-                ("Steps", panels.steps.hints()),
+                ("Preview (1)", panels.preview.hints()),
+                ("Ray tree (2)", panels.tree.hints()),
+                (
+                    "Details, lesson, comparison (3, 5, 6)",
+                    panels.details.hints(),
+                ),
+                ("Steps (4)", panels.steps.hints()),
                 ("Ray diagram (d)", panels.diagram.hints()),
             ];
-            help::draw(&sections, scroll, area, buf);
+            overlay::draw(overlay, scroll, &sections, self.state, area, buf);
+        }
+        // Without colour, what colour would mark (the selection, the current line, a
+        // key) shows in reverse video, and every colour goes.
+        if self.state.color_mode == ColorMode::Plain {
+            for cell in buf.content.iter_mut() {
+                if cell.bg != Color::Reset {
+                    cell.modifier |= Modifier::REVERSED;
+                }
+                cell.fg = Color::Reset;
+                cell.bg = Color::Reset;
+            }
         }
     }
+}
+
+/// The tabs, on the right of the tabbed panel's bottom border (its top holds the shown
+/// tab's title): `4 steps │ 5 lesson`, the shown one marked.
+fn draw_tab_bar(tabs: &[Tab], shown: Tab, area: Rect, buf: &mut Buffer) {
+    let number = |tab: Tab| match tab {
+        Tab::Details => 3,
+        Tab::Steps => 4,
+        Tab::Lesson => 5,
+        Tab::Compare => 6,
+    };
+    let mut spans = Vec::new();
+    for (i, &tab) in tabs.iter().enumerate() {
+        if i > 0 {
+            spans.push(Span::styled("│", theme::BORDER));
+        }
+        let text = format!(" {} {} ", number(tab), tab.name());
+        spans.push(if tab == shown {
+            Span::styled(text, theme::SELECTED)
+        } else {
+            Span::styled(text, theme::BORDER)
+        });
+    }
+    let line = Line::from(spans);
+    let width = (line.width() as u16).min(area.width.saturating_sub(4));
+    let bar = Rect {
+        x: area.right().saturating_sub(width + 2),
+        y: area.bottom().saturating_sub(1),
+        width,
+        height: 1,
+    };
+    line.render(bar, buf);
 }
 
 fn too_small(area: Rect, buf: &mut Buffer) {

@@ -1,15 +1,22 @@
 //! The inspector's shared state: the scene, the picked pixel and its recording, the
-//! preview, the pinned tree. The app owns it; components read it.
+//! preview and what it shows, the pinned tree. The app owns it; components read it.
 
 use super::message::Effect;
+use super::picture::{Picture, Shows};
 use crate::app::output::{OutputPath, free_name};
 use crate::app::preview::{ColorMode, Pixels};
+use crate::app::reference::{Difference, ReferenceImage};
 use crate::app::source::SceneSource;
+use crate::app::view::View;
 use crate::printable;
 use crate::scene::Scene;
 use crate::tree::{Recording, diff_recordings};
+use std::collections::VecDeque;
 use std::path::PathBuf;
 use std::sync::Arc;
+
+/// How many recent messages the log keeps.
+const LOG_LENGTH: usize = 100;
 
 /// What every panel may read.
 pub struct State {
@@ -26,6 +33,17 @@ pub struct State {
     pub recording: Option<Recording>,
     /// The preview, traced for the preview panel's size.
     pub preview: Option<Pixels>,
+    /// What the preview shows: the image, a debug view, the difference from a reference.
+    pub shows: Shows,
+    /// The preview as `shows` paints it.
+    pub picture: Option<Picture>,
+    /// Another renderer's image to compare raytree's with (`inspect --reference`).
+    pub reference: Option<Arc<ReferenceImage>>,
+    /// Where raytree's image differs from the reference, once compared, or why it
+    /// cannot be.
+    pub difference: Option<Result<Difference, String>>,
+    /// The difference job asked for last, while it runs.
+    pub difference_job: Option<u64>,
     /// The tree job asked for last, while it runs, and the rays it has traced so far.
     pub tree_job: Option<(u64, u64)>,
     /// The preview job asked for last, while it runs, and its share of rows done.
@@ -40,6 +58,8 @@ pub struct State {
     pub probe: Option<usize>,
     /// A line for the status bar: a saved render, a reload.
     pub message: Option<String>,
+    /// The recent messages and reload errors, oldest first (`m` shows them).
+    pub log: VecDeque<String>,
     /// The last reload's error; the last good scene stays on screen meanwhile.
     pub reload_error: Option<String>,
     /// A background render's progress, 0 to 1, while it runs.
@@ -63,6 +83,11 @@ impl State {
             cursor,
             recording: None,
             preview: None,
+            shows: Shows::View(View::Shaded),
+            picture: None,
+            reference: None,
+            difference: None,
+            difference_job: None,
             tree_job: None,
             preview_job: None,
             color_mode,
@@ -70,9 +95,38 @@ impl State {
             comparison: None,
             probe: None,
             message: None,
+            log: VecDeque::new(),
             reload_error: None,
             render_progress: None,
         }
+    }
+
+    /// Say `text` in the status line, and keep it in the log of recent messages.
+    pub fn say(&mut self, text: impl Into<String>) {
+        let text = text.into();
+        self.remember(&text);
+        self.message = Some(text);
+    }
+
+    /// A reload failed: its error shows over the panels until the file loads again.
+    pub fn reload_failed(&mut self, error: String) {
+        self.remember(&error);
+        self.reload_error = Some(error);
+    }
+
+    fn remember(&mut self, text: &str) {
+        if self.log.len() == LOG_LENGTH {
+            self.log.pop_front();
+        }
+        self.log.push_back(text.to_string());
+    }
+
+    /// The lesson's probe pixel the cursor is on, if any: its number (from 0), how many
+    /// there are, and its note.
+    pub fn probe_here(&self) -> Option<(usize, usize, &str)> {
+        let probes = &self.scene.lesson.as_ref()?.probes;
+        let index = probes.iter().position(|p| p.pixel == self.cursor)?;
+        Some((index, probes.len(), &probes[index].note))
     }
 
     /// The scene file's path as titles show it.
@@ -101,38 +155,36 @@ impl State {
     pub fn toggle_pin(&mut self) -> bool {
         if self.pinned.take().is_some() {
             self.comparison = None;
-            self.message = Some("unpinned".to_string());
+            self.say("unpinned");
             return false;
         }
         let Some(recording) = &self.recording else {
-            self.message = Some("no tree to pin yet: it is being traced".to_string());
+            self.say("no tree to pin yet: it is being traced");
             return false;
         };
         let [x, y] = recording.tree.pixel;
         self.pinned = Some(recording.clone());
         self.compare_with_pinned();
-        self.message = Some(format!(
+        self.say(format!(
             "pinned the tree of pixel {x},{y}: edit and save the scene to compare"
         ));
         true
     }
 
-    /// The lesson's next probe pixel (its index and pixel), with its note in the status
-    /// line; None, with a message, when there is none.
+    /// The lesson's next probe pixel (its index and pixel); None, with a message, when
+    /// there is none. (Its note shows while the cursor is on it.)
     pub fn next_probe(&mut self) -> Option<(usize, (u32, u32))> {
         let Some(lesson) = &self.scene.lesson else {
-            self.message = Some("this scene is not a lesson: it has no probe pixels".to_string());
+            self.say("this scene is not a lesson: it has no probe pixels");
             return None;
         };
         if lesson.probes.is_empty() {
-            self.message = Some("this lesson has no probe pixels".to_string());
+            self.say("this lesson has no probe pixels");
             return None;
         }
         let count = lesson.probes.len();
         let index = self.probe.map_or(0, |i| (i + 1) % count);
-        let probe = &lesson.probes[index];
-        self.message = Some(format!("probe {}/{count}: {}", index + 1, probe.note));
-        Some((index, probe.pixel))
+        Some((index, lesson.probes[index].pixel))
     }
 
     /// The full-resolution render of the scene on screen, to a new file in the current
@@ -143,23 +195,32 @@ impl State {
         if self.render_progress.is_some() {
             return None;
         }
-        let stem = self
+        // A debug view renders as itself, beside the image: scene-depth.png.
+        let view = match self.shows {
+            Shows::View(view) => view,
+            Shows::Reference => View::Shaded,
+        };
+        let mut stem = self
             .path
             .file_stem()
             .map_or("render".into(), |s| s.to_string_lossy().into_owned());
+        if view != View::Shaded {
+            stem = format!("{stem}-{}", view.name());
+        }
         let folder = std::env::current_dir().unwrap_or_default();
         let path = free_name(&folder, &stem, "png");
         match OutputPath::new_file(&path, "png") {
             Ok(output) => {
                 self.render_progress = Some(0.0);
-                self.message = Some(format!("rendering to {}", path.display()));
+                self.say(format!("rendering to {}", path.display()));
                 Some(Effect::Render {
                     scene: Arc::clone(&self.scene),
+                    view,
                     output,
                 })
             }
             Err(e) => {
-                self.message = Some(format!("cannot render: {e}"));
+                self.say(format!("cannot render: {e}"));
                 None
             }
         }

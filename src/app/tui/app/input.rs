@@ -1,11 +1,11 @@
-//! How the app routes input: a key to the help, then the focused panel, then the global
+//! How the app routes input: a key to the overlay, then the focused panel, then the global
 //! keys; a click to the panel under it; and what the panels ask for in return.
 
 use super::{App, context};
 use crate::app::tui::component::{Action, Component, Handled};
-use crate::app::tui::focus::Focus;
+use crate::app::tui::focus::{Focus, Tab};
 use crate::app::tui::message::Effect;
-use crate::app::tui::panels::notes::Notes;
+use crate::app::tui::panels::overlay::Overlay;
 use crate::app::tui::panels::scroll::Scroll;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 use ratatui::layout::Position;
@@ -15,28 +15,36 @@ impl App {
         if key.kind == KeyEventKind::Release {
             return;
         }
-        if let Some(scroll) = &mut self.help {
-            // The help scrolls; any other key closes it, and q still quits.
+        if let Some((_, scroll)) = &mut self.overlay {
+            // An overlay scrolls; any other key closes it, and q still quits.
             if scroll.on_key(key) == Handled::No {
-                self.help = None;
+                self.overlay = None;
                 if key.code == KeyCode::Char('q') {
                     self.effects.push(Effect::Quit);
                 }
             }
             return;
         }
-        let ctx = context(&self.state, &self.panels, true);
-        let handled = match self.focus {
-            Focus::Preview if self.diagram => self.panels.diagram.on_key(key, &ctx),
-            Focus::Preview => self.panels.preview.on_key(key, &ctx),
-            Focus::Tree => self.panels.tree.on_key(key, &ctx),
-            Focus::Notes => self.panels.notes.on_key(key, &ctx),
-            Focus::Steps => self.panels.steps.on_key(key, &ctx),
-        };
+        let handled = self.focused_key(self.focus, key);
         match handled {
             Handled::No => self.global_key(key),
             Handled::Yes => {}
             Handled::Do(action) => self.act(action),
+        }
+    }
+
+    /// Hand `key` to the panel `focus` names (the tabbed panel: its shown tab).
+    fn focused_key(&mut self, focus: Focus, key: KeyEvent) -> Handled {
+        let ctx = context(&self.state, &self.panels, true);
+        let panels = &mut self.panels;
+        match (focus, self.tab) {
+            (Focus::Preview, _) if self.diagram => panels.diagram.on_key(key, &ctx),
+            (Focus::Preview, _) => panels.preview.on_key(key, &ctx),
+            (Focus::Tree, _) => panels.tree.on_key(key, &ctx),
+            (Focus::Details, _) | (Focus::Tabs, Tab::Details) => panels.details.on_key(key, &ctx),
+            (Focus::Tabs, Tab::Steps) => panels.steps.on_key(key, &ctx),
+            (Focus::Tabs, Tab::Lesson) => panels.lesson.on_key(key, &ctx),
+            (Focus::Tabs, Tab::Compare) => panels.compare.on_key(key, &ctx),
         }
     }
 
@@ -54,13 +62,26 @@ impl App {
             return self.act(action);
         }
         match key.code {
-            KeyCode::Char('q') | KeyCode::Esc => self.effects.push(Effect::Quit),
             KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => {
                 self.effects.push(Effect::Quit)
             }
-            KeyCode::Char('?') => self.help = Some(Scroll::default()),
-            KeyCode::Tab => self.focus = self.focus.next(1),
-            KeyCode::BackTab => self.focus = self.focus.next(-1),
+            KeyCode::Char('q') => self.effects.push(Effect::Quit),
+            // Esc closes what is open over the panels (an overlay closes on any key), and
+            // never quits.
+            KeyCode::Esc if self.zoom => self.zoom_toggle(),
+            KeyCode::Char('?') => self.overlay = Some((Overlay::Help, Scroll::default())),
+            KeyCode::Char('m') => self.overlay = Some((Overlay::Messages, Scroll::default())),
+            KeyCode::Tab | KeyCode::BackTab => {
+                let by = if key.code == KeyCode::Tab { 1 } else { -1 };
+                let details_apart = self.areas().is_none_or(|a| a.details_apart());
+                self.focus = self.focus.next(by, details_apart);
+                if self.zoom {
+                    self.trace_preview(false);
+                }
+            }
+            KeyCode::Char(digit @ '1'..='6') => self.jump_to(digit),
+            KeyCode::Char('t') => self.next_tab(),
+            KeyCode::Char('z') => self.zoom_toggle(),
             KeyCode::Char('r') => self.start_render(),
             KeyCode::Char('[') => self.change_lesson(-1),
             KeyCode::Char(']') => self.change_lesson(1),
@@ -70,44 +91,111 @@ impl App {
                 self.trace_preview(false);
             }
             KeyCode::Char('c') => self.toggle_pin(),
+            KeyCode::Char('v') => self.next_view(),
+            KeyCode::Char('w') => self.go_to_worst(),
             KeyCode::Char('N') => self.select_next_ray(1),
             KeyCode::Char('P') => self.select_next_ray(-1),
             KeyCode::Char('F') => {
                 self.trace_tree(None);
                 let (x, y) = self.state.cursor;
-                self.state.message = Some(format!(
+                self.state.say(format!(
                     "tracing all of pixel {x},{y}, without a budget (move the cursor to stop)"
                 ));
-            }
-            KeyCode::Char('t') => {
-                let lesson = self.state.scene.lesson.is_some();
-                self.show_notes(match self.notes() {
-                    Notes::Details if lesson => Notes::Lesson,
-                    _ => Notes::Details,
-                });
             }
             _ => {}
         }
     }
 
-    /// A click selects the panel under it and hands it the click.
-    pub(super) fn on_click(&mut self, at: Position) {
-        let Some(areas) = self.areas else { return };
-        let ctx = context(&self.state, &self.panels, true);
-        let handled = if areas.preview.contains(at) {
-            self.focus = Focus::Preview;
-            if self.diagram {
-                self.panels.diagram.on_click(at, areas.preview, &ctx)
-            } else {
-                self.panels.preview.on_click(at, areas.preview, &ctx)
+    /// The number keys: 1 preview, 2 tree, 3 details, 4 steps, 5 lesson, 6 comparison.
+    fn jump_to(&mut self, digit: char) {
+        let details_apart = self.areas().is_none_or(|a| a.details_apart());
+        let (focus, tab) = match digit {
+            '1' => (Focus::Preview, None),
+            '2' => (Focus::Tree, None),
+            '3' if details_apart => (Focus::Details, None),
+            '3' => (Focus::Tabs, Some(Tab::Details)),
+            '4' => (Focus::Tabs, Some(Tab::Steps)),
+            '5' => (Focus::Tabs, Some(Tab::Lesson)),
+            _ => (Focus::Tabs, Some(Tab::Compare)),
+        };
+        if let Some(tab) = tab {
+            if !self.tabs().contains(&tab) {
+                self.state.say(match tab {
+                    Tab::Lesson => "this scene is not a lesson: it has no lesson text",
+                    _ => "nothing is pinned: c pins the tree to compare it after an edit",
+                });
+                return;
             }
-        } else if areas.tree.contains(at) {
-            self.focus = Focus::Tree;
-            self.panels.tree.on_click(at, areas.tree, &ctx)
-        } else {
-            Handled::No
+            self.show_tab(tab);
+        }
+        self.focus = focus;
+        if self.zoom {
+            self.trace_preview(false);
+        }
+    }
+
+    /// The next of the tabs there are.
+    fn next_tab(&mut self) {
+        let tabs = self.tabs();
+        let at = tabs.iter().position(|&t| t == self.tab);
+        let next = at.map_or(0, |i| (i + 1) % tabs.len());
+        self.show_tab(tabs[next]);
+    }
+
+    /// The focused panel takes the whole screen, or gives it back.
+    fn zoom_toggle(&mut self) {
+        self.zoom = !self.zoom;
+        self.trace_preview(false);
+    }
+
+    /// The panel under a point of the screen.
+    fn panel_at(&self, at: Position) -> Option<Focus> {
+        let areas = self.areas()?;
+        [
+            (areas.preview, Focus::Preview),
+            (areas.tree, Focus::Tree),
+            (areas.details, Focus::Details),
+            (areas.tabs, Focus::Tabs),
+        ]
+        .into_iter()
+        .find(|(area, _)| area.contains(at))
+        .map(|(_, focus)| focus)
+    }
+
+    /// A click focuses the panel under it and hands it the click.
+    pub(super) fn on_click(&mut self, at: Position) {
+        let Some(areas) = self.areas() else { return };
+        let Some(focus) = self.panel_at(at) else {
+            return;
+        };
+        self.focus = focus;
+        let ctx = context(&self.state, &self.panels, true);
+        let handled = match focus {
+            Focus::Preview if self.diagram => self.panels.diagram.on_click(at, areas.preview, &ctx),
+            Focus::Preview => self.panels.preview.on_click(at, areas.preview, &ctx),
+            Focus::Tree => self.panels.tree.on_click(at, areas.tree, &ctx),
+            Focus::Details | Focus::Tabs => Handled::No,
         };
         if let Handled::Do(action) = handled {
+            self.act(action);
+        }
+    }
+
+    /// The wheel scrolls what it is over, as its arrow keys would (it zooms the diagram);
+    /// the focus stays where it is.
+    pub(super) fn on_wheel(&mut self, at: Position, down: bool) {
+        let Some(panel) = self.panel_at(at) else {
+            return;
+        };
+        let code = match (panel, self.diagram, down) {
+            (Focus::Preview, false, _) => return,
+            (Focus::Preview, true, true) => KeyCode::Char('-'),
+            (Focus::Preview, true, false) => KeyCode::Char('+'),
+            (_, _, true) => KeyCode::Down,
+            (_, _, false) => KeyCode::Up,
+        };
+        let key = KeyEvent::new(code, KeyModifiers::NONE);
+        if let Handled::Do(action) = self.focused_key(panel, key) {
             self.act(action);
         }
     }

@@ -4,17 +4,19 @@
 //! and the preview from the preview tracer, when an event asks for them.
 
 mod input;
+mod views;
 mod work;
 
 use super::component::Context;
-use super::focus::Focus;
+use super::focus::{Focus, Tab};
 use super::jobs::TREE_BUDGET;
-use super::layout::{Areas, inner};
+use super::layout::{Areas, Arrangement, inner};
 use super::message::{Effect, Msg};
-use super::panels::Panels;
 use super::panels::diagram::{DiagramLayout, DiagramPanel};
 use super::panels::notes::{Notes, NotesPanel};
+use super::panels::overlay::Overlay;
 use super::panels::scroll::Scroll;
+use super::panels::{Panels, status};
 use super::screen::Screen;
 use super::state::State;
 use crate::app::preview::ColorMode;
@@ -29,15 +31,18 @@ pub struct App {
     state: State,
     panels: Panels,
     focus: Focus,
+    /// What the tabbed panel shows.
+    tab: Tab,
+    /// Whether the focused panel takes the whole screen (for a projector).
+    zoom: bool,
     /// Whether the diagram takes the preview's place.
     diagram: bool,
-    /// The help, when open, and how far it is scrolled.
-    help: Option<Scroll>,
+    /// The overlay open (the help, the messages), and how far it is scrolled.
+    overlay: Option<(Overlay, Scroll)>,
     /// Expand every ray of the next tree that arrives (a probe's).
     open_everything: bool,
-    /// The terminal's size, and the panels' areas in it (None: too small).
+    /// The terminal's size.
     screen: Rect,
-    areas: Option<Areas>,
     effects: Vec<Effect>,
 }
 
@@ -50,10 +55,10 @@ impl App {
         pixel: Option<(u32, u32)>,
         color_mode: ColorMode,
     ) -> App {
-        let notes = if scene.lesson.is_some() {
-            Notes::Lesson
+        let tab = if scene.lesson.is_some() {
+            Tab::Lesson
         } else {
-            Notes::Details
+            Tab::Steps
         };
         let mut app = App {
             state: State::new(source, scene, pixel, color_mode),
@@ -61,15 +66,18 @@ impl App {
                 preview: Default::default(),
                 diagram: Default::default(),
                 tree: Default::default(),
-                notes: NotesPanel::showing(notes),
+                details: NotesPanel::showing(Notes::Details),
+                lesson: NotesPanel::showing(Notes::Lesson),
+                compare: NotesPanel::showing(Notes::Comparison),
                 steps: Default::default(),
             },
             focus: Focus::Preview,
+            tab,
+            zoom: false,
             diagram: false,
-            help: None,
+            overlay: None,
             open_everything: false,
             screen: Rect::default(),
-            areas: None,
             effects: Vec::new(),
         };
         app.trace_tree(Some(TREE_BUDGET));
@@ -86,9 +94,14 @@ impl App {
         self.focus
     }
 
-    /// What the bottom-left panel shows.
-    pub fn notes(&self) -> Notes {
-        self.panels.notes.shows
+    /// What the tabbed panel shows.
+    pub fn tab(&self) -> Tab {
+        self.tab
+    }
+
+    /// Whether the focused panel takes the whole screen.
+    pub fn zoomed(&self) -> bool {
+        self.zoom
     }
 
     /// The ray selected in the tree.
@@ -103,7 +116,12 @@ impl App {
 
     /// Whether the help is open.
     pub fn help_open(&self) -> bool {
-        self.help.is_some()
+        self.overlay().is_some_and(|o| o == Overlay::Help)
+    }
+
+    /// The overlay open, if any.
+    pub fn overlay(&self) -> Option<Overlay> {
+        self.overlay.map(|(overlay, _)| overlay)
     }
 
     /// Whether the diagram takes the preview's place.
@@ -116,14 +134,25 @@ impl App {
         &self.panels.diagram
     }
 
+    /// What the layout depends on besides the screen's size.
+    fn arrangement(&self) -> Arrangement {
+        let camera = &self.state.scene.camera;
+        Arrangement {
+            aspect: f64::from(camera.width) / f64::from(camera.height),
+            tab: self.tab,
+            zoomed: self.zoom.then_some(self.focus),
+            status_rows: status::rows(&self.state, self.screen.width),
+        }
+    }
+
     /// The panels' areas on the screen, when it is large enough.
     pub fn areas(&self) -> Option<Areas> {
-        self.areas
+        Areas::of(self.screen, self.arrangement())
     }
 
     /// Where the diagram's figures go in its panel, as drawn now.
     pub fn diagram_layout(&self) -> Option<DiagramLayout> {
-        let area = self.areas?.preview;
+        let area = self.areas()?.preview;
         Some(
             self.panels
                 .diagram
@@ -141,8 +170,12 @@ impl App {
         match msg {
             Msg::Input(Event::Key(key)) => self.on_key(key),
             Msg::Input(Event::Mouse(mouse)) => {
-                if mouse.kind == MouseEventKind::Down(MouseButton::Left) {
-                    self.on_click(Position::new(mouse.column, mouse.row));
+                let at = Position::new(mouse.column, mouse.row);
+                match mouse.kind {
+                    MouseEventKind::Down(MouseButton::Left) => self.on_click(at),
+                    MouseEventKind::ScrollDown => self.on_wheel(at, true),
+                    MouseEventKind::ScrollUp => self.on_wheel(at, false),
+                    _ => {}
                 }
             }
             Msg::Input(Event::Resize(width, height)) => self.resize(width, height),
@@ -156,19 +189,21 @@ impl App {
                     Ok(scene) => {
                         self.state.scene = Arc::from(scene);
                         self.state.reload_error = None;
-                        self.state.message = Some(format!("reloaded {}", self.state.path_shown()));
+                        self.state
+                            .say(format!("reloaded {}", self.state.path_shown()));
                         // The same pixel, inside the new image, and a fresh preview (the
                         // old one shows until it comes).
                         let (x, y) = self.state.cursor;
                         self.pick(x, y);
                         self.trace_preview(true);
+                        self.compare();
                     }
-                    Err(e) => self.state.reload_error = Some(e.to_string()),
+                    Err(e) => self.state.reload_failed(e.to_string()),
                 }
             }
             Msg::Opened { source, result } => match result {
                 Ok(scene) => self.switch_to(source, *scene),
-                Err(e) => self.state.message = Some(e.to_string()),
+                Err(e) => self.state.say(e.to_string()),
             },
             Msg::TreeTraced { id, recording } => {
                 if self.state.tree_job.is_some_and(|(job, _)| job == id) {
@@ -180,8 +215,10 @@ impl App {
                 if self.state.preview_job.is_some_and(|(job, _)| job == id) {
                     self.state.preview_job = None;
                     self.state.preview = Some(*pixels);
+                    self.repaint();
                 }
             }
+            Msg::Compared { id, result } => self.take_difference(id, *result),
             Msg::TreeProgress(rays) => {
                 if let Some((_, traced)) = &mut self.state.tree_job {
                     *traced = rays;
@@ -197,7 +234,7 @@ impl App {
             Msg::RenderProgress(fraction) => self.state.render_progress = Some(fraction),
             Msg::Rendered(result) => {
                 self.state.render_progress = None;
-                self.state.message = Some(match result {
+                self.state.say(match result {
                     Ok(path) => format!("saved {}", path.display()),
                     Err(e) => format!("render failed: {e}"),
                 });
@@ -213,20 +250,34 @@ impl App {
     /// The terminal has a new size: lay the panels out and trace the preview to fit.
     pub fn resize(&mut self, width: u16, height: u16) {
         self.screen = Rect::new(0, 0, width, height);
-        self.areas = Areas::of(self.screen);
         self.trace_preview(false);
     }
 
-    /// Show `notes` in the bottom-left panel, from the top.
-    fn show_notes(&mut self, notes: Notes) {
-        self.panels.notes = NotesPanel::showing(notes);
+    /// Show `tab` in the tabbed panel.
+    fn show_tab(&mut self, tab: Tab) {
+        self.tab = tab;
+        // The comparison takes the full width; a zoomed panel may change size.
+        self.trace_preview(false);
+    }
+
+    /// The tabs there are to show now: the lesson's only in a lesson, the comparison's
+    /// only with a pinned tree, the details only when they have no panel of their own.
+    fn tabs(&self) -> Vec<Tab> {
+        let details_apart = self.areas().is_none_or(|a| a.details_apart());
+        [Tab::Steps, Tab::Lesson, Tab::Compare, Tab::Details]
+            .into_iter()
+            .filter(|tab| match tab {
+                Tab::Steps => true,
+                Tab::Lesson => self.state.scene.lesson.is_some(),
+                Tab::Compare => self.state.pinned.is_some(),
+                Tab::Details => !details_apart,
+            })
+            .collect()
     }
 
     /// Details are of the selected ray: another ray's start at their top.
     fn scroll_details_up(&mut self) {
-        if self.notes() == Notes::Details {
-            self.show_notes(Notes::Details);
-        }
+        self.panels.details.scroll = Scroll::default();
     }
 
     fn start_render(&mut self) {
@@ -238,7 +289,7 @@ impl App {
     /// Leave this lesson for the one `step` away (-1: previous, 1: next).
     fn change_lesson(&mut self, step: i64) {
         let Some(source) = self.state.source.neighbour(step) else {
-            self.state.message = Some(match self.state.source {
+            self.state.say(match self.state.source {
                 SceneSource::Lesson(_) => "no more lessons that way".to_string(),
                 SceneSource::File(_) => {
                     "[ and ] move between lessons: open one with `raytree lesson N`".to_string()
@@ -246,7 +297,8 @@ impl App {
             });
             return;
         };
-        self.state.message = Some(format!("opening {}…", source.path().display()));
+        self.state
+            .say(format!("opening {}…", source.path().display()));
         self.effects.push(Effect::Open(source));
     }
 
@@ -265,12 +317,11 @@ impl App {
     }
 
     fn toggle_pin(&mut self) {
-        let pinned = self.state.toggle_pin();
-        self.show_notes(if pinned {
-            Notes::Comparison
-        } else {
-            Notes::Details
-        });
+        if self.state.toggle_pin() {
+            self.show_tab(Tab::Compare);
+        } else if self.tab == Tab::Compare {
+            self.show_tab(Tab::Steps);
+        }
     }
 
     /// Jump to the lesson's next probe pixel, with its tree open: its note talks of rays
@@ -293,8 +344,11 @@ impl App {
             state: &self.state,
             panels: &self.panels,
             focus: self.focus,
+            tab: self.tab,
+            tabs: self.tabs(),
+            arrangement: self.arrangement(),
             diagram: self.diagram,
-            help: self.help,
+            overlay: self.overlay,
         };
         frame.render_widget(screen, frame.area());
     }
@@ -306,5 +360,6 @@ fn context<'a>(state: &'a State, panels: &Panels, focused: bool) -> Context<'a> 
         state,
         selected: panels.selected(state),
         focused,
+        number: None,
     }
 }

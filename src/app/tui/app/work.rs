@@ -3,10 +3,10 @@
 
 use super::App;
 use crate::app::preview::{self, Pixels};
+use crate::app::tui::focus::Tab;
 use crate::app::tui::jobs::{PreviewJob, Progress, TREE_BUDGET, TreeJob};
 use crate::app::tui::layout::inner;
 use crate::app::tui::message::{Effect, Msg};
-use crate::app::tui::panels::notes::Notes;
 use crate::tree::Recording;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -31,6 +31,14 @@ impl App {
                     Effect::Preview(job) => {
                         let pixels = job.run(&Progress::default());
                         self.handle(Msg::preview(&job, pixels));
+                    }
+                    Effect::Compare(job) => {
+                        if let Some(result) = job.run(&Progress::default()) {
+                            self.handle(Msg::Compared {
+                                id: job.id,
+                                result: Box::new(result),
+                            });
+                        }
                     }
                     Effect::Open(source) => {
                         let result = source.load().map(Box::new);
@@ -90,14 +98,14 @@ impl App {
         self.state.recording = Some(recording);
         self.state.compare_with_pinned();
         if same_pixel && self.state.pinned.is_some() {
-            self.show_notes(Notes::Comparison);
+            self.show_tab(Tab::Compare);
         }
     }
 
     /// Ask for the preview at its panel's size, when it shows and is not that already
     /// (or, `anew`, whatever it is).
     pub(super) fn trace_preview(&mut self, anew: bool) {
-        let Some(areas) = self.areas.filter(|_| !self.diagram) else {
+        let Some(areas) = self.areas().filter(|_| !self.diagram) else {
             return;
         };
         let inside = inner(areas.preview);
@@ -126,7 +134,7 @@ impl App {
 
 /// A new job's id: unique in the process, so that the answer to a job of a scene left
 /// since is never taken for the answer to a job of the scene now.
-fn job_id() -> u64 {
+pub(super) fn job_id() -> u64 {
     static NEXT: AtomicU64 = AtomicU64::new(1);
     NEXT.fetch_add(1, Ordering::Relaxed)
 }

@@ -2,14 +2,17 @@
 //! with Braille dots on ratatui's Canvas. It takes the place of the preview (`d`).
 
 use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
+use crate::app::tui::fit;
 use crate::app::tui::layout::inner;
 use crate::app::tui::theme;
+use crate::diagram::labels::{LabelRequest, place};
 use crate::diagram::{self, Figure, RaySegment, Section, View};
 use crate::trace::RayKind;
 use glam::DVec2;
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::{Position, Rect};
+use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::{Line as TextLine, Span};
 use ratatui::widgets::Widget;
@@ -103,7 +106,7 @@ impl DiagramPanel {
 const HINTS: &[Hint] = &[
     Hint::new("hjkl", "pan", "pan the diagram (also the arrows)"),
     Hint::new("+ -", "zoom", "zoom in and out (0: fit the rays again)"),
-    Hint::new("v", "view", "side view / top view"),
+    Hint::new("s", "side/top", "side view / top view"),
     Hint::new("click", "select", "select the ray under the pointer"),
 ];
 
@@ -115,8 +118,9 @@ impl Component for DiagramPanel {
         };
         let (x, y) = ctx.state.cursor;
         let block = panel(
-            format!(" Ray diagram, {view} view of pixel {x},{y} (d: preview, v: view, +/-: zoom) "),
-            ctx.focused,
+            &format!(" Ray diagram of pixel {x},{y}, {view} view "),
+            ctx,
+            area,
         );
         let inner = block.inner(area);
         let layout = self.layout(ctx, inner);
@@ -138,14 +142,25 @@ impl Component for DiagramPanel {
                 });
                 let (chosen, others): (Vec<&RaySegment>, Vec<&RaySegment>) =
                     rays.partition(|r| r.node == selected);
-                // Scene units per cell, to leave out labels of rays too short to carry one.
-                let cell = (layout.x[1] - layout.x[0]) / f64::from(inner.width.max(1));
                 for ray in others.iter().chain(&chosen) {
-                    draw_ray(paint, ray, ray.node == selected, cell);
+                    draw_ray(paint, ray, ray.node == selected);
                 }
             })
             .render(area, buf);
-        render_legend(inner, buf);
+        let legend = legend_lines(inner.width);
+        let drawing = Rect {
+            height: inner.height.saturating_sub(legend.len() as u16),
+            ..inner
+        };
+        draw_labels(&layout, selected, drawing, buf);
+        for (i, line) in legend.into_iter().enumerate() {
+            let row = Rect {
+                y: drawing.bottom() + i as u16,
+                height: 1,
+                ..inner
+            };
+            line.style(theme::KEY_LABEL).render(row, buf);
+        }
     }
 
     fn hints(&self) -> &'static [Hint] {
@@ -167,7 +182,7 @@ impl Component for DiagramPanel {
                     ..DiagramPanel::default()
                 }
             }
-            KeyCode::Char('v') => {
+            KeyCode::Char('s') => {
                 self.view = match self.view {
                     View::Side => View::Top,
                     View::Top => View::Side,
@@ -196,32 +211,32 @@ fn distance_to_segment(p: DVec2, a: DVec2, b: DVec2) -> f64 {
     (a + t * ab - p).length()
 }
 
+/// A sphere the plane cuts is drawn plain; one it misses, seen along the normal, dim.
+fn circle_color(cut: bool) -> Color {
+    if cut {
+        theme::DIAGRAM_SCENE
+    } else {
+        theme::DIAGRAM_DIM
+    }
+}
+
 fn draw_scene_figure(ctx: &mut Paint, figure: &Figure) {
     match figure {
         Figure::Circle {
-            name,
             center,
             radius,
             cut,
+            ..
         } => {
-            let color = if *cut {
-                theme::DIAGRAM_SCENE
-            } else {
-                theme::DIAGRAM_DIM
-            };
+            let color = circle_color(*cut);
             ctx.draw(&Circle {
                 x: center.x,
                 y: center.y,
                 radius: *radius,
                 color,
             });
-            ctx.print(
-                center.x,
-                center.y + radius,
-                Span::styled(name.clone(), color),
-            );
         }
-        Figure::Segment { name, from, to, .. } => {
+        Figure::Segment { from, to, .. } => {
             ctx.draw(&Line {
                 x1: from.x,
                 y1: from.y,
@@ -229,26 +244,8 @@ fn draw_scene_figure(ctx: &mut Paint, figure: &Figure) {
                 y2: to.y,
                 color: theme::DIAGRAM_SCENE,
             });
-            let mid = (*from + *to) / 2.0;
-            ctx.print(mid.x, mid.y, Span::styled(name.clone(), theme::DIAGRAM_DIM));
         }
-        Figure::Light {
-            name,
-            at,
-            off_plane,
-        } => {
-            let label = if *off_plane {
-                format!("✶ {name} (off plane)")
-            } else {
-                format!("✶ {name}")
-            };
-            ctx.print(at.x, at.y, Span::styled(label, theme::DIAGRAM_LIGHT));
-        }
-        Figure::Eye { at } => ctx.print(
-            at.x,
-            at.y,
-            Span::styled("◉ eye", theme::ray_color(RayKind::Primary, false)),
-        ),
+        Figure::Light { .. } | Figure::Eye { .. } => {}
         Figure::ImagePlane { from, to } => {
             ctx.draw(&Line {
                 x1: from.x,
@@ -263,15 +260,11 @@ fn draw_scene_figure(ctx: &mut Paint, figure: &Figure) {
 }
 
 /// Rays shorter than this many cells are drawn without a label (unless selected): where
-/// many rays leave one point their labels would only cover each other.
+/// many rays leave one point their labels would only crowd each other out.
 const LABEL_CELLS: f64 = 6.0;
 
-fn draw_ray(ctx: &mut Paint, ray: &RaySegment, selected: bool, cell: f64) {
-    let color = if selected {
-        theme::DIAGRAM_SELECTED
-    } else {
-        theme::ray_color(ray.kind, ray.blocked)
-    };
+fn draw_ray(ctx: &mut Paint, ray: &RaySegment, selected: bool) {
+    let color = ray_color(ray, selected);
     // Projections of rays that leave the plane are dashed: the picture must not pass
     // them off as lying in it.
     let pieces = if ray.projected { 12 } else { 1 };
@@ -286,36 +279,131 @@ fn draw_ray(ctx: &mut Paint, ray: &RaySegment, selected: bool, cell: f64) {
             color,
         });
     }
-    if !selected && (ray.to - ray.from).length() < LABEL_CELLS * cell {
-        return;
-    }
-    let mid = ray.from.lerp(ray.to, 0.5);
-    let mark = if ray.projected { "⊥" } else { "" };
-    let label = if selected {
-        format!("[{}] {}{mark}", ray.node, ray.kind.name())
-    } else {
-        format!("{}{mark}", ray.node)
-    };
-    ctx.print(mid.x, mid.y, Span::styled(label, color));
 }
 
-fn render_legend(inner: Rect, buf: &mut Buffer) {
-    if inner.height < 3 {
-        return;
+fn ray_color(ray: &RaySegment, selected: bool) -> Color {
+    if selected {
+        theme::DIAGRAM_SELECTED
+    } else {
+        theme::ray_color(ray.kind, ray.blocked)
     }
-    let spans = [
-        ("━ primary ", theme::ray_color(RayKind::Primary, false)),
-        ("━ reflected ", theme::ray_color(RayKind::Reflected, false)),
-        ("━ refracted ", theme::ray_color(RayKind::Refracted, false)),
-        ("━ shadow ", theme::ray_color(RayKind::Shadow, false)),
-        ("━ blocked ", theme::ray_color(RayKind::Shadow, true)),
+}
+
+/// The labels of the diagram, placed so that none covers another: the selected ray's
+/// first, then the eye, the lights, the objects and the other rays; those that find no
+/// room are left out, and so are those of points outside the view.
+fn draw_labels(layout: &DiagramLayout, selected: usize, area: Rect, buf: &mut Buffer) {
+    let (width, height) = (f64::from(area.width.max(1)), f64::from(area.height.max(1)));
+    let cell_of = |p: DVec2| {
+        let fx = (p.x - layout.x[0]) / (layout.x[1] - layout.x[0]);
+        let fy = (layout.y[1] - p.y) / (layout.y[1] - layout.y[0]);
+        ((fx * width).floor(), (fy * height).floor())
+    };
+    // Scene units per cell, to leave out labels of rays too short to carry one.
+    let cell = (layout.x[1] - layout.x[0]) / width;
+    let mut labels: Vec<(u8, String, DVec2, Color)> = Vec::new();
+    for figure in &layout.figures {
+        let label = match figure {
+            Figure::Ray(ray) => {
+                let mark = if ray.projected { "⊥" } else { "" };
+                let chosen = ray.node == selected;
+                if !chosen && (ray.to - ray.from).length() < LABEL_CELLS * cell {
+                    continue;
+                }
+                let text = if chosen {
+                    format!("[{}] {}{mark}", ray.node, ray.kind.name())
+                } else {
+                    format!("{}{mark}", ray.node)
+                };
+                let priority = if chosen { 0 } else { 4 };
+                (
+                    priority,
+                    text,
+                    ray.from.lerp(ray.to, 0.5),
+                    ray_color(ray, chosen),
+                )
+            }
+            Figure::Eye { at } => (
+                1,
+                "◉ eye".to_string(),
+                *at,
+                theme::ray_color(RayKind::Primary, false),
+            ),
+            Figure::Light {
+                name,
+                at,
+                off_plane,
+            } => {
+                let off = if *off_plane { " (off plane)" } else { "" };
+                (2, format!("✶ {name}{off}"), *at, theme::DIAGRAM_LIGHT)
+            }
+            Figure::Circle {
+                name,
+                center,
+                radius,
+                cut,
+            } => (
+                3,
+                name.clone(),
+                *center + DVec2::new(0.0, *radius),
+                circle_color(*cut),
+            ),
+            Figure::Segment { name, from, to, .. } => {
+                (3, name.clone(), (*from + *to) / 2.0, theme::DIAGRAM_DIM)
+            }
+            Figure::ImagePlane { .. } => continue,
+        };
+        labels.push(label);
+    }
+    labels.retain(|(_, _, at, _)| {
+        let (x, y) = cell_of(*at);
+        (0.0..width).contains(&x) && (0.0..height).contains(&y)
+    });
+    labels.sort_by_key(|(priority, ..)| *priority);
+    let requests: Vec<LabelRequest> = labels
+        .iter()
+        .map(|(_, text, at, _)| {
+            let (x, y) = cell_of(*at);
+            LabelRequest {
+                width: fit::width(text) as i32,
+                anchor: (x as i32, y as i32),
+            }
+        })
+        .collect();
+    let places = place(&requests, i32::from(area.width), i32::from(area.height));
+    for ((_, text, _, color), spot) in labels.iter().zip(places) {
+        if let Some((x, y)) = spot {
+            buf.set_string(
+                area.x + x as u16,
+                area.y + y as u16,
+                text,
+                Style::new().fg(*color),
+            );
+        }
+    }
+}
+
+/// The legend, whole: its entries in as many lines as the width needs.
+fn legend_lines(width: u16) -> Vec<TextLine<'static>> {
+    let entries = [
+        ("━ primary", theme::ray_color(RayKind::Primary, false)),
+        ("━ reflected", theme::ray_color(RayKind::Reflected, false)),
+        ("━ refracted", theme::ray_color(RayKind::Refracted, false)),
+        ("━ shadow", theme::ray_color(RayKind::Shadow, false)),
+        ("━ blocked", theme::ray_color(RayKind::Shadow, true)),
         ("╍ ⊥ off the plane", theme::DIAGRAM_DIM),
     ];
-    let line = TextLine::from(spans.map(|(t, c)| Span::styled(t, c)).to_vec());
-    let row = Rect {
-        y: inner.bottom() - 1,
-        height: 1,
-        ..inner
-    };
-    line.style(theme::KEY_LABEL).render(row, buf);
+    let mut lines: Vec<TextLine> = vec![TextLine::default()];
+    for (text, color) in entries {
+        let line = lines.last_mut().expect("one line at least");
+        if line.width() > 0 && line.width() + 1 + fit::width(text) > usize::from(width) {
+            lines.push(TextLine::default());
+        }
+        let line = lines.last_mut().expect("one line at least");
+        if line.width() > 0 {
+            line.spans.push(Span::raw(" "));
+        }
+        line.spans.push(Span::styled(text, color));
+    }
+    lines
 }

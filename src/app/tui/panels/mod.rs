@@ -3,6 +3,7 @@
 pub mod diagram;
 pub mod help;
 pub mod notes;
+pub mod overlay;
 pub mod preview;
 pub mod scroll;
 pub mod status;
@@ -19,8 +20,12 @@ pub struct Panels {
     pub diagram: diagram::DiagramPanel,
     /// The ray tree.
     pub tree: tree::TreePanel,
-    /// The lesson, the selected ray's numbers or the comparison.
-    pub notes: notes::NotesPanel,
+    /// The selected ray's numbers.
+    pub details: notes::NotesPanel,
+    /// The lesson's text, probes and exercises.
+    pub lesson: notes::NotesPanel,
+    /// The pinned tree against the current one.
+    pub compare: notes::NotesPanel,
     /// The step-through.
     pub steps: steps::StepsPanel,
 }

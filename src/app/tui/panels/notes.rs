@@ -1,14 +1,16 @@
-//! The bottom-left panel: the lesson, the details of the selected ray, or the pinned
-//! tree against the current one, whichever it is showing; one scrolled text panel.
+//! A scrolled text panel: the lesson, the details of the selected ray, or the pinned
+//! tree against the current one, each an instance of its own.
 
 use super::scroll::{self, Scroll};
 use crate::app::tui::component::{Component, Context, Handled, Hint, panel};
+use crate::app::tui::fit;
+use crate::app::tui::layout::inner;
 use crate::app::tui::theme;
-use crate::tree::node_details;
+use crate::tree::{node_details, node_summary};
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::KeyEvent;
 use ratatui::layout::Rect;
-use ratatui::style::Style;
+use ratatui::style::{Modifier, Style};
 use ratatui::text::Line;
 use ratatui::widgets::{Paragraph, Widget, Wrap};
 
@@ -44,15 +46,16 @@ impl NotesPanel {
 
 impl Component for NotesPanel {
     fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
+        let room = usize::from(inner(area).width);
         let Some((title, lines)) = (match self.shows {
-            Notes::Details => details(ctx),
+            Notes::Details => details(ctx, room),
             Notes::Lesson => lesson(ctx),
             Notes::Comparison => comparison(ctx),
         }) else {
             return;
         };
         Paragraph::new(lines)
-            .block(panel(title, ctx.focused))
+            .block(panel(&title, ctx, area))
             .wrap(Wrap { trim: false })
             .scroll((self.scroll.0, 0))
             .render(area, buf);
@@ -67,15 +70,20 @@ impl Component for NotesPanel {
     }
 }
 
-/// Every number of the selected ray.
-fn details<'a>(ctx: &Context) -> Option<(String, Vec<Line<'a>>)> {
+/// Every number of the selected ray, under its summary, wrapped to `room` columns between
+/// formulas.
+fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     let tree = &ctx.state.recording.as_ref()?.tree;
     let node = tree.node(ctx.selected)?;
     let title = format!(" Details of [{}] {} ray ", node.id, node.kind.name());
-    let lines = node_details(tree, node)
+    let summary = format!("[{}] {}", node.id, node_summary(tree, node));
+    let mut lines: Vec<Line> = fit::wrap(&summary, room)
         .into_iter()
-        .map(Line::from)
+        .map(|l| Line::styled(l, theme::ray_kind(node.kind).add_modifier(Modifier::BOLD)))
         .collect();
+    for line in node_details(tree, node) {
+        lines.extend(fit::wrap(&line, room).into_iter().map(Line::from));
+    }
     Some((title, lines))
 }
 
@@ -83,16 +91,13 @@ fn details<'a>(ctx: &Context) -> Option<(String, Vec<Line<'a>>)> {
 fn comparison<'a>(ctx: &Context) -> Option<(String, Vec<Line<'a>>)> {
     let text = ctx.state.comparison.as_ref()?;
     let lines = text.lines().map(|l| Line::raw(l.to_string())).collect();
-    Some((
-        " Pinned tree against now (c: unpin, t: back) ".to_string(),
-        lines,
-    ))
+    Some((" Pinned tree against now (c: unpin) ".to_string(), lines))
 }
 
 /// The lesson's text, its probe pixels and its exercises.
 fn lesson<'a>(ctx: &Context) -> Option<(String, Vec<Line<'a>>)> {
     let lesson = ctx.state.scene.lesson.as_ref()?;
-    let title = format!(" Lesson {}: {} (t: details) ", lesson.number, lesson.title);
+    let title = format!(" Lesson {}: {} ", lesson.number, lesson.title);
     let mut lines: Vec<Line> = reflow(&lesson.text).into_iter().map(Line::raw).collect();
     if !lesson.probes.is_empty() {
         lines.push(Line::raw(""));
@@ -101,7 +106,8 @@ fn lesson<'a>(ctx: &Context) -> Option<(String, Vec<Line<'a>>)> {
             theme::TITLE,
         ));
         for (i, probe) in lesson.probes.iter().enumerate() {
-            let style = if ctx.state.probe == Some(i) {
+            let here = ctx.state.probe_here().map(|(index, _, _)| index);
+            let style = if here == Some(i) {
                 theme::SELECTED
             } else {
                 Style::new()

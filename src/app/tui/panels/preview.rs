@@ -1,14 +1,19 @@
 //! The preview panel: the scene traced small, two pixels to a cell, with the picked
 //! pixel marked; keys and clicks pick a pixel.
 
-use crate::app::preview::{ColorMode, palette_index};
+use crate::app::palette::{brightness, ramp};
+use crate::app::preview::ColorMode;
 use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
+use crate::app::tui::fit;
 use crate::app::tui::jobs::PREVIEW_BUDGET;
+use crate::app::tui::picture::Shows;
 use crate::app::tui::theme;
+use crate::app::view::View;
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use ratatui::layout::{Position, Rect};
-use ratatui::style::Color;
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::text::Line;
 use ratatui::widgets::Widget;
 
 /// How far Shift moves the cursor.
@@ -38,7 +43,11 @@ const HINTS: &[Hint] = &[
 impl Component for PreviewPanel {
     fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
         let state = ctx.state;
-        let mut title = format!(" Preview: {} ", state.path_shown());
+        // The view first: a long path is what the border cuts.
+        let mut title = match state.shows {
+            Shows::View(View::Shaded) => format!(" Preview: {} ", state.path_shown()),
+            shows => format!(" Preview, {}: {} ", shows.name(), state.path_shown()),
+        };
         match (&state.preview_job, &state.preview) {
             (Some((_, done)), _) if *done > 0.0 => {
                 title += &format!("(tracing {:.0}%) ", done * 100.0)
@@ -51,41 +60,46 @@ impl Component for PreviewPanel {
             }
             _ => {}
         }
-        let block = panel(title, ctx.focused);
+        let block = panel(&title, ctx, area);
         let inside = block.inner(area);
         block.render(area, buf);
-        let Some(pixels) = &state.preview else { return };
-        let (cx, cy) = state.cursor_in_preview(pixels);
-        let color = |rgb: [u8; 3]| match state.color_mode {
-            ColorMode::TrueColor => Color::Rgb(rgb[0], rgb[1], rgb[2]),
-            _ => Color::Indexed(palette_index(rgb)),
+        let (Some(pixels), Some(picture)) = (&state.preview, &state.picture) else {
+            return;
         };
+        let (cx, cy) = state.cursor_in_preview(pixels);
+        let plain = state.color_mode == ColorMode::Plain;
         // The picked pixel is painted in the colour opposite its own, so it shows on any
-        // background.
-        let shown = |x: u32, y: u32| {
-            let rgb = pixels.get(x, y);
+        // background (without colour: its cell in reverse video).
+        let color = |x: u32, y: u32| {
+            let rgb = picture.get(x, y);
             if (x, y) == (cx, cy) {
-                rgb.map(|c| if c > 127 { 0 } else { 255 })
+                let opposite = rgb.map(|c| if c > 127 { 0 } else { 255 });
+                theme::rgb(state.color_mode, opposite)
+            } else if let Some(entry) = picture.entry(x, y) {
+                Color::Indexed(entry)
             } else {
-                rgb
+                theme::rgb(state.color_mode, rgb)
             }
         };
-        for row in 0..pixels.height.div_ceil(2) {
-            for x in 0..pixels.width {
+        for row in 0..picture.height.div_ceil(2) {
+            for x in 0..picture.width {
                 let (col, line) = (inside.x + x as u16, inside.y + row as u16);
                 if col >= inside.right() || line >= inside.bottom() {
                     continue;
                 }
-                let top = shown(x, row * 2);
-                let bottom = (row * 2 + 1 < pixels.height).then(|| shown(x, row * 2 + 1));
+                let (top, bottom) = (row * 2, row * 2 + 1);
                 let cell = &mut buf[(col, line)];
-                if state.color_mode == ColorMode::Plain {
-                    let picked = x == cx && cy / 2 == row;
-                    cell.set_char(if picked { 'X' } else { '·' });
+                if plain {
+                    let below = picture.get(x, bottom.min(picture.height - 1));
+                    let shade = (brightness(picture.get(x, top)) + brightness(below)) / 2.0;
+                    cell.set_char(ramp(shade));
+                    if x == cx && cy / 2 == row {
+                        cell.set_style(Style::new().add_modifier(Modifier::REVERSED));
+                    }
                 } else {
-                    cell.set_char('▀').set_fg(color(top));
-                    if let Some(bottom) = bottom {
-                        cell.set_bg(color(bottom));
+                    cell.set_char('▀').set_fg(color(x, top));
+                    if bottom < picture.height {
+                        cell.set_bg(color(x, bottom));
                     }
                 }
             }
@@ -105,6 +119,21 @@ impl Component for PreviewPanel {
             buf[(area.right() - 1, tick_y)]
                 .set_char('◀')
                 .set_style(theme::CURSOR_MARK);
+        }
+        // A debug view's legend on the bottom border, over the column's tick (whole in
+        // the message line when the view is chosen).
+        if state.shows != Shows::View(View::Shaded) {
+            let room = usize::from(area.width.saturating_sub(4));
+            let legend = format!(" {} ", picture.legend);
+            Line::styled(fit::clip(&legend, room).into_owned(), theme::TITLE).render(
+                Rect::new(
+                    area.x + 2,
+                    area.bottom() - 1,
+                    area.width.saturating_sub(4),
+                    1,
+                ),
+                buf,
+            );
         }
     }
 

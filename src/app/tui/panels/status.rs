@@ -1,5 +1,5 @@
 //! The status line (the picked pixel, its colour, the last message or error, a render's
-//! progress), the key bar, and the reload error shown over the lower panels.
+//! progress), the key bar, and the reload error shown over the panels.
 
 use crate::app::tui::component::Hint;
 use crate::app::tui::state::State;
@@ -11,8 +11,9 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Clear, Gauge, Paragraph, Widget, Wrap};
 
-/// The status line.
-pub fn draw_status(state: &State, area: Rect, buf: &mut Buffer) {
+/// What the status line says: the pixel and its colour, the last message or error, and
+/// the note of the probe pixel the cursor is on.
+fn status_line(state: &State) -> Line<'static> {
     let (width, height) = (state.scene.camera.width, state.scene.camera.height);
     let pixel = match &state.recording {
         Some(recording) => {
@@ -44,8 +45,28 @@ pub fn draw_status(state: &State, area: Rect, buf: &mut Buffer) {
     } else if let Some(message) = &state.message {
         spans.push(Span::raw(format!("│ {message} ")));
     }
-    Paragraph::new(Line::from(spans))
+    // A probe's note, while the cursor is on its pixel.
+    if let Some((index, count, note)) = state.probe_here() {
+        spans.push(Span::styled(
+            format!("│ probe {}/{count}: {note} ", index + 1),
+            theme::PROBE,
+        ));
+    }
+    Line::from(spans)
+}
+
+/// The rows the status line needs at `width` columns: a long message wraps rather than
+/// being cut (up to the layout's limit).
+pub fn rows(state: &State, width: u16) -> u16 {
+    let chars = status_line(state).width();
+    chars.div_ceil(usize::from(width.max(1))).max(1) as u16
+}
+
+/// The status line, wrapped to its area.
+pub fn draw_status(state: &State, area: Rect, buf: &mut Buffer) {
+    Paragraph::new(status_line(state))
         .style(theme::STATUS)
+        .wrap(Wrap { trim: false })
         .render(area, buf);
     if let Some(fraction) = state.render_progress {
         let width = area.width.min(30);
@@ -62,18 +83,29 @@ pub fn draw_status(state: &State, area: Rect, buf: &mut Buffer) {
     }
 }
 
-/// The key bar: the keys of the focused panel, then the ones that work everywhere.
+/// The key bar: the keys of the focused panel, then the ones that work everywhere. What
+/// does not fit is left out from the end, but `?` (all the keys) and `q` always show.
 pub fn draw_keys(hints: &[Hint], area: Rect, buf: &mut Buffer) {
-    let spans: Vec<Span> = hints
-        .iter()
-        .flat_map(|hint| {
-            [
-                Span::styled(format!(" {} ", hint.keys), theme::KEY),
-                Span::styled(format!(" {} ", hint.short), theme::KEY_LABEL),
-            ]
-        })
-        .collect();
-    Paragraph::new(Line::from(spans)).render(area, buf);
+    let spans = |hints: &[&Hint]| -> Vec<Span<'static>> {
+        hints
+            .iter()
+            .flat_map(|hint| {
+                [
+                    Span::styled(format!(" {} ", hint.keys), theme::KEY),
+                    Span::styled(format!(" {} ", hint.short), theme::KEY_LABEL),
+                ]
+            })
+            .collect()
+    };
+    let essential = |hint: &Hint| matches!(hint.keys, "?" | "q");
+    let mut shown: Vec<&Hint> = hints.iter().collect();
+    while Line::from(spans(&shown)).width() > usize::from(area.width) {
+        let Some(last) = shown.iter().rposition(|h| !essential(h)) else {
+            break;
+        };
+        shown.remove(last);
+    }
+    Paragraph::new(Line::from(spans(&shown))).render(area, buf);
 }
 
 /// The reload error, over the bottom of `area`, while the last good scene stays. Long

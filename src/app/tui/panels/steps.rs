@@ -2,13 +2,14 @@
 //! marked, and what that step computed.
 
 use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
+use crate::app::tui::fit;
 use crate::app::tui::theme;
 use crate::tree::{PSEUDO_CODE, step_text};
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::Line;
-use ratatui::widgets::{Paragraph, Widget, Wrap};
+use ratatui::widgets::{Paragraph, Widget};
 
 /// The step-through's view state: which step of the recording is shown.
 #[derive(Clone, Debug, Default)]
@@ -35,12 +36,12 @@ const HINTS: &[Hint] = &[
 impl Component for StepsPanel {
     fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
         let Some(recording) = &ctx.state.recording else {
-            panel(" Steps ", ctx.focused).render(area, buf);
+            panel(" Steps ", ctx, area).render(area, buf);
             return;
         };
         let steps = &recording.steps;
         let Some(step) = steps.get(self.step) else {
-            panel(" Steps ", ctx.focused).render(area, buf);
+            panel(" Steps ", ctx, area).render(area, buf);
             return;
         };
         // The step names the ray it is in: where the recursion is.
@@ -50,15 +51,26 @@ impl Component for StepsPanel {
             .map_or_else(String::new, |n| {
                 format!(" · in [{}] {} d{}", n.id, n.kind.name(), n.depth)
             });
-        let title = format!(" Step {} of {}{ray} (n/p) ", self.step + 1, steps.len());
-        let block = panel(title, ctx.focused);
+        let title = format!(" Step {}/{}{ray} ", self.step + 1, steps.len());
+        let block = panel(&title, ctx, area);
         let inside = block.inner(area);
         block.render(area, buf);
-        let text = step_text(&recording.tree, step);
-        // The step's own text takes the bottom lines; the code scrolls above it.
+        // The step's own text takes the bottom lines, wrapped between its formulas; the
+        // code scrolls above it.
         let width = usize::from(inside.width.max(1));
-        let text_lines = (text.chars().count().div_ceil(width))
-            .clamp(1, usize::from(inside.height / 2).max(1)) as u16;
+        let mut text: Vec<String> = step_text(&recording.tree, step)
+            .lines()
+            .flat_map(|line| fit::wrap(line, width))
+            .collect();
+        let room = usize::from(inside.height / 2).max(1);
+        if text.len() > room {
+            // What does not fit ends in an ellipsis; the details hold all of it.
+            text.truncate(room);
+            let last = text.pop().unwrap_or_default() + " …";
+            text.push(fit::clip(&last, width).into_owned());
+        }
+        let text_lines = text.len().max(1) as u16;
+        let text: Vec<Line> = text.into_iter().map(Line::from).collect();
         let [code_area, text_area] =
             Layout::vertical([Constraint::Fill(1), Constraint::Length(text_lines)]).areas(inside);
         let height = usize::from(code_area.height);
@@ -79,13 +91,13 @@ impl Component for StepsPanel {
                 };
                 // An arrow as well as the colour: the current line must show in monochrome too.
                 let mark = if i == step.line { "▶" } else { " " };
-                Line::styled(format!("{mark}{:>2} {code}", i + 1), style)
+                let line = format!("{mark}{:>2} {code}", i + 1);
+                Line::styled(fit::clip(&line, width).into_owned(), style)
             })
             .collect();
         Paragraph::new(lines).render(code_area, buf);
         Paragraph::new(text)
             .style(theme::STEP_TEXT)
-            .wrap(Wrap { trim: false })
             .render(text_area, buf);
     }
 

@@ -1,16 +1,21 @@
 //! The ray tree panel: the picked pixel's rays, one line each, expanded and collapsed.
 
+use crate::app::palette::{brightness, ramp};
+use crate::app::preview::ColorMode;
 use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
+use crate::app::tui::fit;
 use crate::app::tui::layout::inner;
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
 use crate::app::tui::tree_list::{Row, TreeView};
+use crate::trace::to_rgb8;
 use crate::tree::{RayTree, node_summary};
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
-use ratatui::layout::{Position, Rect};
-use ratatui::text::Line;
-use ratatui::widgets::{Paragraph, Widget};
+use ratatui::layout::{Constraint, Layout, Position, Rect};
+use ratatui::style::Style;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Paragraph, Widget, Wrap};
 
 /// The tree panel's view state: which rays are expanded and which is selected.
 #[derive(Clone, Debug, Default)]
@@ -54,22 +59,25 @@ impl Component for TreePanel {
         let state = ctx.state;
         let Some(tree) = state.recording.as_ref().map(|r| &r.tree) else {
             let (x, y) = state.cursor;
-            let block = panel(format!(" Ray tree of pixel {x},{y} "), ctx.focused);
+            let block = panel(&format!(" Ray tree of pixel {x},{y} "), ctx, area);
             let inside = block.inner(area);
             block.render(area, buf);
             Paragraph::new(tracing(state)).render(inside, buf);
             return;
         };
         let [x, y] = tree.pixel;
-        let mut title = format!(" Ray tree of pixel {x},{y} ");
-        if state.tree_job.is_some() {
-            title += &format!("({}) ", tracing(state));
-        } else if tree.unfinished {
-            title += "(cut by the work budget; F: all) ";
-        }
-        let block = panel(title, ctx.focused);
+        let block = panel(&format!(" Ray tree of pixel {x},{y} "), ctx, area);
         let inside = block.inner(area);
         block.render(area, buf);
+        let (notice, inside) = split_notice(state, inside);
+        if let Some((text, row)) = notice {
+            Paragraph::new(text)
+                .style(theme::ERROR)
+                .wrap(Wrap { trim: false })
+                .render(row, buf);
+        }
+        let shares = &state.recording.as_ref().map(|r| &r.shares);
+        let pixel = tree.root.color.element_sum();
         let lines: Vec<Line> = visible(&self.view, tree, inside.height)
             .iter()
             .filter_map(|row| {
@@ -79,8 +87,13 @@ impl Component for TreePanel {
                     (true, true) => "▾ ",
                     (true, false) => "▸ ",
                 };
+                let share = shares
+                    .and_then(|s| s.get(row.id))
+                    .copied()
+                    .unwrap_or_default();
                 let text = format!(
-                    "{}{marker}[{}] {}",
+                    " {} {}{marker}[{}] {}",
+                    percent(share.element_sum(), pixel),
                     "  ".repeat(row.level),
                     node.id,
                     node_summary(tree, node)
@@ -90,7 +103,18 @@ impl Component for TreePanel {
                 } else {
                     theme::ray_kind(node.kind)
                 };
-                Some(Line::styled(text, style))
+                // The colour the ray returns; without colour, its brightness.
+                let rgb = to_rgb8(node.color);
+                let swatch = if state.color_mode == ColorMode::Plain {
+                    Span::raw(ramp(brightness(rgb)).to_string().repeat(2))
+                } else {
+                    Span::styled("██", Style::new().fg(theme::rgb(state.color_mode, rgb)))
+                };
+                let room = usize::from(inside.width).saturating_sub(2);
+                Some(Line::from(vec![
+                    swatch,
+                    Span::styled(fit::clip(&text, room).into_owned(), style),
+                ]))
             })
             .collect();
         Paragraph::new(lines).render(inside, buf);
@@ -139,6 +163,10 @@ impl Component for TreePanel {
         let Some(recording) = &ctx.state.recording else {
             return Handled::No;
         };
+        let (_, inside) = split_notice(ctx.state, inside);
+        if !inside.contains(at) {
+            return Handled::No;
+        }
         let rows = visible(&self.view, &recording.tree, inside.height);
         let Some(row) = rows.get(usize::from(at.y - inside.y)) else {
             return Handled::No;
@@ -149,6 +177,38 @@ impl Component for TreePanel {
         } else {
             Handled::Do(Action::SelectRay(row.id))
         }
+    }
+}
+
+/// What the panel says above the rows, while a tree is traced anew or when the budget
+/// cut it, and where: the rows below it.
+fn split_notice(state: &State, inside: Rect) -> (Option<(String, Rect)>, Rect) {
+    let tree = state.recording.as_ref().map(|r| &r.tree);
+    let text = if state.tree_job.is_some() {
+        tracing(state)
+    } else if tree.is_some_and(|t| t.unfinished) {
+        "cut by the work budget: F traces all of it".to_string()
+    } else {
+        return (None, inside);
+    };
+    let rows =
+        (fit::width(&text).div_ceil(usize::from(inside.width.max(1))) as u16).min(inside.height);
+    let [notice, rest] =
+        Layout::vertical([Constraint::Length(rows), Constraint::Fill(1)]).areas(inside);
+    (Some((text, notice)), rest)
+}
+
+/// A ray's share of the pixel, as the tree shows it: `100%`, ` 42%`, ` <1%`, or blank
+/// for a black pixel (whose every share is nothing).
+fn percent(share: f64, pixel: f64) -> String {
+    if pixel <= 0.0 {
+        return "    ".to_string();
+    }
+    let percent = share / pixel * 100.0;
+    if share > 0.0 && percent < 0.5 {
+        " <1%".to_string()
+    } else {
+        format!("{percent:>3.0}%")
     }
 }
 

@@ -1,0 +1,97 @@
+//! What one pixel's computation met, counted as the tracer goes: the numbers the
+//! whole-image debug views show (the primary hit's depth and normal, the rays in the
+//! pixel's tree, the lights that reach the primary hit). The same tracer paints the
+//! image; this recorder only counts.
+
+use super::{Hit, LightTerm, RayCounter, RayKind, Recorder};
+use crate::geometry::Ray;
+use glam::DVec3;
+
+/// The survey of one pixel's tree.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Survey {
+    /// Rays traced by kind, shadow rays included: the size of the pixel's tree, less
+    /// the rays the depth limit cut.
+    pub rays: RayCounter,
+    /// The primary ray's nearest hit: its t and its unit normal (facing the eye).
+    pub hit: Option<(f64, DVec3)>,
+    /// Lights in front of the primary hit (N·L > 0): those RT_shade casts a shadow ray to.
+    pub lights_facing: u32,
+    /// Of those, the lights whose shadow ray lets some of their light through.
+    pub lights_reaching: u32,
+    /// Whether the primary hit's shading is over (a reflected or refracted ray began):
+    /// later hits and lights belong to deeper rays.
+    past_primary: bool,
+}
+
+impl Recorder for Survey {
+    #[inline]
+    fn begin_ray(&mut self, kind: RayKind, depth: u32, ray: &Ray, weight: f64) {
+        self.rays.begin_ray(kind, depth, ray, weight);
+        if matches!(kind, RayKind::Reflected | RayKind::Refracted) {
+            self.past_primary = true;
+        }
+    }
+
+    #[inline]
+    fn nearest(&mut self, hit: Option<&Hit>) {
+        // The primary ray's is the first: RT_trace finds it before any other ray begins.
+        if self.rays.total() == 1 {
+            self.hit = hit.map(|h| (h.t, h.normal));
+        }
+    }
+
+    #[inline]
+    fn light(&mut self, term: &LightTerm) {
+        if !self.past_primary {
+            self.lights_facing += 1;
+            self.lights_reaching += u32::from(term.visibility > 0.0);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Survey;
+    use crate::trace::trace_pixel;
+    use crate::tree::{Outcome, Recording};
+
+    /// The survey agrees with the ray tree of the same pixel, for every probe of every
+    /// lesson.
+    #[test]
+    fn a_survey_counts_what_the_tree_records() {
+        let mut checked = 0;
+        for lesson in crate::lesson::all() {
+            let scene = lesson.scene().unwrap();
+            for probe in &scene.lesson.as_ref().unwrap().probes {
+                let (x, y) = probe.pixel;
+                let mut survey = Survey::default();
+                let color = trace_pixel(&scene, x, y, &mut survey);
+                let recording = Recording::of_pixel(&scene, x, y);
+                let tree = &recording.tree;
+                assert_eq!(color, tree.root.color);
+                // The tree also lists the rays the depth limit cut, which were not traced.
+                let traced = tree
+                    .nodes()
+                    .iter()
+                    .filter(|n| n.outcome != Outcome::Cut)
+                    .count();
+                assert_eq!(survey.rays.total(), traced as u64, "{x},{y}");
+                let root = &tree.root;
+                assert_eq!(survey.hit, root.hit.map(|h| (h.t, h.normal)));
+                let facing = root.shadows.len() as u32;
+                let reaching = root
+                    .shadows
+                    .iter()
+                    .filter(|s| s.outcome != Outcome::Blocked)
+                    .count() as u32;
+                assert_eq!(
+                    (survey.lights_facing, survey.lights_reaching),
+                    (facing, reaching)
+                );
+                checked += 1;
+            }
+        }
+        assert!(checked > 40);
+    }
+}
