@@ -4,10 +4,11 @@ use divan::{Bencher, black_box};
 use glam::DVec3;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use raytree::app::preview;
 use raytree::app::preview::ColorMode;
 use raytree::app::source::SceneSource;
-use raytree::app::tui::App;
+use raytree::app::tui::{App, Effect, Progress};
 use raytree::geometry::{Accel, Ray, Shape, Span, Sphere};
 use raytree::scene::Scene;
 use raytree::trace::{NoRecord, trace_pixel};
@@ -58,6 +59,50 @@ fn tree_of_one_pixel_at_depth_10(bencher: Bencher) {
 fn preview_frame_200x200(bencher: Bencher) {
     let scene = SceneSource::Lesson(12).load().unwrap();
     bencher.bench(|| preview::trace_small(&scene, black_box(200), black_box(200)));
+}
+
+/// The inspector on lesson 12 at 160×50, its first tree and preview traced.
+fn inspector_160x50() -> App {
+    let source = SceneSource::Lesson(12);
+    let scene = source.load().unwrap();
+    let mut app = App::new(source, scene, None, ColorMode::TrueColor);
+    app.resize(160, 50);
+    app.work_here();
+    app
+}
+
+#[divan::bench]
+fn supersampled_preview_panel_160x50(bencher: Bencher) {
+    // The preview job a 160×50 terminal asks for: the panel's size, 3×3 samples a pixel.
+    let source = SceneSource::Lesson(12);
+    let scene = source.load().unwrap();
+    let mut app = App::new(source, scene, None, ColorMode::TrueColor);
+    app.resize(160, 50);
+    let job = app
+        .take_effects()
+        .into_iter()
+        .find_map(|e| match e {
+            Effect::Preview(job) => Some(job),
+            _ => None,
+        })
+        .expect("a preview is asked for");
+    assert!(job.width >= 90, "the panel is {}×{}", job.width, job.height);
+    bencher.bench(|| job.run(&Progress::default()));
+}
+
+#[divan::bench]
+fn key_to_redrawn_screen_160x50(bencher: Bencher) {
+    // A key that picks the next pixel: its tree traced, the whole screen drawn.
+    let mut app = inspector_160x50();
+    let mut terminal = Terminal::new(TestBackend::new(160, 50)).unwrap();
+    let mut right = true;
+    bencher.bench_local(|| {
+        let code = if right { KeyCode::Right } else { KeyCode::Left };
+        right = !right;
+        app.key(KeyEvent::new(code, KeyModifiers::NONE));
+        app.work_here();
+        terminal.draw(|frame| app.draw(frame)).unwrap();
+    });
 }
 
 #[divan::bench]

@@ -608,3 +608,106 @@ fn a_set_key_past_the_limits_is_refused() {
         stderr(&out)
     );
 }
+
+#[test]
+fn render_writes_a_debug_view_with_its_legend() {
+    let scratch = scratch();
+    let dir = scratch.path();
+    let scene = dir.join("good.toml");
+    std::fs::write(&scene, GOOD).unwrap();
+    let render = |view: &str| {
+        let png = dir.join(format!("{view}.png"));
+        let out = raytree(&[
+            "render",
+            scene.to_str().unwrap(),
+            "--view",
+            view,
+            "-o",
+            png.to_str().unwrap(),
+        ]);
+        assert!(out.status.success(), "{}", stderr(&out));
+        (std::fs::read(&png).unwrap(), stderr(&out))
+    };
+    let (shaded, said) = render("shaded");
+    assert!(!said.contains("normals:"), "{said}");
+    let (normals, said) = render("normals");
+    assert!(said.contains("rendering the normals view, 40x30"), "{said}");
+    assert!(
+        said.contains("normals: the primary hit's normal, x y z as red green blue"),
+        "{said}"
+    );
+    assert_ne!(shaded, normals);
+    let (_, said) = render("rays");
+    assert!(
+        said.contains("rays per pixel, shadow rays included: 1 black"),
+        "{said}"
+    );
+    // An unknown view is a usage error that lists the views.
+    let out = raytree(&[
+        "render",
+        scene.to_str().unwrap(),
+        "--view",
+        "x",
+        "-o",
+        "x.png",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("shaded, normals, depth, rays, shadows"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
+fn a_reference_image_must_be_a_png_of_the_scenes_size() {
+    let scratch = scratch();
+    let dir = scratch.path();
+    let scene = dir.join("good.toml");
+    std::fs::write(&scene, GOOD).unwrap();
+    let inspect = |reference: &Path| {
+        raytree(&[
+            "inspect",
+            scene.to_str().unwrap(),
+            "--reference",
+            reference.to_str().unwrap(),
+        ])
+    };
+    let missing = dir.join("missing.png");
+    let out = inspect(&missing);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        stderr(&out).contains("missing.png: cannot read the reference image"),
+        "{}",
+        stderr(&out)
+    );
+    let text = dir.join("text.png");
+    std::fs::write(&text, "not an image").unwrap();
+    let out = inspect(&text);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        stderr(&out).contains("text.png: is not a PNG image raytree can read"),
+        "{}",
+        stderr(&out)
+    );
+    // A render of another size.
+    let small = dir.join("small.png");
+    let out = raytree(&[
+        "render",
+        scene.to_str().unwrap(),
+        "--width",
+        "20",
+        "--height",
+        "10",
+        "-o",
+        small.to_str().unwrap(),
+    ]);
+    assert!(out.status.success());
+    let out = inspect(&small);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("small.png is 20x10 but the scene renders 40x30"),
+        "{}",
+        stderr(&out)
+    );
+}
