@@ -401,18 +401,13 @@ fn a_mouse_click_on_a_tree_row_selects_it() {
 #[test]
 fn without_colour_the_preview_is_a_brightness_ramp() {
     let tmux = run_inspector("nocolor", "NO_COLOR=1", "inspect tests/scenes/whitted.toml");
-    let screen = tmux.wait_for("Ray tree of pixel 200,150");
+    // The preview comes from a worker: wait for it (the sky's `+` beside `=` of the
+    // spheres' edges).
+    let screen = tmux.wait_for("=+");
     // Half blocks need colour; without it each cell is a character of the ramp.
-    let screen = if screen.contains('▀') {
-        std::thread::sleep(Duration::from_millis(500));
-        tmux.screen()
-    } else {
-        screen
-    };
     assert!(!screen.contains('▀'), "{screen}");
     let ramp = |l: &&str| l.chars().filter(|c| " .:-=+*#%@".contains(*c)).count() > 40;
     assert!(screen.lines().filter(ramp).count() >= 10, "{screen}");
-    assert!(screen.contains("=+") || screen.contains("+="), "{screen}");
     tmux.keys(&["q"]);
     tmux.wait_for("exited-0");
 }

@@ -4,6 +4,7 @@
 
 mod build;
 mod camera;
+mod document;
 mod error;
 mod limits;
 mod overrides;
@@ -11,6 +12,7 @@ mod spec;
 mod values;
 
 pub use camera::Camera;
+pub use document::{LISTS, SceneDocument};
 pub use error::{Located, SceneError};
 pub use limits::{MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_TABLES, MAX_TEXT_BYTES};
 pub use overrides::{MAX_KEY_LENGTH, MAX_KEY_PARTS, Override};

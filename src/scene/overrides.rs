@@ -1,10 +1,9 @@
 //! `--set key=value`: change one value of a scene file before it is checked, e.g.
 //! `render.epsilon=0`, `render.shadows=opaque` or `spheres.0.radius=2`.
 
-use super::SceneError;
+use super::{SceneDocument, SceneError};
 use crate::printable;
 use std::str::FromStr;
-use toml::{Table, Value};
 
 /// The most dotted parts a `--set` key may have.
 pub const MAX_KEY_PARTS: usize = 8;
@@ -12,12 +11,13 @@ pub const MAX_KEY_PARTS: usize = 8;
 pub const MAX_KEY_LENGTH: usize = 256;
 
 /// One `key=value` setting: a dotted path into the scene file and a TOML value.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Override {
     /// The dotted path into the scene file: `materials.glass.ior`, `spheres.0.radius`.
     pub key: String,
-    /// The value to put there.
-    pub value: Value,
+    /// The value to put there: TOML (`0`, `[1, 2, 3]`), or a word taken as a string
+    /// (`opaque`).
+    pub value: String,
     /// As the user wrote it, for messages and labels.
     pub text: String,
 }
@@ -27,103 +27,54 @@ impl FromStr for Override {
 
     fn from_str(text: &str) -> Result<Override, String> {
         let (key, raw) = text.split_once('=').ok_or_else(|| {
-            format!("expected KEY=VALUE, such as render.epsilon=0, found \"{text}\"")
+            format!(
+                "expected KEY=VALUE, such as render.epsilon=0, found \"{}\"",
+                printable::line(text)
+            )
         })?;
         let key = key.trim();
-        if key.is_empty() || key.split('.').any(str::is_empty) {
-            return Err(format!(
-                "expected a dotted key such as render.epsilon, found \"{}\"",
-                printable::line(key)
-            ));
-        }
-        // No scene key is deeper than four parts (materials.glass.checker.size); the
-        // limits keep a mistaken key from building a deep table.
-        let parts = key.split('.').count();
-        if parts > MAX_KEY_PARTS || key.len() > MAX_KEY_LENGTH {
-            return Err(format!(
-                "expected a key of at most {MAX_KEY_PARTS} dotted parts and {MAX_KEY_LENGTH} characters, found {parts} parts and {} characters",
-                key.len()
-            ));
-        }
-        // A TOML value if it reads as one; otherwise the text itself, so that
-        // `render.shadows=opaque` needs no quotes.
-        let value = toml::from_str::<Table>(&format!("v = {raw}"))
-            .ok()
-            .and_then(|mut t| t.remove("v"))
-            .unwrap_or_else(|| Value::String(raw.trim().to_string()));
+        check_key(key)?;
         Ok(Override {
             key: key.to_string(),
-            value,
+            value: raw.trim().to_string(),
             text: text.to_string(),
         })
     }
 }
 
-/// The scene text with the settings applied. The result is checked like any scene file.
+/// A dotted key fit to set: no empty part, and within the limits, which keep a mistaken
+/// key from building a deep table (no scene key is deeper than four parts,
+/// `materials.glass.checker.size`).
+pub fn check_key(key: &str) -> Result<(), String> {
+    if key.is_empty() || key.split('.').any(str::is_empty) {
+        return Err(format!(
+            "expected a dotted key such as render.epsilon, found \"{}\"",
+            printable::line(key)
+        ));
+    }
+    let parts = key.split('.').count();
+    if parts > MAX_KEY_PARTS || key.len() > MAX_KEY_LENGTH {
+        return Err(format!(
+            "expected a key of at most {MAX_KEY_PARTS} dotted parts and {MAX_KEY_LENGTH} characters, found {parts} parts and {} characters",
+            key.len()
+        ));
+    }
+    Ok(())
+}
+
+/// The scene text with the settings applied, the rest of it as written. The result is
+/// checked like any scene file.
 pub fn apply(text: &str, overrides: &[Override]) -> Result<String, SceneError> {
-    let fault = |o: &Override, reason: String| SceneError::Override {
-        setting: o.text.clone(),
+    let fault = |o: Option<&Override>, reason: String| SceneError::Override {
+        setting: o.map_or_else(String::new, |o| o.text.clone()),
         reason,
     };
-    let table: Table = toml::from_str(text).map_err(|e| SceneError::Override {
-        setting: overrides
-            .first()
-            .map_or_else(String::new, |o| o.text.clone()),
-        reason: format!("the scene must be valid TOML first: {}", e.message()),
-    })?;
-    let mut root = Value::Table(table);
+    let mut doc = SceneDocument::parse(text).map_err(|reason| fault(overrides.first(), reason))?;
     for o in overrides {
-        let parts: Vec<&str> = o.key.split('.').collect();
-        let (last, path) = parts.split_last().expect("keys are checked non-empty");
-        // Walk down, making tables where there are none (render.epsilon in a file
-        // without [render]).
-        let mut at = &mut root;
-        for part in path {
-            at = step(at, part).map_err(|reason| fault(o, reason))?;
-        }
-        match at {
-            Value::Table(t) => {
-                t.insert((*last).to_string(), o.value.clone());
-            }
-            Value::Array(items) => {
-                let slot = index(items, last).map_err(|reason| fault(o, reason))?;
-                *slot = o.value.clone();
-            }
-            _ => {
-                return Err(fault(
-                    o,
-                    format!("\"{last}\" is inside a value that is not a table"),
-                ));
-            }
-        }
+        doc.set(&o.key, &o.value)
+            .map_err(|reason| fault(Some(o), reason))?;
     }
-    toml::to_string(&root).map_err(|e| SceneError::Override {
-        setting: String::new(),
-        reason: e.to_string(),
-    })
-}
-
-fn step<'v>(at: &'v mut Value, part: &str) -> Result<&'v mut Value, String> {
-    match at {
-        Value::Table(t) => Ok(t
-            .entry(part.to_string())
-            .or_insert_with(|| Value::Table(Table::new()))),
-        Value::Array(items) => index(items, part),
-        _ => Err(format!("\"{part}\" is inside a value that is not a table")),
-    }
-}
-
-fn index<'v>(items: &'v mut [Value], part: &str) -> Result<&'v mut Value, String> {
-    let len = items.len();
-    let i: usize = part.parse().map_err(|_| {
-        format!(
-            "expected an index from 0 to {} into the array, found \"{part}\"",
-            len.saturating_sub(1)
-        )
-    })?;
-    items
-        .get_mut(i)
-        .ok_or_else(|| format!("index {i} is past the end: the array has {len} entries"))
+    Ok(doc.text())
 }
 
 #[cfg(test)]
@@ -135,13 +86,14 @@ mod tests {
     }
 
     #[test]
-    fn values_are_toml_or_plain_words() {
-        let o: Override = "render.epsilon=0".parse().unwrap();
-        assert_eq!(o.value, Value::Integer(0));
+    fn keys_are_checked_and_values_kept_as_written() {
         let o: Override = "render.shadows=opaque".parse().unwrap();
-        assert_eq!(o.value, Value::String("opaque".into()));
-        let o: Override = "lights.0.position=[1, 2, 3]".parse().unwrap();
-        assert!(matches!(o.value, Value::Array(_)));
+        assert_eq!(
+            (o.key.as_str(), o.value.as_str()),
+            ("render.shadows", "opaque")
+        );
+        let o: Override = "lights.0.position = [1, 2, 3]".parse().unwrap();
+        assert_eq!(o.value, "[1, 2, 3]");
         assert!("epsilon".parse::<Override>().is_err());
         assert!("render..x=1".parse::<Override>().is_err());
         let deep = format!("{}=1", vec!["a"; 20_000].join("."));
@@ -158,13 +110,18 @@ mod tests {
     }
 
     #[test]
-    fn settings_reach_tables_and_array_entries() {
-        let text = "[render]\nmax_depth = 3\n[[spheres]]\nradius = 1\n[[spheres]]\nradius = 2\n";
-        let out: Table = toml::from_str(&set(text, "spheres.1.radius=5")).unwrap();
-        assert_eq!(out["spheres"][1]["radius"].as_integer(), Some(5));
-        assert_eq!(out["spheres"][0]["radius"].as_integer(), Some(1));
-        let out: Table = toml::from_str(&set("", "render.epsilon=0.5")).unwrap();
-        assert_eq!(out["render"]["epsilon"].as_float(), Some(0.5));
+    fn settings_reach_tables_and_array_entries_and_keep_the_rest() {
+        let text =
+            "[render]\nmax_depth = 3 # enough\n[[spheres]]\nradius = 1\n[[spheres]]\nradius = 2\n";
+        let out = set(text, "spheres.1.radius=5");
+        assert_eq!(out, text.replace("radius = 2", "radius = 5"));
+        let out = set("", "render.epsilon=0.5");
+        assert_eq!(out, "[render]\nepsilon = 0.5\n");
+        let out = set(text, "render.shadows=opaque");
+        assert!(
+            out.contains("max_depth = 3 # enough\nshadows = \"opaque\"\n"),
+            "{out}"
+        );
         let err = apply(text, &["spheres.7.radius=1".parse().unwrap()]).unwrap_err();
         assert!(
             err.to_string()

@@ -1,0 +1,357 @@
+//! A scene file as text to edit: a value set by its dotted key, an object, light or
+//! material added or removed, and the rest of the text (comments, order, layout) kept as
+//! written. `--set` and the inspector's edits go through here; what comes out is text,
+//! checked as any scene file is.
+
+use crate::printable;
+mod walk;
+
+use toml_edit::{ArrayOfTables, DocumentMut, Item, Table, Value};
+use walk::{collect, index, keep_decor, not_a_table, parse_value, step};
+
+/// The lists a scene file holds, each with the kind of its entries (their default name
+/// is the kind and the 1-based position: `sphere#2`).
+pub const LISTS: [(&str, &str); 5] = [
+    ("spheres", "sphere"),
+    ("discs", "disc"),
+    ("planes", "plane"),
+    ("quads", "quad"),
+    ("lights", "light"),
+];
+
+/// A scene file's text, parsed for editing.
+#[derive(Clone, Debug)]
+pub struct SceneDocument {
+    doc: DocumentMut,
+}
+
+impl SceneDocument {
+    /// The text, which must be TOML (the scene's own checks come after, on the text).
+    pub fn parse(text: &str) -> Result<SceneDocument, String> {
+        let doc = text
+            .parse::<DocumentMut>()
+            .map_err(|e| format!("the scene must be valid TOML first: {}", e.message()))?;
+        Ok(SceneDocument { doc })
+    }
+
+    /// The text as it is now: the file as written, with the edits.
+    pub fn text(&self) -> String {
+        self.doc.to_string()
+    }
+
+    /// Set the value at a dotted key (`materials.glass.ior`, `spheres.0.radius`), making
+    /// the tables on the way that are missing (`render.epsilon` in a file without
+    /// `[render]`). `value` is TOML (`0.5`, `[0, 1, 0]`, `"glass"`) or, if it does not read
+    /// as TOML, a word taken as a string (`opaque`). A comment after the old value stays.
+    pub fn set(&mut self, key: &str, value: &str) -> Result<(), String> {
+        let parts: Vec<&str> = key.split('.').collect();
+        let (last, path) = parts
+            .split_last()
+            .filter(|_| parts.iter().all(|p| !p.is_empty()))
+            .ok_or_else(|| {
+                format!(
+                    "expected a dotted key such as render.epsilon, found \"{}\"",
+                    printable::line(key)
+                )
+            })?;
+        let mut at = self.doc.as_item_mut();
+        for part in path {
+            at = step(at, part)?;
+        }
+        let mut value = parse_value(value);
+        let slot: &mut Item = match at {
+            Item::Table(table) => table.entry(last).or_insert(Item::None),
+            Item::Value(Value::InlineTable(table)) => {
+                match table.get_mut(last) {
+                    Some(old) => {
+                        keep_decor(old, &mut value);
+                        *old = value;
+                    }
+                    None => {
+                        table.insert(*last, value);
+                    }
+                }
+                return Ok(());
+            }
+            Item::Value(Value::Array(_)) | Item::ArrayOfTables(_) => index(at, last)?,
+            _ => return Err(not_a_table(last)),
+        };
+        if let Item::Value(old) = slot {
+            keep_decor(old, &mut value);
+        }
+        *slot = Item::Value(value);
+        Ok(())
+    }
+
+    /// The value at a dotted key, as TOML text; None if there is none.
+    pub fn get(&self, key: &str) -> Option<String> {
+        let mut at = self.doc.as_item();
+        for part in key.split('.') {
+            at = match part.parse::<usize>() {
+                Ok(i) if at.is_array_of_tables() || at.is_array() => at.get(i)?,
+                _ => at.get(part)?,
+            };
+        }
+        at.as_value().map(|v| v.to_string().trim().to_string())
+    }
+
+    /// Add an entry to one of the lists (`sphere`, `disc`, `plane`, `quad`, `light`), its
+    /// keys set from `fields` (TOML values or words, as for [`SceneDocument::set`]); its
+    /// dotted key (`spheres.3`) comes back.
+    pub fn add(&mut self, kind: &str, fields: &[(String, String)]) -> Result<String, String> {
+        let (list, _) = LISTS
+            .iter()
+            .find(|(_, k)| *k == kind)
+            .ok_or_else(|| unknown_kind(kind))?;
+        let mut entry = Table::new();
+        for (key, value) in fields {
+            entry.insert(key, Item::Value(parse_value(value)));
+        }
+        let root = self.doc.as_table_mut();
+        let slot = root
+            .entry(list)
+            .or_insert(Item::ArrayOfTables(ArrayOfTables::new()));
+        let count = match slot {
+            Item::ArrayOfTables(entries) => {
+                entries.push(entry);
+                entries.len()
+            }
+            // A list written inline (`spheres = [{ ... }]`) takes an inline entry.
+            Item::Value(Value::Array(entries)) => {
+                entries.push(Value::InlineTable(entry.into_inline_table()));
+                entries.len()
+            }
+            _ => return Err(format!("\"{list}\" in the scene is not a list")),
+        };
+        Ok(format!("{list}.{}", count - 1))
+    }
+
+    /// Add a material named `name`, its keys set from `fields`.
+    pub fn add_material(
+        &mut self,
+        name: &str,
+        fields: &[(String, String)],
+    ) -> Result<String, String> {
+        let root = self.doc.as_table_mut();
+        let materials = root.entry("materials").or_insert_with(|| {
+            let mut table = Table::new();
+            table.set_implicit(true);
+            Item::Table(table)
+        });
+        let exists = materials.get(name).is_some();
+        let Some(table) = materials.as_table_like_mut().filter(|_| !exists) else {
+            return Err(if exists {
+                format!(
+                    "there is a material named \"{}\" already",
+                    printable::line(name)
+                )
+            } else {
+                "\"materials\" in the scene is not a table".to_string()
+            });
+        };
+        let mut entry = Table::new();
+        for (key, value) in fields {
+            entry.insert(key, Item::Value(parse_value(value)));
+        }
+        table.insert(name, Item::Table(entry));
+        Ok(format!("materials.{name}"))
+    }
+
+    /// The dotted key of the object, light or material called `name`: `spheres.2`,
+    /// `lights.0`, `materials.glass`. An entry without a name of its own is called by its
+    /// kind and position, `sphere#3`, as the scene calls it.
+    pub fn find(&self, name: &str) -> Option<String> {
+        for (list, kind) in LISTS {
+            let Some(entries) = self.doc.get(list) else {
+                continue;
+            };
+            for i in 0.. {
+                let Some(entry) = entries.get(i) else { break };
+                let own = entry.get("name").and_then(|n| n.as_str());
+                let default = format!("{kind}#{}", i + 1);
+                if own == Some(name) || (own.is_none() && default == name) {
+                    return Some(format!("{list}.{i}"));
+                }
+            }
+        }
+        let materials = self.doc.get("materials")?;
+        materials.get(name).map(|_| format!("materials.{name}"))
+    }
+
+    /// Remove the object, light or material called `name`; its dotted key comes back.
+    pub fn remove(&mut self, name: &str) -> Result<String, String> {
+        let key = self.find(name).ok_or_else(|| {
+            format!(
+                "there is no object, light or material named \"{}\"",
+                printable::line(name)
+            )
+        })?;
+        let (list, rest) = key.split_once('.').expect("found keys are dotted");
+        let root = self.doc.as_table_mut();
+        match (root.get_mut(list), rest.parse::<usize>()) {
+            (Some(Item::ArrayOfTables(entries)), Ok(i)) => {
+                entries.remove(i);
+            }
+            (Some(Item::Value(Value::Array(entries))), Ok(i)) => {
+                entries.remove(i);
+            }
+            (Some(materials), _) => {
+                if let Some(table) = materials.as_table_like_mut() {
+                    table.remove(rest);
+                }
+            }
+            (None, _) => unreachable!("found above"),
+        }
+        Ok(key)
+    }
+
+    /// Every dotted key that holds a value, in the order of the file (for completion).
+    pub fn keys(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        collect(self.doc.as_item(), String::new(), &mut out);
+        out
+    }
+
+    /// The names of the objects and lights (their own, or kind and position) and of the
+    /// materials, for completion.
+    pub fn names(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        for (list, kind) in LISTS {
+            let Some(entries) = self.doc.get(list) else {
+                continue;
+            };
+            for i in 0.. {
+                let Some(entry) = entries.get(i) else { break };
+                out.push(match entry.get("name").and_then(|n| n.as_str()) {
+                    Some(own) => own.to_string(),
+                    None => format!("{kind}#{}", i + 1),
+                });
+            }
+        }
+        if let Some(materials) = self.doc.get("materials").and_then(|m| m.as_table_like()) {
+            out.extend(materials.iter().map(|(name, _)| name.to_string()));
+        }
+        out
+    }
+}
+
+fn unknown_kind(kind: &str) -> String {
+    let kinds: Vec<&str> = LISTS.iter().map(|(_, k)| *k).collect();
+    format!(
+        "expected one of {}, or material, found \"{}\"",
+        kinds.join(", "),
+        printable::line(kind)
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TEXT: &str = "# The scene.\n[render]\nmax_depth = 3 # deep enough\n\n[materials.glass]\nior = 1.5\n\n[[spheres]]\nname = \"ball\"\nradius = 1 # the big one\n\n[[spheres]]\nradius = 2\n\n[lesson]\ntitle = \"x\"\n";
+
+    fn doc() -> SceneDocument {
+        SceneDocument::parse(TEXT).unwrap()
+    }
+
+    #[test]
+    fn a_set_value_changes_only_itself() {
+        let mut d = doc();
+        d.set("spheres.0.radius", "0.5").unwrap();
+        d.set("render.max_depth", "5").unwrap();
+        d.set("render.shadows", "opaque").unwrap();
+        let text = d.text();
+        assert!(text.contains("radius = 0.5 # the big one\n"), "{text}");
+        assert!(text.contains("max_depth = 5 # deep enough\n"), "{text}");
+        assert!(text.contains("shadows = \"opaque\"\n"), "{text}");
+        assert!(text.starts_with("# The scene.\n[render]\n"), "{text}");
+        assert_eq!(d.get("spheres.1.radius").as_deref(), Some("2"));
+        assert_eq!(d.get("materials.glass.ior").as_deref(), Some("1.5"));
+        // A table that is missing is made.
+        d.set("camera.fov", "45").unwrap();
+        assert!(d.text().contains("[camera]\nfov = 45\n"), "{}", d.text());
+    }
+
+    #[test]
+    fn bad_keys_are_refused_with_the_reason() {
+        let mut d = doc();
+        let err = d.set("spheres.7.radius", "1").unwrap_err();
+        assert_eq!(err, "index 7 is past the end: the array has 2 entries");
+        let err = d.set("spheres.x.radius", "1").unwrap_err();
+        assert!(err.contains("expected an index from 0 to 1"), "{err}");
+        let err = d.set("render.max_depth.x", "1").unwrap_err();
+        assert!(
+            err.contains("\"x\" is inside a value that is not a table"),
+            "{err}"
+        );
+        assert!(d.set("render..x", "1").is_err());
+        assert_eq!(d.text(), TEXT, "a refused setting changes nothing");
+    }
+
+    #[test]
+    fn entries_are_added_after_their_kind_and_removed_by_name() {
+        let mut d = doc();
+        let key = d
+            .add(
+                "sphere",
+                &[
+                    ("radius".into(), "0.25".into()),
+                    ("material".into(), "glass".into()),
+                ],
+            )
+            .unwrap();
+        assert_eq!(key, "spheres.2");
+        let text = d.text();
+        let added = text.find("radius = 0.25").unwrap();
+        assert!(
+            added < text.find("[lesson]").unwrap(),
+            "after the spheres: {text}"
+        );
+        assert_eq!(d.get("spheres.2.material").as_deref(), Some("\"glass\""));
+        assert_eq!(d.find("sphere#2").as_deref(), Some("spheres.1"));
+        assert_eq!(d.find("ball").as_deref(), Some("spheres.0"));
+        assert_eq!(
+            d.add_material("mirror", &[("reflection".into(), "0.9".into())])
+                .unwrap(),
+            "materials.mirror"
+        );
+        assert!(
+            d.add_material("glass", &[])
+                .unwrap_err()
+                .contains("already")
+        );
+        assert_eq!(
+            d.names(),
+            ["ball", "sphere#2", "sphere#3", "glass", "mirror"]
+        );
+        assert_eq!(d.remove("ball").unwrap(), "spheres.0");
+        assert_eq!(d.remove("glass").unwrap(), "materials.glass");
+        assert!(
+            d.remove("nothing")
+                .unwrap_err()
+                .contains("no object, light or material")
+        );
+        assert_eq!(d.names(), ["sphere#1", "sphere#2", "mirror"]);
+        assert!(
+            d.add("cube", &[])
+                .unwrap_err()
+                .contains("expected one of sphere, disc")
+        );
+    }
+
+    #[test]
+    fn keys_list_every_value() {
+        let keys = doc().keys();
+        assert_eq!(
+            keys,
+            [
+                "render.max_depth",
+                "materials.glass.ior",
+                "spheres.0.name",
+                "spheres.0.radius",
+                "spheres.1.radius",
+                "lesson.title"
+            ]
+        );
+    }
+}
