@@ -65,7 +65,7 @@ fn a_picked_pixel_with_its_numbers_in_view() {
     let shown = styled(&mut app, 160, 50);
     // The tree's rows carry their key numbers, the details the quadratic.
     assert!(
-        shown.contains("[0] primary d1: hit glass t=3.740 Δ=2.583 n 1.000→1.500"),
+        shown.contains("[0] primary d1: hit glass t=3.740 Δ=2.583 n=1.000→1.500"),
         "{shown}"
     );
     assert!(shown.contains("b² − 4ac = 2.583 > 0"), "{shown}");
@@ -210,7 +210,7 @@ fn the_debug_views_and_the_reference() {
         panic!("compared: {:?}", app.state().difference);
     };
     assert_eq!(difference.differing, 2);
-    assert_eq!(difference.worst.map(|(at, _)| at), Some((123, 45)));
+    assert_eq!(difference.worst.map(|w| w.at), Some((123, 45)));
     // Every view in turn, the preview's panel as text (its ramp) with its legend.
     let mut shown = String::new();
     for _ in 0..6 {

@@ -118,12 +118,18 @@ fn help_lists_the_keys() {
     assert!(app.help_open());
     assert_snapshot!("help_80x24", screen(&mut app, 80, 24));
     // It scrolls to the keys that do not fit.
-    press(&mut app, &[KeyCode::PageDown, KeyCode::PageDown]);
+    press(&mut app, &[KeyCode::PageDown; 6]);
     assert!(app.help_open());
     assert!(screen(&mut app, 80, 24).contains("select the ray under the pointer"));
     let effects = press(&mut app, &[Char('x')]);
     assert!(!app.help_open(), "any key closes help");
     assert!(effects.is_empty(), "and does not quit");
+    press(&mut app, &[Char('?')]);
+    assert!(
+        press(&mut app, &[Char('q')]).is_empty(),
+        "q closes the help, not the inspector"
+    );
+    assert!(!app.help_open());
     assert_eq!(press(&mut app, &[Char('q')]), [Effect::Quit]);
 }
 

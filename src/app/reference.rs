@@ -70,12 +70,18 @@ impl ReferenceImage {
             .zip(self.rgb.chunks_exact(3))
             .map(|(a, b)| (0..3).map(|i| a[i].abs_diff(b[i])).max().unwrap_or(0))
             .collect();
+        let pixel = |rgb: &[u8], i: usize| [rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]];
         let worst = diff
             .iter()
             .enumerate()
             .max_by_key(|&(i, &d)| (d, std::cmp::Reverse(i)))
             .filter(|&(_, &d)| d > 0)
-            .map(|(i, &d)| (((i as u32) % ours.width, (i as u32) / ours.width), d));
+            .map(|(i, &d)| Worst {
+                at: ((i as u32) % ours.width, (i as u32) / ours.width),
+                by: d,
+                ours: pixel(&ours.rgb, i),
+                theirs: pixel(&self.rgb, i),
+            });
         Ok(Difference {
             name: self.shown(),
             width: ours.width,
@@ -105,9 +111,22 @@ pub struct Difference {
     pub diff: Vec<u8>,
     /// How many pixels differ at all.
     pub differing: usize,
-    /// The pixel that differs most (the first, in reading order, of those that do), and
-    /// by how much; None when the images are the same.
-    pub worst: Option<((u32, u32), u8)>,
+    /// The pixel that differs most (the first, in reading order, of those that do); None
+    /// when the images are the same.
+    pub worst: Option<Worst>,
+}
+
+/// The pixel where two images differ most.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Worst {
+    /// The pixel.
+    pub at: (u32, u32),
+    /// By how much, of 255, in the channel that differs most.
+    pub by: u8,
+    /// raytree's colour there.
+    pub ours: [u8; 3],
+    /// The reference's colour there.
+    pub theirs: [u8; 3],
 }
 
 impl Difference {
@@ -147,8 +166,8 @@ impl Difference {
         );
         match self.worst {
             None => format!("{scale}; the images are the same"),
-            Some(((x, y), most)) => format!(
-                "{scale}; {} pixels differ, most at {x},{y} by {most} (w goes there)",
+            Some(Worst { at: (x, y), by, .. }) => format!(
+                "{scale}; {} pixels differ, most at {x},{y} by {by} (w goes there)",
                 self.differing
             ),
         }
@@ -196,7 +215,9 @@ mod tests {
         let difference = reference(3, 2, theirs).compare(&ours).unwrap();
         assert_eq!(difference.diff, [0, 0, 5, 0, 30, 0]);
         assert_eq!(difference.differing, 2);
-        assert_eq!(difference.worst, Some(((1, 1), 30)));
+        let worst = difference.worst.unwrap();
+        assert_eq!((worst.at, worst.by), ((1, 1), 30));
+        assert_eq!((worst.ours, worst.theirs), ([10; 3], [10, 40, 10]));
         assert!(
             difference
                 .legend()

@@ -15,7 +15,7 @@ pub use camera::Camera;
 pub use document::{LISTS, SceneDocument};
 pub use error::{Located, SceneError};
 pub use limits::{MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_TABLES, MAX_TEXT_BYTES};
-pub use overrides::{MAX_KEY_LENGTH, MAX_KEY_PARTS, Override};
+pub use overrides::{MAX_KEY_LENGTH, MAX_KEY_PARTS, Override, check_key};
 pub use spec::{MAX_DEPTH, MAX_PIXELS, MAX_SIDE};
 pub use values::MAX_MAGNITUDE;
 

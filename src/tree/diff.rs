@@ -48,8 +48,7 @@ impl Mark {
 }
 
 /// What the marks mean, under the table.
-const LEGEND: &str =
-    "│ same   ↓ same ray, a ray below it differs   ≠ differs   < only in A   > only in B";
+const LEGEND: &str = "│ same   ↓ same ray, a ray below it differs   ≠ differs   ≈ reads the same, its other numbers differ   < only in A   > only in B";
 
 /// One row of the comparison: a path, the ray at it in each tree, and the mark.
 pub struct PairedRay<'a> {
@@ -182,14 +181,16 @@ pub fn diff_recordings(a: &Recording, a_label: &str, b: &Recording, b_label: &st
         printable::line(a_label),
         printable::line(b_label)
     );
-    let _ = writeln!(
-        text,
-        "pixel {},{}: A colour {}, B colour {}",
-        ta.pixel[0],
-        ta.pixel[1],
-        vector(ta.root.color),
-        vector(tb.root.color)
-    );
+    let ([ax, ay], [bx, by]) = (ta.pixel, tb.pixel);
+    let (ca, cb) = (vector(ta.root.color), vector(tb.root.color));
+    let _ = if ta.pixel == tb.pixel {
+        writeln!(text, "pixel {ax},{ay}: A colour {ca}, B colour {cb}")
+    } else {
+        writeln!(
+            text,
+            "A: pixel {ax},{ay} colour {ca}; B: pixel {bx},{by} colour {cb}"
+        )
+    };
     let Some((k, node)) = first else {
         text += "the trees are the same\n";
         return TreeDiff { text, first };
@@ -226,12 +227,14 @@ pub fn diff_recordings(a: &Recording, a_label: &str, b: &Recording, b_label: &st
             " "
         };
         let padded: String = left.chars().take(width).collect();
-        let _ = writeln!(
-            text,
-            "{pointer} {padded:width$}  {}  {}",
-            row.mark.sign(),
-            cell(tb, row.b, &row.path)
-        );
+        let right = cell(tb, row.b, &row.path);
+        // A ray whose line reads the same in both: what differs is in its details.
+        let sign = if row.mark == Mark::Differs && *left == right {
+            '≈'
+        } else {
+            row.mark.sign()
+        };
+        let _ = writeln!(text, "{pointer} {padded:width$}  {sign}  {right}");
     }
     let _ = writeln!(text, "  {LEGEND}");
     let ray = first_path.map_or_else(String::new, |p| {

@@ -60,7 +60,7 @@ pub fn node_summary(tree: &RayTree, node: &RayNode) -> String {
     if let Some(refraction) = node.refraction {
         let _ = write!(
             line,
-            " n {}→{}",
+            " n={}→{}",
             number(refraction.n1),
             number(refraction.n2)
         );

@@ -46,8 +46,10 @@ pub struct Arrangement {
     pub tab: Tab,
     /// The panel zoomed to the whole screen, if any.
     pub zoomed: Option<Focus>,
-    /// Rows the status line needs (a long message wraps).
+    /// Rows the status line needs (a long message wraps, over the panels' bottom rows).
     pub status_rows: u16,
+    /// Rows the comparison needs, when it shows.
+    pub compare_rows: u16,
 }
 
 impl Areas {
@@ -56,13 +58,20 @@ impl Areas {
         if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
             return None;
         }
-        let status_rows = arrangement.status_rows.clamp(1, 4);
-        let [body, status, keys] = Layout::vertical([
+        // The panels keep their places whatever the status line says: a long message
+        // wraps upward over the bottom of the panels while it shows.
+        let [body, _, keys] = Layout::vertical([
             Constraint::Fill(1),
-            Constraint::Length(status_rows),
+            Constraint::Length(1),
             Constraint::Length(1),
         ])
         .areas(area);
+        let status_rows = arrangement.status_rows.clamp(1, 4).min(body.height);
+        let status = Rect {
+            y: keys.y - status_rows,
+            height: status_rows,
+            ..keys
+        };
         let mut areas = if body.width >= LARGE.0 && body.height + 2 >= LARGE.1 {
             large(body, arrangement)
         } else {
@@ -101,10 +110,13 @@ fn large(body: Rect, arrangement: Arrangement) -> Areas {
     let widest = body.width * 3 / 5;
     let inner_width = f64::from(widest.saturating_sub(2));
     let image_rows = (inner_width / arrangement.aspect / 2.0).ceil() as u16 + 2;
-    // The comparison, two trees side by side over the full width, takes half the height.
+    // The comparison, two trees side by side over the full width, takes the rows it
+    // needs, up to half the height.
     let wide_tabs = arrangement.tab == Tab::Compare;
     let tabs_rows = if wide_tabs {
-        TABS_ROWS.max(body.height / 2)
+        arrangement
+            .compare_rows
+            .clamp(TABS_ROWS, TABS_ROWS.max(body.height / 2))
     } else {
         TABS_ROWS
     };

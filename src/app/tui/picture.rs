@@ -74,6 +74,13 @@ impl Picture {
                 "reference: comparing the reference image with raytree's…".to_string(),
             ),
         };
+        // Without colour the picture is a brightness ramp: the colours the legend names
+        // show as how light they are.
+        let legend = if mode == ColorMode::Plain && shows != Shows::View(View::Shaded) {
+            format!("{legend} (without colour: as brightness)")
+        } else {
+            legend
+        };
         let palette = if mode == ColorMode::Palette {
             rgb.iter()
                 .enumerate()

@@ -149,7 +149,12 @@ impl Widget for Screen<'_> {
         let mut bar: Vec<Hint> = self.component(self.focus).hints().to_vec();
         bar.extend(GLOBAL.iter().filter(|h| GLOBAL_BAR.contains(&h.keys)));
         status::draw_keys(&bar, areas.keys, buf);
-        if let Some(error) = &self.state.reload_error {
+        if let Some(error) = self
+            .state
+            .reload_error
+            .as_ref()
+            .filter(|_| !self.state.reload_error_hidden)
+        {
             // Across the whole width, over the bottom of the panels: it must be read whole.
             let panels = Rect {
                 height: areas.status.y - area.y,

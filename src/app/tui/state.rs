@@ -62,6 +62,8 @@ pub struct State {
     pub log: VecDeque<String>,
     /// The last reload's error; the last good scene stays on screen meanwhile.
     pub reload_error: Option<String>,
+    /// Esc put the reload error's box away (the status line still shows the error).
+    pub reload_error_hidden: bool,
     /// A background render's progress, 0 to 1, while it runs.
     pub render_progress: Option<f64>,
 }
@@ -97,6 +99,7 @@ impl State {
             message: None,
             log: VecDeque::new(),
             reload_error: None,
+            reload_error_hidden: false,
             render_progress: None,
         }
     }
@@ -112,6 +115,7 @@ impl State {
     pub fn reload_failed(&mut self, error: String) {
         self.remember(&error);
         self.reload_error = Some(error);
+        self.reload_error_hidden = false;
     }
 
     fn remember(&mut self, text: &str) {

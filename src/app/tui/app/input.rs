@@ -16,12 +16,10 @@ impl App {
             return;
         }
         if let Some((_, scroll)) = &mut self.overlay {
-            // An overlay scrolls; any other key closes it, and q still quits.
-            if scroll.on_key(key) == Handled::No {
+            // An overlay scrolls; any other key, q and Esc too, closes it. (The overlay's
+            // height is the drawing's; ten lines make a page here.)
+            if scroll.on_key(key, 10) == Handled::No {
                 self.overlay = None;
-                if key.code == KeyCode::Char('q') {
-                    self.effects.push(Effect::Quit);
-                }
             }
             return;
         }
@@ -59,7 +57,22 @@ impl App {
             _ => None,
         };
         if let Some(action) = action {
-            return self.act(action);
+            self.act(action);
+            // Stepping with the steps out of sight: say where it is, and how to see it.
+            if self.tab != Tab::Steps
+                && let Some(recording) = &self.state.recording
+            {
+                let step = self.panels.steps.step;
+                let line = recording.steps.get(step).map_or(0, |s| s.line);
+                let code = crate::tree::PSEUDO_CODE.get(line).map_or("", |c| c.trim());
+                let count = recording.steps.len();
+                self.state.say(format!(
+                    "step {}/{count}, line {}: {code} (4 shows the steps)",
+                    step + 1,
+                    line + 1
+                ));
+            }
+            return;
         }
         match key.code {
             KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => {
@@ -69,11 +82,13 @@ impl App {
             // Esc closes what is open over the panels (an overlay closes on any key), and
             // never quits.
             KeyCode::Esc if self.zoom => self.zoom_toggle(),
+            // Then the reload error's box (the status line keeps the error).
+            KeyCode::Esc => self.state.reload_error_hidden = true,
             KeyCode::Char('?') => self.overlay = Some((Overlay::Help, Scroll::default())),
             KeyCode::Char('m') => self.overlay = Some((Overlay::Messages, Scroll::default())),
             KeyCode::Tab | KeyCode::BackTab => {
                 let by = if key.code == KeyCode::Tab { 1 } else { -1 };
-                let details_apart = self.areas().is_none_or(|a| a.details_apart());
+                let details_apart = self.details_apart();
                 self.focus = self.focus.next(by, details_apart);
                 if self.zoom {
                     self.trace_preview(false);
@@ -108,7 +123,7 @@ impl App {
 
     /// The number keys: 1 preview, 2 tree, 3 details, 4 steps, 5 lesson, 6 comparison.
     fn jump_to(&mut self, digit: char) {
-        let details_apart = self.areas().is_none_or(|a| a.details_apart());
+        let details_apart = self.details_apart();
         let (focus, tab) = match digit {
             '1' => (Focus::Preview, None),
             '2' => (Focus::Tree, None),
@@ -203,7 +218,11 @@ impl App {
     /// Do what a panel asks: pick a pixel, select a ray, go to a step.
     pub fn act(&mut self, action: Action) {
         match action {
-            Action::Pick(x, y) => self.pick(x, y),
+            // The user moves on: the last message was about the pixel left.
+            Action::Pick(x, y) => {
+                self.state.message = None;
+                self.pick(x, y);
+            }
             // A ray selected: its steps start, unless the step shown is one of its own.
             Action::SelectRay(node) => {
                 let Some(recording) = &self.state.recording else {

@@ -33,6 +33,8 @@ pub struct App {
     focus: Focus,
     /// What the tabbed panel shows.
     tab: Tab,
+    /// What it showed before the comparison, to go back to when the tree is unpinned.
+    before_compare: Tab,
     /// Whether the focused panel takes the whole screen (for a projector).
     zoom: bool,
     /// Whether the diagram takes the preview's place.
@@ -73,6 +75,7 @@ impl App {
             },
             focus: Focus::Preview,
             tab,
+            before_compare: tab,
             zoom: false,
             diagram: false,
             overlay: None,
@@ -142,12 +145,27 @@ impl App {
             tab: self.tab,
             zoomed: self.zoom.then_some(self.focus),
             status_rows: status::rows(&self.state, self.screen.width),
+            compare_rows: self
+                .state
+                .comparison
+                .as_ref()
+                .map_or(0, |c| c.lines().count() as u16 + 2),
         }
     }
 
     /// The panels' areas on the screen, when it is large enough.
     pub fn areas(&self) -> Option<Areas> {
         Areas::of(self.screen, self.arrangement())
+    }
+
+    /// Whether the details have a panel of their own on this screen (else they are a
+    /// tab), zoomed or not.
+    fn details_apart(&self) -> bool {
+        let unzoomed = Arrangement {
+            zoomed: None,
+            ..self.arrangement()
+        };
+        Areas::of(self.screen, unzoomed).is_none_or(|a| a.details_apart())
     }
 
     /// Where the diagram's figures go in its panel, as drawn now.
@@ -255,6 +273,9 @@ impl App {
 
     /// Show `tab` in the tabbed panel.
     fn show_tab(&mut self, tab: Tab) {
+        if tab == Tab::Compare && self.tab != Tab::Compare {
+            self.before_compare = self.tab;
+        }
         self.tab = tab;
         // The comparison takes the full width; a zoomed panel may change size.
         self.trace_preview(false);
@@ -263,8 +284,8 @@ impl App {
     /// The tabs there are to show now: the lesson's only in a lesson, the comparison's
     /// only with a pinned tree, the details only when they have no panel of their own.
     fn tabs(&self) -> Vec<Tab> {
-        let details_apart = self.areas().is_none_or(|a| a.details_apart());
-        [Tab::Steps, Tab::Lesson, Tab::Compare, Tab::Details]
+        let details_apart = self.details_apart();
+        [Tab::Details, Tab::Steps, Tab::Lesson, Tab::Compare]
             .into_iter()
             .filter(|tab| match tab {
                 Tab::Steps => true,
@@ -320,7 +341,12 @@ impl App {
         if self.state.toggle_pin() {
             self.show_tab(Tab::Compare);
         } else if self.tab == Tab::Compare {
-            self.show_tab(Tab::Steps);
+            let back = self.before_compare;
+            self.show_tab(if self.tabs().contains(&back) {
+                back
+            } else {
+                Tab::Steps
+            });
         }
     }
 

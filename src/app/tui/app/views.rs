@@ -39,11 +39,18 @@ impl App {
             return;
         }
         self.state.difference_job = None;
-        if let Err(why) = &result {
-            self.state.say(why.clone());
-        }
+        let failed = result.as_ref().err().cloned();
         self.state.difference = Some(result);
         self.repaint();
+        // What it found, in the status line: why not, or the legend with its counts.
+        if let Some(why) = failed {
+            self.state.say(why);
+        } else if self.state.shows == Shows::Reference
+            && let Some(picture) = &self.state.picture
+        {
+            let legend = picture.legend.clone();
+            self.state.say(legend);
+        }
     }
 
     /// The preview's next view: shaded, normals, depth, rays, shadows, and with a
@@ -85,13 +92,18 @@ impl App {
     pub(super) fn go_to_worst(&mut self) {
         let (message, worst) = match &self.state.difference {
             Some(Ok(difference)) => match difference.worst {
-                Some(((x, y), by)) => (
-                    format!(
-                        "pixel {x},{y} differs most from {}: by {by} of 255",
-                        difference.name
-                    ),
-                    Some((x, y)),
-                ),
+                Some(worst) => {
+                    let (x, y) = worst.at;
+                    let [r, g, b] = worst.ours;
+                    let [tr, tg, tb] = worst.theirs;
+                    (
+                        format!(
+                            "pixel {x},{y} differs most from {}: by {} of 255 (raytree rgb {r},{g},{b}; {} rgb {tr},{tg},{tb})",
+                            difference.name, worst.by, difference.name
+                        ),
+                        Some(worst.at),
+                    )
+                }
                 None => (format!("the image is the same as {}", difference.name), None),
             },
             Some(Err(why)) => (why.clone(), None),

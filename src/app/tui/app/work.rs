@@ -97,6 +97,8 @@ impl App {
         };
         self.state.recording = Some(recording);
         self.state.compare_with_pinned();
+        // A new comparison is read from its top.
+        self.panels.compare.scroll = Default::default();
         if same_pixel && self.state.pinned.is_some() {
             self.show_tab(Tab::Compare);
         }

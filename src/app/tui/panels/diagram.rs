@@ -15,8 +15,8 @@ use ratatui::layout::{Position, Rect};
 use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::{Line as TextLine, Span};
-use ratatui::widgets::Widget;
 use ratatui::widgets::canvas::{Canvas, Circle, Context as Paint, Line};
+use ratatui::widgets::{Clear, Widget};
 
 /// Zoom and pan of the diagram, and which section is shown.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -159,6 +159,8 @@ impl Component for DiagramPanel {
                 height: 1,
                 ..inner
             };
+            // The legend's rows hold the legend only, not rays drawn under it.
+            Clear.render(row, buf);
             line.style(theme::KEY_LABEL).render(row, buf);
         }
     }

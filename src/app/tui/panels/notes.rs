@@ -13,6 +13,7 @@ use ratatui::layout::Rect;
 use ratatui::style::{Modifier, Style};
 use ratatui::text::Line;
 use ratatui::widgets::{Paragraph, Widget, Wrap};
+use std::cell::Cell;
 
 /// What the panel shows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -32,6 +33,8 @@ pub struct NotesPanel {
     pub shows: Notes,
     /// How far that is scrolled.
     pub scroll: Scroll,
+    /// The lines it showed when drawn last: a page, for PgUp and PgDn.
+    page: Cell<u16>,
 }
 
 impl NotesPanel {
@@ -40,6 +43,7 @@ impl NotesPanel {
         NotesPanel {
             shows,
             scroll: Scroll::default(),
+            page: Cell::new(10),
         }
     }
 }
@@ -47,10 +51,11 @@ impl NotesPanel {
 impl Component for NotesPanel {
     fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
         let room = usize::from(inner(area).width);
+        self.page.set(inner(area).height);
         let Some((title, lines)) = (match self.shows {
             Notes::Details => details(ctx, room),
             Notes::Lesson => lesson(ctx),
-            Notes::Comparison => comparison(ctx),
+            Notes::Comparison => comparison(ctx, room),
         }) else {
             return;
         };
@@ -66,7 +71,7 @@ impl Component for NotesPanel {
     }
 
     fn on_key(&mut self, key: KeyEvent, _ctx: &Context) -> Handled {
-        self.scroll.on_key(key)
+        self.scroll.on_key(key, self.page.get())
     }
 }
 
@@ -87,10 +92,14 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     Some((title, lines))
 }
 
-/// The comparison of the pinned tree with the current one.
-fn comparison<'a>(ctx: &Context) -> Option<(String, Vec<Line<'a>>)> {
+/// The comparison of the pinned tree with the current one: two trees side by side, so
+/// its lines are cut (with an ellipsis) rather than wrapped under each other.
+fn comparison<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     let text = ctx.state.comparison.as_ref()?;
-    let lines = text.lines().map(|l| Line::raw(l.to_string())).collect();
+    let lines = text
+        .lines()
+        .map(|l| Line::raw(fit::clip(l, room).into_owned()))
+        .collect();
     Some((" Pinned tree against now (c: unpin) ".to_string(), lines))
 }
 

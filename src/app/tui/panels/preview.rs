@@ -104,6 +104,21 @@ impl Component for PreviewPanel {
                 }
             }
         }
+        // A debug view's legend on the bottom border, under the column's tick (whole in
+        // the message line when the view is chosen).
+        if state.shows != Shows::View(View::Shaded) {
+            let room = usize::from(area.width.saturating_sub(4));
+            let legend = format!(" {} ", picture.legend);
+            Line::styled(fit::clip(&legend, room).into_owned(), theme::TITLE).render(
+                Rect::new(
+                    area.x + 2,
+                    area.bottom() - 1,
+                    area.width.saturating_sub(4),
+                    1,
+                ),
+                buf,
+            );
+        }
         // Ticks on the border point at the picked pixel's column and row (not on the top
         // border, which holds the title).
         let (tick_x, tick_y) = (inside.x + cx as u16, inside.y + (cy / 2) as u16);
@@ -119,21 +134,6 @@ impl Component for PreviewPanel {
             buf[(area.right() - 1, tick_y)]
                 .set_char('◀')
                 .set_style(theme::CURSOR_MARK);
-        }
-        // A debug view's legend on the bottom border, over the column's tick (whole in
-        // the message line when the view is chosen).
-        if state.shows != Shows::View(View::Shaded) {
-            let room = usize::from(area.width.saturating_sub(4));
-            let legend = format!(" {} ", picture.legend);
-            Line::styled(fit::clip(&legend, room).into_owned(), theme::TITLE).render(
-                Rect::new(
-                    area.x + 2,
-                    area.bottom() - 1,
-                    area.width.saturating_sub(4),
-                    1,
-                ),
-                buf,
-            );
         }
     }
 

@@ -39,7 +39,14 @@ fn status_line(state: &State) -> Line<'static> {
     if let Some(error) = &state.reload_error {
         let first = error.lines().next().unwrap_or_default();
         spans.push(Span::styled(
-            format!(" reload failed: {first} "),
+            format!(
+                "│ reload failed: {first} {}",
+                if state.reload_error_hidden {
+                    ""
+                } else {
+                    "(Esc hides the box) "
+                }
+            ),
             theme::ERROR,
         ));
     } else if let Some(message) = &state.message {
@@ -62,8 +69,10 @@ pub fn rows(state: &State, width: u16) -> u16 {
     chars.div_ceil(usize::from(width.max(1))).max(1) as u16
 }
 
-/// The status line, wrapped to its area.
+/// The status line, wrapped to its area (its rows above the last over the panels).
 pub fn draw_status(state: &State, area: Rect, buf: &mut Buffer) {
+    // Over the panels' bottom rows, when it wraps.
+    Clear.render(area, buf);
     Paragraph::new(status_line(state))
         .style(theme::STATUS)
         .wrap(Wrap { trim: false })
@@ -72,8 +81,9 @@ pub fn draw_status(state: &State, area: Rect, buf: &mut Buffer) {
         let width = area.width.min(30);
         let gauge_area = Rect {
             x: area.right() - width,
+            y: area.bottom().saturating_sub(1),
             width,
-            ..area
+            height: 1,
         };
         Gauge::default()
             .gauge_style(theme::GAUGE)
@@ -131,7 +141,7 @@ pub fn draw_reload_error(error: &str, area: Rect, buf: &mut Buffer) {
     Paragraph::new(lines)
         .block(
             Block::bordered()
-                .title(" Reload failed ")
+                .title(" Reload failed (Esc hides this) ")
                 .border_style(theme::ERROR),
         )
         .wrap(Wrap { trim: false })

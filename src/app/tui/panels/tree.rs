@@ -24,14 +24,17 @@ pub struct TreePanel {
     pub view: TreeView,
 }
 
-/// The rows that fit in `height` lines, scrolled so that the selected one shows.
-fn visible(view: &TreeView, tree: &RayTree, height: u16) -> Vec<Row> {
+/// The rows that fit in `height` lines, scrolled so that the selected one shows, with
+/// how many rows are above and below them.
+fn visible(view: &TreeView, tree: &RayTree, height: u16) -> (Vec<Row>, usize, usize) {
     let rows = view.rows(tree);
     let chosen = view.selected(tree);
     let selected = rows.iter().position(|r| r.id == chosen).unwrap_or(0);
     let height = usize::from(height);
     let first = selected.saturating_sub(height.saturating_sub(1));
-    rows.into_iter().skip(first).take(height).collect()
+    let below = rows.len().saturating_sub(first + height);
+    let shown = rows.into_iter().skip(first).take(height).collect();
+    (shown, first, below)
 }
 
 /// The panel's keys.
@@ -45,7 +48,7 @@ const HINTS: &[Hint] = &[
     Hint::new(
         "→ ←",
         "open/up",
-        "expand; collapse, or go to the parent (also l h)",
+        "open, then go to the first child; close, or go to the parent (also l h)",
     ),
     Hint::new(
         "* -",
@@ -78,7 +81,26 @@ impl Component for TreePanel {
         }
         let shares = &state.recording.as_ref().map(|r| &r.shares);
         let pixel = tree.root.color.element_sum();
-        let lines: Vec<Line> = visible(&self.view, tree, inside.height)
+        let (rows, above, below) = visible(&self.view, tree, inside.height);
+        // Rows out of sight are counted on the bottom border.
+        let mut out_of_sight = Vec::new();
+        if above > 0 {
+            out_of_sight.push(format!("↑ {above} above"));
+        }
+        if below > 0 {
+            out_of_sight.push(format!("↓ {below} below"));
+        }
+        if !out_of_sight.is_empty() {
+            let text = format!(" {} ", out_of_sight.join(" · "));
+            let width = fit::width(&text) as u16;
+            if width + 4 <= area.width {
+                Line::styled(text, theme::TITLE).render(
+                    Rect::new(area.right() - width - 2, area.bottom() - 1, width, 1),
+                    buf,
+                );
+            }
+        }
+        let lines: Vec<Line> = rows
             .iter()
             .filter_map(|row| {
                 let node = tree.node(row.id)?;
@@ -135,7 +157,16 @@ impl Component for TreePanel {
             KeyCode::Up | KeyCode::Char('k') => return select(self.view.moved_by(tree, -1)),
             KeyCode::Down | KeyCode::Char('j') => return select(self.view.moved_by(tree, 1)),
             KeyCode::Enter | KeyCode::Char(' ') => self.view.toggle(tree, selected),
-            KeyCode::Right | KeyCode::Char('l') => self.view.expand(tree, selected),
+            // Right opens a ray; on an open one it goes to its first child.
+            KeyCode::Right | KeyCode::Char('l') => {
+                if self.view.is_expanded(tree, selected) {
+                    let first = tree.node(selected).and_then(|n| n.children().next());
+                    if let Some(child) = first {
+                        return select(child.id);
+                    }
+                }
+                self.view.expand(tree, selected);
+            }
             KeyCode::Left | KeyCode::Char('h') => {
                 if self.view.is_expanded(tree, selected) {
                     self.view.collapse(tree, selected);
@@ -167,7 +198,7 @@ impl Component for TreePanel {
         if !inside.contains(at) {
             return Handled::No;
         }
-        let rows = visible(&self.view, &recording.tree, inside.height);
+        let (rows, _, _) = visible(&self.view, &recording.tree, inside.height);
         let Some(row) = rows.get(usize::from(at.y - inside.y)) else {
             return Handled::No;
         };
