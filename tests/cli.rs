@@ -711,3 +711,149 @@ fn a_reference_image_must_be_a_png_of_the_scenes_size() {
         stderr(&out)
     );
 }
+
+#[test]
+fn every_command_that_reads_a_scene_takes_set() {
+    let scratch = scratch();
+    let dir = scratch.path();
+    let scene = dir.join("good.toml");
+    std::fs::write(&scene, GOOD).unwrap();
+    let scene = scene.to_str().unwrap();
+    // The image changes where it should: a bigger sphere covers more of it.
+    let png = |name: &str, extra: &[&str]| {
+        let path = dir.join(name);
+        let mut args = vec!["render", scene, "-o", path.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        let out = raytree(&args);
+        assert!(out.status.success(), "{}", stderr(&out));
+        std::fs::read(&path).unwrap()
+    };
+    assert_ne!(
+        png("a.png", &[]),
+        png("b.png", &["--set", "spheres.0.radius=1.5"])
+    );
+    let out = raytree(&[
+        "tree",
+        scene,
+        "--pixel",
+        "20,15",
+        "--set",
+        "spheres.0.radius=0.25",
+        "--set",
+        "render.max_depth=2",
+    ]);
+    assert!(stdout(&out).contains("(max depth 2)"), "{}", stdout(&out));
+    let out = raytree(&["check", scene, "--set", "render.max_depth=2"]);
+    assert!(stdout(&out).contains("max depth  2"), "{}", stdout(&out));
+    let wide = raytree(&["preview", scene, "--set", "camera.width=80"]);
+    assert!(wide.status.success(), "{}", stderr(&wide));
+    let out = raytree(&[
+        "diagram",
+        scene,
+        "--pixel",
+        "20,15",
+        "--set",
+        "spheres.0.radius=0.5",
+        "-o",
+        dir.join("d.svg").to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    // A bad key or value is refused with its name, before anything is done.
+    let out = raytree(&["check", scene, "--set", "spheres.3.radius=1"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        stderr(&out).contains("--set spheres.3.radius=1"),
+        "{}",
+        stderr(&out)
+    );
+    assert!(
+        stderr(&out).contains("index 3 is past the end"),
+        "{}",
+        stderr(&out)
+    );
+    let out = raytree(&["inspect", scene, "--set", "spheres.0.radius=-1"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        stderr(&out).contains("expected a number > 0, found -1"),
+        "{}",
+        stderr(&out)
+    );
+    assert!(
+        stderr(&out).contains("with --set spheres.0.radius=-1"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
+fn lessons_export_writes_the_course_and_replaces_nothing_unasked() {
+    let scratch = scratch();
+    let folder = scratch.path().join("course");
+    let out = raytree(&["lessons", "--export", folder.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(
+        stdout(&out).contains("wrote 12 lessons to"),
+        "{}",
+        stdout(&out)
+    );
+    let written = std::fs::read_to_string(folder.join("05-shadows.toml")).unwrap();
+    assert_eq!(written, raytree::lesson::all()[4].text);
+    assert_eq!(std::fs::read_dir(&folder).unwrap().count(), 12);
+    // Into a folder that holds one of them: refused, nothing written.
+    std::fs::write(folder.join("05-shadows.toml"), "# mine\n").unwrap();
+    std::fs::remove_file(folder.join("01-first-ray.toml")).unwrap();
+    let out = raytree(&["lessons", "--export", folder.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("already holds lesson files"),
+        "{}",
+        stderr(&out)
+    );
+    assert!(
+        stderr(&out).contains("--force replaces them"),
+        "{}",
+        stderr(&out)
+    );
+    assert!(
+        !folder.join("01-first-ray.toml").exists(),
+        "nothing was written"
+    );
+    assert_eq!(
+        std::fs::read_to_string(folder.join("05-shadows.toml")).unwrap(),
+        "# mine\n"
+    );
+    let out = raytree(&["lessons", "--export", folder.to_str().unwrap(), "--force"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert_eq!(
+        std::fs::read_to_string(folder.join("05-shadows.toml")).unwrap(),
+        written
+    );
+}
+
+#[test]
+fn lessons_export_into_a_read_only_folder_is_a_clean_error() {
+    use std::os::unix::fs::PermissionsExt;
+    let scratch = scratch();
+    let locked = scratch.path().join("locked");
+    std::fs::create_dir(&locked).unwrap();
+    std::fs::set_permissions(&locked, std::fs::Permissions::from_mode(0o555)).unwrap();
+    // Root writes into any folder of its own: then /proc, which takes no new files
+    // from anyone, stands in for it.
+    let root = std::fs::write(locked.join("probe"), "").is_ok();
+    let folder = if root {
+        std::path::PathBuf::from("/proc/raytree-lessons")
+    } else {
+        locked.clone()
+    };
+    let out = raytree(&["lessons", "--export", folder.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        stderr(&out).contains(folder.to_str().unwrap()),
+        "{}",
+        stderr(&out)
+    );
+    assert!(
+        !folder.join("01-first-ray.toml").exists(),
+        "nothing half-written"
+    );
+}

@@ -411,3 +411,27 @@ fn without_colour_the_preview_is_a_brightness_ramp() {
     tmux.keys(&["q"]);
     tmux.wait_for("exited-0");
 }
+
+#[test]
+fn a_built_in_lesson_is_written_out_as_an_editable_copy() {
+    let dir = tempfile::tempdir().unwrap();
+    let here = format!("cd {} &&", dir.path().display());
+    let tmux = run_inspector("write", &here, "lesson 1");
+    tmux.wait_for("lesson 1 (built in)");
+    for key in [":", "w", "Enter"] {
+        tmux.keys(&[key]);
+        std::thread::sleep(Duration::from_millis(150));
+    }
+    // The command line offers the copy's place; Enter writes it.
+    tmux.wait_for(":write lessons/01-first-ray.toml");
+    tmux.keys(&["Enter"]);
+    // The title names the copy now, the lesson's file from here on.
+    tmux.wait_for("Preview: lessons/01-first-ray.toml");
+    let copy = dir.path().join("lessons/01-first-ray.toml");
+    assert_eq!(
+        std::fs::read_to_string(&copy).unwrap(),
+        raytree::lesson::all()[0].text
+    );
+    tmux.keys(&["q"]);
+    tmux.wait_for("exited-0");
+}

@@ -5,6 +5,7 @@
 //! interface for other crates.
 
 pub mod commands;
+pub mod edit;
 pub mod output;
 pub mod palette;
 pub mod preview;

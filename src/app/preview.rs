@@ -13,9 +13,10 @@ use std::fmt::Write;
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 
 /// How colours reach the terminal.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum ColorMode {
     /// 24-bit colour escapes.
+    #[default]
     TrueColor,
     /// The nearest colour of the xterm 256-colour palette.
     Palette,

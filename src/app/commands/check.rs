@@ -1,6 +1,6 @@
 //! `raytree check`: validate a scene and summarise it.
 
-use super::{CommandError, SceneArgs, print};
+use super::{CommandError, SceneArgs, SettingsArgs, print};
 use crate::printable;
 use crate::scene::Scene;
 
@@ -9,12 +9,14 @@ use crate::scene::Scene;
 pub struct Check {
     #[command(flatten)]
     scene: SceneArgs,
+    #[command(flatten)]
+    settings: SettingsArgs,
 }
 
 impl Check {
     /// Run the command.
     pub fn run(self) -> Result<(), CommandError> {
-        let scene = self.scene.source().load()?;
+        let scene = self.scene.source().load_with(self.settings.settings())?;
         print(&summary(&scene))
     }
 }

@@ -1,6 +1,6 @@
 //! `raytree diagram`: a pixel's ray diagram as an SVG figure.
 
-use super::{CommandError, SceneArgs, SizeArgs, parse_pixel, pixel_recording};
+use super::{CommandError, SceneArgs, SettingsArgs, SizeArgs, parse_pixel, pixel_recording};
 use crate::app::output::OutputPath;
 use crate::app::svg::diagram_svg;
 use crate::diagram::View;
@@ -24,6 +24,8 @@ pub struct Diagram {
     view: View,
     #[command(flatten)]
     size: SizeArgs,
+    #[command(flatten)]
+    settings: SettingsArgs,
 }
 
 impl clap::ValueEnum for View {
@@ -47,7 +49,9 @@ impl Diagram {
     /// Run the command.
     pub fn run(self) -> Result<(), CommandError> {
         let output = OutputPath::new(&self.output, "svg")?;
-        let scene = self.size.load(&self.scene.source())?;
+        let scene = self
+            .size
+            .load(&self.scene.source(), self.settings.settings())?;
         let tree = pixel_recording(&scene, self.pixel)?.tree;
         let svg = diagram_svg(&scene, &tree, self.view);
         output.write(svg.as_bytes(), &AtomicBool::new(false))?;

@@ -35,7 +35,7 @@ impl Diff {
         }
         let a = self.scene.source();
         let b = self.other.map_or_else(|| a.clone(), SceneSource::File);
-        let scene_a = self.size.load(&a)?;
+        let scene_a = self.size.load(&a, &[])?;
         let scene_b = self.size.apply(b.load_with(&self.settings)?)?;
         let tree_a = pixel_recording(&scene_a, self.pixel)?;
         let tree_b = pixel_recording(&scene_b, self.pixel)?;

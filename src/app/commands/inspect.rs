@@ -1,11 +1,12 @@
 //! `raytree inspect`, `raytree lesson N` and plain `raytree`: the inspector.
 
-use super::{CommandError, SceneArgs, check_pixel, parse_pixel};
+use super::{CommandError, SceneArgs, SettingsArgs, check_pixel, parse_pixel};
 use crate::app::preview::ColorMode;
 use crate::app::reference::ReferenceImage;
 use crate::app::source::SceneSource;
 use crate::app::tui;
 use crate::lesson;
+use crate::scene::Override;
 use std::path::PathBuf;
 
 /// Open the inspector: pick a pixel and step through its ray tree.
@@ -20,6 +21,9 @@ pub struct Inspect {
     /// where raytree's differs from it, and `w` picks the pixel that differs most.
     #[arg(long, value_name = "THEIRS.png")]
     reference: Option<PathBuf>,
+    /// Start with these changes made: edits not yet saved (`:write` saves them).
+    #[command(flatten)]
+    settings: SettingsArgs,
 }
 
 /// Open lesson N in the inspector.
@@ -37,40 +41,55 @@ impl Inspect {
             .as_deref()
             .map(ReferenceImage::load)
             .transpose()?;
-        inspect(self.scene.source(), self.pixel, reference)
+        let settings = self.settings.settings().to_vec();
+        inspect(self.scene.source(), self.pixel, reference, settings)
     }
 }
 
 impl LessonCommand {
     /// Run the command.
     pub fn run(self) -> Result<(), CommandError> {
-        inspect(SceneSource::Lesson(self.number), None, None)
+        inspect(SceneSource::Lesson(self.number), None, None, Vec::new())
     }
 }
 
 /// `raytree` with no command: the inspector on the first lesson.
 pub fn default_job() -> Result<(), CommandError> {
     let first = lesson::all().first().map_or(1, |l| l.number);
-    inspect(SceneSource::Lesson(first), None, None)
+    inspect(SceneSource::Lesson(first), None, None, Vec::new())
 }
 
 fn inspect(
     source: SceneSource,
     pixel: Option<(u32, u32)>,
     reference: Option<ReferenceImage>,
+    settings: Vec<Override>,
 ) -> Result<(), CommandError> {
-    let scene = source.load()?;
+    // The settings are checked, as by every command, before the terminal is taken.
+    let edited = source.load_with(&settings)?;
     if let Some(why) = reference
         .as_ref()
-        .and_then(|r| r.mismatch(scene.camera.width, scene.camera.height))
+        .and_then(|r| r.mismatch(edited.camera.width, edited.camera.height))
     {
         return Err(CommandError::Usage(why));
     }
     if let Some(pixel) = pixel {
         // The same check as `tree`: a pixel outside the image is a usage error.
-        check_pixel(&scene, pixel)?;
+        check_pixel(&edited, pixel)?;
     }
-    match tui::run(source, scene, pixel, ColorMode::from_env(), reference)? {
+    let start = tui::Start {
+        pixel,
+        color_mode: ColorMode::from_env(),
+        reference,
+        settings,
+    };
+    // The inspector starts from the file and makes the settings as its first edits.
+    let scene = if start.settings.is_empty() {
+        edited
+    } else {
+        source.load()?
+    };
+    match tui::run(source, scene, start)? {
         None => Ok(()),
         Some(signal) => Err(CommandError::Stopped { signal }),
     }

@@ -23,7 +23,7 @@ pub use tree::{Tree, TreeFormat, to_json};
 use super::output::OutputError;
 use super::source::{LoadError, SceneSource};
 use super::tui::InspectError;
-use crate::scene::{MAX_PIXELS, MAX_SIDE, Scene};
+use crate::scene::{MAX_PIXELS, MAX_SIDE, Override, Scene};
 use crate::tree::Recording;
 use std::io::Write;
 use std::path::PathBuf;
@@ -115,6 +115,23 @@ impl SceneArgs {
     }
 }
 
+/// `--set KEY=VALUE`, repeatable: values of the scene changed as it is read, each
+/// checked as the file itself is.
+#[derive(clap::Args, Clone, Debug, Default)]
+pub struct SettingsArgs {
+    /// Change a value of the scene as it is read, e.g. render.max_depth=1,
+    /// render.shadows=opaque or spheres.0.radius=2 (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    settings: Vec<Override>,
+}
+
+impl SettingsArgs {
+    /// The settings, in the order given.
+    pub fn settings(&self) -> &[Override] {
+        &self.settings
+    }
+}
+
 /// `--width` / `--height`: another image size than the scene's.
 #[derive(clap::Args, Clone, Copy, Debug, Default)]
 pub struct SizeArgs {
@@ -148,9 +165,9 @@ impl SizeArgs {
         Ok(scene.resized(width, height))
     }
 
-    /// The scene of `source` at the requested size.
-    pub fn load(self, source: &SceneSource) -> Result<Scene, CommandError> {
-        self.apply(source.load()?)
+    /// The scene of `source`, with `settings` applied, at the requested size.
+    pub fn load(self, source: &SceneSource, settings: &[Override]) -> Result<Scene, CommandError> {
+        self.apply(source.load_with(settings)?)
     }
 }
 

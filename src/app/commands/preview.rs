@@ -1,6 +1,6 @@
 //! `raytree preview`: the scene in half blocks, as wide as the terminal.
 
-use super::{CommandError, SceneArgs, SizeArgs, print};
+use super::{CommandError, SceneArgs, SettingsArgs, SizeArgs, print};
 use crate::app::preview::{ColorMode, fit, to_ansi, trace_small};
 use crate::scene::MAX_SIDE;
 use std::io::IsTerminal;
@@ -15,12 +15,16 @@ pub struct Preview {
     cols: Option<u32>,
     #[command(flatten)]
     size: SizeArgs,
+    #[command(flatten)]
+    settings: SettingsArgs,
 }
 
 impl Preview {
     /// Run the command.
     pub fn run(self) -> Result<(), CommandError> {
-        let scene = self.size.load(&self.scene.source())?;
+        let scene = self
+            .size
+            .load(&self.scene.source(), self.settings.settings())?;
         let cols = self
             .cols
             .unwrap_or_else(terminal_columns)

@@ -1,6 +1,6 @@
 //! `raytree render`: the full-resolution image as a PNG.
 
-use super::{CommandError, SceneArgs, SizeArgs};
+use super::{CommandError, SceneArgs, SettingsArgs, SizeArgs};
 use crate::app::output::{OutputError, OutputPath};
 use crate::app::render::render_to_png;
 use crate::app::view::View;
@@ -20,6 +20,8 @@ pub struct Render {
     output: PathBuf,
     #[command(flatten)]
     size: SizeArgs,
+    #[command(flatten)]
+    settings: SettingsArgs,
     /// What to paint: the image, or one of the debug views (the primary hit's normal or
     /// depth, the rays in each pixel's tree, the lights reaching each hit).
     #[arg(long, value_enum, default_value_t = View::Shaded)]
@@ -29,7 +31,9 @@ pub struct Render {
 impl Render {
     /// Run the command.
     pub fn run(self) -> Result<(), CommandError> {
-        let scene = self.size.load(&self.scene.source())?;
+        let scene = self
+            .size
+            .load(&self.scene.source(), self.settings.settings())?;
         // Refuse a bad output path before spending time on the render.
         let output = OutputPath::new(&self.output, "png")?;
         // Ctrl-C, SIGTERM, SIGHUP and SIGQUIT stop the render between rows; the temporary

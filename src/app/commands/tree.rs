@@ -1,6 +1,6 @@
 //! `raytree tree`: one pixel's ray tree as text, JSON, Graphviz or SVG.
 
-use super::{CommandError, SceneArgs, SizeArgs, parse_pixel, pixel_recording, print};
+use super::{CommandError, SceneArgs, SettingsArgs, SizeArgs, parse_pixel, pixel_recording, print};
 use crate::app::svg::tree_svg;
 use crate::tree::{RayTree, to_dot, to_text};
 use serde::Serialize;
@@ -20,6 +20,8 @@ pub struct Tree {
     format: TreeFormat,
     #[command(flatten)]
     size: SizeArgs,
+    #[command(flatten)]
+    settings: SettingsArgs,
 }
 
 /// The forms of a tree `raytree tree` writes.
@@ -38,7 +40,9 @@ pub enum TreeFormat {
 impl Tree {
     /// Run the command.
     pub fn run(self) -> Result<(), CommandError> {
-        let scene = self.size.load(&self.scene.source())?;
+        let scene = self
+            .size
+            .load(&self.scene.source(), self.settings.settings())?;
         let tree = pixel_recording(&scene, self.pixel)?.tree;
         let text = match self.format {
             TreeFormat::Text => to_text(&tree),

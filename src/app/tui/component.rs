@@ -23,7 +23,7 @@ pub struct Context<'a> {
 }
 
 /// What a component did with an event.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Handled {
     /// Not its event: the next in line may take it.
     No,
@@ -34,7 +34,7 @@ pub enum Handled {
 }
 
 /// What a component asks of the app, which owns the shared state.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Action {
     /// Pick this full-resolution pixel and trace its tree.
     Pick(u32, u32),
@@ -42,6 +42,10 @@ pub enum Action {
     SelectRay(usize),
     /// Show this step of the computation, and select its ray.
     GoToStep(usize),
+    /// Change the scene.
+    Edit(crate::app::edit::Edit),
+    /// Open the command line holding this text.
+    Prompt(String),
 }
 
 /// A key and what it does: a word or two for the key bar, a phrase for the help.

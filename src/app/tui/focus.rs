@@ -39,6 +39,8 @@ pub enum Tab {
     Compare,
     /// The selected ray's numbers, when the screen has no room for them apart.
     Details,
+    /// The values of what the picked pixel shows, of the lights and the settings.
+    Edit,
 }
 
 impl Tab {
@@ -49,6 +51,7 @@ impl Tab {
             Tab::Lesson => "lesson",
             Tab::Compare => "compare",
             Tab::Details => "details",
+            Tab::Edit => "edit",
         }
     }
 }

@@ -7,6 +7,7 @@
 
 mod app;
 mod background;
+mod command_line;
 mod component;
 mod fit;
 mod focus;
@@ -37,6 +38,7 @@ pub use watch::FileWatch;
 use crate::app::preview::ColorMode;
 use crate::app::reference::ReferenceImage;
 use crate::app::source::SceneSource;
+use crate::scene::Override;
 use crate::scene::Scene;
 use background::Background;
 use ratatui::crossterm::event;
@@ -72,16 +74,23 @@ const ENDING: [i32; 4] = [SIGTERM, SIGHUP, SIGINT, SIGQUIT];
 /// the terminal back itself and exits.
 const SIGNAL_GRACE: Duration = Duration::from_secs(3);
 
+/// How the inspector starts, besides its scene.
+#[derive(Debug, Default)]
+pub struct Start {
+    /// The pixel picked first (default: the image's centre).
+    pub pixel: Option<(u32, u32)>,
+    /// How colours reach the terminal.
+    pub color_mode: ColorMode,
+    /// Another renderer's image to compare raytree's with.
+    pub reference: Option<ReferenceImage>,
+    /// `--set` settings, made as the first edits (not saved until `:write`).
+    pub settings: Vec<Override>,
+}
+
 /// Run the inspector on `scene` until the user quits, or a signal (SIGTERM, SIGHUP,
 /// SIGINT, SIGQUIT) ends it: then the signal's number. The terminal is restored on
 /// every way out, including a panic.
-pub fn run(
-    source: SceneSource,
-    scene: Scene,
-    pixel: Option<(u32, u32)>,
-    color_mode: ColorMode,
-    reference: Option<ReferenceImage>,
-) -> Result<Option<i32>, InspectError> {
+pub fn run(source: SceneSource, scene: Scene, start: Start) -> Result<Option<i32>, InspectError> {
     if !std::io::stdin().is_terminal() || !std::io::stdout().is_terminal() {
         return Err(InspectError::NotATerminal);
     }
@@ -90,8 +99,15 @@ pub fn run(
     let mut terminal = terminal::enter()?;
     let mut background = Background::start(tx.clone(), &source);
     read_input(tx);
-    let mut app = App::new(source, scene, pixel, color_mode);
-    if let Some(reference) = reference {
+    let mut app = App::new(source, scene, start.pixel, start.color_mode);
+    app.apply_settings(&start.settings);
+    if app.state().built_in && start.settings.is_empty() {
+        let path = app.state().path.display().to_string();
+        app.say(format!(
+            "this lesson is built in: :write makes an editable copy at {path} (raytree lessons --export DIR writes them all)"
+        ));
+    }
+    if let Some(reference) = start.reference {
         app.compare_with(reference);
     }
     let result = terminal

@@ -10,6 +10,7 @@ use super::panels::scroll::Scroll;
 use super::panels::{Panels, status};
 use super::state::State;
 use super::theme;
+use crate::app::edit::COMMANDS;
 use crate::app::preview::ColorMode;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -28,11 +29,11 @@ const GLOBAL: &[Hint] = &[
     ),
     Hint::new("Home End", "first/last", "the first / last step"),
     Hint::new(
-        "1-6",
+        "1-7",
         "panel",
-        "preview, tree, details, steps, lesson, comparison",
+        "preview, tree, details, steps, lesson, comparison, edit",
     ),
-    Hint::new("t", "tab", "the next tab: steps, lesson, comparison"),
+    Hint::new("t", "tab", "the next tab: steps, lesson, comparison, edit"),
     Hint::new(
         "z",
         "zoom",
@@ -66,12 +67,28 @@ const GLOBAL: &[Hint] = &[
         "render",
         "render the full image to PNG in the background",
     ),
+    Hint::new(
+        ":",
+        "command",
+        "the command line: set, add, remove, undo, redo, write, reset (below)",
+    ),
+    Hint::new(
+        "e",
+        "edit",
+        "edit what the picked pixel shows (the object, its material), a light, the settings",
+    ),
+    Hint::new(
+        "a",
+        "add",
+        "put a sphere on the surface the picked pixel shows",
+    ),
+    Hint::new("u Ctrl-R", "undo/redo", "undo / redo the last edit"),
     Hint::new("?", "help", "this help"),
     Hint::new("m", "messages", "the recent messages and reload errors"),
     Hint::new(
         "Esc",
         "close",
-        "close the help, the messages or the zoom (Esc never quits)",
+        "close the zoom, or put a reload error's box away (Esc never quits)",
     ),
     Hint::new("q", "quit", "quit (also Ctrl-C)"),
 ];
@@ -111,6 +128,7 @@ impl Screen<'_> {
             (Focus::Tabs, Tab::Steps) => &panels.steps,
             (Focus::Tabs, Tab::Lesson) => &panels.lesson,
             (Focus::Tabs, Tab::Compare) => &panels.compare,
+            (Focus::Tabs, Tab::Edit) => &panels.edit,
         }
     }
 }
@@ -146,9 +164,14 @@ impl Widget for Screen<'_> {
             draw_tab_bar(&self.tabs, self.tab, areas.tabs, buf);
         }
         status::draw_status(self.state, areas.status, buf);
-        let mut bar: Vec<Hint> = self.component(self.focus).hints().to_vec();
-        bar.extend(GLOBAL.iter().filter(|h| GLOBAL_BAR.contains(&h.keys)));
-        status::draw_keys(&bar, areas.keys, buf);
+        // The command line, while open, takes the key bar's row.
+        if let Some(line) = &self.state.command {
+            status::draw_command(line, areas.keys, buf);
+        } else {
+            let mut bar: Vec<Hint> = self.component(self.focus).hints().to_vec();
+            bar.extend(GLOBAL.iter().filter(|h| GLOBAL_BAR.contains(&h.keys)));
+            status::draw_keys(&bar, areas.keys, buf);
+        }
         if let Some(error) = self
             .state
             .reload_error
@@ -164,7 +187,8 @@ impl Widget for Screen<'_> {
         }
         let panels = self.panels;
         if let Some((overlay, scroll)) = self.overlay {
-            let sections: [(&str, &[Hint]); 6] = [
+            let commands = COMMANDS.map(|(name, long)| Hint::new(name, "", long));
+            let sections: [(&str, &[Hint]); 8] = [
                 ("Everywhere", GLOBAL),
                 ("Preview (1)", panels.preview.hints()),
                 ("Ray tree (2)", panels.tree.hints()),
@@ -174,6 +198,8 @@ impl Widget for Screen<'_> {
                 ),
                 ("Steps (4)", panels.steps.hints()),
                 ("Ray diagram (d)", panels.diagram.hints()),
+                ("Edit (e, 7)", panels.edit.hints()),
+                ("Command line (:, Tab completes, ↑↓ recalls)", &commands),
             ];
             overlay::draw(overlay, scroll, &sections, self.state, area, buf);
         }
@@ -199,6 +225,7 @@ fn draw_tab_bar(tabs: &[Tab], shown: Tab, area: Rect, buf: &mut Buffer) {
         Tab::Steps => 4,
         Tab::Lesson => 5,
         Tab::Compare => 6,
+        Tab::Edit => 7,
     };
     let mut spans = Vec::new();
     for (i, &tab) in tabs.iter().enumerate() {

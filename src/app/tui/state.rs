@@ -1,8 +1,10 @@
 //! The inspector's shared state: the scene, the picked pixel and its recording, the
 //! preview and what it shows, the pinned tree. The app owns it; components read it.
 
+use super::command_line::CommandLine;
 use super::message::Effect;
 use super::picture::{Picture, Shows};
+use crate::app::edit::Editor;
 use crate::app::output::{OutputPath, free_name};
 use crate::app::preview::{ColorMode, Pixels};
 use crate::app::reference::{Difference, ReferenceImage};
@@ -66,6 +68,16 @@ pub struct State {
     pub reload_error_hidden: bool,
     /// A background render's progress, 0 to 1, while it runs.
     pub render_progress: Option<f64>,
+    /// The scene's file and the edits made to it, once the user edits (or opens the
+    /// edit panel or the command line).
+    pub editor: Option<Editor>,
+    /// The command line, while it is open.
+    pub command: Option<CommandLine>,
+    /// The command lines run, oldest first.
+    pub history: Vec<String>,
+    /// Whether the scene is a lesson built into the program, with no file of its own
+    /// here (`:write` offers to make one).
+    pub built_in: bool,
 }
 
 impl State {
@@ -78,8 +90,10 @@ impl State {
         color_mode: ColorMode,
     ) -> State {
         let cursor = pixel.unwrap_or((scene.camera.width / 2, scene.camera.height / 2));
+        let path = source.path();
+        let built_in = matches!(source, SceneSource::Lesson(_)) && !path.is_file();
         State {
-            path: source.path(),
+            path: path.clone(),
             source,
             scene: Arc::new(scene),
             cursor,
@@ -101,6 +115,10 @@ impl State {
             reload_error: None,
             reload_error_hidden: false,
             render_progress: None,
+            editor: None,
+            command: None,
+            history: Vec::new(),
+            built_in,
         }
     }
 
@@ -133,9 +151,18 @@ impl State {
         Some((index, probes.len(), &probes[index].note))
     }
 
-    /// The scene file's path as titles show it.
+    /// The scene file's path as titles show it; a lesson built into the program, as
+    /// such.
     pub fn path_shown(&self) -> String {
-        printable::line(&self.path.to_string_lossy()).into_owned()
+        match &self.source {
+            SceneSource::Lesson(n) if self.built_in => format!("lesson {n} (built in)"),
+            _ => printable::line(&self.path.to_string_lossy()).into_owned(),
+        }
+    }
+
+    /// Whether the scene has edits its file does not have.
+    pub fn unsaved(&self) -> bool {
+        self.editor.as_ref().is_some_and(Editor::unsaved)
     }
 
     /// The nearest pixel of the image to (x, y).

@@ -4,7 +4,6 @@
 use super::{App, context};
 use crate::app::tui::component::{Action, Component, Handled};
 use crate::app::tui::focus::{Focus, Tab};
-use crate::app::tui::message::Effect;
 use crate::app::tui::panels::overlay::Overlay;
 use crate::app::tui::panels::scroll::Scroll;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
@@ -14,6 +13,10 @@ impl App {
     pub(super) fn on_key(&mut self, key: KeyEvent) {
         if key.kind == KeyEventKind::Release {
             return;
+        }
+        // The command line, while open, takes every key.
+        if self.state.command.is_some() {
+            return self.command_key(key);
         }
         if let Some((_, scroll)) = &mut self.overlay {
             // An overlay scrolls; any other key, q and Esc too, closes it. (The overlay's
@@ -43,6 +46,7 @@ impl App {
             (Focus::Tabs, Tab::Steps) => panels.steps.on_key(key, &ctx),
             (Focus::Tabs, Tab::Lesson) => panels.lesson.on_key(key, &ctx),
             (Focus::Tabs, Tab::Compare) => panels.compare.on_key(key, &ctx),
+            (Focus::Tabs, Tab::Edit) => panels.edit.on_key(key, &ctx),
         }
     }
 
@@ -75,10 +79,13 @@ impl App {
             return;
         }
         match key.code {
-            KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => {
-                self.effects.push(Effect::Quit)
-            }
-            KeyCode::Char('q') => self.effects.push(Effect::Quit),
+            KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => self.quit(false),
+            KeyCode::Char('r') if key.modifiers.contains(KeyModifiers::CONTROL) => self.redo(),
+            KeyCode::Char('q') => self.quit(false),
+            KeyCode::Char(':') => self.prompt(""),
+            KeyCode::Char('u') => self.undo(),
+            KeyCode::Char('e') => self.open_edit(None),
+            KeyCode::Char('a') => self.add_sphere_here(),
             // Esc closes what is open over the panels (an overlay closes on any key), and
             // never quits.
             KeyCode::Esc if self.zoom => self.zoom_toggle(),
@@ -94,6 +101,7 @@ impl App {
                     self.trace_preview(false);
                 }
             }
+            KeyCode::Char('7') => self.open_edit(self.panels.edit.target.clone()),
             KeyCode::Char(digit @ '1'..='6') => self.jump_to(digit),
             KeyCode::Char('t') => self.next_tab(),
             KeyCode::Char('z') => self.zoom_toggle(),
@@ -238,6 +246,8 @@ impl App {
                 }
                 self.scroll_details_up();
             }
+            Action::Edit(edit) => self.edit(edit),
+            Action::Prompt(text) => self.prompt(&text),
             // A step shown: its ray is selected.
             Action::GoToStep(index) => {
                 self.panels.steps.step = index;

@@ -3,6 +3,7 @@
 //! Nothing here draws pixels or computes optics: trees come from the tracer's recorder
 //! and the preview from the preview tracer, when an event asks for them.
 
+mod editing;
 mod input;
 mod views;
 mod work;
@@ -24,7 +25,6 @@ use crate::app::source::SceneSource;
 use crate::scene::Scene;
 use ratatui::crossterm::event::{Event, KeyEvent, MouseButton, MouseEventKind};
 use ratatui::layout::{Position, Rect};
-use std::sync::Arc;
 
 /// The inspector.
 pub struct App {
@@ -43,6 +43,10 @@ pub struct App {
     overlay: Option<(Overlay, Scroll)>,
     /// Expand every ray of the next tree that arrives (a probe's).
     open_everything: bool,
+    /// The pinned tree is the one from before the edits, pinned by them (not the user).
+    auto_pinned: bool,
+    /// `q` was pressed once with edits unsaved: the next one quits.
+    quit_asked: bool,
     /// The terminal's size.
     screen: Rect,
     effects: Vec<Effect>,
@@ -72,6 +76,7 @@ impl App {
                 lesson: NotesPanel::showing(Notes::Lesson),
                 compare: NotesPanel::showing(Notes::Comparison),
                 steps: Default::default(),
+                edit: Default::default(),
             },
             focus: Focus::Preview,
             tab,
@@ -80,6 +85,8 @@ impl App {
             diagram: false,
             overlay: None,
             open_everything: false,
+            auto_pinned: false,
+            quit_asked: false,
             screen: Rect::default(),
             effects: Vec::new(),
         };
@@ -90,6 +97,11 @@ impl App {
     /// The shared state: the scene, the picked pixel and its recording.
     pub fn state(&self) -> &State {
         &self.state
+    }
+
+    /// Say `text` in the status line (and keep it among the recent messages).
+    pub fn say(&mut self, text: impl Into<String>) {
+        self.state.say(text);
     }
 
     /// The panel that has the keys.
@@ -204,18 +216,7 @@ impl App {
                     return;
                 }
                 match result {
-                    Ok(scene) => {
-                        self.state.scene = Arc::from(scene);
-                        self.state.reload_error = None;
-                        self.state
-                            .say(format!("reloaded {}", self.state.path_shown()));
-                        // The same pixel, inside the new image, and a fresh preview (the
-                        // old one shows until it comes).
-                        let (x, y) = self.state.cursor;
-                        self.pick(x, y);
-                        self.trace_preview(true);
-                        self.compare();
-                    }
+                    Ok(scene) => self.reloaded(*scene),
                     Err(e) => self.state.reload_failed(e.to_string()),
                 }
             }
@@ -285,15 +286,22 @@ impl App {
     /// only with a pinned tree, the details only when they have no panel of their own.
     fn tabs(&self) -> Vec<Tab> {
         let details_apart = self.details_apart();
-        [Tab::Details, Tab::Steps, Tab::Lesson, Tab::Compare]
-            .into_iter()
-            .filter(|tab| match tab {
-                Tab::Steps => true,
-                Tab::Lesson => self.state.scene.lesson.is_some(),
-                Tab::Compare => self.state.pinned.is_some(),
-                Tab::Details => !details_apart,
-            })
-            .collect()
+        [
+            Tab::Details,
+            Tab::Steps,
+            Tab::Lesson,
+            Tab::Compare,
+            Tab::Edit,
+        ]
+        .into_iter()
+        .filter(|tab| match tab {
+            Tab::Steps => true,
+            Tab::Lesson => self.state.scene.lesson.is_some(),
+            Tab::Compare => self.state.pinned.is_some(),
+            Tab::Details => !details_apart,
+            Tab::Edit => self.state.editor.is_some(),
+        })
+        .collect()
     }
 
     /// Details are of the selected ray: another ray's start at their top.
@@ -338,6 +346,7 @@ impl App {
     }
 
     fn toggle_pin(&mut self) {
+        self.auto_pinned = false;
         if self.state.toggle_pin() {
             self.show_tab(Tab::Compare);
         } else if self.tab == Tab::Compare {

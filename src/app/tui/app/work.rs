@@ -99,7 +99,8 @@ impl App {
         self.state.compare_with_pinned();
         // A new comparison is read from its top.
         self.panels.compare.scroll = Default::default();
-        if same_pixel && self.state.pinned.is_some() {
+        // After an edit the comparison shows, unless the edit panel is in use.
+        if same_pixel && self.state.pinned.is_some() && self.tab != Tab::Edit {
             self.show_tab(Tab::Compare);
         }
     }

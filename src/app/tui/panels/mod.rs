@@ -1,6 +1,7 @@
 //! The inspector's panels, one component each, and the overlays and bars around them.
 
 pub mod diagram;
+pub mod edit;
 pub mod help;
 pub mod notes;
 pub mod overlay;
@@ -28,6 +29,8 @@ pub struct Panels {
     pub compare: notes::NotesPanel,
     /// The step-through.
     pub steps: steps::StepsPanel,
+    /// The values of what is edited.
+    pub edit: edit::EditPanel,
 }
 
 impl Panels {

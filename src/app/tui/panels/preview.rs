@@ -43,11 +43,15 @@ const HINTS: &[Hint] = &[
 impl Component for PreviewPanel {
     fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
         let state = ctx.state;
-        // The view first: a long path is what the border cuts.
-        let mut title = match state.shows {
-            Shows::View(View::Shaded) => format!(" Preview: {} ", state.path_shown()),
-            shows => format!(" Preview, {}: {} ", shows.name(), state.path_shown()),
-        };
+        // The view and unsaved edits first: a long path is what the border cuts.
+        let mut about = vec!["Preview"];
+        if state.shows != Shows::View(View::Shaded) {
+            about.push(state.shows.name());
+        }
+        if state.unsaved() {
+            about.push("edited");
+        }
+        let mut title = format!(" {}: {} ", about.join(", "), state.path_shown());
         match (&state.preview_job, &state.preview) {
             (Some((_, done)), _) if *done > 0.0 => {
                 title += &format!("(tracing {:.0}%) ", done * 100.0)

@@ -1,9 +1,12 @@
 //! The status line (the picked pixel, its colour, the last message or error, a render's
 //! progress), the key bar, and the reload error shown over the panels.
 
+use crate::app::tui::command_line::CommandLine;
 use crate::app::tui::component::Hint;
+use crate::app::tui::fit;
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
+use crate::printable;
 use crate::trace::to_rgb8;
 use crate::tree::vector;
 use ratatui::buffer::Buffer;
@@ -116,6 +119,36 @@ pub fn draw_keys(hints: &[Hint], area: Rect, buf: &mut Buffer) {
         shown.remove(last);
     }
     Paragraph::new(Line::from(spans(&shown))).render(area, buf);
+}
+
+/// The command line in `area`: `:`, the text with its cursor, and the completions Tab
+/// offers, on the row above.
+pub fn draw_command(line: &CommandLine, area: Rect, buf: &mut Buffer) {
+    Clear.render(area, buf);
+    let before: String = line.text.chars().take(line.cursor).collect();
+    let at: String = line.text.chars().skip(line.cursor).take(1).collect();
+    let after: String = line.text.chars().skip(line.cursor + 1).collect();
+    let cursor = if at.is_empty() { " ".to_string() } else { at };
+    Line::from(vec![
+        Span::styled(":", theme::TITLE),
+        Span::raw(printable::line(&before).into_owned()),
+        Span::styled(cursor, theme::SELECTED),
+        Span::raw(printable::line(&after).into_owned()),
+    ])
+    .render(area, buf);
+    if line.completions.len() > 1 && area.y > 0 {
+        let above = Rect {
+            y: area.y - 1,
+            ..area
+        };
+        Clear.render(above, buf);
+        let shown = line.completions.join("  ");
+        Line::styled(
+            fit::clip(&shown, usize::from(area.width)).into_owned(),
+            theme::STATUS,
+        )
+        .render(above, buf);
+    }
 }
 
 /// The reload error, over the bottom of `area`, while the last good scene stays. Long

@@ -1,0 +1,346 @@
+//! The inspector's command line (`:`): what a line asks for, and what its last word may
+//! be completed to.
+
+use super::Edit;
+use crate::scene::{LISTS, SceneDocument};
+use std::path::PathBuf;
+
+/// What a command line asks for.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Command {
+    /// Change the scene.
+    Edit(Edit),
+    /// Undo the last edit.
+    Undo,
+    /// Redo the last edit undone.
+    Redo,
+    /// Write the scene to its file, or to another.
+    Write(Option<PathBuf>),
+    /// Drop every edit: the file as saved.
+    Reset,
+    /// Leave the inspector (`force`: even with edits unsaved).
+    Quit {
+        /// `q!`: without asking about unsaved edits.
+        force: bool,
+    },
+    /// The commands, in the help.
+    Help,
+}
+
+/// Every command, with how it is written, for completion and the help.
+pub const COMMANDS: [(&str, &str); 8] = [
+    (
+        "set",
+        "set KEY VALUE: change a value (set materials.glass.ior 1.3)",
+    ),
+    (
+        "add",
+        "add KIND [NAME] KEY=VALUE…: add a sphere, disc, plane, quad, light or material",
+    ),
+    ("remove", "remove NAME: remove an object, light or material"),
+    ("undo", "undo: the last edit undone (also u)"),
+    ("redo", "redo: the last undone edit again (also Ctrl-R)"),
+    (
+        "write",
+        "write [PATH]: save the scene to its file, or to PATH",
+    ),
+    ("reset", "reset: drop every edit, back to the file as saved"),
+    ("quit", "quit (q!: without saving)"),
+];
+
+/// The keys of each kind an `add` takes.
+const FIELDS: [(&str, &[&str]); 6] = [
+    ("sphere", &["center", "radius", "material"]),
+    ("disc", &["center", "normal", "radius", "material"]),
+    ("plane", &["point", "normal", "material"]),
+    ("quad", &["corner", "edge_u", "edge_v", "material"]),
+    ("light", &["position", "color", "intensity"]),
+    (
+        "material",
+        &[
+            "color",
+            "ambient",
+            "diffuse",
+            "specular",
+            "shininess",
+            "reflection",
+            "transmission",
+            "ior",
+        ],
+    ),
+];
+
+/// Keys a file may not have yet, which `set` completes too.
+const SETTINGS: [&str; 11] = [
+    "camera.eye",
+    "camera.look_at",
+    "camera.up",
+    "camera.fov",
+    "camera.width",
+    "camera.height",
+    "render.max_depth",
+    "render.background",
+    "render.ambient",
+    "render.shadows",
+    "render.epsilon",
+];
+
+impl Command {
+    /// The command a line asks for (without its `:`).
+    pub fn parse(line: &str) -> Result<Command, String> {
+        let words = words(line);
+        let Some((first, rest)) = words.split_first() else {
+            return Err(usage());
+        };
+        let arguments = |n: usize| -> Result<(), String> {
+            if rest.len() == n {
+                Ok(())
+            } else {
+                Err(format!(
+                    "{first}: expected {n} argument{}, found {}",
+                    if n == 1 { "" } else { "s" },
+                    rest.len()
+                ))
+            }
+        };
+        Ok(match first.as_str() {
+            "set" => {
+                let [key, value @ ..] = rest else {
+                    return Err("set: expected KEY VALUE, such as set spheres.0.radius 0.5".into());
+                };
+                if value.is_empty() {
+                    return Err(format!("set: expected a value for {key}"));
+                }
+                Command::Edit(Edit::Set {
+                    key: key.clone(),
+                    value: value.join(" "),
+                })
+            }
+            "add" => {
+                let [kind, more @ ..] = rest else {
+                    return Err(
+                        "add: expected a kind: sphere, disc, plane, quad, light or material".into(),
+                    );
+                };
+                let (name, pairs) = match more.split_first() {
+                    Some((name, pairs)) if !name.contains('=') => (Some(name.clone()), pairs),
+                    _ => (None, more),
+                };
+                let fields = pairs
+                    .iter()
+                    .map(|pair| {
+                        pair.split_once('=')
+                            .map(|(k, v)| (k.trim().to_string(), v.trim().to_string()))
+                            .filter(|(k, v)| !k.is_empty() && !v.is_empty())
+                            .ok_or_else(|| format!("add: expected KEY=VALUE, found \"{pair}\""))
+                    })
+                    .collect::<Result<_, _>>()?;
+                Command::Edit(Edit::Add {
+                    kind: kind.clone(),
+                    name,
+                    fields,
+                })
+            }
+            "remove" | "rm" => {
+                arguments(1)?;
+                Command::Edit(Edit::Remove {
+                    name: rest[0].clone(),
+                })
+            }
+            "undo" | "u" => {
+                arguments(0)?;
+                Command::Undo
+            }
+            "redo" => {
+                arguments(0)?;
+                Command::Redo
+            }
+            "write" | "w" => match rest {
+                [] => Command::Write(None),
+                [path] => Command::Write(Some(PathBuf::from(path))),
+                _ => return Err("write: expected at most one path".into()),
+            },
+            "reset" => {
+                arguments(0)?;
+                Command::Reset
+            }
+            "quit" | "q" => Command::Quit { force: false },
+            "quit!" | "q!" => Command::Quit { force: true },
+            "help" | "h" => Command::Help,
+            other => {
+                return Err(format!(
+                    "unknown command \"{}\"; {}",
+                    crate::printable::line(other),
+                    usage()
+                ));
+            }
+        })
+    }
+}
+
+fn usage() -> String {
+    let names: Vec<&str> = COMMANDS.iter().map(|(name, _)| *name).collect();
+    format!("the commands are {} (help lists them)", names.join(", "))
+}
+
+/// The words of a line, split at spaces outside brackets, braces and quotes, so that
+/// `center=[0, 1, 0]` is one word.
+pub fn words(line: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut word = String::new();
+    let (mut depth, mut quoted) = (0usize, false);
+    for c in line.chars() {
+        match c {
+            '"' => quoted = !quoted,
+            '[' | '{' if !quoted => depth += 1,
+            ']' | '}' if !quoted => depth = depth.saturating_sub(1),
+            c if c.is_whitespace() && depth == 0 && !quoted => {
+                if !word.is_empty() {
+                    out.push(std::mem::take(&mut word));
+                }
+                continue;
+            }
+            _ => {}
+        }
+        word.push(c);
+    }
+    if !word.is_empty() {
+        out.push(word);
+    }
+    out
+}
+
+/// What the last word of `line` may become: the whole lines, sorted, that completing
+/// it gives (the commands, the document's keys and names, the kinds and their keys).
+pub fn complete(line: &str, doc: &SceneDocument) -> Vec<String> {
+    let ends_in_space = line.ends_with(char::is_whitespace);
+    let mut words = words(line);
+    let last = if ends_in_space || words.is_empty() {
+        String::new()
+    } else {
+        words.pop().unwrap_or_default()
+    };
+    let stem = if words.is_empty() {
+        String::new()
+    } else {
+        format!("{} ", words.join(" "))
+    };
+    let candidates: Vec<String> = match words.as_slice() {
+        [] => COMMANDS.iter().map(|(name, _)| name.to_string()).collect(),
+        [set] if set == "set" => {
+            let mut keys = doc.keys();
+            keys.extend(SETTINGS.iter().map(|k| k.to_string()));
+            keys
+        }
+        [set, key] if set == "set" => values_for(key, doc),
+        [add] if add == "add" => FIELDS.iter().map(|(kind, _)| kind.to_string()).collect(),
+        [add, kind, ..] if add == "add" => FIELDS
+            .iter()
+            .find(|(k, _)| k == kind)
+            .map(|(_, fields)| fields.iter().map(|f| format!("{f}=")).collect())
+            .unwrap_or_default(),
+        [remove] if remove == "remove" || remove == "rm" => doc.names(),
+        _ => Vec::new(),
+    };
+    let mut out: Vec<String> = candidates
+        .into_iter()
+        .filter(|c| c.starts_with(&last))
+        .map(|c| format!("{stem}{c}"))
+        .collect();
+    out.sort();
+    out.dedup();
+    out
+}
+
+/// The values a key may well take, for completion.
+fn values_for(key: &str, doc: &SceneDocument) -> Vec<String> {
+    if key == "render.shadows" {
+        return ["attenuate", "opaque", "off"].map(String::from).to_vec();
+    }
+    if key.ends_with(".material") {
+        let lists: Vec<&str> = LISTS.iter().map(|(_, kind)| *kind).collect();
+        return doc
+            .names()
+            .into_iter()
+            .filter(|n| doc.find(n).is_some_and(|k| k.starts_with("materials.")))
+            .filter(|n| !lists.iter().any(|kind| n.starts_with(&format!("{kind}#"))))
+            .collect();
+    }
+    doc.get(key).into_iter().collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TEXT: &str = "[render]\nmax_depth = 3\n[materials.glass]\nior = 1.5\n[[spheres]]\nname = \"ball\"\nradius = 1\nmaterial = \"glass\"\n";
+
+    #[test]
+    fn lines_become_commands() {
+        assert_eq!(
+            Command::parse("set materials.glass.ior 1.3").unwrap(),
+            Command::Edit(Edit::Set {
+                key: "materials.glass.ior".into(),
+                value: "1.3".into()
+            })
+        );
+        assert_eq!(
+            Command::parse("add sphere small center=[0, 1, 0] radius=0.5").unwrap(),
+            Command::Edit(Edit::Add {
+                kind: "sphere".into(),
+                name: Some("small".into()),
+                fields: vec![
+                    ("center".into(), "[0, 1, 0]".into()),
+                    ("radius".into(), "0.5".into())
+                ],
+            })
+        );
+        assert_eq!(
+            Command::parse("w out.toml").unwrap(),
+            Command::Write(Some("out.toml".into()))
+        );
+        assert_eq!(Command::parse("q!").unwrap(), Command::Quit { force: true });
+        assert!(
+            Command::parse("set radius")
+                .unwrap_err()
+                .contains("expected a value")
+        );
+        assert!(
+            Command::parse("add sphere small radius")
+                .unwrap_err()
+                .contains("expected KEY=VALUE")
+        );
+        assert!(
+            Command::parse("fly")
+                .unwrap_err()
+                .contains("the commands are set, add")
+        );
+        assert!(Command::parse("undo now").is_err());
+    }
+
+    #[test]
+    fn the_last_word_completes() {
+        let doc = SceneDocument::parse(TEXT).unwrap();
+        assert_eq!(complete("re", &doc), ["redo", "remove", "reset"]);
+        assert_eq!(
+            complete("set sph", &doc),
+            [
+                "set spheres.0.material",
+                "set spheres.0.name",
+                "set spheres.0.radius"
+            ]
+        );
+        assert!(complete("set render.", &doc).contains(&"set render.shadows".to_string()));
+        assert_eq!(
+            complete("set render.shadows o", &doc),
+            ["set render.shadows off", "set render.shadows opaque"]
+        );
+        assert_eq!(
+            complete("set spheres.0.material ", &doc),
+            ["set spheres.0.material glass"]
+        );
+        assert_eq!(complete("remove ", &doc), ["remove ball", "remove glass"]);
+        assert_eq!(complete("add sphere r", &doc), ["add sphere radius="]);
+        assert_eq!(complete("add l", &doc), ["add light"]);
+    }
+}

@@ -1,0 +1,316 @@
+//! Changing the scene from the inspector: the command line, edits with undo and redo,
+//! writing the file, a sphere put where the pixel looks, and quitting with edits unsaved.
+
+use super::App;
+use crate::app::edit::{Command, Edit, Editor};
+use crate::app::output::OutputPath;
+use crate::app::source::SceneSource;
+use crate::app::tui::command_line::{CommandLine, Typed, remember};
+use crate::app::tui::focus::{Focus, Tab};
+use crate::app::tui::message::Effect;
+use crate::app::tui::panels::edit::number_text;
+use crate::app::tui::panels::overlay::Overlay;
+use crate::app::tui::panels::scroll::Scroll;
+use crate::geometry::Shape;
+use crate::scene::{Override, Scene};
+use ratatui::crossterm::event::KeyEvent;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+
+impl App {
+    /// Start with `--set` settings applied: edits of the scene not yet saved.
+    pub fn apply_settings(&mut self, settings: &[Override]) {
+        for setting in settings {
+            self.edit(Edit::Set {
+                key: setting.key.clone(),
+                value: setting.value.clone(),
+            });
+        }
+    }
+
+    /// Open the command line holding `text`.
+    pub(super) fn prompt(&mut self, text: &str) {
+        // Completion draws on the file's keys and names.
+        let _ = self.editor();
+        self.state.command = Some(CommandLine::with(text));
+    }
+
+    /// A key while the command line is open.
+    pub(super) fn command_key(&mut self, key: KeyEvent) {
+        let doc = self.state.editor.as_ref().map(|e| e.document());
+        let Some(line) = self.state.command.as_mut() else {
+            return;
+        };
+        match line.key(key, &self.state.history, doc) {
+            Typed::Editing => {}
+            Typed::Cancelled => self.state.command = None,
+            Typed::Run(text) => {
+                self.state.command = None;
+                remember(&mut self.state.history, &text);
+                self.run_command(&text);
+            }
+        }
+    }
+
+    /// Do what a command line says.
+    pub fn run_command(&mut self, line: &str) {
+        let command = match Command::parse(line) {
+            Ok(command) => command,
+            Err(why) => return self.state.say(why),
+        };
+        match command {
+            Command::Edit(edit) => self.edit(edit),
+            Command::Undo => self.undo(),
+            Command::Redo => self.redo(),
+            Command::Write(path) => self.write(path),
+            Command::Reset => self.reset(),
+            Command::Quit { force } => self.quit(force),
+            Command::Help => self.overlay = Some((Overlay::Help, Scroll::default())),
+        }
+    }
+
+    /// Change the scene: the edit is checked as the file would be, and refused with the
+    /// loader's own message if it does not load. The tree before it stays pinned, to
+    /// compare with.
+    pub fn edit(&mut self, edit: Edit) {
+        let merging = matches!(
+            (self.state.editor.as_ref().and_then(|e| e.edits().last()), &edit),
+            (Some(Edit::Set { key: a, .. }), Edit::Set { key: b, .. }) if a == b
+        );
+        let what = edit.to_string();
+        let result = match self.editor() {
+            Ok(editor) => editor.apply(edit),
+            Err(why) => return self.state.say(why),
+        };
+        match result {
+            Ok(scene) => {
+                if !merging {
+                    self.pin_before_edit();
+                }
+                self.show_edited(scene, &what);
+            }
+            Err(refused) => self.state.say(format!("refused: {refused}")),
+        }
+    }
+
+    /// Undo the last edit.
+    pub(super) fn undo(&mut self) {
+        let undone = self
+            .state
+            .editor
+            .as_ref()
+            .and_then(|e| e.edits().last())
+            .map(Edit::to_string);
+        match self.state.editor.as_mut().and_then(Editor::undo) {
+            Some(scene) => {
+                self.show_edited(scene, &format!("undid {}", undone.unwrap_or_default()))
+            }
+            None => self.state.say("nothing to undo"),
+        }
+    }
+
+    /// Redo the last edit undone.
+    pub(super) fn redo(&mut self) {
+        match self.state.editor.as_mut().and_then(Editor::redo) {
+            Some(Ok(scene)) => {
+                let redone = self
+                    .state
+                    .editor
+                    .as_ref()
+                    .and_then(|e| e.edits().last())
+                    .map(Edit::to_string);
+                self.show_edited(scene, &format!("redid {}", redone.unwrap_or_default()));
+            }
+            Some(Err(refused)) => self.state.say(format!("refused: {refused}")),
+            None => self.state.say("nothing to redo"),
+        }
+    }
+
+    /// Drop every edit: the file as saved.
+    fn reset(&mut self) {
+        match self.state.editor.as_mut() {
+            Some(editor) if editor.unsaved() => {
+                let scene = editor.reset();
+                self.show_edited(scene, "reset to the file as saved");
+            }
+            _ => self.state.say("no edits to drop"),
+        }
+    }
+
+    /// Write the scene to its file (or to `path`), its comments and layout kept. A
+    /// built-in lesson has no file: the command line offers where its copy goes.
+    fn write(&mut self, path: Option<PathBuf>) {
+        let text = match self.editor() {
+            Ok(editor) => editor.text(),
+            Err(why) => return self.state.say(why),
+        };
+        let own = self.state.source.path();
+        let target = match path {
+            Some(path) => path,
+            None if self.state.built_in => {
+                let shown = own.display().to_string();
+                self.prompt(&format!("write {shown}"));
+                return self.state.say(format!(
+                    "the lesson is built in: Enter writes an editable copy to {shown} (or type another path)"
+                ));
+            }
+            None => own.clone(),
+        };
+        let is_own = target == own;
+        // A lesson's copy goes to ./lessons/, made if it is missing.
+        if is_own && let (SceneSource::Lesson(_), Some(folder)) = (&self.state.source, own.parent())
+        {
+            let _ = std::fs::create_dir_all(folder);
+        }
+        let written = OutputPath::new(&target, "toml")
+            .and_then(|output| output.write(text.as_bytes(), &AtomicBool::new(false)));
+        if let Err(e) = written {
+            return self.state.say(format!("cannot write: {e}"));
+        }
+        if !is_own {
+            return self.state.say(format!(
+                "wrote {}; the scene's own file keeps its text",
+                target.display()
+            ));
+        }
+        if let Some(editor) = self.state.editor.as_mut() {
+            editor.saved();
+        }
+        if std::mem::take(&mut self.state.built_in) {
+            // Its copy is the lesson now: watch it for edits.
+            self.effects.push(Effect::Watch(self.state.source.clone()));
+        }
+        self.state.say(format!("wrote {}", target.display()));
+    }
+
+    /// Leave, unless edits are unsaved: then say so once, and leave the second time.
+    pub(super) fn quit(&mut self, force: bool) {
+        let unsaved = self.state.editor.as_ref().is_some_and(Editor::unsaved);
+        if unsaved && !force && !std::mem::replace(&mut self.quit_asked, true) {
+            return self.state.say(
+                "the scene has edits not saved: :write saves them; q again (or :q!) quits without",
+            );
+        }
+        self.effects.push(Effect::Quit);
+    }
+
+    /// Put a sphere where the picked pixel's ray meets a surface, resting on it, and open
+    /// it in the edit panel.
+    pub(super) fn add_sphere_here(&mut self) {
+        let hit = self.state.recording.as_ref().and_then(|r| r.tree.root.hit);
+        let Some(hit) = hit else {
+            return self
+                .state
+                .say("the picked pixel shows no surface: pick one to put a sphere on");
+        };
+        // A size that looks the same whatever the scene's scale: a twentieth of the way
+        // from the eye.
+        let distance = (hit.point - self.state.scene.camera.eye).length();
+        let radius = (distance * 0.05 * 100.0).round().max(1.0) / 100.0;
+        let center = hit.point + hit.normal * radius;
+        let spheres = |scene: &Scene| {
+            scene
+                .objects
+                .iter()
+                .filter(|o| matches!(o.shape, Shape::Sphere(_)))
+                .count()
+        };
+        let before = spheres(&self.state.scene);
+        self.edit(Edit::Add {
+            kind: "sphere".into(),
+            name: None,
+            fields: vec![
+                (
+                    "center".into(),
+                    format!("[{}]", center.to_array().map(number_text).join(", ")),
+                ),
+                ("radius".into(), number_text(radius)),
+            ],
+        });
+        if spheres(&self.state.scene) > before {
+            self.open_edit(Some(format!("spheres.{before}")));
+        }
+    }
+
+    /// The scene file changed on disk and loads as `scene`. With edits unsaved, they are
+    /// applied again to the file's new text (those that no longer apply are said); the
+    /// file written back from here is no change at all.
+    pub(super) fn reloaded(&mut self, scene: Scene) {
+        self.state.reload_error = None;
+        let mut note = String::new();
+        let scene = match (self.state.editor.as_mut(), self.state.source.read()) {
+            (Some(editor), Ok(text)) if editor.holds(&text.text) => return,
+            (Some(editor), Ok(text)) => match editor.rebase(&text.text) {
+                Ok((edited, dropped)) => {
+                    if editor.unsaved() {
+                        note = format!(", your {} edits applied to it again", editor.edits().len());
+                    }
+                    for refused in dropped {
+                        note += &format!("; dropped {refused}");
+                    }
+                    edited
+                }
+                Err(_) => scene,
+            },
+            (None, _) if scene == *self.state.scene => return,
+            _ => scene,
+        };
+        self.state.scene = Arc::new(scene);
+        self.state
+            .say(format!("reloaded {}{note}", self.state.path_shown()));
+        // The same pixel, inside the new image, and a fresh preview (the old one shows
+        // until it comes).
+        let (x, y) = self.state.cursor;
+        self.pick(x, y);
+        self.trace_preview(true);
+        self.compare();
+    }
+
+    /// The edit panel, on `target` (None: what the picked pixel shows).
+    pub(super) fn open_edit(&mut self, target: Option<String>) {
+        if let Err(why) = self.editor() {
+            return self.state.say(why);
+        }
+        self.panels.edit.target = target;
+        self.panels.edit.row = 0;
+        self.show_tab(Tab::Edit);
+        self.focus = Focus::Tabs;
+    }
+
+    /// The editor of the scene's file, read now if there is none yet.
+    fn editor(&mut self) -> Result<&mut Editor, String> {
+        if self.state.editor.is_none() {
+            let text = self.state.source.read().map_err(|e| e.to_string())?;
+            let editor = Editor::new(&text.name, &text.text).map_err(|e| {
+                format!("the scene file does not load as it is, so it cannot be edited here: {e}")
+            })?;
+            self.state.editor = Some(editor);
+        }
+        Ok(self.state.editor.as_mut().expect("made above"))
+    }
+
+    /// The tree before an edit, pinned to compare with (unless the user pinned one).
+    fn pin_before_edit(&mut self) {
+        if self.state.pinned.is_some() && !self.auto_pinned {
+            return;
+        }
+        if let Some(recording) = &self.state.recording {
+            self.state.pinned = Some(recording.clone());
+            self.auto_pinned = true;
+        }
+    }
+
+    /// Show the edited scene: the same pixel's tree, a new preview.
+    fn show_edited(&mut self, scene: Scene, what: &str) {
+        self.state.scene = Arc::new(scene);
+        let (x, y) = self.state.cursor;
+        self.pick(x, y);
+        self.trace_preview(true);
+        self.compare();
+        self.quit_asked = false;
+        self.state.say(format!(
+            "{what} · u undoes, :write saves, 6 compares with before"
+        ));
+    }
+}

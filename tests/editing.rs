@@ -1,0 +1,278 @@
+//! Changing the scene from the inspector: the command line, the edit panel, undo and
+//! redo, a refused value, writing the file back with its comments, and edits that
+//! survive a change of the file on disk.
+
+mod common;
+
+use common::{app_on, press, screen};
+use ratatui::crossterm::event::KeyCode::{self, Char, Down, Enter, Esc, Tab};
+use ratatui::crossterm::event::{KeyEvent, KeyModifiers};
+use raytree::app::preview::ColorMode;
+use raytree::app::source::SceneSource;
+use raytree::app::tui::{App, Effect, FileWatch, Msg, Tab as Shown};
+use raytree::geometry::Shape;
+use raytree::scene::Scene;
+use std::path::PathBuf;
+
+/// The test scene copied into a scratch folder, and the inspector on its glass sphere.
+fn scratch_app() -> (tempfile::TempDir, PathBuf, App) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("scene.toml");
+    std::fs::copy("tests/scenes/whitted.toml", &path).unwrap();
+    let app = app_on(
+        SceneSource::File(path.clone()),
+        Some((250, 180)),
+        ColorMode::TrueColor,
+    );
+    (dir, path, app)
+}
+
+/// Type a command line and run it.
+fn command(app: &mut App, line: &str) -> Vec<Effect> {
+    let mut keys = vec![Char(':')];
+    keys.extend(line.chars().map(Char));
+    keys.push(Enter);
+    press(app, &keys)
+}
+
+fn radius(scene: &Scene, name: &str) -> f64 {
+    let object = scene.objects.iter().find(|o| o.name == name).unwrap();
+    match &object.shape {
+        Shape::Sphere(s) => s.radius,
+        other => panic!("{other:?}"),
+    }
+}
+
+fn message(app: &App) -> String {
+    app.state().message.clone().unwrap_or_default()
+}
+
+#[test]
+fn set_undo_and_redo_from_the_command_line() {
+    let (_dir, _, mut app) = scratch_app();
+    let before = app.state().recording.clone().unwrap();
+    command(&mut app, "set spheres.0.radius 0.5");
+    assert_eq!(radius(&app.state().scene, "glass"), 0.5);
+    let shown = screen(&mut app, 120, 40);
+    assert!(shown.contains("[1] Preview, edited: "), "{shown}");
+    // The tree of the same pixel follows, and the one before is pinned to compare.
+    let after = app.state().recording.clone().unwrap();
+    assert_eq!(after.tree.pixel, [250, 180]);
+    assert_ne!(after.tree, before.tree);
+    assert_eq!(
+        app.state().pinned.as_ref().map(|p| &p.tree),
+        Some(&before.tree)
+    );
+    assert_eq!(
+        app.tab(),
+        Shown::Compare,
+        "the comparison shows what changed"
+    );
+    press(&mut app, &[Char('u')]);
+    assert_eq!(radius(&app.state().scene, "glass"), 0.8);
+    assert!(message(&app).starts_with("undid set spheres.0.radius 0.5"));
+    app.key(KeyEvent::new(Char('r'), KeyModifiers::CONTROL));
+    app.work_here();
+    assert_eq!(radius(&app.state().scene, "glass"), 0.5);
+    press(&mut app, &[Char('u'), Char('u')]);
+    assert_eq!(message(&app), "nothing to undo");
+}
+
+#[test]
+fn a_refused_value_names_its_key_and_changes_nothing() {
+    let (_dir, _, mut app) = scratch_app();
+    let scene = app.state().scene.clone();
+    command(&mut app, "set spheres.0.radius -1");
+    let said = message(&app);
+    assert!(
+        said.starts_with("refused: set spheres.0.radius -1: "),
+        "{said}"
+    );
+    assert!(said.contains("expected a number > 0, found -1"), "{said}");
+    assert_eq!(app.state().scene, scene);
+    command(&mut app, "set spheres.9.radius 1");
+    assert!(
+        message(&app).contains("index 9 is past the end"),
+        "{}",
+        message(&app)
+    );
+    command(&mut app, "fly away");
+    assert!(message(&app).contains("unknown command \"fly\""));
+    assert_eq!(app.state().scene, scene);
+}
+
+#[test]
+fn objects_and_materials_are_added_and_removed() {
+    let (_dir, _, mut app) = scratch_app();
+    let count = app.state().scene.objects.len();
+    command(&mut app, "add material red color=[1, 0, 0] diffuse=0.9");
+    command(
+        &mut app,
+        "add sphere ball center=[-1, 0.4, 2] radius=0.4 material=red",
+    );
+    let scene = &app.state().scene;
+    assert_eq!(scene.objects.len(), count + 1);
+    assert_eq!(radius(scene, "ball"), 0.4);
+    command(&mut app, "remove ball");
+    assert_eq!(app.state().scene.objects.len(), count);
+    command(&mut app, "remove nothing");
+    assert!(message(&app).contains("no object, light or material named \"nothing\""));
+}
+
+#[test]
+fn the_edit_panel_steps_the_value_the_pixel_shows() {
+    let (_dir, _, mut app) = scratch_app();
+    // The glass sphere: center x y z, then radius.
+    press(&mut app, &[Char('e')]);
+    assert_eq!(app.tab(), Shown::Edit);
+    let shown = screen(&mut app, 120, 40);
+    assert!(shown.contains("Edit sphere glass (spheres.0)"), "{shown}");
+    press(&mut app, &[Down, Down, Down, Char('+')]);
+    assert!((radius(&app.state().scene, "glass") - 0.9).abs() < 1e-12);
+    press(&mut app, &[Char('>')]);
+    assert!((radius(&app.state().scene, "glass") - 1.9).abs() < 1e-12);
+    // Many steps of one value are one edit: one undo goes back to the start.
+    press(&mut app, &[Char('u')]);
+    assert_eq!(radius(&app.state().scene, "glass"), 0.8);
+    // → goes on to the sphere's material; Enter types a value on the command line.
+    press(&mut app, &[KeyCode::Right]);
+    assert!(screen(&mut app, 120, 40).contains("Edit material glass (materials.glass)"));
+    press(&mut app, &[Enter]);
+    let line = app.state().command.as_ref().unwrap().text.clone();
+    assert_eq!(line, "set materials.glass.color [1, 1, 1]");
+    press(&mut app, &[Esc]);
+    assert!(app.state().command.is_none());
+}
+
+#[test]
+fn a_puts_a_sphere_on_the_surface_the_pixel_shows() {
+    // The floor below the spheres.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("scene.toml");
+    std::fs::copy("tests/scenes/whitted.toml", &path).unwrap();
+    let mut app = app_on(
+        SceneSource::File(path),
+        Some((200, 280)),
+        ColorMode::TrueColor,
+    );
+    let hit = app
+        .state()
+        .recording
+        .as_ref()
+        .unwrap()
+        .tree
+        .root
+        .hit
+        .unwrap();
+    let spheres = |app: &App| {
+        app.state()
+            .scene
+            .objects
+            .iter()
+            .filter(|o| matches!(o.shape, Shape::Sphere(_)))
+            .count()
+    };
+    let before = spheres(&app);
+    press(&mut app, &[Char('a')]);
+    assert_eq!(spheres(&app), before + 1);
+    let added = app
+        .state()
+        .scene
+        .objects
+        .iter()
+        .find(|o| o.name == format!("sphere#{}", before + 1))
+        .unwrap();
+    let Shape::Sphere(sphere) = &added.shape else {
+        unreachable!()
+    };
+    // Resting on the floor: its centre a radius above the hit point, along the normal.
+    let gap = (sphere.center - hit.point).dot(hit.normal) - sphere.radius;
+    assert!(gap.abs() < 1e-2, "{gap}");
+    assert_eq!(app.tab(), Shown::Edit, "and it is open to edit");
+}
+
+#[test]
+fn write_keeps_the_files_comments_and_only_changes_the_edited_values() {
+    let (_dir, path, mut app) = scratch_app();
+    let original = std::fs::read_to_string(&path).unwrap();
+    command(&mut app, "set materials.glass.ior 1.3");
+    command(&mut app, "w");
+    let written = std::fs::read_to_string(&path).unwrap();
+    assert_eq!(written, original.replace("ior = 1.5", "ior = 1.3"));
+    assert!(written.starts_with("# The inspector tests' scene"));
+    let reread = Scene::parse("scene.toml", &written).unwrap();
+    assert_eq!(reread.materials, app.state().scene.materials);
+    assert!(!screen(&mut app, 120, 40).contains("edited:"));
+    // To another file: the scene's own keeps its text.
+    let other = path.with_file_name("copy.toml");
+    command(&mut app, "set render.max_depth 2");
+    command(&mut app, &format!("write {}", other.display()));
+    assert!(
+        std::fs::read_to_string(&other)
+            .unwrap()
+            .contains("max_depth = 2")
+    );
+    assert!(
+        !std::fs::read_to_string(&path)
+            .unwrap()
+            .contains("max_depth = 2")
+    );
+    command(&mut app, "reset");
+    assert_eq!(app.state().scene.settings.max_depth, 5);
+}
+
+#[test]
+fn quitting_with_edits_unsaved_asks_once() {
+    let (_dir, _, mut app) = scratch_app();
+    command(&mut app, "set render.max_depth 3");
+    assert!(press(&mut app, &[Char('q')]).is_empty());
+    assert!(
+        message(&app).contains("edits not saved"),
+        "{}",
+        message(&app)
+    );
+    assert_eq!(press(&mut app, &[Char('q')]), [Effect::Quit]);
+    let (_dir, _, mut app) = scratch_app();
+    command(&mut app, "set render.max_depth 3");
+    assert_eq!(command(&mut app, "q!"), [Effect::Quit]);
+}
+
+#[test]
+fn edits_are_applied_again_when_the_file_changes_on_disk() {
+    let (_dir, path, mut app) = scratch_app();
+    let mut watch = FileWatch::new(app.state().source.clone());
+    command(&mut app, "set spheres.0.radius 0.5");
+    let text = std::fs::read_to_string(&path).unwrap();
+    std::fs::write(&path, text.replace("max_depth = 5", "max_depth = 2")).unwrap();
+    let result = watch.poll().expect("the file changed");
+    app.handle(Msg::Reloaded {
+        source: app.state().source.clone(),
+        result,
+    });
+    app.work_here();
+    let scene = &app.state().scene;
+    assert_eq!((scene.settings.max_depth, radius(scene, "glass")), (2, 0.5));
+    assert!(
+        message(&app).contains("your 1 edits applied to it again"),
+        "{}",
+        message(&app)
+    );
+}
+
+#[test]
+fn the_command_line_completes_and_recalls() {
+    let (_dir, _, mut app) = scratch_app();
+    press(&mut app, &[Char(':'), Char('s'), Char('e'), Tab]);
+    assert_eq!(app.state().command.as_ref().unwrap().text, "set");
+    press(&mut app, &[Char(' '), Char('m'), Char('a'), Char('t'), Tab]);
+    let text = app.state().command.as_ref().unwrap().text.clone();
+    assert_eq!(text, "set materials.");
+    press(&mut app, &[Esc]);
+    command(&mut app, "set render.max_depth 4");
+    press(&mut app, &[Char(':'), KeyCode::Up]);
+    assert_eq!(
+        app.state().command.as_ref().unwrap().text,
+        "set render.max_depth 4"
+    );
+    press(&mut app, &[Esc]);
+}
