@@ -45,6 +45,7 @@ pub(super) fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
         ambient: file.render.ambient.0,
         shadows: file.render.shadows,
         epsilon: file.render.epsilon.0,
+        min_weight: file.render.min_weight.0,
     };
     if let Some(extra) = file.lights.get(MAX_LIGHTS) {
         return Err(here.at(
@@ -209,6 +210,7 @@ fn material(spec: &MaterialSpec, name: String) -> Material {
         reflection: spec.reflection.0,
         transmission: spec.transmission.0,
         ior: spec.ior.0,
+        fresnel: spec.fresnel,
         checker: spec.checker.as_ref().map(|c| Checker {
             colors: [c.colors[0].0, c.colors[1].0],
             size: c.size.0,

@@ -55,6 +55,9 @@ pub struct Settings {
     pub shadows: ShadowPolicy,
     /// Roots at or below this t are self-intersections and are not kept.
     pub epsilon: f64,
+    /// A reflected or refracted ray whose path weight (the product of the weights from
+    /// the root) is below this is not traced; 0 traces every ray the depth allows.
+    pub min_weight: f64,
 }
 
 /// What a blocker on a shadow ray does to the light.
@@ -115,6 +118,9 @@ pub struct Material {
     pub transmission: f64,
     /// The index of refraction.
     pub ior: f64,
+    /// Whether Schlick's reflectance R divides the transmitted light between the
+    /// reflected ray (R) and the refracted ray (1 − R).
+    pub fresnel: bool,
     /// A checker pattern in place of the colour.
     pub checker: Option<Checker>,
 }

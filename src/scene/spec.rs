@@ -3,7 +3,9 @@
 //! value is reported at its own line and column; `build` turns the form into a `Scene`.
 
 use super::ShadowPolicy;
-use super::values::{Bounded, Direction, Name, NonNegative, Point, Positive, Rgb, Text, Title};
+use super::values::{
+    Bounded, Direction, Fraction, Name, NonNegative, Point, Positive, Rgb, Text, Title,
+};
 use glam::DVec3;
 use serde::Deserialize;
 use serde::de::{Deserializer, MapAccess, Visitor};
@@ -96,6 +98,8 @@ pub(super) struct RenderSpec {
     pub shadows: ShadowPolicy,
     #[serde(default = "default_epsilon")]
     pub epsilon: NonNegative,
+    #[serde(default)]
+    pub min_weight: Fraction,
 }
 
 impl Default for RenderSpec {
@@ -106,6 +110,7 @@ impl Default for RenderSpec {
             ambient: default_ambient(),
             shadows: ShadowPolicy::default(),
             epsilon: default_epsilon(),
+            min_weight: Fraction::default(),
         }
     }
 }
@@ -161,6 +166,8 @@ pub(super) struct MaterialSpec {
     pub transmission: NonNegative,
     #[serde(default = "MaterialSpec::default_ior")]
     pub ior: Positive,
+    #[serde(default)]
+    pub fresnel: bool,
     pub checker: Option<CheckerSpec>,
 }
 

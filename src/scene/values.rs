@@ -59,6 +59,23 @@ impl<'de> Deserialize<'de> for NonNegative {
     }
 }
 
+/// A share of something: a number from 0 to 1.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct Fraction(pub f64);
+
+impl<'de> Deserialize<'de> for Fraction {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        checked(d, |&x: &f64| {
+            finite(x)?;
+            if !(0.0..=1.0).contains(&x) {
+                return Err(format!("expected a number from 0 to 1, found {x}"));
+            }
+            Ok(())
+        })
+        .map(Fraction)
+    }
+}
+
 /// A size, radius or index of refraction: strictly positive.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Positive(pub f64);

@@ -3,16 +3,19 @@
 //! Both functions are generic over a [`Recorder`]; the comments name the pseudo-code's
 //! steps (see NOTES.md of the source paper) in the order the recorder hears of them.
 
+mod media;
 mod optics;
 mod recorder;
+mod shade;
 mod survey;
 
-pub use optics::{Snell, reflect, refract};
+pub use media::{Crossing, Media};
+pub use optics::{Schlick, Snell, reflect, refract, schlick};
 pub use recorder::{NoRecord, RayCounter, Recorder};
 pub use survey::Survey;
 
 use crate::geometry::{Ray, Roots, ShapeTest, Span};
-use crate::scene::{Scene, ShadowPolicy};
+use crate::scene::Scene;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
@@ -108,6 +111,21 @@ pub struct Refraction {
     pub sin2_t: f64,
     /// Total internal reflection: no refracted ray; its share goes to the reflected ray.
     pub total_internal_reflection: bool,
+    /// Schlick's reflectance R for a material with `fresnel = true` (None without): the
+    /// share of the transmitted light that goes to the reflected ray instead (1 under
+    /// total internal reflection).
+    pub reflectance: Option<f64>,
+}
+
+/// Why a reflected or refracted ray was not traced.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Cutoff {
+    /// Its parent was at the scene's maximum depth.
+    Depth,
+    /// Its path weight (the product of the weights from the root) fell below the scene's
+    /// `min_weight`: Hall and Greenberg's adaptive depth control.
+    Weight,
 }
 
 /// Quantise a traced colour for an 8-bit image: each channel clamped to [0, 1] and
@@ -122,31 +140,59 @@ pub fn to_rgb8(color: DVec3) -> [u8; 3] {
 /// The colour of pixel (x, y): `pixel = RT_trace(ray, 1)`.
 #[inline]
 pub fn trace_pixel<R: Recorder>(scene: &Scene, x: u32, y: u32, rec: &mut R) -> DVec3 {
-    trace(
-        scene,
-        &scene.camera.primary_ray(x, y),
-        RayKind::Primary,
-        1,
-        1.0,
-        rec,
-    )
+    trace_ray(scene, &scene.camera.primary_ray(x, y), rec)
 }
 
-/// RT_trace: the colour seen along `ray` at `depth` of the ray tree.
-pub fn trace<R: Recorder>(
-    scene: &Scene,
-    ray: &Ray,
+/// RT_trace(ray, 1) for any ray, as a primary ray from the eye (in air): for
+/// experiments and tests that start a ray where no pixel does.
+#[inline]
+pub fn trace_ray<R: Recorder>(scene: &Scene, ray: &Ray, rec: &mut R) -> DVec3 {
+    let root = Lineage {
+        kind: RayKind::Primary,
+        depth: 1,
+        weight: 1.0,
+        path_weight: 1.0,
+        media: Media::AIR,
+    };
+    trace(scene, ray, &root, rec)
+}
+
+/// What a ray inherits from the rays above it in the tree.
+#[derive(Clone, Copy, Debug)]
+struct Lineage {
     kind: RayKind,
+    /// 1 for the primary ray.
     depth: u32,
+    /// The coefficient the parent scales this ray's colour by.
     weight: f64,
-    rec: &mut R,
-) -> DVec3 {
-    rec.begin_ray(kind, depth, ray, weight);
+    /// The product of the weights from the root: what the ray's colour counts for in
+    /// the pixel.
+    path_weight: f64,
+    /// The transparent objects the ray travels inside.
+    media: Media,
+}
+
+impl Lineage {
+    /// A child of this ray's hit, of `kind` and `weight`, inside `media`.
+    fn child(&self, kind: RayKind, weight: f64, media: Media) -> Lineage {
+        Lineage {
+            kind,
+            depth: self.depth + 1,
+            weight,
+            path_weight: self.path_weight * weight,
+            media,
+        }
+    }
+}
+
+/// RT_trace: the colour seen along `ray`.
+fn trace<R: Recorder>(scene: &Scene, ray: &Ray, lineage: &Lineage, rec: &mut R) -> DVec3 {
+    rec.begin_ray(lineage.kind, lineage.depth, ray, lineage.weight);
     // Find the nearest intersection of the ray with an object
     let hit = nearest_hit(scene, ray, rec);
     rec.nearest(hit.as_ref());
     let color = match hit {
-        Some(hit) => shade(scene, ray, &hit, depth, rec),
+        Some(hit) => shade::shade(scene, ray, &hit, lineage, rec),
         None => scene.settings.background,
     };
     rec.end_ray(color);
@@ -195,200 +241,4 @@ fn nearest_hit<R: Recorder>(scene: &Scene, ray: &Ray, rec: &mut R) -> Option<Hit
                 .then(|| shape.surface_coordinates(point)),
         }
     })
-}
-
-/// RT_shade: ambient, then each light through its shadow ray, then the reflected and
-/// refracted rays while depth < max depth.
-fn shade<R: Recorder>(scene: &Scene, ray: &Ray, hit: &Hit, depth: u32, rec: &mut R) -> DVec3 {
-    let material = scene.material(&scene.objects[hit.object]);
-    let surface = material.color_at(hit.uv.unwrap_or_default());
-    let view = -ray.direction.normalize();
-
-    // color = the global ambient term
-    let ambient = scene.settings.ambient * material.ambient * surface;
-    rec.ambient(ambient);
-    let mut color = ambient;
-
-    for (index, light) in scene.lights.iter().enumerate() {
-        if !rec.keep_going() {
-            return color;
-        }
-        let to_light = light.position - hit.point;
-        // A light exactly at the point lights nothing: it has no direction.
-        let l = to_light.try_normalize().unwrap_or(DVec3::ZERO);
-        let n_dot_l = hit.normal.dot(l);
-        rec.light_start(index, n_dot_l);
-        if n_dot_l <= 0.0 {
-            continue;
-        }
-        // sRay = ray from point to the light; how much of the light gets through?
-        let visibility = shadow_ray(scene, hit.point, to_light, depth, index, rec);
-        let reflected_light = reflect(-l, hit.normal);
-        let r_dot_v = reflected_light.dot(view);
-        let diffuse = material.diffuse * n_dot_l * visibility * surface * light.color;
-        // No highlight where the mirror direction points away from the viewer, even for
-        // shininess 0 (where 0^0 would give one), and none to compute for a matte surface.
-        let highlight = if r_dot_v > 0.0 && material.specular > 0.0 {
-            phong(r_dot_v, material.shininess)
-        } else {
-            0.0
-        };
-        let specular = material.specular * highlight * visibility * light.color;
-        rec.light(&LightTerm {
-            light: index,
-            n_dot_l,
-            visibility,
-            r_dot_v,
-            diffuse,
-            specular,
-        });
-        color += diffuse + specular;
-    }
-
-    let transparent = material.transmission > 0.0;
-    let d = ray.direction.normalize();
-    // Snell's law first: under total internal reflection the transmitted share of the
-    // light has to come from the reflected ray instead (also for rays the depth limit cuts,
-    // so that the tree shows the rays that would have been traced).
-    let bend = transparent.then(|| {
-        let (n1, n2) = if hit.entering {
-            (1.0, material.ior)
-        } else {
-            (material.ior, 1.0)
-        };
-        let snell = refract(d, hit.normal, n1, n2);
-        rec.refraction(&Refraction {
-            n1,
-            n2,
-            cos_i: snell.cos_i,
-            sin2_t: snell.sin2_t,
-            total_internal_reflection: snell.direction.is_none(),
-        });
-        snell
-    });
-    let tir = bend.is_some_and(|b| b.direction.is_none());
-    let reflection_weight = material.reflection + if tir { material.transmission } else { 0.0 };
-
-    if depth >= scene.settings.max_depth {
-        if reflection_weight > 0.0 {
-            rec.cut(RayKind::Reflected, depth + 1, reflection_weight);
-        }
-        if transparent && !tir {
-            rec.cut(RayKind::Refracted, depth + 1, material.transmission);
-        }
-        return color;
-    }
-
-    if !rec.keep_going() {
-        return color;
-    }
-    if reflection_weight > 0.0 {
-        // rRay = ray from point in the reflection direction
-        let r_ray = Ray::new(hit.point, reflect(d, hit.normal));
-        let r_color = trace(
-            scene,
-            &r_ray,
-            RayKind::Reflected,
-            depth + 1,
-            reflection_weight,
-            rec,
-        );
-        color += reflection_weight * r_color;
-    }
-    if let Some(direction) = bend.and_then(|b| b.direction)
-        && rec.keep_going()
-    {
-        // tRay = ray from point in the refraction direction
-        let t_ray = Ray::new(hit.point, direction);
-        let t_color = trace(
-            scene,
-            &t_ray,
-            RayKind::Refracted,
-            depth + 1,
-            material.transmission,
-            rec,
-        );
-        color += material.transmission * t_color;
-    }
-    color
-}
-
-/// (R·V)^shininess. Whole exponents, the usual case, by repeated squaring, which is
-/// several times faster than the general power and agrees with it to rounding.
-#[inline]
-fn phong(r_dot_v: f64, shininess: f64) -> f64 {
-    if shininess.fract() == 0.0 && shininess <= f64::from(i32::MAX) {
-        r_dot_v.powi(shininess as i32)
-    } else {
-        r_dot_v.powf(shininess)
-    }
-}
-
-/// Trace the shadow ray from `point` to a light at `point + to_light`: blockers lie at
-/// epsilon < t < 1. Returns the share of the light that arrives.
-fn shadow_ray<R: Recorder>(
-    scene: &Scene,
-    point: DVec3,
-    to_light: DVec3,
-    depth: u32,
-    light: usize,
-    rec: &mut R,
-) -> f64 {
-    let color = scene.lights[light].color;
-    let policy = scene.settings.shadows;
-    if policy == ShadowPolicy::Off {
-        return 1.0;
-    }
-    let ray = Ray::new(point, to_light);
-    rec.begin_ray(RayKind::Shadow, depth, &ray, 1.0);
-    let span = Span::segment(scene.settings.epsilon);
-    let mut visibility = 1.0;
-    let boxes = scene.accel.visit(
-        &ray,
-        span,
-        #[inline(always)]
-        |index| {
-            let object = &scene.objects[index];
-            let (test, kept) = object.shape.test(&ray, span);
-            rec.object_test(index, &test);
-            let Some(t) = kept else {
-                return Some(span.max);
-            };
-            let transmission = match policy {
-                ShadowPolicy::Attenuate => scene.material(object).transmission.min(1.0),
-                _ => 0.0,
-            };
-            rec.blocker(&Blocker {
-                object: index,
-                t,
-                transmission,
-            });
-            visibility *= transmission;
-            // Nothing more can be taken from a light that is fully blocked
-            (visibility > 0.0).then_some(span.max)
-        },
-    );
-    if let Some(boxes) = boxes {
-        rec.boxes(boxes);
-    }
-    rec.end_ray(visibility * color);
-    visibility
-}
-
-#[cfg(test)]
-mod tests {
-    use super::phong;
-
-    #[test]
-    fn phong_agrees_with_the_general_power() {
-        for shininess in [0.0, 1.0, 10.0, 50.0, 125.0, 1425.0, 2.5, 32.7] {
-            for x in [0.01, 0.5, 0.9, 0.999, 1.0] {
-                let (fast, general) = (phong(x, shininess), f64::powf(x, shininess));
-                assert!(
-                    (fast - general).abs() <= 1e-12 * general.max(1e-300),
-                    "{x}^{shininess}"
-                );
-            }
-        }
-    }
 }

@@ -35,6 +35,41 @@ pub fn refract(d: DVec3, n: DVec3, n1: f64, n2: f64) -> Snell {
     }
 }
 
+/// Schlick's approximation of the Fresnel reflectance, with the numbers it is made of.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Schlick {
+    /// The reflectance head-on: R0 = ((n1 − n2) / (n1 + n2))².
+    pub r0: f64,
+    /// The cosine the approximation uses: cos θi, or cos θt when n1 > n2 (the larger
+    /// angle, so that R reaches 1 where total internal reflection begins).
+    pub cos: f64,
+    /// R = R0 + (1 − R0)(1 − cos)⁵: the share of the light the surface reflects; 1 under
+    /// total internal reflection.
+    pub reflectance: f64,
+}
+
+/// Schlick's reflectance from index `n1` into `n2`, with Snell's cos θi and sin² θt.
+#[inline]
+pub fn schlick(n1: f64, n2: f64, cos_i: f64, sin2_t: f64) -> Schlick {
+    let r0 = ((n1 - n2) / (n1 + n2)).powi(2);
+    let cos = if n1 > n2 {
+        (1.0 - sin2_t).max(0.0).sqrt()
+    } else {
+        cos_i
+    };
+    // The same test as `refract`'s: beyond it there is no refracted ray.
+    let reflectance = if sin2_t > 1.0 {
+        1.0
+    } else {
+        r0 + (1.0 - r0) * (1.0 - cos).powi(5)
+    };
+    Schlick {
+        r0,
+        cos,
+        reflectance,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -79,6 +114,34 @@ mod tests {
         let bend = refract(d, DVec3::Y, 1.5, 1.0);
         assert!(bend.sin2_t > 1.0);
         assert_eq!(bend.direction, None);
+    }
+
+    /// The Ray Tracer Challenge's three numbers.
+    #[test]
+    fn schlick_gives_the_books_reflectances() {
+        // Inside glass at 45° from the axis of a unit sphere (√2/2 off-centre): beyond
+        // the critical angle.
+        let outward = DVec3::new(0.0, 1.0, 1.0).normalize();
+        let snell = refract(DVec3::Y, -outward, 1.5, 1.0);
+        assert_eq!(snell.direction, None);
+        assert_eq!(
+            schlick(1.5, 1.0, snell.cos_i, snell.sin2_t).reflectance,
+            1.0
+        );
+        // Head-on into glass of index 1.5.
+        let snell = refract(-DVec3::Y, DVec3::Y, 1.0, 1.5);
+        assert!((schlick(1.0, 1.5, snell.cos_i, snell.sin2_t).reflectance - 0.04).abs() < 1e-12);
+        // A ray 0.99 off-centre of a unit sphere, met from air.
+        let point = DVec3::new(0.0, 0.99, -(1.0 - 0.99f64 * 0.99).sqrt());
+        let snell = refract(DVec3::Z, point, 1.0, 1.5);
+        let r = schlick(1.0, 1.5, snell.cos_i, snell.sin2_t).reflectance;
+        // The book's 0.48873 is within its own tolerance of 1e-4 of the exact value,
+        // 0.04 + 0.96 (1 − √0.0199)⁵ = 0.488814...
+        let exact = 0.04 + 0.96 * (1.0 - 0.0199f64.sqrt()).powi(5);
+        assert!(
+            (r - exact).abs() < 1e-12 && (r - 0.48873).abs() < 1e-4,
+            "{r}"
+        );
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! renderer's [`NoRecord`] compiles to nothing and the one tracer serves both the image
 //! and its explanation.
 
-use super::{Blocker, Hit, LightTerm, RayKind, Refraction};
+use super::{Blocker, Cutoff, Hit, LightTerm, RayKind, Refraction};
 use crate::geometry::{Ray, ShapeTest};
 use glam::DVec3;
 
@@ -44,13 +44,15 @@ pub trait Recorder {
     fn light(&mut self, term: &LightTerm) {}
 
     /// Snell's law at a transparent surface, computed before the reflected ray so that
-    /// total internal reflection can pass the transmitted share to it.
+    /// total internal reflection (and Fresnel) can pass the transmitted share to it.
+    /// `inside` lists the transparent objects the ray travelled inside, outermost first.
     #[inline(always)]
-    fn refraction(&mut self, bend: &Refraction) {}
+    fn refraction(&mut self, bend: &Refraction, inside: &[usize]) {}
 
-    /// A reflected or refracted ray that the depth limit stops from being traced.
+    /// A reflected or refracted ray that the depth limit or the weight limit stops from
+    /// being traced.
     #[inline(always)]
-    fn cut(&mut self, kind: RayKind, depth: u32, weight: f64) {}
+    fn cut(&mut self, kind: RayKind, depth: u32, weight: f64, cutoff: Cutoff) {}
 
     /// The ray begun last is done and returns `color` (a shadow ray returns the light's
     /// colour scaled by its visibility).
@@ -76,6 +78,9 @@ impl Recorder for NoRecord {}
 pub struct RayCounter {
     /// Rays traced, indexed by `RayKind as usize`.
     pub counts: [u64; 4],
+    /// Reflected and refracted rays not traced because their path weight fell below
+    /// `min_weight` (each would have brought a subtree of its own).
+    pub pruned: u64,
 }
 
 impl RayCounter {
@@ -94,6 +99,7 @@ impl RayCounter {
         for (mine, theirs) in self.counts.iter_mut().zip(other.counts) {
             *mine += theirs;
         }
+        self.pruned += other.pruned;
     }
 }
 
@@ -101,5 +107,10 @@ impl Recorder for RayCounter {
     #[inline(always)]
     fn begin_ray(&mut self, kind: RayKind, _: u32, _: &Ray, _: f64) {
         self.counts[kind as usize] += 1;
+    }
+
+    #[inline(always)]
+    fn cut(&mut self, _: RayKind, _: u32, _: f64, cutoff: Cutoff) {
+        self.pruned += u64::from(cutoff == Cutoff::Weight);
     }
 }

@@ -3,7 +3,7 @@
 //! pixel's tree, the lights that reach the primary hit). The same tracer paints the
 //! image; this recorder only counts.
 
-use super::{Hit, LightTerm, RayCounter, RayKind, Recorder};
+use super::{Cutoff, Hit, LightTerm, RayCounter, RayKind, Recorder};
 use crate::geometry::Ray;
 use glam::DVec3;
 
@@ -31,6 +31,11 @@ impl Recorder for Survey {
         if matches!(kind, RayKind::Reflected | RayKind::Refracted) {
             self.past_primary = true;
         }
+    }
+
+    #[inline]
+    fn cut(&mut self, kind: RayKind, depth: u32, weight: f64, cutoff: Cutoff) {
+        self.rays.cut(kind, depth, weight, cutoff);
     }
 
     #[inline]
@@ -71,11 +76,7 @@ mod tests {
                 let tree = &recording.tree;
                 assert_eq!(color, tree.root.color);
                 // The tree also lists the rays the depth limit cut, which were not traced.
-                let traced = tree
-                    .nodes()
-                    .iter()
-                    .filter(|n| n.outcome != Outcome::Cut)
-                    .count();
+                let traced = tree.nodes().iter().filter(|n| n.outcome.traced()).count();
                 assert_eq!(survey.rays.total(), traced as u64, "{x},{y}");
                 let root = &tree.root;
                 assert_eq!(survey.hit, root.hit.map(|h| (h.t, h.normal)));

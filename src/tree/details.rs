@@ -5,7 +5,7 @@ use super::format::{number, vector};
 use super::{Outcome, RayNode, RayTree};
 use crate::geometry::{DiscTest, PlaneTest, QuadTest, Roots, ShapeTest, SphereTest};
 use crate::scene::ShadowPolicy;
-use crate::trace::{LightTerm, RayKind};
+use crate::trace::{LightTerm, RayKind, Refraction, schlick};
 
 /// Every number of one ray, a line each, as the details panel and `tree` show them.
 pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
@@ -90,17 +90,48 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
             number(r.cos_i),
             number(r.sin2_t)
         ));
+        out.push(inside_line(tree, &node.inside));
         if r.total_internal_reflection {
             out.push(
                 "  sin² θt > 1: total internal reflection, no refracted ray; its share goes to the reflected ray"
                     .to_string(),
             );
         }
+        if r.reflectance.is_some() {
+            out.push(fresnel_line(r));
+        }
     }
-    if node.outcome != Outcome::Cut {
+    if node.outcome.traced() {
         out.push(format!("colour returned {}", vector(node.color)));
     }
     out
+}
+
+/// What a ray was inside when it met a transparent surface.
+fn inside_line(tree: &RayTree, inside: &[usize]) -> String {
+    if inside.is_empty() {
+        return "  the ray travelled in air (inside no object)".to_string();
+    }
+    let names: Vec<_> = inside.iter().map(|&o| tree.object_name(o)).collect();
+    let order = if names.len() > 1 {
+        " (outermost first)"
+    } else {
+        ""
+    };
+    format!("  the ray travelled inside {}{order}", names.join(" > "))
+}
+
+/// Schlick's reflectance at a Fresnel surface, from the same function the tracer used.
+fn fresnel_line(r: &Refraction) -> String {
+    let s = schlick(r.n1, r.n2, r.cos_i, r.sin2_t);
+    let which = if r.n1 > r.n2 { "cos θt" } else { "cos θi" };
+    format!(
+        "  Fresnel (Schlick): R0 = ((n1 − n2) / (n1 + n2))² = {}, R = R0 + (1 − R0)(1 − {which})⁵ = {} with {which} = {}: the reflected ray takes R of the transmission, the refracted ray 1 − R = {}",
+        number(s.r0),
+        number(s.reflectance),
+        number(s.cos),
+        number(1.0 - s.reflectance)
+    )
 }
 
 /// The formula lines of one object test. On a shadow ray a kept root is a blocker.

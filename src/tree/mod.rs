@@ -26,7 +26,7 @@ use crate::geometry::Ray;
 use crate::geometry::ShapeTest;
 use crate::printable;
 use crate::scene::{Scene, ShadowPolicy};
-use crate::trace::{Blocker, Hit, LightTerm, RayKind, Refraction, trace, trace_pixel};
+use crate::trace::{Blocker, Hit, LightTerm, RayKind, Refraction, trace_pixel, trace_ray};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use std::borrow::Cow;
@@ -44,6 +44,9 @@ pub struct RayTree {
     pub lights: Vec<String>,
     /// The scene's recursion limit.
     pub max_depth: u32,
+    /// The scene's weight limit: rays whose path weight falls below it are not traced.
+    #[serde(default)]
+    pub min_weight: f64,
     /// The scene's shadow policy: with `off` no shadow rays are cast.
     pub shadows: ShadowPolicy,
     /// True when the tree reached [`MAX_NODES`] rays or [`MAX_TESTS`] object tests: the
@@ -69,6 +72,10 @@ pub struct RayNode {
     pub depth: u32,
     /// The coefficient the parent scales this ray's colour by.
     pub weight: f64,
+    /// The product of the weights from the root: what this ray's colour counts for in
+    /// the pixel (the weight limit compares it with `min_weight`).
+    #[serde(default = "one")]
+    pub path_weight: f64,
     /// None for a ray cut by the depth limit: it was never built.
     pub origin: Option<DVec3>,
     /// The direction as traced (not normalised for primary and shadow rays).
@@ -93,6 +100,10 @@ pub struct RayNode {
     pub blockers: Vec<Blocker>,
     /// Snell's law at this ray's hit, when the surface transmits.
     pub refraction: Option<Refraction>,
+    /// At a transparent hit: the transparent objects the ray travelled inside, outermost
+    /// first, which gave n1 (empty: air).
+    #[serde(default)]
+    pub inside: Vec<usize>,
     /// The reflected child.
     pub reflected: Option<Box<RayNode>>,
     /// The refracted child.
@@ -121,6 +132,8 @@ pub enum Outcome {
     Miss,
     /// Not traced: the parent was at the maximum depth.
     Cut,
+    /// Not traced: its path weight was below the scene's `min_weight`.
+    Pruned,
     /// A shadow ray that reached its light.
     Clear,
     /// A shadow ray stopped entirely.
@@ -130,17 +143,27 @@ pub enum Outcome {
 }
 
 impl Outcome {
+    /// Whether the ray was traced (not cut by the depth or the weight limit).
+    pub fn traced(self) -> bool {
+        !matches!(self, Outcome::Cut | Outcome::Pruned)
+    }
+
     /// The outcome in words.
     pub fn describe(self) -> &'static str {
         match self {
             Outcome::Hit => "hit",
             Outcome::Miss => "miss",
             Outcome::Cut => "cut by max depth",
+            Outcome::Pruned => "cut by weight",
             Outcome::Clear => "clear",
             Outcome::Blocked => "blocked",
             Outcome::Attenuated => "attenuated",
         }
     }
+}
+
+fn one() -> f64 {
+    1.0
 }
 
 /// A pixel's tree and the steps that built it, in order.
@@ -171,7 +194,7 @@ impl Recording {
     /// that start a ray where no pixel does; the tree's pixel is reported as 0,0.
     pub fn of_ray(scene: &Scene, ray: &Ray) -> Recording {
         let mut recorder = TreeRecorder::new(scene);
-        trace(scene, ray, RayKind::Primary, 1, 1.0, &mut recorder);
+        trace_ray(scene, ray, &mut recorder);
         recorder.finish([0, 0])
     }
 }

@@ -2,7 +2,7 @@ use super::step::line;
 use super::{ObjectTest, Outcome, RayNode, RayTree, Recording, Step, StepEvent};
 use crate::geometry::{Ray, ShapeTest};
 use crate::scene::Scene;
-use crate::trace::{Blocker, Hit, LightTerm, RayKind, Recorder, Refraction};
+use crate::trace::{Blocker, Cutoff, Hit, LightTerm, RayKind, Recorder, Refraction};
 use glam::DVec3;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
@@ -91,6 +91,7 @@ impl<'s> TreeRecorder<'s> {
             objects: scene.objects.iter().map(|o| o.name.clone()).collect(),
             lights: scene.lights.iter().map(|l| l.name.clone()).collect(),
             max_depth: scene.settings.max_depth,
+            min_weight: scene.settings.min_weight,
             shadows: scene.settings.shadows,
             truncated: self.truncated,
             unfinished: self.stopped,
@@ -121,11 +122,13 @@ impl<'s> TreeRecorder<'s> {
     fn new_node(&mut self, kind: RayKind, depth: u32, weight: f64) -> RayNode {
         let id = self.next_id;
         self.next_id += 1;
+        let above = self.open.last().map_or(1.0, |parent| parent.path_weight);
         RayNode {
             id,
             kind,
             depth,
             weight,
+            path_weight: above * weight,
             origin: None,
             direction: None,
             light: None,
@@ -138,6 +141,7 @@ impl<'s> TreeRecorder<'s> {
             shadows: Vec::new(),
             blockers: Vec::new(),
             refraction: None,
+            inside: Vec::new(),
             reflected: None,
             refracted: None,
             color: DVec3::ZERO,
@@ -311,22 +315,27 @@ impl Recorder for TreeRecorder<'_> {
         self.step(line::LIGHT_TERMS, StepEvent::LightTerms(index));
     }
 
-    fn refraction(&mut self, bend: &Refraction) {
+    fn refraction(&mut self, bend: &Refraction, inside: &[usize]) {
         let Some(node) = self.current() else { return };
         node.refraction = Some(*bend);
-        self.step(line::TRANSPARENT, StepEvent::Snell);
+        node.inside = inside.to_vec();
+        self.step(line::SNELL, StepEvent::Snell);
     }
 
-    fn cut(&mut self, kind: RayKind, depth: u32, weight: f64) {
+    fn cut(&mut self, kind: RayKind, depth: u32, weight: f64, cutoff: Cutoff) {
         if self.current().is_none() || self.full() {
             self.truncated |= self.full();
             return;
         }
         let mut node = self.new_node(kind, depth, weight);
-        node.outcome = Outcome::Cut;
+        let (outcome, cut_line) = match cutoff {
+            Cutoff::Depth => (Outcome::Cut, line::DEPTH_LIMIT),
+            Cutoff::Weight => (Outcome::Pruned, line::WEIGHT_LIMIT),
+        };
+        node.outcome = outcome;
         self.steps.push(Step {
             node: node.id,
-            line: line::DEPTH_LIMIT,
+            line: cut_line,
             event: StepEvent::Cut,
         });
         self.attach(node);

@@ -1,15 +1,17 @@
 //! The step-through: the tracer's computation of one pixel as a sequence of steps, each
 //! tied to a line of the paper's pseudo-code and to the ray it concerns.
 
-use super::RayTree;
 use super::details::{light_lines, test_lines};
 use super::format::{number, vector};
+use super::{Outcome, RayTree};
 use crate::scene::ShadowPolicy;
 use crate::trace::RayKind;
 use serde::{Deserialize, Serialize};
 
 /// The paper's pseudo-code (Foley et al.), as the step-through shows it.
-pub const PSEUDO_CODE: [&str; 25] = [
+/// Two lines are raytree's additions to it: the weight limit (Hall and Greenberg's
+/// adaptive depth control) and where n1, n2 and Fresnel's share come from.
+pub const PSEUDO_CODE: [&str; 27] = [
     "for each pixel: pixel = RT_trace(ray, 1)",
     "RT_trace(ray, depth):",
     "  find the nearest intersection of ray with an object",
@@ -26,11 +28,13 @@ pub const PSEUDO_CODE: [&str; 25] = [
     "      compute how much light is blocked on sRay by opaque and transparent surfaces",
     "      and use it to scale the diffuse and specular terms before adding them to color",
     "  if depth < maxDepth:",
+    "    (a child weighing less than min_weight is not traced)",
     "    if object is reflective:",
     "      rRay = ray from point in the reflection direction",
     "      rColor = RT_trace(rRay, depth + 1)",
     "      color += rColor scaled by the specular (reflection) coefficient",
     "    if object is transparent:",
+    "      n1, n2 from what the ray is inside (Fresnel: R reflects)",
     "      tRay = ray from point in the refraction direction",
     "      tColor = RT_trace(tRay, depth + 1)",
     "      color += tColor scaled by the transmission coefficient",
@@ -50,12 +54,13 @@ pub(super) mod line {
     pub const BLOCKED: usize = 13;
     pub const LIGHT_TERMS: usize = 14;
     pub const DEPTH_LIMIT: usize = 15;
-    pub const REFLECTED_RAY: usize = 17;
-    pub const ADD_REFLECTED: usize = 19;
-    pub const TRANSPARENT: usize = 20;
-    pub const REFRACTED_RAY: usize = 21;
-    pub const ADD_REFRACTED: usize = 23;
-    pub const RETURN: usize = 24;
+    pub const WEIGHT_LIMIT: usize = 16;
+    pub const REFLECTED_RAY: usize = 18;
+    pub const ADD_REFLECTED: usize = 20;
+    pub const SNELL: usize = 22;
+    pub const REFRACTED_RAY: usize = 23;
+    pub const ADD_REFRACTED: usize = 25;
+    pub const RETURN: usize = 26;
 }
 
 /// One step of the computation.
@@ -93,7 +98,7 @@ pub enum StepEvent {
     LightTerms(usize),
     /// `refraction`: Snell's law, and whether it is total internal reflection.
     Snell,
-    /// The ray was not traced: depth limit.
+    /// The ray was not traced: depth or weight limit.
     Cut,
     /// The ray returns its colour.
     Return,
@@ -184,7 +189,7 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
         }),
         StepEvent::Snell => node.refraction.map_or_else(String::new, |r| {
             format!(
-                "Snell: n1 = {}, n2 = {}, cos θi = {}, sin² θt = {}{}",
+                "Snell: n1 = {}, n2 = {}, cos θi = {}, sin² θt = {}{}{}",
                 number(r.n1),
                 number(r.n2),
                 number(r.cos_i),
@@ -193,9 +198,17 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
                     " > 1: total internal reflection"
                 } else {
                     ""
-                }
+                },
+                r.reflectance
+                    .map_or_else(String::new, |r| format!("; Fresnel R = {}", number(r)))
             )
         }),
+        StepEvent::Cut if node.outcome == Outcome::Pruned => format!(
+            "weight limit: {} ray not traced, its path weight {} < min_weight {}",
+            node.kind.name(),
+            number(node.path_weight),
+            number(tree.min_weight)
+        ),
         StepEvent::Cut => format!("depth limit: {} ray not traced", node.kind.name()),
         StepEvent::Return => format!("return {}", vector(node.color)),
         StepEvent::Accumulate(child) => tree.node(child).map_or_else(String::new, |c| {

@@ -20,6 +20,14 @@ pub fn node_summary(tree: &RayTree, node: &RayNode) -> String {
         let _ = write!(line, " → {}", tree.light_name(light));
     }
     let _ = write!(line, ": {}", node.outcome.describe());
+    if node.outcome == Outcome::Pruned {
+        let _ = write!(
+            line,
+            " ({} < {})",
+            number(node.path_weight),
+            number(tree.min_weight)
+        );
+    }
     match node.outcome {
         Outcome::Hit => {
             if let Some(hit) = &node.hit {

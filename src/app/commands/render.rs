@@ -83,6 +83,12 @@ impl Render {
             rays.total() as f64 / seconds.max(1e-9) / 1e6,
             output.path().display()
         );
+        if rays.pruned > 0 {
+            eprintln!(
+                "min_weight cut {} reflected and refracted rays (and the rays below them) from the image's trees",
+                rays.pruned
+            );
+        }
         if self.view != View::Shaded {
             eprintln!("{}", image.legend);
         }
