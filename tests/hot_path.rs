@@ -5,7 +5,7 @@ use raytree::app::output::OutputPath;
 use raytree::app::render::{Rendered, render, write_png};
 use raytree::app::source::SceneSource;
 use raytree::scene::Scene;
-use raytree::trace::{NoRecord, RayCounter, to_rgb8, trace_pixel};
+use raytree::trace::{NoRecord, RayCounter, trace_pixel};
 use raytree::tree::RayTree;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -91,7 +91,12 @@ fn the_renderers_png_is_the_tree_recorders_png() {
         let mut rgb = Vec::new();
         for y in 0..45 {
             for x in 0..80 {
-                rgb.extend(to_rgb8(RayTree::of_pixel(&scene, x, y).root.color));
+                rgb.extend(
+                    scene
+                        .settings
+                        .tone
+                        .to_rgb8(RayTree::of_pixel(&scene, x, y).root.color),
+                );
             }
         }
         let slow = Rendered {

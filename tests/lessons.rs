@@ -4,7 +4,7 @@
 use raytree::geometry::ShapeTest;
 use raytree::lesson;
 use raytree::scene::{Scene, ShadowPolicy};
-use raytree::trace::{NoRecord, to_rgb8, trace_pixel};
+use raytree::trace::{NoRecord, trace_pixel};
 use raytree::tree::{Outcome, RayNode, RayTree, to_text};
 
 fn lesson_scene(number: u32) -> Scene {
@@ -49,10 +49,13 @@ fn embedded_lessons_are_the_files_in_the_lessons_folder() {
 fn every_lesson_renders_its_objects_and_probes_them() {
     for l in lesson::all() {
         let scene = l.scene().unwrap();
-        let background = to_rgb8(scene.settings.background);
+        let tone = scene.settings.tone;
+        let background = tone.to_rgb8(scene.settings.background);
         let small = scene.resized(40, 30);
         let objects = (0..40 * 30)
-            .filter(|i| to_rgb8(trace_pixel(&small, i % 40, i / 40, &mut NoRecord)) != background)
+            .filter(|i| {
+                tone.to_rgb8(trace_pixel(&small, i % 40, i / 40, &mut NoRecord)) != background
+            })
             .count();
         assert!(
             objects > 40,

@@ -274,3 +274,53 @@ fn pruning_by_weight_keeps_a_mirror_pairs_tree_small() {
     let delta = (full.root.color - pruned.root.color).abs().max_element();
     assert!(delta > 0.0 && delta < 0.001 * 2.0, "{delta}");
 }
+
+/// A white sphere under two lights is brighter than 1 at its centre: clamped it turns
+/// white, by its largest channel it keeps its colour; gamma brightens the middle.
+#[test]
+fn the_tone_setting_decides_the_images_bytes() {
+    let text = r#"[camera]
+        eye = [0, 0, -4]
+        look_at = [0, 0, 0]
+        width = 9
+        height = 9
+        [render]
+        ambient = [0, 0, 0]
+        [[lights]]
+        position = [0, 0, -5]
+        intensity = 3
+        [[spheres]]
+        center = [0, 0, 0]
+        radius = 1
+        material = { color = [1, 0.5, 0.25], ambient = 0, diffuse = 1, specular = 0 }
+        "#;
+    let centre = |settings: &[&str]| {
+        let settings: Vec<_> = settings.iter().map(|s| s.parse().unwrap()).collect();
+        let s = Scene::parse_with("tone.toml", text, &settings).unwrap_or_else(|e| panic!("{e}"));
+        let image = raytree::app::render::render(&s, &|| {});
+        let at = (4 * 9 + 4) * 3;
+        let traced = RayTree::of_pixel(&s, 4, 4).root.color;
+        (<[u8; 3]>::try_from(&image.rgb[at..at + 3]).unwrap(), traced)
+    };
+    let (clamped, traced) = centre(&[]);
+    assert!(
+        traced.x > 2.0 && traced.y > 1.0 && traced.z < 1.0,
+        "{traced}"
+    );
+    assert_eq!(clamped[..2], [255, 255]);
+    let (kept, same) = centre(&["render.tone=max-channel"]);
+    assert_eq!(
+        same, traced,
+        "the tone changes the bytes, not the traced colour"
+    );
+    let expected = |c: f64| (c / traced.x * 255.0 + 0.5) as u8;
+    assert_eq!(kept, [255, expected(traced.y), expected(traced.z)]);
+    let (encoded, _) = centre(&["render.tone=max-channel", "render.gamma=2.2"]);
+    assert!(encoded[1] > kept[1] && encoded[2] > kept[2], "{encoded:?}");
+    let refused = Scene::parse_with("tone.toml", text, &["render.tone=soft".parse().unwrap()]);
+    let message = refused.unwrap_err().to_string();
+    assert!(
+        message.contains("clamp") && message.contains("max-channel"),
+        "{message}"
+    );
+}

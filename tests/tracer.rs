@@ -5,7 +5,7 @@ use raytree::app::render::render;
 use raytree::app::source::SceneSource;
 use raytree::geometry::Ray;
 use raytree::scene::Scene;
-use raytree::trace::{NoRecord, to_rgb8, trace_pixel};
+use raytree::trace::{NoRecord, trace_pixel};
 use raytree::tree::{Outcome, RayNode, RayTree, Recording};
 
 fn scene(text: &str) -> Scene {
@@ -243,7 +243,7 @@ fn tree_root_colour_is_the_rendered_colour() {
             assert_eq!(tree.root.color, direct, "{name} pixel {x},{y}");
             let at = (y * 64 + x) as usize * 3;
             assert_eq!(
-                to_rgb8(tree.root.color),
+                scene.settings.tone.to_rgb8(tree.root.color),
                 image.rgb[at..at + 3],
                 "{name} pixel {x},{y}"
             );
@@ -401,7 +401,7 @@ fn large_scenes_go_through_the_hierarchy_and_trees_still_match_the_image() {
             let tree = RayTree::of_pixel(&scene, x, y);
             let at = (y * 48 + x) as usize * 3;
             assert_eq!(
-                to_rgb8(tree.root.color),
+                scene.settings.tone.to_rgb8(tree.root.color),
                 image.rgb[at..at + 3],
                 "pixel {x},{y}"
             );

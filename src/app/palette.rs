@@ -186,10 +186,10 @@ mod tests {
 
     #[test]
     fn lesson_12s_mirror_stays_apart_from_the_sky() {
-        use crate::trace::to_rgb8;
         use crate::tree::RayTree;
         let scene = crate::lesson::all()[11].scene().unwrap();
-        let colour = |x, y| to_rgb8(RayTree::of_pixel(&scene, x, y).root.color);
+        let tone = scene.settings.tone;
+        let colour = |x, y| tone.to_rgb8(RayTree::of_pixel(&scene, x, y).root.color);
         // Above the mirror, and the top of the mirror, which reflects that sky.
         let (sky, mirror) = (colour(130, 20), colour(130, 90));
         assert_eq!(

@@ -6,7 +6,7 @@ use super::palette::{self, brightness, dithered_index};
 use super::view::Facts;
 use crate::geometry::Ray;
 use crate::scene::Scene;
-use crate::trace::{Hit, LightTerm, RayKind, Recorder, Survey, to_rgb8, trace_pixel};
+use crate::trace::{Hit, LightTerm, RayKind, Recorder, Survey, trace_pixel};
 use glam::DVec3;
 use rayon::prelude::*;
 use std::fmt::Write;
@@ -130,7 +130,8 @@ pub fn trace_small_within(scene: &Scene, width: u32, height: u32, limits: &Limit
                         facts.add(&sample.survey);
                     }
                 }
-                row.0.push(to_rgb8(sum / f64::from(facts.samples)));
+                row.0
+                    .push(scene.settings.tone.to_rgb8(sum / f64::from(facts.samples)));
                 row.1.push(facts);
                 row.2 += usize::from(budget.stopped);
             }

@@ -3,7 +3,7 @@
 use super::output::{OutputError, OutputPath};
 use super::view::{Facts, Scale, View};
 use crate::scene::Scene;
-use crate::trace::{RayCounter, Survey, to_rgb8, trace_pixel};
+use crate::trace::{RayCounter, Survey, trace_pixel};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -33,7 +33,10 @@ pub fn render_until(
     stop: &AtomicBool,
 ) -> Option<Rendered> {
     let (pixels, rays) = per_pixel(scene, row_done, stop, |x, y, counter| {
-        to_rgb8(trace_pixel(scene, x, y, counter))
+        scene
+            .settings
+            .tone
+            .to_rgb8(trace_pixel(scene, x, y, counter))
     })?;
     Some(image(scene, pixels, rays))
 }
@@ -70,7 +73,7 @@ pub fn render_view(
         rays.add(&survey.rays);
         let mut facts = Facts::default();
         facts.add(&survey);
-        (to_rgb8(color), facts)
+        (scene.settings.tone.to_rgb8(color), facts)
     };
     let unscaled = Scale::default();
     match view {

@@ -9,6 +9,7 @@ use super::{
 };
 use crate::geometry::{Accel, Disc, Plane, Quad, Shape, Sphere};
 use crate::printable;
+use crate::trace::Tone;
 use std::collections::BTreeMap;
 use std::ops::Range;
 use toml::Spanned;
@@ -46,6 +47,10 @@ pub(super) fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
         shadows: file.render.shadows,
         epsilon: file.render.epsilon.0,
         min_weight: file.render.min_weight.0,
+        tone: Tone {
+            map: file.render.tone,
+            gamma: file.render.gamma.0,
+        },
     };
     if let Some(extra) = file.lights.get(MAX_LIGHTS) {
         return Err(here.at(

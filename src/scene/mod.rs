@@ -20,6 +20,7 @@ pub use spec::{MAX_DEPTH, MAX_PIXELS, MAX_SIDE};
 pub use values::MAX_MAGNITUDE;
 
 use crate::geometry::{Accel, Shape};
+use crate::trace::Tone;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
@@ -58,6 +59,8 @@ pub struct Settings {
     /// A reflected or refracted ray whose path weight (the product of the weights from
     /// the root) is below this is not traced; 0 traces every ray the depth allows.
     pub min_weight: f64,
+    /// How traced colours become an image's bytes.
+    pub tone: Tone,
 }
 
 /// What a blocker on a shadow ray does to the light.

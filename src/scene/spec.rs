@@ -6,6 +6,7 @@ use super::ShadowPolicy;
 use super::values::{
     Bounded, Direction, Fraction, Name, NonNegative, Point, Positive, Rgb, Text, Title,
 };
+use crate::trace::ToneMap;
 use glam::DVec3;
 use serde::Deserialize;
 use serde::de::{Deserializer, MapAccess, Visitor};
@@ -100,6 +101,10 @@ pub(super) struct RenderSpec {
     pub epsilon: NonNegative,
     #[serde(default)]
     pub min_weight: Fraction,
+    #[serde(default)]
+    pub tone: ToneMap,
+    #[serde(default = "one")]
+    pub gamma: Positive,
 }
 
 impl Default for RenderSpec {
@@ -111,6 +116,8 @@ impl Default for RenderSpec {
             shadows: ShadowPolicy::default(),
             epsilon: default_epsilon(),
             min_weight: Fraction::default(),
+            tone: ToneMap::default(),
+            gamma: one(),
         }
     }
 }
@@ -142,8 +149,8 @@ pub(super) struct LightSpec {
     pub intensity: NonNegative,
 }
 
-fn one() -> NonNegative {
-    NonNegative(1.0)
+fn one<T: From<f64>>() -> T {
+    T::from(1.0)
 }
 
 /// A material; an empty table takes every default (the default material).

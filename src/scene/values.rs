@@ -80,6 +80,18 @@ impl<'de> Deserialize<'de> for Fraction {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Positive(pub f64);
 
+impl From<f64> for Positive {
+    fn from(x: f64) -> Self {
+        Positive(x)
+    }
+}
+
+impl From<f64> for NonNegative {
+    fn from(x: f64) -> Self {
+        NonNegative(x)
+    }
+}
+
 impl<'de> Deserialize<'de> for Positive {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         checked(d, |&x: &f64| {

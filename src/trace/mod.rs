@@ -8,11 +8,13 @@ mod optics;
 mod recorder;
 mod shade;
 mod survey;
+mod tone;
 
 pub use media::{Crossing, Media};
 pub use optics::{Schlick, Snell, reflect, refract, schlick};
 pub use recorder::{NoRecord, RayCounter, Recorder};
 pub use survey::Survey;
+pub use tone::{Tone, ToneMap};
 
 use crate::geometry::{Ray, Roots, ShapeTest, Span};
 use crate::scene::Scene;
@@ -126,15 +128,6 @@ pub enum Cutoff {
     /// Its path weight (the product of the weights from the root) fell below the scene's
     /// `min_weight`: Hall and Greenberg's adaptive depth control.
     Weight,
-}
-
-/// Quantise a traced colour for an 8-bit image: each channel clamped to [0, 1] and
-/// rounded. The renderer's PNG holds exactly these bytes.
-#[inline]
-pub fn to_rgb8(color: DVec3) -> [u8; 3] {
-    // Adding 0.5 and truncating rounds the clamped, non-negative value to nearest.
-    let c = color.clamp(DVec3::ZERO, DVec3::ONE) * 255.0 + 0.5;
-    [c.x as u8, c.y as u8, c.z as u8]
 }
 
 /// The colour of pixel (x, y): `pixel = RT_trace(ray, 1)`.

@@ -3,6 +3,7 @@
 use super::{CommandError, SceneArgs, SettingsArgs, print};
 use crate::printable;
 use crate::scene::Scene;
+use crate::trace::Tone;
 
 /// Check a scene file and print a summary.
 #[derive(clap::Args, Debug)]
@@ -59,6 +60,13 @@ pub fn summary(scene: &Scene) -> String {
         scene.settings.shadows.name(),
         scene.settings.epsilon,
     );
+    let s = &scene.settings;
+    if s.min_weight > 0.0 {
+        out += &format!("min weight {}\n", s.min_weight);
+    }
+    if s.tone != Tone::default() {
+        out += &format!("tone       {}, gamma {}\n", s.tone.map.name(), s.tone.gamma);
+    }
     let warnings = scene.warnings();
     if warnings.is_empty() {
         out += "ok\n";

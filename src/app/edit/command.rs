@@ -66,12 +66,13 @@ const FIELDS: [(&str, &[&str]); 6] = [
             "reflection",
             "transmission",
             "ior",
+            "fresnel",
         ],
     ),
 ];
 
 /// Keys a file may not have yet, which `set` completes too.
-const SETTINGS: [&str; 11] = [
+const SETTINGS: [&str; 14] = [
     "camera.eye",
     "camera.look_at",
     "camera.up",
@@ -83,6 +84,9 @@ const SETTINGS: [&str; 11] = [
     "render.ambient",
     "render.shadows",
     "render.epsilon",
+    "render.min_weight",
+    "render.tone",
+    "render.gamma",
 ];
 
 impl Command {

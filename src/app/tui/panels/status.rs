@@ -7,7 +7,6 @@ use crate::app::tui::fit;
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
 use crate::printable;
-use crate::trace::to_rgb8;
 use crate::tree::vector;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -23,7 +22,7 @@ fn status_line(state: &State) -> Line<'static> {
             let tree = &recording.tree;
             let [x, y] = tree.pixel;
             let color = tree.root.color;
-            let [r, g, b] = to_rgb8(color);
+            let [r, g, b] = state.scene.settings.tone.to_rgb8(color);
             let mut text = format!(
                 " pixel {x},{y} of {width}x{height}  colour {} = rgb {r},{g},{b} ",
                 vector(color)

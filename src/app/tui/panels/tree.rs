@@ -8,7 +8,6 @@ use crate::app::tui::layout::inner;
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
 use crate::app::tui::tree_list::{Row, TreeView};
-use crate::trace::to_rgb8;
 use crate::tree::{RayTree, node_summary};
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
@@ -126,7 +125,7 @@ impl Component for TreePanel {
                     theme::ray_kind(node.kind)
                 };
                 // The colour the ray returns; without colour, its brightness.
-                let rgb = to_rgb8(node.color);
+                let rgb = state.scene.settings.tone.to_rgb8(node.color);
                 let swatch = if state.color_mode == ColorMode::Plain {
                     Span::raw(ramp(brightness(rgb)).to_string().repeat(2))
                 } else {

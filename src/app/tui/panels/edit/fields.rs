@@ -6,6 +6,7 @@ use crate::app::edit::Edit;
 use crate::app::tui::state::State;
 use crate::geometry::Shape;
 use crate::scene::{LISTS, SceneDocument, ShadowPolicy};
+use crate::trace::ToneMap;
 use glam::DVec3;
 
 /// A value of the scene file as the panel shows and steps it.
@@ -21,6 +22,8 @@ pub(super) enum Value {
     Scale(f64),
     /// One of a few words.
     Choice(usize, &'static [&'static str]),
+    /// On or off, stepped either way.
+    Switch(bool),
     /// Text, typed on the command line only.
     Text(String),
 }
@@ -148,6 +151,22 @@ pub(super) fn fields(state: &State, doc: &SceneDocument, target: &str) -> (Strin
             key: "render.epsilon".into(),
             value: Value::Scale(s.epsilon),
         });
+        rows.push(Field {
+            label: "min_weight".into(),
+            key: "render.min_weight".into(),
+            value: Value::Scale(s.min_weight),
+        });
+        let tone = ToneMap::ALL.iter().position(|&m| m == s.tone.map);
+        rows.push(Field {
+            label: "tone".into(),
+            key: "render.tone".into(),
+            value: Value::Choice(tone.unwrap_or(0), &ToneMap::NAMES),
+        });
+        rows.push(Field {
+            label: "gamma".into(),
+            key: "render.gamma".into(),
+            value: Value::Number(s.tone.gamma, 0.1),
+        });
         vectors.push(("ambient", "render.ambient".into(), s.ambient, 0.05, rgb));
         vectors.push((
             "background",
@@ -192,6 +211,11 @@ pub(super) fn fields(state: &State, doc: &SceneDocument, target: &str) -> (Strin
         ] {
             number(label, format!("{target}.{label}"), value, step);
         }
+        rows.push(Field {
+            label: "fresnel".into(),
+            key: format!("{target}.fresnel"),
+            value: Value::Switch(m.fresnel),
+        });
     } else if let Some(object) = object_at(state, target) {
         let o = &scene.objects[object];
         title = format!("{} {}", o.shape.kind(), o.name);
@@ -311,6 +335,7 @@ pub(super) fn stepped(field: &Field, steps: i32) -> Option<Edit> {
                 words[(*at as i32 + steps.signum()).rem_euclid(n) as usize]
             )
         }
+        Value::Switch(on) => (!on).to_string(),
         Value::Text(_) => return None,
     };
     Some(Edit::Set {
@@ -327,6 +352,7 @@ pub(super) fn shown(value: &Value) -> String {
         Value::Whole(v) => v.to_string(),
         Value::Component(v, i, _) => number_text(v[*i]),
         Value::Choice(at, words) => words[*at].to_string(),
+        Value::Switch(on) => on.to_string(),
         Value::Text(t) => t.clone(),
     }
 }
