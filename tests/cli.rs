@@ -453,21 +453,28 @@ fn outputs_keep_an_old_files_mode_and_give_a_new_one_the_umasks() {
 fn one_thread_and_two_threads_paint_the_same_png() {
     let scratch = scratch();
     let dir = scratch.path();
-    let mut images = Vec::new();
-    for threads in ["1", "2"] {
-        let png = dir.join(format!("t{threads}.png"));
-        let out = Command::new(env!("CARGO_BIN_EXE_raytree"))
-            .args([
-                "render", "--lesson", "12", "--width", "160", "--height", "120", "-o",
-            ])
-            .arg(&png)
-            .env("RAYON_NUM_THREADS", threads)
-            .output()
-            .unwrap();
-        assert!(out.status.success(), "{}", stderr(&out));
-        images.push(std::fs::read(&png).unwrap());
+    // Lesson 12, and distributed lights whose samples must not depend on the thread.
+    let scenes: [&[&str]; 2] = [
+        &["--lesson", "12", "--width", "160", "--height", "120"],
+        &["tests/scenes/soft-shadow.toml"],
+    ];
+    for (i, scene) in scenes.iter().enumerate() {
+        let mut images = Vec::new();
+        for threads in ["1", "2"] {
+            let png = dir.join(format!("s{i}-t{threads}.png"));
+            let out = Command::new(env!("CARGO_BIN_EXE_raytree"))
+                .arg("render")
+                .args(*scene)
+                .arg("-o")
+                .arg(&png)
+                .env("RAYON_NUM_THREADS", threads)
+                .output()
+                .unwrap();
+            assert!(out.status.success(), "{}", stderr(&out));
+            images.push(std::fs::read(&png).unwrap());
+        }
+        assert_eq!(images[0], images[1], "{scene:?}");
     }
-    assert_eq!(images[0], images[1]);
 }
 
 #[test]

@@ -217,7 +217,7 @@ fn diff_pairs_rays_by_their_path_not_their_order() {
             .path
             .0
             .last()
-            .is_some_and(|b| matches!(b, raytree::tree::Branch::Shadow(_)));
+            .is_some_and(|b| matches!(b, raytree::tree::Branch::Shadow(..)));
         if shadow {
             assert_eq!(row.mark, Mark::OnlyA, "{:?}", row.path);
             assert!(row.a.is_some() && row.b.is_none());

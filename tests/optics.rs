@@ -324,3 +324,127 @@ fn the_tone_setting_decides_the_images_bytes() {
         "{message}"
     );
 }
+
+/// A 2 × 2 square light 4 above the floor and a 2 × 2 opaque square halfway: a floor
+/// point at x sees the light through the blocker's edge when 1 < |x| < 3 (the penumbra),
+/// none of it nearer (the umbra), all of it farther.
+#[test]
+fn a_distributed_light_casts_a_penumbra() {
+    let s = scene(
+        r#"[camera]
+        eye = [0, 1, 5]
+        look_at = [0, 0, 0]
+        [[lights]]
+        name = "panel"
+        position = [0, 4, 0]
+        shape = "rect"
+        edge_u = [2, 0, 0]
+        edge_v = [0, 0, 2]
+        samples = 4
+        [[planes]]
+        name = "floor"
+        point = [0, 0, 0]
+        normal = [0, 1, 0]
+        [[quads]]
+        name = "blocker"
+        corner = [-1, 2, -1]
+        edge_u = [2, 0, 0]
+        edge_v = [0, 0, 2]
+        "#,
+    );
+    let visibility = |x: f64| {
+        let ray = Ray::new(DVec3::new(x, 1.0, 0.0), -DVec3::Y);
+        let tree = Recording::of_ray(&s, &ray).tree;
+        let term = tree.root.lighting[0];
+        assert_eq!(term.samples, 16);
+        assert_eq!(tree.root.shadows.len(), 16);
+        // The light's visibility is the mean of its rays'.
+        let mean = tree
+            .root
+            .shadows
+            .iter()
+            .map(RayNode::visibility)
+            .sum::<f64>()
+            / 16.0;
+        assert_eq!(term.visibility, mean);
+        let samples: Vec<_> = tree.root.shadows.iter().map(|s| s.sample).collect();
+        assert_eq!(samples, (0..16).map(Some).collect::<Vec<_>>());
+        term.visibility
+    };
+    for x in [0.0, 0.5, -0.9] {
+        assert_eq!(visibility(x), 0.0, "umbra at {x}");
+    }
+    let band: Vec<f64> = [1.3, 1.7, 2.0, 2.3, 2.7]
+        .iter()
+        .map(|&x| visibility(x))
+        .collect();
+    assert!(
+        band.iter().all(|&v| v > 0.0 && v < 1.0),
+        "penumbra {band:?}"
+    );
+    assert!(
+        band.windows(2).all(|w| w[0] <= w[1]),
+        "brighter outwards {band:?}"
+    );
+    for x in [3.2, 5.0, -4.0] {
+        assert_eq!(visibility(x), 1.0, "lit at {x}");
+    }
+    // The row that stands for the light's rays says what they found.
+    let ray = Ray::new(DVec3::new(2.0, 1.0, 0.0), -DVec3::Y);
+    let tree = Recording::of_ray(&s, &ray).tree;
+    let summary = raytree::tree::light_group_summary(&tree, &tree.root, 0);
+    let reach = tree
+        .root
+        .shadows
+        .iter()
+        .filter(|s| s.outcome != Outcome::Blocked)
+        .count();
+    assert!(reach > 0 && reach < 16);
+    assert_eq!(
+        summary,
+        format!(
+            "shadow d1 → panel: {reach} of 16 reach → visibility {}",
+            raytree::tree::number(tree.root.lighting[0].visibility)
+        )
+    );
+}
+
+#[test]
+fn a_lights_shape_and_its_keys_must_agree() {
+    let light = |keys: &str| {
+        let text = format!(
+            "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\n\n[[lights]]\nposition = [0, 4, 0]\n{keys}\n"
+        );
+        Scene::parse("lights.toml", &text)
+            .map(|_| ())
+            .map_err(|e| e.to_string())
+    };
+    let refused = |keys: &str, expected: &str| {
+        let message = light(keys).unwrap_err();
+        assert!(message.contains(expected), "{keys}: {message}");
+        // At the light's table, or at the value that is wrong.
+        assert!(
+            message.contains("lights.toml:5:1") || message.contains("lights.toml:7:9"),
+            "located: {message}"
+        );
+    };
+    refused(
+        "shape = \"rect\"\nedge_u = [1, 0, 0]",
+        "expected edge_v on a rect light",
+    );
+    refused("shape = \"sphere\"", "expected radius on a sphere light");
+    refused("radius = 1", "expected no radius on a point light");
+    refused("samples = 4", "expected samples = 1 on a point light");
+    refused(
+        "shape = \"rect\"\nedge_u = [1, 0, 0]\nedge_v = [2, 0, 0]",
+        "not parallel",
+    );
+    refused("shape = \"tube\"", "point");
+    let message = light("shape = \"rect\"\nedge_u = [1, 0, 0]\nedge_v = [0, 0, 1]\nsamples = 17")
+        .unwrap_err();
+    assert!(message.contains("16"), "{message}");
+    assert_eq!(
+        light("shape = \"sphere\"\nradius = 0.5\nsamples = 3"),
+        Ok(())
+    );
+}

@@ -2,10 +2,14 @@
 //! image size, the camera frame, material names, quad edges, probes inside the image).
 
 use super::limits::{MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_TABLES, too_many_tables};
-use super::spec::{CameraSpec, LessonSpec, MAX_PIXELS, MaterialRef, MaterialSpec, SceneFile};
+use super::spec::{
+    CameraSpec, LessonSpec, LightShapeName, LightSpec, MAX_PIXELS, MaterialRef, MaterialSpec,
+    SceneFile,
+};
 use super::values::Name;
 use super::{
-    Camera, Checker, Lesson, Light, Located, Material, Object, Probe, Scene, SceneError, Settings,
+    Camera, Checker, Lesson, Light, LightShape, Located, Material, Object, Probe, Scene,
+    SceneError, Settings,
 };
 use crate::geometry::{Accel, Disc, Plane, Quad, Shape, Sphere};
 use crate::printable;
@@ -64,14 +68,9 @@ pub(super) fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
     let lights = file
         .lights
         .iter()
-        .map(Spanned::get_ref)
         .enumerate()
-        .map(|(i, l)| Light {
-            name: name_or(&l.name, "light", i),
-            position: l.position.0,
-            color: l.color.0 * l.intensity.0,
-        })
-        .collect();
+        .map(|(i, l)| light(&here, i, l))
+        .collect::<Result<_, _>>()?;
     let mut materials = Materials::new(&here, &file.materials);
     let objects = objects(&here, &file, &mut materials)?;
     let lesson = file
@@ -87,6 +86,72 @@ pub(super) fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
         accel: Accel::build(&shapes),
         objects,
         lesson,
+    })
+}
+
+/// A light, its shape checked against the keys it has.
+fn light(here: &Locator, index: usize, spec: &Spanned<LightSpec>) -> Result<Light, SceneError> {
+    let l = spec.get_ref();
+    let fault = |message: String| Err(here.at(spec.span(), message));
+    let given = [
+        ("edge_u", l.edge_u.is_some()),
+        ("edge_v", l.edge_v.is_some()),
+        ("radius", l.radius.is_some()),
+    ];
+    let wants: &[&str] = match l.shape {
+        LightShapeName::Point => &[],
+        LightShapeName::Rect => &["edge_u", "edge_v"],
+        LightShapeName::Sphere => &["radius"],
+    };
+    let shape_name = match l.shape {
+        LightShapeName::Point => "a point light",
+        LightShapeName::Rect => "a rect light",
+        LightShapeName::Sphere => "a sphere light",
+    };
+    for (key, present) in given {
+        if present && !wants.contains(&key) {
+            return fault(format!(
+                "expected no {key} on {shape_name} (edge_u and edge_v belong to shape = \"rect\", radius to shape = \"sphere\")"
+            ));
+        }
+        if !present && wants.contains(&key) {
+            return fault(format!("expected {key} on {shape_name}"));
+        }
+    }
+    let shape = match (l.edge_u, l.edge_v, l.radius) {
+        (Some(u), Some(v), _) => {
+            let (u, v) = (u.0, v.0);
+            if u.cross(v).length() <= 1e-12 * u.length() * v.length() {
+                return fault(
+                    "expected edge_v not parallel to edge_u (the light would be a line)".into(),
+                );
+            }
+            LightShape::Rect {
+                edge_u: u,
+                edge_v: v,
+            }
+        }
+        (_, _, Some(radius)) => LightShape::Sphere { radius: radius.0 },
+        _ => LightShape::Point,
+    };
+    let samples = match (shape, l.samples) {
+        (LightShape::Point, Some(n)) if n.0 > 1 => {
+            return fault(format!(
+                "expected samples = 1 on a point light, found {}: only a rect or sphere light has points to sample",
+                n.0
+            ));
+        }
+        (_, Some(n)) => n.0,
+        (LightShape::Point, None) => 1,
+        // Enough for a visible penumbra, cheap enough for the inspector.
+        (_, None) => 4,
+    };
+    Ok(Light {
+        name: name_or(&l.name, "light", index),
+        position: l.position.0,
+        color: l.color.0 * l.intensity.0,
+        shape,
+        samples,
     })
 }
 

@@ -147,6 +147,25 @@ pub(super) struct LightSpec {
     pub color: Rgb,
     #[serde(default = "one")]
     pub intensity: NonNegative,
+    #[serde(default)]
+    pub shape: LightShapeName,
+    pub edge_u: Option<Direction>,
+    pub edge_v: Option<Direction>,
+    pub radius: Option<Positive>,
+    pub samples: Option<Bounded<1, MAX_LIGHT_SAMPLES>>,
+}
+
+/// The most samples along a side of a distributed light: N × N = 256 shadow rays.
+pub const MAX_LIGHT_SAMPLES: u32 = 16;
+
+/// `shape = "point" | "rect" | "sphere"`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub(super) enum LightShapeName {
+    #[default]
+    Point,
+    Rect,
+    Sphere,
 }
 
 fn one<T: From<f64>>() -> T {

@@ -6,6 +6,7 @@
 mod media;
 mod optics;
 mod recorder;
+mod sampling;
 mod shade;
 mod survey;
 mod tone;
@@ -13,6 +14,7 @@ mod tone;
 pub use media::{Crossing, Media};
 pub use optics::{Schlick, Snell, reflect, refract, schlick};
 pub use recorder::{NoRecord, RayCounter, Recorder};
+pub use sampling::light_point;
 pub use survey::Survey;
 pub use tone::{Tone, ToneMap};
 
@@ -90,14 +92,23 @@ pub struct LightTerm {
     pub light: usize,
     /// N·L with L the unit direction to the light.
     pub n_dot_l: f64,
-    /// What the shadow ray let through: 1 clear, 0 blocked, between: attenuated.
+    /// What the shadow ray let through: 1 clear, 0 blocked, between: attenuated. For a
+    /// distributed light, the mean over its shadow rays.
     pub visibility: f64,
+    /// The shadow rays the light asks for: N × N for a distributed light, 1 for a point
+    /// (none are cast when the light faces away or shadows are off).
+    #[serde(default = "one")]
+    pub samples: u32,
     /// R·V, with R the mirror of L and V the unit direction to the viewer.
     pub r_dot_v: f64,
     /// kd (N·L) visibility · surface colour · light colour.
     pub diffuse: DVec3,
     /// ks (R·V)^shininess visibility · light colour.
     pub specular: DVec3,
+}
+
+fn one() -> u32 {
+    1
 }
 
 /// Snell's law at a transparent hit, as RT_shade computed it.

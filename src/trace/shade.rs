@@ -2,11 +2,11 @@
 //! ray, and the reflected and refracted rays.
 
 use super::{
-    Blocker, Cutoff, Hit, LightTerm, Lineage, RayKind, Recorder, Refraction, reflect, refract,
-    schlick, trace,
+    Blocker, Cutoff, Hit, LightTerm, Lineage, RayKind, Recorder, Refraction, light_point, reflect,
+    refract, schlick, trace,
 };
 use crate::geometry::{Ray, Span};
-use crate::scene::{Scene, ShadowPolicy};
+use crate::scene::{LightShape, Scene, ShadowPolicy};
 use glam::DVec3;
 
 /// RT_shade: ambient, then each light through its shadow ray, then the reflected and
@@ -40,8 +40,24 @@ pub(super) fn shade<R: Recorder>(
         if n_dot_l <= 0.0 {
             continue;
         }
-        // sRay = ray from point to the light; how much of the light gets through?
-        let visibility = shadow_ray(scene, hit.point, to_light, depth, index, rec);
+        // sRay = ray from point to the light; how much of the light gets through? A
+        // distributed light: the mean over shadow rays to points of its surface.
+        let samples = light.shadow_rays();
+        let visibility = match (light.shape, scene.settings.shadows) {
+            (_, ShadowPolicy::Off) => 1.0,
+            (LightShape::Point, _) => shadow_ray(scene, hit.point, to_light, depth, index, rec),
+            _ => {
+                let mut sum = 0.0;
+                for sample in 0..samples {
+                    if !rec.keep_going() {
+                        return color;
+                    }
+                    let target = light_point(light, index, sample, hit.point);
+                    sum += shadow_ray(scene, hit.point, target - hit.point, depth, index, rec);
+                }
+                sum / f64::from(samples)
+            }
+        };
         let reflected_light = reflect(-l, hit.normal);
         let r_dot_v = reflected_light.dot(view);
         let diffuse = material.diffuse * n_dot_l * visibility * surface * light.color;
@@ -57,6 +73,7 @@ pub(super) fn shade<R: Recorder>(
             light: index,
             n_dot_l,
             visibility,
+            samples,
             r_dot_v,
             diffuse,
             specular,
@@ -157,9 +174,6 @@ fn shadow_ray<R: Recorder>(
 ) -> f64 {
     let color = scene.lights[light].color;
     let policy = scene.settings.shadows;
-    if policy == ShadowPolicy::Off {
-        return 1.0;
-    }
     let ray = Ray::new(point, to_light);
     rec.begin_ray(RayKind::Shadow, depth, &ray, 1.0);
     let span = Span::segment(scene.settings.epsilon);

@@ -80,7 +80,7 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
         out.push(format!("ambient {}", vector(ambient)));
     }
     for term in &node.lighting {
-        out.extend(light_lines(tree, term));
+        out.extend(light_lines(tree, node, term));
     }
     if let Some(r) = &node.refraction {
         out.push(format!(
@@ -105,6 +105,23 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
         out.push(format!("colour returned {}", vector(node.color)));
     }
     out
+}
+
+/// How a distributed light's shadow rays fared: `9 of 16 shadow rays reach, their mean`.
+pub(super) fn sampled(node: &RayNode, term: &LightTerm) -> String {
+    format!(
+        "{} of {} shadow rays reach; the mean of what each lets through",
+        reaching(node, term.light),
+        term.samples
+    )
+}
+
+/// How many of the shadow rays from `node`'s hit to `light` let some of it through.
+pub(super) fn reaching(node: &RayNode, light: usize) -> usize {
+    node.shadows
+        .iter()
+        .filter(|s| s.light == Some(light) && s.outcome != Outcome::Blocked)
+        .count()
 }
 
 /// What a ray was inside when it met a transparent surface.
@@ -272,7 +289,7 @@ fn shadow_lines(tree: &RayTree, node: &RayNode) -> Vec<String> {
     out
 }
 
-pub(super) fn light_lines(tree: &RayTree, term: &LightTerm) -> Vec<String> {
+pub(super) fn light_lines(tree: &RayTree, node: &RayNode, term: &LightTerm) -> Vec<String> {
     let name = tree.light_name(term.light);
     if term.n_dot_l <= 0.0 {
         return vec![format!(
@@ -282,6 +299,12 @@ pub(super) fn light_lines(tree: &RayTree, term: &LightTerm) -> Vec<String> {
     }
     let visibility = if tree.shadows == ShadowPolicy::Off {
         "shadows off: visibility 1".to_string()
+    } else if term.samples > 1 {
+        format!(
+            "visibility {} ({})",
+            number(term.visibility),
+            sampled(node, term)
+        )
     } else {
         format!("visibility {}", number(term.visibility))
     };

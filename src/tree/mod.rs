@@ -20,7 +20,7 @@ pub use format::{number, vector};
 pub use path::{Branch, RayPath};
 pub use recorder::{MAX_NODES, MAX_TESTS, TreeRecorder, Work};
 pub use step::{PSEUDO_CODE, Step, StepEvent, step_text};
-pub use text::{node_summary, to_text};
+pub use text::{light_group_summary, node_summary, to_text};
 
 use crate::geometry::Ray;
 use crate::geometry::ShapeTest;
@@ -82,6 +82,9 @@ pub struct RayNode {
     pub direction: Option<DVec3>,
     /// For a shadow ray, the light it runs to.
     pub light: Option<usize>,
+    /// For a shadow ray to a distributed light, which of its N × N rays this is (0 first).
+    #[serde(default)]
+    pub sample: Option<u32>,
     /// Every object test, in the order the tracer made them.
     pub tests: Vec<ObjectTest>,
     /// Boxes of the bounding volume hierarchy tested (large scenes only).

@@ -8,8 +8,9 @@ use crate::trace::RayKind;
 /// A branch from a ray to one of its children.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Branch {
-    /// The shadow ray to this light (an index into the tree's lights).
-    Shadow(usize),
+    /// The shadow ray to this light (an index into the tree's lights), and for a
+    /// distributed light which of its rays.
+    Shadow(usize, Option<u32>),
     /// The reflected ray.
     Reflected,
     /// The refracted ray.
@@ -25,7 +26,10 @@ impl RayNode {
     pub fn branch(&self) -> Option<Branch> {
         match self.kind {
             RayKind::Primary => None,
-            RayKind::Shadow => Some(Branch::Shadow(self.light.unwrap_or(usize::MAX))),
+            RayKind::Shadow => Some(Branch::Shadow(
+                self.light.unwrap_or(usize::MAX),
+                self.sample,
+            )),
             RayKind::Reflected => Some(Branch::Reflected),
             RayKind::Refracted => Some(Branch::Refracted),
         }
@@ -70,7 +74,10 @@ impl RayPath {
     pub fn describe(&self, tree: &RayTree) -> String {
         let mut words = vec!["primary".to_string()];
         words.extend(self.0.iter().map(|b| match b {
-            Branch::Shadow(light) => format!("shadow to {}", tree.light_name(*light)),
+            Branch::Shadow(light, None) => format!("shadow to {}", tree.light_name(*light)),
+            Branch::Shadow(light, Some(sample)) => {
+                format!("shadow to {} #{sample}", tree.light_name(*light))
+            }
             Branch::Reflected => "reflected".to_string(),
             Branch::Refracted => "refracted".to_string(),
         }));

@@ -1,7 +1,7 @@
 use super::step::line;
 use super::{ObjectTest, Outcome, RayNode, RayTree, Recording, Step, StepEvent};
 use crate::geometry::{Ray, ShapeTest};
-use crate::scene::Scene;
+use crate::scene::{LightShape, Scene};
 use crate::trace::{Blocker, Cutoff, Hit, LightTerm, RayKind, Recorder, Refraction};
 use glam::DVec3;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -132,6 +132,7 @@ impl<'s> TreeRecorder<'s> {
             origin: None,
             direction: None,
             light: None,
+            sample: None,
             tests: Vec::new(),
             boxes: None,
             outcome: Outcome::Miss,
@@ -193,11 +194,20 @@ impl Recorder for TreeRecorder<'_> {
         node.origin = Some(ray.origin);
         node.direction = Some(ray.direction);
         if kind == RayKind::Shadow {
-            node.light = self
-                .open
-                .last()
+            let parent = self.open.last();
+            let light = parent
                 .and_then(|parent| parent.lighting.last())
                 .map(|term| term.light);
+            // A distributed light's shadow rays are numbered in the order they were cast.
+            node.sample = light
+                .filter(|&l| self.scene.lights[l].shape != LightShape::Point)
+                .map(|l| {
+                    let cast = parent.map_or(0, |p| {
+                        p.shadows.iter().filter(|s| s.light == Some(l)).count()
+                    });
+                    cast as u32
+                });
+            node.light = light;
             node.outcome = Outcome::Clear;
         }
         let id = node.id;
@@ -272,12 +282,14 @@ impl Recorder for TreeRecorder<'_> {
     }
 
     fn light_start(&mut self, light: usize, n_dot_l: f64) {
+        let samples = self.scene.lights[light].shadow_rays();
         let Some(node) = self.current() else { return };
         // Filled in by `light` when the light faces the point.
         node.lighting.push(LightTerm {
             light,
             n_dot_l,
             visibility: 0.0,
+            samples,
             r_dot_v: 0.0,
             diffuse: DVec3::ZERO,
             specular: DVec3::ZERO,

@@ -9,7 +9,8 @@ impl RayTree {
     /// The colour each ray adds to the pixel, indexed by ray id. The primary ray's is the
     /// pixel's colour; a reflected or refracted ray's is the colour it returns times the
     /// weights along its path; a shadow ray's is what its light added at the hit it left
-    /// from (the diffuse and specular terms), times the weights to that hit. A ray's
+    /// from (the diffuse and specular terms), times the weights to that hit (one of a
+    /// distributed light's rays: its part of them, by what it let through). A ray's
     /// share less its children's is the ambient term of its own hit.
     pub fn shares(&self) -> Vec<DVec3> {
         let mut shares = Vec::new();
@@ -28,7 +29,24 @@ fn gather(node: &RayNode, scale: f64, shares: &mut Vec<DVec3>) {
             .iter()
             .find(|term| Some(term.light) == shadow.light)
             .map_or(DVec3::ZERO, |term| term.diffuse + term.specular);
-        set(shares, shadow.id, scale * added);
+        // A distributed light's terms scale with the mean of its rays' visibilities: each
+        // ray brings its part of that mean.
+        let part = if shadow.sample.is_some() {
+            let all: f64 = node
+                .shadows
+                .iter()
+                .filter(|s| s.light == shadow.light)
+                .map(RayNode::visibility)
+                .sum();
+            if all > 0.0 {
+                shadow.visibility() / all
+            } else {
+                0.0
+            }
+        } else {
+            1.0
+        };
+        set(shares, shadow.id, scale * part * added);
     }
     for child in [&node.reflected, &node.refracted].into_iter().flatten() {
         debug_assert_ne!(child.kind, RayKind::Shadow);

@@ -149,6 +149,10 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
             let name = tree.light_name(t.light);
             let shadow = node.shadows.iter().find(|s| s.light == Some(t.light));
             match shadow.and_then(|s| Some((s.origin?, s.direction?))) {
+                Some(_) if t.samples > 1 => format!(
+                    "sRays to light {name}: {} shadow rays, one to a point in each cell of a grid over its surface",
+                    t.samples
+                ),
                 Some((origin, direction)) => format!(
                     "sRay to light {name}: origin {} direction {} (t = 1 at the light)",
                     vector(origin),
@@ -181,7 +185,7 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
             )
         }),
         StepEvent::LightTerms(i) => node.lighting.get(i).map_or_else(String::new, |t| {
-            let lines: Vec<String> = light_lines(tree, t)
+            let lines: Vec<String> = light_lines(tree, node, t)
                 .iter()
                 .map(|l| l.trim().to_string())
                 .collect();

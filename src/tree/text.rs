@@ -1,7 +1,7 @@
 //! The ray tree as text a person reads: what `raytree tree` prints and the snapshot tests
 //! keep, and the one-line summary of a ray that every view of the tree shows.
 
-use super::details::node_details;
+use super::details::{node_details, reaching};
 use super::format::{number, vector};
 use super::{MAX_NODES, MAX_TESTS, Outcome, RayNode, RayTree};
 use crate::geometry::ShapeTest;
@@ -18,6 +18,9 @@ pub fn node_summary(tree: &RayTree, node: &RayNode) -> String {
     }
     if let Some(light) = node.light {
         let _ = write!(line, " → {}", tree.light_name(light));
+        if let Some(sample) = node.sample {
+            let _ = write!(line, " #{sample}");
+        }
     }
     let _ = write!(line, ": {}", node.outcome.describe());
     if node.outcome == Outcome::Pruned {
@@ -77,6 +80,22 @@ pub fn node_summary(tree: &RayTree, node: &RayNode) -> String {
         }
     }
     line
+}
+
+/// One line for all the shadow rays from `node`'s hit to a distributed `light`:
+/// `shadow d1 → tube: 9 of 16 reach → visibility 0.5625`.
+pub fn light_group_summary(tree: &RayTree, node: &RayNode, light: usize) -> String {
+    let Some(term) = node.lighting.iter().find(|t| t.light == light) else {
+        return String::new();
+    };
+    format!(
+        "shadow d{} → {}: {} of {} reach → visibility {}",
+        node.depth,
+        tree.light_name(light),
+        reaching(node, light),
+        term.samples,
+        number(term.visibility)
+    )
 }
 
 /// The whole tree, indented by depth in the tree: what `raytree tree` prints.

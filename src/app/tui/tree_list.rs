@@ -3,6 +3,9 @@
 //! Rays are named by their path from the primary ray (primary → refracted → shadow to the
 //! sun), not by their id in one tree: what is open and what is selected stays so when
 //! the student moves to the next pixel or saves an edit, wherever those rays still exist.
+//!
+//! A distributed light's shadow rays show as one row, their first ray's, which opens to
+//! the others: a point lit by a 4 × 4 tube has 16 of them.
 
 use crate::tree::{RayNode, RayPath, RayTree};
 use std::collections::BTreeSet;
@@ -18,6 +21,41 @@ pub struct Row {
     pub has_children: bool,
     /// Whether they are shown.
     pub expanded: bool,
+    /// For the first shadow ray of a distributed light, its light: the row stands for
+    /// all of the light's rays, which it opens to.
+    pub group: Option<usize>,
+}
+
+/// A ray's children as the panel shows them: each with the rays its row stands for
+/// besides itself (a distributed light's other shadow rays).
+fn shown_children(node: &RayNode) -> Vec<(&RayNode, Vec<&RayNode>)> {
+    let mut out = Vec::new();
+    for child in node.children() {
+        match child.sample {
+            Some(0) => {
+                let rest = node
+                    .shadows
+                    .iter()
+                    .filter(|s| s.light == child.light && s.sample.is_some_and(|n| n > 0))
+                    .collect();
+                out.push((child, rest));
+            }
+            Some(_) => {}
+            None => out.push((child, Vec::new())),
+        }
+    }
+    out
+}
+
+/// Whether the row of `node` (a child of `parent`, if any) opens to more rows.
+fn opens(parent: Option<&RayNode>, node: &RayNode) -> bool {
+    node.children().next().is_some()
+        || (node.sample == Some(0)
+            && parent.is_some_and(|p| {
+                shown_children(p)
+                    .iter()
+                    .any(|(head, rest)| head.id == node.id && !rest.is_empty())
+            }))
 }
 
 /// The expanded rays and the selected one, by path.
@@ -53,14 +91,44 @@ impl TreeView {
             level: path.0.len(),
             has_children,
             expanded,
+            group: None,
         });
-        if expanded {
-            for child in node.children() {
-                path.0.extend(child.branch());
-                self.push_rows(child, path, rows);
-                path.0.pop();
-            }
+        if !expanded {
+            return;
         }
+        for (child, rest) in shown_children(node) {
+            path.0.extend(child.branch());
+            if rest.is_empty() {
+                self.push_rows(child, path, rows);
+            } else {
+                let open = self.expanded.contains(path);
+                rows.push(Row {
+                    id: child.id,
+                    level: path.0.len(),
+                    has_children: true,
+                    expanded: open,
+                    group: child.light,
+                });
+                if open {
+                    rows.extend(rest.iter().map(|r| Row {
+                        id: r.id,
+                        level: path.0.len() + 1,
+                        has_children: false,
+                        expanded: false,
+                        group: None,
+                    }));
+                }
+            }
+            path.0.pop();
+        }
+    }
+
+    /// The first row under ray `id`'s, when it is open.
+    pub fn first_shown_child(&self, tree: &RayTree, id: usize) -> Option<usize> {
+        let rows = self.rows(tree);
+        let at = rows.iter().position(|r| r.id == id)?;
+        let next = rows.get(at + 1)?;
+        (next.level > rows[at].level).then_some(next.id)
     }
 
     /// The id of the selected ray in `tree`: the ray at the selected path, or the
@@ -115,7 +183,8 @@ impl TreeView {
     /// Show every ray of `tree`.
     pub fn expand_all(&mut self, tree: &RayTree) {
         for node in tree.nodes() {
-            if node.children().next().is_some() {
+            let parent = Self::parent_of(tree, node.id).and_then(|p| tree.node(p));
+            if opens(parent, node) {
                 self.expanded.extend(tree.path_of(node.id));
             }
         }

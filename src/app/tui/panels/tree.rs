@@ -8,7 +8,8 @@ use crate::app::tui::layout::inner;
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
 use crate::app::tui::tree_list::{Row, TreeView};
-use crate::tree::{RayTree, node_summary};
+use crate::tree::{RayTree, light_group_summary, node_summary};
+use glam::DVec3;
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::{Constraint, Layout, Position, Rect};
@@ -55,6 +56,26 @@ const HINTS: &[Hint] = &[
         "expand every ray / collapse to the primary ray",
     ),
 ];
+
+/// The row of a distributed light's rays: what they found together, and what they
+/// bring to the pixel together.
+fn light_row(
+    tree: &RayTree,
+    first: usize,
+    light: usize,
+    shares: Option<&[DVec3]>,
+) -> (String, DVec3) {
+    let Some(parent) = TreeView::parent_of(tree, first).and_then(|p| tree.node(p)) else {
+        return (String::new(), DVec3::ZERO);
+    };
+    let share = parent
+        .shadows
+        .iter()
+        .filter(|s| s.light == Some(light))
+        .filter_map(|s| shares?.get(s.id))
+        .sum();
+    (light_group_summary(tree, parent, light), share)
+}
 
 impl Component for TreePanel {
     fn draw(&self, ctx: &Context, area: Rect, buf: &mut Buffer) {
@@ -112,12 +133,15 @@ impl Component for TreePanel {
                     .and_then(|s| s.get(row.id))
                     .copied()
                     .unwrap_or_default();
+                let (summary, share) = match row.group {
+                    Some(light) => light_row(tree, row.id, light, shares.map(Vec::as_slice)),
+                    None => (node_summary(tree, node), share),
+                };
                 let text = format!(
-                    " {} {}{marker}[{}] {}",
+                    " {} {}{marker}[{}] {summary}",
                     percent(share.element_sum(), pixel),
                     "  ".repeat(row.level),
                     node.id,
-                    node_summary(tree, node)
                 );
                 let style = if row.id == ctx.selected {
                     theme::SELECTED
@@ -158,11 +182,10 @@ impl Component for TreePanel {
             KeyCode::Enter | KeyCode::Char(' ') => self.view.toggle(tree, selected),
             // Right opens a ray; on an open one it goes to its first child.
             KeyCode::Right | KeyCode::Char('l') => {
-                if self.view.is_expanded(tree, selected) {
-                    let first = tree.node(selected).and_then(|n| n.children().next());
-                    if let Some(child) = first {
-                        return select(child.id);
-                    }
+                if self.view.is_expanded(tree, selected)
+                    && let Some(child) = self.view.first_shown_child(tree, selected)
+                {
+                    return select(child);
                 }
                 self.view.expand(tree, selected);
             }
