@@ -43,6 +43,20 @@ else
 fi
 
 echo
+echo "## The classic scene with anti-aliasing and a distributed light, 1920x1080 (best of $runs)"
+printf "%-34s %8s %8s %12s %10s\n" setting wall cpu rays "x 1 ray"
+aa() {
+  local label=$1; shift
+  read -r wall cpu mem < <(measure "$bin" render benches/scenes/classic.toml -o "$out/aa.png" "$@")
+  printf "%-34s %8s %8s %12s %10.2f\n" "$label" "$wall" "$cpu" "$(rays)" "$(awk "BEGIN{print $wall / $classic_wall}")"
+}
+aa "one ray a pixel" 
+aa "grid 4x4 (--samples 4)" --samples 4
+aa "adaptive, threshold 0.1, 2 levels" --set 'render.antialias.mode="adaptive"'
+# The first light becomes a 4x4-sampled rect light of the same place and colour.
+aa "16-sample rect light (light 1)" --set 'lights.0.shape="rect"' --set 'lights.0.edge_u=[2,0,0]' --set 'lights.0.edge_v=[0,0,2]' --set lights.0.samples=4
+
+echo
 echo "## Random spheres on a floor (scripts/gen-spheres.py), 1920x1080"
 mkdir -p benches/scenes/generated
 printf "%8s %8s %8s %10s %12s %10s %14s\n" objects wall cpu "peak KB" rays "M rays/s" "x classic"

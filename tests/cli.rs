@@ -453,10 +453,16 @@ fn outputs_keep_an_old_files_mode_and_give_a_new_one_the_umasks() {
 fn one_thread_and_two_threads_paint_the_same_png() {
     let scratch = scratch();
     let dir = scratch.path();
-    // Lesson 12, and distributed lights whose samples must not depend on the thread.
-    let scenes: [&[&str]; 2] = [
+    // Lesson 12, and distributed lights whose samples must not depend on the thread,
+    // with a grid of rays a pixel and with adaptive subdivision.
+    let scenes: [&[&str]; 3] = [
         &["--lesson", "12", "--width", "160", "--height", "120"],
-        &["tests/scenes/soft-shadow.toml"],
+        &["tests/scenes/soft-shadow.toml", "--samples", "2"],
+        &[
+            "tests/scenes/soft-shadow.toml",
+            "--set",
+            "render.antialias.mode=\"adaptive\"",
+        ],
     ];
     for (i, scene) in scenes.iter().enumerate() {
         let mut images = Vec::new();
@@ -862,5 +868,53 @@ fn lessons_export_into_a_read_only_folder_is_a_clean_error() {
     assert!(
         !folder.join("01-first-ray.toml").exists(),
         "nothing half-written"
+    );
+}
+
+#[test]
+fn tree_gives_every_primary_ray_of_an_antialiased_pixel_or_the_one_asked_for() {
+    let grid = [
+        "--set",
+        "render.antialias.mode=\"grid\"",
+        "--set",
+        "render.antialias.samples=2",
+    ];
+    let args = |extra: &[&str]| {
+        let mut all = vec!["tree", "--lesson", "1", "--pixel", "200,150"];
+        all.extend(grid);
+        all.extend(extra);
+        all.into_iter().map(String::from).collect::<Vec<_>>()
+    };
+    let run = |extra: &[&str]| {
+        let args = args(extra);
+        raytree(&args.iter().map(String::as_str).collect::<Vec<_>>())
+    };
+    let all = run(&[]);
+    assert!(all.status.success(), "{}", stderr(&all));
+    let text = String::from_utf8(all.stdout).unwrap();
+    for k in 1..=4 {
+        assert!(
+            text.contains(&format!("(primary ray {k} of the pixel's 4, through")),
+            "{text}"
+        );
+    }
+    let json = run(&["--format", "json"]);
+    let trees: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    let trees = trees.as_array().expect("an array of the pixel's trees");
+    assert_eq!(trees.len(), 4);
+    assert_eq!(
+        trees[3]["sample"]["position"],
+        serde_json::json!([0.75, 0.75])
+    );
+    assert_eq!(trees[3]["sample"]["weight"], serde_json::json!(0.25));
+    let one = run(&["--format", "json", "--sample", "2"]);
+    let tree: serde_json::Value = serde_json::from_slice(&one.stdout).unwrap();
+    assert_eq!(tree["sample"]["index"], serde_json::json!(2));
+    let beyond = run(&["--sample", "4"]);
+    assert_eq!(beyond.status.code(), Some(2));
+    assert!(
+        stderr(&beyond).contains("has 4 primary rays (0 to 3)"),
+        "{}",
+        stderr(&beyond)
     );
 }

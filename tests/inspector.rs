@@ -371,7 +371,7 @@ fn a_pixel_past_the_work_budget_stops_and_says_so_and_f_traces_it_all() {
     progress
         .cancel
         .store(true, std::sync::atomic::Ordering::Relaxed);
-    let recording = job.run(&progress);
+    let recording = &job.run(&progress).samples[0];
     assert!(recording.tree.unfinished && recording.tree.nodes().len() < 10);
 }
 

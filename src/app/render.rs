@@ -2,9 +2,11 @@
 
 use super::output::{OutputError, OutputPath};
 use super::view::{Facts, Scale, View};
-use crate::scene::Scene;
-use crate::trace::{RayCounter, Survey, trace_pixel};
+use crate::scene::{Antialias, Scene};
+use crate::trace::{RayCounter, Survey, trace_corner, trace_pixel, trace_pixel_from_corners};
+use glam::DVec3;
 use rayon::prelude::*;
+use std::ops::Range;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// A traced image, 8-bit RGB, rows top to bottom.
@@ -32,13 +34,44 @@ pub fn render_until(
     row_done: &(dyn Fn() + Sync),
     stop: &AtomicBool,
 ) -> Option<Rendered> {
-    let (pixels, rays) = per_pixel(scene, row_done, stop, |x, y, counter| {
-        scene
-            .settings
-            .tone
-            .to_rgb8(trace_pixel(scene, x, y, counter))
+    let adaptive = matches!(scene.settings.antialias, Antialias::Adaptive { .. });
+    let corners = |rows: Range<u32>, counter: &mut RayCounter| {
+        if !adaptive {
+            return Corners::default();
+        }
+        let width = scene.camera.width + 1;
+        let colours = (rows.start..=rows.end)
+            .flat_map(|cy| (0..width).map(move |cx| (cx, cy)))
+            .map(|(cx, cy)| trace_corner(scene, cx, cy, counter))
+            .collect();
+        Corners {
+            first_row: rows.start,
+            width,
+            colours,
+        }
+    };
+    let (pixels, rays) = per_pixel(scene, row_done, stop, corners, |x, y, corners, counter| {
+        let color = if adaptive {
+            let at = |cx: u32, cy: u32| {
+                corners.colours[((cy - corners.first_row) * corners.width + cx) as usize]
+            };
+            let around = [at(x, y), at(x + 1, y), at(x, y + 1), at(x + 1, y + 1)];
+            trace_pixel_from_corners(scene, (x, y), around, counter)
+        } else {
+            trace_pixel(scene, x, y, counter)
+        };
+        scene.settings.tone.to_rgb8(color)
     })?;
     Some(image(scene, pixels, rays))
+}
+
+/// The colours at the pixel corners of a band of rows, traced once for the pixels on
+/// both sides of each (adaptive anti-aliasing); empty otherwise.
+#[derive(Default)]
+struct Corners {
+    first_row: u32,
+    width: u32,
+    colours: Vec<DVec3>,
 }
 
 /// The image in `view`, with its legend; None once `stop` is set. The image itself
@@ -78,7 +111,7 @@ pub fn render_view(
     let unscaled = Scale::default();
     match view {
         View::Shaded | View::Normals => {
-            let (pixels, rays) = per_pixel(scene, row_done, stop, |x, y, rays| {
+            let (pixels, rays) = per_pixel(scene, row_done, stop, no_band, |x, y, _, rays| {
                 let (shaded, facts) = survey(x, y, rays);
                 view.color(&facts, shaded, unscaled)
             })?;
@@ -86,7 +119,7 @@ pub fn render_view(
         }
         // The scale is the whole image's: keep each pixel's reading, paint at the end.
         _ => {
-            let (readings, rays) = per_pixel(scene, row_done, stop, |x, y, rays| {
+            let (readings, rays) = per_pixel(scene, row_done, stop, no_band, |x, y, _, rays| {
                 view.reading(&survey(x, y, rays).1)
                     .map_or(f32::NAN, |r| r as f32)
             })?;
@@ -101,28 +134,47 @@ pub fn render_view(
     }
 }
 
-/// What `pixel` gives for every pixel, rows traced in parallel into one buffer, with
-/// the ray counts summed; None once `stop` is set (rows not yet begun are skipped).
-fn per_pixel<T: Copy + Default + Send>(
+/// Rows in a band of the image. A band is traced by one thread, and what its pixels
+/// share is prepared once for it: under adaptive anti-aliasing, the corners of its
+/// pixels, so that a pixel costs (BAND + 1) / BAND corner rays before any subdivision.
+const BAND: usize = 32;
+
+/// Nothing shared between the pixels of a band.
+fn no_band(_: Range<u32>, _: &mut RayCounter) {}
+
+/// What `pixel` gives for every pixel, bands of rows traced in parallel into one
+/// buffer, with the ray counts summed; `band` prepares what a band's pixels share,
+/// given the band's rows. None once `stop` is set (rows not yet begun are skipped).
+fn per_pixel<T: Copy + Default + Send, B>(
     scene: &Scene,
     row_done: &(dyn Fn() + Sync),
     stop: &AtomicBool,
-    pixel: impl Fn(u32, u32, &mut RayCounter) -> T + Sync,
+    band: impl Fn(Range<u32>, &mut RayCounter) -> B + Sync,
+    pixel: impl Fn(u32, u32, &B, &mut RayCounter) -> T + Sync,
 ) -> Option<(Vec<T>, RayCounter)> {
     let (width, height) = (scene.camera.width as usize, scene.camera.height as usize);
     let mut pixels = vec![T::default(); width * height];
     let rays = pixels
-        .par_chunks_mut(width)
+        .par_chunks_mut(width * BAND)
         .enumerate()
-        .map(|(y, row)| {
+        .map(|(b, chunk)| {
             let mut counter = RayCounter::default();
+            let first = (b * BAND) as u32;
+            let rows = (chunk.len() / width) as u32;
             if stop.load(Ordering::Relaxed) {
                 return counter;
             }
-            for (x, out) in row.iter_mut().enumerate() {
-                *out = pixel(x as u32, y as u32, &mut counter);
+            let shared = band(first..first + rows, &mut counter);
+            for (r, row) in chunk.chunks_mut(width).enumerate() {
+                if stop.load(Ordering::Relaxed) {
+                    return counter;
+                }
+                let y = first + r as u32;
+                for (x, out) in row.iter_mut().enumerate() {
+                    *out = pixel(x as u32, y, &shared, &mut counter);
+                }
+                row_done();
             }
-            row_done();
             counter
         })
         .reduce(RayCounter::default, |mut a, b| {

@@ -2,14 +2,11 @@
 //! image size, the camera frame, material names, quad edges, probes inside the image).
 
 use super::limits::{MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_TABLES, too_many_tables};
-use super::spec::{
-    CameraSpec, LessonSpec, LightShapeName, LightSpec, MAX_PIXELS, MaterialRef, MaterialSpec,
-    SceneFile,
-};
+use super::spec::{CameraSpec, LessonSpec, MAX_PIXELS, MaterialRef, MaterialSpec, SceneFile};
 use super::values::Name;
 use super::{
-    Camera, Checker, Lesson, Light, LightShape, Located, Material, Object, Probe, Scene,
-    SceneError, Settings,
+    Antialias, Camera, Checker, Lesson, Located, Material, Object, Probe, Scene, SceneError,
+    Settings,
 };
 use crate::geometry::{Accel, Disc, Plane, Quad, Shape, Sphere};
 use crate::printable;
@@ -19,13 +16,13 @@ use std::ops::Range;
 use toml::Spanned;
 
 /// Places messages in the text being read.
-struct Locator<'t> {
+pub(super) struct Locator<'t> {
     name: &'t str,
     text: &'t str,
 }
 
 impl Locator<'_> {
-    fn at(&self, span: Range<usize>, message: String) -> SceneError {
+    pub(super) fn at(&self, span: Range<usize>, message: String) -> SceneError {
         SceneError::Invalid(Located::new(self.name, self.text, span, message))
     }
 }
@@ -55,6 +52,10 @@ pub(super) fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
             map: file.render.tone,
             gamma: file.render.gamma.0,
         },
+        antialias: match &file.render.antialias {
+            Some(spec) => super::antialias::antialias(&here, spec)?,
+            None => Antialias::Single,
+        },
     };
     if let Some(extra) = file.lights.get(MAX_LIGHTS) {
         return Err(here.at(
@@ -69,7 +70,7 @@ pub(super) fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
         .lights
         .iter()
         .enumerate()
-        .map(|(i, l)| light(&here, i, l))
+        .map(|(i, l)| super::light::light(&here, i, l))
         .collect::<Result<_, _>>()?;
     let mut materials = Materials::new(&here, &file.materials);
     let objects = objects(&here, &file, &mut materials)?;
@@ -89,74 +90,8 @@ pub(super) fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
     })
 }
 
-/// A light, its shape checked against the keys it has.
-fn light(here: &Locator, index: usize, spec: &Spanned<LightSpec>) -> Result<Light, SceneError> {
-    let l = spec.get_ref();
-    let fault = |message: String| Err(here.at(spec.span(), message));
-    let given = [
-        ("edge_u", l.edge_u.is_some()),
-        ("edge_v", l.edge_v.is_some()),
-        ("radius", l.radius.is_some()),
-    ];
-    let wants: &[&str] = match l.shape {
-        LightShapeName::Point => &[],
-        LightShapeName::Rect => &["edge_u", "edge_v"],
-        LightShapeName::Sphere => &["radius"],
-    };
-    let shape_name = match l.shape {
-        LightShapeName::Point => "a point light",
-        LightShapeName::Rect => "a rect light",
-        LightShapeName::Sphere => "a sphere light",
-    };
-    for (key, present) in given {
-        if present && !wants.contains(&key) {
-            return fault(format!(
-                "expected no {key} on {shape_name} (edge_u and edge_v belong to shape = \"rect\", radius to shape = \"sphere\")"
-            ));
-        }
-        if !present && wants.contains(&key) {
-            return fault(format!("expected {key} on {shape_name}"));
-        }
-    }
-    let shape = match (l.edge_u, l.edge_v, l.radius) {
-        (Some(u), Some(v), _) => {
-            let (u, v) = (u.0, v.0);
-            if u.cross(v).length() <= 1e-12 * u.length() * v.length() {
-                return fault(
-                    "expected edge_v not parallel to edge_u (the light would be a line)".into(),
-                );
-            }
-            LightShape::Rect {
-                edge_u: u,
-                edge_v: v,
-            }
-        }
-        (_, _, Some(radius)) => LightShape::Sphere { radius: radius.0 },
-        _ => LightShape::Point,
-    };
-    let samples = match (shape, l.samples) {
-        (LightShape::Point, Some(n)) if n.0 > 1 => {
-            return fault(format!(
-                "expected samples = 1 on a point light, found {}: only a rect or sphere light has points to sample",
-                n.0
-            ));
-        }
-        (_, Some(n)) => n.0,
-        (LightShape::Point, None) => 1,
-        // Enough for a visible penumbra, cheap enough for the inspector.
-        (_, None) => 4,
-    };
-    Ok(Light {
-        name: name_or(&l.name, "light", index),
-        position: l.position.0,
-        color: l.color.0 * l.intensity.0,
-        shape,
-        samples,
-    })
-}
-
 /// The given name, or the kind and 1-based position: `sphere#2`.
-fn name_or(name: &Option<Name>, kind: &str, index: usize) -> String {
+pub(super) fn name_or(name: &Option<Name>, kind: &str, index: usize) -> String {
     name.as_ref()
         .map_or_else(|| format!("{kind}#{}", index + 1), |n| n.0.clone())
 }

@@ -88,9 +88,15 @@ impl Camera {
     /// Its direction runs from the eye to the pixel's point on the image plane at
     /// distance 1, unnormalised, as in the paper.
     pub fn primary_ray(&self, x: u32, y: u32) -> Ray {
+        self.primary_ray_at(f64::from(x) + 0.5, f64::from(y) + 0.5)
+    }
+
+    /// The primary ray through the point (x, y) of the image, in pixels from its top
+    /// left corner: pixel (0, 0) spans [0, 1] × [0, 1] and its centre is (0.5, 0.5).
+    pub fn primary_ray_at(&self, x: f64, y: f64) -> Ray {
         let (half_width, half_height) = self.half_extents();
-        let u = ((f64::from(x) + 0.5) / f64::from(self.width) * 2.0 - 1.0) * half_width;
-        let v = (1.0 - (f64::from(y) + 0.5) / f64::from(self.height) * 2.0) * half_height;
+        let u = (x / f64::from(self.width) * 2.0 - 1.0) * half_width;
+        let v = (1.0 - y / f64::from(self.height) * 2.0) * half_height;
         Ray::new(self.eye, self.forward + u * self.right + v * self.true_up)
     }
 }

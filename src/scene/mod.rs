@@ -2,21 +2,25 @@
 //! text of a TOML scene file. Reading the file is the caller's business: a scene is
 //! parsed from text and a name for its errors.
 
+mod antialias;
 mod build;
 mod camera;
 mod document;
 mod error;
+mod light;
 mod limits;
 mod overrides;
 mod spec;
 mod values;
 
+pub use antialias::Antialias;
 pub use camera::Camera;
 pub use document::{LISTS, SceneDocument};
 pub use error::{Located, SceneError};
+pub use light::{Light, LightShape};
 pub use limits::{MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_TABLES, MAX_TEXT_BYTES};
 pub use overrides::{MAX_KEY_LENGTH, MAX_KEY_PARTS, Override, check_key};
-pub use spec::{MAX_DEPTH, MAX_LIGHT_SAMPLES, MAX_PIXELS, MAX_SIDE};
+pub use spec::{MAX_DEPTH, MAX_GRID, MAX_LEVEL, MAX_LIGHT_SAMPLES, MAX_PIXELS, MAX_SIDE};
 pub use values::MAX_MAGNITUDE;
 
 use crate::geometry::{Accel, Shape};
@@ -61,6 +65,8 @@ pub struct Settings {
     pub min_weight: f64,
     /// How traced colours become an image's bytes.
     pub tone: Tone,
+    /// How many primary rays a pixel's colour is made of.
+    pub antialias: Antialias,
 }
 
 /// What a blocker on a shadow ray does to the light.
@@ -84,50 +90,6 @@ impl ShadowPolicy {
             ShadowPolicy::Opaque => "opaque",
             ShadowPolicy::Off => "off",
         }
-    }
-}
-
-/// A light: a point, or the paper's distributed source, whose effect is the sum over
-/// points of its surface.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Light {
-    /// Its name, or `light#N`.
-    pub name: String,
-    /// Where it is: the point, or the centre of its surface.
-    pub position: DVec3,
-    /// Colour times intensity.
-    pub color: DVec3,
-    /// A point, a rectangle or a sphere.
-    pub shape: LightShape,
-    /// N: a distributed light sends N × N shadow rays from each point it lights; 1 for
-    /// a point light.
-    pub samples: u32,
-}
-
-/// The surface a light shines from.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum LightShape {
-    /// A point at the light's position.
-    Point,
-    /// A rectangle centred on the position, with these two edges (a fluorescent tube:
-    /// a long thin one).
-    Rect {
-        /// One edge, whole length.
-        edge_u: DVec3,
-        /// The other edge.
-        edge_v: DVec3,
-    },
-    /// A ball of this radius centred on the position.
-    Sphere {
-        /// Its radius.
-        radius: f64,
-    },
-}
-
-impl Light {
-    /// The shadow rays a point sends to this light: N × N for a distributed light.
-    pub fn shadow_rays(&self) -> u32 {
-        self.samples * self.samples
     }
 }
 

@@ -105,6 +105,30 @@ pub(super) struct RenderSpec {
     pub tone: ToneMap,
     #[serde(default = "one")]
     pub gamma: Positive,
+    pub antialias: Option<Spanned<AntialiasSpec>>,
+}
+
+/// The most sub-pixels along a side of a grid: 256 rays a pixel.
+pub const MAX_GRID: u32 = 16;
+/// The most times adaptive anti-aliasing cuts a pixel in four: 17 × 17 points at most.
+pub const MAX_LEVEL: u32 = 4;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct AntialiasSpec {
+    pub mode: AntialiasMode,
+    pub samples: Option<Bounded<1, MAX_GRID>>,
+    pub threshold: Option<Fraction>,
+    pub max_level: Option<Bounded<1, MAX_LEVEL>>,
+}
+
+/// `mode = "none" | "grid" | "adaptive"`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub(super) enum AntialiasMode {
+    None,
+    Grid,
+    Adaptive,
 }
 
 impl Default for RenderSpec {
@@ -118,6 +142,7 @@ impl Default for RenderSpec {
             min_weight: Fraction::default(),
             tone: ToneMap::default(),
             gamma: one(),
+            antialias: None,
         }
     }
 }

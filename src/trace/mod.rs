@@ -3,6 +3,7 @@
 //! Both functions are generic over a [`Recorder`]; the comments name the pseudo-code's
 //! steps (see NOTES.md of the source paper) in the order the recorder hears of them.
 
+mod antialias;
 mod media;
 mod optics;
 mod recorder;
@@ -11,6 +12,7 @@ mod shade;
 mod survey;
 mod tone;
 
+pub use antialias::{SubPixel, sample_pixel};
 pub use media::{Crossing, Media};
 pub use optics::{Schlick, Snell, reflect, refract, schlick};
 pub use recorder::{NoRecord, RayCounter, Recorder};
@@ -141,10 +143,33 @@ pub enum Cutoff {
     Weight,
 }
 
-/// The colour of pixel (x, y): `pixel = RT_trace(ray, 1)`.
+/// The colour of pixel (x, y): `pixel = RT_trace(ray, 1)`, or with anti-aliasing the
+/// weighted mean of its primary rays' colours, all heard by `rec`.
 #[inline]
 pub fn trace_pixel<R: Recorder>(scene: &Scene, x: u32, y: u32, rec: &mut R) -> DVec3 {
-    trace_ray(scene, &scene.camera.primary_ray(x, y), rec)
+    sample_pixel(scene, (x, y), None, None, |ray| trace_ray(scene, ray, rec))
+}
+
+/// [`trace_pixel`] under adaptive anti-aliasing, the pixel's corners already traced
+/// (with [`trace_corner`]): top left, top right, bottom left, bottom right.
+#[inline]
+pub fn trace_pixel_from_corners<R: Recorder>(
+    scene: &Scene,
+    (x, y): (u32, u32),
+    corners: [DVec3; 4],
+    rec: &mut R,
+) -> DVec3 {
+    sample_pixel(scene, (x, y), Some(corners), None, |ray| {
+        trace_ray(scene, ray, rec)
+    })
+}
+
+/// The colour at corner (x, y) of the pixel grid (pixel (x, y)'s top left corner), as
+/// adaptive anti-aliasing traces it.
+#[inline]
+pub fn trace_corner<R: Recorder>(scene: &Scene, x: u32, y: u32, rec: &mut R) -> DVec3 {
+    let ray = scene.camera.primary_ray_at(f64::from(x), f64::from(y));
+    trace_ray(scene, &ray, rec)
 }
 
 /// RT_trace(ray, 1) for any ray, as a primary ray from the eye (in air): for

@@ -8,6 +8,7 @@ mod diff;
 mod dot;
 mod format;
 mod path;
+mod pixel;
 mod recorder;
 mod share;
 mod step;
@@ -18,6 +19,7 @@ pub use diff::{Mark, PairedRay, TreeDiff, diff_recordings, pair_rays};
 pub use dot::to_dot;
 pub use format::{number, vector};
 pub use path::{Branch, RayPath};
+pub use pixel::{PixelRecording, PixelSample};
 pub use recorder::{MAX_NODES, MAX_TESTS, TreeRecorder, Work};
 pub use step::{PSEUDO_CODE, Step, StepEvent, step_text};
 pub use text::{light_group_summary, node_summary, to_text};
@@ -26,7 +28,7 @@ use crate::geometry::Ray;
 use crate::geometry::ShapeTest;
 use crate::printable;
 use crate::scene::{Scene, ShadowPolicy};
-use crate::trace::{Blocker, Hit, LightTerm, RayKind, Refraction, trace_pixel, trace_ray};
+use crate::trace::{Blocker, Hit, LightTerm, RayKind, Refraction, trace_ray};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use std::borrow::Cow;
@@ -57,6 +59,10 @@ pub struct RayTree {
     /// the colour is not the image's.
     #[serde(default)]
     pub unfinished: bool,
+    /// With anti-aliasing, which of the pixel's primary rays this tree is of; None for
+    /// a pixel of one ray.
+    #[serde(default)]
+    pub sample: Option<PixelSample>,
     /// The primary ray.
     pub root: RayNode,
 }
@@ -181,16 +187,17 @@ pub struct Recording {
 }
 
 impl Recording {
-    /// Trace pixel (x, y) of the scene's image with the tree recorder.
+    /// Trace pixel (x, y) of the scene's image with the tree recorder: its tree, or
+    /// with anti-aliasing the tree of its first primary ray ([`PixelRecording`] has
+    /// them all).
     pub fn of_pixel(scene: &Scene, x: u32, y: u32) -> Recording {
         Recording::of_pixel_within(scene, x, y, Work::default())
     }
 
     /// [`Recording::of_pixel`] within the limits of `work`.
     pub fn of_pixel_within(scene: &Scene, x: u32, y: u32, work: Work) -> Recording {
-        let mut recorder = TreeRecorder::within(scene, work);
-        trace_pixel(scene, x, y, &mut recorder);
-        recorder.finish([x, y])
+        let mut pixel = PixelRecording::of_pixel(scene, x, y, work);
+        pixel.samples.swap_remove(0)
     }
 
     /// Trace any ray as if it were a primary ray (depth 1), for experiments and tests

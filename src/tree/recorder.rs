@@ -95,6 +95,7 @@ impl<'s> TreeRecorder<'s> {
             shadows: scene.settings.shadows,
             truncated: self.truncated,
             unfinished: self.stopped,
+            sample: None,
             root,
         };
         Recording {

@@ -225,6 +225,16 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
                 vector(c.weight * c.color)
             )
         }),
-        StepEvent::Pixel => format!("pixel = {}", vector(node.color)),
+        StepEvent::Pixel => match &tree.sample {
+            Some(s) => format!(
+                "ray {} of {} brings weight {} × {}; pixel = Σ weight × colour = {}",
+                s.index + 1,
+                s.count,
+                number(s.place.weight),
+                vector(node.color),
+                vector(s.pixel_color)
+            ),
+            None => format!("pixel = {}", vector(node.color)),
+        },
     }
 }

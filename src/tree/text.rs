@@ -109,6 +109,19 @@ pub fn to_text(tree: &RayTree) -> String {
         tree.max_depth,
         vector(tree.root.color)
     );
+    if let Some(s) = &tree.sample {
+        let [u, v] = s.place.position;
+        let _ = writeln!(
+            out,
+            "(primary ray {} of the pixel's {}, through ({}, {}) of the pixel, weight {}: the pixel's colour is {})",
+            s.index + 1,
+            s.count,
+            number(u),
+            number(v),
+            number(s.place.weight),
+            vector(s.pixel_color)
+        );
+    }
     if tree.unfinished {
         out.push_str(
             "(unfinished: the tracer stopped at its work budget; later rays were not traced and the colour is not the image's)\n",

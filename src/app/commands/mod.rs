@@ -24,7 +24,7 @@ use super::output::OutputError;
 use super::source::{LoadError, SceneSource};
 use super::tui::InspectError;
 use crate::scene::{MAX_PIXELS, MAX_SIDE, Override, Scene};
-use crate::tree::Recording;
+use crate::tree::{PixelRecording, Recording, Work};
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -183,10 +183,17 @@ pub fn parse_pixel(text: &str) -> Result<(u32, u32), String> {
     Ok((number(x)?, number(y)?))
 }
 
-/// The tree and steps of one pixel, after checking that the pixel is in the image.
+/// The tree and steps of one pixel (with anti-aliasing, of its first primary ray),
+/// after checking that the pixel is in the image.
 pub fn pixel_recording(scene: &Scene, (x, y): (u32, u32)) -> Result<Recording, CommandError> {
     check_pixel(scene, (x, y))?;
     Ok(Recording::of_pixel(scene, x, y))
+}
+
+/// The trees of every primary ray of one pixel, after checking that it is in the image.
+pub fn pixel_samples(scene: &Scene, (x, y): (u32, u32)) -> Result<PixelRecording, CommandError> {
+    check_pixel(scene, (x, y))?;
+    Ok(PixelRecording::of_pixel(scene, x, y, Work::default()))
 }
 
 /// A pixel outside the image is a usage error.

@@ -4,6 +4,7 @@ use super::{CommandError, SceneArgs, SettingsArgs, SizeArgs};
 use crate::app::output::{OutputError, OutputPath};
 use crate::app::render::render_to_png;
 use crate::app::view::View;
+use crate::scene::{Antialias, MAX_GRID};
 use crate::trace::RayKind;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -26,14 +27,21 @@ pub struct Render {
     /// depth, the rays in each pixel's tree, the lights reaching each hit).
     #[arg(long, value_enum, default_value_t = View::Shaded)]
     view: View,
+    /// Anti-alias with an N x N grid of primary rays a pixel (1 to 16), in place of the
+    /// scene's [render.antialias].
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_GRID)))]
+    samples: Option<u32>,
 }
 
 impl Render {
     /// Run the command.
     pub fn run(self) -> Result<(), CommandError> {
-        let scene = self
+        let mut scene = self
             .size
             .load(&self.scene.source(), self.settings.settings())?;
+        if let Some(samples) = self.samples {
+            scene.settings.antialias = Antialias::Grid { samples };
+        }
         // Refuse a bad output path before spending time on the render.
         let output = OutputPath::new(&self.output, "png")?;
         // Ctrl-C, SIGTERM, SIGHUP and SIGQUIT stop the render between rows; the temporary

@@ -1,6 +1,6 @@
 //! `raytree tree`: one pixel's ray tree as text, JSON, Graphviz or SVG.
 
-use super::{CommandError, SceneArgs, SettingsArgs, SizeArgs, parse_pixel, pixel_recording, print};
+use super::{CommandError, SceneArgs, SettingsArgs, SizeArgs, parse_pixel, pixel_samples, print};
 use crate::app::svg::tree_svg;
 use crate::tree::{RayTree, to_dot, to_text};
 use serde::Serialize;
@@ -18,6 +18,10 @@ pub struct Tree {
     /// How to write the tree.
     #[arg(long, value_enum, default_value_t = TreeFormat::Text)]
     format: TreeFormat,
+    /// With anti-aliasing, only the tree of this primary ray of the pixel (0 first);
+    /// without it, text and JSON give every ray's tree, Graphviz and SVG the first's.
+    #[arg(long, value_name = "K")]
+    sample: Option<usize>,
     #[command(flatten)]
     size: SizeArgs,
     #[command(flatten)]
@@ -43,12 +47,31 @@ impl Tree {
         let scene = self
             .size
             .load(&self.scene.source(), self.settings.settings())?;
-        let tree = pixel_recording(&scene, self.pixel)?.tree;
-        let text = match self.format {
-            TreeFormat::Text => to_text(&tree),
-            TreeFormat::Json => to_json(&tree)? + "\n",
-            TreeFormat::Dot => to_dot(&tree),
-            TreeFormat::Svg => tree_svg(&tree),
+        let pixel = pixel_samples(&scene, self.pixel)?;
+        let mut trees: Vec<RayTree> = pixel.samples.into_iter().map(|r| r.tree).collect();
+        if let Some(k) = self.sample {
+            if k >= trees.len() {
+                return Err(CommandError::Usage(format!(
+                    "--sample {k}: pixel {},{} has {} primary ray{} (0 to {})",
+                    self.pixel.0,
+                    self.pixel.1,
+                    trees.len(),
+                    if trees.len() == 1 { "" } else { "s" },
+                    trees.len() - 1
+                )));
+            }
+            trees = vec![trees.swap_remove(k)];
+        }
+        let text = match (self.format, trees.as_slice()) {
+            (TreeFormat::Text, _) => {
+                let texts: Vec<String> = trees.iter().map(to_text).collect();
+                texts.join("\n")
+            }
+            (TreeFormat::Json, [tree]) => to_json(tree)? + "\n",
+            (TreeFormat::Json, _) => to_json(&trees)? + "\n",
+            (TreeFormat::Dot, [first, ..]) => to_dot(first),
+            (TreeFormat::Svg, [first, ..]) => tree_svg(first),
+            (_, []) => unreachable!("a pixel has at least one primary ray"),
         };
         print(&text)
     }
@@ -57,7 +80,7 @@ impl Tree {
 /// The tree as indented JSON, every number at full precision. JSON obliges a writer to
 /// escape only the C0 control characters; DEL and the C1 codes are escaped here too, so
 /// that the output is as safe to print as the other forms.
-pub fn to_json(tree: &RayTree) -> Result<String, serde_json::Error> {
+pub fn to_json(tree: &impl Serialize) -> Result<String, serde_json::Error> {
     let mut out = Vec::new();
     let mut serializer =
         serde_json::Serializer::with_formatter(&mut out, TerminalSafe(PrettyFormatter::new()));

@@ -6,7 +6,7 @@ use crate::app::preview::{Limits, Pixels, trace_small_within};
 use crate::app::reference::{Difference, ReferenceImage};
 use crate::app::render::render_until;
 use crate::scene::Scene;
-use crate::tree::{Recording, Work};
+use crate::tree::{PixelRecording, Work};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU32, AtomicU64};
 
@@ -69,15 +69,16 @@ pub struct Progress {
 }
 
 impl TreeJob {
-    /// Trace the tree; `progress` follows it and can call it off.
-    pub fn run(&self, progress: &Progress) -> Recording {
+    /// Trace the pixel's trees (one per primary ray); `progress` follows the work and
+    /// can call it off.
+    pub fn run(&self, progress: &Progress) -> PixelRecording {
         let work = Work {
             budget: self.budget,
             cancel: Some(&progress.cancel),
             traced: Some(&progress.rays),
         };
         let (x, y) = self.pixel;
-        Recording::of_pixel_within(&self.scene, x, y, work)
+        PixelRecording::of_pixel(&self.scene, x, y, work)
     }
 }
 

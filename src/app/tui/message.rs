@@ -9,7 +9,7 @@ use crate::app::reference::Difference;
 use crate::app::source::{LoadError, SceneSource};
 use crate::app::view::View;
 use crate::scene::Scene;
-use crate::tree::Recording;
+use crate::tree::PixelRecording;
 use ratatui::crossterm::event::Event;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -39,8 +39,8 @@ pub enum Msg {
     TreeTraced {
         /// The job's id.
         id: u64,
-        /// The pixel's tree and steps.
-        recording: Box<Recording>,
+        /// The pixel's trees and steps, one per primary ray.
+        recording: Box<PixelRecording>,
     },
     /// A preview job's answer.
     PreviewTraced {
@@ -95,7 +95,7 @@ pub enum Effect {
 
 impl Msg {
     /// The answer to a tree job.
-    pub fn tree(job: &TreeJob, recording: Recording) -> Msg {
+    pub fn tree(job: &TreeJob, recording: PixelRecording) -> Msg {
         Msg::TreeTraced {
             id: job.id,
             recording: Box::new(recording),

@@ -40,6 +40,11 @@ const GLOBAL: &[Hint] = &[
         "the focused panel on the whole screen, and back (also Esc)",
     ),
     Hint::new("g", "probe", "jump to the lesson's next probe pixel"),
+    Hint::new(
+        ", .",
+        "sample",
+        "the pixel's previous / next primary ray, with anti-aliasing",
+    ),
     Hint::new("[ ]", "lesson", "previous / next lesson"),
     Hint::new("d", "diagram", "ray diagram / preview"),
     Hint::new(

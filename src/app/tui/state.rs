@@ -33,6 +33,11 @@ pub struct State {
     /// The tree and steps of the pixel traced last (the picked one, once its job is
     /// done); None until the first tree arrives.
     pub recording: Option<Recording>,
+    /// With anti-aliasing, the recordings of all the pixel's primary rays (`recording`
+    /// is the one shown, `samples[sample]`); empty for a pixel of one ray.
+    pub samples: Vec<Recording>,
+    /// Which of `samples` is shown.
+    pub sample: usize,
     /// The preview, traced for the preview panel's size.
     pub preview: Option<Pixels>,
     /// What the preview shows: the image, a debug view, the difference from a reference.
@@ -98,6 +103,8 @@ impl State {
             scene: Arc::new(scene),
             cursor,
             recording: None,
+            samples: Vec::new(),
+            sample: 0,
             preview: None,
             shows: Shows::View(View::Shaded),
             picture: None,

@@ -106,6 +106,8 @@ impl App {
             KeyCode::Char('t') => self.next_tab(),
             KeyCode::Char('z') => self.zoom_toggle(),
             KeyCode::Char('r') => self.start_render(),
+            KeyCode::Char(',') => self.next_sample(-1),
+            KeyCode::Char('.') => self.next_sample(1),
             KeyCode::Char('[') => self.change_lesson(-1),
             KeyCode::Char(']') => self.change_lesson(1),
             KeyCode::Char('g') => self.next_probe(),

@@ -227,7 +227,7 @@ impl App {
             Msg::TreeTraced { id, recording } => {
                 if self.state.tree_job.is_some_and(|(job, _)| job == id) {
                     self.state.tree_job = None;
-                    self.take_tree(*recording);
+                    self.take_trees(*recording);
                 }
             }
             Msg::PreviewTraced { id, pixels } => {

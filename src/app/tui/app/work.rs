@@ -7,7 +7,7 @@ use crate::app::tui::focus::Tab;
 use crate::app::tui::jobs::{PreviewJob, Progress, TREE_BUDGET, TreeJob};
 use crate::app::tui::layout::inner;
 use crate::app::tui::message::{Effect, Msg};
-use crate::tree::Recording;
+use crate::tree::{PixelRecording, Recording};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -72,12 +72,48 @@ impl App {
     /// tree has those rays: on the next pixel the same rays are in view. Another pixel's
     /// steps start at the selected ray's first step; the same pixel's after an edit stay
     /// where they were, and a pinned tree is compared with it.
-    pub(super) fn take_tree(&mut self, recording: Recording) {
+    pub(super) fn take_trees(&mut self, pixel: PixelRecording) {
+        let mut samples = pixel.samples;
         let same_pixel = self
             .state
             .recording
             .as_ref()
-            .is_some_and(|old| old.tree.pixel == recording.tree.pixel);
+            .is_some_and(|old| old.tree.pixel == samples[0].tree.pixel);
+        // The same primary ray of the pixel stays shown, while the pixel has it.
+        let sample = if same_pixel && self.state.sample < samples.len() {
+            self.state.sample
+        } else {
+            0
+        };
+        let recording = samples[sample].clone();
+        if samples.len() == 1 {
+            samples.clear();
+        }
+        self.state.samples = samples;
+        self.state.sample = sample;
+        self.take_tree(recording, same_pixel);
+        // After an edit the comparison shows, unless the edit panel is in use.
+        if same_pixel && self.state.pinned.is_some() && self.tab != Tab::Edit {
+            self.show_tab(Tab::Compare);
+        }
+    }
+
+    /// Show the pixel's next (or, `by` < 0, previous) primary ray.
+    pub(super) fn next_sample(&mut self, by: isize) {
+        let count = self.state.samples.len();
+        if count == 0 {
+            self.state
+                .say("this pixel has one primary ray: [render.antialias] gives it more");
+            return;
+        }
+        let sample = (self.state.sample as isize + by).rem_euclid(count as isize) as usize;
+        self.state.sample = sample;
+        let recording = self.state.samples[sample].clone();
+        self.take_tree(recording, true);
+    }
+
+    /// Show `recording`, of the same pixel as the one shown or not.
+    fn take_tree(&mut self, recording: Recording, same_pixel: bool) {
         if std::mem::take(&mut self.open_everything) {
             self.panels.tree.view.expand_all(&recording.tree);
         }
@@ -99,10 +135,6 @@ impl App {
         self.state.compare_with_pinned();
         // A new comparison is read from its top.
         self.panels.compare.scroll = Default::default();
-        // After an edit the comparison shows, unless the edit panel is in use.
-        if same_pixel && self.state.pinned.is_some() && self.tab != Tab::Edit {
-            self.show_tab(Tab::Compare);
-        }
     }
 
     /// Ask for the preview at its panel's size, when it shows and is not that already

@@ -7,7 +7,7 @@ use crate::app::tui::fit;
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
 use crate::printable;
-use crate::tree::vector;
+use crate::tree::{number, vector};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
@@ -21,12 +21,23 @@ fn status_line(state: &State) -> Line<'static> {
         Some(recording) => {
             let tree = &recording.tree;
             let [x, y] = tree.pixel;
-            let color = tree.root.color;
+            let color = tree.sample.map_or(tree.root.color, |s| s.pixel_color);
             let [r, g, b] = state.scene.settings.tone.to_rgb8(color);
             let mut text = format!(
                 " pixel {x},{y} of {width}x{height}  colour {} = rgb {r},{g},{b} ",
                 vector(color)
             );
+            if let Some(s) = tree.sample {
+                let [u, v] = s.place.position;
+                text += &format!(
+                    "· ray {} of {} at ({}, {}), weight {} (, . for the others) ",
+                    s.index + 1,
+                    s.count,
+                    number(u),
+                    number(v),
+                    number(s.place.weight)
+                );
+            }
             if tree.unfinished {
                 text += "(stopped at the work budget, not the image's) ";
             }

@@ -1,0 +1,63 @@
+//! `[render.antialias]`: how many primary rays make a pixel.
+
+use super::SceneError;
+use super::build::Locator;
+use super::spec::{AntialiasMode, AntialiasSpec};
+use toml::Spanned;
+
+/// How many primary rays make a pixel, and where they go (`[render.antialias]`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum Antialias {
+    /// One ray, through the pixel's centre: the paper's loop.
+    #[default]
+    Single,
+    /// N × N rays through the centres of an N × N grid of sub-pixels; the pixel is
+    /// their mean.
+    Grid {
+        /// N.
+        samples: u32,
+    },
+    /// Whitted's 1980 adaptive subdivision: rays through the pixel's four corners
+    /// (shared with its neighbours); a square whose corners differ by more than
+    /// `threshold` in a channel is cut into four, down to `max_level` cuts; a square
+    /// left whole counts as the mean of its corners, weighted by its area.
+    Adaptive {
+        /// The largest difference of a channel between a square's corners that leaves
+        /// it whole.
+        threshold: f64,
+        /// The most times a pixel's square is cut in four.
+        max_level: u32,
+    },
+}
+
+/// `[render.antialias]`, its mode checked against the keys it has.
+pub(super) fn antialias(
+    here: &Locator,
+    spec: &Spanned<AntialiasSpec>,
+) -> Result<Antialias, SceneError> {
+    let a = spec.get_ref();
+    let fault = |message: &str| Err(here.at(spec.span(), message.to_string()));
+    let (grid_keys, adaptive_keys) = (
+        a.samples.is_some(),
+        a.threshold.is_some() || a.max_level.is_some(),
+    );
+    match a.mode {
+        AntialiasMode::None if grid_keys || adaptive_keys => {
+            fault("expected no samples, threshold or max_level with mode = \"none\"")
+        }
+        AntialiasMode::None => Ok(Antialias::Single),
+        AntialiasMode::Grid if adaptive_keys => fault(
+            "expected no threshold or max_level with mode = \"grid\" (they belong to mode = \"adaptive\")",
+        ),
+        AntialiasMode::Grid => Ok(Antialias::Grid {
+            samples: a.samples.map_or(2, |n| n.0),
+        }),
+        AntialiasMode::Adaptive if grid_keys => fault(
+            "expected no samples with mode = \"adaptive\" (it decides its rays by threshold and max_level)",
+        ),
+        AntialiasMode::Adaptive => Ok(Antialias::Adaptive {
+            threshold: a.threshold.map_or(0.1, |t| t.0),
+            max_level: a.max_level.map_or(2, |l| l.0),
+        }),
+    }
+}
