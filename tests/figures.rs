@@ -412,3 +412,42 @@ fn diff_and_diagram_commands() {
     ]);
     assert!(String::from_utf8_lossy(&out.stdout).contains("[2] shadow d1 → right"));
 }
+
+/// A distributed light is drawn as its surface, and its many shadow rays carry one label.
+#[test]
+fn distributed_lights_are_outlined_and_their_rays_labelled_once() {
+    let scene = SceneSource::File("tests/scenes/soft-shadow.toml".into())
+        .load()
+        .unwrap();
+    let tree = RayTree::of_pixel(&scene, 100, 100);
+    let section = Section::through(&scene, &tree, View::Side);
+    let figures = diagram::figures(&scene, &tree, &section);
+    let outlines: Vec<(String, usize)> = figures
+        .iter()
+        .filter_map(|f| match f {
+            Figure::Light { name, outline, .. } => Some((name.clone(), outline.len())),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(
+        outlines,
+        [("tube".to_string(), 4), ("lamp".to_string(), 24)]
+    );
+    let shadow_rays: Vec<_> = figures
+        .iter()
+        .filter_map(|f| match f {
+            Figure::Ray(r) if r.kind == raytree::trace::RayKind::Shadow => Some(r),
+            _ => None,
+        })
+        .collect();
+    let labelled = shadow_rays.iter().filter(|r| !r.grouped).count();
+    // 16 rays to the tube and 9 to the lamp from the primary hit: one label each.
+    assert!(shadow_rays.len() >= 25, "{}", shadow_rays.len());
+    assert_eq!(
+        labelled * 25,
+        shadow_rays.len() * 2,
+        "two labels per 25 rays"
+    );
+    let svg = svg::diagram_svg(&scene, &tree, View::Side);
+    assert_eq!(svg.matches("<polygon").count(), 2, "{svg}");
+}

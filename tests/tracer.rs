@@ -345,8 +345,9 @@ fn the_color_plus_equals_step_belongs_to_the_ray_that_adds() {
 #[test]
 fn each_lights_steps_follow_the_pseudo_code_down() {
     use raytree::tree::StepEvent;
-    // 0-based lines of the pseudo-code: 11 `sRay = ray from point to the light`, 12 the
-    // facing test, 13 how much light is blocked on sRay, 14 the diffuse and specular terms.
+    // 0-based lines of the pseudo-code: 12 `sRay = ray from point to the light` (13 for
+    // a distributed light's), 14 the facing test, 15 how much light is blocked on sRay,
+    // 16 the diffuse and specular terms.
     let mut lights = 0;
     for (name, scene) in lesson_scenes() {
         for (x, y) in [(0, 0), (200, 150), (100, 220), (300, 100)] {
@@ -356,12 +357,12 @@ fn each_lights_steps_follow_the_pseudo_code_down() {
                     continue;
                 };
                 lights += 1;
-                // This light's steps: lines 11 to 14, up to the next light of the same ray
+                // This light's steps: lines 12 to 16, up to the next light of the same ray
                 // (the ambient term comes before the lights, reflection after them).
                 let group: Vec<usize> = steps[k..]
                     .iter()
                     .take_while(|s| {
-                        (11..=14).contains(&s.line)
+                        (12..=16).contains(&s.line)
                             && !(s.node == step.node
                                 && matches!(s.event, StepEvent::LightRay(j) if j != i))
                     })
@@ -371,9 +372,9 @@ fn each_lights_steps_follow_the_pseudo_code_down() {
                     group.windows(2).all(|w| w[0] <= w[1]),
                     "{name} pixel {x},{y}: lines {group:?} go back"
                 );
-                assert_eq!(&group[..2], [11, 12], "{name} pixel {x},{y}");
+                assert_eq!(&group[..2], [12, 14], "{name} pixel {x},{y}");
                 assert!(
-                    group[2..].iter().all(|&l| l == 13 || l == 14),
+                    group[2..].iter().all(|&l| l == 15 || l == 16),
                     "{name} pixel {x},{y}: {group:?}"
                 );
             }

@@ -219,8 +219,9 @@ pub fn diagram_svg(scene: &Scene, tree: &RayTree, view: View) -> String {
                 color,
                 &format!(" stroke-width=\"1.5\"{dash}"),
             );
-            // Short rays go unlabelled: many leave each hit point.
-            if (ray.to - ray.from).length() * scale >= 60.0 {
+            // Short rays go unlabelled: many leave each hit point; so do a distributed
+            // light's rays after its first.
+            if !ray.grouped && (ray.to - ray.from).length() * scale >= 60.0 {
                 let mark = if ray.projected { " ⊥" } else { "" };
                 let text = format!("[{}] {}{mark}", ray.node, ray.kind.name());
                 labels.push((4, text, ray.from.lerp(ray.to, 0.5), color));
@@ -233,7 +234,24 @@ pub fn diagram_svg(scene: &Scene, tree: &RayTree, view: View) -> String {
                 name,
                 at,
                 off_plane,
-            } => (name.clone(), *at, "#e6b800", "#8a6d00", 2, *off_plane),
+                outline,
+            } => {
+                if !outline.is_empty() {
+                    let points: Vec<String> = outline
+                        .iter()
+                        .map(|&p| {
+                            let p = map(p);
+                            format!("{:.1},{:.1}", p.x, p.y)
+                        })
+                        .collect();
+                    let _ = writeln!(
+                        svg,
+                        "<polygon points=\"{}\" fill=\"#fff3b0\" stroke=\"#e6b800\"/>",
+                        points.join(" ")
+                    );
+                }
+                (name.clone(), *at, "#e6b800", "#8a6d00", 2, *off_plane)
+            }
             Figure::Eye { at } => ("eye".to_string(), *at, "#222", "#222", 1, false),
             _ => continue,
         };

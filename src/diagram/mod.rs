@@ -10,7 +10,7 @@ mod section;
 pub use section::{Section, View};
 
 use crate::printable;
-use crate::scene::Scene;
+use crate::scene::{Light, LightShape, Scene};
 use crate::trace::RayKind;
 use crate::tree::{Outcome, RayNode, RayTree};
 use cut::{cut, image_plane};
@@ -49,6 +49,9 @@ pub enum Figure {
         at: DVec2,
         /// Whether it lies off the plane (and is drawn where it projects).
         off_plane: bool,
+        /// A distributed light's surface as projected, a closed outline (the rect's four
+        /// corners, the sphere's silhouette); empty for a point light.
+        outline: Vec<DVec2>,
     },
     /// The eye, where every primary ray starts.
     Eye {
@@ -81,6 +84,9 @@ pub struct RaySegment {
     pub blocked: bool,
     /// The ray leaves the section plane: the segment is its projection.
     pub projected: bool,
+    /// One of a distributed light's shadow rays after its first: drawn, but left
+    /// unlabelled, the first ray's label standing for them all.
+    pub grouped: bool,
 }
 
 /// How far a ray that hits nothing is drawn, as a multiple of the diagram's size.
@@ -101,6 +107,7 @@ pub fn figures(scene: &Scene, tree: &RayTree, section: &Section) -> Vec<Figure> 
             name: printable::line(&light.name).into_owned(),
             at: section.project(light.position),
             off_plane: section.height(light.position).abs() > OFF_PLANE * scale,
+            outline: outline(light, section),
         });
     }
     out.push(Figure::Eye {
@@ -115,6 +122,28 @@ pub fn figures(scene: &Scene, tree: &RayTree, section: &Section) -> Vec<Figure> 
         }
     }
     out
+}
+
+/// The projected outline of a distributed light's surface.
+fn outline(light: &Light, section: &Section) -> Vec<DVec2> {
+    let c = light.position;
+    match light.shape {
+        LightShape::Point => Vec::new(),
+        LightShape::Rect { edge_u, edge_v } => [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)]
+            .iter()
+            .map(|&(a, b)| section.project(c + a * edge_u + b * edge_v))
+            .collect(),
+        LightShape::Sphere { radius } => {
+            // A sphere projects to a circle of its radius about its projected centre.
+            let centre = section.project(c);
+            (0..24)
+                .map(|k| {
+                    let angle = std::f64::consts::TAU * f64::from(k) / 24.0;
+                    centre + radius * DVec2::new(angle.cos(), angle.sin())
+                })
+                .collect()
+        }
+    }
 }
 
 /// A length that stands for the scene's size: miss rays and tolerances scale with it.
@@ -155,6 +184,7 @@ fn ray_segment(node: &RayNode, section: &Section, scale: f64) -> Option<RaySegme
         to: section.project(end),
         blocked: matches!(node.outcome, Outcome::Blocked | Outcome::Attenuated),
         projected,
+        grouped: node.sample.is_some_and(|s| s > 0),
     })
 }
 

@@ -1,6 +1,7 @@
 //! A pixel made of several primary rays (anti-aliasing): a tree for each ray, and what
 //! each counts for in the pixel's colour.
 
+use super::step::line;
 use super::{Recording, TreeRecorder, Work};
 use crate::scene::Scene;
 use crate::trace::{SubPixel, sample_pixel, trace_ray};
@@ -53,6 +54,10 @@ impl PixelRecording {
                     place,
                     pixel_color: color,
                 });
+                // The last step adds the ray's share to the pixel.
+                if let Some(last) = recording.steps.last_mut() {
+                    last.line = line::SAMPLES;
+                }
             }
         }
         PixelRecording { color, samples }

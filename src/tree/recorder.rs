@@ -283,6 +283,7 @@ impl Recorder for TreeRecorder<'_> {
     }
 
     fn light_start(&mut self, light: usize, n_dot_l: f64) {
+        let distributed = self.scene.lights[light].shape != LightShape::Point;
         let samples = self.scene.lights[light].shadow_rays();
         let Some(node) = self.current() else { return };
         // Filled in by `light` when the light faces the point.
@@ -298,7 +299,12 @@ impl Recorder for TreeRecorder<'_> {
         let index = node.lighting.len() - 1;
         // The tracer builds the direction to the light (the pseudo-code's sRay), then
         // tests it against the normal: two lines, in the pseudo-code's order.
-        self.step(line::SHADOW_RAY, StepEvent::LightRay(index));
+        let ray_line = if distributed {
+            line::LIGHT_SAMPLES
+        } else {
+            line::SHADOW_RAY
+        };
+        self.step(ray_line, StepEvent::LightRay(index));
         self.step(line::FACING, StepEvent::Facing(index));
     }
 

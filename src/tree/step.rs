@@ -9,10 +9,12 @@ use crate::trace::RayKind;
 use serde::{Deserialize, Serialize};
 
 /// The paper's pseudo-code (Foley et al.), as the step-through shows it.
-/// Two lines are raytree's additions to it: the weight limit (Hall and Greenberg's
-/// adaptive depth control) and where n1, n2 and Fresnel's share come from.
-pub const PSEUDO_CODE: [&str; 27] = [
+/// Four lines are raytree's additions to it: anti-aliasing (Whitted 1980), distributed
+/// lights (the paper's), the weight limit (Hall and Greenberg's adaptive depth control)
+/// and where n1, n2 and Fresnel's share come from.
+pub const PSEUDO_CODE: [&str; 29] = [
     "for each pixel: pixel = RT_trace(ray, 1)",
+    "  (anti-aliased: pixel = Σ weight × RT_trace(ray of each sample, 1))",
     "RT_trace(ray, depth):",
     "  find the nearest intersection of ray with an object",
     "  if there is one:",
@@ -24,6 +26,7 @@ pub const PSEUDO_CODE: [&str; 27] = [
     "  color = the global ambient term",
     "  for each light:",
     "    sRay = ray from point to the light",
+    "    (a distributed light: N × N sRays to points of it; visibility their mean)",
     "    if dot(normal, direction to light) > 0:",
     "      compute how much light is blocked on sRay by opaque and transparent surfaces",
     "      and use it to scale the diffuse and specular terms before adding them to color",
@@ -44,23 +47,25 @@ pub const PSEUDO_CODE: [&str; 27] = [
 /// Lines of [`PSEUDO_CODE`] that steps point at.
 pub(super) mod line {
     pub const PIXEL: usize = 0;
-    pub const TRACE: usize = 1;
-    pub const NEAREST: usize = 2;
-    pub const NORMAL: usize = 4;
-    pub const BACKGROUND: usize = 7;
-    pub const AMBIENT: usize = 9;
-    pub const SHADOW_RAY: usize = 11;
-    pub const FACING: usize = 12;
-    pub const BLOCKED: usize = 13;
-    pub const LIGHT_TERMS: usize = 14;
-    pub const DEPTH_LIMIT: usize = 15;
-    pub const WEIGHT_LIMIT: usize = 16;
-    pub const REFLECTED_RAY: usize = 18;
-    pub const ADD_REFLECTED: usize = 20;
-    pub const SNELL: usize = 22;
-    pub const REFRACTED_RAY: usize = 23;
-    pub const ADD_REFRACTED: usize = 25;
-    pub const RETURN: usize = 26;
+    pub const SAMPLES: usize = 1;
+    pub const TRACE: usize = 2;
+    pub const NEAREST: usize = 3;
+    pub const NORMAL: usize = 5;
+    pub const BACKGROUND: usize = 8;
+    pub const AMBIENT: usize = 10;
+    pub const SHADOW_RAY: usize = 12;
+    pub const LIGHT_SAMPLES: usize = 13;
+    pub const FACING: usize = 14;
+    pub const BLOCKED: usize = 15;
+    pub const LIGHT_TERMS: usize = 16;
+    pub const DEPTH_LIMIT: usize = 17;
+    pub const WEIGHT_LIMIT: usize = 18;
+    pub const REFLECTED_RAY: usize = 20;
+    pub const ADD_REFLECTED: usize = 22;
+    pub const SNELL: usize = 24;
+    pub const REFRACTED_RAY: usize = 25;
+    pub const ADD_REFRACTED: usize = 27;
+    pub const RETURN: usize = 28;
 }
 
 /// One step of the computation.

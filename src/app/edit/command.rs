@@ -54,7 +54,19 @@ const FIELDS: [(&str, &[&str]); 6] = [
     ("disc", &["center", "normal", "radius", "material"]),
     ("plane", &["point", "normal", "material"]),
     ("quad", &["corner", "edge_u", "edge_v", "material"]),
-    ("light", &["position", "color", "intensity"]),
+    (
+        "light",
+        &[
+            "position",
+            "color",
+            "intensity",
+            "shape",
+            "edge_u",
+            "edge_v",
+            "radius",
+            "samples",
+        ],
+    ),
     (
         "material",
         &[
@@ -72,7 +84,7 @@ const FIELDS: [(&str, &[&str]); 6] = [
 ];
 
 /// Keys a file may not have yet, which `set` completes too.
-const SETTINGS: [&str; 14] = [
+const SETTINGS: [&str; 18] = [
     "camera.eye",
     "camera.look_at",
     "camera.up",
@@ -87,6 +99,10 @@ const SETTINGS: [&str; 14] = [
     "render.min_weight",
     "render.tone",
     "render.gamma",
+    "render.antialias.mode",
+    "render.antialias.samples",
+    "render.antialias.threshold",
+    "render.antialias.max_level",
 ];
 
 impl Command {

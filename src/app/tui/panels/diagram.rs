@@ -238,27 +238,30 @@ fn draw_scene_figure(ctx: &mut Paint, figure: &Figure) {
                 color,
             });
         }
-        Figure::Segment { from, to, .. } => {
-            ctx.draw(&Line {
-                x1: from.x,
-                y1: from.y,
-                x2: to.x,
-                y2: to.y,
-                color: theme::DIAGRAM_SCENE,
-            });
+        Figure::Segment { from, to, .. } => line(ctx, *from, *to, theme::DIAGRAM_SCENE),
+        Figure::Light { outline, .. } => {
+            for (k, &from) in outline.iter().enumerate() {
+                line(
+                    ctx,
+                    from,
+                    outline[(k + 1) % outline.len()],
+                    theme::DIAGRAM_LIGHT,
+                );
+            }
         }
-        Figure::Light { .. } | Figure::Eye { .. } => {}
-        Figure::ImagePlane { from, to } => {
-            ctx.draw(&Line {
-                x1: from.x,
-                y1: from.y,
-                x2: to.x,
-                y2: to.y,
-                color: theme::DIAGRAM_DIM,
-            });
-        }
-        Figure::Ray(_) => {}
+        Figure::ImagePlane { from, to } => line(ctx, *from, *to, theme::DIAGRAM_DIM),
+        Figure::Eye { .. } | Figure::Ray(_) => {}
     }
+}
+
+fn line(ctx: &mut Paint, from: DVec2, to: DVec2, color: Color) {
+    ctx.draw(&Line {
+        x1: from.x,
+        y1: from.y,
+        x2: to.x,
+        y2: to.y,
+        color,
+    });
 }
 
 /// Rays shorter than this many cells are drawn without a label (unless selected): where
@@ -309,7 +312,7 @@ fn draw_labels(layout: &DiagramLayout, selected: usize, area: Rect, buf: &mut Bu
             Figure::Ray(ray) => {
                 let mark = if ray.projected { "⊥" } else { "" };
                 let chosen = ray.node == selected;
-                if !chosen && (ray.to - ray.from).length() < LABEL_CELLS * cell {
+                if !chosen && (ray.grouped || (ray.to - ray.from).length() < LABEL_CELLS * cell) {
                     continue;
                 }
                 let text = if chosen {
@@ -335,6 +338,7 @@ fn draw_labels(layout: &DiagramLayout, selected: usize, area: Rect, buf: &mut Bu
                 name,
                 at,
                 off_plane,
+                ..
             } => {
                 let off = if *off_plane { " (off plane)" } else { "" };
                 (2, format!("✶ {name}{off}"), *at, theme::DIAGRAM_LIGHT)
