@@ -297,10 +297,13 @@ fn the_tone_setting_decides_the_images_bytes() {
     let centre = |settings: &[&str]| {
         let settings: Vec<_> = settings.iter().map(|s| s.parse().unwrap()).collect();
         let s = Scene::parse_with("tone.toml", text, &settings).unwrap_or_else(|e| panic!("{e}"));
-        let image = raytree::app::render::render(&s, &|| {});
-        let at = (4 * 9 + 4) * 3;
+        // The renderer's bytes for a pixel (tests/tracer.rs checks that they are).
+        let bytes = s
+            .settings
+            .tone
+            .to_rgb8(trace_pixel(&s, 4, 4, &mut RayCounter::default()));
         let traced = RayTree::of_pixel(&s, 4, 4).root.color;
-        (<[u8; 3]>::try_from(&image.rgb[at..at + 3]).unwrap(), traced)
+        (bytes, traced)
     };
     let (clamped, traced) = centre(&[]);
     assert!(
