@@ -1,6 +1,6 @@
 //! raytree: Whitted's recursive ray tracer, built to be read.
 //!
-//! One tracer serves the picture and its explanation: [`trace::trace`] is generic over a
+//! One tracer serves the picture and its explanation: [`trace::trace_pixel`] is generic over a
 //! [`trace::Recorder`]. Rendering passes a recorder that records nothing; the inspector,
 //! the `tree` command and snapshot tests pass [`tree::TreeRecorder`], which builds the
 //! pixel's binary ray tree with every number the tracer computed.
