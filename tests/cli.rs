@@ -918,3 +918,47 @@ fn tree_gives_every_primary_ray_of_an_antialiased_pixel_or_the_one_asked_for() {
         stderr(&beyond)
     );
 }
+
+#[test]
+fn check_and_render_tell_of_area_lights_antialiasing_and_pruning() {
+    let out = raytree(&[
+        "check",
+        "tests/scenes/soft-shadow.toml",
+        "--set",
+        "render.antialias.mode=\"adaptive\"",
+        "--set",
+        "render.min_weight=0.05",
+    ]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("area       tube rect, 4x4 rays; lamp sphere, 3x3 rays\n"),
+        "{text}"
+    );
+    assert!(
+        text.contains("antialias  adaptive, threshold 0.1, at most 2 cuts\n"),
+        "{text}"
+    );
+    assert!(text.contains("min weight 0.05\n"), "{text}");
+    let scratch = scratch();
+    let png = scratch.path().join("pruned.png");
+    let out = Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args([
+            "render",
+            "--lesson",
+            "10",
+            "--set",
+            "render.min_weight=0.05",
+            "-o",
+        ])
+        .arg(&png)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", stderr(&out));
+    let said = stderr(&out);
+    let line = said
+        .lines()
+        .find(|l| l.starts_with("min_weight cut "))
+        .unwrap_or_else(|| panic!("{said}"));
+    let cut: u64 = line.split(' ').nth(2).unwrap().parse().unwrap();
+    assert!(cut > 1000, "{line}");
+}

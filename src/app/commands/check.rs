@@ -2,7 +2,7 @@
 
 use super::{CommandError, SceneArgs, SettingsArgs, print};
 use crate::printable;
-use crate::scene::Scene;
+use crate::scene::{Antialias, LightShape, Scene};
 use crate::trace::Tone;
 
 /// Check a scene file and print a summary.
@@ -63,6 +63,34 @@ pub fn summary(scene: &Scene) -> String {
     let s = &scene.settings;
     if s.min_weight > 0.0 {
         out += &format!("min weight {}\n", s.min_weight);
+    }
+    let distributed: Vec<String> = scene
+        .lights
+        .iter()
+        .filter_map(|l| {
+            let n = l.samples;
+            match l.shape {
+                LightShape::Point => None,
+                LightShape::Rect { .. } => Some(format!("{} rect, {n}x{n} rays", l.name)),
+                LightShape::Sphere { .. } => Some(format!("{} sphere, {n}x{n} rays", l.name)),
+            }
+        })
+        .collect();
+    if !distributed.is_empty() {
+        out += &format!("area       {}\n", printable::line(&distributed.join("; ")));
+    }
+    match s.antialias {
+        Antialias::Single => {}
+        Antialias::Grid { samples: n } => {
+            out += &format!("antialias  grid, {n}x{n} rays a pixel\n")
+        }
+        Antialias::Adaptive {
+            threshold,
+            max_level,
+        } => {
+            out +=
+                &format!("antialias  adaptive, threshold {threshold}, at most {max_level} cuts\n")
+        }
     }
     if s.tone != Tone::default() {
         out += &format!("tone       {}, gamma {}\n", s.tone.map.name(), s.tone.gamma);
