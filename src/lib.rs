@@ -48,6 +48,7 @@ pub mod diagram;
 pub mod geometry;
 pub mod lesson;
 pub mod printable;
+pub mod quiz;
 pub mod scene;
 pub mod trace;
 pub mod tree;

@@ -2,7 +2,7 @@
 
 use clap::{Parser, Subcommand};
 use raytree::app::commands::{
-    self, Check, Diagram, Diff, Inspect, LessonCommand, Lessons, Preview, Render, Tree,
+    self, Check, Diagram, Diff, Inspect, LessonCommand, Lessons, Preview, Quiz, Render, Tree,
 };
 use std::process::ExitCode;
 
@@ -27,6 +27,7 @@ enum Command {
     Diagram(Diagram),
     Diff(Diff),
     Check(Check),
+    Quiz(Quiz),
 }
 
 fn main() -> ExitCode {
@@ -41,6 +42,7 @@ fn main() -> ExitCode {
         Some(Command::Diagram(c)) => c.run(),
         Some(Command::Diff(c)) => c.run(),
         Some(Command::Check(c)) => c.run(),
+        Some(Command::Quiz(c)) => c.run(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

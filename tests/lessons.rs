@@ -220,3 +220,107 @@ fn a_probe_outside_the_image_is_refused_where_it_is_written() {
         "{err}"
     );
 }
+
+/// Every question's answer, computed by the tracer (never written in the lesson file),
+/// with the step it comes from: a change to the tracer that changes an answer shows here.
+#[test]
+fn question_answers() {
+    for lesson in raytree::lesson::all() {
+        let scene = lesson.scene().unwrap();
+        let questions = &scene.lesson.as_ref().unwrap().questions;
+        let mut out = String::new();
+        for (i, q) in questions.iter().enumerate() {
+            let changed = lesson.scene_with(&q.set).unwrap();
+            let answer = raytree::quiz::answer(&changed, q).unwrap_or_else(|e| panic!("{e}"));
+            let changes: Vec<&str> = q.set.iter().map(|s| s.text.as_str()).collect();
+            out += &format!(
+                "{}. pixel {},{} ray {} {}{}{}: {}\n",
+                i + 1,
+                q.pixel.0,
+                q.pixel.1,
+                q.ray,
+                q.quantity.name(),
+                q.object
+                    .as_ref()
+                    .map_or(String::new(), |o| format!(" of {o}")),
+                if changes.is_empty() {
+                    String::new()
+                } else {
+                    format!(" with --set {}", changes.join(" --set "))
+                },
+                answer.value
+            );
+            if let Some((step, text)) = &answer.step {
+                out += &format!("   from step {step}: {text}\n");
+            }
+        }
+        let name = format!("lesson_{:02}_questions", lesson.number);
+        insta::with_settings!({ omit_expression => true }, {
+            insta::assert_snapshot!(name, out);
+        });
+    }
+}
+
+#[test]
+fn a_question_is_checked_where_it_is_written() {
+    let lesson = |question: &str| {
+        let text = format!(
+            "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\nwidth = 20\nheight = 10\n[[lights]]\nname = \"sun\"\nposition = [0, 5, 0]\n[[spheres]]\nname = \"ball\"\ncenter = [0, 0, 0]\nradius = 1\n[lesson]\nnumber = 1\ntitle = \"t\"\ntext = \"x\"\n[[lesson.questions]]\nask = \"?\"\n{question}\n"
+        );
+        Scene::parse("q.toml", &text)
+            .map(|_| ())
+            .map_err(|e| e.to_string())
+    };
+    assert_eq!(lesson("pixel = [1, 1]\nquantity = \"t\""), Ok(()));
+    let refused = |question: &str, line: u32, expected: &str| {
+        let message = lesson(question).unwrap_err();
+        assert!(message.contains(&format!("q.toml:{line}:")), "{message}");
+        assert!(message.contains(expected), "{message}");
+    };
+    // The question's lines start at line 18 (`ask`).
+    let cases = [
+        (
+            "pixel = [20, 1]\nquantity = \"t\"",
+            19,
+            "outside the 20x10 image",
+        ),
+        (
+            "pixel = [1, 1]\nquantity = \"colour\"",
+            20,
+            "expected a quantity, one of t, a, b",
+        ),
+        (
+            "pixel = [1, 1]\nray = \"primary.mirror\"\nquantity = \"t\"",
+            20,
+            "expected reflected, refracted or shadow[LIGHT]",
+        ),
+        (
+            "pixel = [1, 1]\nray = \"primary.shadow[sun].reflected\"\nquantity = \"t\"",
+            20,
+            "only at the end",
+        ),
+        (
+            "pixel = [1, 1]\nray = \"primary.shadow[moon]\"\nquantity = \"t\"",
+            20,
+            "a light of the scene, found \"moon\"",
+        ),
+        (
+            "pixel = [1, 1]\nquantity = \"t\"\nobject = \"cube\"",
+            21,
+            "an object of the scene, found \"cube\"",
+        ),
+        (
+            "pixel = [1, 1]\nquantity = \"t\"\nset = [\"radius\"]",
+            21,
+            "expected KEY=VALUE",
+        ),
+        (
+            "pixel = [1, 1]\nquantity = \"t\"\nanswer = 4",
+            21,
+            "unknown field `answer`",
+        ),
+    ];
+    for (question, line, expected) in cases {
+        refused(question, line, expected);
+    }
+}

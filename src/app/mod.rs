@@ -9,6 +9,7 @@ pub mod edit;
 pub mod output;
 pub mod palette;
 pub mod preview;
+pub mod progress;
 pub mod reference;
 pub mod render;
 pub mod source;

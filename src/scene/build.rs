@@ -1,11 +1,13 @@
 //! From the TOML form to a [`Scene`]: the checks that need more than one value (the
 //! image size, the camera frame, material names, quad edges, probes inside the image).
 
-use super::limits::{MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_TABLES, too_many_tables};
+use super::limits::{
+    MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_QUESTIONS, MAX_TABLES, too_many_tables,
+};
 use super::spec::{CameraSpec, LessonSpec, MAX_PIXELS, MaterialRef, MaterialSpec, SceneFile};
 use super::values::Name;
 use super::{
-    Antialias, Camera, Checker, Lesson, Located, Material, Object, Probe, Scene, SceneError,
+    Antialias, Camera, Checker, Lesson, Light, Located, Material, Object, Probe, Scene, SceneError,
     Settings,
 };
 use crate::geometry::{Accel, Disc, Plane, Quad, Shape, Sphere};
@@ -66,7 +68,7 @@ pub(super) fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
             ),
         ));
     }
-    let lights = file
+    let lights: Vec<Light> = file
         .lights
         .iter()
         .enumerate()
@@ -76,7 +78,14 @@ pub(super) fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
     let objects = objects(&here, &file, &mut materials)?;
     let lesson = file
         .lesson
-        .map(|spec| lesson(&here, spec, (camera.width, camera.height)))
+        .map(|spec| {
+            lesson(
+                &here,
+                spec,
+                (camera.width, camera.height),
+                (&objects, &lights),
+            )
+        })
         .transpose()?;
     let shapes: Vec<Shape> = objects.iter().map(|o| o.shape).collect();
     Ok(Scene {
@@ -289,6 +298,7 @@ fn lesson(
     here: &Locator,
     spec: LessonSpec,
     (width, height): (u32, u32),
+    (objects, lights): (&[Object], &[Light]),
 ) -> Result<Lesson, SceneError> {
     if let Some(extra) = spec.probes.get(MAX_PROBES) {
         return Err(here.at(
@@ -322,11 +332,26 @@ fn lesson(
             note: probe.note.0,
         });
     }
+    if let Some(extra) = spec.questions.get(MAX_QUESTIONS) {
+        return Err(here.at(
+            extra.span(),
+            format!(
+                "expected at most {MAX_QUESTIONS} questions, found {}",
+                spec.questions.len()
+            ),
+        ));
+    }
+    let questions = spec
+        .questions
+        .into_iter()
+        .map(|q| super::question::build(here, q.into_inner(), (width, height), (objects, lights)))
+        .collect::<Result<_, _>>()?;
     Ok(Lesson {
         number: spec.number.0,
         title: spec.title.0,
         text: spec.text.0,
         probes,
+        questions,
         exercises: spec
             .exercises
             .into_iter()

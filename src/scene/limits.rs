@@ -16,6 +16,8 @@ pub const MAX_LIGHTS: usize = 10_000;
 pub const MAX_PROBES: usize = 100;
 /// The most exercises a lesson may have.
 pub const MAX_EXERCISES: usize = 100;
+/// The most questions a lesson may have.
+pub const MAX_QUESTIONS: usize = 100;
 /// The longest lesson text, probe note or exercise, in bytes.
 pub const MAX_TEXT_BYTES: usize = 64 * 1024;
 

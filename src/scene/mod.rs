@@ -10,6 +10,7 @@ mod error;
 mod light;
 mod limits;
 mod overrides;
+mod question;
 mod spec;
 mod values;
 
@@ -18,8 +19,11 @@ pub use camera::Camera;
 pub use document::{LISTS, SceneDocument};
 pub use error::{Located, SceneError};
 pub use light::{Light, LightShape};
-pub use limits::{MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_TABLES, MAX_TEXT_BYTES};
+pub use limits::{
+    MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_QUESTIONS, MAX_TABLES, MAX_TEXT_BYTES,
+};
 pub use overrides::{MAX_KEY_LENGTH, MAX_KEY_PARTS, Override, check_key};
+pub use question::{PathStep, Quantity, Question, RayPathSpec};
 pub use spec::{MAX_DEPTH, MAX_GRID, MAX_LEVEL, MAX_LIGHT_SAMPLES, MAX_PIXELS, MAX_SIDE};
 pub use values::MAX_MAGNITUDE;
 
@@ -177,6 +181,8 @@ pub struct Lesson {
     pub probes: Vec<Probe>,
     /// Things to try.
     pub exercises: Vec<String>,
+    /// Predict-then-reveal questions, answered by the tracer.
+    pub questions: Vec<Question>,
 }
 
 /// A pixel worth looking at, in full-resolution image coordinates.

@@ -329,6 +329,22 @@ pub(super) struct LessonSpec {
     pub probes: Vec<ProbeSpec>,
     #[serde(default)]
     pub exercises: Vec<Spanned<Text>>,
+    #[serde(default)]
+    pub questions: Vec<Spanned<QuestionSpec>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct QuestionSpec {
+    pub ask: Text,
+    pub pixel: Spanned<[u32; 2]>,
+    pub ray: Option<Spanned<String>>,
+    pub quantity: Spanned<String>,
+    pub object: Option<Spanned<Name>>,
+    pub light: Option<Spanned<Name>>,
+    #[serde(default)]
+    pub set: Vec<Spanned<String>>,
+    pub tolerance: Option<Positive>,
 }
 
 #[derive(Deserialize)]

@@ -157,6 +157,19 @@ impl Outcome {
         !matches!(self, Outcome::Cut | Outcome::Pruned)
     }
 
+    /// The outcome's one-word name, as the JSON form writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Outcome::Hit => "hit",
+            Outcome::Miss => "miss",
+            Outcome::Cut => "cut",
+            Outcome::Pruned => "pruned",
+            Outcome::Clear => "clear",
+            Outcome::Blocked => "blocked",
+            Outcome::Attenuated => "attenuated",
+        }
+    }
+
     /// The outcome in words.
     pub fn describe(self) -> &'static str {
         match self {

@@ -8,6 +8,7 @@ mod diff;
 mod inspect;
 mod lessons;
 mod preview;
+mod quiz;
 mod render;
 mod tree;
 
@@ -17,6 +18,7 @@ pub use diff::Diff;
 pub use inspect::{Inspect, LessonCommand, default_job};
 pub use lessons::Lessons;
 pub use preview::Preview;
+pub use quiz::Quiz;
 pub use render::Render;
 pub use tree::{Tree, TreeFormat, to_json};
 
@@ -64,6 +66,14 @@ pub enum CommandError {
     /// The inspector could not run.
     #[error("{0}")]
     Inspect(#[from] InspectError),
+    /// A quiz had answers that were not right.
+    #[error("{right} of {asked} answers right")]
+    Quiz {
+        /// Answers within their tolerance.
+        right: usize,
+        /// Questions asked.
+        asked: usize,
+    },
 }
 
 impl CommandError {
