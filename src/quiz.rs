@@ -128,8 +128,8 @@ impl Answer {
     }
 }
 
-/// The ray the question names.
-fn find<'t>(tree: &'t RayTree, question: &Question) -> Result<&'t RayNode, String> {
+/// The ray the question names, in `tree`; what is missing if the tree does not have it.
+pub fn find<'t>(tree: &'t RayTree, question: &Question) -> Result<&'t RayNode, String> {
     let mut node = &tree.root;
     for (depth, step) in question.ray.0.iter().enumerate() {
         let next = match step {

@@ -20,6 +20,8 @@ pub struct CommandLine {
     completion: usize,
     /// The history line shown (counted back from the newest), while going through it.
     recalled: Option<usize>,
+    /// What the line answers, shown before it in place of `:`: a quiz's question.
+    pub prompt: Option<&'static str>,
 }
 
 /// What a key did to the command line.
@@ -34,6 +36,14 @@ pub enum Typed {
 }
 
 impl CommandLine {
+    /// An empty line that answers `prompt` rather than running a command.
+    pub fn answering(prompt: &'static str) -> CommandLine {
+        CommandLine {
+            prompt: Some(prompt),
+            ..CommandLine::default()
+        }
+    }
+
     /// A line holding `text`, the cursor at its end.
     pub fn with(text: &str) -> CommandLine {
         CommandLine {

@@ -16,6 +16,7 @@ mod layout;
 mod message;
 mod panels;
 mod picture;
+mod quiz;
 mod screen;
 mod state;
 mod terminal;

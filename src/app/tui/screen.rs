@@ -41,6 +41,11 @@ const GLOBAL: &[Hint] = &[
     ),
     Hint::new("g", "probe", "jump to the lesson's next probe pixel"),
     Hint::new(
+        "Q",
+        "quiz",
+        "the lesson's questions: predict the hidden number, Enter reveals it; Q again: the next",
+    ),
+    Hint::new(
         ", .",
         "sample",
         "the pixel's previous / next primary ray, with anti-aliasing",

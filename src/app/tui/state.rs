@@ -4,6 +4,7 @@
 use super::command_line::CommandLine;
 use super::message::Effect;
 use super::picture::{Picture, Shows};
+use super::quiz::QuizRun;
 use crate::app::edit::Editor;
 use crate::app::output::{OutputPath, free_name};
 use crate::app::preview::{ColorMode, Pixels};
@@ -13,6 +14,7 @@ use crate::app::view::View;
 use crate::printable;
 use crate::scene::Scene;
 use crate::tree::{Recording, diff_recordings};
+use std::borrow::Cow;
 use std::collections::VecDeque;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -80,12 +82,23 @@ pub struct State {
     pub command: Option<CommandLine>,
     /// The command lines run, oldest first.
     pub history: Vec<String>,
+    /// The lesson's questions, while they are asked (`Q`).
+    pub quiz: Option<QuizRun>,
     /// Whether the scene is a lesson built into the program, with no file of its own
     /// here (`:write` offers to make one).
     pub built_in: bool,
 }
 
 impl State {
+    /// `text` as the panels show it: while a question waits for the student's
+    /// prediction, its answer is blanked out.
+    pub fn hidden<'a>(&self, text: &'a str) -> Cow<'a, str> {
+        match &self.quiz {
+            Some(quiz) => quiz.hide(text),
+            None => Cow::Borrowed(text),
+        }
+    }
+
     /// The state of a freshly opened scene, on `pixel` (default: the image's centre),
     /// before anything is traced.
     pub fn new(
@@ -125,6 +138,7 @@ impl State {
             editor: None,
             command: None,
             history: Vec::new(),
+            quiz: None,
             built_in,
         }
     }

@@ -45,6 +45,11 @@ impl App {
         match line.key(key, &self.state.history, doc) {
             Typed::Editing => {}
             Typed::Cancelled => self.state.command = None,
+            // A prediction for the question asked, not a command.
+            Typed::Run(text) if line.prompt.is_some() => {
+                self.state.command = None;
+                self.quiz_answer(&text);
+            }
             Typed::Run(text) => {
                 self.state.command = None;
                 remember(&mut self.state.history, &text);

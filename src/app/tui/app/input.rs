@@ -106,6 +106,7 @@ impl App {
             KeyCode::Char('t') => self.next_tab(),
             KeyCode::Char('z') => self.zoom_toggle(),
             KeyCode::Char('r') => self.start_render(),
+            KeyCode::Char('Q') => self.quiz_key(),
             KeyCode::Char(',') => self.next_sample(-1),
             KeyCode::Char('.') => self.next_sample(1),
             KeyCode::Char('[') => self.change_lesson(-1),

@@ -5,6 +5,7 @@
 
 mod editing;
 mod input;
+mod quizzing;
 mod views;
 mod work;
 

@@ -117,6 +117,7 @@ impl App {
         if std::mem::take(&mut self.open_everything) {
             self.panels.tree.view.expand_all(&recording.tree);
         }
+        self.select_asked_ray(&recording.tree);
         let selected = self.panels.tree.view.selected(&recording.tree);
         self.panels.steps.step = if same_pixel {
             self.panels

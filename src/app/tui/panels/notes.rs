@@ -82,11 +82,12 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     let node = tree.node(ctx.selected)?;
     let title = format!(" Details of [{}] {} ray ", node.id, node.kind.name());
     let summary = format!("[{}] {}", node.id, node_summary(tree, node));
-    let mut lines: Vec<Line> = fit::wrap(&summary, room)
+    let mut lines: Vec<Line> = fit::wrap(&ctx.state.hidden(&summary), room)
         .into_iter()
         .map(|l| Line::styled(l, theme::ray_kind(node.kind).add_modifier(Modifier::BOLD)))
         .collect();
     for line in node_details(tree, node) {
+        let line = ctx.state.hidden(&line);
         lines.extend(fit::wrap(&line, room).into_iter().map(Line::from));
     }
     Some((title, lines))
@@ -107,7 +108,11 @@ fn comparison<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)>
 fn lesson<'a>(ctx: &Context) -> Option<(String, Vec<Line<'a>>)> {
     let lesson = ctx.state.scene.lesson.as_ref()?;
     let title = format!(" Lesson {}: {} ", lesson.number, lesson.title);
-    let mut lines: Vec<Line> = reflow(&lesson.text).into_iter().map(Line::raw).collect();
+    let hide = |text: &str| ctx.state.hidden(text).into_owned();
+    let mut lines: Vec<Line> = reflow(&lesson.text)
+        .into_iter()
+        .map(|l| Line::raw(hide(&l)))
+        .collect();
     if !lesson.probes.is_empty() {
         lines.push(Line::raw(""));
         lines.push(Line::styled(
@@ -123,7 +128,7 @@ fn lesson<'a>(ctx: &Context) -> Option<(String, Vec<Line<'a>>)> {
             };
             let (x, y) = probe.pixel;
             lines.push(Line::styled(
-                format!("{}. {x},{y}: {}", i + 1, probe.note),
+                format!("{}. {x},{y}: {}", i + 1, hide(&probe.note)),
                 style,
             ));
         }
@@ -132,7 +137,7 @@ fn lesson<'a>(ctx: &Context) -> Option<(String, Vec<Line<'a>>)> {
         lines.push(Line::raw(""));
         lines.push(Line::styled("Exercises:", theme::TITLE));
         for (i, exercise) in lesson.exercises.iter().enumerate() {
-            lines.push(Line::raw(format!("{}. {exercise}", i + 1)));
+            lines.push(Line::raw(format!("{}. {}", i + 1, hide(exercise))));
         }
     }
     Some((title, lines))

@@ -25,7 +25,7 @@ fn status_line(state: &State) -> Line<'static> {
             let [r, g, b] = state.scene.settings.tone.to_rgb8(color);
             let mut text = format!(
                 " pixel {x},{y} of {width}x{height}  colour {} = rgb {r},{g},{b} ",
-                vector(color)
+                state.hidden(&vector(color))
             );
             if let Some(s) = tree.sample {
                 let [u, v] = s.place.position;
@@ -68,7 +68,7 @@ fn status_line(state: &State) -> Line<'static> {
     // A probe's note, while the cursor is on its pixel.
     if let Some((index, count, note)) = state.probe_here() {
         spans.push(Span::styled(
-            format!("│ probe {}/{count}: {note} ", index + 1),
+            format!("│ probe {}/{count}: {} ", index + 1, state.hidden(note)),
             theme::PROBE,
         ));
     }
@@ -140,7 +140,7 @@ pub fn draw_command(line: &CommandLine, area: Rect, buf: &mut Buffer) {
     let after: String = line.text.chars().skip(line.cursor + 1).collect();
     let cursor = if at.is_empty() { " ".to_string() } else { at };
     Line::from(vec![
-        Span::styled(":", theme::TITLE),
+        Span::styled(line.prompt.unwrap_or(":"), theme::TITLE),
         Span::raw(printable::line(&before).into_owned()),
         Span::styled(cursor, theme::SELECTED),
         Span::raw(printable::line(&after).into_owned()),

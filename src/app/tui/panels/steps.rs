@@ -58,7 +58,10 @@ impl Component for StepsPanel {
         // The step's own text takes the bottom lines, wrapped between its formulas; the
         // code scrolls above it.
         let width = usize::from(inside.width.max(1));
-        let mut text: Vec<String> = step_text(&recording.tree, step)
+        let text = step_text(&recording.tree, step);
+        let mut text: Vec<String> = ctx
+            .state
+            .hidden(&text)
             .lines()
             .flat_map(|line| fit::wrap(line, width))
             .collect();

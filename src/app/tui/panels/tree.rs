@@ -156,6 +156,7 @@ impl Component for TreePanel {
                     Span::styled("██", Style::new().fg(theme::rgb(state.color_mode, rgb)))
                 };
                 let room = usize::from(inside.width).saturating_sub(2);
+                let text = state.hidden(&text);
                 Some(Line::from(vec![
                     swatch,
                     Span::styled(fit::clip(&text, room).into_owned(), style),

@@ -1,0 +1,66 @@
+//! The lesson's questions in the inspector, on a test backend. Alone in its binary: it
+//! points the data folder, where progress is kept, at a folder of its own.
+
+mod common;
+
+use common::{app_on, press, screen};
+use ratatui::crossterm::event::KeyCode::{Char, Enter};
+use raytree::app::preview::ColorMode;
+use raytree::app::source::SceneSource;
+
+/// In the inspector: `Q` picks the question's pixel and selects its ray, the answer is
+/// blanked out of every panel until the prediction is typed, then shown with its step;
+/// the score comes at the end.
+#[test]
+fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
+    let data = tempfile::tempdir().unwrap();
+    // SAFETY: this test is alone in its binary, so no other thread reads the environment.
+    unsafe { std::env::set_var("XDG_DATA_HOME", data.path()) };
+    let mut app = app_on(SceneSource::Lesson(2), None, ColorMode::TrueColor);
+    press(&mut app, &[Char('Q')]);
+    let asking = screen(&mut app, 160, 50);
+    assert!(
+        asking.contains("Question 1 of 4 (pixel 200,150, ray primary)"),
+        "{asking}"
+    );
+    assert!(asking.contains("your prediction> "), "{asking}");
+    // t0 = 4.607 is the answer: blanked in the tree row, the details and the steps.
+    assert!(!asking.contains("4.607"), "{asking}");
+    assert!(asking.contains("t=▒▒▒▒▒"), "{asking}");
+    assert!(asking.contains("t0 = ▒▒▒▒▒"), "{asking}");
+    let keys: Vec<_> = "4.6".chars().map(Char).chain([Enter]).collect();
+    press(&mut app, &keys);
+    let revealed = screen(&mut app, 160, 50);
+    assert!(
+        revealed.contains("right: the tracer says 4.607"),
+        "{revealed}"
+    );
+    assert!(
+        revealed.contains("from step 2: test sphere ball"),
+        "{revealed}"
+    );
+    assert!(revealed.contains("t0 = 4.607"), "{revealed}");
+    assert!(
+        revealed.contains("Step 2/"),
+        "the step it comes from is shown: {revealed}"
+    );
+    // The next question moves to its pixel; a wrong guess is said so.
+    press(&mut app, &[Char('Q')]);
+    let second = screen(&mut app, 160, 50);
+    assert!(second.contains("Question 2 of 4 (pixel 316,92"), "{second}");
+    assert!(second.contains("Ray tree of pixel 316,92"), "{second}");
+    let keys: Vec<_> = "0.5".chars().map(Char).chain([Enter]).collect();
+    press(&mut app, &keys);
+    assert!(screen(&mut app, 160, 50).contains("not quite: the tracer says 9.623e-4"));
+    for guess in ["32.3", "miss"] {
+        press(&mut app, &[Char('Q')]);
+        let keys: Vec<_> = guess.chars().map(Char).chain([Enter]).collect();
+        press(&mut app, &keys);
+    }
+    press(&mut app, &[Char('Q')]);
+    let done = screen(&mut app, 160, 50);
+    assert!(
+        done.contains("quiz done: 3 of 4 right; so far in lesson 2: 3 of 4 right"),
+        "{done}"
+    );
+}
