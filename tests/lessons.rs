@@ -94,7 +94,7 @@ fn probe_trees() {
         for (i, probe) in scene.lesson.as_ref().unwrap().probes.iter().enumerate() {
             let tree = RayTree::of_pixel(&scene, probe.pixel.0, probe.pixel.1);
             let name = format!("lesson_{:02}_probe_{}", l.number, i + 1);
-            insta::with_settings!({ description => probe.note.clone(), omit_expression => true }, {
+            insta::with_settings!({ description => raytree::quiz::plain(&probe.note).into_owned(), omit_expression => true }, {
                 insta::assert_snapshot!(name, to_text(&tree));
             });
         }
@@ -323,4 +323,20 @@ fn a_question_is_checked_where_it_is_written() {
     for (question, line, expected) in cases {
         refused(question, line, expected);
     }
+}
+
+/// Every number a lesson quotes with a mark ({7.7660|discriminant}) is the tracer's, at
+/// the digits written: a change to the tracer that changes one fails here, naming it.
+#[test]
+fn every_quoted_number_is_the_tracers() {
+    let mut checked = 0;
+    let mut wrong = Vec::new();
+    for lesson in raytree::lesson::all() {
+        let scene = lesson.scene().unwrap();
+        let (n, problems) = raytree::quiz::check_lesson(&scene);
+        checked += n;
+        wrong.extend(problems);
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+    assert!(checked >= 30, "only {checked} quoted numbers are marked");
 }

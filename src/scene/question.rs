@@ -162,13 +162,19 @@ pub enum Quantity {
     Outcome,
     /// The rays in the pixel's tree.
     Rays,
+    /// A light's diffuse term at the hit, by channel (0 red, 1 green, 2 blue).
+    Diffuse(usize),
+    /// A light's specular term at the hit, by channel.
+    Specular(usize),
+    /// The ray's direction as traced, by axis (0 x, 1 y, 2 z).
+    Direction(usize),
     /// The bounding-volume boxes the ray was tested against.
     Boxes,
 }
 
 impl Quantity {
     /// Every quantity, with the name files write it by.
-    pub const NAMES: [(&'static str, Quantity); 25] = [
+    pub const NAMES: [(&'static str, Quantity); 34] = [
         ("t", Quantity::T),
         ("a", Quantity::A),
         ("b", Quantity::B),
@@ -193,6 +199,15 @@ impl Quantity {
         ("blue", Quantity::Blue),
         ("outcome", Quantity::Outcome),
         ("rays", Quantity::Rays),
+        ("diffuse_red", Quantity::Diffuse(0)),
+        ("diffuse_green", Quantity::Diffuse(1)),
+        ("diffuse_blue", Quantity::Diffuse(2)),
+        ("specular_red", Quantity::Specular(0)),
+        ("specular_green", Quantity::Specular(1)),
+        ("specular_blue", Quantity::Specular(2)),
+        ("direction_x", Quantity::Direction(0)),
+        ("direction_y", Quantity::Direction(1)),
+        ("direction_z", Quantity::Direction(2)),
         ("boxes", Quantity::Boxes),
     ];
 

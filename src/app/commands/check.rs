@@ -95,7 +95,12 @@ pub fn summary(scene: &Scene) -> String {
     if s.tone != Tone::default() {
         out += &format!("tone       {}, gamma {}\n", s.tone.map.name(), s.tone.gamma);
     }
-    let warnings = scene.warnings();
+    let mut warnings = scene.warnings();
+    let (quoted, wrong) = crate::quiz::check_lesson(scene);
+    warnings.extend(wrong.into_iter().map(|w| format!("quoted number: {w}")));
+    if quoted > 0 {
+        out += &format!("quoted     {quoted} numbers checked against the tracer\n");
+    }
     if warnings.is_empty() {
         out += "ok\n";
     } else {

@@ -1,7 +1,7 @@
 //! A lesson's questions asked in the inspector: which one is asked, how many were right,
 //! and the number kept out of sight until the student has predicted it.
 
-use crate::quiz::{Answer, Judgement, Value};
+use crate::quiz::{Answer, Judgement, Value, rounds_to};
 use crate::scene::Question;
 use crate::tree::number;
 use std::borrow::Cow;
@@ -168,9 +168,7 @@ fn blank_numbers(text: &str, x: f64) -> Cow<'_, str> {
             }
         }
         let written = &text[begin..end];
-        if let Ok(value) = written.parse::<f64>()
-            && rounds_to(written, value, x)
-        {
+        if rounds_to(written, x) {
             out.push_str(&text[copied..begin]);
             out.push_str(&"▒".repeat(end - begin));
             copied = end;
@@ -182,23 +180,6 @@ fn blank_numbers(text: &str, x: f64) -> Cow<'_, str> {
     }
     out.push_str(&text[copied..]);
     Cow::Owned(out)
-}
-
-/// Whether `value`, written as `written`, is `x` rounded to the digits written.
-fn rounds_to(written: &str, value: f64, x: f64) -> bool {
-    let mantissa = written.split('e').next().unwrap_or(written);
-    let decimals = mantissa.split('.').nth(1).map_or(0, str::len) as i32;
-    let exponent: i32 = written
-        .split('e')
-        .nth(1)
-        .and_then(|e| e.parse().ok())
-        .unwrap_or(0);
-    let half_digit = 0.5 * 10f64.powi(exponent - decimals);
-    // A whole number like 1 or 2 stands for many things: only blank it when exact.
-    if decimals == 0 && exponent == 0 {
-        return value == x;
-    }
-    (value - x).abs() <= half_digit * (1.0 + 1e-9)
 }
 
 #[cfg(test)]

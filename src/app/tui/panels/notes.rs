@@ -6,6 +6,7 @@ use crate::app::tui::component::{Component, Context, Handled, Hint, panel};
 use crate::app::tui::fit;
 use crate::app::tui::layout::inner;
 use crate::app::tui::theme;
+use crate::quiz;
 use crate::tree::{node_details, node_summary};
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::KeyEvent;
@@ -108,7 +109,8 @@ fn comparison<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)>
 fn lesson<'a>(ctx: &Context) -> Option<(String, Vec<Line<'a>>)> {
     let lesson = ctx.state.scene.lesson.as_ref()?;
     let title = format!(" Lesson {}: {} ", lesson.number, lesson.title);
-    let hide = |text: &str| ctx.state.hidden(text).into_owned();
+    // Quoted numbers show as numbers, without the marks that name their quantity.
+    let hide = |text: &str| ctx.state.hidden(&quiz::plain(text)).into_owned();
     let mut lines: Vec<Line> = reflow(&lesson.text)
         .into_iter()
         .map(|l| Line::raw(hide(&l)))

@@ -68,7 +68,11 @@ fn status_line(state: &State) -> Line<'static> {
     // A probe's note, while the cursor is on its pixel.
     if let Some((index, count, note)) = state.probe_here() {
         spans.push(Span::styled(
-            format!("│ probe {}/{count}: {} ", index + 1, state.hidden(note)),
+            format!(
+                "│ probe {}/{count}: {} ",
+                index + 1,
+                state.hidden(&crate::quiz::plain(note))
+            ),
             theme::PROBE,
         ));
     }

@@ -1,6 +1,10 @@
 //! Predict, then reveal: the answers to a lesson's questions, computed by the tracer when
 //! asked (never written in the lesson file), and how close a student's guess came.
 
+mod quote;
+
+pub use quote::{BadQuote, Quote, check_lesson, plain, quotes};
+
 use crate::geometry::ShapeTest;
 use crate::scene::{PathStep, Quantity, Question, Scene};
 use crate::tree::{RayNode, RayTree, Recording, Step, StepEvent, number, step_text};
@@ -210,7 +214,9 @@ fn value(tree: &RayTree, node: &RayNode, q: &Question) -> Result<(Value, Source)
                 )),
             }
         }
-        Q::NDotL | Q::RDotV | Q::Visibility if node.kind == crate::trace::RayKind::Shadow => {
+        Q::NDotL | Q::RDotV | Q::Visibility | Q::Diffuse(_) | Q::Specular(_)
+            if node.kind == crate::trace::RayKind::Shadow =>
+        {
             match q.quantity {
                 Q::Visibility => number(node.visibility(), Source::Return),
                 _ => {
@@ -218,7 +224,7 @@ fn value(tree: &RayTree, node: &RayNode, q: &Question) -> Result<(Value, Source)
                 }
             }
         }
-        Q::NDotL | Q::RDotV | Q::Visibility => {
+        Q::NDotL | Q::RDotV | Q::Visibility | Q::Diffuse(_) | Q::Specular(_) => {
             let name = q.light.as_deref().ok_or("name the light (light = ...)")?;
             let light = tree.lights.iter().position(|l| l == name);
             let (i, term) = node
@@ -231,6 +237,8 @@ fn value(tree: &RayTree, node: &RayNode, q: &Question) -> Result<(Value, Source)
                 // N·L is computed at the facing test, before (and whether or not) the terms.
                 Q::NDotL => number(term.n_dot_l, Source::Facing(i)),
                 Q::RDotV => number(term.r_dot_v, Source::Light(i)),
+                Q::Diffuse(c) => number(term.diffuse[c], Source::Light(i)),
+                Q::Specular(c) => number(term.specular[c], Source::Light(i)),
                 _ => number(term.visibility, Source::Light(i)),
             }
         }
@@ -249,6 +257,10 @@ fn value(tree: &RayTree, node: &RayNode, q: &Question) -> Result<(Value, Source)
             };
             number(x, Source::Snell)
         }
+        Q::Direction(axis) => node.direction.map_or_else(
+            || Err("the ray was not traced".into()),
+            |d| number(d[axis], Source::Spawn),
+        ),
         Q::Weight => number(node.weight, Source::Spawn),
         Q::PathWeight => number(node.path_weight, Source::Spawn),
         Q::Red => number(node.color.x, Source::Return),
@@ -310,4 +322,25 @@ fn step_of(recording: &Recording, node: usize, source: Source) -> Option<(usize,
         .iter()
         .enumerate()
         .find(|(_, s)| (s.node == node || matches!(source, Source::Pixel)) && computes(s.event))
+}
+
+/// Whether the number `written` (a decimal, perhaps with an exponent) is `x` rounded to
+/// the digits written: within half its last digit. A whole number without decimals
+/// stands for many things, so it must be `x` exactly.
+pub fn rounds_to(written: &str, x: f64) -> bool {
+    let Ok(value) = written.parse::<f64>() else {
+        return false;
+    };
+    let mantissa = written.split(['e', 'E']).next().unwrap_or(written);
+    let decimals = mantissa.split('.').nth(1).map_or(0, str::len) as i32;
+    let exponent: i32 = written
+        .split(['e', 'E'])
+        .nth(1)
+        .and_then(|e| e.parse().ok())
+        .unwrap_or(0);
+    if decimals == 0 && exponent == 0 {
+        return value == x;
+    }
+    let half_digit = 0.5 * 10f64.powi(exponent - decimals);
+    (value - x).abs() <= half_digit * (1.0 + 1e-9)
 }
