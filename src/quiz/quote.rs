@@ -159,8 +159,9 @@ pub fn check_lesson(scene: &Scene) -> (usize, Vec<String>) {
     let Some(lesson) = &scene.lesson else {
         return (0, Vec::new());
     };
-    let mut texts: Vec<(String, &str, Option<(u32, u32)>)> =
-        vec![("the lesson's text".into(), &lesson.text, None)];
+    // Where each text is written, the text, and the pixel its marks default to.
+    type Place<'a> = (String, &'a str, Option<(u32, u32)>);
+    let mut texts: Vec<Place> = vec![("the lesson's text".into(), &lesson.text, None)];
     for (i, probe) in lesson.probes.iter().enumerate() {
         texts.push((format!("probe {}", i + 1), &probe.note, Some(probe.pixel)));
     }
