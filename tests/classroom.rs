@@ -65,12 +65,12 @@ fn a_picked_pixel_with_its_numbers_in_view() {
     let shown = styled(&mut app, 160, 50);
     // The tree's rows carry their key numbers, the details the quadratic.
     assert!(
-        shown.contains("[0] primary d1: hit glass t=3.740 Δ=2.583 n=1.000→1.500"),
+        shown.contains("[0] primary d1: hit glass t=3.740 Δ=2.587 n=1.000→1.500"),
         "{shown}"
     );
-    assert!(shown.contains("b² − 4ac = 2.583 > 0"), "{shown}");
+    assert!(shown.contains("b² − 4ac = 2.587 > 0"), "{shown}");
     assert!(
-        shown.contains("probe 1/4: glass"),
+        shown.contains("probe 1/4: the hollow"),
         "the probe's note, while on it: {shown}"
     );
     assert_snapshot!("probe_160x50", shown);

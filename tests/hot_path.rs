@@ -6,7 +6,7 @@ use raytree::app::render::{Rendered, render, write_png};
 use raytree::app::source::SceneSource;
 use raytree::scene::Scene;
 use raytree::trace::{NoRecord, RayCounter, trace_pixel};
-use raytree::tree::RayTree;
+use raytree::tree::{PixelRecording, RayTree, Work};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
@@ -95,7 +95,7 @@ fn the_renderers_png_is_the_tree_recorders_png() {
                     scene
                         .settings
                         .tone
-                        .to_rgb8(RayTree::of_pixel(&scene, x, y).root.color),
+                        .to_rgb8(PixelRecording::of_pixel(&scene, x, y, Work::default()).color),
                 );
             }
         }

@@ -29,7 +29,7 @@ fn there_are_twelve_lessons_numbered_like_their_files() {
             l.file_name
         );
         assert!(!part.probes.is_empty(), "{} has probes", l.file_name);
-        assert!((1..=3).contains(&part.exercises.len()), "{}", l.file_name);
+        assert!((1..=6).contains(&part.exercises.len()), "{}", l.file_name);
     }
 }
 

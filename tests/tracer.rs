@@ -6,7 +6,7 @@ use raytree::app::source::SceneSource;
 use raytree::geometry::Ray;
 use raytree::scene::Scene;
 use raytree::trace::{NoRecord, trace_pixel};
-use raytree::tree::{Outcome, RayNode, RayTree, Recording};
+use raytree::tree::{Outcome, PixelRecording, RayNode, RayTree, Recording, Work};
 
 fn scene(text: &str) -> Scene {
     Scene::parse("test.toml", text).unwrap_or_else(|e| panic!("{e}"))
@@ -238,12 +238,13 @@ fn tree_root_colour_is_the_rendered_colour() {
         // Every 3rd pixel of every scene: over 1000 pixels in all.
         for i in (0..64 * 48).step_by(3) {
             let (x, y) = (i % 64, i / 64);
-            let tree = RayTree::of_pixel(&small, x, y);
+            // With anti-aliasing the pixel is its rays' weighted sum.
+            let pixel = PixelRecording::of_pixel(&small, x, y, Work::default());
             let direct = trace_pixel(&small, x, y, &mut NoRecord);
-            assert_eq!(tree.root.color, direct, "{name} pixel {x},{y}");
+            assert_eq!(pixel.color, direct, "{name} pixel {x},{y}");
             let at = (y * 64 + x) as usize * 3;
             assert_eq!(
-                scene.settings.tone.to_rgb8(tree.root.color),
+                scene.settings.tone.to_rgb8(pixel.color),
                 image.rgb[at..at + 3],
                 "{name} pixel {x},{y}"
             );
@@ -312,10 +313,13 @@ fn step_through_visits_every_ray_in_trace_order() {
             }
         }
         assert_eq!(first_seen, ids, "{name}");
+        // The last step makes the pixel: line 0, or with anti-aliasing line 1, the
+        // weighted sum of the pixel's rays.
         let last = rec.steps.last().unwrap();
+        let pixel_line = usize::from(rec.tree.sample.is_some());
         assert_eq!(
             (last.node, last.line),
-            (0, 0),
+            (0, pixel_line),
             "{name}: the last step is the pixel"
         );
     }

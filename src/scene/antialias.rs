@@ -30,6 +30,18 @@ pub enum Antialias {
     },
 }
 
+impl Antialias {
+    /// The most primary rays a pixel can take: 1, N × N, or the (2^max_level + 1)²
+    /// points of a pixel cut to the last level.
+    pub fn most_rays(&self) -> u64 {
+        match *self {
+            Antialias::Single => 1,
+            Antialias::Grid { samples } => u64::from(samples * samples),
+            Antialias::Adaptive { max_level, .. } => u64::from((1u32 << max_level) + 1).pow(2),
+        }
+    }
+}
+
 /// `[render.antialias]`, its mode checked against the keys it has.
 pub(super) fn antialias(
     here: &Locator,

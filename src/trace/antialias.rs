@@ -64,13 +64,19 @@ pub fn sample_pixel(
             threshold,
             max_level,
         } => {
+            // The renderer's usual case, at the cost of a comparison: corners that agree.
+            if let Some(c) = corners
+                && !differ(&c, threshold)
+            {
+                return (c[0] + c[1] + c[2] + c[3]) / 4.0;
+            }
             let cells = 1u32 << max_level;
             let mut square = Subdivision {
                 scene,
                 pixel: (x, y),
                 threshold,
                 cells,
-                traced: Vec::new(),
+                traced: Points::default(),
                 rays,
                 trace,
             };
@@ -92,9 +98,8 @@ struct Subdivision<'a, F> {
     pixel: (f64, f64),
     threshold: f64,
     cells: u32,
-    /// The grid points traced here, each once: (i, j), its colour and its place in
-    /// `rays`. Empty, and not allocated, for a pixel that is not cut.
-    traced: Vec<((u32, u32), DVec3, usize)>,
+    /// The grid points traced here, each once.
+    traced: Points,
     rays: Option<&'a mut Vec<SubPixel>>,
     trace: F,
 }
@@ -102,7 +107,7 @@ struct Subdivision<'a, F> {
 impl<F: FnMut(&Ray) -> DVec3> Subdivision<'_, F> {
     /// The colour at grid point (i, j), traced the first time it is asked for.
     fn at(&mut self, i: u32, j: u32) -> DVec3 {
-        if let Some(&(_, colour, _)) = self.traced.iter().find(|p| p.0 == (i, j)) {
+        if let Some((colour, _)) = self.traced.find((i, j)) {
             return colour;
         }
         let cells = f64::from(self.cells);
@@ -127,9 +132,7 @@ impl<F: FnMut(&Ray) -> DVec3> Subdivision<'_, F> {
     /// mean of its four quarters, for which the midpoints of its sides and its centre
     /// are traced.
     fn colour(&mut self, i: u32, j: u32, size: u32, c: [DVec3; 4]) -> DVec3 {
-        let low = c.iter().fold(DVec3::INFINITY, |m, &c| m.min(c));
-        let high = c.iter().fold(DVec3::NEG_INFINITY, |m, &c| m.max(c));
-        if size > 1 && (high - low).max_element() > self.threshold {
+        if size > 1 && differ(&c, self.threshold) {
             let h = size / 2;
             let top = self.at(i + h, j);
             let left = self.at(i, j + h);
@@ -146,11 +149,58 @@ impl<F: FnMut(&Ray) -> DVec3> Subdivision<'_, F> {
             // The square's area, shared by its four corners.
             let share = (f64::from(size) / f64::from(self.cells)).powi(2) / 4.0;
             for corner in [(i, j), (i + size, j), (i, j + size), (i + size, j + size)] {
-                if let Some(&(_, _, order)) = self.traced.iter().find(|p| p.0 == corner) {
+                if let Some((_, order)) = self.traced.find(corner) {
                     rays[order].weight += share;
                 }
             }
         }
         (c[0] + c[1] + c[2] + c[3]) / 4.0
+    }
+}
+
+/// Whether a square's corner colours differ by more than `threshold` in some channel.
+fn differ(c: &[DVec3; 4], threshold: f64) -> bool {
+    let low = c.iter().fold(DVec3::INFINITY, |m, &c| m.min(c));
+    let high = c.iter().fold(DVec3::NEG_INFINITY, |m, &c| m.max(c));
+    (high - low).max_element() > threshold
+}
+
+/// A grid point traced: where, its colour, its place in the rays reported.
+type Point = ((u32, u32), DVec3, usize);
+
+/// The points a pixel's subdivision traced. The 25 of two cuts are kept in place, so
+/// that tracing allocates nothing; deeper cuts spill over into a vector.
+struct Points {
+    inline: [Point; 25],
+    len: usize,
+    spill: Vec<Point>,
+}
+
+impl Default for Points {
+    fn default() -> Self {
+        Points {
+            inline: [((0, 0), DVec3::ZERO, 0); 25],
+            len: 0,
+            spill: Vec::new(),
+        }
+    }
+}
+
+impl Points {
+    fn find(&self, at: (u32, u32)) -> Option<(DVec3, usize)> {
+        self.inline[..self.len]
+            .iter()
+            .chain(&self.spill)
+            .find(|p| p.0 == at)
+            .map(|&(_, colour, order)| (colour, order))
+    }
+
+    fn push(&mut self, point: Point) {
+        if self.len < self.inline.len() {
+            self.inline[self.len] = point;
+            self.len += 1;
+        } else {
+            self.spill.push(point);
+        }
     }
 }

@@ -19,16 +19,18 @@ pub struct Survey {
     pub lights_facing: u32,
     /// Of those, the lights whose shadow ray lets some of their light through.
     pub lights_reaching: u32,
-    /// Whether the primary hit's shading is over (a reflected or refracted ray began):
-    /// later hits and lights belong to deeper rays.
+    /// Whether the primary hit's shading is over (a reflected or refracted ray began, or
+    /// the pixel's next primary ray): later hits and lights belong to other rays.
     past_primary: bool,
 }
 
 impl Recorder for Survey {
     #[inline]
     fn begin_ray(&mut self, kind: RayKind, depth: u32, ray: &Ray, weight: f64) {
+        // A pixel's next primary ray (anti-aliasing) ends the first one's shading too.
+        let next_primary = kind == RayKind::Primary && self.rays.total() > 0;
         self.rays.begin_ray(kind, depth, ray, weight);
-        if matches!(kind, RayKind::Reflected | RayKind::Refracted) {
+        if next_primary || matches!(kind, RayKind::Reflected | RayKind::Refracted) {
             self.past_primary = true;
         }
     }
@@ -59,10 +61,10 @@ impl Recorder for Survey {
 mod tests {
     use super::Survey;
     use crate::trace::trace_pixel;
-    use crate::tree::{Outcome, Recording};
+    use crate::tree::{Outcome, PixelRecording, Work};
 
-    /// The survey agrees with the ray tree of the same pixel, for every probe of every
-    /// lesson.
+    /// The survey agrees with the ray trees of the same pixel (one per primary ray), for
+    /// every probe of every lesson.
     #[test]
     fn a_survey_counts_what_the_tree_records() {
         let mut checked = 0;
@@ -72,11 +74,15 @@ mod tests {
                 let (x, y) = probe.pixel;
                 let mut survey = Survey::default();
                 let color = trace_pixel(&scene, x, y, &mut survey);
-                let recording = Recording::of_pixel(&scene, x, y);
-                let tree = &recording.tree;
-                assert_eq!(color, tree.root.color);
-                // The tree also lists the rays the depth limit cut, which were not traced.
-                let traced = tree.nodes().iter().filter(|n| n.outcome.traced()).count();
+                let pixel = PixelRecording::of_pixel(&scene, x, y, Work::default());
+                let tree = &pixel.samples[0].tree;
+                assert_eq!(color, pixel.color);
+                // The trees also list the rays the depth limit cut, which were not traced.
+                let traced: usize = pixel
+                    .samples
+                    .iter()
+                    .map(|s| s.tree.nodes().iter().filter(|n| n.outcome.traced()).count())
+                    .sum();
                 assert_eq!(survey.rays.total(), traced as u64, "{x},{y}");
                 let root = &tree.root;
                 assert_eq!(survey.hit, root.hit.map(|h| (h.t, h.normal)));

@@ -16,9 +16,16 @@ use std::sync::atomic::{AtomicBool, AtomicU32, AtomicU64};
 /// billions.
 pub const TREE_BUDGET: u64 = 1_000_000;
 
-/// The most rays a preview pixel is traced with: the preview shows a scene at once,
-/// however costly its pixels; a pixel stopped at the budget keeps what it had.
+/// The most rays a preview pixel is traced with, for each primary ray an image pixel may
+/// take ([`preview_budget`]): the preview shows a scene at once, however costly its
+/// pixels; a pixel stopped at the budget keeps what it had.
 pub const PREVIEW_BUDGET: u64 = 2_000;
+
+/// The preview's budget of rays a pixel for `scene`: more with anti-aliasing, whose
+/// pixels take more primary rays.
+pub fn preview_budget(scene: &Scene) -> u64 {
+    PREVIEW_BUDGET * scene.settings.antialias.most_rays()
+}
 
 /// Which pixel's tree to trace, within what budget.
 #[derive(Clone, Debug, PartialEq)]
@@ -86,7 +93,7 @@ impl PreviewJob {
     /// Trace the preview; `progress` follows it and can call it off.
     pub fn run(&self, progress: &Progress) -> Pixels {
         let limits = Limits {
-            rays_per_pixel: Some(PREVIEW_BUDGET),
+            rays_per_pixel: Some(preview_budget(&self.scene)),
             cancel: Some(&progress.cancel),
             rows_done: Some(&progress.rows),
         };

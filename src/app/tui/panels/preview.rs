@@ -5,7 +5,7 @@ use crate::app::palette::{brightness, ramp};
 use crate::app::preview::ColorMode;
 use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
 use crate::app::tui::fit;
-use crate::app::tui::jobs::PREVIEW_BUDGET;
+use crate::app::tui::jobs::preview_budget;
 use crate::app::tui::picture::Shows;
 use crate::app::tui::theme;
 use crate::app::view::View;
@@ -58,8 +58,9 @@ impl Component for PreviewPanel {
             }
             (None, Some(pixels)) if pixels.unfinished > 0 => {
                 title += &format!(
-                    "({} pixels stopped at {PREVIEW_BUDGET} rays) ",
-                    pixels.unfinished
+                    "({} pixels stopped at {} rays) ",
+                    pixels.unfinished,
+                    preview_budget(&state.scene)
                 );
             }
             _ => {}
