@@ -17,7 +17,7 @@ use std::sync::atomic::{AtomicBool, AtomicU32, AtomicU64};
 pub const TREE_BUDGET: u64 = 1_000_000;
 
 /// The most rays a preview pixel is traced with, for each primary ray an image pixel may
-/// take ([`preview_budget`]): the preview shows a scene at once, however costly its
+/// take (see `preview_budget`): the preview shows a scene at once, however costly its
 /// pixels; a pixel stopped at the budget keeps what it had.
 pub const PREVIEW_BUDGET: u64 = 2_000;
 
