@@ -805,13 +805,16 @@ fn lessons_export_writes_the_course_and_replaces_nothing_unasked() {
     let out = raytree(&["lessons", "--export", folder.to_str().unwrap()]);
     assert!(out.status.success(), "{}", stderr(&out));
     assert!(
-        stdout(&out).contains("wrote 12 lessons to"),
+        stdout(&out).contains("wrote 15 lessons to"),
         "{}",
         stdout(&out)
     );
     let written = std::fs::read_to_string(folder.join("05-shadows.toml")).unwrap();
     assert_eq!(written, raytree::lesson::all()[4].text);
-    assert_eq!(std::fs::read_dir(&folder).unwrap().count(), 12);
+    assert_eq!(
+        std::fs::read_dir(&folder).unwrap().count(),
+        raytree::lesson::all().len()
+    );
     // Into a folder that holds one of them: refused, nothing written.
     std::fs::write(folder.join("05-shadows.toml"), "# mine\n").unwrap();
     std::fs::remove_file(folder.join("01-first-ray.toml")).unwrap();

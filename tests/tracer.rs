@@ -376,7 +376,10 @@ fn each_lights_steps_follow_the_pseudo_code_down() {
                     group.windows(2).all(|w| w[0] <= w[1]),
                     "{name} pixel {x},{y}: lines {group:?} go back"
                 );
-                assert_eq!(&group[..2], [12, 14], "{name} pixel {x},{y}");
+                assert!(
+                    matches!(group[..2], [12 | 13, 14]),
+                    "{name} pixel {x},{y}: {group:?}"
+                );
                 assert!(
                     group[2..].iter().all(|&l| l == 15 || l == 16),
                     "{name} pixel {x},{y}: {group:?}"

@@ -61,7 +61,7 @@ impl Recorder for Survey {
 mod tests {
     use super::Survey;
     use crate::trace::trace_pixel;
-    use crate::tree::{Outcome, PixelRecording, Work};
+    use crate::tree::{PixelRecording, Work};
 
     /// The survey agrees with the ray trees of the same pixel (one per primary ray), for
     /// every probe of every lesson.
@@ -86,12 +86,15 @@ mod tests {
                 assert_eq!(survey.rays.total(), traced as u64, "{x},{y}");
                 let root = &tree.root;
                 assert_eq!(survey.hit, root.hit.map(|h| (h.t, h.normal)));
-                let facing = root.shadows.len() as u32;
-                let reaching = root
-                    .shadows
+                // A light is faced when its shadow rays were cast (a distributed light
+                // casts several), and reaches when any of them let light through.
+                let lights: Vec<_> = root
+                    .lighting
                     .iter()
-                    .filter(|s| s.outcome != Outcome::Blocked)
-                    .count() as u32;
+                    .filter(|t| root.shadows.iter().any(|s| s.light == Some(t.light)))
+                    .collect();
+                let facing = lights.len() as u32;
+                let reaching = lights.iter().filter(|t| t.visibility > 0.0).count() as u32;
                 assert_eq!(
                     (survey.lights_facing, survey.lights_reaching),
                     (facing, reaching)
