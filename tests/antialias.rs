@@ -2,7 +2,7 @@
 //! of every ray of a pixel agreeing with the image.
 
 use raytree::app::render::render;
-use raytree::scene::Scene;
+use raytree::scene::{Antialias, Scene};
 use raytree::trace::{NoRecord, trace_pixel};
 use raytree::tree::{PixelRecording, Work};
 
@@ -131,27 +131,34 @@ fn shared_corners_give_the_trees_colours() {
 }
 
 #[test]
-fn the_antialias_table_is_checked_against_its_mode() {
-    let refused = |table: &str, expected: &str| {
+fn the_antialias_table_is_checked_and_each_mode_reads_its_own_keys() {
+    let parse = |table: &str| {
         let text = format!(
             "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\n[render.antialias]\n{table}\n"
         );
-        let message = Scene::parse("aa.toml", &text).unwrap_err().to_string();
+        Scene::parse("aa.toml", &text).map_err(|e| e.to_string())
+    };
+    let refused = |table: &str, expected: &str| {
+        let message = parse(table).unwrap_err();
         assert!(
             message.contains(expected) && message.contains("aa.toml:"),
             "{table}: {message}"
         );
     };
-    refused(
-        "mode = \"grid\"\nthreshold = 0.1",
-        "expected no threshold or max_level with mode = \"grid\"",
-    );
-    refused(
-        "mode = \"adaptive\"\nsamples = 4",
-        "expected no samples with mode = \"adaptive\"",
-    );
-    refused("mode = \"none\"\nsamples = 2", "expected no samples");
     refused("mode = \"grid\"\nsamples = 17", "16");
     refused("mode = \"adaptive\"\nmax_level = 5", "4");
+    refused("mode = \"adaptive\"\nthreshold = 2", "from 0 to 1");
     refused("samples = 4", "mode");
+    refused("mode = \"smooth\"", "grid");
+    // A mode ignores the other modes' keys: switching is one change.
+    let adaptive = "mode = \"adaptive\"\nthreshold = 0.2\nsamples = 3";
+    assert_eq!(
+        parse(adaptive).unwrap().settings.antialias,
+        Antialias::Adaptive {
+            threshold: 0.2,
+            max_level: 2
+        }
+    );
+    let none = "mode = \"none\"\nthreshold = 0.2\nsamples = 3";
+    assert_eq!(parse(none).unwrap().settings.antialias, Antialias::Single);
 }

@@ -805,7 +805,10 @@ fn lessons_export_writes_the_course_and_replaces_nothing_unasked() {
     let out = raytree(&["lessons", "--export", folder.to_str().unwrap()]);
     assert!(out.status.success(), "{}", stderr(&out));
     assert!(
-        stdout(&out).contains("wrote 15 lessons to"),
+        stdout(&out).contains(&format!(
+            "wrote {} lessons to",
+            raytree::lesson::all().len()
+        )),
         "{}",
         stdout(&out)
     );

@@ -268,6 +268,8 @@ fn value(tree: &RayTree, node: &RayNode, q: &Question) -> Result<(Value, Source)
         Q::Blue => number(node.color.z, Source::Return),
         Q::Outcome => Ok((Value::Word(node.outcome.name().to_string()), Source::Return)),
         Q::Rays => number(tree.nodes().len() as f64, Source::Pixel),
+        Q::Samples => number(tree.sample.map_or(1, |s| s.count) as f64, Source::Pixel),
+        Q::SampleWeight => number(tree.sample.map_or(1.0, |s| s.place.weight), Source::Pixel),
         Q::Boxes => node.boxes.map_or_else(
             || Err("the scene is small: no boxes were tested".into()),
             |b| number(f64::from(b), Source::Nearest),

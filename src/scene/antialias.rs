@@ -1,7 +1,5 @@
 //! `[render.antialias]`: how many primary rays make a pixel.
 
-use super::SceneError;
-use super::build::Locator;
 use super::spec::{AntialiasMode, AntialiasSpec};
 use toml::Spanned;
 
@@ -42,34 +40,19 @@ impl Antialias {
     }
 }
 
-/// `[render.antialias]`, its mode checked against the keys it has.
-pub(super) fn antialias(
-    here: &Locator,
-    spec: &Spanned<AntialiasSpec>,
-) -> Result<Antialias, SceneError> {
+/// `[render.antialias]`: the mode, with its own keys.
+pub(super) fn antialias(spec: &Spanned<AntialiasSpec>) -> Antialias {
+    // Each mode reads its own keys; the others may stay in the table, so that switching
+    // modes (`--set render.antialias.mode=...`) is one change.
     let a = spec.get_ref();
-    let fault = |message: &str| Err(here.at(spec.span(), message.to_string()));
-    let (grid_keys, adaptive_keys) = (
-        a.samples.is_some(),
-        a.threshold.is_some() || a.max_level.is_some(),
-    );
     match a.mode {
-        AntialiasMode::None if grid_keys || adaptive_keys => {
-            fault("expected no samples, threshold or max_level with mode = \"none\"")
-        }
-        AntialiasMode::None => Ok(Antialias::Single),
-        AntialiasMode::Grid if adaptive_keys => fault(
-            "expected no threshold or max_level with mode = \"grid\" (they belong to mode = \"adaptive\")",
-        ),
-        AntialiasMode::Grid => Ok(Antialias::Grid {
+        AntialiasMode::None => Antialias::Single,
+        AntialiasMode::Grid => Antialias::Grid {
             samples: a.samples.map_or(2, |n| n.0),
-        }),
-        AntialiasMode::Adaptive if grid_keys => fault(
-            "expected no samples with mode = \"adaptive\" (it decides its rays by threshold and max_level)",
-        ),
-        AntialiasMode::Adaptive => Ok(Antialias::Adaptive {
+        },
+        AntialiasMode::Adaptive => Antialias::Adaptive {
             threshold: a.threshold.map_or(0.1, |t| t.0),
             max_level: a.max_level.map_or(2, |l| l.0),
-        }),
+        },
     }
 }

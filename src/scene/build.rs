@@ -55,7 +55,7 @@ pub(super) fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
             gamma: file.render.gamma.0,
         },
         antialias: match &file.render.antialias {
-            Some(spec) => super::antialias::antialias(&here, spec)?,
+            Some(spec) => super::antialias::antialias(spec),
             None => Antialias::Single,
         },
     };

@@ -162,6 +162,11 @@ pub enum Quantity {
     Outcome,
     /// The rays in the pixel's tree.
     Rays,
+    /// The pixel's primary rays (1 without anti-aliasing).
+    Samples,
+    /// The share of the pixel's colour the tree's primary ray brings (1 without
+    /// anti-aliasing).
+    SampleWeight,
     /// A light's diffuse term at the hit, by channel (0 red, 1 green, 2 blue).
     Diffuse(usize),
     /// A light's specular term at the hit, by channel.
@@ -174,7 +179,7 @@ pub enum Quantity {
 
 impl Quantity {
     /// Every quantity, with the name files write it by.
-    pub const NAMES: [(&'static str, Quantity); 34] = [
+    pub const NAMES: [(&'static str, Quantity); 36] = [
         ("t", Quantity::T),
         ("a", Quantity::A),
         ("b", Quantity::B),
@@ -199,6 +204,8 @@ impl Quantity {
         ("blue", Quantity::Blue),
         ("outcome", Quantity::Outcome),
         ("rays", Quantity::Rays),
+        ("samples", Quantity::Samples),
+        ("sample_weight", Quantity::SampleWeight),
         ("diffuse_red", Quantity::Diffuse(0)),
         ("diffuse_green", Quantity::Diffuse(1)),
         ("diffuse_blue", Quantity::Diffuse(2)),
