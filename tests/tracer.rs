@@ -266,7 +266,11 @@ fn tree_survives_a_json_round_trip() {
 
 #[test]
 fn json_uses_plain_field_names() {
-    let (_, scene) = lesson_scenes().pop().unwrap();
+    // Whitted's scene: spheres, reflection and refraction.
+    let (_, scene) = lesson_scenes()
+        .into_iter()
+        .find(|(name, _)| name.contains("12-whitted"))
+        .unwrap();
     let tree = RayTree::of_pixel(&scene, scene.camera.width / 2, scene.camera.height / 2);
     let json: serde_json::Value = serde_json::to_value(&tree).unwrap();
     let root = &json["root"];

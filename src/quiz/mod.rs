@@ -173,6 +173,21 @@ fn value(tree: &RayTree, node: &RayNode, q: &Question) -> Result<(Value, Source)
     use Quantity as Q;
     let number = |x: f64, source| Ok((Value::Number(x), source));
     match q.quantity {
+        // With an object named: where the ray meets that object's plane (a flat object,
+        // hit or not) or the root its test kept (a sphere).
+        Q::T if q.object.is_some() => {
+            let (index, test) = object_test(tree, node, q)?;
+            let t = match test {
+                ShapeTest::Plane(p) => p.t,
+                ShapeTest::Disc(d) => d.plane.t,
+                ShapeTest::Quad(quad) => quad.plane.t,
+                ShapeTest::Sphere(s) => s.t(),
+            };
+            t.map_or_else(
+                || Err("the test found no t".into()),
+                |t| number(t, Source::Test(index)),
+            )
+        }
         Q::T => match (&node.hit, first_blocker(node)) {
             (Some(hit), _) => number(hit.t, Source::Nearest),
             (None, Some((t, _))) => {
@@ -181,7 +196,17 @@ fn value(tree: &RayTree, node: &RayNode, q: &Question) -> Result<(Value, Source)
             }
             (None, None) => Err("the ray hit nothing and met no blocker".into()),
         },
-        Q::A | Q::B | Q::C | Q::Discriminant | Q::T0 | Q::T1 | Q::Kept | Q::DDotN => {
+        Q::A
+        | Q::B
+        | Q::C
+        | Q::Discriminant
+        | Q::T0
+        | Q::T1
+        | Q::Kept
+        | Q::DDotN
+        | Q::Distance
+        | Q::Alpha
+        | Q::Beta => {
             let (index, test) = object_test(tree, node, q)?;
             let source = Source::Test(index);
             let plane = match test {
@@ -207,6 +232,16 @@ fn value(tree: &RayTree, node: &RayNode, q: &Question) -> Result<(Value, Source)
                     .accepted()
                     .map_or_else(|| Err("the test kept no t".into()), |t| number(t, source)),
                 (Q::DDotN, _, Some(p)) => number(p.d_dot_n, source),
+                (Q::Distance, ShapeTest::Disc(d), _) => d.distance.map_or_else(
+                    || Err("the ray is parallel to the disc".into()),
+                    |x| number(x, source),
+                ),
+                (Q::Alpha | Q::Beta, ShapeTest::Quad(quad), _) => match quad.edges {
+                    Some([alpha, beta]) => {
+                        number(if q.quantity == Q::Alpha { alpha } else { beta }, source)
+                    }
+                    None => Err("the ray is parallel to the quad".into()),
+                },
                 _ => Err(format!(
                     "a {} test has no {}",
                     test.kind(),

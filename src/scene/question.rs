@@ -132,6 +132,12 @@ pub enum Quantity {
     Kept,
     /// d·n of a flat object's test.
     DDotN,
+    /// A disc test's distance of the plane's crossing from the centre.
+    Distance,
+    /// A quad test's α: the crossing is corner + α edge_u + β edge_v.
+    Alpha,
+    /// A quad test's β.
+    Beta,
     /// N·L of a light at the hit.
     NDotL,
     /// R·V of a light at the hit.
@@ -179,7 +185,7 @@ pub enum Quantity {
 
 impl Quantity {
     /// Every quantity, with the name files write it by.
-    pub const NAMES: [(&'static str, Quantity); 36] = [
+    pub const NAMES: [(&'static str, Quantity); 39] = [
         ("t", Quantity::T),
         ("a", Quantity::A),
         ("b", Quantity::B),
@@ -189,6 +195,9 @@ impl Quantity {
         ("t1", Quantity::T1),
         ("kept", Quantity::Kept),
         ("d_dot_n", Quantity::DDotN),
+        ("distance", Quantity::Distance),
+        ("alpha", Quantity::Alpha),
+        ("beta", Quantity::Beta),
         ("n_dot_l", Quantity::NDotL),
         ("r_dot_v", Quantity::RDotV),
         ("visibility", Quantity::Visibility),
