@@ -16,7 +16,7 @@ fn lesson_scene(number: u32) -> Scene {
 fn the_lessons_are_numbered_like_their_files_from_one() {
     let lessons = lesson::all();
     let numbers: Vec<u32> = lessons.iter().map(|l| l.number).collect();
-    assert_eq!(numbers, (1..=19).collect::<Vec<_>>());
+    assert_eq!(numbers, (1..=20).collect::<Vec<_>>());
     for l in lessons {
         let scene = l.scene().unwrap_or_else(|e| panic!("{e}"));
         let part = scene
@@ -83,7 +83,7 @@ fn an_unknown_lesson_lists_the_valid_ones() {
     let err = lesson::find(42).unwrap_err().to_string();
     assert_eq!(
         err,
-        "there is no lesson 42; the lessons are 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19 (see `raytree lessons`)"
+        "there is no lesson 42; the lessons are 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20 (see `raytree lessons`)"
     );
 }
 
