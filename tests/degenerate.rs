@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 use raytree::app::render::render;
-use raytree::geometry::{Ray, ShapeTest};
+use raytree::geometry::{Ray, ShapeTest, TriangleMiss};
 use raytree::scene::Scene;
 use raytree::tree::{Outcome, RayNode, RayTree, Recording};
 
@@ -55,10 +55,11 @@ fn trace_one(scene: &Scene, origin: DVec3, direction: DVec3) -> RayTree {
 #[test]
 fn rays_parallel_to_flat_objects_miss_them() {
     let s = scene(&format!(
-        "{CAMERA}[[planes]]\npoint = [0, 0, 0]\nnormal = [0, 1, 0]\n[[discs]]\ncenter = [0, 1, 0]\nnormal = [0, 1, 0]\nradius = 1\n[[quads]]\ncorner = [0, 2, 0]\nedge_u = [1, 0, 0]\nedge_v = [0, 0, 1]\n"
+        "{CAMERA}[[planes]]\npoint = [0, 0, 0]\nnormal = [0, 1, 0]\n[[discs]]\ncenter = [0, 1, 0]\nnormal = [0, 1, 0]\nradius = 1\n[[quads]]\ncorner = [0, 2, 0]\nedge_u = [1, 0, 0]\nedge_v = [0, 0, 1]\n[[triangles]]\na = [0, 3, 0]\nb = [1, 3, 0]\nc = [0, 3, 1]\n"
     ));
-    // Along x at the heights of the plane, the disc and the quad: in their planes.
-    for y in [0.0, 1.0, 2.0] {
+    // Along x at the heights of the plane, the disc, the quad and the triangle: in their
+    // planes.
+    for y in [0.0, 1.0, 2.0, 3.0] {
         let tree = trace_one(&s, DVec3::new(-5.0, y, 0.5), DVec3::X);
         assert_eq!(tree.root.outcome, Outcome::Miss, "y = {y}");
         for test in &tree.root.tests {
@@ -66,6 +67,13 @@ fn rays_parallel_to_flat_objects_miss_them() {
                 ShapeTest::Plane(p) => p,
                 ShapeTest::Disc(d) => d.plane,
                 ShapeTest::Quad(q) => q.plane,
+                ShapeTest::Triangle(t) => {
+                    assert_eq!(
+                        (t.determinant, t.missed),
+                        (0.0, Some(TriangleMiss::Parallel))
+                    );
+                    continue;
+                }
                 ShapeTest::Sphere(_) => unreachable!(),
             };
             assert_eq!((plane.d_dot_n, plane.t), (0.0, None));

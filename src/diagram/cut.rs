@@ -55,32 +55,40 @@ pub(super) fn cut(name: &str, shape: &Shape, section: &Section, scale: f64) -> O
                 to: section.project(mid + half * dir),
             })
         }
-        Shape::Quad(q) => {
-            // Clip the quad's outline against the plane: the points where its edges cross.
-            let corners = [
+        Shape::Quad(q) => polygon(
+            name,
+            &[
                 q.corner,
                 q.corner + q.edge_u,
                 q.corner + q.edge_u + q.edge_v,
                 q.corner + q.edge_v,
-            ];
-            let mut crossings = Vec::new();
-            for i in 0..4 {
-                let (a, b) = (corners[i], corners[(i + 1) % 4]);
-                let (ha, hb) = (section.height(a), section.height(b));
-                if ha.abs() <= OFF_PLANE * scale {
-                    crossings.push(a);
-                } else if ha * hb < 0.0 {
-                    crossings.push(a + (b - a) * (ha / (ha - hb)));
-                }
-            }
-            let (first, last) = (crossings.first()?, crossings.last()?);
-            Some(Figure::Segment {
-                name,
-                from: section.project(*first),
-                to: section.project(*last),
-            })
+            ],
+            section,
+            scale,
+        ),
+        Shape::Triangle(t) => polygon(name, &t.vertices, section, scale),
+    }
+}
+
+/// Where a flat polygon's outline crosses the section: the segment between the first and
+/// last points where its edges cross (a convex polygon crosses a plane at most twice).
+fn polygon(name: String, corners: &[DVec3], section: &Section, scale: f64) -> Option<Figure> {
+    let mut crossings = Vec::new();
+    for (i, &a) in corners.iter().enumerate() {
+        let b = corners[(i + 1) % corners.len()];
+        let (ha, hb) = (section.height(a), section.height(b));
+        if ha.abs() <= OFF_PLANE * scale {
+            crossings.push(a);
+        } else if ha * hb < 0.0 {
+            crossings.push(a + (b - a) * (ha / (ha - hb)));
         }
     }
+    let (first, last) = (crossings.first()?, crossings.last()?);
+    Some(Figure::Segment {
+        name,
+        from: section.project(*first),
+        to: section.project(*last),
+    })
 }
 
 /// The line where a plane (point, normal) meets the section: a point on it and its unit

@@ -89,6 +89,13 @@ impl Shape {
                     })
                 },
             ),
+            Shape::Triangle(t) => {
+                let [a, b, c] = t.vertices;
+                Aabb {
+                    min: a.min(b).min(c),
+                    max: a.max(b).max(c),
+                }
+            }
             Shape::Plane(_) => return None,
         };
         // Widen flat boxes a little so rounding cannot make a ray miss a face lying in them.

@@ -10,6 +10,7 @@ mod bvh;
 mod flat;
 mod ray;
 mod sphere;
+mod triangle;
 
 pub use accel::{Accel, LINEAR_LIMIT};
 pub use bounds::Aabb;
@@ -17,6 +18,7 @@ pub use bvh::Bvh;
 pub use flat::{Disc, DiscTest, Plane, PlaneTest, Quad, QuadTest};
 pub use ray::Ray;
 pub use sphere::{Roots, Sphere, SphereTest};
+pub use triangle::{Triangle, TriangleMiss, TriangleTest};
 
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -110,6 +112,8 @@ pub enum Shape {
     Plane(Plane),
     /// A parallelogram spanned by two edges from a corner.
     Quad(Quad),
+    /// A triangle, tested by Möller–Trumbore.
+    Triangle(Triangle),
 }
 
 /// The numbers of one object test, whichever the shape.
@@ -124,6 +128,8 @@ pub enum ShapeTest {
     Plane(PlaneTest),
     /// A plane crossing and a quad's edge coordinates.
     Quad(QuadTest),
+    /// Möller–Trumbore's determinant, barycentric u and v, and t.
+    Triangle(TriangleTest),
 }
 
 impl ShapeTest {
@@ -134,6 +140,7 @@ impl ShapeTest {
             ShapeTest::Disc(_) => "disc",
             ShapeTest::Plane(_) => "plane",
             ShapeTest::Quad(_) => "quad",
+            ShapeTest::Triangle(_) => "triangle",
         }
     }
 }
@@ -147,6 +154,7 @@ impl Shape {
             Shape::Disc(d) => d.normal,
             Shape::Plane(p) => p.normal,
             Shape::Quad(q) => q.normal(),
+            Shape::Triangle(t) => t.normal(),
         }
     }
 
@@ -157,6 +165,7 @@ impl Shape {
             Shape::Disc(d) => d.surface_coordinates(point),
             Shape::Plane(p) => p.surface_coordinates(point),
             Shape::Quad(q) => q.surface_coordinates(point),
+            Shape::Triangle(t) => t.surface_coordinates(point),
         }
     }
 
@@ -167,6 +176,7 @@ impl Shape {
             Shape::Disc(_) => "disc",
             Shape::Plane(_) => "plane",
             Shape::Quad(_) => "quad",
+            Shape::Triangle(_) => "triangle",
         }
     }
 
@@ -189,6 +199,10 @@ impl Shape {
             Shape::Quad(q) => {
                 let (test, hit) = q.test(ray, span);
                 (ShapeTest::Quad(test), hit)
+            }
+            Shape::Triangle(t) => {
+                let (test, hit) = t.test(ray, span);
+                (ShapeTest::Triangle(test), hit)
             }
         }
     }

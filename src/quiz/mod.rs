@@ -181,6 +181,7 @@ fn value(tree: &RayTree, node: &RayNode, q: &Question) -> Result<(Value, Source)
                 ShapeTest::Plane(p) => p.t,
                 ShapeTest::Disc(d) => d.plane.t,
                 ShapeTest::Quad(quad) => quad.plane.t,
+                ShapeTest::Triangle(tri) => tri.t,
                 ShapeTest::Sphere(s) => s.t(),
             };
             t.map_or_else(
@@ -206,14 +207,17 @@ fn value(tree: &RayTree, node: &RayNode, q: &Question) -> Result<(Value, Source)
         | Q::DDotN
         | Q::Distance
         | Q::Alpha
-        | Q::Beta => {
+        | Q::Beta
+        | Q::Determinant
+        | Q::U
+        | Q::V => {
             let (index, test) = object_test(tree, node, q)?;
             let source = Source::Test(index);
             let plane = match test {
                 ShapeTest::Plane(p) => Some(p),
                 ShapeTest::Disc(d) => Some(d.plane),
                 ShapeTest::Quad(quad) => Some(quad.plane),
-                ShapeTest::Sphere(_) => None,
+                ShapeTest::Sphere(_) | ShapeTest::Triangle(_) => None,
             };
             match (q.quantity, test, plane) {
                 (Q::A, ShapeTest::Sphere(s), _) => number(s.a, source),
@@ -228,6 +232,17 @@ fn value(tree: &RayTree, node: &RayNode, q: &Question) -> Result<(Value, Source)
                     (Some(roots), Some(k)) => number(roots[k], source),
                     _ => Err("the test kept no root".into()),
                 },
+                (Q::Kept, ShapeTest::Triangle(tri), _) => tri
+                    .accepted()
+                    .map_or_else(|| Err("the test kept no t".into()), |t| number(t, source)),
+                (Q::Determinant, ShapeTest::Triangle(tri), _) => number(tri.determinant, source),
+                (Q::U | Q::V, ShapeTest::Triangle(tri), _) => {
+                    let coordinate = if q.quantity == Q::U { tri.u } else { tri.v };
+                    coordinate.map_or_else(
+                        || Err(format!("the test stopped before {}", q.quantity.name())),
+                        |x| number(x, source),
+                    )
+                }
                 (Q::Kept, _, Some(p)) => p
                     .accepted()
                     .map_or_else(|| Err("the test kept no t".into()), |t| number(t, source)),

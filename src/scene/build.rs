@@ -10,7 +10,7 @@ use super::{
     Antialias, Camera, Checker, Lesson, Light, Located, Material, Object, Probe, Scene, SceneError,
     Settings,
 };
-use crate::geometry::{Accel, Disc, Plane, Quad, Shape, Sphere};
+use crate::geometry::{Accel, Disc, Plane, Quad, Shape, Sphere, Triangle};
 use crate::printable;
 use crate::trace::Tone;
 use std::collections::BTreeMap;
@@ -232,7 +232,8 @@ fn material(spec: &MaterialSpec, name: String) -> Material {
     }
 }
 
-/// The objects in the order spheres, discs, planes, quads, each kind in file order.
+/// The objects in the order spheres, discs, planes, quads, triangles, each kind in file
+/// order.
 fn objects(
     here: &Locator,
     file: &SceneFile,
@@ -290,6 +291,24 @@ fn objects(
             edge_v: v,
         };
         add("quad", i, &q.name, Shape::Quad(quad), &q.material)?;
+    }
+    for (i, t) in file.triangles.iter().enumerate() {
+        let vertices = [t.a.0, t.b.0, t.c.get_ref().0];
+        let (e1, e2) = (vertices[1] - vertices[0], vertices[2] - vertices[0]);
+        if e1.cross(e2).length() <= 1e-12 * e1.length() * e2.length() || e1 == e2 {
+            return Err(here.at(
+                t.c.span(),
+                "expected c off the line through a and b (the triangle would have no area)".into(),
+            ));
+        }
+        let triangle = Triangle { vertices };
+        add(
+            "triangle",
+            i,
+            &t.name,
+            Shape::Triangle(triangle),
+            &t.material,
+        )?;
     }
     Ok(objects)
 }

@@ -43,7 +43,7 @@ pub struct Scene {
     pub lights: Vec<Light>,
     /// The materials: the named ones, then inline ones and the default, as used.
     pub materials: Vec<Material>,
-    /// The objects: spheres, discs, planes, quads, each kind in file order.
+    /// The objects: spheres, discs, planes, quads, triangles, each kind in file order.
     pub objects: Vec<Object>,
     /// Finds the objects a ray may hit: every object for small scenes, a BVH for large.
     pub accel: Accel,

@@ -138,6 +138,12 @@ pub enum Quantity {
     Alpha,
     /// A quad test's β.
     Beta,
+    /// A triangle test's determinant e1·(d × e2).
+    Determinant,
+    /// A triangle test's u, the barycentric weight of corner b.
+    U,
+    /// A triangle test's v, the weight of corner c.
+    V,
     /// N·L of a light at the hit.
     NDotL,
     /// R·V of a light at the hit.
@@ -185,7 +191,7 @@ pub enum Quantity {
 
 impl Quantity {
     /// Every quantity, with the name files write it by.
-    pub const NAMES: [(&'static str, Quantity); 39] = [
+    pub const NAMES: [(&'static str, Quantity); 42] = [
         ("t", Quantity::T),
         ("a", Quantity::A),
         ("b", Quantity::B),
@@ -198,6 +204,9 @@ impl Quantity {
         ("distance", Quantity::Distance),
         ("alpha", Quantity::Alpha),
         ("beta", Quantity::Beta),
+        ("determinant", Quantity::Determinant),
+        ("u", Quantity::U),
+        ("v", Quantity::V),
         ("n_dot_l", Quantity::NDotL),
         ("r_dot_v", Quantity::RDotV),
         ("visibility", Quantity::Visibility),

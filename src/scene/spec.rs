@@ -40,6 +40,8 @@ pub(super) struct SceneFile {
     pub planes: Vec<PlaneSpec>,
     #[serde(default)]
     pub quads: Vec<QuadSpec>,
+    #[serde(default)]
+    pub triangles: Vec<TriangleSpec>,
     pub lesson: Option<LessonSpec>,
 }
 
@@ -316,6 +318,16 @@ pub(super) struct QuadSpec {
     pub corner: Point,
     pub edge_u: Direction,
     pub edge_v: Spanned<Direction>,
+    pub material: Option<Spanned<MaterialRef>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct TriangleSpec {
+    pub name: Option<Name>,
+    pub a: Point,
+    pub b: Point,
+    pub c: Spanned<Point>,
     pub material: Option<Spanned<MaterialRef>>,
 }
 

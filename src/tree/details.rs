@@ -3,7 +3,9 @@
 
 use super::format::{number, vector};
 use super::{Outcome, RayNode, RayTree};
-use crate::geometry::{DiscTest, PlaneTest, QuadTest, Roots, ShapeTest, SphereTest};
+use crate::geometry::{
+    DiscTest, PlaneTest, QuadTest, Roots, ShapeTest, SphereTest, TriangleMiss, TriangleTest,
+};
 use crate::scene::ShadowPolicy;
 use crate::trace::{LightTerm, RayKind, Refraction, schlick};
 
@@ -158,6 +160,7 @@ pub(super) fn test_lines(test: &ShapeTest, shadow: bool) -> Vec<String> {
         ShapeTest::Plane(p) => vec![plane_line(p, shadow)],
         ShapeTest::Disc(d) => disc_lines(d, shadow),
         ShapeTest::Quad(q) => quad_lines(q, shadow),
+        ShapeTest::Triangle(t) => triangle_lines(t, shadow),
     }
 }
 
@@ -266,6 +269,44 @@ fn quad_lines(q: &QuadTest, shadow: bool) -> Vec<String> {
             number(alpha),
             number(beta),
             bound_verdict(&q.plane, q.inside, shadow)
+        ));
+    }
+    out
+}
+
+/// Möller–Trumbore's steps, each line one test, up to the one that turned the ray away.
+fn triangle_lines(t: &TriangleTest, shadow: bool) -> Vec<String> {
+    let det = format!(
+        "e1 = b − a, e2 = c − a: det = e1·(d × e2) = {}",
+        number(t.determinant)
+    );
+    if t.missed == Some(TriangleMiss::Parallel) {
+        return vec![format!("{det} ≈ 0 → parallel to the triangle, no crossing")];
+    }
+    let mut out = vec![det];
+    let mut coordinates = Vec::new();
+    if let Some(u) = t.u {
+        coordinates.push(format!("u = (o − a)·(d × e2) / det = {}", number(u)));
+    }
+    if let Some(v) = t.v {
+        coordinates.push(format!("v = d·((o − a) × e1) / det = {}", number(v)));
+    }
+    let verdict = match t.missed {
+        Some(miss) => format!("{} → miss", miss.describe()),
+        None => format!(
+            "u, v ≥ 0 and u + v = {} ≤ 1 → inside",
+            number(t.u.unwrap_or_default() + t.v.unwrap_or_default())
+        ),
+    };
+    out.push(format!("{} → {verdict}", coordinates.join(", ")));
+    if let Some(time) = t.t {
+        let verdict = match t.rejected {
+            Some(r) => format!("rejected: {}", r.describe()),
+            None => kept_word(shadow).to_string(),
+        };
+        out.push(format!(
+            "t = e2·((o − a) × e1) / det = {} → {verdict}",
+            number(time)
         ));
     }
     out

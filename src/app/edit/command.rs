@@ -35,7 +35,7 @@ pub const COMMANDS: [(&str, &str); 8] = [
     ),
     (
         "add",
-        "add KIND [NAME] KEY=VALUE…: add a sphere, disc, plane, quad, light or material",
+        "add KIND [NAME] KEY=VALUE…: add a sphere, disc, plane, quad, triangle, light or material",
     ),
     ("remove", "remove NAME: remove an object, light or material"),
     ("undo", "undo: the last edit undone (also u)"),
@@ -49,11 +49,12 @@ pub const COMMANDS: [(&str, &str); 8] = [
 ];
 
 /// The keys of each kind an `add` takes.
-const FIELDS: [(&str, &[&str]); 6] = [
+const FIELDS: [(&str, &[&str]); 7] = [
     ("sphere", &["center", "radius", "material"]),
     ("disc", &["center", "normal", "radius", "material"]),
     ("plane", &["point", "normal", "material"]),
     ("quad", &["corner", "edge_u", "edge_v", "material"]),
+    ("triangle", &["a", "b", "c", "material"]),
     (
         "light",
         &[
@@ -139,7 +140,8 @@ impl Command {
             "add" => {
                 let [kind, more @ ..] = rest else {
                     return Err(
-                        "add: expected a kind: sphere, disc, plane, quad, light or material".into(),
+                        "add: expected a kind: sphere, disc, plane, quad, triangle, light or material"
+                            .into(),
                     );
                 };
                 let (name, pairs) = match more.split_first() {

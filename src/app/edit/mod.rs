@@ -25,9 +25,9 @@ pub enum Edit {
         /// The value, TOML or a word.
         value: String,
     },
-    /// Add a sphere, disc, plane, quad or light with these keys, or a material.
+    /// Add a sphere, disc, plane, quad, triangle or light with these keys, or a material.
     Add {
-        /// `sphere`, `disc`, `plane`, `quad`, `light` or `material`.
+        /// `sphere`, `disc`, `plane`, `quad`, `triangle`, `light` or `material`.
         kind: String,
         /// The new entry's name (a material's is required).
         name: Option<String>,

@@ -11,11 +11,12 @@ use walk::{collect, index, keep_decor, not_a_table, parse_value, step};
 
 /// The lists a scene file holds, each with the kind of its entries (their default name
 /// is the kind and the 1-based position: `sphere#2`).
-pub const LISTS: [(&str, &str); 5] = [
+pub const LISTS: [(&str, &str); 6] = [
     ("spheres", "sphere"),
     ("discs", "disc"),
     ("planes", "plane"),
     ("quads", "quad"),
+    ("triangles", "triangle"),
     ("lights", "light"),
 ];
 
@@ -95,8 +96,8 @@ impl SceneDocument {
         at.as_value().map(|v| v.to_string().trim().to_string())
     }
 
-    /// Add an entry to one of the lists (`sphere`, `disc`, `plane`, `quad`, `light`), its
-    /// keys set from `fields` (TOML values or words, as for [`SceneDocument::set`]); its
+    /// Add an entry to one of the lists (`sphere`, `disc`, `plane`, `quad`, `triangle`,
+    /// `light`), its keys set from `fields` (TOML values or words, as for [`SceneDocument::set`]); its
     /// dotted key (`spheres.3`) comes back.
     pub fn add(&mut self, kind: &str, fields: &[(String, String)]) -> Result<String, String> {
         let (list, _) = LISTS

@@ -64,6 +64,7 @@ fn object_key(state: &State, object: usize) -> String {
         Shape::Disc(_) => 1,
         Shape::Plane(_) => 2,
         Shape::Quad(_) => 3,
+        Shape::Triangle(_) => 4,
     };
     let objects = &state.scene.objects;
     let mine = kind(&objects[object].shape);
@@ -237,6 +238,11 @@ pub(super) fn fields(state: &State, doc: &SceneDocument, target: &str) -> (Strin
                 vectors.push(("corner", format!("{target}.corner"), q.corner, 0.1, xyz));
                 vectors.push(("edge_u", format!("{target}.edge_u"), q.edge_u, 0.1, xyz));
                 vectors.push(("edge_v", format!("{target}.edge_v"), q.edge_v, 0.1, xyz));
+            }
+            Shape::Triangle(t) => {
+                for (label, vertex) in ["a", "b", "c"].into_iter().zip(t.vertices) {
+                    vectors.push((label, format!("{target}.{label}"), vertex, 0.1, xyz));
+                }
             }
         }
         rows.push(Field {
