@@ -26,7 +26,7 @@ fn classic() -> Scene {
 
 /// Two facing mirrors and a glass sphere between them, at max depth 10: the deepest tree.
 fn mirrors() -> Scene {
-    let mut scene = SceneSource::Lesson(10).load().expect("lesson 10 loads");
+    let mut scene = SceneSource::Lesson(15).load().expect("lesson 15 loads");
     scene.settings.max_depth = 10;
     scene
 }
@@ -57,13 +57,13 @@ fn tree_of_one_pixel_at_depth_10(bencher: Bencher) {
 
 #[divan::bench]
 fn preview_frame_200x200(bencher: Bencher) {
-    let scene = SceneSource::Lesson(12).load().unwrap();
+    let scene = SceneSource::Lesson(20).load().unwrap();
     bencher.bench(|| preview::trace_small(&scene, black_box(200), black_box(200)));
 }
 
-/// The inspector on lesson 12 at 160×50, its first tree and preview traced.
+/// The inspector on lesson 20 at 160×50, its first tree and preview traced.
 fn inspector_160x50() -> App {
-    let source = SceneSource::Lesson(12);
+    let source = SceneSource::Lesson(20);
     let scene = source.load().unwrap();
     let mut app = App::new(source, scene, None, ColorMode::TrueColor);
     app.resize(160, 50);
@@ -74,7 +74,7 @@ fn inspector_160x50() -> App {
 #[divan::bench]
 fn supersampled_preview_panel_160x50(bencher: Bencher) {
     // The preview job a 160×50 terminal asks for: the panel's size, 3×3 samples a pixel.
-    let source = SceneSource::Lesson(12);
+    let source = SceneSource::Lesson(20);
     let scene = source.load().unwrap();
     let mut app = App::new(source, scene, None, ColorMode::TrueColor);
     app.resize(160, 50);
@@ -108,7 +108,7 @@ fn key_to_redrawn_screen_160x50(bencher: Bencher) {
 #[divan::bench]
 fn first_inspector_frame_120x40(bencher: Bencher) {
     bencher.bench(|| {
-        let source = SceneSource::Lesson(12);
+        let source = SceneSource::Lesson(20);
         let scene = source.load().unwrap();
         let mut app = App::new(source, scene, None, ColorMode::TrueColor);
         app.resize(120, 40);

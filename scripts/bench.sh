@@ -70,12 +70,12 @@ done
 
 if command -v tmux >/dev/null; then
   echo
-  echo "## The inspector's first frame (tmux, 120x40, lesson 12)"
+  echo "## The inspector's first frame (tmux, 120x40, lesson 20)"
   best=999999
   for _ in $(seq "$runs"); do
     socket="raytree-bench-$$"
     start=$(date +%s%N)
-    tmux -L "$socket" -f /dev/null new-session -d -x 120 -y 40 "$bin lesson 12"
+    tmux -L "$socket" -f /dev/null new-session -d -x 120 -y 40 "$bin lesson 20"
     until tmux -L "$socket" capture-pane -p 2>/dev/null | grep -q "Ray tree of pixel"; do sleep 0.002; done
     ms=$(( ($(date +%s%N) - start) / 1000000 ))
     tmux -L "$socket" kill-server

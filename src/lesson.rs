@@ -13,9 +13,9 @@ pub const FOLDER: &str = "lessons";
 /// One embedded lesson file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct LessonFile {
-    /// The number in the file name: `05-shadows.toml` is lesson 5.
+    /// The number in the file name: `06-shadows.toml` is lesson 6.
     pub number: u32,
-    /// The file's name, such as `05-shadows.toml`.
+    /// The file's name, such as `06-shadows.toml`.
     pub file_name: &'static str,
     /// The file's text, as it was when the library was built.
     pub text: &'static str,
@@ -24,7 +24,7 @@ pub struct LessonFile {
 include!(concat!(env!("OUT_DIR"), "/lessons.rs"));
 
 impl LessonFile {
-    /// The name errors give the lesson: its path in the project, `lessons/05-shadows.toml`.
+    /// The name errors give the lesson: its path in the project, `lessons/06-shadows.toml`.
     pub fn name(&self) -> String {
         format!("{FOLDER}/{}", self.file_name)
     }

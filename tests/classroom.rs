@@ -24,9 +24,9 @@ use std::path::Path;
 
 const SCENE: &str = "tests/scenes/whitted.toml";
 
-/// Lesson 12 on its first probe pixel, the glass sphere, its whole tree open.
-fn lesson_12_probe() -> App {
-    let mut app = app_on(SceneSource::Lesson(12), None, ColorMode::TrueColor);
+/// Lesson 20 on its first probe pixel, the glass sphere, its whole tree open.
+fn whitted_probe() -> App {
+    let mut app = app_on(SceneSource::Lesson(20), None, ColorMode::TrueColor);
     press(&mut app, &[Char('g')]);
     assert_eq!(app.state().cursor, (255, 150));
     app
@@ -61,7 +61,7 @@ fn the_preview_fills_its_panel_at_the_images_aspect() {
 
 #[test]
 fn a_picked_pixel_with_its_numbers_in_view() {
-    let mut app = lesson_12_probe();
+    let mut app = whitted_probe();
     let shown = styled(&mut app, 160, 50);
     // The tree's rows carry their key numbers, the details the quadratic.
     assert!(
@@ -78,7 +78,7 @@ fn a_picked_pixel_with_its_numbers_in_view() {
 
 #[test]
 fn everything_expanded() {
-    let mut app = lesson_12_probe();
+    let mut app = whitted_probe();
     press(&mut app, &[Char('2'), Char('-'), Char('*')]);
     assert_snapshot!("expanded_80x24", styled(&mut app, 80, 24));
 }
@@ -112,7 +112,7 @@ fn focus_rows(app: &mut App, width: u16, height: u16, keys: &[char]) -> String {
 
 #[test]
 fn the_focused_panel_and_its_keys() {
-    let mut app = lesson_12_probe();
+    let mut app = whitted_probe();
     let small = focus_rows(&mut app, 80, 24, &['1', '2', '3', '4', '5']);
     assert_snapshot!("focus_80x24", small);
     let large = focus_rows(&mut app, 160, 50, &['1', '2', '3', '4', '5']);
@@ -144,7 +144,7 @@ fn without_colour() {
 fn the_comparison_takes_the_full_width() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("pin.toml");
-    let text = std::fs::read_to_string("lessons/05-shadows.toml").unwrap();
+    let text = std::fs::read_to_string("lessons/06-shadows.toml").unwrap();
     std::fs::write(&path, &text).unwrap();
     let source = SceneSource::File(path.clone());
     let mut watch = raytree::app::tui::FileWatch::new(source.clone());
@@ -270,7 +270,7 @@ fn esc_closes_and_never_quits() {
 
 #[test]
 fn a_click_focuses_a_panel_and_the_wheel_scrolls_what_it_is_over() {
-    let mut app = lesson_12_probe();
+    let mut app = whitted_probe();
     draw(&mut app, 120, 40);
     let areas = app.areas().unwrap();
     // A click on the details focuses them.
@@ -289,7 +289,7 @@ fn a_click_focuses_a_panel_and_the_wheel_scrolls_what_it_is_over() {
 
 #[test]
 fn number_keys_go_to_panels_and_tabs() {
-    let mut app = lesson_12_probe();
+    let mut app = whitted_probe();
     draw(&mut app, 80, 24);
     let go = |app: &mut App, key: char| {
         press(app, &[Char(key)]);

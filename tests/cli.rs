@@ -453,10 +453,10 @@ fn outputs_keep_an_old_files_mode_and_give_a_new_one_the_umasks() {
 fn one_thread_and_two_threads_paint_the_same_png() {
     let scratch = scratch();
     let dir = scratch.path();
-    // Lesson 12, and distributed lights whose samples must not depend on the thread,
+    // Lesson 20, and distributed lights whose samples must not depend on the thread,
     // with a grid of rays a pixel and with adaptive subdivision.
     let scenes: [&[&str]; 3] = [
-        &["--lesson", "12", "--width", "160", "--height", "120"],
+        &["--lesson", "20", "--width", "160", "--height", "120"],
         &["tests/scenes/soft-shadow.toml", "--samples", "2"],
         &[
             "tests/scenes/soft-shadow.toml",
@@ -812,14 +812,14 @@ fn lessons_export_writes_the_course_and_replaces_nothing_unasked() {
         "{}",
         stdout(&out)
     );
-    let written = std::fs::read_to_string(folder.join("05-shadows.toml")).unwrap();
-    assert_eq!(written, raytree::lesson::all()[4].text);
+    let written = std::fs::read_to_string(folder.join("06-shadows.toml")).unwrap();
+    assert_eq!(written, raytree::lesson::find(6).unwrap().text);
     assert_eq!(
         std::fs::read_dir(&folder).unwrap().count(),
         raytree::lesson::all().len()
     );
     // Into a folder that holds one of them: refused, nothing written.
-    std::fs::write(folder.join("05-shadows.toml"), "# mine\n").unwrap();
+    std::fs::write(folder.join("06-shadows.toml"), "# mine\n").unwrap();
     std::fs::remove_file(folder.join("01-first-ray.toml")).unwrap();
     let out = raytree(&["lessons", "--export", folder.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
@@ -838,13 +838,13 @@ fn lessons_export_writes_the_course_and_replaces_nothing_unasked() {
         "nothing was written"
     );
     assert_eq!(
-        std::fs::read_to_string(folder.join("05-shadows.toml")).unwrap(),
+        std::fs::read_to_string(folder.join("06-shadows.toml")).unwrap(),
         "# mine\n"
     );
     let out = raytree(&["lessons", "--export", folder.to_str().unwrap(), "--force"]);
     assert!(out.status.success(), "{}", stderr(&out));
     assert_eq!(
-        std::fs::read_to_string(folder.join("05-shadows.toml")).unwrap(),
+        std::fs::read_to_string(folder.join("06-shadows.toml")).unwrap(),
         written
     );
 }
@@ -951,7 +951,7 @@ fn check_and_render_tell_of_area_lights_antialiasing_and_pruning() {
         .args([
             "render",
             "--lesson",
-            "10",
+            "15",
             "--set",
             "render.min_weight=0.05",
             "-o",

@@ -135,7 +135,7 @@ fn check_echoes_a_refused_scene_without_its_payload() {
 fn a_lesson_copy_with_a_payload_in_its_title_is_listed_escaped() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::create_dir(dir.path().join("lessons")).unwrap();
-    let lesson = raytree::lesson::find(5).unwrap();
+    let lesson = raytree::lesson::find(6).unwrap();
     for (kind, _, escaped) in PAYLOADS {
         let evil = lesson
             .text
@@ -146,9 +146,9 @@ fn a_lesson_copy_with_a_payload_in_its_title_is_listed_escaped() {
         assert!(out.status.success(), "{kind}");
         let text = String::from_utf8(out.stdout).unwrap();
         assert_printable(&format!("lessons, {kind}"), &text);
-        let line = text.lines().find(|l| l.starts_with(" 5 ")).unwrap();
+        let line = text.lines().find(|l| l.starts_with(" 6 ")).unwrap();
         assert!(
-            line.contains("(does not load: lessons/05-shadows.toml:"),
+            line.contains("(does not load: lessons/06-shadows.toml:"),
             "{line}"
         );
         assert!(

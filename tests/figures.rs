@@ -41,14 +41,14 @@ fn key(app: &mut App, code: KeyCode) {
 
 #[test]
 fn diagram_of_a_reflection() {
-    // Lesson 6, probe 3: big mirror ball, small one, and back.
-    let mut app = diagram_app(6, (196, 146));
+    // Lesson 9, probe 3: big mirror ball, small one, and back.
+    let mut app = diagram_app(9, (196, 146));
     assert_snapshot!("diagram_reflection_120x40", screen(&mut app, 120, 40));
 }
 
 #[test]
 fn diagram_of_a_refraction_with_total_internal_reflection() {
-    let mut app = diagram_app(8, (200, 130));
+    let mut app = diagram_app(11, (200, 130));
     // Select the ray that is totally reflected inside the prism: it is highlighted and
     // labelled in full.
     let tir = app
@@ -77,13 +77,13 @@ fn diagram_of_a_refraction_with_total_internal_reflection() {
 
 #[test]
 fn diagram_of_a_blocked_shadow_ray() {
-    let mut app = diagram_app(5, (212, 87));
+    let mut app = diagram_app(6, (212, 87));
     assert_snapshot!("diagram_blocked_shadow_100x30", screen(&mut app, 100, 30));
 }
 
 #[test]
 fn a_click_on_a_ray_in_the_diagram_selects_it() {
-    let mut app = diagram_app(8, (200, 130));
+    let mut app = diagram_app(11, (200, 130));
     let panel = inner(app.areas().unwrap().preview);
     let layout = app.diagram_layout().unwrap();
     // The middle of the primary ray, in cells.
@@ -112,7 +112,7 @@ fn a_click_on_a_ray_in_the_diagram_selects_it() {
 
 #[test]
 fn zoom_pan_and_view_keys_change_the_diagram() {
-    let mut app = diagram_app(5, (212, 87));
+    let mut app = diagram_app(6, (212, 87));
     let layout = |app: &App| app.diagram_layout().unwrap();
     let fitted = layout(&app);
     key(&mut app, KeyCode::Char('+'));
@@ -131,7 +131,7 @@ fn zoom_pan_and_view_keys_change_the_diagram() {
 
 #[test]
 fn every_ray_of_a_tree_is_drawn() {
-    let scene = lesson(10);
+    let scene = lesson(15);
     let tree = RayTree::of_pixel(&scene, 160, 150);
     let section = Section::through(&scene, &tree, View::Side);
     let figures = diagram::figures(&scene, &tree, &section);
@@ -157,9 +157,9 @@ fn recording(scene: &Scene, pixel: (u32, u32)) -> Recording {
 
 #[test]
 fn diff_finds_shadow_acne_as_a_self_hit_at_a_tiny_t() {
-    let a = lesson(5);
+    let a = lesson(6);
     let set: Override = "render.epsilon=0".parse().unwrap();
-    let b = SceneSource::Lesson(5).load_with(&[set]).unwrap();
+    let b = SceneSource::Lesson(6).load_with(&[set]).unwrap();
     let diff = diff_recordings(
         &recording(&a, (250, 60)),
         "A",
@@ -179,9 +179,9 @@ fn diff_finds_shadow_acne_as_a_self_hit_at_a_tiny_t() {
 
 #[test]
 fn diff_of_an_ior_change_is_a_different_refraction() {
-    let a = lesson(7);
+    let a = lesson(10);
     let set: Override = "materials.glass.ior=1.0".parse().unwrap();
-    let b = SceneSource::Lesson(7).load_with(&[set]).unwrap();
+    let b = SceneSource::Lesson(10).load_with(&[set]).unwrap();
     let diff = diff_recordings(
         &recording(&a, (135, 150)),
         "A",
@@ -203,12 +203,12 @@ fn diff_of_an_ior_change_is_a_different_refraction() {
 #[test]
 fn diff_pairs_rays_by_their_path_not_their_order() {
     use raytree::tree::{Mark, pair_rays};
-    // Lesson 12's glass pixel with shadows off: every shadow ray goes, and with them the
+    // Lesson 20's glass pixel with shadows off: every shadow ray goes, and with them the
     // ids of every later ray; the reflected and refracted rays are still the same rays.
-    let a = recording(&lesson(12), (255, 150));
+    let a = recording(&lesson(20), (255, 150));
     let set: Override = "render.shadows=off".parse().unwrap();
     let b = recording(
-        &SceneSource::Lesson(12).load_with(&[set]).unwrap(),
+        &SceneSource::Lesson(20).load_with(&[set]).unwrap(),
         (255, 150),
     );
     let rows = pair_rays(&a.tree, &b.tree);
@@ -246,7 +246,7 @@ fn diff_pairs_rays_by_their_path_not_their_order() {
 
 #[test]
 fn the_same_scene_twice_has_no_difference() {
-    let a = lesson(12);
+    let a = lesson(20);
     let r = recording(&a, (255, 150));
     let diff = diff_recordings(&r, "A", &r, "A again");
     assert!(diff.first.is_none());
@@ -255,10 +255,10 @@ fn the_same_scene_twice_has_no_difference() {
 
 #[test]
 fn svg_figures() {
-    let scene = lesson(5);
+    let scene = lesson(6);
     let tree = RayTree::of_pixel(&scene, 212, 87);
     assert_snapshot!("tree_svg", svg::tree_svg(&tree));
-    let scene = lesson(8);
+    let scene = lesson(11);
     let tree = RayTree::of_pixel(&scene, 200, 130);
     let figure = svg::diagram_svg(&scene, &tree, View::Side);
     assert!(figure.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""));
@@ -337,7 +337,7 @@ fn diff_and_diagram_commands() {
     let out = raytree(&[
         "diff",
         "--lesson",
-        "9",
+        "14",
         "--pixel",
         "105,192",
         "--set",
@@ -346,14 +346,14 @@ fn diff_and_diagram_commands() {
     assert!(out.status.success());
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(
-        text.contains("B: lessons/09-transparent-shadows.toml --set render.shadows=opaque"),
+        text.contains("B: lessons/14-transparent-shadows.toml --set render.shadows=opaque"),
         "{text}"
     );
     assert!(
         text.contains("blocked by glass at t = 0.06195, lets through 0"),
         "{text}"
     );
-    let out = raytree(&["diff", "--lesson", "9", "--pixel", "105,192"]);
+    let out = raytree(&["diff", "--lesson", "14", "--pixel", "105,192"]);
     assert!(!out.status.success());
     assert!(
         String::from_utf8_lossy(&out.stderr).contains("needs a second scene or at least one --set")
@@ -361,7 +361,7 @@ fn diff_and_diagram_commands() {
     let out = raytree(&[
         "diff",
         "--lesson",
-        "9",
+        "14",
         "--pixel",
         "1,1",
         "--set",
@@ -378,7 +378,7 @@ fn diff_and_diagram_commands() {
     let out = raytree(&[
         "diagram",
         "--lesson",
-        "8",
+        "11",
         "--pixel",
         "200,130",
         "-o",
@@ -397,7 +397,7 @@ fn diff_and_diagram_commands() {
     let out = raytree(&[
         "diagram",
         "--lesson",
-        "8",
+        "11",
         "--pixel",
         "200,130",
         "-o",
@@ -408,7 +408,7 @@ fn diff_and_diagram_commands() {
             .contains("expected an output file name ending in .svg")
     );
     let out = raytree(&[
-        "tree", "--lesson", "5", "--pixel", "212,87", "--format", "svg",
+        "tree", "--lesson", "6", "--pixel", "212,87", "--format", "svg",
     ]);
     assert!(String::from_utf8_lossy(&out.stdout).contains("[2] shadow d1 → right"));
 }

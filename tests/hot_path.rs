@@ -54,7 +54,7 @@ fn tracing_allocates_nothing_per_ray() {
         );
     }
     let big = Scene::parse("big.toml", &big).unwrap();
-    for scene in [scene("lessons/12-whitted.toml").resized(64, 48), big] {
+    for scene in [scene("lessons/20-whitted.toml").resized(64, 48), big] {
         let mut counter = RayCounter::default();
         let before = allocations();
         for y in 0..48 {
@@ -81,8 +81,8 @@ fn tracing_allocates_nothing_per_ray() {
 fn the_renderers_png_is_the_tree_recorders_png() {
     let dir = tempfile::tempdir().unwrap();
     for path in [
-        "lessons/10-ray-tree.toml",
-        "lessons/12-whitted.toml",
+        "lessons/15-ray-tree.toml",
+        "lessons/20-whitted.toml",
         "benches/scenes/classic.toml",
     ] {
         let scene = scene(path).resized(80, 45);

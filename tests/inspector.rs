@@ -449,7 +449,7 @@ fn the_steps_follow_the_selected_ray_and_the_tree_stays_open_from_pixel_to_pixel
 
 #[test]
 fn a_probe_opens_its_whole_tree() {
-    let source = SceneSource::Lesson(12);
+    let source = SceneSource::Lesson(20);
     let scene = source.load().unwrap();
     let mut app = App::new(source, scene, None, ColorMode::TrueColor);
     app.work_here();

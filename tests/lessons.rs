@@ -143,8 +143,8 @@ fn first_slope_hit(tree: &RayTree) -> &RayNode {
 }
 
 #[test]
-fn lesson_8_probe_is_totally_reflected() {
-    let tree = probe_tree(8, 0);
+fn lesson_11_probe_is_totally_reflected() {
+    let tree = probe_tree(11, 0);
     let slope = first_slope_hit(&tree);
     assert!(
         slope
@@ -158,7 +158,7 @@ fn lesson_8_probe_is_totally_reflected() {
         "reflection 0.1 + transmission 0.85"
     );
     // One row higher the light gets out through the slope.
-    let tree = probe_tree(8, 2);
+    let tree = probe_tree(11, 2);
     let slope = first_slope_hit(&tree);
     assert!(
         slope
@@ -169,8 +169,8 @@ fn lesson_8_probe_is_totally_reflected() {
 }
 
 #[test]
-fn lesson_9_probe_differs_between_attenuate_and_opaque() {
-    let mut scene = lesson_scene(9);
+fn lesson_14_probe_differs_between_attenuate_and_opaque() {
+    let mut scene = lesson_scene(14);
     let (x, y) = scene.lesson.as_ref().unwrap().probes[0].pixel;
     assert_eq!(scene.settings.shadows, ShadowPolicy::Attenuate);
     let attenuated = RayTree::of_pixel(&scene, x, y);
@@ -185,8 +185,8 @@ fn lesson_9_probe_differs_between_attenuate_and_opaque() {
 }
 
 #[test]
-fn lesson_5_readme_pixel_has_one_clear_and_one_blocked_light() {
-    let scene = lesson_scene(5);
+fn lesson_6_readme_pixel_has_one_clear_and_one_blocked_light() {
+    let scene = lesson_scene(6);
     let tree = RayTree::of_pixel(&scene, 212, 87);
     let outcomes: Vec<Outcome> = tree.root.shadows.iter().map(|s| s.outcome).collect();
     assert_eq!(outcomes, [Outcome::Clear, Outcome::Blocked]);
@@ -195,19 +195,19 @@ fn lesson_5_readme_pixel_has_one_clear_and_one_blocked_light() {
 }
 
 #[test]
-fn lesson_6_probe_reaches_the_depth_limit() {
-    let scene = lesson_scene(6);
+fn lesson_9_probe_reaches_the_depth_limit() {
+    let scene = lesson_scene(9);
     let lesson = scene.lesson.as_ref().unwrap();
     let cut = lesson.probes.iter().any(|p| {
         let tree = RayTree::of_pixel(&scene, p.pixel.0, p.pixel.1);
         find(&tree, |n| n.outcome == Outcome::Cut).is_some()
     });
-    assert!(cut, "some probe of lesson 6 shows a ray cut by max depth");
+    assert!(cut, "some probe of lesson 9 shows a ray cut by max depth");
 }
 
 #[test]
 fn a_probe_outside_the_image_is_refused_where_it_is_written() {
-    let l = lesson::find(5).unwrap();
+    let l = lesson::find(6).unwrap();
     let text = l.text.replace("pixel = [212, 87]", "pixel = [400, 87]");
     let err = Scene::parse(&l.name(), &text).unwrap_err().to_string();
     assert!(
@@ -216,7 +216,7 @@ fn a_probe_outside_the_image_is_refused_where_it_is_written() {
     );
     let line = text.lines().position(|l| l.contains("[400, 87]")).unwrap() + 1;
     assert!(
-        err.starts_with(&format!("lessons/05-shadows.toml:{line}:")),
+        err.starts_with(&format!("lessons/06-shadows.toml:{line}:")),
         "{err}"
     );
 }

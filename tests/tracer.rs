@@ -269,7 +269,7 @@ fn json_uses_plain_field_names() {
     // Whitted's scene: spheres, reflection and refraction.
     let (_, scene) = lesson_scenes()
         .into_iter()
-        .find(|(name, _)| name.contains("12-whitted"))
+        .find(|(name, _)| name.contains("20-whitted"))
         .unwrap();
     let tree = RayTree::of_pixel(&scene, scene.camera.width / 2, scene.camera.height / 2);
     let json: serde_json::Value = serde_json::to_value(&tree).unwrap();

@@ -185,9 +185,9 @@ mod tests {
     }
 
     #[test]
-    fn lesson_12s_mirror_stays_apart_from_the_sky() {
+    fn the_whitted_mirror_stays_apart_from_the_sky() {
         use crate::tree::RayTree;
-        let scene = crate::lesson::all()[11].scene().unwrap();
+        let scene = crate::lesson::find(20).unwrap().scene().unwrap();
         let tone = scene.settings.tone;
         let colour = |x, y| tone.to_rgb8(RayTree::of_pixel(&scene, x, y).root.color);
         // Above the mirror, and the top of the mirror, which reflects that sky.

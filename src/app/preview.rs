@@ -298,7 +298,7 @@ mod tests {
 
     #[test]
     fn a_preview_pixel_is_the_mean_of_the_image_pixels_it_samples() {
-        let scene = crate::lesson::all()[11].scene().unwrap();
+        let scene = crate::lesson::find(20).unwrap().scene().unwrap();
         let (width, height) = (40, 30);
         let pixels = trace_small(&scene, width, height);
         let image = crate::app::render::render(&scene, &|| {});

@@ -67,10 +67,10 @@ mod tests {
     use crate::tree::{RayNode, RayTree};
     use glam::DVec3;
 
-    /// Lesson 12's probe pixels (the Whitted scene): mirror and glass, shadow rays at
+    /// Lesson 20's probe pixels (the Whitted scene): mirror and glass, shadow rays at
     /// each hit.
     fn probes() -> Vec<RayTree> {
-        let scene = lesson::all()[11].scene().unwrap();
+        let scene = lesson::find(20).unwrap().scene().unwrap();
         let probes = &scene.lesson.as_ref().unwrap().probes;
         probes
             .iter()
