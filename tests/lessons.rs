@@ -33,6 +33,22 @@ fn the_lessons_are_numbered_like_their_files_from_one() {
     }
 }
 
+/// An exercise a question could not hold names the command that checks it: every
+/// exercise says which `raytree` command (or inspector command) shows the answer.
+#[test]
+fn every_exercise_names_the_command_that_checks_it() {
+    for l in lesson::all() {
+        let scene = l.scene().unwrap();
+        for exercise in &scene.lesson.unwrap().exercises {
+            assert!(
+                exercise.contains("raytree "),
+                "{}: an exercise names no command: {exercise}",
+                l.file_name
+            );
+        }
+    }
+}
+
 #[test]
 fn embedded_lessons_are_the_files_in_the_lessons_folder() {
     for l in lesson::all() {

@@ -123,17 +123,22 @@ fn input_that_is_not_an_answer_is_said_so_without_a_panic() {
 fn progress_is_kept_per_user_and_can_be_reset() {
     let data = tempfile::tempdir().unwrap();
     let key = text(&quiz(&["3", "--key"], "", data.path()).stdout);
+    let asked = key.lines().count();
     quiz(&["3"], &key, data.path());
-    let second = quiz(&["3"], "0\n0\n0\n", data.path());
+    // A thousand is far from every answer of lesson 3 (colours and cosines).
+    let second = quiz(&["3"], &"1000\n".repeat(asked), data.path());
     let said = text(&second.stdout);
     assert!(
-        said.contains("0 of 3 right; so far in lesson 3: 3 of 6 right"),
+        said.contains(&format!(
+            "0 of {asked} right; so far in lesson 3: {asked} of {} right",
+            2 * asked
+        )),
         "{said}"
     );
     let file = data.path().join("raytree/progress.json");
     let kept: serde_json::Value = serde_json::from_slice(&std::fs::read(&file).unwrap()).unwrap();
-    assert_eq!(kept["lessons"]["lesson 3"]["asked"], 6);
-    assert_eq!(kept["lessons"]["lesson 3"]["right"], 3);
+    assert_eq!(kept["lessons"]["lesson 3"]["asked"], 2 * asked);
+    assert_eq!(kept["lessons"]["lesson 3"]["right"], asked);
     let reset = quiz(&["--reset"], "", data.path());
     assert!(reset.status.success());
     let kept: serde_json::Value = serde_json::from_slice(&std::fs::read(&file).unwrap()).unwrap();
