@@ -453,10 +453,12 @@ fn outputs_keep_an_old_files_mode_and_give_a_new_one_the_umasks() {
 fn one_thread_and_two_threads_paint_the_same_png() {
     let scratch = scratch();
     let dir = scratch.path();
-    // Lesson 20, and distributed lights whose samples must not depend on the thread,
-    // with a grid of rays a pixel and with adaptive subdivision.
-    let scenes: [&[&str]; 3] = [
+    // Lesson 20, a smooth mesh through the hierarchy, and distributed lights whose
+    // samples must not depend on the thread, with a grid of rays a pixel and with
+    // adaptive subdivision.
+    let scenes: [&[&str]; 4] = [
         &["--lesson", "20", "--width", "160", "--height", "120"],
+        &["tests/scenes/mesh.toml"],
         &["tests/scenes/soft-shadow.toml", "--samples", "2"],
         &[
             "tests/scenes/soft-shadow.toml",

@@ -10,6 +10,10 @@ use std::path::{Path, PathBuf};
 /// The largest scene file read, so a mistaken path to a huge file fails at once.
 pub const MAX_FILE_BYTES: u64 = 16 * 1024 * 1024;
 
+/// The largest mesh file read: room for the 20 million triangles a mesh may have
+/// ([`crate::scene::MAX_MESH_TRIANGLES`]) at about 50 bytes of OBJ text each.
+pub const MAX_MESH_BYTES: u64 = 1024 * 1024 * 1024;
+
 /// Why a scene could not be had.
 #[derive(Debug, thiserror::Error)]
 pub enum LoadError {
@@ -64,13 +68,34 @@ pub struct SceneText {
     pub name: String,
     /// The file's text.
     pub text: Cow<'static, str>,
+    /// The folder its mesh files are named from: the scene file's own.
+    pub folder: PathBuf,
 }
 
 impl SceneText {
     /// The scene, with `--set` settings applied.
     pub fn parse(&self, settings: &[Override]) -> Result<Scene, SceneError> {
-        Scene::parse_with(&self.name, &self.text, settings)
+        parse_scene(&self.name, &self.text, settings, &self.folder)
     }
+}
+
+/// Parse a scene's text (named `name` in errors), its mesh files read from `folder`.
+pub fn parse_scene(
+    name: &str,
+    text: &str,
+    settings: &[Override],
+    folder: &Path,
+) -> Result<Scene, SceneError> {
+    let read = |file: &str| {
+        read_regular_file(
+            &folder.join(file),
+            MAX_MESH_BYTES,
+            "mesh",
+            "a mesh file (.obj)",
+        )
+        .map_err(|e| e.to_string())
+    };
+    Scene::parse_with_files(name, text, settings, &read)
 }
 
 impl SceneSource {
@@ -89,9 +114,14 @@ impl SceneSource {
                 }
             }
         };
+        let folder = match path.parent() {
+            Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
         Ok(SceneText {
             name: path.to_string_lossy().into_owned(),
             text,
+            folder,
         })
     }
 

@@ -196,7 +196,9 @@ pub fn diagram_svg(scene: &Scene, tree: &RayTree, view: View) -> String {
             }
             Figure::Segment { name, from, to, .. } => {
                 line(&mut svg, *from, *to, "#555", " stroke-width=\"2\"");
-                labels.push((3, name.clone(), (*from + *to) / 2.0, "#555"));
+                if !name.is_empty() {
+                    labels.push((3, name.clone(), (*from + *to) / 2.0, "#555"));
+                }
             }
             Figure::ImagePlane { from, to } => {
                 line(&mut svg, *from, *to, "#aaa", " stroke-dasharray=\"2,3\"")

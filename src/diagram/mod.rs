@@ -96,9 +96,17 @@ pub(super) const MISS_LENGTH: f64 = 1.5;
 pub fn figures(scene: &Scene, tree: &RayTree, section: &Section) -> Vec<Figure> {
     let scale = scene_scale(scene, tree);
     let mut out = Vec::new();
-    for object in &scene.objects {
-        let name = printable::line(&object.name);
-        if let Some(f) = cut(&name, &object.shape, section, scale) {
+    // Each primitive's cut; a mesh's triangles are cut one by one and named once, at
+    // the first (an unnamed figure is drawn without a label).
+    let mut named = vec![false; scene.object_count()];
+    for primitive in &scene.primitives {
+        let object = primitive.object as usize;
+        let name = match named[object] {
+            false => printable::line(scene.object_name(object)),
+            true => "".into(),
+        };
+        if let Some(f) = cut(&name, &primitive.shape, section, scale) {
+            named[object] = true;
             out.push(f);
         }
     }

@@ -7,8 +7,8 @@ use super::limits::{
 use super::spec::{CameraSpec, LessonSpec, MAX_PIXELS, MaterialRef, MaterialSpec, SceneFile};
 use super::values::Name;
 use super::{
-    Antialias, Camera, Checker, Lesson, Light, Located, Material, Object, Probe, Scene, SceneError,
-    Settings,
+    Antialias, Camera, Checker, Lesson, Light, Located, Material, MeshFiles, Object, Primitive,
+    Probe, Scene, SceneError, Settings,
 };
 use crate::geometry::{Accel, Disc, Plane, Quad, Shape, Sphere, Triangle};
 use crate::printable;
@@ -30,7 +30,7 @@ impl Locator<'_> {
 }
 
 /// Read and check scene text; `name` names it in errors.
-pub(super) fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
+pub(super) fn parse(name: &str, text: &str, files: Option<MeshFiles>) -> Result<Scene, SceneError> {
     let here = Locator { name, text };
     if let Some(at) = too_many_tables(text) {
         return Err(here.at(
@@ -76,6 +76,28 @@ pub(super) fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
         .collect::<Result<_, _>>()?;
     let mut materials = Materials::new(&here, &file.materials);
     let objects = objects(&here, &file, &mut materials)?;
+    let mut primitives: Vec<Primitive> = objects
+        .iter()
+        .enumerate()
+        .map(|(i, o)| Primitive {
+            shape: o.shape,
+            object: i as u32,
+            part: 0,
+        })
+        .collect();
+    let meshes = super::mesh::meshes(
+        &here,
+        &file.meshes,
+        files,
+        |i, spec| materials.resolve(&format!("mesh#{}", i + 1), &spec.material),
+        &mut primitives,
+        objects.len(),
+    )?;
+    let names: Vec<&str> = objects
+        .iter()
+        .map(|o| o.name.as_str())
+        .chain(meshes.iter().map(|m| m.name.as_str()))
+        .collect();
     let lesson = file
         .lesson
         .map(|spec| {
@@ -83,11 +105,11 @@ pub(super) fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
                 &here,
                 spec,
                 (camera.width, camera.height),
-                (&objects, &lights),
+                (&names, &lights),
             )
         })
         .transpose()?;
-    let shapes: Vec<Shape> = objects.iter().map(|o| o.shape).collect();
+    let shapes: Vec<Shape> = primitives.iter().map(|p| p.shape).collect();
     Ok(Scene {
         camera,
         settings,
@@ -95,6 +117,8 @@ pub(super) fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
         materials: materials.list,
         accel: Accel::build(&shapes),
         objects,
+        meshes,
+        primitives,
         lesson,
     })
 }
@@ -317,7 +341,7 @@ fn lesson(
     here: &Locator,
     spec: LessonSpec,
     (width, height): (u32, u32),
-    (objects, lights): (&[Object], &[Light]),
+    (objects, lights): (&[&str], &[Light]),
 ) -> Result<Lesson, SceneError> {
     if let Some(extra) = spec.probes.get(MAX_PROBES) {
         return Err(here.at(

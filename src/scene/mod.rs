@@ -9,6 +9,7 @@ mod document;
 mod error;
 mod light;
 mod limits;
+mod mesh;
 mod overrides;
 mod question;
 mod spec;
@@ -22,6 +23,7 @@ pub use light::{Light, LightShape};
 pub use limits::{
     MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_QUESTIONS, MAX_TABLES, MAX_TEXT_BYTES,
 };
+pub use mesh::{MAX_MESH_TRIANGLES, Mesh, MeshFiles};
 pub use overrides::{MAX_KEY_LENGTH, MAX_KEY_PARTS, Override, check_key};
 pub use question::{PathStep, Quantity, Question, RayPathSpec};
 pub use spec::{MAX_DEPTH, MAX_GRID, MAX_LEVEL, MAX_LIGHT_SAMPLES, MAX_PIXELS, MAX_SIDE};
@@ -45,7 +47,12 @@ pub struct Scene {
     pub materials: Vec<Material>,
     /// The objects: spheres, discs, planes, quads, triangles, each kind in file order.
     pub objects: Vec<Object>,
-    /// Finds the objects a ray may hit: every object for small scenes, a BVH for large.
+    /// The triangle meshes. Trees and questions count them after the objects: the
+    /// object index `objects.len() + m` is mesh m.
+    pub meshes: Vec<Mesh>,
+    /// What the tracer tests: each object, then every triangle of every mesh.
+    pub primitives: Vec<Primitive>,
+    /// Finds the primitives a ray may hit: all of them for small scenes, a BVH for large.
     pub accel: Accel,
     /// The `[lesson]` part of a lesson file.
     pub lesson: Option<Lesson>,
@@ -149,6 +156,17 @@ impl Material {
     }
 }
 
+/// One shape the tracer tests: an object, or a triangle of a mesh.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Primitive {
+    /// Its geometry.
+    pub shape: Shape,
+    /// The object (or mesh, counted after the objects) it belongs to.
+    pub object: u32,
+    /// A mesh triangle's index among the file's triangles (0 for an object).
+    pub part: u32,
+}
+
 /// An object of the scene.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Object {
@@ -158,14 +176,6 @@ pub struct Object {
     pub shape: Shape,
     /// Index into `Scene::materials`.
     pub material: usize,
-}
-
-impl Object {
-    /// Whether the surface colour depends on where the ray hits (a checker).
-    #[inline]
-    pub fn patterned(&self, scene: &Scene) -> bool {
-        scene.materials[self.material].checker.is_some()
-    }
 }
 
 /// The teaching part of a lesson file.
@@ -197,22 +207,45 @@ pub struct Probe {
 impl Scene {
     /// Read and check the text of a scene file; `name` (its path, or a label) names it in
     /// errors, which give the line and column of the fault.
+    ///
+    /// A scene of `[[meshes]]` needs its mesh files: see [`Scene::parse_with_files`].
     pub fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
-        build::parse(name, text)
+        build::parse(name, text, None)
     }
 
     /// [`Scene::parse`] with `--set` settings applied to the text first.
     pub fn parse_with(name: &str, text: &str, settings: &[Override]) -> Result<Scene, SceneError> {
+        Scene::parse_files(name, text, settings, None)
+    }
+
+    /// [`Scene::parse_with`] for a scene that may name mesh files: `files` gives the
+    /// bytes of each (the layer that reads files resolves them against the scene's
+    /// folder).
+    pub fn parse_with_files(
+        name: &str,
+        text: &str,
+        settings: &[Override],
+        files: MeshFiles,
+    ) -> Result<Scene, SceneError> {
+        Scene::parse_files(name, text, settings, Some(files))
+    }
+
+    fn parse_files(
+        name: &str,
+        text: &str,
+        settings: &[Override],
+        files: Option<MeshFiles>,
+    ) -> Result<Scene, SceneError> {
         // The text itself first, so that its own faults point into it as written.
-        let scene = Scene::parse(name, text)?;
         if settings.is_empty() {
-            return Ok(scene);
+            return build::parse(name, text, files);
         }
+        build::parse(name, text, files)?;
         // The changed text is the file rewritten; name it so, so that a fault the change
         // brings is not read as a line of the original.
         let changes: Vec<&str> = settings.iter().map(|s| s.text.as_str()).collect();
         let label = format!("{name} with --set {}", changes.join(" --set "));
-        Scene::parse(&label, &overrides::apply(text, settings)?)
+        build::parse(&label, &overrides::apply(text, settings)?, files)
     }
 
     /// The scene with its image at another size (the camera's field of view is kept).
@@ -255,10 +288,72 @@ impl Scene {
         &self.materials[object.material]
     }
 
+    /// The objects and the meshes: the count of the indices trees give objects by.
+    pub fn object_count(&self) -> usize {
+        self.objects.len() + self.meshes.len()
+    }
+
+    /// The name of object `index` (an object, or a mesh counted after the objects).
+    pub fn object_name(&self, index: usize) -> &str {
+        match self.objects.get(index) {
+            Some(object) => &object.name,
+            None => &self.meshes[index - self.objects.len()].name,
+        }
+    }
+
+    /// The index into `materials` of object `index` (an object or a mesh).
+    pub fn material_index(&self, index: usize) -> usize {
+        match self.objects.get(index) {
+            Some(object) => object.material,
+            None => self.meshes[index - self.objects.len()].material,
+        }
+    }
+
+    /// For a mesh triangle: its index among its file's triangles.
+    #[inline(always)]
+    pub fn triangle(&self, primitive: &Primitive) -> Option<u32> {
+        ((primitive.object as usize) >= self.objects.len()).then_some(primitive.part)
+    }
+
+    /// The normal to shade by at `point` of primitive `index` when it is a triangle of a
+    /// smooth mesh (its vertex normals interpolated); None otherwise.
+    #[inline]
+    pub fn smooth_normal(&self, index: usize, point: DVec3) -> Option<DVec3> {
+        let primitive = &self.primitives[index];
+        let mesh = self
+            .meshes
+            .get((primitive.object as usize).checked_sub(self.objects.len())?)?;
+        let Shape::Triangle(triangle) = primitive.shape else {
+            return None;
+        };
+        mesh.smooth_normal(index - mesh.primitives.start, triangle.barycentric(point))
+    }
+
+    /// Whether the surface colour of object `index` depends on where the ray hits.
+    #[inline]
+    pub fn patterned(&self, index: usize) -> bool {
+        self.materials[self.material_index(index)].checker.is_some()
+    }
+
     /// Things that are allowed but probably not meant, for `check`.
     pub fn warnings(&self) -> Vec<String> {
         let mut warnings = Vec::new();
-        if self.objects.is_empty() {
+        for mesh in &self.meshes {
+            if mesh.smooth_without_normals {
+                warnings.push(format!(
+                    "mesh {}: smooth = true, but {} has no vertex normals: it is shaded flat",
+                    mesh.name, mesh.file
+                ));
+            }
+            let dropped = mesh.triangles - mesh.primitives.len();
+            if dropped > 0 {
+                warnings.push(format!(
+                    "mesh {}: {dropped} of its {} triangles have no area and are left out",
+                    mesh.name, mesh.triangles
+                ));
+            }
+        }
+        if self.objects.is_empty() && self.meshes.is_empty() {
             warnings.push("the scene has no objects: every pixel is background".to_string());
         }
         if self.lights.is_empty() {

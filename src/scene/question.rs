@@ -5,7 +5,7 @@
 use super::build::Locator;
 use super::overrides::Override;
 use super::spec::QuestionSpec;
-use super::{Light, Object, SceneError};
+use super::{Light, SceneError};
 use std::fmt;
 use std::str::FromStr;
 
@@ -273,7 +273,7 @@ pub(super) fn build(
     here: &Locator,
     spec: QuestionSpec,
     (width, height): (u32, u32),
-    (objects, lights): (&[Object], &[Light]),
+    (objects, lights): (&[&str], &[Light]),
 ) -> Result<Question, SceneError> {
     let [x, y] = *spec.pixel.get_ref();
     if x >= width || y >= height {
@@ -292,7 +292,7 @@ pub(super) fn build(
         .parse()
         .map_err(|e| here.at(spec.quantity.span(), e))?;
     if let Some(name) = &spec.object
-        && !objects.iter().any(|o| o.name == name.get_ref().0)
+        && !objects.contains(&name.get_ref().0.as_str())
     {
         return Err(here.at(
             name.span(),

@@ -42,6 +42,8 @@ pub(super) struct SceneFile {
     pub quads: Vec<QuadSpec>,
     #[serde(default)]
     pub triangles: Vec<TriangleSpec>,
+    #[serde(default)]
+    pub meshes: Vec<MeshSpec>,
     pub lesson: Option<LessonSpec>,
 }
 
@@ -329,6 +331,22 @@ pub(super) struct TriangleSpec {
     pub b: Point,
     pub c: Spanned<Point>,
     pub material: Option<Spanned<MaterialRef>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct MeshSpec {
+    pub name: Option<Name>,
+    /// The OBJ file, relative to the scene file.
+    pub file: Spanned<String>,
+    pub material: Option<Spanned<MaterialRef>>,
+    pub translate: Option<Point>,
+    /// A number or `[x, y, z]`, checked when the mesh is built.
+    pub scale: Option<Spanned<toml::Value>>,
+    /// Degrees about x, then y, then z.
+    pub rotate: Option<Point>,
+    #[serde(default)]
+    pub smooth: bool,
 }
 
 #[derive(Deserialize)]

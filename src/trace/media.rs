@@ -43,7 +43,7 @@ impl Media {
     fn ior(&self, scene: &Scene) -> f64 {
         self.objects()
             .last()
-            .map_or(1.0, |&o| scene.material(&scene.objects[o]).ior)
+            .map_or(1.0, |&o| scene.materials[scene.material_index(o)].ior)
     }
 
     /// Cross the surface of `object`, entering it (its front side) or leaving it.
@@ -54,7 +54,7 @@ impl Media {
     /// either exit leaves "glass". Leaving what the list does not hold (a ray that began
     /// inside, a lone pane of glass met from behind) comes from the object's own index.
     pub fn cross(&self, scene: &Scene, object: usize, entering: bool) -> Crossing {
-        let material = scene.objects[object].material;
+        let material = scene.material_index(object);
         let ior = scene.materials[material].ior;
         let mut beyond = *self;
         let mut n1 = self.ior(scene);
@@ -73,7 +73,7 @@ impl Media {
         let held = self
             .objects()
             .iter()
-            .rposition(|&o| scene.objects[o].material == material);
+            .rposition(|&o| scene.material_index(o) == material);
         match held {
             Some(at) => {
                 beyond.objects.copy_within(at + 1..self.len, at);

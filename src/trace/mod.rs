@@ -62,8 +62,11 @@ impl RayKind {
 /// The nearest intersection RT_trace found, with the normal RT_shade uses.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Hit {
-    /// The object hit, an index into the scene's objects.
+    /// The object hit, an index into the scene's objects (a mesh counts after them).
     pub object: usize,
+    /// For a mesh: the triangle hit, by its index among the file's triangles.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub triangle: Option<u32>,
     /// The ray's parameter at the hit.
     pub t: f64,
     /// The point hit: origin + t direction.
@@ -79,7 +82,7 @@ pub struct Hit {
 /// An object between a point and a light.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Blocker {
-    /// The object, an index into the scene's objects.
+    /// The object, an index into the scene's objects (a mesh counts after them).
     pub object: usize,
     /// Where the shadow ray meets it: 0 < t < 1 between point and light.
     pub t: f64,
@@ -237,8 +240,9 @@ fn nearest_hit<R: Recorder>(scene: &Scene, ray: &Ray, rec: &mut R) -> Option<Hit
         span,
         #[inline(always)]
         |index| {
-            let (test, kept) = scene.objects[index].shape.test(ray, span);
-            rec.object_test(index, &test);
+            let primitive = &scene.primitives[index];
+            let (test, kept) = primitive.shape.test(ray, span);
+            rec.object_test(primitive.object as usize, scene.triangle(primitive), &test);
             if let Some(t) = kept
                 && nearest.is_none_or(|(_, best, _)| t < best)
             {
@@ -252,22 +256,28 @@ fn nearest_hit<R: Recorder>(scene: &Scene, ray: &Ray, rec: &mut R) -> Option<Hit
         rec.boxes(boxes);
     }
     // Compute the surface normal at the intersection, turned towards the ray
-    nearest.map(|(object, t, tangent)| {
-        let shape = &scene.objects[object].shape;
+    nearest.map(|(index, t, tangent)| {
+        let primitive = &scene.primitives[index];
+        let object = primitive.object as usize;
         let point = ray.at(t);
-        let normal = shape.normal_at(point);
+        let normal = primitive.shape.normal_at(point);
         // A ray that touches a sphere (discriminant 0) never goes in: it meets the
         // outside, whichever way rounding tips d·n.
         let entering = tangent || ray.direction.dot(normal) < 0.0;
+        // A smooth mesh shades by its interpolated normal, on the side the ray meets.
+        let shading = scene
+            .smooth_normal(index, point)
+            .map_or(normal, |n| if n.dot(normal) < 0.0 { -n } else { n });
         Hit {
             object,
+            triangle: scene.triangle(primitive),
             t,
             point,
-            normal: if entering { normal } else { -normal },
+            normal: if entering { shading } else { -shading },
             entering,
-            uv: scene.objects[object]
-                .patterned(scene)
-                .then(|| shape.surface_coordinates(point)),
+            uv: scene
+                .patterned(object)
+                .then(|| primitive.shape.surface_coordinates(point)),
         }
     })
 }

@@ -14,9 +14,10 @@ pub trait Recorder {
     #[inline(always)]
     fn begin_ray(&mut self, kind: RayKind, depth: u32, ray: &Ray, weight: f64) {}
 
-    /// The ray was tested against an object.
+    /// The ray was tested against an object, or against triangle `triangle` (its index
+    /// in the file) of a mesh (the object index of a mesh counts after the objects).
     #[inline(always)]
-    fn object_test(&mut self, object: usize, test: &ShapeTest) {}
+    fn object_test(&mut self, object: usize, triangle: Option<u32>, test: &ShapeTest) {}
 
     /// The bounding volume hierarchy tested this many boxes for the current ray (large
     /// scenes only; small ones test every object).

@@ -19,7 +19,7 @@ pub(super) fn shade<R: Recorder>(
     rec: &mut R,
 ) -> DVec3 {
     let depth = lineage.depth;
-    let material = scene.material(&scene.objects[hit.object]);
+    let material = &scene.materials[scene.material_index(hit.object)];
     let surface = material.color_at(hit.uv.unwrap_or_default());
     let view = -ray.direction.normalize();
 
@@ -183,18 +183,21 @@ fn shadow_ray<R: Recorder>(
         span,
         #[inline(always)]
         |index| {
-            let object = &scene.objects[index];
-            let (test, kept) = object.shape.test(&ray, span);
-            rec.object_test(index, &test);
+            let primitive = &scene.primitives[index];
+            let object = primitive.object as usize;
+            let (test, kept) = primitive.shape.test(&ray, span);
+            rec.object_test(object, scene.triangle(primitive), &test);
             let Some(t) = kept else {
                 return Some(span.max);
             };
             let transmission = match policy {
-                ShadowPolicy::Attenuate => scene.material(object).transmission.min(1.0),
+                ShadowPolicy::Attenuate => scene.materials[scene.material_index(object)]
+                    .transmission
+                    .min(1.0),
                 _ => 0.0,
             };
             rec.blocker(&Blocker {
-                object: index,
+                object,
                 t,
                 transmission,
             });

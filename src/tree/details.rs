@@ -42,7 +42,7 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
         out.push(format!(
             "test {} {}",
             test.test.kind(),
-            tree.object_name(test.object)
+            tree.part_name(test.object, test.triangle)
         ));
         out.extend(
             test_lines(&test.test, shadow)
@@ -60,7 +60,7 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
         });
         out.push(format!(
             "nearest: {} at t = {}, {}",
-            tree.object_name(hit.object),
+            tree.part_name(hit.object, hit.triangle),
             number(hit.t),
             if tangent {
                 "touching (tangent: the ray grazes the outside, normal outward)"

@@ -127,6 +127,9 @@ pub struct RayNode {
 pub struct ObjectTest {
     /// The object, an index into the tree's `objects`.
     pub object: usize,
+    /// For a mesh: the triangle tested, by its index among the file's triangles.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub triangle: Option<u32>,
     /// Every number the test computed.
     pub test: ShapeTest,
 }
@@ -247,6 +250,14 @@ impl RayTree {
         self.objects
             .get(index)
             .map_or(Cow::Borrowed("?"), |name| printable::line(name))
+    }
+
+    /// The name of an object, or of a mesh's triangle (`terrain[41]`), safe to print.
+    pub fn part_name(&self, object: usize, triangle: Option<u32>) -> Cow<'_, str> {
+        match triangle {
+            None => self.object_name(object),
+            Some(k) => Cow::Owned(format!("{}[{k}]", self.object_name(object))),
+        }
     }
 
     /// The name of light `index` ("?" for none), safe to print like

@@ -88,7 +88,9 @@ impl<'s> TreeRecorder<'s> {
         let tree = RayTree {
             pixel,
             image: [scene.camera.width, scene.camera.height],
-            objects: scene.objects.iter().map(|o| o.name.clone()).collect(),
+            objects: (0..scene.object_count())
+                .map(|i| scene.object_name(i).to_string())
+                .collect(),
             lights: scene.lights.iter().map(|l| l.name.clone()).collect(),
             max_depth: scene.settings.max_depth,
             min_weight: scene.settings.min_weight,
@@ -235,7 +237,7 @@ impl Recorder for TreeRecorder<'_> {
         self.step(begin_line, StepEvent::Begin);
     }
 
-    fn object_test(&mut self, object: usize, test: &ShapeTest) {
+    fn object_test(&mut self, object: usize, triangle: Option<u32>, test: &ShapeTest) {
         if self.skipping > 0 {
             return;
         }
@@ -247,6 +249,7 @@ impl Recorder for TreeRecorder<'_> {
         let Some(node) = self.current() else { return };
         node.tests.push(ObjectTest {
             object,
+            triangle,
             test: *test,
         });
         let (index, shadow) = (node.tests.len() - 1, node.kind == RayKind::Shadow);

@@ -136,14 +136,14 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
             format!(
                 "test {} {}: {}",
                 t.test.kind(),
-                tree.object_name(t.object),
+                tree.part_name(t.object, t.triangle),
                 test_lines(&t.test, shadow).join("; ")
             )
         }),
         StepEvent::Nearest => match &node.hit {
             Some(hit) => format!(
                 "nearest: {} at t = {}, normal {}",
-                tree.object_name(hit.object),
+                tree.part_name(hit.object, hit.triangle),
                 number(hit.t),
                 vector(hit.normal)
             ),

@@ -37,7 +37,7 @@ pub fn node_summary(tree: &RayTree, node: &RayNode) -> String {
                 let _ = write!(
                     line,
                     " {} t={}",
-                    tree.object_name(hit.object),
+                    tree.part_name(hit.object, hit.triangle),
                     number(hit.t)
                 );
                 let sphere = node.tests.iter().rev().find_map(|t| match t.test {

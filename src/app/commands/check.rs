@@ -25,8 +25,8 @@ impl Check {
 /// The summary `check` prints: what the scene holds, then its warnings or `ok`.
 pub fn summary(scene: &Scene) -> String {
     let mut kinds: Vec<(&str, usize)> = Vec::new();
-    for object in &scene.objects {
-        let kind = object.shape.kind();
+    let kinds_of = scene.objects.iter().map(|o| o.shape.kind());
+    for kind in kinds_of.chain(scene.meshes.iter().map(|_| "mesh")) {
         match kinds.iter_mut().find(|(k, _)| *k == kind) {
             Some((_, n)) => *n += 1,
             None => kinds.push((kind, 1)),
@@ -48,7 +48,7 @@ pub fn summary(scene: &Scene) -> String {
         "image      {}x{}\nobjects    {}{}\nlights     {}\nmaterials  {}\nmax depth  {}\nshadows    {}\nepsilon    {:e}\n",
         scene.camera.width,
         scene.camera.height,
-        scene.objects.len(),
+        scene.object_count(),
         if kinds.is_empty() {
             String::new()
         } else {
@@ -78,6 +78,19 @@ pub fn summary(scene: &Scene) -> String {
         .collect();
     if !distributed.is_empty() {
         out += &format!("area       {}\n", printable::line(&distributed.join("; ")));
+    }
+    for mesh in &scene.meshes {
+        out += &format!(
+            "mesh       {}: {} triangles from {}{}\n",
+            printable::line(&mesh.name),
+            mesh.triangles,
+            printable::line(&mesh.file),
+            if mesh.normals.is_some() {
+                ", smooth"
+            } else {
+                ""
+            }
+        );
     }
     match s.antialias {
         Antialias::Single => {}

@@ -49,12 +49,16 @@ pub const COMMANDS: [(&str, &str); 8] = [
 ];
 
 /// The keys of each kind an `add` takes.
-const FIELDS: [(&str, &[&str]); 7] = [
+const FIELDS: [(&str, &[&str]); 8] = [
     ("sphere", &["center", "radius", "material"]),
     ("disc", &["center", "normal", "radius", "material"]),
     ("plane", &["point", "normal", "material"]),
     ("quad", &["corner", "edge_u", "edge_v", "material"]),
     ("triangle", &["a", "b", "c", "material"]),
+    (
+        "mesh",
+        &["file", "material", "translate", "scale", "rotate", "smooth"],
+    ),
     (
         "light",
         &[

@@ -11,9 +11,11 @@ mod command;
 
 pub use command::{COMMANDS, Command, complete, words};
 
+use crate::app::source::parse_scene;
 use crate::printable;
 use crate::scene::{Scene, SceneDocument, SceneError};
 use std::fmt;
+use std::path::{Path, PathBuf};
 
 /// One change of the scene, as the user asked for it.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -115,6 +117,8 @@ pub enum Refused {
 pub struct Editor {
     /// The name errors give the file.
     name: String,
+    /// The folder its mesh files are named from.
+    folder: PathBuf,
     /// The file's text, as read or written last.
     base: String,
     /// The edits since, in order.
@@ -127,11 +131,12 @@ pub struct Editor {
 
 impl Editor {
     /// An editor on a file's text (named `name` in errors), which must load as a scene.
-    pub fn new(name: &str, text: &str) -> Result<Editor, SceneError> {
-        Scene::parse(name, text)?;
+    pub fn new(name: &str, text: &str, folder: &Path) -> Result<Editor, SceneError> {
+        parse_scene(name, text, &[], folder)?;
         let current = SceneDocument::parse(text).expect("a scene that loads is TOML");
         Ok(Editor {
             name: name.to_string(),
+            folder: folder.to_path_buf(),
             base: text.to_string(),
             edits: Vec::new(),
             undone: Vec::new(),
@@ -190,7 +195,7 @@ impl Editor {
     /// no longer apply are dropped and come back; an error if the new text itself does
     /// not load (the editor keeps what it had).
     pub fn rebase(&mut self, text: &str) -> Result<(Scene, Vec<Refused>), SceneError> {
-        Scene::parse(&self.name, text)?;
+        parse_scene(&self.name, text, &[], &self.folder)?;
         self.base = text.to_string();
         let edits = std::mem::take(&mut self.edits);
         self.current = SceneDocument::parse(text).expect("a scene that loads is TOML");
@@ -213,7 +218,7 @@ impl Editor {
 
     /// The scene as it is now.
     pub fn scene(&self) -> Scene {
-        Scene::parse(&self.name, &self.text()).expect("every edit was checked")
+        parse_scene(&self.name, &self.text(), &[], &self.folder).expect("every edit was checked")
     }
 
     /// The text as it is now: the file's, with the edits.
@@ -255,7 +260,7 @@ impl Editor {
     /// edited.
     fn check(&self, doc: &SceneDocument, edit: &Edit) -> Result<Scene, Refused> {
         let name = format!("{} (edited)", self.name);
-        Scene::parse(&name, &doc.text()).map_err(|error| Refused::Scene {
+        parse_scene(&name, &doc.text(), &[], &self.folder).map_err(|error| Refused::Scene {
             edit: printable::line(&edit.to_string()).into_owned(),
             error,
         })
@@ -284,7 +289,7 @@ mod tests {
 
     #[test]
     fn edits_apply_undo_and_redo() {
-        let mut editor = Editor::new("t.toml", TEXT).unwrap();
+        let mut editor = Editor::new("t.toml", TEXT, Path::new(".")).unwrap();
         assert!(!editor.unsaved());
         let scene = editor.apply(set("spheres.0.radius", "0.5")).unwrap();
         assert_eq!(radius(&scene), 0.5);
@@ -305,7 +310,7 @@ mod tests {
 
     #[test]
     fn a_value_the_loader_refuses_is_not_applied_and_named() {
-        let mut editor = Editor::new("t.toml", TEXT).unwrap();
+        let mut editor = Editor::new("t.toml", TEXT, Path::new(".")).unwrap();
         let refused = editor.apply(set("spheres.0.radius", "-1")).unwrap_err();
         let message = refused.to_string();
         assert!(
@@ -325,7 +330,7 @@ mod tests {
 
     #[test]
     fn objects_and_materials_are_added_and_removed() {
-        let mut editor = Editor::new("t.toml", TEXT).unwrap();
+        let mut editor = Editor::new("t.toml", TEXT, Path::new(".")).unwrap();
         let add = Edit::Add {
             kind: "sphere".into(),
             name: Some("small".into()),
@@ -363,7 +368,7 @@ mod tests {
 
     #[test]
     fn edits_are_applied_again_to_a_changed_file() {
-        let mut editor = Editor::new("t.toml", TEXT).unwrap();
+        let mut editor = Editor::new("t.toml", TEXT, Path::new(".")).unwrap();
         editor.apply(set("spheres.0.radius", "0.5")).unwrap();
         editor.apply(set("lights.0.color", "[1, 0, 0]")).unwrap();
         // The file gains a line and loses its light.

@@ -11,12 +11,13 @@ use walk::{collect, index, keep_decor, not_a_table, parse_value, step};
 
 /// The lists a scene file holds, each with the kind of its entries (their default name
 /// is the kind and the 1-based position: `sphere#2`).
-pub const LISTS: [(&str, &str); 6] = [
+pub const LISTS: [(&str, &str); 7] = [
     ("spheres", "sphere"),
     ("discs", "disc"),
     ("planes", "plane"),
     ("quads", "quad"),
     ("triangles", "triangle"),
+    ("meshes", "mesh"),
     ("lights", "light"),
 ];
 

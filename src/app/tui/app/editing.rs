@@ -287,7 +287,7 @@ impl App {
     fn editor(&mut self) -> Result<&mut Editor, String> {
         if self.state.editor.is_none() {
             let text = self.state.source.read().map_err(|e| e.to_string())?;
-            let editor = Editor::new(&text.name, &text.text).map_err(|e| {
+            let editor = Editor::new(&text.name, &text.text, &text.folder).map_err(|e| {
                 format!("the scene file does not load as it is, so it cannot be edited here: {e}")
             })?;
             self.state.editor = Some(editor);

@@ -354,6 +354,7 @@ fn draw_labels(layout: &DiagramLayout, selected: usize, area: Rect, buf: &mut Bu
                 *center + DVec2::new(0.0, *radius),
                 circle_color(*cut),
             ),
+            Figure::Segment { name, .. } if name.is_empty() => continue,
             Figure::Segment { name, from, to, .. } => {
                 (3, name.clone(), (*from + *to) / 2.0, theme::DIAGRAM_DIM)
             }

@@ -1,0 +1,365 @@
+//! Triangle meshes from OBJ files: `[[meshes]]` names a file, a material and a transform,
+//! and its triangles join the scene's primitives, through the hierarchy like any object.
+//!
+//! The OBJ text is parsed by `tobj`; the core reads no file, so the layer above hands
+//! over the bytes of each file a scene names ([`MeshFiles`]). `tobj` says what is wrong
+//! but not where, so the line is found here: the bytes it had consumed when it stopped,
+//! or for an index out of bounds (found only when a whole object is read) the first face
+//! that names a vertex the file has not given.
+
+use super::build::{Locator, name_or};
+use super::spec::MeshSpec;
+use crate::geometry::{Shape, Triangle};
+use glam::{DMat3, DVec3};
+use std::io::BufRead;
+use std::ops::Range;
+
+/// The most triangles a mesh may have. A mesh is held as the scene's primitives and
+/// their hierarchy, some 300 bytes a triangle, so this many cost about 6 GB.
+pub const MAX_MESH_TRIANGLES: usize = 20_000_000;
+
+/// Gives the bytes of a mesh file named in a scene (its `file`, as written), or why not.
+pub type MeshFiles<'a> = &'a dyn Fn(&str) -> Result<Vec<u8>, String>;
+
+/// A mesh of the scene: its triangles are the primitives `first..first + count` of
+/// [`super::Scene::primitives`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mesh {
+    /// Its name, or `mesh#N`.
+    pub name: String,
+    /// The OBJ file, as the scene names it.
+    pub file: String,
+    /// Index into `Scene::materials`.
+    pub material: usize,
+    /// Where its triangles are among the scene's primitives.
+    pub primitives: Range<usize>,
+    /// The triangles in the file (after its polygons are cut into triangles), counting
+    /// those with no area, which are left out.
+    pub triangles: usize,
+    /// For `smooth = true` with normals in the file: the vertex normals of each kept
+    /// triangle, at a, b, c, transformed and of unit length.
+    pub normals: Option<Vec<[DVec3; 3]>>,
+    /// `smooth = true` asked for normals the file does not have.
+    pub smooth_without_normals: bool,
+}
+
+impl Mesh {
+    /// The normal to shade by at barycentric (u, v) of kept triangle `k`: the vertex
+    /// normals interpolated, or None for a flat mesh.
+    pub fn smooth_normal(&self, k: usize, (u, v): (f64, f64)) -> Option<DVec3> {
+        let [na, nb, nc] = self.normals.as_ref()?[k];
+        (na * (1.0 - u - v) + nb * u + nc * v).try_normalize()
+    }
+}
+
+/// The transform of a mesh: each vertex is scaled, rotated about x, then y, then z, and
+/// then moved by `translate` (so `translate` is where the file's origin lands).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Transform {
+    linear: DMat3,
+    translate: DVec3,
+    /// The inverse transpose of `linear`, which carries normals.
+    normals: DMat3,
+}
+
+impl Transform {
+    fn new(scale: DVec3, degrees: DVec3, translate: DVec3) -> Transform {
+        let rotate = DMat3::from_rotation_z(degrees.z.to_radians())
+            * DMat3::from_rotation_y(degrees.y.to_radians())
+            * DMat3::from_rotation_x(degrees.x.to_radians());
+        let linear = rotate * DMat3::from_diagonal(scale);
+        Transform {
+            linear,
+            translate,
+            normals: rotate * DMat3::from_diagonal(scale.recip()),
+        }
+    }
+
+    fn point(&self, p: DVec3) -> DVec3 {
+        self.linear * p + self.translate
+    }
+}
+
+/// The scale of a mesh: one number or one per axis, none of them zero.
+fn scale(here: &Locator, spec: &MeshSpec) -> Result<DVec3, super::SceneError> {
+    let Some(value) = &spec.scale else {
+        return Ok(DVec3::ONE);
+    };
+    let number = |v: &toml::Value| match v {
+        toml::Value::Float(x) => Some(*x),
+        toml::Value::Integer(i) => Some(*i as f64),
+        _ => None,
+    };
+    let scale = match value.get_ref() {
+        toml::Value::Array(axes) if axes.len() == 3 => {
+            let axes: Option<Vec<f64>> = axes.iter().map(number).collect();
+            axes.map(|a| DVec3::new(a[0], a[1], a[2]))
+        }
+        v => number(v).map(DVec3::splat),
+    };
+    match scale {
+        Some(s) if s.is_finite() && s.cmpne(DVec3::ZERO).all() => Ok(s),
+        _ => Err(here.at(
+            value.span(),
+            "expected a scale: a number, or [x, y, z], finite and not 0".into(),
+        )),
+    }
+}
+
+/// A reader that counts the lines `tobj` has taken, to say where it stopped.
+struct Counting<'b> {
+    rest: &'b [u8],
+    lines: usize,
+    ended_line: bool,
+}
+
+impl std::io::Read for Counting<'_> {
+    fn read(&mut self, out: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.rest.len().min(out.len());
+        out[..n].copy_from_slice(&self.rest[..n]);
+        self.consume(n);
+        Ok(n)
+    }
+}
+
+impl BufRead for Counting<'_> {
+    fn fill_buf(&mut self) -> std::io::Result<&[u8]> {
+        Ok(self.rest)
+    }
+
+    fn consume(&mut self, n: usize) {
+        let (taken, rest) = self.rest.split_at(n);
+        self.lines += taken.iter().filter(|&&b| b == b'\n').count();
+        if let Some(&last) = taken.last() {
+            self.ended_line = last == b'\n';
+        }
+        self.rest = rest;
+    }
+}
+
+impl Counting<'_> {
+    /// The line being read: the last one taken whole, or the one taken in part.
+    fn line(&self) -> usize {
+        if self.ended_line {
+            self.lines
+        } else {
+            self.lines + 1
+        }
+    }
+}
+
+/// The first face line naming a vertex, texture coordinate or normal (by `prefix`: `v`,
+/// `vt`, `vn`) the file has not given before it, if any.
+fn face_out_of_bounds(bytes: &[u8], which: usize, prefix: &str) -> Option<usize> {
+    let mut given = 0i64;
+    for (line_index, line) in bytes.split(|&b| b == b'\n').enumerate() {
+        let line = String::from_utf8_lossy(line);
+        let mut words = line.split_whitespace();
+        match words.next() {
+            Some(p) if p == prefix => given += 1,
+            Some("f") => {
+                let bad = words.any(|corner| {
+                    corner
+                        .split('/')
+                        .nth(which)
+                        .filter(|s| !s.is_empty())
+                        .and_then(|s| s.parse::<i64>().ok())
+                        .is_some_and(|i| i == 0 || i > given || -i > given)
+                });
+                if bad {
+                    return Some(line_index + 1);
+                }
+            }
+            _ => {}
+        }
+    }
+    None
+}
+
+/// The triangles of an OBJ file's text, transformed, with the normals of a smooth mesh.
+struct Triangles {
+    /// Each kept triangle, with its index among the file's triangles.
+    kept: Vec<(Triangle, u32)>,
+    normals: Option<Vec<[DVec3; 3]>>,
+    total: usize,
+    had_normals: bool,
+}
+
+/// Read an OBJ file's bytes; errors name the file's line.
+fn read_obj(bytes: &[u8], transform: &Transform, smooth: bool) -> Result<Triangles, String> {
+    let options = tobj::LoadOptions {
+        triangulate: true,
+        ignore_points: true,
+        ignore_lines: true,
+        ..Default::default()
+    };
+    let mut reader = Counting {
+        rest: bytes,
+        lines: 0,
+        ended_line: true,
+    };
+    // The mesh takes the scene's material: the file's own materials are not read.
+    let loaded = tobj::load_obj_buf(&mut reader, &options, |_| {
+        Ok((Vec::new(), Default::default()))
+    });
+    let models = match loaded {
+        Ok((models, _)) => models,
+        Err(error) => {
+            let bounds = match error {
+                tobj::LoadError::FaceVertexOutOfBounds => Some((0, "v", "vertex")),
+                tobj::LoadError::FaceTexCoordOutOfBounds => Some((1, "vt", "texture coordinate")),
+                tobj::LoadError::FaceNormalOutOfBounds => Some((2, "vn", "normal")),
+                _ => None,
+            };
+            return Err(match bounds {
+                Some((which, prefix, what)) => {
+                    let line = face_out_of_bounds(bytes, which, prefix).unwrap_or(reader.line());
+                    format!(
+                        "line {line}: a face names a {what} the file has not given before it (OBJ indices count from 1, or back from -1)"
+                    )
+                }
+                None => format!("line {}: {error}", reader.line()),
+            });
+        }
+    };
+    let total: usize = models.iter().map(|m| m.mesh.indices.len() / 3).sum();
+    if total > MAX_MESH_TRIANGLES {
+        return Err(format!(
+            "expected at most {MAX_MESH_TRIANGLES} triangles in a mesh, found {total}"
+        ));
+    }
+    let had_normals = models.iter().any(|m| !m.mesh.normal_indices.is_empty());
+    let smooth = smooth && had_normals;
+    let mut kept = Vec::with_capacity(total);
+    let mut normals = smooth.then(|| Vec::with_capacity(total));
+    let mut index = 0u32;
+    for model in &models {
+        let mesh = &model.mesh;
+        let vertex = |i: u32| {
+            let i = i as usize * 3;
+            transform.point(DVec3::new(
+                mesh.positions[i],
+                mesh.positions[i + 1],
+                mesh.positions[i + 2],
+            ))
+        };
+        let normal = |i: u32| {
+            let i = i as usize * 3;
+            (transform.normals
+                * DVec3::new(mesh.normals[i], mesh.normals[i + 1], mesh.normals[i + 2]))
+            .try_normalize()
+        };
+        for (face, corners) in mesh.indices.chunks_exact(3).enumerate() {
+            let vertices = [vertex(corners[0]), vertex(corners[1]), vertex(corners[2])];
+            let (e1, e2) = (vertices[1] - vertices[0], vertices[2] - vertices[0]);
+            let area = e1.cross(e2).length();
+            if area > 1e-12 * e1.length() * e2.length() && area.is_finite() {
+                let at_corners = normals.as_ref().and_then(|_| {
+                    let n = mesh.normal_indices.get(face * 3..face * 3 + 3)?;
+                    Some([normal(n[0])?, normal(n[1])?, normal(n[2])?])
+                });
+                if let Some(list) = &mut normals {
+                    // A corner without a usable normal takes the face's own.
+                    let flat = e1.cross(e2).normalize();
+                    list.push(at_corners.unwrap_or([flat; 3]));
+                }
+                kept.push((Triangle { vertices }, index));
+            }
+            index += 1;
+        }
+    }
+    Ok(Triangles {
+        kept,
+        normals,
+        total,
+        had_normals,
+    })
+}
+
+/// The scene's meshes, their triangles appended to `shapes` as primitives (with the
+/// index of the mesh's entity and of the triangle in its file).
+pub(super) fn meshes(
+    here: &Locator,
+    specs: &[MeshSpec],
+    files: Option<MeshFiles>,
+    mut material: impl FnMut(usize, &MeshSpec) -> Result<usize, super::SceneError>,
+    primitives: &mut Vec<super::Primitive>,
+    first_entity: usize,
+) -> Result<Vec<Mesh>, super::SceneError> {
+    let mut meshes = Vec::new();
+    for (i, spec) in specs.iter().enumerate() {
+        let file = spec.file.get_ref();
+        let at = |message: String| here.at(spec.file.span(), message);
+        let Some(files) = files else {
+            return Err(at(format!(
+                "cannot read mesh file \"{file}\": this scene was given as text, without its folder (open it from its file)"
+            )));
+        };
+        let transform = Transform::new(
+            scale(here, spec)?,
+            spec.rotate.map_or(DVec3::ZERO, |r| r.0),
+            spec.translate.map_or(DVec3::ZERO, |t| t.0),
+        );
+        let bytes = files(file).map_err(&at)?;
+        let read = read_obj(&bytes, &transform, spec.smooth)
+            .map_err(|why| at(format!("in mesh file \"{file}\", {why}")))?;
+        let material = material(i, spec)?;
+        let start = primitives.len();
+        let entity = (first_entity + i) as u32;
+        primitives.extend(read.kept.iter().map(|&(triangle, part)| super::Primitive {
+            shape: Shape::Triangle(triangle),
+            object: entity,
+            part,
+        }));
+        meshes.push(Mesh {
+            name: name_or(&spec.name, "mesh", i),
+            file: file.clone(),
+            material,
+            primitives: start..primitives.len(),
+            triangles: read.total,
+            normals: read.normals,
+            smooth_without_normals: spec.smooth && !read.had_normals,
+        });
+    }
+    Ok(meshes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const CUBE_CORNER: &str = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n";
+
+    #[test]
+    fn the_transform_scales_then_rotates_then_translates() {
+        // (1, 0, 0) scaled by 2 is (2, 0, 0); 90° about z takes it to (0, 2, 0); then +1 in x.
+        let t = Transform::new(DVec3::splat(2.0), DVec3::new(0.0, 0.0, 90.0), DVec3::X);
+        assert!((t.point(DVec3::X) - DVec3::new(1.0, 2.0, 0.0)).length() < 1e-12);
+    }
+
+    #[test]
+    fn a_face_past_the_vertices_is_located_on_its_line() {
+        let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n";
+        let identity = Transform::new(DVec3::ONE, DVec3::ZERO, DVec3::ZERO);
+        let err = read_obj(text.as_bytes(), &identity, false).err().unwrap();
+        assert!(err.starts_with("line 5: a face names a vertex"), "{err}");
+    }
+
+    #[test]
+    fn a_broken_number_is_located_on_its_line() {
+        let text = "v 0 0 0\nv 1 zero 0\nv 0 1 0\nf 1 2 3\n";
+        let identity = Transform::new(DVec3::ONE, DVec3::ZERO, DVec3::ZERO);
+        let err = read_obj(text.as_bytes(), &identity, false).err().unwrap();
+        assert_eq!(err, "line 2: position parse error");
+    }
+
+    #[test]
+    fn smooth_normals_follow_the_rotation() {
+        // The normal (0, 0, 1) turned 90° about x points along −y.
+        let t = Transform::new(DVec3::ONE, DVec3::new(90.0, 0.0, 0.0), DVec3::ZERO);
+        let read = read_obj(CUBE_CORNER.as_bytes(), &t, true).unwrap();
+        let [na, _, _] = read.normals.unwrap()[0];
+        assert!((na - DVec3::NEG_Y).length() < 1e-12, "{na}");
+        assert_eq!((read.total, read.kept.len()), (1, 1));
+    }
+}

@@ -1,0 +1,173 @@
+//! Triangle meshes from OBJ files: the transform, located errors, smooth normals, the
+//! tree's names for a mesh's triangles, and the one code path from tree to image.
+
+use glam::DVec3;
+use raytree::app::render::render;
+use raytree::app::source::SceneSource;
+use raytree::geometry::Shape;
+use raytree::trace::{NoRecord, trace_pixel};
+use raytree::tree::{PixelRecording, Work};
+use raytree::{RayTree, Recording, Scene, SceneError};
+use std::path::PathBuf;
+
+/// A scene of one mesh `file` (given by `obj`) with `keys`, under a lamp.
+fn scene_text(keys: &str) -> String {
+    format!(
+        "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\nwidth = 40\nheight = 30\n\n\
+         [[lights]]\nposition = [0, 0, 10]\n\n[[meshes]]\nname = \"m\"\nfile = \"m.obj\"\n{keys}"
+    )
+}
+
+/// The scene parsed with `obj` as the text of its mesh file.
+fn with_obj(keys: &str, obj: &str) -> Result<Scene, SceneError> {
+    let read = |file: &str| {
+        assert_eq!(file, "m.obj");
+        Ok(obj.as_bytes().to_vec())
+    };
+    Scene::parse_with_files("mesh.toml", &scene_text(keys), &[], &read)
+}
+
+fn triangle(scene: &Scene, k: usize) -> [DVec3; 3] {
+    match scene.primitives[scene.objects.len() + k].shape {
+        Shape::Triangle(t) => t.vertices,
+        other => panic!("expected a triangle, found {other:?}"),
+    }
+}
+
+const ONE: &str = "v 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n";
+
+#[test]
+fn a_vertex_lands_where_the_transform_says() {
+    // (1, 0, 0) scaled by 2 is (2, 0, 0); 90° about z takes it to (0, 2, 0); +x by 1.
+    let scene = with_obj(
+        "scale = 2\nrotate = [0, 0, 90]\ntranslate = [1, 0, 0]\n",
+        ONE,
+    )
+    .unwrap();
+    let [a, b, c] = triangle(&scene, 0);
+    assert!((a - DVec3::new(1.0, 2.0, 0.0)).length() < 1e-12, "{a}");
+    // (0, 1, 0) → (0, 2, 0) → (−2, 0, 0) → (−1, 0, 0); (0, 0, 1) → (0, 0, 2) → (1, 0, 2).
+    assert!((b - DVec3::new(-1.0, 0.0, 0.0)).length() < 1e-12, "{b}");
+    assert!((c - DVec3::new(1.0, 0.0, 2.0)).length() < 1e-12, "{c}");
+    // Per axis, and rotations about x before y: (1, 0, 0) scaled (1, 2, 3) stays on x;
+    // 90° about y takes x to −z.
+    let scene = with_obj("scale = [1, 2, 3]\nrotate = [90, 90, 0]\n", ONE).unwrap();
+    let [a, ..] = triangle(&scene, 0);
+    assert!((a - DVec3::new(0.0, 0.0, -1.0)).length() < 1e-12, "{a}");
+}
+
+#[test]
+fn obj_errors_name_the_scene_key_the_obj_file_and_its_line() {
+    let bad_number = "v 0 0 0\nv 1 0 0\nv 0 one 0\nf 1 2 3\n";
+    let err = with_obj("", bad_number).unwrap_err().to_string();
+    // The `file` key is on line 12 of the scene, its value at column 8.
+    assert!(err.starts_with("mesh.toml:12:8: "), "{err}");
+    assert!(
+        err.contains("in mesh file \"m.obj\", line 3: position parse error"),
+        "{err}"
+    );
+    let past_the_end = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no second\nf 1 2 9\n";
+    let err = with_obj("", past_the_end).unwrap_err().to_string();
+    assert!(
+        err.contains(
+            "in mesh file \"m.obj\", line 6: a face names a vertex the file has not given before it"
+        ),
+        "{err}"
+    );
+    let err = with_obj("scale = 0\n", ONE).unwrap_err().to_string();
+    assert!(
+        err.contains("mesh.toml:13:9: expected a scale: a number, or [x, y, z], finite and not 0"),
+        "{err}"
+    );
+    // Without a way to read files (a scene given as text alone) the file key says so.
+    let err = Scene::parse("mesh.toml", &scene_text(""))
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("cannot read mesh file \"m.obj\""), "{err}");
+}
+
+#[test]
+fn a_missing_mesh_file_is_named_relative_to_the_scene() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("scene.toml");
+    std::fs::write(&path, scene_text("")).unwrap();
+    let err = SceneSource::File(path).load().unwrap_err().to_string();
+    assert!(err.contains("cannot read the mesh"), "{err}");
+    assert!(
+        err.contains(&dir.path().join("m.obj").display().to_string()),
+        "{err}"
+    );
+}
+
+/// Two triangles of the square [−1, 1]² in z = 0 sharing the diagonal, with vertex normals
+/// leaning out to ±x on the left and right edges.
+const LEANING: &str = "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n\
+vn -0.6 0 0.8\nvn 0.6 0 0.8\n\
+f 1//1 2//2 3//2\nf 1//1 3//2 4//1\n";
+
+#[test]
+fn smooth_normals_are_the_corners_normals_weighted_by_u_and_v() {
+    let smooth = with_obj("smooth = true\n", LEANING).unwrap();
+    let ray = raytree::Ray::new(DVec3::new(0.5, -0.5, 5.0), DVec3::NEG_Z);
+    let tree = Recording::of_ray(&smooth, &ray).tree;
+    let hit = tree.root.hit.unwrap();
+    // On triangle 0 (a = (−1, −1), b = (1, −1), c = (1, 1)) the point (0.5, −0.5) has
+    // u = 0.5, v = 0.25: the normal is 0.25·na + 0.75·nb, normalised.
+    assert_eq!(hit.triangle, Some(0));
+    let expected =
+        (DVec3::new(-0.6, 0.0, 0.8) * 0.25 + DVec3::new(0.6, 0.0, 0.8) * 0.75).normalize();
+    assert!((hit.normal - expected).length() < 1e-12, "{}", hit.normal);
+    // Flat, the same hit is shaded by the triangle's own normal.
+    let flat = with_obj("", LEANING).unwrap();
+    let hit = Recording::of_ray(&flat, &ray).tree.root.hit.unwrap();
+    assert_eq!(hit.normal, DVec3::Z);
+    assert!(flat.warnings().is_empty());
+    let without = with_obj("smooth = true\n", ONE).unwrap();
+    assert!(
+        without.warnings()[0].contains("has no vertex normals"),
+        "{:?}",
+        without.warnings()
+    );
+}
+
+fn mesh_scene() -> Scene {
+    SceneSource::File(PathBuf::from("tests/scenes/mesh.toml"))
+        .load()
+        .unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn the_tree_names_the_mesh_and_the_triangle() {
+    let scene = mesh_scene();
+    assert_eq!(scene.meshes[0].triangles, 128);
+    let tree = RayTree::of_pixel(&scene, 60, 80);
+    let hit = tree.root.hit.expect("pixel 60,80 sees the terrain");
+    assert_eq!(tree.object_name(hit.object), "terrain");
+    let k = hit.triangle.expect("a mesh hit names its triangle");
+    let text = raytree::to_text(&tree);
+    assert!(text.contains(&format!("hit terrain[{k}] t=")), "{text}");
+    assert!(text.contains("test triangle terrain["), "{text}");
+    // The terrain has 128 triangles, more than the paper's loop takes: the hierarchy
+    // offers only a few of them.
+    assert!(tree.root.boxes.is_some());
+    assert!(tree.root.tests.len() < 20, "{}", tree.root.tests.len());
+}
+
+#[test]
+fn every_pixel_of_the_mesh_scene_is_its_trees_colour() {
+    let scene = mesh_scene();
+    let image = render(&scene, &|| {});
+    let (w, h) = (scene.camera.width, scene.camera.height);
+    for y in 0..h {
+        for x in 0..w {
+            let pixel = PixelRecording::of_pixel(&scene, x, y, Work::default());
+            assert_eq!(pixel.color, trace_pixel(&scene, x, y, &mut NoRecord));
+            let at = (y * w + x) as usize * 3;
+            assert_eq!(
+                scene.settings.tone.to_rgb8(pixel.color),
+                image.rgb[at..at + 3],
+                "pixel {x},{y}"
+            );
+        }
+    }
+}
