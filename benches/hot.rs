@@ -134,5 +134,5 @@ fn bvh_build(bencher: Bencher, n: usize) {
             })
         })
         .collect();
-    bencher.bench(|| Accel::build(black_box(&shapes)));
+    bencher.bench(|| Accel::build(black_box(&shapes).iter()));
 }

@@ -18,8 +18,8 @@ pub struct Accel {
 pub const LINEAR_LIMIT: usize = 16;
 
 impl Accel {
-    /// Prepare to trace the scene of these shapes (in the scene's object order).
-    pub fn build(shapes: &[Shape]) -> Accel {
+    /// Prepare to trace the scene of these shapes (in the order the tracer numbers them).
+    pub fn build<'s>(shapes: impl ExactSizeIterator<Item = &'s Shape>) -> Accel {
         let count = shapes.len();
         if count <= LINEAR_LIMIT {
             return Accel {
@@ -29,8 +29,8 @@ impl Accel {
             };
         }
         let mut unbounded = Vec::new();
-        let mut items = Vec::new();
-        for (i, shape) in shapes.iter().enumerate() {
+        let mut items = Vec::with_capacity(count);
+        for (i, shape) in shapes.enumerate() {
             match shape.bounds() {
                 Some(b) => items.push((i as u32, b)),
                 None => unbounded.push(i),

@@ -109,13 +109,12 @@ pub(super) fn parse(name: &str, text: &str, files: Option<MeshFiles>) -> Result<
             )
         })
         .transpose()?;
-    let shapes: Vec<Shape> = primitives.iter().map(|p| p.shape).collect();
     Ok(Scene {
         camera,
         settings,
         lights,
         materials: materials.list,
-        accel: Accel::build(&shapes),
+        accel: Accel::build(primitives.iter().map(|p| &p.shape)),
         objects,
         meshes,
         primitives,

@@ -176,17 +176,21 @@ fn face_out_of_bounds(bytes: &[u8], which: usize, prefix: &str) -> Option<usize>
     None
 }
 
-/// The triangles of an OBJ file's text, transformed, with the normals of a smooth mesh.
+/// What reading an OBJ file found beside its triangles: the normals of a smooth mesh.
 struct Triangles {
-    /// Each kept triangle, with its index among the file's triangles.
-    kept: Vec<(Triangle, u32)>,
     normals: Option<Vec<[DVec3; 3]>>,
     total: usize,
     had_normals: bool,
 }
 
-/// Read an OBJ file's bytes; errors name the file's line.
-fn read_obj(bytes: &[u8], transform: &Transform, smooth: bool) -> Result<Triangles, String> {
+/// Read an OBJ file's bytes, its triangles (transformed, those with area) appended to
+/// `primitives` as parts of object `entity`; errors name the file's line.
+fn read_obj(
+    bytes: &[u8],
+    transform: &Transform,
+    smooth: bool,
+    (primitives, entity): (&mut Vec<super::Primitive>, u32),
+) -> Result<Triangles, String> {
     let options = tobj::LoadOptions {
         triangulate: true,
         ignore_points: true,
@@ -230,25 +234,27 @@ fn read_obj(bytes: &[u8], transform: &Transform, smooth: bool) -> Result<Triangl
     }
     let had_normals = models.iter().any(|m| !m.mesh.normal_indices.is_empty());
     let smooth = smooth && had_normals;
-    let mut kept = Vec::with_capacity(total);
+    primitives.reserve(total);
     let mut normals = smooth.then(|| Vec::with_capacity(total));
     let mut index = 0u32;
     for model in &models {
         let mesh = &model.mesh;
-        let vertex = |i: u32| {
-            let i = i as usize * 3;
-            transform.point(DVec3::new(
-                mesh.positions[i],
-                mesh.positions[i + 1],
-                mesh.positions[i + 2],
-            ))
+        // Each vertex and normal transformed once, not once for every face it is in.
+        let positions: Vec<DVec3> = mesh
+            .positions
+            .chunks_exact(3)
+            .map(|p| transform.point(DVec3::new(p[0], p[1], p[2])))
+            .collect();
+        let vertex = |i: u32| positions[i as usize];
+        let turned: Vec<Option<DVec3>> = match smooth {
+            true => mesh
+                .normals
+                .chunks_exact(3)
+                .map(|n| (transform.normals * DVec3::new(n[0], n[1], n[2])).try_normalize())
+                .collect(),
+            false => Vec::new(),
         };
-        let normal = |i: u32| {
-            let i = i as usize * 3;
-            (transform.normals
-                * DVec3::new(mesh.normals[i], mesh.normals[i + 1], mesh.normals[i + 2]))
-            .try_normalize()
-        };
+        let normal = |i: u32| turned[i as usize];
         for (face, corners) in mesh.indices.chunks_exact(3).enumerate() {
             let vertices = [vertex(corners[0]), vertex(corners[1]), vertex(corners[2])];
             let (e1, e2) = (vertices[1] - vertices[0], vertices[2] - vertices[0]);
@@ -263,13 +269,16 @@ fn read_obj(bytes: &[u8], transform: &Transform, smooth: bool) -> Result<Triangl
                     let flat = e1.cross(e2).normalize();
                     list.push(at_corners.unwrap_or([flat; 3]));
                 }
-                kept.push((Triangle { vertices }, index));
+                primitives.push(super::Primitive {
+                    shape: Shape::Triangle(Triangle { vertices }),
+                    object: entity,
+                    part: index,
+                });
             }
             index += 1;
         }
     }
     Ok(Triangles {
-        kept,
         normals,
         total,
         had_normals,
@@ -300,17 +309,15 @@ pub(super) fn meshes(
             spec.rotate.map_or(DVec3::ZERO, |r| r.0),
             spec.translate.map_or(DVec3::ZERO, |t| t.0),
         );
-        let bytes = files(file).map_err(&at)?;
-        let read = read_obj(&bytes, &transform, spec.smooth)
-            .map_err(|why| at(format!("in mesh file \"{file}\", {why}")))?;
         let material = material(i, spec)?;
         let start = primitives.len();
         let entity = (first_entity + i) as u32;
-        primitives.extend(read.kept.iter().map(|&(triangle, part)| super::Primitive {
-            shape: Shape::Triangle(triangle),
-            object: entity,
-            part,
-        }));
+        let read = {
+            // The file's bytes go as soon as its triangles are read.
+            let bytes = files(file).map_err(&at)?;
+            read_obj(&bytes, &transform, spec.smooth, (primitives, entity))
+                .map_err(|why| at(format!("in mesh file \"{file}\", {why}")))?
+        };
         meshes.push(Mesh {
             name: name_or(&spec.name, "mesh", i),
             file: file.clone(),
@@ -341,7 +348,9 @@ mod tests {
     fn a_face_past_the_vertices_is_located_on_its_line() {
         let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n";
         let identity = Transform::new(DVec3::ONE, DVec3::ZERO, DVec3::ZERO);
-        let err = read_obj(text.as_bytes(), &identity, false).err().unwrap();
+        let err = read_obj(text.as_bytes(), &identity, false, (&mut Vec::new(), 0))
+            .err()
+            .unwrap();
         assert!(err.starts_with("line 5: a face names a vertex"), "{err}");
     }
 
@@ -349,7 +358,9 @@ mod tests {
     fn a_broken_number_is_located_on_its_line() {
         let text = "v 0 0 0\nv 1 zero 0\nv 0 1 0\nf 1 2 3\n";
         let identity = Transform::new(DVec3::ONE, DVec3::ZERO, DVec3::ZERO);
-        let err = read_obj(text.as_bytes(), &identity, false).err().unwrap();
+        let err = read_obj(text.as_bytes(), &identity, false, (&mut Vec::new(), 0))
+            .err()
+            .unwrap();
         assert_eq!(err, "line 2: position parse error");
     }
 
@@ -357,9 +368,10 @@ mod tests {
     fn smooth_normals_follow_the_rotation() {
         // The normal (0, 0, 1) turned 90° about x points along −y.
         let t = Transform::new(DVec3::ONE, DVec3::new(90.0, 0.0, 0.0), DVec3::ZERO);
-        let read = read_obj(CUBE_CORNER.as_bytes(), &t, true).unwrap();
+        let mut primitives = Vec::new();
+        let read = read_obj(CUBE_CORNER.as_bytes(), &t, true, (&mut primitives, 0)).unwrap();
         let [na, _, _] = read.normals.unwrap()[0];
         assert!((na - DVec3::NEG_Y).length() < 1e-12, "{na}");
-        assert_eq!((read.total, read.kept.len()), (1, 1));
+        assert_eq!((read.total, primitives.len()), (1, 1));
     }
 }

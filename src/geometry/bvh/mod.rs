@@ -5,7 +5,7 @@ mod split;
 mod traverse;
 
 use super::Aabb;
-use split::choose_split;
+use split::{Extent, Split, choose_split};
 
 /// A box of the hierarchy.
 #[derive(Clone, Debug, PartialEq)]
@@ -33,11 +33,12 @@ impl Bvh {
     /// Build over `(object index, box)` pairs, splitting each node where the surface area
     /// heuristic says a ray will do the least work.
     pub fn build(mut items: Vec<(u32, Aabb)>) -> Bvh {
-        Bvh::subtree(&mut items, 0)
+        let extent = Extent::of(&items);
+        Bvh::subtree(&mut items, 0, &extent)
     }
 
     /// The hierarchy over `items`, its two halves built on two threads when large.
-    fn subtree(items: &mut [(u32, Aabb)], level: usize) -> Bvh {
+    fn subtree(items: &mut [(u32, Aabb)], level: usize, extent: &Extent) -> Bvh {
         /// Below this many objects a subtree is built on one thread.
         const PARALLEL_MIN: usize = 8192;
         /// The levels whose halves are built on threads of their own.
@@ -48,19 +49,23 @@ impl Bvh {
                 objects: Vec::with_capacity(items.len()),
             };
             if !items.is_empty() {
-                bvh.split(items, level);
+                bvh.split(items, level, extent);
             }
             return bvh;
         }
-        let bounds = items.iter().fold(Aabb::EMPTY, |b, (_, i)| b.union(*i));
-        let mid = choose_split(items, level);
-        let (left, right) = items.split_at_mut(mid);
+        let bounds = extent.bounds;
+        let Split {
+            at,
+            left: l,
+            right: r,
+        } = choose_split(items, level, extent);
+        let (left, right) = items.split_at_mut(at);
         // The left half on a thread of its own, the right one on this thread. Only the
         // top levels fork, so at most 2^PARALLEL_LEVELS threads work at once.
         let (left, right) = if level < PARALLEL_LEVELS {
             std::thread::scope(|scope| {
-                let left = scope.spawn(|| Bvh::subtree(left, level + 1));
-                let right = Bvh::subtree(right, level + 1);
+                let left = scope.spawn(|| Bvh::subtree(left, level + 1, &l));
+                let right = Bvh::subtree(right, level + 1, &r);
                 let left = left
                     .join()
                     .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
@@ -68,8 +73,8 @@ impl Bvh {
             })
         } else {
             (
-                Bvh::subtree(left, level + 1),
-                Bvh::subtree(right, level + 1),
+                Bvh::subtree(left, level + 1, &l),
+                Bvh::subtree(right, level + 1, &r),
             )
         };
         // Lay the root, then the left subtree, then the right, shifting their indices.
@@ -101,8 +106,8 @@ impl Bvh {
         Bvh { nodes, objects }
     }
 
-    fn split(&mut self, items: &mut [(u32, Aabb)], level: usize) {
-        let bounds = items.iter().fold(Aabb::EMPTY, |b, (_, i)| b.union(*i));
+    fn split(&mut self, items: &mut [(u32, Aabb)], level: usize, extent: &Extent) {
+        let bounds = extent.bounds;
         let at = self.nodes.len();
         if items.len() <= LEAF_SIZE {
             self.nodes.push(Node {
@@ -113,16 +118,20 @@ impl Bvh {
             self.objects.extend(items.iter().map(|(i, _)| *i));
             return;
         }
-        let mid = choose_split(items, level);
+        let Split {
+            at: mid,
+            left: l,
+            right: r,
+        } = choose_split(items, level, extent);
         self.nodes.push(Node {
             bounds,
             start: 0,
             count: 0,
         });
         let (left, right) = items.split_at_mut(mid);
-        self.split(left, level + 1);
+        self.split(left, level + 1, &l);
         self.nodes[at].start = self.nodes.len() as u32;
-        self.split(right, level + 1);
+        self.split(right, level + 1, &r);
     }
 
     /// The number of levels from the root to the deepest leaf.

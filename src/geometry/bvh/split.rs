@@ -2,36 +2,80 @@
 //! the median where objects cluster too deep for it.
 
 use crate::geometry::Aabb;
+use glam::DVec3;
 
 /// Below this depth splits follow the surface area heuristic; deeper, they halve the
 /// objects, so that however the objects cluster the tree is at most about
 /// SAH_LEVELS + log2(objects) deep and the traversal stack (64 entries) cannot overflow.
 const SAH_LEVELS: usize = 32;
 
-/// Partition `items` for two children of a node at depth `level`; returns where the
-/// second child starts.
-pub(super) fn choose_split(items: &mut [(u32, Aabb)], level: usize) -> usize {
-    if level < SAH_LEVELS {
-        return sah_split(items);
-    }
-    median_split(items)
+/// The boxes around a node's items and around their centres, which its split needs.
+/// The split gives each child its own, read off the bins, so no level of the build
+/// passes over its items more than twice (once to bin them, once to partition them).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Extent {
+    pub bounds: Aabb,
+    pub centres: Aabb,
 }
 
-/// The box around the centres of the items' boxes.
-pub(super) fn centre_bounds(items: &[(u32, Aabb)]) -> Aabb {
-    items.iter().fold(Aabb::EMPTY, |b, (_, i)| {
-        let c = i.centre();
-        b.union(Aabb { min: c, max: c })
-    })
+impl Extent {
+    const EMPTY: Extent = Extent {
+        bounds: Aabb::EMPTY,
+        centres: Aabb::EMPTY,
+    };
+
+    /// The extent of `items`, in one pass.
+    pub(super) fn of(items: &[(u32, Aabb)]) -> Extent {
+        items
+            .iter()
+            .fold(Extent::EMPTY, |e, (_, b)| e.with(*b, b.centre()))
+    }
+
+    fn with(self, b: Aabb, c: DVec3) -> Extent {
+        Extent {
+            bounds: self.bounds.union(b),
+            centres: self.centres.union(Aabb { min: c, max: c }),
+        }
+    }
+}
+
+/// Where a node's items were partitioned, and the extents of the two children.
+pub(super) struct Split {
+    /// The second child's first item.
+    pub at: usize,
+    pub left: Extent,
+    pub right: Extent,
+}
+
+/// Partition `items` (of extent `extent`) for two children of a node at depth `level`.
+pub(super) fn choose_split(items: &mut [(u32, Aabb)], level: usize, extent: &Extent) -> Split {
+    if level < SAH_LEVELS
+        && let Some(split) = sah_split(items, extent)
+    {
+        return split;
+    }
+    if level < SAH_LEVELS {
+        // Every centre in one point: any halving will do.
+        return halves(items, items.len() / 2);
+    }
+    median_split(items, extent)
+}
+
+/// The split at `at`, the children's extents folded from their items.
+fn halves(items: &[(u32, Aabb)], at: usize) -> Split {
+    Split {
+        at,
+        left: Extent::of(&items[..at]),
+        right: Extent::of(&items[at..]),
+    }
 }
 
 /// Halve `items` at the median centre along the axis where the centres spread most.
-fn median_split(items: &mut [(u32, Aabb)]) -> usize {
-    let centres = centre_bounds(items);
-    let extent = centres.max - centres.min;
-    let axis = if extent.x >= extent.y && extent.x >= extent.z {
+fn median_split(items: &mut [(u32, Aabb)], extent: &Extent) -> Split {
+    let spread = extent.centres.max - extent.centres.min;
+    let axis = if spread.x >= spread.y && spread.x >= spread.z {
         0
-    } else if extent.y >= extent.z {
+    } else if spread.y >= spread.z {
         1
     } else {
         2
@@ -40,27 +84,43 @@ fn median_split(items: &mut [(u32, Aabb)]) -> usize {
     items.select_nth_unstable_by(mid, |a, b| {
         a.1.centre()[axis].total_cmp(&b.1.centre()[axis])
     });
-    mid
+    halves(items, mid)
 }
 
-/// Partition `items` for two children and return where the second starts: the best of
-/// 16 candidate planes per axis by the surface area heuristic (the expected cost of a
-/// ray that meets the node is proportional to each child's area times its object count).
-fn sah_split(items: &mut [(u32, Aabb)]) -> usize {
-    const BINS: usize = 16;
-    let centres = centre_bounds(items);
-    let mut best: Option<(f64, usize, f64)> = None; // (cost, axis, plane)
-    for axis in 0..3 {
-        let (lo, hi) = (centres.min[axis], centres.max[axis]);
-        if hi <= lo {
-            continue;
-        }
-        let bin_of = |c: f64| (((c - lo) / (hi - lo) * BINS as f64) as usize).min(BINS - 1);
-        let mut bins = [(Aabb::EMPTY, 0usize); BINS];
-        for (_, b) in items.iter() {
-            let bin = &mut bins[bin_of(b.centre()[axis])];
+/// Bins per axis of the surface area heuristic.
+const BINS: usize = 16;
+
+/// The best of 16 candidate planes per axis by the surface area heuristic (the expected
+/// cost of a ray that meets the node is proportional to each child's area times its
+/// object count); None when every centre is one point.
+fn sah_split(items: &mut [(u32, Aabb)], extent: &Extent) -> Option<Split> {
+    let (lo, hi) = (extent.centres.min, extent.centres.max);
+    // Along an axis where every centre is the same, every item falls in bin 0 (and the
+    // axis is not considered below).
+    let spread = hi - lo;
+    let scale = DVec3::select(
+        spread.cmpgt(DVec3::ZERO),
+        DVec3::splat(BINS as f64) / spread,
+        DVec3::ZERO,
+    );
+    let bins_of = |c: DVec3| {
+        let k = ((c - lo) * scale).min(DVec3::splat((BINS - 1) as f64));
+        [k.x as usize, k.y as usize, k.z as usize]
+    };
+    // One pass fills the bins of all three axes.
+    let mut bins = [[(Aabb::EMPTY, 0usize); BINS]; 3];
+    for (_, b) in items.iter() {
+        let at = bins_of(b.centre());
+        for (axis, bins) in bins.iter_mut().enumerate() {
+            let bin = &mut bins[at[axis]];
             bin.0 = bin.0.union(*b);
             bin.1 += 1;
+        }
+    }
+    let mut best: Option<(f64, usize, usize)> = None; // (cost, axis, first bin on the right)
+    for (axis, bins) in bins.iter().enumerate() {
+        if hi[axis] <= lo[axis] {
+            continue;
         }
         // Sweep from the right to know each suffix's box and count.
         let mut right = [(Aabb::EMPTY, 0usize); BINS];
@@ -77,27 +137,24 @@ fn sah_split(items: &mut [(u32, Aabb)]) -> usize {
             }
             let cost = left.0.area() * left.1 as f64 + right[i].0.area() * right[i].1 as f64;
             if best.is_none_or(|(c, _, _)| cost < c) {
-                best = Some((cost, axis, lo + (hi - lo) * i as f64 / BINS as f64));
+                best = Some((cost, axis, i));
             }
         }
     }
-    match best {
-        Some((_, axis, plane)) => {
-            let mut split = 0;
-            for i in 0..items.len() {
-                if items[i].1.centre()[axis] < plane {
-                    items.swap(i, split);
-                    split += 1;
-                }
-            }
-            // Rounding can put a plane's whole bin on one side: then halve instead.
-            if split == 0 || split == items.len() {
-                items.len() / 2
-            } else {
-                split
-            }
+    let (_, axis, first_right) = best?;
+    // Partition by the bins the costs were counted in, folding each child's extent on
+    // the way.
+    let (mut at, mut left, mut right) = (0, Extent::EMPTY, Extent::EMPTY);
+    for i in 0..items.len() {
+        let b = items[i].1;
+        let c = b.centre();
+        if bins_of(c)[axis] < first_right {
+            items.swap(i, at);
+            at += 1;
+            left = left.with(b, c);
+        } else {
+            right = right.with(b, c);
         }
-        // Every centre in one point: any halving will do.
-        None => items.len() / 2,
     }
+    Some(Split { at, left, right })
 }
