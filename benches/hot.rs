@@ -90,6 +90,27 @@ fn supersampled_preview_panel_160x50(bencher: Bencher) {
     bencher.bench(|| job.run(&Progress::default()));
 }
 
+/// The preview job a 120×40 terminal asks for, on a mesh: the scene file named by
+/// RAYTREE_BENCH_MESH (scripts/bench.sh makes a terrain of a million triangles), or the
+/// small terrain of the tests.
+#[divan::bench]
+fn mesh_preview_panel_120x40(bencher: Bencher) {
+    let path = std::env::var("RAYTREE_BENCH_MESH").unwrap_or("tests/scenes/mesh.toml".into());
+    let source = SceneSource::File(path.into());
+    let scene = source.load().unwrap_or_else(|e| panic!("{e}"));
+    let mut app = App::new(source, scene, None, ColorMode::TrueColor);
+    app.resize(120, 40);
+    let job = app
+        .take_effects()
+        .into_iter()
+        .find_map(|e| match e {
+            Effect::Preview(job) => Some(job),
+            _ => None,
+        })
+        .expect("a preview is asked for");
+    bencher.bench(|| job.run(&Progress::default()));
+}
+
 #[divan::bench]
 fn key_to_redrawn_screen_160x50(bencher: Bencher) {
     // A key that picks the next pixel: its tree traced, the whole screen drawn.

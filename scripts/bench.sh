@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Whole-process benchmarks of `raytree render`: the classic scene beside POV-Ray (when
-# `povray` is installed), and the growth of render time with the object count.
+# `povray` is installed) and tinyraytracer (when TINYRAYTRACER names its source), the
+# growth of render time with the object count, and meshes of up to a million triangles.
 # Usage: scripts/bench.sh [runs]   (each figure is the best of `runs`, default 3)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -41,6 +42,18 @@ if command -v povray >/dev/null; then
 else
   echo "povray: not installed (apt-get install povray) - no comparison"
 fi
+# tinyraytracer draws the same scene; TINYRAYTRACER names its source file
+# (tinyraytracer.cpp of github.com/ssloy/tinyraytracer), built here at 1920x1080.
+if [ -n "${TINYRAYTRACER:-}" ] && [ -f "$TINYRAYTRACER" ] && command -v g++ >/dev/null; then
+  sed -e 's/width  = 1024;/width  = 1920;/' -e 's/height = 768;/height = 1080;/' \
+    "$TINYRAYTRACER" > "$out/tiny.cpp"
+  g++ -O3 -fopenmp -o "$out/tiny" "$out/tiny.cpp"
+  read -r twall tcpu tmem < <(cd "$out" && OMP_NUM_THREADS=$(nproc) measure ./tiny)
+  printf "%-10s %8s s wall %8s s cpu %8s KB peak\n" tinyraytracer "$twall" "$tcpu" "$tmem"
+  printf "raytree / tinyraytracer: %.2f of the wall time\n" "$(awk "BEGIN{print $wall / $twall}")"
+else
+  echo "tinyraytracer: set TINYRAYTRACER to its tinyraytracer.cpp (and install g++) to compare"
+fi
 
 echo
 echo "## The classic scene with anti-aliasing and a distributed light, 1920x1080 (best of $runs)"
@@ -67,6 +80,19 @@ for n in 1 10 100 1000 10000 100000; do
   printf "%8s %8s %8s %10s %12s %10.2f %14.2f\n" "$n" "$wall" "$cpu" "$mem" "$(rays)" \
     "$(awk "BEGIN{print $(rays) / $wall / 1e6}")" "$(awk "BEGIN{print $wall / $classic_wall}")"
 done
+
+echo
+echo "## A terrain mesh (scripts/gen-mesh.py), 1920x1080: load and hierarchy (check), then render"
+printf "%10s %8s %10s %8s %10s\n" triangles "load s" "load KB" "render s" "render KB"
+for n in 22 71 224 708; do
+  mesh=benches/scenes/generated/terrain-$n.obj scene=benches/scenes/generated/terrain-$n.toml
+  [ -f "$mesh" ] || python3 scripts/gen-mesh.py "$n" "$mesh"
+  sed "s/terrain-1m.obj/terrain-$n.obj/" benches/scenes/terrain.toml > "$scene"
+  read -r lwall _ lmem < <(measure "$bin" check "$scene")
+  read -r rwall _ rmem < <(measure "$bin" render "$scene" -o "$out/terrain.png")
+  printf "%10s %8s %10s %8s %10s\n" $((2 * n * n)) "$lwall" "$lmem" "$rwall" "$rmem"
+done
+echo "(the preview panel of the inspector on the largest: RAYTREE_BENCH_MESH=$scene cargo bench --bench hot -- mesh_preview)"
 
 if command -v tmux >/dev/null; then
   echo
