@@ -2,39 +2,12 @@
 //! material, the lights, the render settings, the camera), their values as the scene
 //! has them, and the edit a step of a value makes.
 
-use crate::app::edit::Edit;
+use super::value::{Field, Value};
 use crate::app::tui::state::State;
 use crate::geometry::Shape;
 use crate::scene::{LISTS, SceneDocument, ShadowPolicy};
 use crate::trace::ToneMap;
 use glam::DVec3;
-
-/// A value of the scene file as the panel shows and steps it.
-#[derive(Clone, Debug, PartialEq)]
-pub(super) enum Value {
-    /// A number, stepped by `step` (ten steps with `>` `<`).
-    Number(f64, f64),
-    /// A whole number, stepped by one.
-    Whole(i64),
-    /// One component of a vector (the whole vector is written), stepped by `step`.
-    Component([f64; 3], usize, f64),
-    /// A number stepped by factors of ten (epsilon).
-    Scale(f64),
-    /// One of a few words.
-    Choice(usize, &'static [&'static str]),
-    /// On or off, stepped either way.
-    Switch(bool),
-    /// Text, typed on the command line only.
-    Text(String),
-}
-
-/// One row: a label, the key it sets and its value.
-#[derive(Clone, Debug, PartialEq)]
-pub(super) struct Field {
-    pub(super) label: String,
-    pub(super) key: String,
-    pub(super) value: Value,
-}
 
 /// What can be edited, in the order ← and → go through them.
 pub(super) fn targets(state: &State) -> Vec<String> {
@@ -57,8 +30,12 @@ fn hit_object(state: &State) -> Option<usize> {
     state.recording.as_ref()?.tree.root.hit.map(|h| h.object)
 }
 
-/// `spheres.2`: an object's key in the scene file, from its place among its kind.
+/// `spheres.2`: an object's key in the scene file, from its place among its kind (a
+/// mesh, counted after the objects: `meshes.0`).
 fn object_key(state: &State, object: usize) -> String {
+    if let Some(mesh) = object.checked_sub(state.scene.objects.len()) {
+        return format!("meshes.{mesh}");
+    }
     let kind = |shape: &Shape| match shape {
         Shape::Sphere(_) => 0,
         Shape::Disc(_) => 1,
@@ -79,9 +56,9 @@ fn object_key(state: &State, object: usize) -> String {
 /// None for the default material (which no key holds).
 fn material_key(state: &State, object: usize) -> Option<String> {
     let scene = &state.scene;
-    let name = &scene.materials[scene.objects[object].material].name;
+    let name = &scene.materials[scene.material_index(object)].name;
     let key = object_key(state, object);
-    let label = format!("{}.material", scene.objects[object].name);
+    let label = format!("{}.material", scene.object_name(object));
     if *name == label {
         Some(format!("{key}.material"))
     } else if name == "(default)" {
@@ -217,6 +194,36 @@ pub(super) fn fields(state: &State, doc: &SceneDocument, target: &str) -> (Strin
             key: format!("{target}.fresnel"),
             value: Value::Switch(m.fresnel),
         });
+    } else if let Some(mesh) = object_at(state, target)
+        .and_then(|object| scene.meshes.get(object.checked_sub(scene.objects.len())?))
+    {
+        title = format!("mesh {}", mesh.name);
+        let uniform = doc
+            .get(&format!("{target}.scale"))
+            .and_then(|t| t.parse().ok());
+        match uniform {
+            Some(scale) => number("scale", format!("{target}.scale"), scale, 0.1),
+            None => vectors.push(("scale", format!("{target}.scale"), DVec3::ONE, 0.1, xyz)),
+        }
+        vectors.push(("rotate", format!("{target}.rotate"), DVec3::ZERO, 5.0, xyz));
+        vectors.push((
+            "translate",
+            format!("{target}.translate"),
+            DVec3::ZERO,
+            0.1,
+            xyz,
+        ));
+        let smooth = doc.get(&format!("{target}.smooth"));
+        rows.push(Field {
+            label: "smooth".into(),
+            key: format!("{target}.smooth"),
+            value: Value::Switch(smooth.as_deref() == Some("true")),
+        });
+        rows.push(Field {
+            label: "material".into(),
+            key: format!("{target}.material"),
+            value: Value::Text(scene.materials[mesh.material].name.clone()),
+        });
     } else if let Some(object) = object_at(state, target) {
         let o = &scene.objects[object];
         title = format!("{} {}", o.shape.kind(), o.name);
@@ -280,7 +287,7 @@ pub(super) fn fields(state: &State, doc: &SceneDocument, target: &str) -> (Strin
 
 /// The scene's object whose key is `target`.
 fn object_at(state: &State, target: &str) -> Option<usize> {
-    (0..state.scene.objects.len()).find(|&i| object_key(state, i) == target)
+    (0..state.scene.object_count()).find(|&i| object_key(state, i) == target)
 }
 
 /// The scene's material whose key is `target`.
@@ -290,7 +297,7 @@ fn material_of(state: &State, target: &str) -> Option<usize> {
     }
     let object = target.strip_suffix(".material")?;
     let object = object_at(state, object)?;
-    Some(state.scene.objects[object].material)
+    Some(state.scene.material_index(object))
 }
 
 /// A vector of three numbers from its TOML text.
@@ -302,110 +309,4 @@ fn vector(text: &str) -> Option<DVec3> {
         .map(|v| v.as_float().or_else(|| v.as_integer().map(|i| i as f64)))
         .collect::<Option<_>>()?;
     (items.len() == 3).then(|| DVec3::new(items[0], items[1], items[2]))
-}
-
-/// A number as the scene file is to hold it: no more than six decimals, no float noise.
-pub fn number_text(value: f64) -> String {
-    let rounded = (value * 1e6).round() / 1e6;
-    if rounded == 0.0 {
-        "0".to_string()
-    } else {
-        format!("{rounded}")
-    }
-}
-
-/// A tiny number as the scene file is to hold it: 1e-7, not 0 (twelve digits at most).
-fn scale_text(value: f64) -> String {
-    let text = format!("{value:.12e}");
-    let (mantissa, exponent) = text.split_once('e').unwrap_or((&text, "0"));
-    let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
-    format!("{mantissa}e{exponent}")
-}
-
-/// The edit that steps `field` by `steps` (negative: down).
-pub(super) fn stepped(field: &Field, steps: i32) -> Option<Edit> {
-    let by = f64::from(steps);
-    let value = match &field.value {
-        Value::Number(v, step) => number_text(v + by * step),
-        Value::Whole(v) => (v + i64::from(steps.signum())).to_string(),
-        Value::Component(v, i, step) => {
-            let mut v = *v;
-            v[*i] += by * step;
-            format!("[{}]", v.map(number_text).join(", "))
-        }
-        Value::Scale(v) => scale_text(v * 10f64.powi(steps.signum())),
-        Value::Choice(at, words) => {
-            let n = words.len() as i32;
-            format!(
-                "\"{}\"",
-                words[(*at as i32 + steps.signum()).rem_euclid(n) as usize]
-            )
-        }
-        Value::Switch(on) => (!on).to_string(),
-        Value::Text(_) => return None,
-    };
-    Some(Edit::Set {
-        key: field.key.clone(),
-        value,
-    })
-}
-
-/// The value as the row shows it, and as the command line starts with it.
-pub(super) fn shown(value: &Value) -> String {
-    match value {
-        Value::Number(v, _) => number_text(*v),
-        Value::Scale(v) => scale_text(*v),
-        Value::Whole(v) => v.to_string(),
-        Value::Component(v, i, _) => number_text(v[*i]),
-        Value::Choice(at, words) => words[*at].to_string(),
-        Value::Switch(on) => on.to_string(),
-        Value::Text(t) => t.clone(),
-    }
-}
-
-/// The value as `set` is to take it for the whole key (a vector whole).
-pub(super) fn typed(value: &Value) -> String {
-    match value {
-        Value::Component(v, _, _) => format!("[{}]", v.map(number_text).join(", ")),
-        Value::Text(t) => format!("\"{t}\""),
-        other => shown(other),
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn numbers_are_written_without_float_noise() {
-        assert_eq!(number_text(0.1 + 0.2), "0.3");
-        assert_eq!(number_text(1.0), "1");
-        assert_eq!(number_text(-0.0), "0");
-        assert_eq!(number_text(1e-7), "0");
-        assert_eq!(number_text(2.5e-6), "0.000003");
-    }
-
-    #[test]
-    fn a_step_writes_the_whole_value() {
-        let field = |value| Field {
-            label: "x".into(),
-            key: "spheres.0.center".into(),
-            value,
-        };
-        let set = |f: &Field, steps| match stepped(f, steps) {
-            Some(Edit::Set { value, .. }) => value,
-            other => panic!("{other:?}"),
-        };
-        assert_eq!(
-            set(&field(Value::Component([0.0, 1.0, 2.0], 1, 0.1)), 1),
-            "[0, 1.1, 2]"
-        );
-        assert_eq!(set(&field(Value::Number(0.8, 0.1)), -10), "-0.2");
-        assert_eq!(set(&field(Value::Whole(3)), -1), "2");
-        assert_eq!(set(&field(Value::Scale(1e-6)), 1), "1e-5");
-        assert_eq!(set(&field(Value::Scale(1e-6)), -1), "1e-7");
-        let shadows = Value::Choice(2, &["attenuate", "opaque", "off"]);
-        assert_eq!(set(&field(shadows), 1), "\"attenuate\"");
-        assert!(stepped(&field(Value::Text("glass".into())), 1).is_none());
-    }
 }

@@ -4,19 +4,21 @@
 //! command line; the preview and the tree follow every change.
 
 mod fields;
+mod value;
 
-pub use fields::number_text;
+pub use value::number_text;
 
 use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
-use fields::{fields, shown, stepped, targets, typed};
+use fields::{fields, targets};
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::text::Line;
 use ratatui::widgets::{Paragraph, Widget, Wrap};
+use value::{shown, stepped, typed};
 
 /// The panel's view state: what is edited (by its key in the scene file) and the row.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
