@@ -276,3 +276,33 @@ fn the_command_line_completes_and_recalls() {
     );
     press(&mut app, &[Esc]);
 }
+
+#[test]
+fn the_edit_panel_turns_a_mesh_and_the_tree_follows() {
+    // The mesh's OBJ file is read from the scene's folder, for every edit too.
+    let mut app = app_on(
+        SceneSource::File("tests/scenes/mesh.toml".into()),
+        Some((60, 80)),
+        ColorMode::TrueColor,
+    );
+    let hit = |app: &App| {
+        app.state()
+            .recording
+            .as_ref()
+            .unwrap()
+            .tree
+            .root
+            .hit
+            .unwrap()
+    };
+    assert_eq!(hit(&app).triangle, Some(68));
+    press(&mut app, &[Char('e')]);
+    let shown = screen(&mut app, 120, 40);
+    assert!(shown.contains("Edit mesh terrain (meshes.0)"), "{shown}");
+    // scale x y z, rotate x, rotate y: one step turns the terrain by 5° more.
+    press(&mut app, &[Down, Down, Down, Down, Char('+')]);
+    assert!(screen(&mut app, 120, 40).contains("rotate y       35"));
+    assert_eq!(hit(&app).triangle, Some(53));
+    press(&mut app, &[Char('u')]);
+    assert_eq!(hit(&app).triangle, Some(68));
+}
