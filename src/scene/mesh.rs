@@ -36,18 +36,35 @@ pub struct Mesh {
     /// The triangles in the file (after its polygons are cut into triangles), counting
     /// those with no area, which are left out.
     pub triangles: usize,
-    /// For `smooth = true` with normals in the file: the vertex normals of each kept
-    /// triangle, at a, b, c, transformed and of unit length.
-    pub normals: Option<Vec<[DVec3; 3]>>,
+    /// For `smooth = true` with normals in the file: the vertex normals.
+    pub normals: Option<SmoothNormals>,
     /// `smooth = true` asked for normals the file does not have.
     pub smooth_without_normals: bool,
+}
+
+/// The vertex normals of a smooth mesh, shared by the triangles that meet at a vertex (a
+/// million-triangle mesh keeps 24 MB of them, not the 72 MB of three per triangle).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SmoothNormals {
+    /// The file's normals, transformed and of unit length, and the own normal of each
+    /// triangle that has a corner without a usable one.
+    pub normals: Vec<DVec3>,
+    /// For each kept triangle, the normals at a, b and c.
+    pub corners: Vec<[u32; 3]>,
+}
+
+impl SmoothNormals {
+    /// The normals at the corners of kept triangle `k`.
+    pub fn at(&self, k: usize) -> [DVec3; 3] {
+        self.corners[k].map(|i| self.normals[i as usize])
+    }
 }
 
 impl Mesh {
     /// The normal to shade by at barycentric (u, v) of kept triangle `k`: the vertex
     /// normals interpolated, or None for a flat mesh.
     pub fn smooth_normal(&self, k: usize, (u, v): (f64, f64)) -> Option<DVec3> {
-        let [na, nb, nc] = self.normals.as_ref()?[k];
+        let [na, nb, nc] = self.normals.as_ref()?.at(k);
         (na * (1.0 - u - v) + nb * u + nc * v).try_normalize()
     }
 }
@@ -178,7 +195,7 @@ fn face_out_of_bounds(bytes: &[u8], which: usize, prefix: &str) -> Option<usize>
 
 /// What reading an OBJ file found beside its triangles: the normals of a smooth mesh.
 struct Triangles {
-    normals: Option<Vec<[DVec3; 3]>>,
+    normals: Option<SmoothNormals>,
     total: usize,
     had_normals: bool,
 }
@@ -235,7 +252,10 @@ fn read_obj(
     let had_normals = models.iter().any(|m| !m.mesh.normal_indices.is_empty());
     let smooth = smooth && had_normals;
     primitives.reserve(total);
-    let mut normals = smooth.then(|| Vec::with_capacity(total));
+    let mut normals = smooth.then(|| SmoothNormals {
+        normals: Vec::new(),
+        corners: Vec::with_capacity(total),
+    });
     let mut index = 0u32;
     for model in &models {
         let mesh = &model.mesh;
@@ -246,28 +266,41 @@ fn read_obj(
             .map(|p| transform.point(DVec3::new(p[0], p[1], p[2])))
             .collect();
         let vertex = |i: u32| positions[i as usize];
-        let turned: Vec<Option<DVec3>> = match smooth {
-            true => mesh
-                .normals
-                .chunks_exact(3)
-                .map(|n| (transform.normals * DVec3::new(n[0], n[1], n[2])).try_normalize())
-                .collect(),
-            false => Vec::new(),
+        // The model's normals, transformed, go after those of the models before it; a
+        // normal that cannot be normalised is left out (None), and its corners take the
+        // face's own.
+        let first = normals.as_ref().map_or(0, |n| n.normals.len()) as u32;
+        let mut usable = Vec::new();
+        if let Some(list) = &mut normals {
+            for n in mesh.normals.chunks_exact(3) {
+                let turned = (transform.normals * DVec3::new(n[0], n[1], n[2])).try_normalize();
+                usable.push(turned.is_some());
+                list.normals.push(turned.unwrap_or(DVec3::ZERO));
+            }
+        }
+        let normal = |i: u32| {
+            usable
+                .get(i as usize)
+                .copied()
+                .unwrap_or(false)
+                .then_some(first + i)
         };
-        let normal = |i: u32| turned[i as usize];
         for (face, corners) in mesh.indices.chunks_exact(3).enumerate() {
             let vertices = [vertex(corners[0]), vertex(corners[1]), vertex(corners[2])];
             let (e1, e2) = (vertices[1] - vertices[0], vertices[2] - vertices[0]);
             let area = e1.cross(e2).length();
             if area > 1e-12 * e1.length() * e2.length() && area.is_finite() {
-                let at_corners = normals.as_ref().and_then(|_| {
-                    let n = mesh.normal_indices.get(face * 3..face * 3 + 3)?;
-                    Some([normal(n[0])?, normal(n[1])?, normal(n[2])?])
-                });
                 if let Some(list) = &mut normals {
-                    // A corner without a usable normal takes the face's own.
-                    let flat = e1.cross(e2).normalize();
-                    list.push(at_corners.unwrap_or([flat; 3]));
+                    let at_corners = mesh
+                        .normal_indices
+                        .get(face * 3..face * 3 + 3)
+                        .and_then(|n| Some([normal(n[0])?, normal(n[1])?, normal(n[2])?]));
+                    let corners = at_corners.unwrap_or_else(|| {
+                        // A corner without a usable normal: the face's own, at all three.
+                        list.normals.push(e1.cross(e2).normalize());
+                        [list.normals.len() as u32 - 1; 3]
+                    });
+                    list.corners.push(corners);
                 }
                 primitives.push(super::Primitive {
                     shape: Shape::Triangle(Triangle { vertices }),
@@ -370,7 +403,7 @@ mod tests {
         let t = Transform::new(DVec3::ONE, DVec3::new(90.0, 0.0, 0.0), DVec3::ZERO);
         let mut primitives = Vec::new();
         let read = read_obj(CUBE_CORNER.as_bytes(), &t, true, (&mut primitives, 0)).unwrap();
-        let [na, _, _] = read.normals.unwrap()[0];
+        let [na, _, _] = read.normals.unwrap().at(0);
         assert!((na - DVec3::NEG_Y).length() < 1e-12, "{na}");
         assert_eq!((read.total, primitives.len()), (1, 1));
     }
