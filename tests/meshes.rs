@@ -63,14 +63,14 @@ fn obj_errors_name_the_scene_key_the_obj_file_and_its_line() {
     // The `file` key is on line 12 of the scene, its value at column 8.
     assert!(err.starts_with("mesh.toml:12:8: "), "{err}");
     assert!(
-        err.contains("in mesh file \"m.obj\", line 3: position parse error"),
+        err.contains("in mesh file \"m.obj\", line 3 (`v 0 one 0`): position parse error"),
         "{err}"
     );
     let past_the_end = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no second\nf 1 2 9\n";
     let err = with_obj("", past_the_end).unwrap_err().to_string();
     assert!(
         err.contains(
-            "in mesh file \"m.obj\", line 6: a face names a vertex the file has not given before it"
+            "in mesh file \"m.obj\", line 6 (`f 1 2 9`): a face names a vertex the file does not have"
         ),
         "{err}"
     );
@@ -117,10 +117,13 @@ fn smooth_normals_are_the_corners_normals_weighted_by_u_and_v() {
     let expected =
         (DVec3::new(-0.6, 0.0, 0.8) * 0.25 + DVec3::new(0.6, 0.0, 0.8) * 0.75).normalize();
     assert!((hit.normal - expected).length() < 1e-12, "{}", hit.normal);
+    // The tree keeps the face's own normal beside it, and says which is which.
+    assert_eq!(hit.face_normal, Some(DVec3::Z));
+    assert!(raytree::to_text(&tree).contains("the face's own is (0, 0, 1.000)"));
     // Flat, the same hit is shaded by the triangle's own normal.
     let flat = with_obj("", LEANING).unwrap();
     let hit = Recording::of_ray(&flat, &ray).tree.root.hit.unwrap();
-    assert_eq!(hit.normal, DVec3::Z);
+    assert_eq!((hit.normal, hit.face_normal), (DVec3::Z, None));
     assert!(flat.warnings().is_empty());
     let without = with_obj("smooth = true\n", ONE).unwrap();
     assert!(

@@ -165,12 +165,22 @@ impl Counting<'_> {
     }
 }
 
+/// The lines of an OBJ file's bytes, numbered from 1, as text.
+fn lines(bytes: &[u8]) -> impl Iterator<Item = (usize, std::borrow::Cow<'_, str>)> {
+    bytes
+        .split(|&b| b == b'\n')
+        .enumerate()
+        .map(|(i, line)| (i + 1, String::from_utf8_lossy(line)))
+}
+
 /// The first face line naming a vertex, texture coordinate or normal (by `prefix`: `v`,
-/// `vt`, `vn`) the file has not given before it, if any.
+/// `vt`, `vn`) the file does not have: a positive index counts from the file's first
+/// (so it may name one given later), a negative one back from the last given before it.
 fn face_out_of_bounds(bytes: &[u8], which: usize, prefix: &str) -> Option<usize> {
+    let starts = |line: &str| line.split_whitespace().next() == Some(prefix);
+    let total = lines(bytes).filter(|(_, line)| starts(line)).count() as i64;
     let mut given = 0i64;
-    for (line_index, line) in bytes.split(|&b| b == b'\n').enumerate() {
-        let line = String::from_utf8_lossy(line);
+    for (number, line) in lines(bytes) {
         let mut words = line.split_whitespace();
         match words.next() {
             Some(p) if p == prefix => given += 1,
@@ -181,16 +191,41 @@ fn face_out_of_bounds(bytes: &[u8], which: usize, prefix: &str) -> Option<usize>
                         .nth(which)
                         .filter(|s| !s.is_empty())
                         .and_then(|s| s.parse::<i64>().ok())
-                        .is_some_and(|i| i == 0 || i > given || -i > given)
+                        .is_some_and(|i| i == 0 || i > total || -i > given)
                 });
                 if bad {
-                    return Some(line_index + 1);
+                    return Some(number);
                 }
             }
             _ => {}
         }
     }
     None
+}
+
+/// The first `v` line with a coordinate that is not a finite number (tobj reads `nan`,
+/// `inf` and `1e999` as numbers).
+fn non_finite_vertex(bytes: &[u8]) -> Option<usize> {
+    lines(bytes).find_map(|(number, line)| {
+        let mut words = line.split_whitespace();
+        (words.next() == Some("v")
+            && words
+                .take(3)
+                .any(|w| w.parse::<f64>().is_ok_and(|x| !x.is_finite())))
+        .then_some(number)
+    })
+}
+
+/// `line N (`TEXT`)`: where in the file, with the line as written (made printable, and
+/// cut when long), so that a message shows what was read there.
+fn at_line(bytes: &[u8], number: usize) -> String {
+    let text = lines(bytes)
+        .nth(number - 1)
+        .map_or_else(String::new, |(_, line)| line.trim().to_string());
+    let shown = crate::printable::line(&text);
+    let cut: String = shown.chars().take(60).collect();
+    let more = if cut.len() < shown.len() { "…" } else { "" };
+    format!("line {number} (`{cut}{more}`)")
 }
 
 /// What reading an OBJ file found beside its triangles: the normals of a smooth mesh.
@@ -236,13 +271,24 @@ fn read_obj(
                 Some((which, prefix, what)) => {
                     let line = face_out_of_bounds(bytes, which, prefix).unwrap_or(reader.line());
                     format!(
-                        "line {line}: a face names a {what} the file has not given before it (OBJ indices count from 1, or back from -1)"
+                        "{}: a face names a {what} the file does not have (OBJ indices count from 1, or back from -1 from the last given before the face)",
+                        at_line(bytes, line)
                     )
                 }
-                None => format!("line {}: {error}", reader.line()),
+                None => format!("{}: {error}", at_line(bytes, reader.line())),
             });
         }
     };
+    if models
+        .iter()
+        .any(|m| m.mesh.positions.iter().any(|x| !x.is_finite()))
+    {
+        let line = non_finite_vertex(bytes).unwrap_or(1);
+        return Err(format!(
+            "{}: expected a vertex of three finite numbers",
+            at_line(bytes, line)
+        ));
+    }
     let total: usize = models.iter().map(|m| m.mesh.indices.len() / 3).sum();
     if total > MAX_MESH_TRIANGLES {
         return Err(format!(
@@ -384,7 +430,16 @@ mod tests {
         let err = read_obj(text.as_bytes(), &identity, false, (&mut Vec::new(), 0))
             .err()
             .unwrap();
-        assert!(err.starts_with("line 5: a face names a vertex"), "{err}");
+        assert!(
+            err.starts_with("line 5 (`f 1 2 4`): a face names a vertex"),
+            "{err}"
+        );
+        // A positive index may name a vertex given after the face.
+        let forward = "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n";
+        let err = read_obj(forward.as_bytes(), &identity, false, (&mut Vec::new(), 0))
+            .err()
+            .unwrap();
+        assert!(err.starts_with("line 5 (`f 1 2 9`)"), "{err}");
     }
 
     #[test]
@@ -394,7 +449,15 @@ mod tests {
         let err = read_obj(text.as_bytes(), &identity, false, (&mut Vec::new(), 0))
             .err()
             .unwrap();
-        assert_eq!(err, "line 2: position parse error");
+        assert_eq!(err, "line 2 (`v 1 zero 0`): position parse error");
+        let text = "v 0 0 0\nv 1 0 0\nv 0 1 nan\nf 1 2 3\n";
+        let err = read_obj(text.as_bytes(), &identity, false, (&mut Vec::new(), 0))
+            .err()
+            .unwrap();
+        assert_eq!(
+            err,
+            "line 3 (`v 0 1 nan`): expected a vertex of three finite numbers"
+        );
     }
 
     #[test]

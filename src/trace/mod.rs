@@ -71,8 +71,12 @@ pub struct Hit {
     pub t: f64,
     /// The point hit: origin + t direction.
     pub point: DVec3,
-    /// Unit normal turned to face the incoming ray.
+    /// Unit normal turned to face the incoming ray: the one shading uses.
     pub normal: DVec3,
+    /// On a smooth mesh, whose `normal` is its vertex normals interpolated: the face's
+    /// own normal, turned the same way.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub face_normal: Option<DVec3>,
     /// True when the ray meets the outside (front) of the surface.
     pub entering: bool,
     /// Surface coordinates, computed only for a patterned (checker) material.
@@ -265,15 +269,18 @@ fn nearest_hit<R: Recorder>(scene: &Scene, ray: &Ray, rec: &mut R) -> Option<Hit
         // outside, whichever way rounding tips d·n.
         let entering = tangent || ray.direction.dot(normal) < 0.0;
         // A smooth mesh shades by its interpolated normal, on the side the ray meets.
-        let shading = scene
+        let smooth = scene
             .smooth_normal(index, point)
-            .map_or(normal, |n| if n.dot(normal) < 0.0 { -n } else { n });
+            .map(|n| if n.dot(normal) < 0.0 { -n } else { n });
+        let shading = smooth.unwrap_or(normal);
+        let facing = if entering { 1.0 } else { -1.0 };
         Hit {
             object,
             triangle: scene.triangle(primitive),
             t,
             point,
-            normal: if entering { shading } else { -shading },
+            normal: shading * facing,
+            face_normal: smooth.map(|_| normal * facing),
             entering,
             uv: scene
                 .patterned(object)

@@ -75,6 +75,12 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
             vector(hit.point),
             vector(hit.normal)
         ));
+        if let Some(face) = hit.face_normal {
+            out.push(format!(
+                "  (smooth: the vertex normals (1 − u − v)·na + u·nb + v·nc, normalised; the face's own is {})",
+                vector(face)
+            ));
+        }
     } else if node.outcome == Outcome::Miss {
         out.push("nearest: none → background colour".to_string());
     }

@@ -81,9 +81,10 @@ pub fn summary(scene: &Scene) -> String {
     }
     for mesh in &scene.meshes {
         out += &format!(
-            "mesh       {}: {} triangles from {}{}\n",
+            "mesh       {}: {} triangle{} from {}{}\n",
             printable::line(&mesh.name),
             mesh.triangles,
+            if mesh.triangles == 1 { "" } else { "s" },
             printable::line(&mesh.file),
             if mesh.normals.is_some() {
                 ", smooth"
