@@ -3,15 +3,15 @@
 //!
 //! The OBJ text is parsed by `tobj`; the core reads no file, so the layer above hands
 //! over the bytes of each file a scene names ([`MeshFiles`]). `tobj` says what is wrong
-//! but not where, so the line is found here: the bytes it had consumed when it stopped,
-//! or for an index out of bounds (found only when a whole object is read) the first face
-//! that names a vertex the file has not given.
+//! but not where: `obj_lines` finds the line.
+
+mod obj_lines;
 
 use super::build::{Locator, name_or};
 use super::spec::MeshSpec;
 use crate::geometry::{Shape, Triangle};
 use glam::{DMat3, DVec3};
-use std::io::BufRead;
+use obj_lines::{Counting, at_line, face_out_of_bounds, non_finite_vertex};
 use std::ops::Range;
 
 /// The most triangles a mesh may have. A mesh is held as the scene's primitives and
@@ -121,111 +121,6 @@ fn scale(here: &Locator, spec: &MeshSpec) -> Result<DVec3, super::SceneError> {
             "expected a scale: a number, or [x, y, z], finite and not 0".into(),
         )),
     }
-}
-
-/// A reader that counts the lines `tobj` has taken, to say where it stopped.
-struct Counting<'b> {
-    rest: &'b [u8],
-    lines: usize,
-    ended_line: bool,
-}
-
-impl std::io::Read for Counting<'_> {
-    fn read(&mut self, out: &mut [u8]) -> std::io::Result<usize> {
-        let n = self.rest.len().min(out.len());
-        out[..n].copy_from_slice(&self.rest[..n]);
-        self.consume(n);
-        Ok(n)
-    }
-}
-
-impl BufRead for Counting<'_> {
-    fn fill_buf(&mut self) -> std::io::Result<&[u8]> {
-        Ok(self.rest)
-    }
-
-    fn consume(&mut self, n: usize) {
-        let (taken, rest) = self.rest.split_at(n);
-        self.lines += taken.iter().filter(|&&b| b == b'\n').count();
-        if let Some(&last) = taken.last() {
-            self.ended_line = last == b'\n';
-        }
-        self.rest = rest;
-    }
-}
-
-impl Counting<'_> {
-    /// The line being read: the last one taken whole, or the one taken in part.
-    fn line(&self) -> usize {
-        if self.ended_line {
-            self.lines
-        } else {
-            self.lines + 1
-        }
-    }
-}
-
-/// The lines of an OBJ file's bytes, numbered from 1, as text.
-fn lines(bytes: &[u8]) -> impl Iterator<Item = (usize, std::borrow::Cow<'_, str>)> {
-    bytes
-        .split(|&b| b == b'\n')
-        .enumerate()
-        .map(|(i, line)| (i + 1, String::from_utf8_lossy(line)))
-}
-
-/// The first face line naming a vertex, texture coordinate or normal (by `prefix`: `v`,
-/// `vt`, `vn`) the file does not have: a positive index counts from the file's first
-/// (so it may name one given later), a negative one back from the last given before it.
-fn face_out_of_bounds(bytes: &[u8], which: usize, prefix: &str) -> Option<usize> {
-    let starts = |line: &str| line.split_whitespace().next() == Some(prefix);
-    let total = lines(bytes).filter(|(_, line)| starts(line)).count() as i64;
-    let mut given = 0i64;
-    for (number, line) in lines(bytes) {
-        let mut words = line.split_whitespace();
-        match words.next() {
-            Some(p) if p == prefix => given += 1,
-            Some("f") => {
-                let bad = words.any(|corner| {
-                    corner
-                        .split('/')
-                        .nth(which)
-                        .filter(|s| !s.is_empty())
-                        .and_then(|s| s.parse::<i64>().ok())
-                        .is_some_and(|i| i == 0 || i > total || -i > given)
-                });
-                if bad {
-                    return Some(number);
-                }
-            }
-            _ => {}
-        }
-    }
-    None
-}
-
-/// The first `v` line with a coordinate that is not a finite number (tobj reads `nan`,
-/// `inf` and `1e999` as numbers).
-fn non_finite_vertex(bytes: &[u8]) -> Option<usize> {
-    lines(bytes).find_map(|(number, line)| {
-        let mut words = line.split_whitespace();
-        (words.next() == Some("v")
-            && words
-                .take(3)
-                .any(|w| w.parse::<f64>().is_ok_and(|x| !x.is_finite())))
-        .then_some(number)
-    })
-}
-
-/// `line N (`TEXT`)`: where in the file, with the line as written (made printable, and
-/// cut when long), so that a message shows what was read there.
-fn at_line(bytes: &[u8], number: usize) -> String {
-    let text = lines(bytes)
-        .nth(number - 1)
-        .map_or_else(String::new, |(_, line)| line.trim().to_string());
-    let shown = crate::printable::line(&text);
-    let cut: String = shown.chars().take(60).collect();
-    let more = if cut.len() < shown.len() { "…" } else { "" };
-    format!("line {number} (`{cut}{more}`)")
 }
 
 /// What reading an OBJ file found beside its triangles: the normals of a smooth mesh.
