@@ -170,6 +170,11 @@ fn read_obj(
                         at_line(bytes, line)
                     )
                 }
+                // tobj reads lines of text: a byte that is not UTF-8 ends the reading.
+                None if error == tobj::LoadError::ReadError => format!(
+                    "line {}: not UTF-8 text; expected an OBJ file, which is text",
+                    reader.line()
+                ),
                 None => format!("{}: {error}", at_line(bytes, reader.line())),
             });
         }
@@ -345,6 +350,14 @@ mod tests {
             .err()
             .unwrap();
         assert_eq!(err, "line 2 (`v 1 zero 0`): position parse error");
+        let binary = b"v 0 0 0\n\xff\xfe\x00\n";
+        let err = read_obj(binary, &identity, false, (&mut Vec::new(), 0))
+            .err()
+            .unwrap();
+        assert_eq!(
+            err,
+            "line 2: not UTF-8 text; expected an OBJ file, which is text"
+        );
         let text = "v 0 0 0\nv 1 0 0\nv 0 1 nan\nf 1 2 3\n";
         let err = read_obj(text.as_bytes(), &identity, false, (&mut Vec::new(), 0))
             .err()
