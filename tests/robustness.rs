@@ -110,8 +110,82 @@ fn fragment() -> impl Strategy<Value = String> {
     ]
 }
 
+/// Lines of OBJ files: vertices, normals, faces with every form of index (positive,
+/// negative, zero, past the end, with texture and normal parts), objects, and junk.
+fn obj_line() -> impl Strategy<Value = String> {
+    let number = prop::sample::select(vec![
+        "0", "1", "-1", "0.5", "1e9", "-2.5", "nan", "inf", "1e999", "x", "", "1e-300",
+    ]);
+    let index = prop::sample::select(vec![
+        "1",
+        "2",
+        "3",
+        "4",
+        "-1",
+        "-2",
+        "0",
+        "9",
+        "99999999999",
+        "1/1",
+        "2//2",
+        "3/1/1",
+        "-1//-1",
+        "1/",
+        "/",
+        "a",
+    ]);
+    prop_oneof![
+        prop::collection::vec(number.clone(), 0..5).prop_map(|n| format!("v {}", n.join(" "))),
+        prop::collection::vec(number, 0..4).prop_map(|n| format!("vn {}", n.join(" "))),
+        prop::collection::vec(index, 0..6).prop_map(|i| format!("f {}", i.join(" "))),
+        prop::sample::select(vec![
+            "o a",
+            "g b",
+            "s 1",
+            "mtllib x.mtl",
+            "usemtl m",
+            "#",
+            "l 1 2",
+            "p 1",
+            "\u{1b}[31m"
+        ])
+        .prop_map(String::from),
+    ]
+}
+
+/// A scene of one mesh, its OBJ text `obj`: it loads (and traces), or its error is at
+/// the `file` key and names the OBJ file.
+fn parse_mesh(obj: &str, smooth: bool) {
+    let text = format!(
+        "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\nwidth = 8\nheight = 6\n[[lights]]\nposition = [1, 2, 3]\n[[meshes]]\nfile = \"m.obj\"\nsmooth = {smooth}\nscale = [1, 2, -1]\nrotate = [10, 20, 30]\n"
+    );
+    let read = |_: &str| Ok(obj.as_bytes().to_vec());
+    match Scene::parse_with_files("mesh.toml", &text, &[], &read) {
+        Ok(scene) => trace_a_little(&scene),
+        Err(SceneError::Invalid(at)) => {
+            assert_eq!((at.line, at.column), (9, 8), "{}", at.message);
+            assert!(
+                at.message.starts_with("in mesh file \"m.obj\", line "),
+                "{}",
+                at.message
+            );
+        }
+        Err(other) => panic!("a mesh can only be invalid, not {other}"),
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+    #[test]
+    fn arbitrary_obj_text_never_panics(lines in prop::collection::vec(obj_line(), 0..24), smooth in any::<bool>()) {
+        parse_mesh(&lines.join("\n"), smooth);
+    }
+
+    #[test]
+    fn arbitrary_obj_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..300)) {
+        parse_mesh(&String::from_utf8_lossy(&bytes), false);
+    }
 
     #[test]
     fn arbitrary_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..400)) {
