@@ -5,10 +5,11 @@
 //! modification that an edit within the same timestamp tick could have kept the stamp
 //! (the "racy" case). A change is what changes the content: an edit that keeps the size
 //! and sets the modification time back is seen (the change time moves), and a save that
-//! changes nothing is not a reload.
+//! changes nothing is not a reload. The mesh files the scene names are watched by their
+//! stamps too: a mesh exported again reloads the scene.
 
-use crate::app::source::{LoadError, SceneSource};
-use crate::scene::Scene;
+use crate::app::source::{LoadError, SceneSource, SceneText};
+use crate::scene::{Scene, SceneDocument};
 use std::hash::{DefaultHasher, Hash, Hasher};
 use std::path::PathBuf;
 use std::time::{Duration, SystemTime};
@@ -50,6 +51,25 @@ pub struct FileWatch {
     /// The last read came so soon after the file's modification that the next look must
     /// read it again.
     racy: bool,
+    /// The mesh files the text names, with their stamps when last looked at.
+    meshes: Vec<(PathBuf, Option<Stamp>)>,
+}
+
+/// The mesh files a scene's text names (`meshes.N.file`, from its folder), read from
+/// the text alone: the meshes themselves are not loaded to learn which files to watch.
+fn mesh_files(text: &SceneText) -> Vec<(PathBuf, Option<Stamp>)> {
+    let Ok(doc) = SceneDocument::parse(&text.text) else {
+        return Vec::new();
+    };
+    (0..)
+        .map_while(|i| doc.get(&format!("meshes.{i}.file")))
+        .filter_map(|value| {
+            let file = value.parse::<toml_edit::Value>().ok()?;
+            let path = text.folder.join(file.as_str()?);
+            let stamp = std::fs::metadata(&path).ok().map(|m| Stamp::of(&m));
+            Some((path, stamp))
+        })
+        .collect()
 }
 
 impl FileWatch {
@@ -61,6 +81,7 @@ impl FileWatch {
             stamp: None,
             digest: None,
             racy: false,
+            meshes: Vec::new(),
         };
         watch.look();
         watch
@@ -79,7 +100,13 @@ impl FileWatch {
         // nothing: the last good scene stays until a file is there again.
         let meta = std::fs::metadata(&self.path).ok()?;
         let stamp = Stamp::of(&meta);
-        if Some(stamp) == self.stamp && !self.racy {
+        let mut meshes_changed = false;
+        for (path, last) in &mut self.meshes {
+            let now = std::fs::metadata(path).ok().map(|m| Stamp::of(&m));
+            meshes_changed |= now != *last;
+            *last = now;
+        }
+        if Some(stamp) == self.stamp && !self.racy && !meshes_changed {
             return None;
         }
         self.stamp = Some(stamp);
@@ -99,10 +126,11 @@ impl FileWatch {
         let mut hasher = DefaultHasher::new();
         text.text.hash(&mut hasher);
         let digest = hasher.finish();
-        if Some(digest) == self.digest {
+        if Some(digest) == self.digest && !meshes_changed {
             return None;
         }
         self.digest = Some(digest);
+        self.meshes = mesh_files(&text);
         Some(Ok(text))
     }
 }
@@ -168,6 +196,27 @@ mod tests {
         // Nothing writes to it: a plain open would wait for ever.
         let error = watch.poll().unwrap().unwrap_err().to_string();
         assert!(error.contains("is a FIFO (named pipe)"), "{error}");
+    }
+
+    #[test]
+    fn a_mesh_exported_again_reloads_the_scene() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("s.toml");
+        let mesh = dir.path().join("m.obj");
+        let triangle = |x: f64| format!("v 0 0 0\nv {x} 0 0\nv 0 1 0\nf 1 2 3\n");
+        std::fs::write(&mesh, triangle(1.0)).unwrap();
+        let scene =
+            "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\n[[meshes]]\nfile = \"m.obj\"\n";
+        std::fs::write(&path, scene).unwrap();
+        let mut watch = FileWatch::new(SceneSource::File(path.clone()));
+        assert!(watch.poll().is_none(), "nothing changed yet");
+        std::fs::write(&mesh, triangle(2.0)).unwrap();
+        let scene = watch.poll().expect("the mesh changed").expect("it loads");
+        match scene.primitives[0].shape {
+            crate::geometry::Shape::Triangle(t) => assert_eq!(t.vertices[1].x, 2.0),
+            other => panic!("{other:?}"),
+        }
+        assert!(watch.poll().is_none(), "seen once");
     }
 
     #[test]
