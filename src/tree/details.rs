@@ -33,9 +33,24 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
     }
     let shadow = node.kind == RayKind::Shadow;
     if let Some(boxes) = node.boxes {
+        let count =
+            |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
+        let planes = node
+            .tests
+            .iter()
+            .filter(|t| t.test.kind() == "plane")
+            .count();
+        let unboxed = match planes {
+            0 => String::new(),
+            n => format!(
+                "; {} tested first (no box holds a plane)",
+                count(n, "plane", "planes")
+            ),
+        };
         out.push(format!(
-            "bounding volume hierarchy: {boxes} boxes tested, {} objects in them",
-            node.tests.len()
+            "bounding volume hierarchy: {} tested, {} in them{unboxed}",
+            count(boxes as usize, "box", "boxes"),
+            count(node.tests.len() - planes, "object", "objects")
         ));
     }
     for test in &node.tests {
