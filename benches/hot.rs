@@ -8,7 +8,7 @@ use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use raytree::app::preview;
 use raytree::app::preview::ColorMode;
 use raytree::app::source::SceneSource;
-use raytree::app::tui::{App, Effect, Progress};
+use raytree::app::tui::{App, Effect, PreviewJob, Progress};
 use raytree::geometry::{Accel, Ray, Shape, Span, Sphere};
 use raytree::scene::Scene;
 use raytree::trace::{NoRecord, trace_pixel};
@@ -71,21 +71,24 @@ fn inspector_160x50() -> App {
     app
 }
 
-#[divan::bench]
-fn supersampled_preview_panel_160x50(bencher: Bencher) {
-    // The preview job a 160×50 terminal asks for: the panel's size, 3×3 samples a pixel.
-    let source = SceneSource::Lesson(20);
-    let scene = source.load().unwrap();
+/// The preview job the inspector on `source` asks for in a terminal of this size.
+fn preview_job(source: SceneSource, width: u16, height: u16) -> PreviewJob {
+    let scene = source.load().unwrap_or_else(|e| panic!("{e}"));
     let mut app = App::new(source, scene, None, ColorMode::TrueColor);
-    app.resize(160, 50);
-    let job = app
-        .take_effects()
+    app.resize(width, height);
+    app.take_effects()
         .into_iter()
         .find_map(|e| match e {
             Effect::Preview(job) => Some(job),
             _ => None,
         })
-        .expect("a preview is asked for");
+        .expect("a preview is asked for")
+}
+
+#[divan::bench]
+fn supersampled_preview_panel_160x50(bencher: Bencher) {
+    // The preview job a 160×50 terminal asks for: the panel's size, 3×3 samples a pixel.
+    let job = preview_job(SceneSource::Lesson(20), 160, 50);
     assert!(job.width >= 90, "the panel is {}×{}", job.width, job.height);
     bencher.bench(|| job.run(&Progress::default()));
 }
@@ -96,18 +99,7 @@ fn supersampled_preview_panel_160x50(bencher: Bencher) {
 #[divan::bench]
 fn mesh_preview_panel_120x40(bencher: Bencher) {
     let path = std::env::var("RAYTREE_BENCH_MESH").unwrap_or("tests/scenes/mesh.toml".into());
-    let source = SceneSource::File(path.into());
-    let scene = source.load().unwrap_or_else(|e| panic!("{e}"));
-    let mut app = App::new(source, scene, None, ColorMode::TrueColor);
-    app.resize(120, 40);
-    let job = app
-        .take_effects()
-        .into_iter()
-        .find_map(|e| match e {
-            Effect::Preview(job) => Some(job),
-            _ => None,
-        })
-        .expect("a preview is asked for");
+    let job = preview_job(SceneSource::File(path.into()), 120, 40);
     bencher.bench(|| job.run(&Progress::default()));
 }
 

@@ -38,7 +38,7 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
         let planes = node
             .tests
             .iter()
-            .filter(|t| t.test.kind() == "plane")
+            .filter(|t| matches!(t.test, ShapeTest::Plane(_)))
             .count();
         let unboxed = match planes {
             0 => String::new(),
