@@ -34,76 +34,13 @@ impl Bvh {
     /// heuristic says a ray will do the least work.
     pub fn build(mut items: Vec<(u32, Aabb)>) -> Bvh {
         let extent = Extent::of(&items);
-        Bvh::subtree(&mut items, 0, &extent)
-    }
-
-    /// The hierarchy over `items`, its two halves built on two threads when large.
-    fn subtree(items: &mut [(u32, Aabb)], level: usize, extent: &Extent) -> Bvh {
-        /// Below this many objects a subtree is built on one thread.
-        const PARALLEL_MIN: usize = 8192;
-        /// The levels whose halves are built on threads of their own.
-        const PARALLEL_LEVELS: usize = 3;
-        if items.len() < PARALLEL_MIN {
-            let mut bvh = Bvh {
-                nodes: Vec::with_capacity(2 * items.len() / LEAF_SIZE + 1),
-                objects: Vec::with_capacity(items.len()),
-            };
-            if !items.is_empty() {
-                bvh.split(items, level, extent);
-            }
-            return bvh;
-        }
-        let bounds = extent.bounds;
-        let Split {
-            at,
-            left: l,
-            right: r,
-        } = choose_split(items, level, extent);
-        let (left, right) = items.split_at_mut(at);
-        // The left half on a thread of its own, the right one on this thread. Only the
-        // top levels fork, so at most 2^PARALLEL_LEVELS threads work at once.
-        let (left, right) = if level < PARALLEL_LEVELS {
-            std::thread::scope(|scope| {
-                let left = scope.spawn(|| Bvh::subtree(left, level + 1, &l));
-                let right = Bvh::subtree(right, level + 1, &r);
-                let left = left
-                    .join()
-                    .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-                (left, right)
-            })
-        } else {
-            (
-                Bvh::subtree(left, level + 1, &l),
-                Bvh::subtree(right, level + 1, &r),
-            )
+        let top = Top::build(&mut items, 0, &extent);
+        let mut bvh = Bvh {
+            nodes: Vec::with_capacity(top.nodes()),
+            objects: Vec::with_capacity(items.len()),
         };
-        // Lay the root, then the left subtree, then the right, shifting their indices.
-        let (left_nodes, left_objects) = (left.nodes.len() as u32, left.objects.len() as u32);
-        let mut nodes = Vec::with_capacity(1 + left.nodes.len() + right.nodes.len());
-        nodes.push(Node {
-            bounds,
-            start: 1 + left_nodes,
-            count: 0,
-        });
-        let shifted = |node: Node, node_offset: u32, object_offset: u32| Node {
-            start: node.start
-                + if node.count > 0 {
-                    object_offset
-                } else {
-                    node_offset
-                },
-            ..node
-        };
-        nodes.extend(left.nodes.into_iter().map(|n| shifted(n, 1, 0)));
-        nodes.extend(
-            right
-                .nodes
-                .into_iter()
-                .map(|n| shifted(n, 1 + left_nodes, left_objects)),
-        );
-        let mut objects = left.objects;
-        objects.extend(right.objects);
-        Bvh { nodes, objects }
+        top.lay(&mut bvh);
+        bvh
     }
 
     fn split(&mut self, items: &mut [(u32, Aabb)], level: usize, extent: &Extent) {
@@ -148,6 +85,101 @@ impl Bvh {
             0
         } else {
             down(&self.nodes, 0)
+        }
+    }
+}
+
+/// The top of a large hierarchy, its halves built on threads of their own, each subtree
+/// in a hierarchy of its own and all of them laid out in one array at the end, so that
+/// no level copies the nodes below it.
+enum Top {
+    Node { bounds: Aabb, halves: Box<[Top; 2]> },
+    Subtree(Bvh),
+}
+
+impl Top {
+    fn build(items: &mut [(u32, Aabb)], level: usize, extent: &Extent) -> Top {
+        /// Below this many objects a subtree is built on one thread.
+        const PARALLEL_MIN: usize = 8192;
+        /// The levels whose halves are built on threads of their own.
+        const PARALLEL_LEVELS: usize = 3;
+        if items.len() < PARALLEL_MIN {
+            let mut bvh = Bvh {
+                nodes: Vec::with_capacity(2 * items.len() / LEAF_SIZE + 1),
+                objects: Vec::with_capacity(items.len()),
+            };
+            if !items.is_empty() {
+                bvh.split(items, level, extent);
+            }
+            return Top::Subtree(bvh);
+        }
+        let Split {
+            at,
+            left: l,
+            right: r,
+        } = choose_split(items, level, extent);
+        let (left, right) = items.split_at_mut(at);
+        // The left half on a thread of its own, the right one on this thread. Only the
+        // top levels fork, so at most 2^PARALLEL_LEVELS threads work at once.
+        let halves = if level < PARALLEL_LEVELS {
+            std::thread::scope(|scope| {
+                let left = scope.spawn(|| Top::build(left, level + 1, &l));
+                let right = Top::build(right, level + 1, &r);
+                let left = left
+                    .join()
+                    .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+                [left, right]
+            })
+        } else {
+            [
+                Top::build(left, level + 1, &l),
+                Top::build(right, level + 1, &r),
+            ]
+        };
+        Top::Node {
+            bounds: extent.bounds,
+            halves: Box::new(halves),
+        }
+    }
+
+    /// The nodes of the whole hierarchy.
+    fn nodes(&self) -> usize {
+        match self {
+            Top::Node { halves, .. } => 1 + halves[0].nodes() + halves[1].nodes(),
+            Top::Subtree(bvh) => bvh.nodes.len(),
+        }
+    }
+
+    /// Append the hierarchy depth first (a node, its first child's subtree, then its
+    /// second's), each subtree's indices shifted to where it lands.
+    fn lay(self, bvh: &mut Bvh) {
+        match self {
+            Top::Node { bounds, halves } => {
+                let at = bvh.nodes.len();
+                bvh.nodes.push(Node {
+                    bounds,
+                    start: 0,
+                    count: 0,
+                });
+                let [left, right] = *halves;
+                left.lay(bvh);
+                bvh.nodes[at].start = bvh.nodes.len() as u32;
+                right.lay(bvh);
+            }
+            Top::Subtree(sub) => {
+                let (node_offset, object_offset) =
+                    (bvh.nodes.len() as u32, bvh.objects.len() as u32);
+                bvh.nodes.extend(sub.nodes.into_iter().map(|node| Node {
+                    start: node.start
+                        + if node.count > 0 {
+                            object_offset
+                        } else {
+                            node_offset
+                        },
+                    ..node
+                }));
+                bvh.objects.extend(sub.objects);
+            }
         }
     }
 }
@@ -199,6 +231,10 @@ mod tests {
         // 20,000 objects: the top of the tree is built on two threads.
         let shapes = spheres(20_000);
         let bvh = build(&shapes);
+        // The subtrees built apart are laid out as one: every object in one leaf.
+        let mut objects = bvh.objects.clone();
+        objects.sort_unstable();
+        assert!(objects.iter().copied().eq(0..20_000));
         let mut tested_total = 0;
         for k in 0..200 {
             let angle = k as f64 * 0.37;
