@@ -5,6 +5,7 @@
 //! over the bytes of each file a scene names ([`MeshFiles`]). `tobj` says what is wrong
 //! but not where: `obj_lines` finds the line.
 
+mod halves;
 mod obj_lines;
 
 use super::build::{Locator, name_or};
@@ -130,31 +131,50 @@ struct Triangles {
     had_normals: bool,
 }
 
-/// Read an OBJ file's bytes, its triangles (transformed, those with area) appended to
-/// `primitives` as parts of object `entity`; errors name the file's line.
-fn read_obj(
-    bytes: &[u8],
-    transform: &Transform,
-    smooth: bool,
-    (primitives, entity): (&mut Vec<super::Primitive>, u32),
-) -> Result<Triangles, String> {
-    let options = tobj::LoadOptions {
-        triangulate: true,
-        ignore_points: true,
-        ignore_lines: true,
-        ..Default::default()
+/// What `tobj` is asked for: triangles, and no points or lines.
+const OPTIONS: tobj::LoadOptions = tobj::LoadOptions {
+    triangulate: true,
+    ignore_points: true,
+    ignore_lines: true,
+    single_index: false,
+};
+
+/// `tobj`'s reading of OBJ text. The mesh takes the scene's material: the file's own
+/// materials are not read.
+fn load(text: &mut impl std::io::BufRead) -> Result<Vec<tobj::Model>, tobj::LoadError> {
+    tobj::load_obj_buf(text, &OPTIONS, |_| Ok((Vec::new(), Default::default())))
+        .map(|(models, _)| models)
+}
+
+/// `tobj`'s models of an OBJ file, a large one read on two threads (see [`halves`]).
+fn models(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
+    let Some(at) = halves::cut(bytes) else {
+        return models_in_one(bytes);
     };
+    let (first, second) = std::thread::scope(|scope| {
+        let second = scope.spawn(|| load(&mut &halves::second_part(bytes, at)[..]));
+        let first = load(&mut &bytes[..at]);
+        (first, second.join())
+    });
+    match (first, second) {
+        (Ok(mut models), Ok(Ok(rest))) => {
+            models.extend(rest);
+            Ok(models)
+        }
+        // A part that failed: the whole file on one thread says why, and where.
+        _ => models_in_one(bytes),
+    }
+}
+
+/// `tobj`'s models of an OBJ file read on one thread, or its error located.
+fn models_in_one(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
     let mut reader = Counting {
         rest: bytes,
         lines: 0,
         ended_line: true,
     };
-    // The mesh takes the scene's material: the file's own materials are not read.
-    let loaded = tobj::load_obj_buf(&mut reader, &options, |_| {
-        Ok((Vec::new(), Default::default()))
-    });
-    let models = match loaded {
-        Ok((models, _)) => models,
+    match load(&mut reader) {
+        Ok(models) => Ok(models),
         Err(error) => {
             let bounds = match error {
                 tobj::LoadError::FaceVertexOutOfBounds => Some((0, "v", "vertex")),
@@ -162,7 +182,7 @@ fn read_obj(
                 tobj::LoadError::FaceNormalOutOfBounds => Some((2, "vn", "normal")),
                 _ => None,
             };
-            return Err(match bounds {
+            Err(match bounds {
                 Some((which, prefix, what)) => {
                     let line = face_out_of_bounds(bytes, which, prefix).unwrap_or(reader.line());
                     format!(
@@ -176,9 +196,20 @@ fn read_obj(
                     reader.line()
                 ),
                 None => format!("{}: {error}", at_line(bytes, reader.line())),
-            });
+            })
         }
-    };
+    }
+}
+
+/// Read an OBJ file's bytes, its triangles (transformed, those with area) appended to
+/// `primitives` as parts of object `entity`; errors name the file's line.
+fn read_obj(
+    bytes: &[u8],
+    transform: &Transform,
+    smooth: bool,
+    (primitives, entity): (&mut Vec<super::Primitive>, u32),
+) -> Result<Triangles, String> {
+    let models = models(bytes)?;
     if models
         .iter()
         .any(|m| m.mesh.positions.iter().any(|x| !x.is_finite()))
