@@ -29,29 +29,6 @@ impl Aabb {
         (self.min + self.max) / 2.0
     }
 
-    /// The slab test: where the ray enters the box, if it is inside it somewhere in
-    /// [t_min, t_max].
-    #[inline(always)]
-    pub(super) fn entry(
-        &self,
-        origin: DVec3,
-        inverse: DVec3,
-        t_min: f64,
-        t_max: f64,
-    ) -> Option<f64> {
-        // Plain comparisons, not f64::min/max: `inverse` has no infinities (see
-        // `slab_inverse`), so no NaN can arise and the NaN-aware versions only cost time.
-        let (mut near, mut far) = (t_min, t_max);
-        for axis in 0..3 {
-            let t0 = (self.min[axis] - origin[axis]) * inverse[axis];
-            let t1 = (self.max[axis] - origin[axis]) * inverse[axis];
-            let (lo, hi) = if t0 < t1 { (t0, t1) } else { (t1, t0) };
-            near = if lo > near { lo } else { near };
-            far = if hi < far { hi } else { far };
-        }
-        (near <= far).then_some(near)
-    }
-
     pub(super) fn area(&self) -> f64 {
         let e = (self.max - self.min).max(DVec3::ZERO);
         2.0 * (e.x * e.y + e.y * e.z + e.z * e.x)

@@ -1,17 +1,19 @@
 //! A bounding volume hierarchy over the bounded objects of a scene, so that a ray tests
 //! the few objects near it instead of all of them. Built once per scene load.
 
+mod pairs;
 mod split;
 mod traverse;
 
 use super::Aabb;
+use pairs::{Boxes, Link, Pair};
 use split::{Extent, Split, choose_split};
 
 /// A box of the hierarchy.
 #[derive(Clone, Debug, PartialEq)]
 struct Node {
     bounds: Aabb,
-    /// Leaf: the first index into `Bvh::objects`; inner node: the second child (the first
+    /// Leaf: the first index into `Layout::objects`; inner node: the second child (the first
     /// child follows the node itself).
     start: u32,
     /// Objects in a leaf; 0 for an inner node.
@@ -21,10 +23,21 @@ struct Node {
 /// Objects at most per leaf.
 const LEAF_SIZE: usize = 4;
 
-/// A bounding volume hierarchy: boxes in a binary tree, laid out depth first.
+/// A hierarchy as it is built: its boxes in a binary tree, laid out depth first.
+#[derive(Clone, Debug, PartialEq)]
+struct Layout {
+    nodes: Vec<Node>,
+    /// Object indices, grouped by leaf.
+    objects: Vec<u32>,
+}
+
+/// A bounding volume hierarchy, as it is traversed: the root's box, then for each inner
+/// node its two children's boxes side by side, depth first.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Bvh {
-    nodes: Vec<Node>,
+    /// The box around everything and what it holds; None for no objects.
+    root: Option<(Boxes<1>, Link)>,
+    pairs: Vec<Pair>,
     /// Object indices, grouped by leaf.
     objects: Vec<u32>,
 }
@@ -35,14 +48,32 @@ impl Bvh {
     pub fn build(mut items: Vec<(u32, Aabb)>) -> Bvh {
         let extent = Extent::of(&items);
         let top = Top::build(&mut items, 0, &extent);
-        let mut bvh = Bvh {
+        let objects = items.len();
+        // The boxes are in the tree now: free them before it is laid out.
+        drop(items);
+        let mut layout = Layout {
             nodes: Vec::with_capacity(top.nodes()),
-            objects: Vec::with_capacity(items.len()),
+            objects: Vec::with_capacity(objects),
         };
-        top.lay(&mut bvh);
-        bvh
+        top.lay(&mut layout);
+        Bvh::from_layout(layout)
     }
 
+    /// The number of levels from the root to the deepest leaf.
+    pub fn depth(&self) -> usize {
+        fn down(pairs: &[Pair], link: Link) -> usize {
+            if link.count > 0 {
+                1
+            } else {
+                let [a, b] = pairs[link.start as usize].children;
+                1 + down(pairs, a).max(down(pairs, b))
+            }
+        }
+        self.root.map_or(0, |(_, link)| down(&self.pairs, link))
+    }
+}
+
+impl Layout {
     fn split(&mut self, items: &mut [(u32, Aabb)], level: usize, extent: &Extent) {
         let bounds = extent.bounds;
         let at = self.nodes.len();
@@ -70,23 +101,6 @@ impl Bvh {
         self.nodes[at].start = self.nodes.len() as u32;
         self.split(right, level + 1, &r);
     }
-
-    /// The number of levels from the root to the deepest leaf.
-    pub fn depth(&self) -> usize {
-        fn down(nodes: &[Node], at: usize) -> usize {
-            let node = &nodes[at];
-            if node.count > 0 {
-                1
-            } else {
-                1 + down(nodes, at + 1).max(down(nodes, node.start as usize))
-            }
-        }
-        if self.nodes.is_empty() {
-            0
-        } else {
-            down(&self.nodes, 0)
-        }
-    }
 }
 
 /// The top of a large hierarchy, its halves built on threads of their own, each subtree
@@ -94,7 +108,7 @@ impl Bvh {
 /// no level copies the nodes below it.
 enum Top {
     Node { bounds: Aabb, halves: Box<[Top; 2]> },
-    Subtree(Bvh),
+    Subtree(Layout),
 }
 
 impl Top {
@@ -104,14 +118,14 @@ impl Top {
         /// The levels whose halves are built on threads of their own.
         const PARALLEL_LEVELS: usize = 3;
         if items.len() < PARALLEL_MIN {
-            let mut bvh = Bvh {
+            let mut layout = Layout {
                 nodes: Vec::with_capacity(2 * items.len() / LEAF_SIZE + 1),
                 objects: Vec::with_capacity(items.len()),
             };
             if !items.is_empty() {
-                bvh.split(items, level, extent);
+                layout.split(items, level, extent);
             }
-            return Top::Subtree(bvh);
+            return Top::Subtree(layout);
         }
         let Split {
             at,
@@ -146,30 +160,30 @@ impl Top {
     fn nodes(&self) -> usize {
         match self {
             Top::Node { halves, .. } => 1 + halves[0].nodes() + halves[1].nodes(),
-            Top::Subtree(bvh) => bvh.nodes.len(),
+            Top::Subtree(layout) => layout.nodes.len(),
         }
     }
 
     /// Append the hierarchy depth first (a node, its first child's subtree, then its
     /// second's), each subtree's indices shifted to where it lands.
-    fn lay(self, bvh: &mut Bvh) {
+    fn lay(self, layout: &mut Layout) {
         match self {
             Top::Node { bounds, halves } => {
-                let at = bvh.nodes.len();
-                bvh.nodes.push(Node {
+                let at = layout.nodes.len();
+                layout.nodes.push(Node {
                     bounds,
                     start: 0,
                     count: 0,
                 });
                 let [left, right] = *halves;
-                left.lay(bvh);
-                bvh.nodes[at].start = bvh.nodes.len() as u32;
-                right.lay(bvh);
+                left.lay(layout);
+                layout.nodes[at].start = layout.nodes.len() as u32;
+                right.lay(layout);
             }
             Top::Subtree(sub) => {
                 let (node_offset, object_offset) =
-                    (bvh.nodes.len() as u32, bvh.objects.len() as u32);
-                bvh.nodes.extend(sub.nodes.into_iter().map(|node| Node {
+                    (layout.nodes.len() as u32, layout.objects.len() as u32);
+                layout.nodes.extend(sub.nodes.into_iter().map(|node| Node {
                     start: node.start
                         + if node.count > 0 {
                             object_offset
@@ -178,7 +192,7 @@ impl Top {
                         },
                     ..node
                 }));
-                bvh.objects.extend(sub.objects);
+                layout.objects.extend(sub.objects);
             }
         }
     }

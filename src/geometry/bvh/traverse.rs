@@ -30,30 +30,27 @@ impl Bvh {
         mut visit: impl FnMut(usize) -> Option<f64>,
     ) -> u32 {
         let inverse = slab_inverse(ray.direction);
-        let entry = |node: u32, t_max: f64| {
-            self.nodes[node as usize]
-                .bounds
-                .entry(ray.origin, inverse, t_min, t_max)
-        };
         let mut boxes = 1;
-        let Some(root_entry) = self.nodes.first().and_then(|_| entry(0, t_max)) else {
+        let Some((root, top)) = self.root else {
             return boxes;
         };
-        // Nodes to visit with the t at which the ray enters them, nearest on top.
-        let mut stack = [(0u32, 0f64); 64];
-        stack[0] = (0, root_entry);
+        let [Some(root_entry)] = root.entries(ray.origin, inverse, t_min, t_max) else {
+            return boxes;
+        };
+        // Boxes to visit with the t at which the ray enters them, nearest on top.
+        let mut stack = [(top, 0f64); 64];
+        stack[0] = (top, root_entry);
         let mut depth = 1;
         while depth > 0 {
             depth -= 1;
-            let (index, enters) = stack[depth];
+            let (link, enters) = stack[depth];
             // A hit found meanwhile may lie before this box.
             if enters > t_max {
                 continue;
             }
-            let node = &self.nodes[index as usize];
-            if node.count > 0 {
-                let first = node.start as usize;
-                for &object in &self.objects[first..first + node.count as usize] {
+            if link.count > 0 {
+                let first = link.start as usize;
+                for &object in &self.objects[first..first + link.count as usize] {
                     match visit(object as usize) {
                         Some(t) => t_max = t,
                         None => return boxes,
@@ -61,10 +58,11 @@ impl Bvh {
                 }
                 continue;
             }
-            let (a, b) = (index + 1, node.start);
+            let pair = &self.pairs[link.start as usize];
+            let [a, b] = pair.children;
             boxes += 2;
-            match (entry(a, t_max), entry(b, t_max)) {
-                (Some(ta), Some(tb)) => {
+            match pair.boxes.entries(ray.origin, inverse, t_min, t_max) {
+                [Some(ta), Some(tb)] => {
                     let (near, far) = if ta <= tb {
                         ((a, ta), (b, tb))
                     } else {
@@ -74,15 +72,15 @@ impl Bvh {
                     stack[depth + 1] = near;
                     depth += 2;
                 }
-                (Some(ta), None) => {
+                [Some(ta), None] => {
                     stack[depth] = (a, ta);
                     depth += 1;
                 }
-                (None, Some(tb)) => {
+                [None, Some(tb)] => {
                     stack[depth] = (b, tb);
                     depth += 1;
                 }
-                (None, None) => {}
+                [None, None] => {}
             }
         }
         boxes
