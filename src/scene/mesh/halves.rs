@@ -1,30 +1,67 @@
 //! Reading a large OBJ file on two threads. `tobj` reads one line after another; a file
 //! of a million triangles takes it most of a second. So the file is cut at a line about
 //! halfway through its faces and `tobj` reads the two parts at once: the first part as
-//! it is, the second after every line of the first but its faces (the vertices, normals,
-//! objects and groups), so that each face's indices, absolute or relative, name what
-//! they name in the whole file. The models of the two parts, in order, hold the file's
-//! triangles in the file's order.
+//! it is, the second after every line of the first but its elements (the vertices,
+//! normals, objects and groups, without the faces), so that a face's vertex indices,
+//! absolute or relative, name what they name in the whole file. The models of the two
+//! parts, in order, hold the file's triangles in the file's order.
 //!
-//! A face of the first part that names a vertex given only after the cut makes that
-//! part fail; the caller then reads the whole file on one thread, which also locates
-//! any real error.
+//! Where the two parts could read a face otherwise than the whole file does, the caller
+//! reads the whole file on one thread instead (which also locates any real error):
+//! - a face of the first part naming a vertex given only after the cut makes that part
+//!   fail;
+//! - a face of the first part naming a normal or texture coordinate when the file gives
+//!   them only after the cut is not checked by `tobj` there: [`agree`] sees that the
+//!   first part read none and the second some;
+//! - a face corner without a normal takes, in `tobj`, the normal of the corner before
+//!   it in its object, so the cut is made before a face whose first corner names one.
 
 /// Below this many bytes a file is read on one thread: the second thread would not pay
 /// for copying the lines it needs.
-pub(super) const TWO_THREADS_MIN: usize = 4 << 20;
+const TWO_THREADS_MIN: usize = 4 << 20;
 
-/// The first word of a line.
+/// How far past the middle of the faces the cut may move to find a face whose first
+/// corner names a normal; a file with no such face nearby is read on one thread.
+const CUT_WINDOW: usize = 64 << 10;
+
+/// The first word of a line, split as `tobj` splits it (at Unicode white space); a line
+/// that is not UTF-8 has none (and fails `tobj`'s reading of the part it is in).
 fn first_word(line: &[u8]) -> &[u8] {
-    line.split(u8::is_ascii_whitespace)
-        .find(|word| !word.is_empty())
+    let space = |b: &u8| b.is_ascii() && char::from(*b).is_whitespace();
+    // Read by bytes while they are ASCII, which they nearly always are; by characters
+    // from the first that is not.
+    let start = line.iter().position(|b| !space(b)).unwrap_or(line.len());
+    let end = line[start..]
+        .iter()
+        .position(|b| space(b) || !b.is_ascii())
+        .map_or(line.len(), |i| start + i);
+    if line[..end].is_ascii() && line.get(end).is_none_or(u8::is_ascii) {
+        return &line[start..end];
+    }
+    std::str::from_utf8(line)
+        .ok()
+        .and_then(|line| line.split_whitespace().next())
         .unwrap_or_default()
+        .as_bytes()
 }
 
-/// Lines the second part does not take from the first: faces, and the lines and points
-/// the meshes ignore.
+/// Lines the second part does not take from the first: the elements (faces, and the
+/// lines and points `tobj` is told to leave out).
 fn is_element(line: &[u8]) -> bool {
     matches!(first_word(line), b"f" | b"l" | b"p")
+}
+
+/// A face whose first corner names a normal (`f a//n …` or `f a/t/n …`).
+fn face_with_normal(line: &[u8]) -> bool {
+    let Ok(line) = std::str::from_utf8(line) else {
+        return false;
+    };
+    let mut words = line.split_whitespace();
+    words.next() == Some("f")
+        && words
+            .next()
+            .and_then(|corner| corner.split('/').nth(2))
+            .is_some_and(|normal| !normal.is_empty())
 }
 
 /// The start of the line after the one `offset` is in (the file's length past its last).
@@ -35,18 +72,17 @@ fn next_line(bytes: &[u8], offset: usize) -> usize {
         .map_or(bytes.len(), |i| offset + i + 1)
 }
 
-/// Where to cut `bytes`: at the start of a line about halfway through the faces, or
-/// None for a small file. The faces' start is found by bisection, as if the file gave
-/// its vertices first and its faces after them, as exporters write them; in a file
-/// that mixes them the cut is only less even.
+/// Where to cut `bytes`: at the start of a face line (its first corner naming a normal)
+/// about halfway through the faces, or None for a small file. The faces' start is found
+/// by bisection (to within a few lines: 4 KiB), as if the file gave its vertices first
+/// and its faces after them, as exporters write them; in a file that mixes them the cut
+/// is only less even.
 pub(super) fn cut(bytes: &[u8]) -> Option<usize> {
     if bytes.len() < TWO_THREADS_MIN {
         return None;
     }
-    let face_at = |offset: usize| {
-        let start = next_line(bytes, offset);
-        is_element(&bytes[start..next_line(bytes, start)])
-    };
+    let line_at = |start: usize| &bytes[start..next_line(bytes, start)];
+    let face_at = |offset: usize| is_element(line_at(next_line(bytes, offset)));
     let (mut before, mut after) = (0, bytes.len());
     while after - before > 4096 {
         let middle = before + (after - before) / 2;
@@ -56,8 +92,12 @@ pub(super) fn cut(bytes: &[u8]) -> Option<usize> {
             before = middle;
         }
     }
-    let at = next_line(bytes, after + (bytes.len() - after) / 2);
-    (at < bytes.len()).then_some(at)
+    let mut at = next_line(bytes, after + (bytes.len() - after) / 2);
+    let last = (at + CUT_WINDOW).min(bytes.len());
+    while at < last && !face_with_normal(line_at(at)) {
+        at = next_line(bytes, at);
+    }
+    (at < last).then_some(at)
 }
 
 /// The text `tobj` reads the part after `at` from: every line before it but the
@@ -74,128 +114,93 @@ pub(super) fn second_part(bytes: &[u8], at: usize) -> Vec<u8> {
     text
 }
 
+/// Whether the two parts' models can stand for the whole file's: not when the first
+/// part's faces have no normals (texture coordinates, vertex colours) and the second's
+/// have some, which means the file gives them only after the cut, where `tobj` could not
+/// see them for the first part.
+pub(super) fn agree(first: &[tobj::Model], second: &[tobj::Model]) -> bool {
+    let has = |models: &[tobj::Model], data: fn(&tobj::Mesh) -> bool| {
+        models.iter().any(|m| data(&m.mesh))
+    };
+    let faces = has(first, |m| !m.indices.is_empty());
+    let kinds: [fn(&tobj::Mesh) -> bool; 3] = [
+        |m| !m.normal_indices.is_empty(),
+        |m| !m.texcoord_indices.is_empty(),
+        |m| !m.vertex_color.is_empty(),
+    ];
+    !faces
+        || kinds
+            .iter()
+            .all(|&kind| has(first, kind) || !has(second, kind))
+}
+
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
 
-    #[test]
-    fn the_cut_falls_on_a_line_halfway_through_the_faces() {
+    /// `count` vertices and normals, then the faces `face(i)` makes for i in 1..count.
+    pub(in crate::scene::mesh) fn obj(count: usize, face: impl Fn(usize) -> String) -> String {
         let mut text = String::new();
-        for i in 0..200_000 {
-            text.push_str(&format!("v {i} 0 0\n"));
+        for i in 0..count {
+            text.push_str(&format!("v {i} {} 0\nvn 0 {} 1\n", i % 7, i % 3));
         }
-        let faces_from = text.len();
-        for i in 1..200_000 {
-            text.push_str(&format!("f {i} {} 1\n", i + 1));
+        for i in 1..count - 1 {
+            text.push_str(&face(i));
         }
+        text
+    }
+
+    #[test]
+    fn the_cut_falls_on_a_face_with_a_normal_halfway_through_the_faces() {
+        let text = obj(100_000, |i| {
+            if i % 2 == 0 {
+                format!("f {i}//{i} {}//1 {}//2\n", i + 1, i + 2)
+            } else {
+                format!("f {i} {} {}\n", i + 1, i + 2)
+            }
+        });
         let bytes = text.as_bytes();
+        let faces_from = text.find("\nf ").unwrap() + 1;
         let at = cut(bytes).expect("a large file is cut");
         assert_eq!(bytes[at - 1], b'\n');
+        assert!(face_with_normal(&bytes[at..next_line(bytes, at)]));
         let middle = faces_from + (bytes.len() - faces_from) / 2;
         assert!(
             at.abs_diff(middle) < 8192,
             "cut at {at}, faces' middle {middle}"
         );
-        // The second part: every vertex, no face of the first part, then the rest.
-        let second = second_part(bytes, at);
-        let text = String::from_utf8(second).unwrap();
+        // The second part: every vertex and normal, no face of the first part, the rest.
+        let text = String::from_utf8(second_part(bytes, at)).unwrap();
         assert_eq!(
             text.lines().filter(|l| l.starts_with("v ")).count(),
-            200_000
+            100_000
+        );
+        assert_eq!(
+            text.lines().filter(|l| l.starts_with("vn ")).count(),
+            100_000
         );
         assert!(text.ends_with(std::str::from_utf8(&bytes[at..]).unwrap()));
         assert_eq!(text.len(), faces_from + (bytes.len() - at));
     }
 
-    /// The triangles of `tobj`'s models, each as its corners' positions and normals.
-    fn corners(models: &[tobj::Model]) -> Vec<[f64; 18]> {
-        let at = |list: &[f64], i: u32| {
-            let i = 3 * i as usize;
-            [list[i], list[i + 1], list[i + 2]]
-        };
-        let mut triangles = Vec::new();
-        for mesh in models.iter().map(|m| &m.mesh) {
-            for (p, n) in mesh
-                .indices
-                .chunks_exact(3)
-                .zip(mesh.normal_indices.chunks_exact(3))
-            {
-                let corner = |k: usize| [at(&mesh.positions, p[k]), at(&mesh.normals, n[k])];
-                triangles.push(
-                    [corner(0), corner(1), corner(2)]
-                        .concat()
-                        .concat()
-                        .try_into()
-                        .unwrap(),
-                );
-            }
-        }
-        triangles
+    #[test]
+    fn a_file_without_faces_naming_normals_is_not_cut() {
+        let text = obj(200_000, |i| format!("f {i} {} {}\n", i + 1, i + 2));
+        assert!(text.len() > TWO_THREADS_MIN);
+        assert_eq!(cut(text.as_bytes()), None);
     }
 
     #[test]
-    fn two_threads_read_the_triangles_one_thread_reads() {
-        // A grid of quads in two objects, the second's faces by relative indices, the
-        // first's normals given after its vertices and the second's between its faces.
-        let mut text = String::new();
-        let side = 300;
-        for object in 0..2 {
-            text.push_str(&format!("o part{object}\n"));
-            for i in 0..side * side {
-                let (x, y) = (i % side, i / side);
-                text.push_str(&format!("v {x} {y} {}\nvn 0 {object} 1\n", (x * y) % 7));
-            }
-            for i in 0..side * (side - 1) {
-                if i % side == side - 1 {
-                    continue;
-                }
-                if object == 0 {
-                    let (a, n) = (i + 1, i + 1);
-                    let s = side;
-                    text.push_str(&format!(
-                        "f {a}//{n} {}//{} {}//{} {}//{}\n",
-                        a + 1,
-                        n + 1,
-                        a + s + 1,
-                        n + s + 1,
-                        a + s,
-                        n + s
-                    ));
-                } else {
-                    // Relative to the last vertex: -1 is vertex side² - 1 of this object.
-                    let back = |k: usize| k as i64 - (side * side) as i64;
-                    let (a, b, c) = (back(i), back(i + 1), back(i + side));
-                    text.push_str(&format!("f {a}//{a} {b}//{b} {c}//{c}\n"));
-                }
-            }
-        }
-        let bytes = text.as_bytes();
-        assert!(cut(bytes).is_some(), "{} bytes are cut", bytes.len());
-        let one = super::super::models_in_one(bytes).unwrap();
-        let two = super::super::models(bytes).unwrap();
-        let triangles = corners(&one);
-        assert!(triangles.len() > 200_000);
-        assert!(triangles == corners(&two));
-        // Read in two parts (not again on one thread): the object the cut falls in is
-        // in a model of each.
-        assert!(two.len() > one.len(), "{} models, {}", two.len(), one.len());
-    }
-
-    #[test]
-    fn a_face_naming_a_vertex_past_the_cut_is_read_on_one_thread() {
-        // Every face names the last vertex, given at the end: the first part cannot
-        // read its faces, and the whole file is read at once.
-        let mut text = String::from("v 0 0 0\nv 1 0 0\n");
-        let faces = 600_000;
-        for _ in 0..faces {
-            text.push_str("f 1 2 3\n");
-        }
-        text.push_str("v 0 1 0\n");
-        let bytes = text.as_bytes();
-        assert!(cut(bytes).is_some());
-        let models = super::super::models(bytes).unwrap();
-        let triangles: usize = models.iter().map(|m| m.mesh.indices.len() / 3).sum();
-        assert_eq!(triangles, faces);
+    fn words_are_split_as_tobj_splits_them() {
+        // A no-break space and a vertical tab are white space to tobj: these are faces.
+        assert!(is_element("f\u{a0}1 2 3\n".as_bytes()));
+        assert!(is_element(b"\x0bf 1 2 3\n"));
+        assert!(is_element(b"  f 1 2 3\r\n"));
+        assert!(!is_element(b"vn 0 0 1\n"));
+        assert!(!is_element("fé 1 2 3\n".as_bytes()));
+        assert!(face_with_normal(b"f 1//4 2 3"));
+        assert!(face_with_normal(b"f 1/2/4 2 3"));
+        assert!(!face_with_normal(b"f 1/2 2//4 3"));
     }
 
     #[test]

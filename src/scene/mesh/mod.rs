@@ -1,18 +1,20 @@
 //! Triangle meshes from OBJ files: `[[meshes]]` names a file, a material and a transform,
 //! and its triangles join the scene's primitives, through the hierarchy like any object.
 //!
-//! The OBJ text is parsed by `tobj`; the core reads no file, so the layer above hands
-//! over the bytes of each file a scene names ([`MeshFiles`]). `tobj` says what is wrong
-//! but not where: `obj_lines` finds the line.
+//! The OBJ text is parsed by `tobj` (`read`, a large file on two threads: `halves`); the
+//! core reads no file, so the layer above hands over the bytes of each file a scene names
+//! ([`MeshFiles`]). `tobj` says what is wrong but not where: `obj_lines` finds the line.
 
 mod halves;
 mod obj_lines;
+mod read;
 
 use super::build::{Locator, name_or};
 use super::spec::MeshSpec;
 use crate::geometry::{Shape, Triangle};
 use glam::{DMat3, DVec3};
-use obj_lines::{Counting, at_line, face_out_of_bounds, non_finite_vertex};
+use obj_lines::{at_line, non_finite_vertex};
+use read::models;
 use std::ops::Range;
 
 /// The most triangles a mesh may have. A mesh is held as the scene's primitives and
@@ -129,76 +131,6 @@ struct Triangles {
     normals: Option<SmoothNormals>,
     total: usize,
     had_normals: bool,
-}
-
-/// What `tobj` is asked for: triangles, and no points or lines.
-const OPTIONS: tobj::LoadOptions = tobj::LoadOptions {
-    triangulate: true,
-    ignore_points: true,
-    ignore_lines: true,
-    single_index: false,
-};
-
-/// `tobj`'s reading of OBJ text. The mesh takes the scene's material: the file's own
-/// materials are not read.
-fn load(text: &mut impl std::io::BufRead) -> Result<Vec<tobj::Model>, tobj::LoadError> {
-    tobj::load_obj_buf(text, &OPTIONS, |_| Ok((Vec::new(), Default::default())))
-        .map(|(models, _)| models)
-}
-
-/// `tobj`'s models of an OBJ file, a large one read on two threads (see [`halves`]).
-fn models(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
-    let Some(at) = halves::cut(bytes) else {
-        return models_in_one(bytes);
-    };
-    let (first, second) = std::thread::scope(|scope| {
-        let second = scope.spawn(|| load(&mut &halves::second_part(bytes, at)[..]));
-        let first = load(&mut &bytes[..at]);
-        (first, second.join())
-    });
-    match (first, second) {
-        (Ok(mut models), Ok(Ok(rest))) => {
-            models.extend(rest);
-            Ok(models)
-        }
-        // A part that failed: the whole file on one thread says why, and where.
-        _ => models_in_one(bytes),
-    }
-}
-
-/// `tobj`'s models of an OBJ file read on one thread, or its error located.
-fn models_in_one(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
-    let mut reader = Counting {
-        rest: bytes,
-        lines: 0,
-        ended_line: true,
-    };
-    match load(&mut reader) {
-        Ok(models) => Ok(models),
-        Err(error) => {
-            let bounds = match error {
-                tobj::LoadError::FaceVertexOutOfBounds => Some((0, "v", "vertex")),
-                tobj::LoadError::FaceTexCoordOutOfBounds => Some((1, "vt", "texture coordinate")),
-                tobj::LoadError::FaceNormalOutOfBounds => Some((2, "vn", "normal")),
-                _ => None,
-            };
-            Err(match bounds {
-                Some((which, prefix, what)) => {
-                    let line = face_out_of_bounds(bytes, which, prefix).unwrap_or(reader.line());
-                    format!(
-                        "{}: a face names a {what} the file does not have (OBJ indices count from 1, or back from -1 from the last given before the face)",
-                        at_line(bytes, line)
-                    )
-                }
-                // tobj reads lines of text: a byte that is not UTF-8 ends the reading.
-                None if error == tobj::LoadError::ReadError => format!(
-                    "line {}: not UTF-8 text; expected an OBJ file, which is text",
-                    reader.line()
-                ),
-                None => format!("{}: {error}", at_line(bytes, reader.line())),
-            })
-        }
-    }
 }
 
 /// Read an OBJ file's bytes, its triangles (transformed, those with area) appended to

@@ -1,0 +1,166 @@
+//! Reading an OBJ file with `tobj`: a large one on two threads (see `halves`), and again
+//! on one when that fails, so that an error is located in the file as a whole.
+
+use super::halves;
+use super::obj_lines::{Counting, at_line, face_out_of_bounds};
+
+/// What `tobj` is asked for: triangles, and no points or lines.
+const OPTIONS: tobj::LoadOptions = tobj::LoadOptions {
+    triangulate: true,
+    ignore_points: true,
+    ignore_lines: true,
+    single_index: false,
+};
+
+/// `tobj`'s reading of OBJ text. The mesh takes the scene's material: the file's own
+/// materials are not read.
+fn load(text: &mut impl std::io::BufRead) -> Result<Vec<tobj::Model>, tobj::LoadError> {
+    tobj::load_obj_buf(text, &OPTIONS, |_| Ok((Vec::new(), Default::default())))
+        .map(|(models, _)| models)
+}
+
+/// `tobj`'s models of an OBJ file, a large one read on two threads (see [`super::halves`]).
+pub(super) fn models(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
+    let Some(at) = halves::cut(bytes) else {
+        return models_in_one(bytes);
+    };
+    let (first, second) = std::thread::scope(|scope| {
+        let second = scope.spawn(|| load(&mut &halves::second_part(bytes, at)[..]));
+        let first = load(&mut &bytes[..at]);
+        (first, second.join())
+    });
+    match (first, second) {
+        (Ok(mut models), Ok(Ok(rest))) if halves::agree(&models, &rest) => {
+            models.extend(rest);
+            Ok(models)
+        }
+        // A part that failed, or one that read what the other did not: the whole file
+        // on one thread says why, and where.
+        _ => models_in_one(bytes),
+    }
+}
+
+/// `tobj`'s models of an OBJ file read on one thread, or its error located.
+fn models_in_one(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
+    let mut reader = Counting {
+        rest: bytes,
+        lines: 0,
+        ended_line: true,
+    };
+    match load(&mut reader) {
+        Ok(models) => Ok(models),
+        Err(error) => {
+            let bounds = match error {
+                tobj::LoadError::FaceVertexOutOfBounds => Some((0, "v", "vertex")),
+                tobj::LoadError::FaceTexCoordOutOfBounds => Some((1, "vt", "texture coordinate")),
+                tobj::LoadError::FaceNormalOutOfBounds => Some((2, "vn", "normal")),
+                _ => None,
+            };
+            Err(match bounds {
+                Some((which, prefix, what)) => {
+                    let line = face_out_of_bounds(bytes, which, prefix).unwrap_or(reader.line());
+                    format!(
+                        "{}: a face names a {what} the file does not have (OBJ indices count from 1, or back from -1 from the last given before the face)",
+                        at_line(bytes, line)
+                    )
+                }
+                // tobj reads lines of text: a byte that is not UTF-8 ends the reading.
+                None if error == tobj::LoadError::ReadError => format!(
+                    "line {}: not UTF-8 text; expected an OBJ file, which is text",
+                    reader.line()
+                ),
+                None => format!("{}: {error}", at_line(bytes, reader.line())),
+            })
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::halves::tests::obj;
+    use super::*;
+
+    /// The triangles of `tobj`'s models: each corner's position and normal (if any).
+    fn corners(models: &[tobj::Model]) -> Vec<[Option<[f64; 3]>; 6]> {
+        let at = |list: &[f64], i: u32| {
+            let i = 3 * i as usize;
+            [list[i], list[i + 1], list[i + 2]]
+        };
+        let mut triangles = Vec::new();
+        for mesh in models.iter().map(|m| &m.mesh) {
+            for (k, p) in mesh.indices.chunks_exact(3).enumerate() {
+                let n = mesh.normal_indices.get(3 * k..3 * k + 3);
+                let normal = |j: usize| n.map(|n| at(&mesh.normals, n[j]));
+                triangles.push([
+                    Some(at(&mesh.positions, p[0])),
+                    Some(at(&mesh.positions, p[1])),
+                    Some(at(&mesh.positions, p[2])),
+                    normal(0),
+                    normal(1),
+                    normal(2),
+                ]);
+            }
+        }
+        triangles
+    }
+
+    /// The file read on two threads, checked against one thread's reading.
+    fn read_both_ways(text: &str) -> (Vec<tobj::Model>, Vec<tobj::Model>) {
+        let bytes = text.as_bytes();
+        assert!(
+            halves::cut(bytes).is_some(),
+            "{} bytes are cut",
+            bytes.len()
+        );
+        let one = models_in_one(bytes).unwrap();
+        let two = models(bytes).unwrap();
+        assert!(corners(&one) == corners(&two));
+        assert!(corners(&one).len() > 10_000);
+        (one, two)
+    }
+
+    #[test]
+    fn two_threads_read_the_triangles_one_thread_reads() {
+        // Faces by absolute and by relative indices, some corners without normals (they
+        // take the normal of the corner before them), in two objects.
+        let mut text = String::from("o first\n");
+        text.push_str(&obj(100_000, |i| match i % 3 {
+            0 => format!("f {i}//{i} {}//1 {}//2\n", i + 1, i + 2),
+            1 => format!("f {i} {} {}//7\n", i + 1, i + 2),
+            _ => "f -3//-1 -2 -1\n".to_string(),
+        }));
+        text.push_str("o second\nf 1//1 2//2 3//3\n");
+        let (one, two) = read_both_ways(&text);
+        // Read in two parts, not again on one thread: the object the cut falls in has a
+        // model in each.
+        assert!(two.len() > one.len(), "{} models, {}", two.len(), one.len());
+    }
+
+    #[test]
+    fn normals_given_only_after_the_cut_send_the_file_to_one_thread() {
+        // tobj checks a face's normals only once it has read some: the first part, which
+        // has none, reads its faces without them.
+        let mut text = String::new();
+        for i in 0..150_000 {
+            text.push_str(&format!("v {i} 0 {}\n", i % 5));
+        }
+        for i in 1..149_999 {
+            text.push_str(&format!("f {i}//1 {}//1 {}//1\n", i + 1, i + 2));
+        }
+        text.push_str("vn 0 0 1\n");
+        let (one, two) = read_both_ways(&text);
+        assert_eq!(one.len(), two.len());
+    }
+
+    #[test]
+    fn a_face_naming_a_vertex_past_the_cut_sends_the_file_to_one_thread() {
+        // Every face names the last vertex, given at the end.
+        let mut text = String::from("v 0 0 0\nv 1 0 0\nvn 0 0 1\n");
+        for _ in 0..400_000 {
+            text.push_str("f 1//1 2//1 3//1\n");
+        }
+        text.push_str("v 0 1 0\n");
+        let (one, two) = read_both_ways(&text);
+        assert_eq!(one.len(), two.len());
+    }
+}
