@@ -10,7 +10,7 @@ use pairs::{Boxes, Link, Pair};
 use split::{Extent, Split, choose_split};
 
 /// A box of the hierarchy.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Debug)]
 struct Node {
     bounds: Aabb,
     /// Leaf: the first index into `Layout::objects`; inner node: the second child (the first
@@ -24,7 +24,7 @@ struct Node {
 const LEAF_SIZE: usize = 4;
 
 /// A hierarchy as it is built: its boxes in a binary tree, laid out depth first.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Debug)]
 struct Layout {
     nodes: Vec<Node>,
     /// Object indices, grouped by leaf.
@@ -76,7 +76,6 @@ impl Bvh {
 impl Layout {
     fn split(&mut self, items: &mut [(u32, Aabb)], level: usize, extent: &Extent) {
         let bounds = extent.bounds;
-        let at = self.nodes.len();
         if items.len() <= LEAF_SIZE {
             self.nodes.push(Node {
                 bounds,
@@ -91,21 +90,37 @@ impl Layout {
             left: l,
             right: r,
         } = choose_split(items, level, extent);
+        let (left, right) = items.split_at_mut(mid);
+        self.inner(
+            bounds,
+            |layout| layout.split(left, level + 1, &l),
+            |layout| layout.split(right, level + 1, &r),
+        );
+    }
+
+    /// An inner node of `bounds`, then its first child's subtree (laid out by `left`),
+    /// then its second's (by `right`), to which the node points.
+    fn inner(
+        &mut self,
+        bounds: Aabb,
+        left: impl FnOnce(&mut Layout),
+        right: impl FnOnce(&mut Layout),
+    ) {
+        let at = self.nodes.len();
         self.nodes.push(Node {
             bounds,
             start: 0,
             count: 0,
         });
-        let (left, right) = items.split_at_mut(mid);
-        self.split(left, level + 1, &l);
+        left(self);
         self.nodes[at].start = self.nodes.len() as u32;
-        self.split(right, level + 1, &r);
+        right(self);
     }
 }
 
-/// The top of a large hierarchy, its halves built on threads of their own, each subtree
-/// in a hierarchy of its own and all of them laid out in one array at the end, so that
-/// no level copies the nodes below it.
+/// The top of a large hierarchy (the halves of its first levels built on threads of
+/// their own), each subtree below it built as a layout of its own, and all of them laid
+/// out in one array at the end, so that no level copies the nodes below it.
 enum Top {
     Node { bounds: Aabb, halves: Box<[Top; 2]> },
     Subtree(Layout),
@@ -169,16 +184,8 @@ impl Top {
     fn lay(self, layout: &mut Layout) {
         match self {
             Top::Node { bounds, halves } => {
-                let at = layout.nodes.len();
-                layout.nodes.push(Node {
-                    bounds,
-                    start: 0,
-                    count: 0,
-                });
                 let [left, right] = *halves;
-                left.lay(layout);
-                layout.nodes[at].start = layout.nodes.len() as u32;
-                right.lay(layout);
+                layout.inner(bounds, |l| left.lay(l), |l| right.lay(l));
             }
             Top::Subtree(sub) => {
                 let (node_offset, object_offset) =

@@ -94,6 +94,7 @@ fn pair_up(nodes: &[Node], at: usize, pairs: &mut Vec<Pair>) -> Link {
     let index = pairs.len();
     let children = [at + 1, node.start as usize];
     let boxes: [Aabb; 2] = children.map(|child| nodes[child].bounds);
+    // The children's links are known once their subtrees, laid out after this pair, are.
     pairs.push(Pair {
         boxes: Boxes::new(boxes),
         children: [Link { start: 0, count: 0 }; 2],
