@@ -14,14 +14,18 @@
 //!   them only after the cut is not checked by `tobj` there: [`agree`] sees that the
 //!   first part read none and the second some;
 //! - a face corner without a normal takes, in `tobj`, the normal of the corner before
-//!   it in its object, so the cut is made before a face whose first corner names one.
+//!   it in its object (the first normal for the object's first corner), so the second
+//!   part's first corner would take another than in the whole file if it names none
+//!   while a face before the cut names one: the cut is made before a face whose first
+//!   corner names a normal where there is one near the middle, and [`agree`] checks the
+//!   rest.
 
 /// Below this many bytes a file is read on one thread: the second thread would not pay
 /// for copying the lines it needs.
 const TWO_THREADS_MIN: usize = 4 << 20;
 
 /// How far past the middle of the faces the cut may move to find a face whose first
-/// corner names a normal; a file with no such face nearby is read on one thread.
+/// corner names a normal.
 const CUT_WINDOW: usize = 64 << 10;
 
 /// The first word of a line, split as `tobj` splits it (at Unicode white space); a line
@@ -51,17 +55,30 @@ fn is_element(line: &[u8]) -> bool {
     matches!(first_word(line), b"f" | b"l" | b"p")
 }
 
-/// A face whose first corner names a normal (`f a//n …` or `f a/t/n …`).
-fn face_with_normal(line: &[u8]) -> bool {
-    let Ok(line) = std::str::from_utf8(line) else {
-        return false;
-    };
-    let mut words = line.split_whitespace();
-    words.next() == Some("f")
-        && words
-            .next()
-            .and_then(|corner| corner.split('/').nth(2))
+/// The corners of a face line that name a normal (`a//n` or `a/t/n`), in order; none
+/// for any other line.
+fn corner_normals(line: &[u8]) -> impl Iterator<Item = bool> + '_ {
+    let words = std::str::from_utf8(line)
+        .ok()
+        .filter(|_| first_word(line) == b"f")
+        .map(|line| line.split_whitespace().skip(1));
+    words.into_iter().flatten().map(|corner| {
+        corner
+            .split('/')
+            .nth(2)
             .is_some_and(|normal| !normal.is_empty())
+    })
+}
+
+/// A face whose first corner names a normal.
+fn face_with_normal(line: &[u8]) -> bool {
+    corner_normals(line).next() == Some(true)
+}
+
+/// A face with a corner that names a normal. (Most faces of a file without normals have
+/// no `/` at all, which is quicker to see.)
+fn names_a_normal(line: &[u8]) -> bool {
+    line.contains(&b'/') && corner_normals(line).any(|normal| normal)
 }
 
 /// The start of the line after the one `offset` is in (the file's length past its last).
@@ -72,8 +89,9 @@ fn next_line(bytes: &[u8], offset: usize) -> usize {
         .map_or(bytes.len(), |i| offset + i + 1)
 }
 
-/// Where to cut `bytes`: at the start of a face line (its first corner naming a normal)
-/// about halfway through the faces, or None for a small file. The faces' start is found
+/// Where to cut `bytes`: at the start of a face line about halfway through the faces (one
+/// whose first corner names a normal if there is one near), or None for a small file or
+/// one without faces after the middle. The faces' start is found
 /// by bisection (to within a few lines: 4 KiB), as if the file gave its vertices first
 /// and its faces after them, as exporters write them; in a file that mixes them the cut
 /// is only less even.
@@ -92,33 +110,61 @@ pub(super) fn cut(bytes: &[u8]) -> Option<usize> {
             before = middle;
         }
     }
-    let mut at = next_line(bytes, after + (bytes.len() - after) / 2);
-    let last = (at + CUT_WINDOW).min(bytes.len());
-    while at < last && !face_with_normal(line_at(at)) {
+    let middle = next_line(bytes, after + (bytes.len() - after) / 2);
+    let mut at = middle;
+    while at < bytes.len() && !is_element(line_at(at)) {
         at = next_line(bytes, at);
     }
-    (at < last).then_some(at)
+    let mut near = at;
+    let last = (at + CUT_WINDOW).min(bytes.len());
+    while near < last && !face_with_normal(line_at(near)) {
+        near = next_line(bytes, near);
+    }
+    let at = if near < last { near } else { at };
+    (at < bytes.len()).then_some(at)
 }
 
-/// The text `tobj` reads the part after `at` from: every line before it but the
-/// elements, then the rest of the file.
-pub(super) fn second_part(bytes: &[u8], at: usize) -> Vec<u8> {
+/// The text `tobj` reads the part after a cut from.
+pub(super) struct SecondPart {
+    /// Every line before the cut but the elements, then the rest of the file.
+    pub text: Vec<u8>,
+    /// Whether a face before the cut names a normal.
+    normals_before: bool,
+}
+
+/// The second part of `bytes` cut at `at`.
+pub(super) fn second_part(bytes: &[u8], at: usize) -> SecondPart {
     let (head, tail) = bytes.split_at(at);
     let mut text = Vec::with_capacity(bytes.len() / 2);
+    let mut normals_before = false;
     for line in head.split_inclusive(|&b| b == b'\n') {
         if !is_element(line) {
             text.extend_from_slice(line);
+        } else if !normals_before {
+            normals_before = names_a_normal(line);
         }
     }
     text.extend_from_slice(tail);
-    text
+    SecondPart {
+        text,
+        normals_before,
+    }
 }
 
-/// Whether the two parts' models can stand for the whole file's: not when the first
-/// part's faces have no normals (texture coordinates, vertex colours) and the second's
-/// have some, which means the file gives them only after the cut, where `tobj` could not
-/// see them for the first part.
-pub(super) fn agree(first: &[tobj::Model], second: &[tobj::Model]) -> bool {
+/// Whether the two parts' models, of `bytes` cut at `at`, can stand for the whole file's:
+/// not when the face after the cut names no normal at its first corner and a face before
+/// it names one (see the module's comment); not when the first part's faces have no
+/// normals (texture coordinates, vertex colours) and the second's have some, which means
+/// the file gives them only after the cut, where `tobj` could not see them for the first
+/// part.
+pub(super) fn agree(
+    (bytes, at): (&[u8], usize),
+    first: &[tobj::Model],
+    (second, part): (&[tobj::Model], &SecondPart),
+) -> bool {
+    if part.normals_before && !face_with_normal(&bytes[at..next_line(bytes, at)]) {
+        return false;
+    }
     let has = |models: &[tobj::Model], data: fn(&tobj::Mesh) -> bool| {
         models.iter().any(|m| data(&m.mesh))
     };
@@ -170,7 +216,9 @@ pub(super) mod tests {
             "cut at {at}, faces' middle {middle}"
         );
         // The second part: every vertex and normal, no face of the first part, the rest.
-        let text = String::from_utf8(second_part(bytes, at)).unwrap();
+        let part = second_part(bytes, at);
+        assert!(part.normals_before);
+        let text = String::from_utf8(part.text).unwrap();
         assert_eq!(
             text.lines().filter(|l| l.starts_with("v ")).count(),
             100_000
@@ -184,10 +232,12 @@ pub(super) mod tests {
     }
 
     #[test]
-    fn a_file_without_faces_naming_normals_is_not_cut() {
+    fn a_file_without_faces_naming_normals_is_cut_at_its_middle_face() {
         let text = obj(200_000, |i| format!("f {i} {} {}\n", i + 1, i + 2));
-        assert!(text.len() > TWO_THREADS_MIN);
-        assert_eq!(cut(text.as_bytes()), None);
+        let bytes = text.as_bytes();
+        let at = cut(bytes).expect("a large file is cut");
+        assert!(is_element(&bytes[at..next_line(bytes, at)]));
+        assert!(!second_part(bytes, at).normals_before);
     }
 
     #[test]
@@ -201,6 +251,9 @@ pub(super) mod tests {
         assert!(face_with_normal(b"f 1//4 2 3"));
         assert!(face_with_normal(b"f 1/2/4 2 3"));
         assert!(!face_with_normal(b"f 1/2 2//4 3"));
+        assert!(names_a_normal(b"f 1/2 2//4 3"));
+        assert!(!names_a_normal(b"f 1/2 2/3 3/1"));
+        assert!(!names_a_normal(b"vn 0/0 0 1"));
     }
 
     #[test]

@@ -25,12 +25,17 @@ pub(super) fn models(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
         return models_in_one(bytes);
     };
     let (first, second) = std::thread::scope(|scope| {
-        let second = scope.spawn(|| load(&mut &halves::second_part(bytes, at)[..]));
+        let second = scope.spawn(|| {
+            let part = halves::second_part(bytes, at);
+            load(&mut &part.text[..]).map(|models| (models, part))
+        });
         let first = load(&mut &bytes[..at]);
         (first, second.join())
     });
     match (first, second) {
-        (Ok(mut models), Ok(Ok(rest))) if halves::agree(&models, &rest) => {
+        (Ok(mut models), Ok(Ok((rest, part))))
+            if halves::agree((bytes, at), &models, (&rest, &part)) =>
+        {
             models.extend(rest);
             Ok(models)
         }
@@ -134,6 +139,27 @@ mod tests {
         // Read in two parts, not again on one thread: the object the cut falls in has a
         // model in each.
         assert!(two.len() > one.len(), "{} models, {}", two.len(), one.len());
+    }
+
+    #[test]
+    fn faces_without_normals_are_read_on_two_threads() {
+        // Normals given, none named: every corner takes the first, in both readings.
+        let (one, two) = read_both_ways(&obj(200_000, |i| format!("f {i} {} {}\n", i + 1, i + 2)));
+        assert!(two.len() > one.len());
+    }
+
+    #[test]
+    fn a_cut_after_faces_with_normals_before_one_without_goes_to_one_thread() {
+        // Faces name normals only in the first tenth: the face after the cut would take
+        // the first normal where the whole file gives it the last one named before.
+        let (one, two) = read_both_ways(&obj(200_000, |i| {
+            if i < 20_000 {
+                format!("f {i}//{i} {}//{} {}//{}\n", i + 1, i + 1, i + 2, i + 2)
+            } else {
+                format!("f {i} {} {}\n", i + 1, i + 2)
+            }
+        }));
+        assert_eq!(one.len(), two.len());
     }
 
     #[test]
