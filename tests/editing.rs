@@ -47,6 +47,18 @@ fn message(app: &App) -> String {
     app.state().message.clone().unwrap_or_default()
 }
 
+/// What the primary ray of the picked pixel hit.
+fn root_hit(app: &App) -> raytree::trace::Hit {
+    app.state()
+        .recording
+        .as_ref()
+        .unwrap()
+        .tree
+        .root
+        .hit
+        .unwrap()
+}
+
 #[test]
 fn set_undo_and_redo_from_the_command_line() {
     let (_dir, _, mut app) = scratch_app();
@@ -155,15 +167,7 @@ fn a_puts_a_sphere_on_the_surface_the_pixel_shows() {
         Some((200, 280)),
         ColorMode::TrueColor,
     );
-    let hit = app
-        .state()
-        .recording
-        .as_ref()
-        .unwrap()
-        .tree
-        .root
-        .hit
-        .unwrap();
+    let hit = root_hit(&app);
     let spheres = |app: &App| {
         app.state()
             .scene
@@ -285,16 +289,7 @@ fn the_edit_panel_turns_a_mesh_and_the_tree_follows() {
         Some((60, 80)),
         ColorMode::TrueColor,
     );
-    let hit = |app: &App| {
-        app.state()
-            .recording
-            .as_ref()
-            .unwrap()
-            .tree
-            .root
-            .hit
-            .unwrap()
-    };
+    let hit = root_hit;
     assert_eq!(hit(&app).triangle, Some(68));
     press(&mut app, &[Char('e')]);
     let shown = screen(&mut app, 120, 40);
