@@ -279,6 +279,14 @@ mod tests {
 
     const CUBE_CORNER: &str = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n";
 
+    /// The error of reading OBJ bytes untransformed.
+    fn error_of(bytes: &[u8]) -> String {
+        let identity = Transform::new(DVec3::ONE, DVec3::ZERO, DVec3::ZERO);
+        read_obj(bytes, &identity, false, (&mut Vec::new(), 0))
+            .err()
+            .unwrap()
+    }
+
     #[test]
     fn the_transform_scales_then_rotates_then_translates() {
         // (1, 0, 0) scaled by 2 is (2, 0, 0); 90° about z takes it to (0, 2, 0); then +1 in x.
@@ -289,42 +297,30 @@ mod tests {
     #[test]
     fn a_face_past_the_vertices_is_located_on_its_line() {
         let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n";
-        let identity = Transform::new(DVec3::ONE, DVec3::ZERO, DVec3::ZERO);
-        let err = read_obj(text.as_bytes(), &identity, false, (&mut Vec::new(), 0))
-            .err()
-            .unwrap();
+        let err = error_of(text.as_bytes());
         assert!(
             err.starts_with("line 5 (`f 1 2 4`): a face names a vertex"),
             "{err}"
         );
         // A positive index may name a vertex given after the face.
         let forward = "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n";
-        let err = read_obj(forward.as_bytes(), &identity, false, (&mut Vec::new(), 0))
-            .err()
-            .unwrap();
+        let err = error_of(forward.as_bytes());
         assert!(err.starts_with("line 5 (`f 1 2 9`)"), "{err}");
     }
 
     #[test]
     fn a_broken_number_is_located_on_its_line() {
         let text = "v 0 0 0\nv 1 zero 0\nv 0 1 0\nf 1 2 3\n";
-        let identity = Transform::new(DVec3::ONE, DVec3::ZERO, DVec3::ZERO);
-        let err = read_obj(text.as_bytes(), &identity, false, (&mut Vec::new(), 0))
-            .err()
-            .unwrap();
+        let err = error_of(text.as_bytes());
         assert_eq!(err, "line 2 (`v 1 zero 0`): position parse error");
         let binary = b"v 0 0 0\n\xff\xfe\x00\n";
-        let err = read_obj(binary, &identity, false, (&mut Vec::new(), 0))
-            .err()
-            .unwrap();
+        let err = error_of(binary);
         assert_eq!(
             err,
             "line 2: not UTF-8 text; expected an OBJ file, which is text"
         );
         let text = "v 0 0 0\nv 1 0 0\nv 0 1 nan\nf 1 2 3\n";
-        let err = read_obj(text.as_bytes(), &identity, false, (&mut Vec::new(), 0))
-            .err()
-            .unwrap();
+        let err = error_of(text.as_bytes());
         assert_eq!(
             err,
             "line 3 (`v 0 1 nan`): expected a vertex of three finite numbers"
