@@ -1,14 +1,13 @@
-//! From the TOML form to a [`Scene`]: the checks that need more than one value (the
+//! From the TOML form to a [`Scene`] (see `read` for the text to the form): the checks that need more than one value (the
 //! image size, the camera frame, material names, quad edges, probes inside the image).
 
-use super::limits::{
-    MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_QUESTIONS, MAX_TABLES, too_many_tables,
-};
+use super::limits::{MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_QUESTIONS};
+use super::read::Locator;
 use super::spec::{CameraSpec, LessonSpec, MAX_PIXELS, MaterialRef, MaterialSpec, SceneFile};
 use super::values::Name;
 use super::{
-    Antialias, Camera, Checker, Lesson, Light, Located, Material, MeshFiles, Object, Primitive,
-    Probe, Scene, SceneError, Settings,
+    Antialias, Camera, Checker, Lesson, Light, Material, MeshFiles, Object, Primitive, Probe,
+    Scene, SceneError, Settings,
 };
 use crate::geometry::{Accel, Disc, Plane, Quad, Shape, Sphere, Triangle};
 use crate::printable;
@@ -17,32 +16,14 @@ use std::collections::BTreeMap;
 use std::ops::Range;
 use toml::Spanned;
 
-/// Places messages in the text being read.
-pub(super) struct Locator<'t> {
-    name: &'t str,
-    text: &'t str,
-}
-
-impl Locator<'_> {
-    pub(super) fn at(&self, span: Range<usize>, message: String) -> SceneError {
-        SceneError::Invalid(Located::new(self.name, self.text, span, message))
-    }
-}
-
-/// Read and check scene text; `name` names it in errors.
-pub(super) fn parse(name: &str, text: &str, files: Option<MeshFiles>) -> Result<Scene, SceneError> {
-    let here = Locator { name, text };
-    if let Some(at) = too_many_tables(text) {
-        return Err(here.at(
-            at..at,
-            format!(
-                "expected at most {MAX_TABLES} tables (objects, lights, materials, inline tables) in a scene, found more"
-            ),
-        ));
-    }
-    let file: SceneFile = toml::from_str(text)
-        .map_err(|e| here.at(e.span().unwrap_or(0..0), e.message().to_string()))?;
-    let camera = camera(&here, &file.camera)?;
+/// The checks after reading, whichever reader read the text: both give the same spans,
+/// so an error is located the same.
+pub(super) fn build(
+    here: &Locator,
+    file: SceneFile,
+    files: Option<MeshFiles>,
+) -> Result<Scene, SceneError> {
+    let camera = camera(here, &file.camera)?;
     let settings = Settings {
         max_depth: file.render.max_depth.0,
         background: file.render.background.0,
@@ -72,10 +53,10 @@ pub(super) fn parse(name: &str, text: &str, files: Option<MeshFiles>) -> Result<
         .lights
         .iter()
         .enumerate()
-        .map(|(i, l)| super::light::light(&here, i, l))
+        .map(|(i, l)| super::light::light(here, i, l))
         .collect::<Result<_, _>>()?;
-    let mut materials = Materials::new(&here, &file.materials);
-    let objects = objects(&here, &file, &mut materials)?;
+    let mut materials = Materials::new(here, &file.materials);
+    let objects = objects(here, &file, &mut materials)?;
     let mut primitives: Vec<Primitive> = objects
         .iter()
         .enumerate()
@@ -86,7 +67,7 @@ pub(super) fn parse(name: &str, text: &str, files: Option<MeshFiles>) -> Result<
         })
         .collect();
     let meshes = super::mesh::meshes(
-        &here,
+        here,
         &file.meshes,
         files,
         |i, spec| materials.resolve(&format!("mesh#{}", i + 1), &spec.material),
@@ -100,14 +81,7 @@ pub(super) fn parse(name: &str, text: &str, files: Option<MeshFiles>) -> Result<
         .collect();
     let lesson = file
         .lesson
-        .map(|spec| {
-            lesson(
-                &here,
-                spec,
-                (camera.width, camera.height),
-                (&names, &lights),
-            )
-        })
+        .map(|spec| lesson(here, spec, (camera.width, camera.height), (&names, &lights)))
         .transpose()?;
     Ok(Scene {
         camera,

@@ -1,7 +1,8 @@
 //! Lights: points, and the paper's distributed sources, checked against their keys.
 
 use super::SceneError;
-use super::build::{Locator, name_or};
+use super::build::name_or;
+use super::read::Locator;
 use super::spec::{LightShapeName, LightSpec};
 use glam::DVec3;
 use toml::Spanned;

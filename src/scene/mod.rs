@@ -11,7 +11,9 @@ mod light;
 mod limits;
 mod mesh;
 mod overrides;
+mod plain;
 mod question;
+mod read;
 mod spec;
 mod values;
 
@@ -210,7 +212,7 @@ impl Scene {
     ///
     /// A scene of `[[meshes]]` needs its mesh files: see [`Scene::parse_with_files`].
     pub fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
-        build::parse(name, text, None)
+        read::parse(name, text, None)
     }
 
     /// [`Scene::parse`] with `--set` settings applied to the text first.
@@ -238,14 +240,14 @@ impl Scene {
     ) -> Result<Scene, SceneError> {
         // The text itself first, so that its own faults point into it as written.
         if settings.is_empty() {
-            return build::parse(name, text, files);
+            return read::parse(name, text, files);
         }
-        build::parse(name, text, files)?;
+        read::parse(name, text, files)?;
         // The changed text is the file rewritten; name it so, so that a fault the change
         // brings is not read as a line of the original.
         let changes: Vec<&str> = settings.iter().map(|s| s.text.as_str()).collect();
         let label = format!("{name} with --set {}", changes.join(" --set "));
-        build::parse(&label, &overrides::apply(text, settings)?, files)
+        read::parse(&label, &overrides::apply(text, settings)?, files)
     }
 
     /// The scene with its image at another size (the camera's field of view is kept).

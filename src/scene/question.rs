@@ -2,8 +2,8 @@
 //! its tree, a quantity of that ray, changes to make first. The answer is never in the
 //! file: the tracer computes it when asked (`raytree::quiz`).
 
-use super::build::Locator;
 use super::overrides::Override;
+use super::read::Locator;
 use super::spec::QuestionSpec;
 use super::{Light, SceneError};
 use std::fmt;

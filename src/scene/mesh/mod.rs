@@ -9,7 +9,8 @@ mod halves;
 mod obj_lines;
 mod read;
 
-use super::build::{Locator, name_or};
+use super::build::name_or;
+use super::read::Locator;
 use super::spec::MeshSpec;
 use crate::geometry::{Shape, Triangle};
 use glam::{DMat3, DVec3};

@@ -1,0 +1,399 @@
+//! The plain subset of TOML, read into a tree of values with their spans. Anything
+//! outside the subset, or anything TOML would refuse, makes [`document`] return None.
+
+use std::ops::Range;
+
+/// A value and the bytes it was read from (as the `toml` crate spans it: a header table
+/// by its header, any other value by its own text, quotes and brackets included).
+#[derive(Debug, PartialEq)]
+pub(super) struct Node<'t> {
+    pub span: Range<usize>,
+    pub value: Value<'t>,
+}
+
+#[derive(Debug, PartialEq)]
+pub(super) enum Value<'t> {
+    Str(&'t str),
+    Int(i64),
+    Float(f64),
+    Bool(bool),
+    /// `tables`: made by `[[headers]]`, so further headers may add to it.
+    Array {
+        items: Vec<Node<'t>>,
+        tables: bool,
+    },
+    /// `header`: made by a `[header]` (or as the root), so headers below it may add to it.
+    Table {
+        entries: Entries<'t>,
+        header: bool,
+    },
+}
+
+pub(super) type Entries<'t> = Vec<(&'t str, Node<'t>)>;
+
+/// The document's root table.
+pub(super) fn document(text: &str) -> Option<Entries<'_>> {
+    let mut reader = Reader {
+        text,
+        bytes: text.as_bytes(),
+        at: 0,
+        depth: 0,
+    };
+    let mut root = Entries::new();
+    // The table the key/value lines go into, and the header that opened it.
+    let mut current = Entries::new();
+    let mut header: Option<Header> = None;
+    loop {
+        reader.skip_blank();
+        match reader.peek() {
+            None => break,
+            Some(b'\n') => reader.newline()?,
+            Some(b'\r') => reader.newline()?,
+            Some(b'#') => reader.comment()?,
+            Some(b'[') => {
+                let next = reader.header()?;
+                match header.replace(next) {
+                    Some(done) => close(&mut root, done, std::mem::take(&mut current))?,
+                    None => root.append(&mut current),
+                }
+                reader.end_of_line()?;
+            }
+            Some(_) => {
+                let (key, value) = reader.key_value()?;
+                insert(&mut current, key, value)?;
+                reader.end_of_line()?;
+            }
+        }
+    }
+    match header {
+        Some(done) => close(&mut root, done, current)?,
+        None => root.append(&mut current),
+    }
+    Some(root)
+}
+
+/// A `[a.b]` or `[[a.b]]` line: its keys and span.
+struct Header<'t> {
+    path: Vec<&'t str>,
+    span: Range<usize>,
+    array: bool,
+}
+
+/// Put a finished header's table where its path says.
+fn close<'t>(root: &mut Entries<'t>, header: Header<'t>, entries: Entries<'t>) -> Option<()> {
+    let (last, parents) = header.path.split_last()?;
+    let mut at = root;
+    for key in parents {
+        if !at.iter().any(|(k, _)| k == key) {
+            // An implicit table (`materials` of `[materials.glass]`): later headers may not
+            // define it, which TOML would allow; such files take the full reader.
+            let implicit = Node {
+                span: header.span.clone(),
+                value: Value::Table {
+                    entries: Entries::new(),
+                    header: true,
+                },
+            };
+            at.push((key, implicit));
+        }
+        at = match &mut at.iter_mut().find(|(k, _)| k == key)?.1.value {
+            Value::Table {
+                entries,
+                header: true,
+            } => entries,
+            _ => return None,
+        };
+    }
+    let table = Node {
+        span: header.span.clone(),
+        value: Value::Table {
+            entries,
+            header: true,
+        },
+    };
+    if !header.array {
+        return insert(at, last, table);
+    }
+    match at.iter_mut().find(|(k, _)| k == last) {
+        Some((
+            _,
+            Node {
+                value:
+                    Value::Array {
+                        items,
+                        tables: true,
+                    },
+                ..
+            },
+        )) => items.push(table),
+        Some(_) => return None,
+        None => at.push((
+            last,
+            Node {
+                span: header.span,
+                value: Value::Array {
+                    items: vec![table],
+                    tables: true,
+                },
+            },
+        )),
+    }
+    Some(())
+}
+
+/// Add a key to a table; a key given twice is TOML's error.
+fn insert<'t>(entries: &mut Entries<'t>, key: &'t str, node: Node<'t>) -> Option<()> {
+    if entries.iter().any(|(k, _)| *k == key) {
+        return None;
+    }
+    entries.push((key, node));
+    Some(())
+}
+
+/// Arrays and inline tables nested deeper than this are left to the full reader (a
+/// scene nests three deep at most), so that no text can overflow the stack.
+const MAX_DEPTH: usize = 8;
+
+struct Reader<'t> {
+    text: &'t str,
+    bytes: &'t [u8],
+    at: usize,
+    /// Arrays and inline tables open around the value being read.
+    depth: usize,
+}
+
+impl<'t> Reader<'t> {
+    fn peek(&self) -> Option<u8> {
+        self.bytes.get(self.at).copied()
+    }
+
+    fn expect(&mut self, byte: u8) -> Option<()> {
+        (self.peek() == Some(byte)).then(|| self.at += 1)
+    }
+
+    fn skip_blank(&mut self) {
+        while matches!(self.peek(), Some(b' ' | b'\t')) {
+            self.at += 1;
+        }
+    }
+
+    /// LF or CR LF; a lone CR is not a line end in TOML.
+    fn newline(&mut self) -> Option<()> {
+        if self.peek() == Some(b'\r') {
+            self.at += 1;
+        }
+        self.expect(b'\n')
+    }
+
+    /// `#` to the end of the line, which must hold no control characters but tabs.
+    fn comment(&mut self) -> Option<()> {
+        while let Some(b) = self.peek() {
+            match b {
+                b'\n' | b'\r' => break,
+                b'\t' => {}
+                0..0x20 | 0x7f => return None,
+                _ => {}
+            }
+            self.at += 1;
+        }
+        Some(())
+    }
+
+    /// After a value or header: blanks, maybe a comment, then the line's end.
+    fn end_of_line(&mut self) -> Option<()> {
+        self.skip_blank();
+        match self.peek() {
+            None => Some(()),
+            Some(b'#') => self.comment(),
+            Some(b'\n' | b'\r') => self.newline(),
+            Some(_) => None,
+        }
+    }
+
+    /// Blanks, line ends and comments, as arrays allow between their items.
+    fn skip_space(&mut self) -> Option<()> {
+        loop {
+            self.skip_blank();
+            match self.peek() {
+                Some(b'#') => self.comment()?,
+                Some(b'\n' | b'\r') => self.newline()?,
+                _ => return Some(()),
+            }
+        }
+    }
+
+    /// A bare key: letters, digits, `_` and `-` (quoted and dotted keys are not plain).
+    fn key(&mut self) -> Option<&'t str> {
+        let start = self.at;
+        while matches!(
+            self.peek(),
+            Some(b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'_' | b'-')
+        ) {
+            self.at += 1;
+        }
+        (self.at > start).then(|| &self.text[start..self.at])
+    }
+
+    /// `key = value`.
+    fn key_value(&mut self) -> Option<(&'t str, Node<'t>)> {
+        let key = self.key()?;
+        self.skip_blank();
+        self.expect(b'=')?;
+        self.skip_blank();
+        Some((key, self.value()?))
+    }
+
+    fn header(&mut self) -> Option<Header<'t>> {
+        let start = self.at;
+        self.expect(b'[')?;
+        let array = self.expect(b'[').is_some();
+        let mut path = Vec::new();
+        loop {
+            self.skip_blank();
+            path.push(self.key()?);
+            self.skip_blank();
+            if self.expect(b'.').is_none() {
+                break;
+            }
+        }
+        self.expect(b']')?;
+        if array {
+            self.expect(b']')?;
+        }
+        Some(Header {
+            path,
+            span: start..self.at,
+            array,
+        })
+    }
+
+    fn value(&mut self) -> Option<Node<'t>> {
+        let start = self.at;
+        let value = match self.peek()? {
+            b'"' | b'\'' => Value::Str(self.string()?),
+            b'[' | b'{' if self.depth == MAX_DEPTH => return None,
+            b'[' => self.nested(Self::array)?,
+            b'{' => self.nested(Self::inline_table)?,
+            _ => self.scalar()?,
+        };
+        Some(Node {
+            span: start..self.at,
+            value,
+        })
+    }
+
+    /// A one-line string without escapes, in double or single quotes.
+    fn string(&mut self) -> Option<&'t str> {
+        let quote = self.peek()?;
+        self.at += 1;
+        let start = self.at;
+        loop {
+            match self.peek()? {
+                b if b == quote => break,
+                b'\\' if quote == b'"' => return None,
+                b'\t' => {}
+                0..0x20 | 0x7f => return None,
+                _ => {}
+            }
+            self.at += 1;
+        }
+        let content = &self.text[start..self.at];
+        self.at += 1;
+        // `""` followed by a quote opens a multi-line string.
+        if content.is_empty() && self.peek() == Some(quote) {
+            return None;
+        }
+        Some(content)
+    }
+
+    /// An array or inline table, one level deeper.
+    fn nested(&mut self, read: fn(&mut Self) -> Option<Value<'t>>) -> Option<Value<'t>> {
+        self.depth += 1;
+        let value = read(self);
+        self.depth -= 1;
+        value
+    }
+
+    fn array(&mut self) -> Option<Value<'t>> {
+        self.expect(b'[')?;
+        let mut items = Vec::new();
+        loop {
+            self.skip_space()?;
+            if self.expect(b']').is_some() {
+                break;
+            }
+            items.push(self.value()?);
+            self.skip_space()?;
+            if self.expect(b',').is_none() {
+                self.expect(b']')?;
+                break;
+            }
+        }
+        Some(Value::Array {
+            items,
+            tables: false,
+        })
+    }
+
+    /// `{ k = v, ... }` on one line, without a trailing comma.
+    fn inline_table(&mut self) -> Option<Value<'t>> {
+        self.expect(b'{')?;
+        let mut entries = Entries::new();
+        self.skip_blank();
+        if self.expect(b'}').is_none() {
+            loop {
+                self.skip_blank();
+                let (key, value) = self.key_value()?;
+                insert(&mut entries, key, value)?;
+                self.skip_blank();
+                if self.expect(b',').is_none() {
+                    self.expect(b'}')?;
+                    break;
+                }
+            }
+        }
+        Some(Value::Table {
+            entries,
+            header: false,
+        })
+    }
+
+    /// A boolean, or a decimal integer or float: `[+-](0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?`.
+    /// Underscores, other bases, inf, nan and dates are not plain.
+    fn scalar(&mut self) -> Option<Value<'t>> {
+        let start = self.at;
+        while matches!(
+            self.peek(),
+            Some(b'0'..=b'9' | b'a'..=b'z' | b'A'..=b'Z' | b'+' | b'-' | b'.' | b'_' | b':')
+        ) {
+            self.at += 1;
+        }
+        let word = &self.text[start..self.at];
+        match word {
+            "true" => return Some(Value::Bool(true)),
+            "false" => return Some(Value::Bool(false)),
+            _ => {}
+        }
+        let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
+        let unsigned = word.strip_prefix(['+', '-']).unwrap_or(word);
+        let (mantissa, exponent) = match unsigned.split_once(['e', 'E']) {
+            Some((m, e)) => (m, Some(e.strip_prefix(['+', '-']).unwrap_or(e))),
+            None => (unsigned, None),
+        };
+        let (whole, fraction) = match mantissa.split_once('.') {
+            Some((w, f)) => (w, Some(f)),
+            None => (mantissa, None),
+        };
+        let whole_ok = whole == "0" || (digits(whole) && !whole.starts_with('0'));
+        if !whole_ok || !fraction.is_none_or(digits) || !exponent.is_none_or(digits) {
+            return None;
+        }
+        if fraction.is_none() && exponent.is_none() {
+            return word.parse().ok().map(Value::Int);
+        }
+        word.parse::<f64>()
+            .ok()
+            .filter(|x| x.is_finite())
+            .map(Value::Float)
+    }
+}
