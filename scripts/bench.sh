@@ -98,8 +98,10 @@ if command -v tmux >/dev/null; then
   echo
   echo "## The inspector's first frame (tmux, 120x40, lesson 20)"
   best=999999
-  for _ in $(seq "$runs"); do
-    socket="raytree-bench-$$"
+  for run in $(seq "$runs"); do
+    # A server of its own each run: a new one on the socket of a server still exiting
+    # can fail ("server exited unexpectedly").
+    socket="raytree-bench-$$-$run"
     start=$(date +%s%N)
     tmux -L "$socket" -f /dev/null new-session -d -x 120 -y 40 "$bin lesson 20"
     until tmux -L "$socket" capture-pane -p 2>/dev/null | grep -q "Ray tree of pixel"; do sleep 0.002; done
