@@ -6,8 +6,11 @@ use crate::app::reference::ReferenceImage;
 use crate::app::source::SceneSource;
 use crate::app::tui;
 use crate::lesson;
+use crate::printable;
 use crate::scene::Override;
 use std::path::PathBuf;
+use std::sync::mpsc::{self, RecvTimeoutError};
+use std::time::Duration;
 
 /// Open the inspector: pick a pixel and step through its ray tree.
 #[derive(clap::Args, Debug)]
@@ -66,7 +69,17 @@ fn inspect(
     settings: Vec<Override>,
 ) -> Result<(), CommandError> {
     // The settings are checked, as by every command, before the terminal is taken.
-    let edited = source.load_with(&settings)?;
+    let edited = announced(
+        || {
+            let path = source.path();
+            eprintln!(
+                "reading {}: a large scene, the inspector opens when it is read",
+                printable::line(&path.display().to_string())
+            );
+        },
+        NOTICE_AFTER,
+        || source.load_with(&settings),
+    )?;
     if let Some(why) = reference
         .as_ref()
         .and_then(|r| r.mismatch(edited.camera.width, edited.camera.height))
@@ -92,5 +105,49 @@ fn inspect(
     match tui::run(source, scene, start)? {
         None => Ok(()),
         Some(signal) => Err(CommandError::Stopped { signal }),
+    }
+}
+
+/// How long the terminal may stay blank before the inspector says what it is reading (a
+/// million-triangle mesh takes about a second).
+const NOTICE_AFTER: Duration = Duration::from_millis(300);
+
+/// Run `work`, and `notice` as well once it has taken `after`.
+fn announced<T>(notice: impl FnOnce() + Send, after: Duration, work: impl FnOnce() -> T) -> T {
+    let (done, finished) = mpsc::channel::<()>();
+    std::thread::scope(|scope| {
+        scope.spawn(move || {
+            if finished.recv_timeout(after) == Err(RecvTimeoutError::Timeout) {
+                notice();
+            }
+        });
+        let out = work();
+        // Dropping the sender wakes the waiting thread at once.
+        drop(done);
+        out
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::announced;
+    use std::sync::atomic::{AtomicBool, Ordering};
+    use std::time::Duration;
+
+    #[test]
+    fn only_slow_work_is_announced() {
+        for (work, announce) in [(0, false), (1000, true)] {
+            let told = AtomicBool::new(false);
+            let out = announced(
+                || told.store(true, Ordering::SeqCst),
+                Duration::from_millis(if announce { 20 } else { 5_000 }),
+                || {
+                    std::thread::sleep(Duration::from_millis(work));
+                    work
+                },
+            );
+            assert_eq!(out, work);
+            assert_eq!(told.load(Ordering::SeqCst), announce, "work of {work} ms");
+        }
     }
 }
