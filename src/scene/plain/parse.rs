@@ -94,7 +94,7 @@ fn close<'t>(root: &mut Entries<'t>, header: Header<'t>, entries: Entries<'t>) -
                     header: true,
                 },
             };
-            at.push((key, implicit));
+            insert(at, key, implicit)?;
         }
         at = match &mut at.iter_mut().find(|(k, _)| k == key)?.1.value {
             Value::Table {
@@ -127,23 +127,27 @@ fn close<'t>(root: &mut Entries<'t>, header: Header<'t>, entries: Entries<'t>) -
             },
         )) => items.push(table),
         Some(_) => return None,
-        None => at.push((
-            last,
-            Node {
+        None => {
+            let array = Node {
                 span: header.span,
                 value: Value::Array {
                     items: vec![table],
                     tables: true,
                 },
-            },
-        )),
+            };
+            return insert(at, last, array);
+        }
     }
     Some(())
 }
 
+/// The most keys a table may have in plain TOML: a scene's tables have a few dozen at
+/// most, and the search for a key given twice goes through the table's keys.
+const MAX_KEYS: usize = 64;
+
 /// Add a key to a table; a key given twice is TOML's error.
 fn insert<'t>(entries: &mut Entries<'t>, key: &'t str, node: Node<'t>) -> Option<()> {
-    if entries.iter().any(|(k, _)| *k == key) {
+    if entries.len() == MAX_KEYS || entries.iter().any(|(k, _)| *k == key) {
         return None;
     }
     entries.push((key, node));

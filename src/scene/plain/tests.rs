@@ -43,6 +43,8 @@ fn numbers_are_read_as_toml_reads_them() {
 
 #[test]
 fn anything_but_plain_toml_is_left_to_the_full_reader() {
+    let keys = |n: usize| (0..n).map(|i| format!("k{i} = {i}\n")).collect::<String>();
+    assert_eq!(document(&keys(64)).map(|root| root.len()), Some(64));
     for text in [
         // Numbers TOML writes otherwise, and faults.
         "x = 1_000",
@@ -91,6 +93,8 @@ fn anything_but_plain_toml_is_left_to_the_full_reader() {
         "x = 1\r",
         "# a\u{7f}",
         "\u{feff}x = 1",
+        // More keys in a table than any scene's (64 are read, below).
+        &keys(65),
         // Nesting deeper than any scene's (eight levels are read, below).
         "x = [[[[[[[[[1]]]]]]]]]",
         "x = [[[[[[[[{a = 1}]]]]]]]]",
