@@ -249,10 +249,14 @@ proptest! {
 
 #[test]
 fn deeply_nested_text_is_an_error_not_a_crash() {
-    for depth in [1_000, 100_000] {
+    // The deepest texts are over 256 KiB, so that the plain reader of large scenes
+    // meets them first.
+    for depth in [1_000, 200_000] {
         let text = format!("x = {}{}", "[".repeat(depth), "]".repeat(depth));
         assert!(parse(&text).is_none());
         let text = format!("x = {}1{}", "{ a = ".repeat(depth), " }".repeat(depth));
+        assert!(parse(&text).is_none());
+        let text = format!("[{}]\nx = 1", vec!["a"; depth].join("."));
         assert!(parse(&text).is_none());
     }
 }

@@ -74,21 +74,23 @@ pub(super) fn document(text: &str) -> Option<Entries<'_>> {
 
 /// A `[a.b]` or `[[a.b]]` line: its keys and span.
 struct Header<'t> {
-    path: Vec<&'t str>,
+    /// Its keys, each with its span.
+    path: Vec<(&'t str, Range<usize>)>,
     span: Range<usize>,
     array: bool,
 }
 
 /// Put a finished header's table where its path says.
 fn close<'t>(root: &mut Entries<'t>, header: Header<'t>, entries: Entries<'t>) -> Option<()> {
-    let (last, parents) = header.path.split_last()?;
+    let ((last, _), parents) = header.path.split_last()?;
     let mut at = root;
-    for key in parents {
+    for (key, key_span) in parents {
         if !at.iter().any(|(k, _)| k == key) {
-            // An implicit table (`materials` of `[materials.glass]`): later headers may not
-            // define it, which TOML would allow; such files take the full reader.
+            // An implicit table (`materials` of `[materials.glass]`), spanned by its key
+            // as the toml crate spans it: later headers may not define it, which TOML
+            // would allow; such files take the full reader.
             let implicit = Node {
-                span: header.span.clone(),
+                span: key_span.clone(),
                 value: Value::Table {
                     entries: Entries::new(),
                     header: true,
@@ -253,8 +255,14 @@ impl<'t> Reader<'t> {
         let array = self.expect(b'[').is_some();
         let mut path = Vec::new();
         loop {
+            // No scene's header has more keys than this; a long one would make tables
+            // as deeply nested as it is long.
+            if path.len() == MAX_DEPTH {
+                return None;
+            }
             self.skip_blank();
-            path.push(self.key()?);
+            let start = self.at;
+            path.push((self.key()?, start..self.at));
             self.skip_blank();
             if self.expect(b'.').is_none() {
                 break;

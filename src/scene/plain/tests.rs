@@ -1,7 +1,84 @@
 use super::parse::{Node, Value, document};
 use crate::scene::read::read_and_build;
 use crate::scene::spec::SceneFile;
+use serde::de::{Deserialize, Deserializer, MapAccess, SeqAccess, Visitor};
+use std::collections::BTreeMap;
+use std::fmt;
+use std::ops::Range;
 use std::path::Path;
+use toml::Spanned;
+
+/// Any TOML value with the span of every value inside it (`Spanned` compares its values
+/// only), to hold the two readers' spans against each other.
+#[derive(Debug, PartialEq)]
+enum Any {
+    Scalar(String),
+    List(Vec<(Range<usize>, Any)>),
+    Table(BTreeMap<String, (Range<usize>, Any)>),
+}
+
+impl<'de> Deserialize<'de> for Any {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Any, D::Error> {
+        d.deserialize_any(AnyVisitor)
+    }
+}
+
+struct AnyVisitor;
+
+fn spanned(value: Spanned<Any>) -> (Range<usize>, Any) {
+    (value.span(), value.into_inner())
+}
+
+impl<'de> Visitor<'de> for AnyVisitor {
+    type Value = Any;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("any value")
+    }
+
+    fn visit_bool<E>(self, v: bool) -> Result<Any, E> {
+        Ok(Any::Scalar(format!("boolean {v}")))
+    }
+
+    fn visit_i64<E>(self, v: i64) -> Result<Any, E> {
+        Ok(Any::Scalar(format!("integer {v}")))
+    }
+
+    fn visit_f64<E>(self, v: f64) -> Result<Any, E> {
+        Ok(Any::Scalar(format!("float {v} ({:#x})", v.to_bits())))
+    }
+
+    fn visit_str<E>(self, v: &str) -> Result<Any, E> {
+        Ok(Any::Scalar(format!("string {v:?}")))
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Any, A::Error> {
+        let mut items = Vec::new();
+        while let Some(item) = seq.next_element()? {
+            items.push(spanned(item));
+        }
+        Ok(Any::List(items))
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Any, A::Error> {
+        let mut entries = BTreeMap::new();
+        while let Some((key, value)) = map.next_entry::<String, Spanned<Any>>()? {
+            entries.insert(key, spanned(value));
+        }
+        Ok(Any::Table(entries))
+    }
+}
+
+/// When the plain reader reads `text`, it reads what the toml crate does, with the same
+/// spans; returns whether it did.
+fn same_values(text: &str) -> bool {
+    let Some(plain) = super::read::<Any>(text) else {
+        return false;
+    };
+    let full = toml::from_str::<Any>(text);
+    assert_eq!(full.as_ref().ok(), Some(&plain), "{text}");
+    true
+}
 
 /// The value of `x` in a one-line document, or None where the plain reader gives up.
 fn value(text: &str) -> Option<Value<'_>> {
@@ -93,6 +170,8 @@ fn anything_but_plain_toml_is_left_to_the_full_reader() {
         "x = 1\r",
         "# a\u{7f}",
         "\u{feff}x = 1",
+        // A header of more keys than any scene's.
+        "[a.a.a.a.a.a.a.a.a]",
         // More keys in a table than any scene's (64 are read, below).
         &keys(65),
         // Nesting deeper than any scene's (eight levels are read, below).
@@ -140,8 +219,11 @@ fn tables_nest_as_their_headers_say() {
         panic!("e is an array of tables")
     };
     assert_eq!(items.len(), 2);
-    // A header table is spanned by its header, as the toml crate spans it.
+    // A header table is spanned by its header, as the toml crate spans it (the
+    // readers' spans are compared in `same_values`).
     assert_eq!(&text[items[1].span.clone()], "[[e]]");
+    // An implicit table is spanned by its key, in the first header that names it.
+    assert_eq!(root[1].1.span, 9..10);
     let Node { value, span } = &entries[0].1;
     assert_eq!(&text[span.clone()], "[a.b]");
     let Value::Table { entries, .. } = value else {
@@ -192,6 +274,7 @@ fn the_plain_reader_makes_the_scenes_the_full_one_makes() {
         let (full, fast) = both(&name, &text);
         if let Some(fast) = fast {
             assert_eq!(fast, full, "{name}");
+            assert!(same_values(&text), "{name}");
             plain += 1;
         }
     }
@@ -246,7 +329,7 @@ fn a_mangled_scene_is_read_the_same_or_left_to_the_full_reader() {
         "", " ", "\n", "\r\n", "#", "\"", "'", "[", "]", "{", "}", ",", "=", ".", "-", "+", "e",
         "0", "1", "_", "x", "\\", "\t", "é", "[[", "]]",
     ];
-    let (mut state, mut plain) = (0x2545_f491_4f6c_dd1d_u64, 0);
+    let (mut state, mut plain, mut read_as_values) = (0x2545_f491_4f6c_dd1d_u64, 0, 0);
     for _ in 0..10_000 {
         let mut text = base.clone();
         for _ in 0..1 + next(&mut state) % 3 {
@@ -262,14 +345,17 @@ fn a_mangled_scene_is_read_the_same_or_left_to_the_full_reader() {
             let piece = pieces[(next(&mut state) % pieces.len() as u64) as usize];
             text.replace_range(at..end, piece);
         }
+        // The values and spans first: a scene's unknown keys would hide a difference.
+        read_as_values += usize::from(same_values(&text));
         let (full, fast) = both("mangled.toml", &text);
         if let Some(fast) = fast {
             assert_eq!(fast, full, "{text}");
             plain += 1;
         }
     }
-    // Most small changes leave plain TOML, which both must read alike.
+    // Many small changes leave plain TOML, which both must read alike.
     assert!(plain > 1000, "only {plain} mangled scenes read as plain");
+    assert!(read_as_values > plain, "{read_as_values} of {plain}");
 }
 
 #[test]
