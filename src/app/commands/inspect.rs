@@ -68,8 +68,9 @@ fn inspect(
     reference: Option<ReferenceImage>,
     settings: Vec<Override>,
 ) -> Result<(), CommandError> {
-    // The settings are checked, as by every command, before the terminal is taken.
-    let edited = announced(
+    // The settings are checked, as by every command, before the terminal is taken; the
+    // inspector starts from the file and makes the settings as its first edits.
+    let (edited, file) = announced(
         || {
             let path = source.path();
             eprintln!(
@@ -78,7 +79,11 @@ fn inspect(
             );
         },
         NOTICE_AFTER,
-        || source.load_with(&settings),
+        || -> Result<_, CommandError> {
+            let edited = source.load_with(&settings)?;
+            let file = (!settings.is_empty()).then(|| source.load()).transpose()?;
+            Ok((edited, file))
+        },
     )?;
     if let Some(why) = reference
         .as_ref()
@@ -96,12 +101,7 @@ fn inspect(
         reference,
         settings,
     };
-    // The inspector starts from the file and makes the settings as its first edits.
-    let scene = if start.settings.is_empty() {
-        edited
-    } else {
-        source.load()?
-    };
+    let scene = file.unwrap_or(edited);
     match tui::run(source, scene, start)? {
         None => Ok(()),
         Some(signal) => Err(CommandError::Stopped { signal }),
