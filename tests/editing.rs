@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{app_on, press, screen};
+use common::{app_on, click, press, screen};
 use ratatui::crossterm::event::KeyCode::{self, Char, Down, Enter, Esc, Tab};
 use ratatui::crossterm::event::{KeyEvent, KeyModifiers};
 use raytree::app::preview::ColorMode;
@@ -154,6 +154,32 @@ fn the_edit_panel_steps_the_value_the_pixel_shows() {
     assert_eq!(line, "set materials.glass.color [1, 1, 1]");
     press(&mut app, &[Esc]);
     assert!(app.state().command.is_none());
+}
+
+#[test]
+fn the_edit_panel_stays_on_a_sphere_stepped_off_its_pixel() {
+    let (_dir, _, mut app) = scratch_app();
+    let center_y = |app: &App| match app.state().scene.objects[0].shape {
+        Shape::Sphere(s) => s.center.y,
+        ref other => panic!("{other:?}"),
+    };
+    // Two times ten steps of center y lift the glass sphere (radius 0.8) off the pixel.
+    press(&mut app, &[Char('e'), Down, Char('>'), Char('>')]);
+    assert!((center_y(&app) - 3.0).abs() < 1e-12);
+    assert_ne!(
+        root_hit(&app).object,
+        0,
+        "the pixel shows something else now"
+    );
+    assert!(screen(&mut app, 120, 40).contains("Edit sphere glass (spheres.0)"));
+    // The row stays too, also when the panel is opened again with 7.
+    press(&mut app, &[Char('7'), Char('+')]);
+    assert!((center_y(&app) - 3.1).abs() < 1e-12);
+    // Another pixel picked: the panel follows what it shows.
+    let preview = app.areas().unwrap().preview;
+    click(&mut app, preview.x + 2, preview.y + 2);
+    assert_ne!(app.state().cursor, (250, 180));
+    assert!(!screen(&mut app, 120, 40).contains("Edit sphere glass"));
 }
 
 #[test]

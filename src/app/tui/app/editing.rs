@@ -193,9 +193,9 @@ impl App {
     pub(super) fn quit(&mut self, force: bool) {
         let unsaved = self.state.editor.as_ref().is_some_and(Editor::unsaved);
         if unsaved && !force && !std::mem::replace(&mut self.quit_asked, true) {
-            return self.state.say(
-                "the scene has edits not saved: :write saves them; q again (or :q!) quits without",
-            );
+            return self
+                .state
+                .say("edits not saved: :write saves them, q again (or :q!) quits without saving");
         }
         self.effects.push(Effect::Quit);
     }
@@ -277,8 +277,13 @@ impl App {
         if let Err(why) = self.editor() {
             return self.state.say(why);
         }
-        self.panels.edit.target = target;
-        self.panels.edit.row = 0;
+        let panel = &mut self.panels.edit;
+        // Coming back to the same target keeps the row chosen on it.
+        if panel.target != target {
+            panel.row = 0;
+        }
+        panel.pixel = target.as_ref().map(|_| self.state.cursor);
+        panel.target = target;
         self.show_tab(Tab::Edit);
         self.focus = Focus::Tabs;
     }

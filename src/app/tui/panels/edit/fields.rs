@@ -36,20 +36,24 @@ fn object_key(state: &State, object: usize) -> String {
     if let Some(mesh) = object.checked_sub(state.scene.objects.len()) {
         return format!("meshes.{mesh}");
     }
-    let kind = |shape: &Shape| match shape {
+    let objects = &state.scene.objects;
+    let mine = list_of(&objects[object].shape);
+    let index = objects[..object]
+        .iter()
+        .filter(|o| list_of(&o.shape) == mine)
+        .count();
+    format!("{}.{index}", LISTS[mine].0)
+}
+
+/// The index in [`LISTS`] of the list a shape is written in.
+fn list_of(shape: &Shape) -> usize {
+    match shape {
         Shape::Sphere(_) => 0,
         Shape::Disc(_) => 1,
         Shape::Plane(_) => 2,
         Shape::Quad(_) => 3,
         Shape::Triangle(_) => 4,
-    };
-    let objects = &state.scene.objects;
-    let mine = kind(&objects[object].shape);
-    let index = objects[..object]
-        .iter()
-        .filter(|o| kind(&o.shape) == mine)
-        .count();
-    format!("{}.{index}", LISTS[mine].0)
+    }
 }
 
 /// The key of an object's material: `materials.NAME`, the object's inline table, or
@@ -285,9 +289,27 @@ pub(super) fn fields(state: &State, doc: &SceneDocument, target: &str) -> (Strin
     (title, out)
 }
 
-/// The scene's object whose key is `target`.
+/// Whether `target` names an object or material of the scene.
+pub(super) fn exists(state: &State, target: &str) -> bool {
+    object_at(state, target).is_some() || material_of(state, target).is_some()
+}
+
+/// The scene's object whose key is `target` (`spheres.3`, `meshes.0`): one pass over
+/// the objects, however many the scene has.
 fn object_at(state: &State, target: &str) -> Option<usize> {
-    (0..state.scene.object_count()).find(|&i| object_key(state, i) == target)
+    let (list, index) = target.split_once('.')?;
+    let index: usize = index.parse().ok()?;
+    let scene = &state.scene;
+    if list == "meshes" {
+        return (index < scene.meshes.len()).then(|| scene.objects.len() + index);
+    }
+    let mine = LISTS.iter().position(|(name, _)| *name == list)?;
+    let found = scene
+        .objects
+        .iter()
+        .enumerate()
+        .filter(|(_, o)| list_of(&o.shape) == mine);
+    found.map(|(i, _)| i).nth(index)
 }
 
 /// The scene's material whose key is `target`.

@@ -11,7 +11,7 @@ pub use value::number_text;
 use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
-use fields::{fields, targets};
+use fields::{exists, fields, targets};
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::Rect;
@@ -28,16 +28,28 @@ pub struct EditPanel {
     pub target: Option<String>,
     /// The selected row.
     pub row: usize,
+    /// The picked pixel when the target was chosen or last stepped: an object stays the
+    /// target while its values are stepped, even once it no longer covers the pixel,
+    /// until another pixel is picked.
+    pub pixel: Option<(u32, u32)>,
 }
 
 impl EditPanel {
     /// What is edited now: the chosen target, else the first there is.
     fn current(&self, state: &State) -> Option<String> {
         let all = targets(state);
+        let kept =
+            |t: &String| all.contains(t) || (self.pixel == Some(state.cursor) && exists(state, t));
         self.target
             .clone()
-            .filter(|t| all.contains(t))
+            .filter(kept)
             .or_else(|| all.into_iter().next())
+    }
+
+    /// Hold on to `target` while the pixel stays picked.
+    fn keep(&mut self, target: &str, state: &State) {
+        self.target = Some(target.to_string());
+        self.pixel = Some(state.cursor);
     }
 }
 
@@ -112,10 +124,13 @@ impl Component for EditPanel {
         };
         let (_, rows) = fields(state, doc, &target);
         let row = self.row.min(rows.len().saturating_sub(1));
-        let step = |steps| {
-            rows.get(row)
-                .and_then(|f| stepped(f, steps))
-                .map_or(Handled::Yes, |edit| Handled::Do(Action::Edit(edit)))
+        let mut step = |steps| {
+            let Some(edit) = rows.get(row).and_then(|f| stepped(f, steps)) else {
+                return Handled::Yes;
+            };
+            self.keep(&target, state);
+            self.row = row;
+            Handled::Do(Action::Edit(edit))
         };
         match key.code {
             KeyCode::Up | KeyCode::Char('k') => self.row = row.saturating_sub(1),
@@ -131,7 +146,7 @@ impl Component for EditPanel {
                     1
                 };
                 let next = (at as isize + by).rem_euclid(all.len() as isize) as usize;
-                self.target = Some(all[next].clone());
+                self.keep(&all[next], state);
                 self.row = 0;
             }
             KeyCode::Char('+') | KeyCode::Char('=') => return step(1),
