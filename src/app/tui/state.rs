@@ -147,7 +147,12 @@ impl State {
     pub fn say(&mut self, text: impl Into<String>) {
         let text = text.into();
         self.remember(&text);
-        self.message = Some(text);
+        // The status line holds one line: of a located error, the first, which names the
+        // file, line, column and fault; the messages (m) keep the quoted line and caret.
+        self.message = Some(match text.split_once('\n') {
+            Some((first, _)) => format!("{first} (m shows where)"),
+            None => text,
+        });
     }
 
     /// A reload failed: its error shows over the panels until the file loads again.

@@ -35,7 +35,9 @@ pub fn draw(
             help::lines(sections, width.saturating_sub(2)),
         ),
         Overlay::Messages => {
-            let mut lines: Vec<Line> = state.log.iter().map(|m| Line::raw(m.clone())).collect();
+            let mut lines: Vec<Line> = (state.log.iter())
+                .flat_map(|m| m.lines().map(|l| Line::raw(l.to_string())))
+                .collect();
             if lines.is_empty() {
                 lines.push(Line::raw("No messages yet."));
             }
