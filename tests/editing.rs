@@ -101,6 +101,13 @@ fn a_refused_value_names_its_key_and_changes_nothing() {
         "{said}"
     );
     assert!(said.contains("expected a number > 0, found -1"), "{said}");
+    // The status line holds the located first line; the messages keep the quoted line.
+    assert!(
+        !said.contains('\n') && said.ends_with("(m shows where)"),
+        "{said}"
+    );
+    let logged = app.state().log.back().unwrap();
+    assert!(logged.contains("radius = -1\n"), "{logged}");
     assert_eq!(app.state().scene, scene);
     command(&mut app, "set spheres.9.radius 1");
     assert!(
