@@ -312,12 +312,11 @@ fn triangle_lines(t: &TriangleTest, shadow: bool) -> Vec<String> {
     if let Some(v) = t.v {
         coordinates.push(format!("v = d·((o − a) × e1) / det = {}", number(v)));
     }
+    let sum = number(t.u.unwrap_or_default() + t.v.unwrap_or_default());
     let verdict = match t.missed {
+        Some(TriangleMiss::SumOutside) => format!("u + v = {sum} > 1 → miss"),
         Some(miss) => format!("{} → miss", miss.describe()),
-        None => format!(
-            "u, v ≥ 0 and u + v = {} ≤ 1 → inside",
-            number(t.u.unwrap_or_default() + t.v.unwrap_or_default())
-        ),
+        None => format!("u, v ≥ 0 and u + v = {sum} ≤ 1 → inside"),
     };
     out.push(format!("{} → {verdict}", coordinates.join(", ")));
     if let Some(time) = t.t {
