@@ -166,6 +166,15 @@ fn check_prints_a_summary() {
     assert!(text.contains("objects    1 (1 sphere)\n"));
     assert!(text.contains("lights     1\n"));
     assert!(text.contains("shadows    attenuate\n"));
+    // Two of a kind are counted in the plural, meshes too.
+    std::fs::write(dir.join("t.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    let mesh = "\n[[meshes]]\nfile = \"t.obj\"\n";
+    std::fs::write(&path, format!("{GOOD}{mesh}{mesh}")).unwrap();
+    let text = stdout(&raytree(&["check", path.to_str().unwrap()]));
+    assert!(
+        text.contains("objects    3 (1 sphere, 2 meshes)\n"),
+        "{text}"
+    );
 }
 
 #[test]

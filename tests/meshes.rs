@@ -133,6 +133,33 @@ fn smooth_normals_are_the_corners_normals_weighted_by_u_and_v() {
     );
 }
 
+#[test]
+fn a_mesh_that_draws_nothing_or_drops_triangles_is_warned_of() {
+    let warned = |keys: &str, obj: &str| with_obj(keys, obj).unwrap().warnings();
+    // An empty file, or one of no faces (bytes tobj skips), is allowed but drawn as nothing.
+    for obj in ["", "\0\0\0\n", "v 0 0 0\n"] {
+        assert_eq!(
+            warned("smooth = true\n", obj),
+            ["mesh m: m.obj holds no triangles: the mesh draws nothing"],
+            "{obj:?}"
+        );
+    }
+    let flat = "v 0 0 0\nv 1 0 0\nv 2 0 0\n";
+    assert_eq!(
+        warned("", &format!("{flat}f 1 2 3\n")),
+        ["mesh m: its one triangle (1) has no area: the mesh draws nothing"]
+    );
+    assert_eq!(
+        warned("", &format!("{flat}f 1 2 3\nf 3 2 1\n")),
+        ["mesh m: all its triangles (2) have no area: the mesh draws nothing"]
+    );
+    let one_flat = format!("{flat}v 0 1 0\nf 1 2 3\nf 1 2 4\n");
+    assert_eq!(
+        warned("", &one_flat),
+        ["mesh m: 1 of its 2 triangles has no area and is left out"]
+    );
+}
+
 fn mesh_scene() -> Scene {
     SceneSource::File(PathBuf::from("tests/scenes/mesh.toml"))
         .load()

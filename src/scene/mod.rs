@@ -341,17 +341,37 @@ impl Scene {
     pub fn warnings(&self) -> Vec<String> {
         let mut warnings = Vec::new();
         for mesh in &self.meshes {
-            if mesh.smooth_without_normals {
+            let (name, total) = (&mesh.name, mesh.triangles);
+            let dropped = total - mesh.primitives.len();
+            let (have, are) = if dropped == 1 {
+                ("has", "is")
+            } else {
+                ("have", "are")
+            };
+            if total == 0 {
                 warnings.push(format!(
-                    "mesh {}: smooth = true, but {} has no vertex normals: it is shaded flat",
-                    mesh.name, mesh.file
+                    "mesh {name}: {} holds no triangles: the mesh draws nothing",
+                    mesh.file
+                ));
+                continue;
+            } else if dropped == total {
+                let all = if total == 1 {
+                    "its one triangle"
+                } else {
+                    "all its triangles"
+                };
+                warnings.push(format!(
+                    "mesh {name}: {all} ({total}) {have} no area: the mesh draws nothing"
+                ));
+            } else if dropped > 0 {
+                warnings.push(format!(
+                    "mesh {name}: {dropped} of its {total} triangles {have} no area and {are} left out"
                 ));
             }
-            let dropped = mesh.triangles - mesh.primitives.len();
-            if dropped > 0 {
+            if mesh.smooth_without_normals {
                 warnings.push(format!(
-                    "mesh {}: {dropped} of its {} triangles have no area and are left out",
-                    mesh.name, mesh.triangles
+                    "mesh {name}: smooth = true, but {} has no vertex normals: it is shaded flat",
+                    mesh.file
                 ));
             }
         }

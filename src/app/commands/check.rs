@@ -34,7 +34,11 @@ pub fn summary(scene: &Scene) -> String {
     }
     let kinds: Vec<String> = kinds
         .iter()
-        .map(|(k, n)| format!("{n} {k}{}", if *n == 1 { "" } else { "s" }))
+        .map(|(k, n)| match (n, *k) {
+            (1, _) => format!("1 {k}"),
+            (_, "mesh") => format!("{n} meshes"),
+            _ => format!("{n} {k}s"),
+        })
         .collect();
     let mut out = String::new();
     if let Some(lesson) = &scene.lesson {
