@@ -10,6 +10,11 @@ import math
 import random
 import sys
 
+if len(sys.argv) == 2 and sys.argv[1] in ("-h", "--help"):
+    print(__doc__ + "\n\n    scripts/gen-spheres.py N > SCENE.toml")
+    sys.exit()
+if len(sys.argv) != 2 or not sys.argv[1].isdigit() or int(sys.argv[1]) < 1:
+    sys.exit(__doc__ + "\n\n    scripts/gen-spheres.py N > SCENE.toml   (N at least 1)")
 n = int(sys.argv[1])
 rng = random.Random(n)
 side = math.ceil(math.sqrt(n))
