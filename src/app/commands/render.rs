@@ -10,6 +10,7 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::time::Instant;
 
 /// Render the scene at full resolution to a PNG file.
 #[derive(clap::Args, Debug)]
@@ -36,9 +37,11 @@ pub struct Render {
 impl Render {
     /// Run the command.
     pub fn run(self) -> Result<(), CommandError> {
+        let reading = Instant::now();
         let mut scene = self
             .size
             .load(&self.scene.source(), self.settings.settings())?;
+        let read = reading.elapsed().as_secs_f64();
         if let Some(samples) = self.samples {
             scene.settings.antialias = Antialias::Grid { samples };
         }
@@ -81,8 +84,14 @@ impl Render {
             .iter()
             .map(|&k| format!("{} {}", rays.get(k), k.name()))
             .collect();
+        // The time to read the scene counts too where it is a large part of the whole.
+        let reading = if read >= 0.05 {
+            format!(" (the scene read in {read:.3} s before)")
+        } else {
+            String::new()
+        };
         eprintln!(
-            "rendered {}x{} in {:.3} s: {} rays ({}), {:.2} M rays/s → {}",
+            "rendered {}x{} in {:.3} s{reading}: {} rays ({}), {:.2} M rays/s → {}",
             image.width,
             image.height,
             seconds,
