@@ -312,3 +312,26 @@ fn every_count_limit_is_refused_where_it_is_passed() {
     assert_eq!((at.line, at.column), (7, 8));
     assert_eq!(at.message, "expected text of at most 64 KiB, found 65 KiB");
 }
+
+#[test]
+fn the_toml_crates_terse_faults_are_said_plainly_where_they_are() {
+    let twice = located(&format!("{CAMERA}eye = [0, 0, 2]\n"));
+    assert_eq!((twice.line, twice.column), (4, 1));
+    assert_eq!(
+        twice.message,
+        "\"eye\" is given twice: a key (or a [table]) may be given once"
+    );
+    let table = located(&format!("{CAMERA}[camera]\n"));
+    assert_eq!((table.line, table.column), (4, 2));
+    assert!(
+        table.message.starts_with("\"camera\" is given twice"),
+        "{}",
+        table.message
+    );
+    let number = located(&format!("{CAMERA}fov = 0.0x3\n"));
+    assert_eq!((number.line, number.column), (4, 10));
+    assert_eq!(
+        number.message,
+        "expected a number such as 2, -0.5 or 1e-3 to end here"
+    );
+}
