@@ -233,13 +233,15 @@ pub(super) fn fields(state: &State, doc: &SceneDocument, target: &str) -> (Strin
         title = format!("{} {}", o.shape.kind(), o.name);
         match &o.shape {
             Shape::Sphere(s) => {
-                vectors.push(("center", format!("{target}.center"), s.center, 0.1, xyz));
-                number("radius", format!("{target}.radius"), s.radius, 0.1);
+                let step = size_step(s.radius);
+                vectors.push(("center", format!("{target}.center"), s.center, step, xyz));
+                number("radius", format!("{target}.radius"), s.radius, step);
             }
             Shape::Disc(d) => {
-                vectors.push(("center", format!("{target}.center"), d.center, 0.1, xyz));
+                let step = size_step(d.radius);
+                vectors.push(("center", format!("{target}.center"), d.center, step, xyz));
                 vectors.push(("normal", format!("{target}.normal"), d.normal, 0.1, xyz));
-                number("radius", format!("{target}.radius"), d.radius, 0.1);
+                number("radius", format!("{target}.radius"), d.radius, step);
             }
             Shape::Plane(p) => {
                 vectors.push(("point", format!("{target}.point"), p.point, 0.1, xyz));
@@ -289,6 +291,18 @@ pub(super) fn fields(state: &State, doc: &SceneDocument, target: &str) -> (Strin
     (title, out)
 }
 
+/// The step for the radius and centre of a round object: the power of ten nearest
+/// below a fifth of its radius (0.1 for radii from 0.5 to 5), so that a step moves or
+/// grows a grain of sand and a planet alike by a few per cent of their size.
+fn size_step(radius: f64) -> f64 {
+    let exponent = (radius / 5.0).log10().floor();
+    if exponent.is_finite() {
+        10f64.powi(exponent.clamp(-9.0, 9.0) as i32)
+    } else {
+        0.1
+    }
+}
+
 /// Whether `target` names an object or material of the scene.
 pub(super) fn exists(state: &State, target: &str) -> bool {
     object_at(state, target).is_some() || material_of(state, target).is_some()
@@ -331,4 +345,22 @@ fn vector(text: &str) -> Option<DVec3> {
         .map(|v| v.as_float().or_else(|| v.as_integer().map(|i| i as f64)))
         .collect::<Option<_>>()?;
     (items.len() == 3).then(|| DVec3::new(items[0], items[1], items[2]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::size_step;
+
+    #[test]
+    fn a_round_objects_step_is_a_power_of_ten_below_a_fifth_of_its_radius() {
+        for (radius, step) in [
+            (0.8, 0.1),
+            (0.5, 0.1),
+            (4.9, 0.1),
+            (5.0, 1.0),
+            (0.0174, 0.001),
+        ] {
+            assert_eq!(size_step(radius), step, "radius {radius}");
+        }
+    }
 }
