@@ -316,7 +316,7 @@ fn triangle_lines(t: &TriangleTest, shadow: bool) -> Vec<String> {
     let verdict = match t.missed {
         Some(TriangleMiss::SumOutside) => format!("u + v = {sum} > 1 → miss"),
         Some(miss) => format!("{} → miss", miss.describe()),
-        None => format!("u, v ≥ 0 and u + v = {sum} ≤ 1 → inside"),
+        None => format!("u ≥ 0 and v ≥ 0 and u + v = {sum} ≤ 1 → inside"),
     };
     out.push(format!("{} → {verdict}", coordinates.join(", ")));
     if let Some(time) = t.t {
