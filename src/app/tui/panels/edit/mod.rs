@@ -104,8 +104,20 @@ impl Component for EditPanel {
             })
             .collect();
         if let Some(field) = rows.get(row) {
-            lines.truncate(usize::from(inside.height.saturating_sub(1)));
-            lines.push(Line::styled(format!("key {}", field.key), theme::CODE));
+            let room = usize::from(inside.height.saturating_sub(1));
+            lines.truncate(room);
+            // Rows out of sight are counted, so that none is missed on a small panel.
+            let below = rows.len().saturating_sub(first + room);
+            let more = match (first, below) {
+                (0, 0) => String::new(),
+                (above, 0) => format!("  (↑ {above} more)"),
+                (0, below) => format!("  (↓ {below} more)"),
+                (above, below) => format!("  (↑ {above}, ↓ {below} more)"),
+            };
+            lines.push(Line::styled(
+                format!("key {}{more}", field.key),
+                theme::CODE,
+            ));
         }
         Paragraph::new(lines).render(inside, buf);
     }
