@@ -47,6 +47,14 @@ fn the_centre_ray_has_the_hand_computed_numbers() {
     let ray = raytree::Ray::new(glam::DVec3::new(0.0, 0.0, 4.0), glam::DVec3::NEG_Z);
     let tree = raytree::Recording::of_ray(&scene, &ray).tree;
     let t = triangle_test(&tree);
+    // The corners the numbers come from are in the tree, as the text shows them.
+    let corners = [[-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [0.0, 1.0, 0.0]];
+    assert_eq!(t.vertices, corners.map(glam::DVec3::from_array));
+    let text = raytree::to_text(&tree);
+    assert!(
+        text.contains("a = (-1.000, -1.000, 0)  b = (1.000, -1.000, 0)  c = (0, 1.000, 0)"),
+        "{text}"
+    );
     assert_eq!(t.determinant, 4.0);
     assert_eq!((t.u, t.v, t.t), (Some(0.25), Some(0.5), Some(4.0)));
     let hit = tree.root.hit.expect("the centre ray hits the triangle");

@@ -44,6 +44,8 @@ impl TriangleMiss {
 /// already turned the ray away, as the method stops there.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TriangleTest {
+    /// The corners a, b, c the test was made with (a mesh's after its transform).
+    pub vertices: [DVec3; 3],
     /// det = e1·(d × e2), with e1 = b − a and e2 = c − a: zero when the ray is parallel.
     pub determinant: f64,
     /// u = (o − a)·(d × e2) / det, the weight of b.
@@ -87,6 +89,7 @@ impl Triangle {
         let p = ray.direction.cross(e2);
         let determinant = e1.dot(p);
         let mut test = TriangleTest {
+            vertices: self.vertices,
             determinant,
             u: None,
             v: None,

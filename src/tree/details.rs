@@ -297,14 +297,19 @@ fn quad_lines(q: &QuadTest, shadow: bool) -> Vec<String> {
 
 /// Möller–Trumbore's steps, each line one test, up to the one that turned the ray away.
 fn triangle_lines(t: &TriangleTest, shadow: bool) -> Vec<String> {
+    let [a, b, c] = t.vertices.map(vector);
+    let corners = format!("a = {a}  b = {b}  c = {c}");
     let det = format!(
         "e1 = b − a, e2 = c − a: det = e1·(d × e2) = {}",
         number(t.determinant)
     );
     if t.missed == Some(TriangleMiss::Parallel) {
-        return vec![format!("{det} ≈ 0 → parallel to the triangle, no crossing")];
+        return vec![
+            corners,
+            format!("{det} ≈ 0 → parallel to the triangle, no crossing"),
+        ];
     }
-    let mut out = vec![det];
+    let mut out = vec![corners, det];
     let mut coordinates = Vec::new();
     if let Some(u) = t.u {
         coordinates.push(format!("u = (o − a)·(d × e2) / det = {}", number(u)));
