@@ -6,8 +6,9 @@
 //! decimal numbers, strings without escapes, arrays, one-line inline tables, comments) in
 //! one pass into a small tree and hands it to the same serde types. It is an
 //! optimisation only: on anything outside the subset, and on any fault at all, it gives
-//! up and the `toml` crate reads the text, so every error is the full reader's, located
-//! as before.
+//! up and the `toml` crate reads the text, so a fault in reading is reported as before;
+//! the faults found after reading are located by its spans, which are the `toml` crate's
+//! (tests.rs holds every value's span to them).
 
 mod de;
 mod parse;
