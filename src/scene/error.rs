@@ -86,7 +86,12 @@ impl fmt::Display for Located {
             .saturating_sub(SHOWN / 2)
             .min(chars.len().saturating_sub(SHOWN));
         let end = (start + SHOWN).min(chars.len());
-        let cut = |from: usize, to: usize| -> String { chars[from..to].iter().collect() };
+        // A tab is shown as one space (a terminal would widen it past the caret's column);
+        // every other control character as its escape.
+        let cut = |from: usize, to: usize| -> String {
+            let spaced = chars[from..to].iter();
+            spaced.map(|&c| if c == '\t' { ' ' } else { c }).collect()
+        };
         let (lead, tail) = (
             if start > 0 { "…" } else { "" },
             if end < chars.len() { "…" } else { "" },
@@ -133,6 +138,17 @@ mod tests {
         );
         let caret = lines[3].chars().position(|c| c == '^').unwrap();
         assert_eq!(lines[2].chars().nth(caret), Some('9'), "{shown}");
+    }
+
+    #[test]
+    fn a_tab_in_the_line_is_a_space_and_the_caret_stays_under_the_column() {
+        let text = "[camera]\n\teye =\t\"x\"\n";
+        let at = Located::new("t.toml", text, 16..19, "expected a point");
+        let shown = at.to_string();
+        let lines: Vec<&str> = shown.lines().collect();
+        assert_eq!(lines[2], "2 |  eye = \"x\"", "{shown}");
+        let caret = lines[3].find('^').unwrap();
+        assert_eq!(&lines[2][caret..caret + 1], "\"", "{shown}");
     }
 
     #[test]
