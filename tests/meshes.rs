@@ -5,6 +5,7 @@ use glam::DVec3;
 use raytree::app::render::render;
 use raytree::app::source::SceneSource;
 use raytree::geometry::Shape;
+use raytree::scene::Reuse;
 use raytree::trace::{NoRecord, trace_pixel};
 use raytree::tree::{PixelRecording, Work};
 use raytree::{RayTree, Recording, Scene, SceneError};
@@ -158,6 +159,42 @@ fn a_mesh_that_draws_nothing_or_drops_triangles_is_warned_of() {
         warned("", &one_flat),
         ["mesh m: 1 of its 2 triangles has no area and is left out"]
     );
+}
+
+#[test]
+fn a_scene_read_again_takes_its_unchanged_mesh_and_hierarchy_again() {
+    let reuse = Reuse::default();
+    let (obj, other) = (LEANING.to_string(), format!("{LEANING}v 5 5 5\n"));
+    let read_with = |keys: &str, obj: &str| {
+        let read = |_: &str| Ok(obj.as_bytes().to_vec());
+        let text = scene_text(keys);
+        let reused = Scene::parse_reusing("mesh.toml", &text, &[], &read, &reuse).unwrap();
+        // Whatever is taken again, the scene is the one read afresh.
+        assert_eq!(reused, with_obj(keys, obj).unwrap(), "{keys}");
+    };
+    read_with("smooth = true\n", &obj);
+    assert_eq!(reuse.taken(), 0, "nothing read before");
+    // Another light: the mesh and the hierarchy over the same shapes are taken again.
+    read_with("smooth = true\n[[lights]]\nposition = [1, 2, 3]\n", &obj);
+    assert_eq!(reuse.taken(), 2);
+    // Turned, or read flat, or from other bytes: the mesh is read anew, and a hierarchy
+    // over other shapes built anew.
+    read_with("smooth = true\nrotate = [0, 10, 0]\n", &obj);
+    assert_eq!(reuse.taken(), 2);
+    read_with("rotate = [0, 10, 0]\n", &obj);
+    assert_eq!(
+        reuse.taken(),
+        3,
+        "the same triangles, read flat: their hierarchy"
+    );
+    read_with("rotate = [0, 10, 0]\n", &other);
+    assert_eq!(
+        reuse.taken(),
+        4,
+        "a vertex no face uses: the same triangles again"
+    );
+    read_with("rotate = [0, 10, 0]\n", &other);
+    assert_eq!(reuse.taken(), 6);
 }
 
 fn mesh_scene() -> Scene {

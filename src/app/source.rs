@@ -2,7 +2,7 @@
 
 use crate::lesson::{self, NoLesson};
 use crate::printable;
-use crate::scene::{Override, Scene, SceneError};
+use crate::scene::{Override, Reuse, Scene, SceneError};
 use std::borrow::Cow;
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -75,16 +75,19 @@ pub struct SceneText {
 impl SceneText {
     /// The scene, with `--set` settings applied.
     pub fn parse(&self, settings: &[Override]) -> Result<Scene, SceneError> {
-        parse_scene(&self.name, &self.text, settings, &self.folder)
+        parse_scene(&self.name, &self.text, settings, &self.folder, None)
     }
 }
 
-/// Parse a scene's text (named `name` in errors), its mesh files read from `folder`.
+/// Parse a scene's text (named `name` in errors), its mesh files read from `folder`;
+/// with `reuse`, what the scene read with it before has that comes out the same is taken
+/// again.
 pub fn parse_scene(
     name: &str,
     text: &str,
     settings: &[Override],
     folder: &Path,
+    reuse: Option<&Reuse>,
 ) -> Result<Scene, SceneError> {
     let read = |file: &str| {
         read_regular_file(
@@ -95,7 +98,10 @@ pub fn parse_scene(
         )
         .map_err(|e| e.to_string())
     };
-    Scene::parse_with_files(name, text, settings, &read)
+    match reuse {
+        Some(reuse) => Scene::parse_reusing(name, text, settings, &read, reuse),
+        None => Scene::parse_with_files(name, text, settings, &read),
+    }
 }
 
 impl SceneSource {

@@ -3,11 +3,12 @@
 
 use super::limits::{MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_QUESTIONS};
 use super::read::Locator;
+use super::reuse::Outside;
 use super::spec::{CameraSpec, LessonSpec, MAX_PIXELS, MaterialRef, MaterialSpec, SceneFile};
 use super::values::Name;
 use super::{
-    Antialias, Camera, Checker, Lesson, Light, Material, MeshFiles, Object, Primitive, Probe,
-    Scene, SceneError, Settings,
+    Antialias, Camera, Checker, Lesson, Light, Material, Object, Primitive, Probe, Scene,
+    SceneError, Settings,
 };
 use crate::geometry::{Accel, Disc, Plane, Quad, Shape, Sphere, Triangle};
 use crate::printable;
@@ -21,7 +22,7 @@ use toml::Spanned;
 pub(super) fn build(
     here: &Locator,
     file: SceneFile,
-    files: Option<MeshFiles>,
+    outside: Outside,
 ) -> Result<Scene, SceneError> {
     let camera = camera(here, &file.camera)?;
     let settings = Settings {
@@ -69,7 +70,7 @@ pub(super) fn build(
     let meshes = super::mesh::meshes(
         here,
         &file.meshes,
-        files,
+        outside,
         |i, spec| materials.resolve(&format!("mesh#{}", i + 1), &spec.material),
         &mut primitives,
         objects.len(),
@@ -88,7 +89,10 @@ pub(super) fn build(
         settings,
         lights,
         materials: materials.list,
-        accel: Accel::build(primitives.iter().map(|p| &p.shape)),
+        accel: match outside.reuse {
+            Some(reuse) => reuse.accel(&primitives),
+            None => Accel::build(primitives.iter().map(|p| &p.shape)),
+        },
         objects,
         meshes,
         primitives,

@@ -14,6 +14,7 @@ mod overrides;
 mod plain;
 mod question;
 mod read;
+mod reuse;
 mod spec;
 mod values;
 
@@ -28,6 +29,7 @@ pub use limits::{
 pub use mesh::{MAX_MESH_TRIANGLES, Mesh, MeshFiles, SmoothNormals};
 pub use overrides::{MAX_KEY_LENGTH, MAX_KEY_PARTS, Override, check_key};
 pub use question::{PathStep, Quantity, Question, RayPathSpec};
+pub use reuse::Reuse;
 pub use spec::{MAX_DEPTH, MAX_GRID, MAX_LEVEL, MAX_LIGHT_SAMPLES, MAX_PIXELS, MAX_SIDE};
 pub use values::MAX_MAGNITUDE;
 
@@ -207,49 +209,6 @@ pub struct Probe {
 }
 
 impl Scene {
-    /// Read and check the text of a scene file; `name` (its path, or a label) names it in
-    /// errors, which give the line and column of the fault.
-    ///
-    /// A scene of `[[meshes]]` needs its mesh files: see [`Scene::parse_with_files`].
-    pub fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
-        read::parse(name, text, None)
-    }
-
-    /// [`Scene::parse`] with `--set` settings applied to the text first.
-    pub fn parse_with(name: &str, text: &str, settings: &[Override]) -> Result<Scene, SceneError> {
-        Scene::parse_files(name, text, settings, None)
-    }
-
-    /// [`Scene::parse_with`] for a scene that may name mesh files: `files` gives the
-    /// bytes of each (the layer that reads files resolves them against the scene's
-    /// folder).
-    pub fn parse_with_files(
-        name: &str,
-        text: &str,
-        settings: &[Override],
-        files: MeshFiles,
-    ) -> Result<Scene, SceneError> {
-        Scene::parse_files(name, text, settings, Some(files))
-    }
-
-    fn parse_files(
-        name: &str,
-        text: &str,
-        settings: &[Override],
-        files: Option<MeshFiles>,
-    ) -> Result<Scene, SceneError> {
-        // The text itself first, so that its own faults point into it as written.
-        if settings.is_empty() {
-            return read::parse(name, text, files);
-        }
-        read::parse(name, text, files)?;
-        // The changed text is the file rewritten; name it so, so that a fault the change
-        // brings is not read as a line of the original.
-        let changes: Vec<&str> = settings.iter().map(|s| s.text.as_str()).collect();
-        let label = format!("{name} with --set {}", changes.join(" --set "));
-        read::parse(&label, &overrides::apply(text, settings)?, files)
-    }
-
     /// The scene with its image at another size (the camera's field of view is kept).
     pub fn resized(&self, width: u32, height: u32) -> Scene {
         Scene {

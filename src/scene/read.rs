@@ -1,12 +1,79 @@
-//! From scene text to its TOML form: the count of tables first, then the plain reader
-//! for a large scene or the `toml` crate, then `build`.
+//! Reading a scene: [`Scene::parse`] and its kin, which count the text's tables first,
+//! read it with the plain reader (a large scene) or the `toml` crate, then `build` it.
 
 use super::limits::{MAX_TABLES, too_many_tables};
 use super::plain::{self, PLAIN_FROM};
+use super::reuse::Outside;
 use super::spec::SceneFile;
-use super::{Located, MeshFiles, Scene, SceneError, build};
+use super::{Located, MeshFiles, Override, Reuse, Scene, SceneError, build, overrides};
 use crate::printable;
 use std::ops::Range;
+
+impl Scene {
+    /// Read and check the text of a scene file; `name` (its path, or a label) names it in
+    /// errors, which give the line and column of the fault.
+    ///
+    /// A scene of `[[meshes]]` needs its mesh files: see [`Scene::parse_with_files`].
+    pub fn parse(name: &str, text: &str) -> Result<Scene, SceneError> {
+        parse(name, text, Outside::default())
+    }
+
+    /// [`Scene::parse`] with `--set` settings applied to the text first.
+    pub fn parse_with(name: &str, text: &str, settings: &[Override]) -> Result<Scene, SceneError> {
+        Scene::parse_files(name, text, settings, Outside::default())
+    }
+
+    /// [`Scene::parse_with`] for a scene that may name mesh files: `files` gives the
+    /// bytes of each (the layer that reads files resolves them against the scene's
+    /// folder).
+    pub fn parse_with_files(
+        name: &str,
+        text: &str,
+        settings: &[Override],
+        files: MeshFiles,
+    ) -> Result<Scene, SceneError> {
+        let outside = Outside {
+            files: Some(files),
+            reuse: None,
+        };
+        Scene::parse_files(name, text, settings, outside)
+    }
+
+    /// [`Scene::parse_with_files`], taking again from `reuse` the meshes and the
+    /// hierarchy of the scene read with it before where they come out the same (the
+    /// inspector's edits), and keeping this scene's there for the next.
+    pub fn parse_reusing(
+        name: &str,
+        text: &str,
+        settings: &[Override],
+        files: MeshFiles,
+        reuse: &Reuse,
+    ) -> Result<Scene, SceneError> {
+        let outside = Outside {
+            files: Some(files),
+            reuse: Some(reuse),
+        };
+        Scene::parse_files(name, text, settings, outside)
+    }
+
+    fn parse_files(
+        name: &str,
+        text: &str,
+        settings: &[Override],
+        outside: Outside,
+    ) -> Result<Scene, SceneError> {
+        // The text itself first, so that its own faults point into it as written.
+        if settings.is_empty() {
+            return parse(name, text, outside);
+        }
+        parse(name, text, outside)?;
+        // The changed text is the file rewritten; name it so, so that a fault the change
+        // brings is not read as a line of the original.
+        let changes: Vec<&str> = settings.iter().map(|s| s.text.as_str()).collect();
+        let label = format!("{name} with --set {}", changes.join(" --set "));
+        parse(&label, &overrides::apply(text, settings)?, outside)
+    }
+}
 
 /// Places messages in the text being read.
 pub(super) struct Locator<'t> {
@@ -21,15 +88,15 @@ impl Locator<'_> {
 }
 
 /// Read and check scene text; `name` names it in errors.
-pub(super) fn parse(name: &str, text: &str, files: Option<MeshFiles>) -> Result<Scene, SceneError> {
-    read_and_build(name, text, files, text.len() >= PLAIN_FROM)
+pub(super) fn parse(name: &str, text: &str, outside: Outside) -> Result<Scene, SceneError> {
+    read_and_build(name, text, outside, text.len() >= PLAIN_FROM)
 }
 
 /// [`parse`], with the plain reader tried first when `plain`.
 pub(super) fn read_and_build(
     name: &str,
     text: &str,
-    files: Option<MeshFiles>,
+    outside: Outside,
     plain: bool,
 ) -> Result<Scene, SceneError> {
     let here = Locator { name, text };
@@ -49,7 +116,7 @@ pub(super) fn read_and_build(
             here.at(span, message)
         })?,
     };
-    build::build(&here, file, files)
+    build::build(&here, file, outside)
 }
 
 /// The toml crate's message, in words a scene's author reads more easily where its own

@@ -13,9 +13,10 @@ pub use command::{COMMANDS, Command, complete, words};
 
 use crate::app::source::parse_scene;
 use crate::printable;
-use crate::scene::{Scene, SceneDocument, SceneError};
+use crate::scene::{Reuse, Scene, SceneDocument, SceneError};
 use std::fmt;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// One change of the scene, as the user asked for it.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -127,12 +128,17 @@ pub struct Editor {
     undone: Vec<Edit>,
     /// The base with the edits applied.
     current: SceneDocument,
+    /// The meshes and hierarchy of the scene checked last, taken again by the next edit
+    /// where they come out the same: a step of a value on a scene of a million-triangle
+    /// mesh does not read the mesh or build its hierarchy again.
+    reuse: Arc<Reuse>,
 }
 
 impl Editor {
     /// An editor on a file's text (named `name` in errors), which must load as a scene.
     pub fn new(name: &str, text: &str, folder: &Path) -> Result<Editor, SceneError> {
-        parse_scene(name, text, &[], folder)?;
+        let reuse = Arc::new(Reuse::default());
+        parse_scene(name, text, &[], folder, Some(&reuse))?;
         let current = SceneDocument::parse(text).expect("a scene that loads is TOML");
         Ok(Editor {
             name: name.to_string(),
@@ -141,6 +147,7 @@ impl Editor {
             edits: Vec::new(),
             undone: Vec::new(),
             current,
+            reuse,
         })
     }
 
@@ -195,7 +202,7 @@ impl Editor {
     /// no longer apply are dropped and come back; an error if the new text itself does
     /// not load (the editor keeps what it had).
     pub fn rebase(&mut self, text: &str) -> Result<(Scene, Vec<Refused>), SceneError> {
-        parse_scene(&self.name, text, &[], &self.folder)?;
+        parse_scene(&self.name, text, &[], &self.folder, Some(&self.reuse))?;
         self.base = text.to_string();
         let edits = std::mem::take(&mut self.edits);
         self.current = SceneDocument::parse(text).expect("a scene that loads is TOML");
@@ -218,7 +225,14 @@ impl Editor {
 
     /// The scene as it is now.
     pub fn scene(&self) -> Scene {
-        parse_scene(&self.name, &self.text(), &[], &self.folder).expect("every edit was checked")
+        parse_scene(
+            &self.name,
+            &self.text(),
+            &[],
+            &self.folder,
+            Some(&self.reuse),
+        )
+        .expect("every edit was checked")
     }
 
     /// The text as it is now: the file's, with the edits.
@@ -260,7 +274,8 @@ impl Editor {
     /// edited.
     fn check(&self, doc: &SceneDocument, edit: &Edit) -> Result<Scene, Refused> {
         let name = format!("{} (edited)", self.name);
-        parse_scene(&name, &doc.text(), &[], &self.folder).map_err(|error| Refused::Scene {
+        let scene = parse_scene(&name, &doc.text(), &[], &self.folder, Some(&self.reuse));
+        scene.map_err(|error| Refused::Scene {
             edit: printable::line(&edit.to_string()).into_owned(),
             error,
         })

@@ -11,6 +11,7 @@ mod read;
 
 use super::build::name_or;
 use super::read::Locator;
+use super::reuse::{KeptMesh, Outside, mesh_key};
 use super::spec::MeshSpec;
 use crate::geometry::{Shape, Triangle};
 use glam::{DMat3, DVec3};
@@ -233,33 +234,61 @@ fn read_obj(
 pub(super) fn meshes(
     here: &Locator,
     specs: &[MeshSpec],
-    files: Option<MeshFiles>,
+    outside: Outside,
     mut material: impl FnMut(usize, &MeshSpec) -> Result<usize, super::SceneError>,
     primitives: &mut Vec<super::Primitive>,
     first_entity: usize,
 ) -> Result<Vec<Mesh>, super::SceneError> {
     let mut meshes = Vec::new();
+    let mut kept = Vec::new();
     for (i, spec) in specs.iter().enumerate() {
         let file = spec.file.get_ref();
         let at = |message: String| here.at(spec.file.span(), message);
-        let Some(files) = files else {
+        let Some(files) = outside.files else {
             return Err(at(format!(
                 "cannot read mesh file \"{file}\": this scene was given as text, without its folder (open it from its file)"
             )));
         };
-        let transform = Transform::new(
+        let (scale, rotate, translate) = (
             scale(here, spec)?,
             spec.rotate.map_or(DVec3::ZERO, |r| r.0),
             spec.translate.map_or(DVec3::ZERO, |t| t.0),
         );
+        let transform = Transform::new(scale, rotate, translate);
         let material = material(i, spec)?;
         let start = primitives.len();
         let entity = (first_entity + i) as u32;
         let read = {
             // The file's bytes go as soon as its triangles are read.
             let bytes = files(file).map_err(&at)?;
-            read_obj(&bytes, &transform, spec.smooth, (primitives, entity))
-                .map_err(|why| at(format!("in mesh file \"{file}\", {why}")))?
+            let numbers = [scale, rotate, translate].map(|v| v.to_array()).concat();
+            let key = mesh_key(&bytes, &numbers, spec.smooth, entity);
+            match outside.reuse.and_then(|reuse| reuse.take_mesh(key)) {
+                Some(mesh) => {
+                    primitives.extend_from_slice(&mesh.primitives);
+                    let read = Triangles {
+                        normals: mesh.normals.clone(),
+                        total: mesh.total,
+                        had_normals: mesh.had_normals,
+                    };
+                    kept.push(mesh);
+                    read
+                }
+                None => {
+                    let read = read_obj(&bytes, &transform, spec.smooth, (primitives, entity))
+                        .map_err(|why| at(format!("in mesh file \"{file}\", {why}")))?;
+                    if outside.reuse.is_some() {
+                        kept.push(KeptMesh {
+                            key,
+                            primitives: primitives[start..].to_vec(),
+                            normals: read.normals.clone(),
+                            total: read.total,
+                            had_normals: read.had_normals,
+                        });
+                    }
+                    read
+                }
+            }
         };
         meshes.push(Mesh {
             name: name_or(&spec.name, "mesh", i),
@@ -270,6 +299,9 @@ pub(super) fn meshes(
             normals: read.normals,
             smooth_without_normals: spec.smooth && !read.had_normals,
         });
+    }
+    if let Some(reuse) = outside.reuse {
+        reuse.keep_meshes(kept);
     }
     Ok(meshes)
 }

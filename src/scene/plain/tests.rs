@@ -1,5 +1,6 @@
 use super::parse::{Node, Value, document};
 use crate::scene::read::read_and_build;
+use crate::scene::reuse::Outside;
 use crate::scene::spec::SceneFile;
 use serde::de::{Deserialize, Deserializer, MapAccess, SeqAccess, Visitor};
 use std::collections::BTreeMap;
@@ -260,10 +261,13 @@ fn scenes() -> Vec<(String, String)> {
 /// What each reader makes of `text`: the full reader's scene or error, and the plain
 /// reader's (None where it gives the text to the full reader).
 fn both(name: &str, text: &str) -> (String, Option<String>) {
-    let full = format!("{:?}", read_and_build(name, text, None, false));
+    let full = format!(
+        "{:?}",
+        read_and_build(name, text, Outside::default(), false)
+    );
     let plain = super::read::<SceneFile>(text)
         .is_some()
-        .then(|| format!("{:?}", read_and_build(name, text, None, true)));
+        .then(|| format!("{:?}", read_and_build(name, text, Outside::default(), true)));
     (full, plain)
 }
 

@@ -1,0 +1,126 @@
+//! What a scene read anew may take again from the scene read before it: the inspector's
+//! edits of a scene with a large mesh read the whole scene again for every step of a
+//! value, where the mesh's file, transform and the hierarchy mostly stay the same.
+
+use super::{MeshFiles, Primitive, SmoothNormals};
+use crate::geometry::{Accel, Shape};
+use glam::DVec3;
+use std::fmt;
+use std::hash::{DefaultHasher, Hasher};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// The meshes read and the hierarchy built for the scene read last, taken again by the
+/// next scene where they would come out the same (a mesh of the same file bytes,
+/// transform, smoothness and place among the objects; a hierarchy over the same shapes).
+/// It holds one scene's meshes and hierarchy, so it costs about their memory.
+#[derive(Default)]
+pub struct Reuse {
+    meshes: Mutex<Vec<KeptMesh>>,
+    accel: Mutex<Option<(u64, Accel)>>,
+    /// Meshes and hierarchies taken again so far.
+    taken: AtomicUsize,
+}
+
+/// A mesh as reading its file left it: its primitives, and what else was read.
+#[derive(Debug)]
+pub(super) struct KeptMesh {
+    pub key: u64,
+    pub primitives: Vec<Primitive>,
+    pub normals: Option<SmoothNormals>,
+    pub total: usize,
+    pub had_normals: bool,
+}
+
+impl fmt::Debug for Reuse {
+    // The counts, not the million triangles a mesh may keep.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let meshes = self.meshes.lock().map_or(0, |m| m.len());
+        let accel = self.accel.lock().is_ok_and(|a| a.is_some());
+        f.debug_struct("Reuse")
+            .field("meshes", &meshes)
+            .field("hierarchy", &accel)
+            .field("taken", &self.taken())
+            .finish()
+    }
+}
+
+impl Reuse {
+    /// How many meshes and hierarchies were taken again instead of being made anew.
+    pub fn taken(&self) -> usize {
+        self.taken.load(Ordering::Relaxed)
+    }
+
+    /// The mesh kept under `key`, if any, taken out (the scene read now keeps it again).
+    pub(super) fn take_mesh(&self, key: u64) -> Option<KeptMesh> {
+        let mut kept = self.meshes.lock().ok()?;
+        let at = kept.iter().position(|m| m.key == key)?;
+        self.taken.fetch_add(1, Ordering::Relaxed);
+        Some(kept.swap_remove(at))
+    }
+
+    /// Keep the meshes of the scene just read, in place of those of the one before.
+    pub(super) fn keep_meshes(&self, meshes: Vec<KeptMesh>) {
+        if let Ok(mut kept) = self.meshes.lock() {
+            *kept = meshes;
+        }
+    }
+
+    /// The hierarchy over `primitives`: the one kept if it was built over the same
+    /// shapes, else a new one, kept for the next scene.
+    pub(super) fn accel(&self, primitives: &[Primitive]) -> Accel {
+        let mut hash = DefaultHasher::new();
+        for p in primitives {
+            shape_bits(&p.shape, &mut hash);
+        }
+        let key = hash.finish();
+        let Ok(mut kept) = self.accel.lock() else {
+            return Accel::build(primitives.iter().map(|p| &p.shape));
+        };
+        if let Some((_, accel)) = kept.as_ref().filter(|(k, _)| *k == key) {
+            self.taken.fetch_add(1, Ordering::Relaxed);
+            return accel.clone();
+        }
+        let accel = Accel::build(primitives.iter().map(|p| &p.shape));
+        *kept = Some((key, accel.clone()));
+        accel
+    }
+}
+
+/// Where a scene's reading gets what is not in its text: the bytes of the mesh files it
+/// names, and what it may take again from the scene read before.
+#[derive(Clone, Copy, Default)]
+pub(super) struct Outside<'a> {
+    pub files: Option<MeshFiles<'a>>,
+    pub reuse: Option<&'a Reuse>,
+}
+
+/// The key of a mesh: its file's bytes, and the numbers its triangles are made with.
+pub(super) fn mesh_key(bytes: &[u8], numbers: &[f64], smooth: bool, entity: u32) -> u64 {
+    let mut hash = DefaultHasher::new();
+    hash.write(bytes);
+    for x in numbers {
+        hash.write_u64(x.to_bits());
+    }
+    hash.write_u8(u8::from(smooth));
+    hash.write_u32(entity);
+    hash.finish()
+}
+
+/// A shape's kind and every number of it, to the bit.
+fn shape_bits(shape: &Shape, hash: &mut impl Hasher) {
+    let mut put = |kind: u8, vectors: &[DVec3], scalar: f64| {
+        hash.write_u8(kind);
+        for x in vectors.iter().flat_map(|v| v.to_array()) {
+            hash.write_u64(x.to_bits());
+        }
+        hash.write_u64(scalar.to_bits());
+    };
+    match shape {
+        Shape::Sphere(s) => put(0, &[s.center], s.radius),
+        Shape::Disc(d) => put(1, &[d.center, d.normal], d.radius),
+        Shape::Plane(p) => put(2, &[p.point, p.normal], 0.0),
+        Shape::Quad(q) => put(3, &[q.corner, q.edge_u, q.edge_v], 0.0),
+        Shape::Triangle(t) => put(4, &t.vertices, 0.0),
+    }
+}
