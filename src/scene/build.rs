@@ -1,5 +1,6 @@
-//! From the TOML form to a [`Scene`] (see `read` for the text to the form): the checks that need more than one value (the
-//! image size, the camera frame, material names, quad edges, probes inside the image).
+//! From the TOML form to a [`Scene`] (`read` gets the form from the text): the checks
+//! that need more than one value (the image size, the camera frame, material names, quad
+//! edges, probes inside the image).
 
 use super::limits::{MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_QUESTIONS};
 use super::read::Locator;

@@ -313,7 +313,8 @@ impl Scene {
                     mesh.file
                 ));
                 continue;
-            } else if dropped == total {
+            }
+            if dropped == total {
                 let all = if total == 1 {
                     "its one triangle"
                 } else {

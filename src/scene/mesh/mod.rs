@@ -261,9 +261,12 @@ pub(super) fn meshes(
         let read = {
             // The file's bytes go as soon as its triangles are read.
             let bytes = files(file).map_err(&at)?;
+            // Only a reading that may reuse pays for hashing the file.
             let numbers = [scale, rotate, translate].map(|v| v.to_array()).concat();
-            let key = mesh_key(&bytes, &numbers, spec.smooth, entity);
-            match outside.reuse.and_then(|reuse| reuse.take_mesh(key)) {
+            let key = outside
+                .reuse
+                .map(|reuse| (reuse, mesh_key(&bytes, &numbers, spec.smooth, entity)));
+            match key.and_then(|(reuse, key)| reuse.take_mesh(key)) {
                 Some(mesh) => {
                     primitives.extend_from_slice(&mesh.primitives);
                     let read = Triangles {
@@ -277,7 +280,7 @@ pub(super) fn meshes(
                 None => {
                     let read = read_obj(&bytes, &transform, spec.smooth, (primitives, entity))
                         .map_err(|why| at(format!("in mesh file \"{file}\", {why}")))?;
-                    if outside.reuse.is_some() {
+                    if let Some((_, key)) = key {
                         kept.push(KeptMesh {
                             key,
                             primitives: primitives[start..].to_vec(),

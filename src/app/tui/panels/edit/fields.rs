@@ -47,13 +47,8 @@ fn object_key(state: &State, object: usize) -> String {
 
 /// The index in [`LISTS`] of the list a shape is written in.
 fn list_of(shape: &Shape) -> usize {
-    match shape {
-        Shape::Sphere(_) => 0,
-        Shape::Disc(_) => 1,
-        Shape::Plane(_) => 2,
-        Shape::Quad(_) => 3,
-        Shape::Triangle(_) => 4,
-    }
+    (LISTS.iter().position(|(_, kind)| *kind == shape.kind()))
+        .expect("every kind of shape has its list")
 }
 
 /// The key of an object's material: `materials.NAME`, the object's inline table, or
