@@ -56,6 +56,8 @@ fn tracing_allocates_nothing_per_ray() {
     let big = Scene::parse("big.toml", &big).unwrap();
     for scene in [scene("lessons/20-whitted.toml").resized(64, 48), big] {
         let mut counter = RayCounter::default();
+        // A thread's hierarchy traversal stack is allocated on its first ray and kept.
+        std::hint::black_box(trace_pixel(&scene, 32, 24, &mut NoRecord));
         let before = allocations();
         for y in 0..48 {
             for x in 0..64 {

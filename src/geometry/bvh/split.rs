@@ -6,7 +6,7 @@ use glam::DVec3;
 
 /// Below this depth splits follow the surface area heuristic; deeper, they halve the
 /// objects, so that however the objects cluster the tree is at most about
-/// SAH_LEVELS + log2(objects) deep and the traversal stack (64 entries) cannot overflow.
+/// SAH_LEVELS + log2(objects) deep and the traversal stack stays short.
 const SAH_LEVELS: usize = 32;
 
 /// The boxes around a node's items and around their centres, which its split needs.

@@ -1,8 +1,17 @@
 //! Walking the hierarchy along a ray, nearer boxes first.
 
 use super::Bvh;
+use super::pairs::Link;
 use crate::geometry::Ray;
 use glam::DVec3;
+use std::cell::Cell;
+
+thread_local! {
+    /// Each thread's traversal stack, kept from one ray to the next: a fresh array as deep
+    /// as any tree can need was written in full for every ray, about a tenth of a shadow
+    /// ray's time on the 100,000-sphere scene.
+    static STACK: Cell<Vec<(Link, f64)>> = const { Cell::new(Vec::new()) };
+}
 
 /// 1 / d per component, with a zero component taken as a tiny one of the same sign: a
 /// huge but finite inverse, so that the slab test never computes 0 × ∞.
@@ -26,24 +35,42 @@ impl Bvh {
         &self,
         ray: &Ray,
         t_min: f64,
-        mut t_max: f64,
-        mut visit: impl FnMut(usize) -> Option<f64>,
+        t_max: f64,
+        visit: impl FnMut(usize) -> Option<f64>,
     ) -> u32 {
         let inverse = slab_inverse(ray.direction);
-        let mut boxes = 1;
         let Some((root, top)) = self.root else {
-            return boxes;
+            return 1;
         };
         let [Some(root_entry)] = root.entries(ray.origin, inverse, t_min, t_max) else {
-            return boxes;
+            return 1;
         };
-        // Boxes to visit with the t at which the ray enters them, nearest on top.
-        let mut stack = [(top, 0f64); 64];
-        stack[0] = (top, root_entry);
-        let mut depth = 1;
-        while depth > 0 {
-            depth -= 1;
-            let (link, enters) = stack[depth];
+        // Taken, not borrowed: were `visit` ever to traverse again, it would start a
+        // stack of its own rather than find this one in use.
+        let mut stack = STACK.take();
+        stack.clear();
+        // Room for any tree of the build's depth, so that a thread allocates it once.
+        stack.reserve(64);
+        stack.push((top, root_entry));
+        let boxes = self.walk(ray.origin, inverse, t_min, t_max, &mut stack, visit);
+        STACK.set(stack);
+        boxes
+    }
+
+    /// The traversal from the boxes on `stack` (each with the t at which the ray enters
+    /// it, nearest on top); returns the boxes tested, the root's included.
+    #[inline(always)]
+    fn walk(
+        &self,
+        origin: DVec3,
+        inverse: DVec3,
+        t_min: f64,
+        mut t_max: f64,
+        stack: &mut Vec<(Link, f64)>,
+        mut visit: impl FnMut(usize) -> Option<f64>,
+    ) -> u32 {
+        let mut boxes = 1;
+        while let Some((link, enters)) = stack.pop() {
             // A hit found meanwhile may lie before this box.
             if enters > t_max {
                 continue;
@@ -61,25 +88,18 @@ impl Bvh {
             let pair = &self.pairs[link.start as usize];
             let [a, b] = pair.children;
             boxes += 2;
-            match pair.boxes.entries(ray.origin, inverse, t_min, t_max) {
+            match pair.boxes.entries(origin, inverse, t_min, t_max) {
                 [Some(ta), Some(tb)] => {
                     let (near, far) = if ta <= tb {
                         ((a, ta), (b, tb))
                     } else {
                         ((b, tb), (a, ta))
                     };
-                    stack[depth] = far;
-                    stack[depth + 1] = near;
-                    depth += 2;
+                    stack.push(far);
+                    stack.push(near);
                 }
-                [Some(ta), None] => {
-                    stack[depth] = (a, ta);
-                    depth += 1;
-                }
-                [None, Some(tb)] => {
-                    stack[depth] = (b, tb);
-                    depth += 1;
-                }
+                [Some(ta), None] => stack.push((a, ta)),
+                [None, Some(tb)] => stack.push((b, tb)),
                 [None, None] => {}
             }
         }
