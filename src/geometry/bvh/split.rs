@@ -103,9 +103,12 @@ fn sah_split(items: &mut [(u32, Aabb)], extent: &Extent) -> Option<Split> {
         DVec3::splat(BINS as f64) / spread,
         DVec3::ZERO,
     );
+    // Through u32, which converts in fewer instructions than usize: the binning is most
+    // of the build's time. (c − lo) · scale is never negative.
+    let bin = |k: f64| (k as u32).min(BINS as u32 - 1) as usize;
     let bins_of = |c: DVec3| {
-        let k = ((c - lo) * scale).min(DVec3::splat((BINS - 1) as f64));
-        [k.x as usize, k.y as usize, k.z as usize]
+        let k = (c - lo) * scale;
+        [bin(k.x), bin(k.y), bin(k.z)]
     };
     // One pass fills the bins of all three axes.
     let mut bins = [[(Aabb::EMPTY, 0usize); BINS]; 3];
