@@ -42,7 +42,7 @@ impl Bvh {
         let Some((root, top)) = self.root else {
             return 1;
         };
-        let [Some(root_entry)] = root.entries(ray.origin, inverse, t_min, t_max) else {
+        let [Some(_)] = root.entries(ray.origin, inverse, t_min, t_max) else {
             return 1;
         };
         // Taken, not borrowed: were `visit` ever to traverse again, it would start a
@@ -51,30 +51,26 @@ impl Bvh {
         stack.clear();
         // Room for any tree of the build's depth, so that a thread allocates it once.
         stack.reserve(64);
-        stack.push((top, root_entry));
-        let boxes = self.walk(ray.origin, inverse, t_min, t_max, &mut stack, visit);
+        let boxes = self.walk(ray.origin, inverse, (t_min, t_max), top, &mut stack, visit);
         STACK.set(stack);
         boxes
     }
 
-    /// The traversal from the boxes on `stack` (each with the t at which the ray enters
-    /// it, nearest on top); returns the boxes tested, the root's included.
+    /// The traversal from box `link`, which the ray enters within `span`, with `stack`
+    /// for the boxes put off (each with the t at which the ray enters it, nearest on
+    /// top); returns the boxes tested, the root's included.
     #[inline(always)]
     fn walk(
         &self,
         origin: DVec3,
         inverse: DVec3,
-        t_min: f64,
-        mut t_max: f64,
+        (t_min, mut t_max): (f64, f64),
+        mut link: Link,
         stack: &mut Vec<(Link, f64)>,
         mut visit: impl FnMut(usize) -> Option<f64>,
     ) -> u32 {
         let mut boxes = 1;
-        while let Some((link, enters)) = stack.pop() {
-            // A hit found meanwhile may lie before this box.
-            if enters > t_max {
-                continue;
-            }
+        loop {
             if link.count > 0 {
                 let first = link.start as usize;
                 for &object in &self.objects[first..first + link.count as usize] {
@@ -83,26 +79,40 @@ impl Bvh {
                         None => return boxes,
                     }
                 }
-                continue;
-            }
-            let pair = &self.pairs[link.start as usize];
-            let [a, b] = pair.children;
-            boxes += 2;
-            match pair.boxes.entries(origin, inverse, t_min, t_max) {
-                [Some(ta), Some(tb)] => {
-                    let (near, far) = if ta <= tb {
-                        ((a, ta), (b, tb))
-                    } else {
-                        ((b, tb), (a, ta))
-                    };
-                    stack.push(far);
-                    stack.push(near);
+            } else {
+                let pair = &self.pairs[link.start as usize];
+                let [a, b] = pair.children;
+                boxes += 2;
+                // The nearer box entered is the next one, straight away: nothing found
+                // since its test can lie before it. The farther waits on the stack.
+                match pair.boxes.entries(origin, inverse, t_min, t_max) {
+                    [Some(ta), Some(tb)] => {
+                        let (near, far) = if ta <= tb { (a, (b, tb)) } else { (b, (a, ta)) };
+                        stack.push(far);
+                        link = near;
+                        continue;
+                    }
+                    [Some(_), None] => {
+                        link = a;
+                        continue;
+                    }
+                    [None, Some(_)] => {
+                        link = b;
+                        continue;
+                    }
+                    [None, None] => {}
                 }
-                [Some(ta), None] => stack.push((a, ta)),
-                [None, Some(tb)] => stack.push((b, tb)),
-                [None, None] => {}
+            }
+            // The nearest box put off, unless a hit found meanwhile lies before it.
+            loop {
+                let Some((next, enters)) = stack.pop() else {
+                    return boxes;
+                };
+                if enters <= t_max {
+                    link = next;
+                    break;
+                }
             }
         }
-        boxes
     }
 }
