@@ -72,7 +72,7 @@ pub(super) fn build(
         here,
         &file.meshes,
         outside,
-        |i, spec| materials.resolve(&format!("mesh#{}", i + 1), &spec.material),
+        |i, spec| materials.resolve(|| format!("mesh#{}", i + 1), &spec.material),
         &mut primitives,
         objects.len(),
     )?;
@@ -166,10 +166,11 @@ impl<'s> Materials<'s> {
         }
     }
 
-    /// The index of the material an object asks for; `object` names it for inline ones.
+    /// The index of the material an object asks for; `object` names it for inline ones,
+    /// called only for those (a scene of 100,000 spheres of named materials needs none).
     fn resolve(
         &mut self,
-        object: &str,
+        object: impl FnOnce() -> String,
         reference: &Option<Spanned<MaterialRef>>,
     ) -> Result<usize, SceneError> {
         let Some(reference) = reference else {
@@ -182,7 +183,7 @@ impl<'s> Materials<'s> {
                 .position(|k| k.0 == *name)
                 .ok_or_else(|| self.unknown(name, reference.span())),
             MaterialRef::Inline(spec) => {
-                self.list.push(material(spec, format!("{object}.material")));
+                self.list.push(material(spec, format!("{}.material", object())));
                 Ok(self.list.len() - 1)
             }
         }
@@ -249,7 +250,7 @@ fn objects(
                    material: &Option<Spanned<MaterialRef>>|
      -> Result<(), SceneError> {
         let name = name_or(name, kind, index);
-        let material = materials.resolve(&format!("{kind}#{}", index + 1), material)?;
+        let material = materials.resolve(|| format!("{kind}#{}", index + 1), material)?;
         objects.push(Object {
             name,
             shape,
