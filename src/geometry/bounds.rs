@@ -18,10 +18,24 @@ impl Aabb {
         max: DVec3::NEG_INFINITY,
     };
 
+    /// The box around both. Plain comparisons, not DVec3::min and max: no box holds a
+    /// NaN, and the NaN-aware versions cost the hierarchy's build, which unions every
+    /// box at each level, more instructions.
     pub(super) fn union(self, other: Aabb) -> Aabb {
+        let min = |a: f64, b: f64| if b < a { b } else { a };
+        let max = |a: f64, b: f64| if b > a { b } else { a };
+        let (p, q) = (self, other);
         Aabb {
-            min: self.min.min(other.min),
-            max: self.max.max(other.max),
+            min: DVec3::new(
+                min(p.min.x, q.min.x),
+                min(p.min.y, q.min.y),
+                min(p.min.z, q.min.z),
+            ),
+            max: DVec3::new(
+                max(p.max.x, q.max.x),
+                max(p.max.y, q.max.y),
+                max(p.max.z, q.max.z),
+            ),
         }
     }
 

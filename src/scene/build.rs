@@ -183,7 +183,8 @@ impl<'s> Materials<'s> {
                 .position(|k| k.0 == *name)
                 .ok_or_else(|| self.unknown(name, reference.span())),
             MaterialRef::Inline(spec) => {
-                self.list.push(material(spec, format!("{}.material", object())));
+                self.list
+                    .push(material(spec, format!("{}.material", object())));
                 Ok(self.list.len() - 1)
             }
         }

@@ -151,7 +151,7 @@ fn sah_split(items: &mut [(u32, Aabb)], extent: &Extent) -> Option<Split> {
     for i in 0..items.len() {
         let b = items[i].1;
         let c = b.centre();
-        if bins_of(c)[axis] < first_right {
+        if bin((c[axis] - lo[axis]) * scale[axis]) < first_right {
             items.swap(i, at);
             at += 1;
             left = left.with(b, c);
