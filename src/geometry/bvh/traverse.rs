@@ -15,7 +15,7 @@ thread_local! {
 
 /// 1 / d per component, with a zero component taken as a tiny one of the same sign: a
 /// huge but finite inverse, so that the slab test never computes 0 × ∞.
-fn slab_inverse(d: DVec3) -> DVec3 {
+pub(super) fn slab_inverse(d: DVec3) -> DVec3 {
     let safe = |c: f64| {
         if c.abs() < 1e-300 {
             1.0 / 1e-300f64.copysign(c)
