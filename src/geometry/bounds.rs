@@ -19,8 +19,9 @@ impl Aabb {
     };
 
     /// The box around both. Plain comparisons, not DVec3::min and max: no box holds a
-    /// NaN, and the NaN-aware versions cost the hierarchy's build, which unions every
-    /// box at each level, more instructions.
+    /// NaN (scene numbers and mesh vertices are checked finite), and the NaN-aware
+    /// versions take more instructions in the hierarchy's build, which joins every box
+    /// at each level.
     pub(super) fn union(self, other: Aabb) -> Aabb {
         let min = |a: f64, b: f64| if b < a { b } else { a };
         let max = |a: f64, b: f64| if b > a { b } else { a };

@@ -56,9 +56,9 @@ impl Bvh {
         boxes
     }
 
-    /// The traversal from box `link`, which the ray enters within `span`, with `stack`
-    /// for the boxes put off (each with the t at which the ray enters it, nearest on
-    /// top); returns the boxes tested, the root's included.
+    /// The traversal from box `link`, which the ray enters within [t_min, t_max], with
+    /// `stack` for the boxes put off (each with the t at which the ray enters it,
+    /// nearest on top); returns the boxes tested, the root's included.
     #[inline(always)]
     fn walk(
         &self,
