@@ -135,6 +135,38 @@ fn smooth_normals_are_the_corners_normals_weighted_by_u_and_v() {
 }
 
 #[test]
+fn a_face_naming_no_normal_in_a_smooth_mesh_is_shaded_flat_and_warned_of() {
+    // LEANING's second face, (−1, −1), (1, 1), (−1, 1), given without normals: tobj would
+    // give its corners the normal of the corner before (0.6, 0, 0.8).
+    let obj = LEANING.replace("f 1//1 3//2 4//1", "f 1 3 4");
+    let scene = with_obj("smooth = true\n", &obj).unwrap();
+    let ray = raytree::Ray::new(DVec3::new(-0.5, 0.5, 5.0), DVec3::NEG_Z);
+    let hit = Recording::of_ray(&scene, &ray).tree.root.hit.unwrap();
+    assert_eq!(hit.triangle, Some(1));
+    assert!((hit.normal - DVec3::Z).length() < 1e-12, "{}", hit.normal);
+    // The face that names its normals is still smooth.
+    let ray = raytree::Ray::new(DVec3::new(0.5, -0.5, 5.0), DVec3::NEG_Z);
+    let hit = Recording::of_ray(&scene, &ray).tree.root.hit.unwrap();
+    assert_eq!(hit.triangle, Some(0));
+    assert!(hit.normal.x > 0.1, "{}", hit.normal);
+    assert_eq!(
+        scene.warnings(),
+        [
+            "mesh m: smooth = true, but 1 of its 2 triangles has a corner without a usable normal in m.obj: it is shaded flat"
+        ]
+    );
+    // One corner without a normal is enough; a quad of two triangles counts as two.
+    let quad = "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0 0 1\n\
+                f 1//1 2//1 3\nf 1 2 3 4\nf 1//1 2//1 3//1\n";
+    let scene = with_obj("smooth = true\n", quad).unwrap();
+    assert!(
+        scene.warnings()[0].contains("3 of its 4 triangles have a corner"),
+        "{:?}",
+        scene.warnings()
+    );
+}
+
+#[test]
 fn a_mesh_that_draws_nothing_or_drops_triangles_is_warned_of() {
     let warned = |keys: &str, obj: &str| with_obj(keys, obj).unwrap().warnings();
     // An empty file, or one of no faces (bytes tobj skips), is allowed but drawn as nothing.

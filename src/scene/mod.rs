@@ -334,6 +334,20 @@ impl Scene {
                     mesh.file
                 ));
             }
+            let flat = mesh.normals.as_ref().map_or(0, |n| n.flat);
+            if flat > 0 {
+                let kept = mesh.primitives.len();
+                let (of, have, they) = match (flat, kept) {
+                    (1, 1) => ("its one triangle".to_string(), "has", "it is"),
+                    (1, _) => (format!("1 of its {kept} triangles"), "has", "it is"),
+                    (n, k) if n == k => (format!("all its {k} triangles"), "have", "they are"),
+                    (n, k) => (format!("{n} of its {k} triangles"), "have", "they are"),
+                };
+                warnings.push(format!(
+                    "mesh {name}: smooth = true, but {of} {have} a corner without a usable normal in {}: {they} shaded flat",
+                    mesh.file
+                ));
+            }
         }
         if self.objects.is_empty() && self.meshes.is_empty() {
             warnings.push("the scene has no objects: every pixel is background".to_string());

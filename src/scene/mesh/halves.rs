@@ -30,7 +30,7 @@ const CUT_WINDOW: usize = 64 << 10;
 
 /// The first word of a line, split as `tobj` splits it (at Unicode white space); a line
 /// that is not UTF-8 has none (and fails `tobj`'s reading of the part it is in).
-fn first_word(line: &[u8]) -> &[u8] {
+pub(super) fn first_word(line: &[u8]) -> &[u8] {
     let space = |b: &u8| b.is_ascii() && char::from(*b).is_whitespace();
     // Read by bytes while they are ASCII, which they nearly always are; by characters
     // from the first that is not.
@@ -57,7 +57,7 @@ fn is_element(line: &[u8]) -> bool {
 
 /// The corners of a face line that name a normal (`a//n` or `a/t/n`), in order; none
 /// for any other line.
-fn corner_normals(line: &[u8]) -> impl Iterator<Item = bool> + '_ {
+pub(super) fn corner_normals(line: &[u8]) -> impl Iterator<Item = bool> + '_ {
     let words = std::str::from_utf8(line)
         .ok()
         .filter(|_| first_word(line) == b"f")

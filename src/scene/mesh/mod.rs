@@ -5,6 +5,7 @@
 //! core reads no file, so the layer above hands over the bytes of each file a scene names
 //! ([`MeshFiles`]). `tobj` says what is wrong but not where: `obj_lines` finds the line.
 
+mod faces;
 mod halves;
 mod obj_lines;
 mod read;
@@ -56,6 +57,9 @@ pub struct SmoothNormals {
     pub normals: Vec<DVec3>,
     /// For each kept triangle, the normals at a, b and c.
     pub corners: Vec<[u32; 3]>,
+    /// Kept triangles shaded flat, their face's own normal at each corner: a corner of
+    /// their face names no normal in the file, or one that cannot be normalised.
+    pub flat: usize,
 }
 
 impl SmoothNormals {
@@ -166,7 +170,16 @@ fn read_obj(
     let mut normals = smooth.then(|| SmoothNormals {
         normals: Vec::new(),
         corners: Vec::with_capacity(total),
+        flat: 0,
     });
+    // The triangles whose face names no normal at some corner, in order (tobj gave
+    // those corners another face's).
+    let unnamed = if smooth {
+        faces::without_normals(bytes)
+    } else {
+        Vec::new()
+    };
+    let mut unnamed = unnamed.iter().peekable();
     let mut index = 0u32;
     for model in &models {
         let mesh = &model.mesh;
@@ -197,6 +210,7 @@ fn read_obj(
                 .then_some(first + i)
         };
         for (face, corners) in mesh.indices.chunks_exact(3).enumerate() {
+            let named = unnamed.next_if_eq(&&index).is_none();
             let vertices = [vertex(corners[0]), vertex(corners[1]), vertex(corners[2])];
             let (e1, e2) = (vertices[1] - vertices[0], vertices[2] - vertices[0]);
             let area = e1.cross(e2).length();
@@ -205,10 +219,12 @@ fn read_obj(
                     let at_corners = mesh
                         .normal_indices
                         .get(face * 3..face * 3 + 3)
+                        .filter(|_| named)
                         .and_then(|n| Some([normal(n[0])?, normal(n[1])?, normal(n[2])?]));
                     let corners = at_corners.unwrap_or_else(|| {
                         // A corner without a usable normal: the face's own, at all three.
                         list.normals.push(e1.cross(e2).normalize());
+                        list.flat += 1;
                         [list.normals.len() as u32 - 1; 3]
                     });
                     list.corners.push(corners);

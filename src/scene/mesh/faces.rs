@@ -1,0 +1,139 @@
+//! What `tobj` does not say about an OBJ file's faces: which name no normal at some
+//! corner. `tobj` gives such a corner the normal of the corner before it (the object's
+//! first normal at its first corner), so a smooth mesh would shade the face by another
+//! face's normal; the face lines are read here again to find those faces.
+
+use super::halves::{corner_normals, first_word};
+
+/// The file's triangles (each face of n corners makes n − 2, in order, as `tobj` cuts
+/// it) whose face has a corner without a normal, in order. A large file is read in two
+/// halves at once.
+pub(super) fn without_normals(bytes: &[u8]) -> Vec<u32> {
+    const TWO_THREADS_MIN: usize = 4 << 20;
+    if bytes.len() < TWO_THREADS_MIN {
+        return in_part(bytes).0;
+    }
+    let middle = bytes.len() / 2;
+    let cut = bytes[middle..]
+        .iter()
+        .position(|&b| b == b'\n')
+        .map_or(bytes.len(), |i| middle + i + 1);
+    let (head, tail) = bytes.split_at(cut);
+    let ((mut found, made), (rest, _)) = std::thread::scope(|scope| {
+        let second = scope.spawn(|| in_part(tail));
+        let first = in_part(head);
+        (
+            first,
+            second
+                .join()
+                .unwrap_or_else(|p| std::panic::resume_unwind(p)),
+        )
+    });
+    found.extend(rest.into_iter().map(|t| t + made));
+    found
+}
+
+/// [`without_normals`] of whole lines, numbering their triangles from 0; and how many
+/// triangles they make.
+fn in_part(bytes: &[u8]) -> (Vec<u32>, u32) {
+    let mut found = Vec::new();
+    let mut first = 0u32;
+    for line in bytes.split(|&b| b == b'\n') {
+        let Some((corners, all_named)) = corners(line) else {
+            continue;
+        };
+        let made = corners.saturating_sub(2) as u32;
+        if !all_named {
+            found.extend(first..first + made);
+        }
+        first += made;
+    }
+    (found, first)
+}
+
+/// A face line's corners, and whether every one names a normal; None for another line.
+/// `tobj` reads `l` lines as faces too (of two corners, a line it leaves out; of more,
+/// a polygon).
+fn corners(line: &[u8]) -> Option<(usize, bool)> {
+    if !line.is_ascii() {
+        return matches!(first_word(line), b"f" | b"l").then(|| {
+            corner_normals(line).fold((0, true), |(n, all), named| (n + 1, all && named))
+        });
+    }
+    // Nearly every line, by bytes in one pass: words split at white space as `tobj`
+    // splits them (for ASCII, `char::is_whitespace`), a corner naming a normal when
+    // something follows its second `/` (before any third).
+    let space = |b: u8| char::from(b).is_whitespace();
+    let mut at = line.iter().position(|&b| !space(b))?;
+    if !matches!(line[at], b'f' | b'l') || line.get(at + 1).is_some_and(|&b| !space(b)) {
+        return None;
+    }
+    at += 1;
+    let (mut corners, mut all_named) = (0, true);
+    while at < line.len() {
+        if space(line[at]) {
+            at += 1;
+            continue;
+        }
+        let (mut slashes, mut normal) = (0, false);
+        while at < line.len() && !space(line[at]) {
+            match line[at] {
+                b'/' => slashes += 1,
+                _ if slashes == 2 => normal = true,
+                _ => {}
+            }
+            at += 1;
+        }
+        corners += 1;
+        all_named &= normal;
+    }
+    Some((corners, all_named))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn faces_are_counted_in_triangles_and_those_missing_a_normal_named() {
+        let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvn 0 0 1\n\
+                    f 1//1 2//1 3//1\n\
+                    f 1 2 3 4\n\
+                    l 1 2\n\
+                    f 2/1/1 4/1/1 3/1/1\n\
+                    g other\n\
+                    f\t1//1 2 3//1\r\n\
+                    l 1//1 2//1 3//1\n";
+        // Triangle 0; the quad's 1 and 2, without normals; a line, none; 3; then a face
+        // with one corner without a normal, 4; and an `l` polygon, 5.
+        assert_eq!(without_normals(text.as_bytes()), vec![1, 2, 4]);
+    }
+
+    #[test]
+    fn a_large_file_read_in_halves_numbers_its_triangles_as_one_pass_does() {
+        // Over 4 MiB of faces, every seventh a quad and every eleventh without normals.
+        let mut text = String::from("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvn 0 0 1\n");
+        let faces: usize = 250_000;
+        for i in 0..faces {
+            text.push_str(match (i % 7 == 0, i % 11 == 0) {
+                (true, true) => "f 1 2 4 3\n",
+                (true, false) => "f 1//1 2//1 4//1 3//1\n",
+                (false, true) => "f 1//1 2 3//1\n",
+                (false, false) => "f 1//1 2//1 3//1\n",
+            });
+        }
+        assert!(text.len() > 4 << 20);
+        let (one_pass, made) = in_part(text.as_bytes());
+        // A quad makes two triangles.
+        assert_eq!(made as usize, faces + faces.div_ceil(7));
+        assert!(one_pass.len() > faces / 11);
+        assert_eq!(without_normals(text.as_bytes()), one_pass);
+    }
+
+    #[test]
+    fn a_line_not_in_ascii_is_read_by_characters() {
+        // A no-break space is white space to `tobj` (it splits at Unicode white space).
+        let text = "f\u{a0}1//1 2//1 3\nf 1//1 2//1 3//1\n";
+        assert_eq!(without_normals(text.as_bytes()), vec![0]);
+    }
+}
