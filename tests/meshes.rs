@@ -64,7 +64,7 @@ fn obj_errors_name_the_scene_key_the_obj_file_and_its_line() {
     // The `file` key is on line 12 of the scene, its value at column 8.
     assert!(err.starts_with("mesh.toml:12:8: "), "{err}");
     assert!(
-        err.contains("in mesh file \"m.obj\", line 3 (`v 0 one 0`): position parse error"),
+        err.contains("in mesh file \"m.obj\", line 3 (`v 0 one 0`): expected a vertex: v and three numbers, x y z"),
         "{err}"
     );
     let past_the_end = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no second\nf 1 2 9\n";
@@ -180,11 +180,11 @@ fn a_mesh_that_draws_nothing_or_drops_triangles_is_warned_of() {
     let flat = "v 0 0 0\nv 1 0 0\nv 2 0 0\n";
     assert_eq!(
         warned("", &format!("{flat}f 1 2 3\n")),
-        ["mesh m: its one triangle (1) has no area: the mesh draws nothing"]
+        ["mesh m: its one triangle has no area: the mesh draws nothing"]
     );
     assert_eq!(
         warned("", &format!("{flat}f 1 2 3\nf 3 2 1\n")),
-        ["mesh m: all its triangles (2) have no area: the mesh draws nothing"]
+        ["mesh m: all its 2 triangles have no area: the mesh draws nothing"]
     );
     let one_flat = format!("{flat}v 0 1 0\nf 1 2 3\nf 1 2 4\n");
     assert_eq!(

@@ -316,12 +316,12 @@ impl Scene {
             }
             if dropped == total {
                 let all = if total == 1 {
-                    "its one triangle"
+                    "its one triangle".to_string()
                 } else {
-                    "all its triangles"
+                    format!("all its {total} triangles")
                 };
                 warnings.push(format!(
-                    "mesh {name}: {all} ({total}) {have} no area: the mesh draws nothing"
+                    "mesh {name}: {all} {have} no area: the mesh draws nothing"
                 ));
             } else if dropped > 0 {
                 warnings.push(format!(

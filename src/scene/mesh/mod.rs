@@ -364,7 +364,10 @@ mod tests {
     fn a_broken_number_is_located_on_its_line() {
         let text = "v 0 0 0\nv 1 zero 0\nv 0 1 0\nf 1 2 3\n";
         let err = error_of(text.as_bytes());
-        assert_eq!(err, "line 2 (`v 1 zero 0`): position parse error");
+        assert_eq!(
+            err,
+            "line 2 (`v 1 zero 0`): expected a vertex: v and three numbers, x y z"
+        );
         let binary = b"v 0 0 0\n\xff\xfe\x00\n";
         let err = error_of(binary);
         assert_eq!(

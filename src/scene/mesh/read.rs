@@ -74,10 +74,26 @@ fn models_in_one(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
                     "line {}: not UTF-8 text; expected an OBJ file, which is text",
                     reader.line()
                 ),
-                None => format!("{}: {error}", at_line(bytes, reader.line())),
+                None => format!("{}: {}", at_line(bytes, reader.line()), expected(&error)),
             })
         }
     }
+}
+
+/// What the line should have been, for the faults of a line's reading; tobj's own
+/// words ("position parse error") for the others.
+fn expected(error: &tobj::LoadError) -> String {
+    use tobj::LoadError::*;
+    match error {
+        PositionParseError => "expected a vertex: v and three numbers, x y z",
+        NormalParseError => "expected a normal: vn and three numbers",
+        TexcoordParseError => "expected texture coordinates: vt and two numbers, u v",
+        FaceParseError => {
+            "expected a face: f and its corners, each a vertex index (v, v/vt, v//vn or v/vt/vn, whole numbers)"
+        }
+        _ => return error.to_string(),
+    }
+    .to_string()
 }
 
 #[cfg(test)]
