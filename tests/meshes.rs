@@ -118,13 +118,25 @@ fn smooth_normals_are_the_corners_normals_weighted_by_u_and_v() {
     let expected =
         (DVec3::new(-0.6, 0.0, 0.8) * 0.25 + DVec3::new(0.6, 0.0, 0.8) * 0.75).normalize();
     assert!((hit.normal - expected).length() < 1e-12, "{}", hit.normal);
-    // The tree keeps the face's own normal beside it, and says which is which.
+    // The tree keeps the face's own normal beside it, and says which is which, and the
+    // corners' normals the shading normal interpolates (the file's 1, 2, 2).
     assert_eq!(hit.face_normal, Some(DVec3::Z));
-    assert!(raytree::to_text(&tree).contains("the face's own is (0, 0, 1.000)"));
+    let text = raytree::to_text(&tree);
+    assert!(text.contains("the face's own is (0, 0, 1.000)"));
+    let (left, right) = (DVec3::new(-0.6, 0.0, 0.8), DVec3::new(0.6, 0.0, 0.8));
+    assert_eq!(tree.root.corner_normals, Some([left, right, right]));
+    assert!(
+        text.contains(
+            "na = (-0.6000, 0, 0.8000)  nb = (0.6000, 0, 0.8000)  nc = (0.6000, 0, 0.8000)"
+        ),
+        "{text}"
+    );
     // Flat, the same hit is shaded by the triangle's own normal.
     let flat = with_obj("", LEANING).unwrap();
-    let hit = Recording::of_ray(&flat, &ray).tree.root.hit.unwrap();
+    let root = Recording::of_ray(&flat, &ray).tree.root;
+    let hit = root.hit.unwrap();
     assert_eq!((hit.normal, hit.face_normal), (DVec3::Z, None));
+    assert_eq!(root.corner_normals, None);
     assert!(flat.warnings().is_empty());
     let without = with_obj("smooth = true\n", ONE).unwrap();
     assert!(
@@ -141,9 +153,16 @@ fn a_face_naming_no_normal_in_a_smooth_mesh_is_shaded_flat_and_warned_of() {
     let obj = LEANING.replace("f 1//1 3//2 4//1", "f 1 3 4");
     let scene = with_obj("smooth = true\n", &obj).unwrap();
     let ray = raytree::Ray::new(DVec3::new(-0.5, 0.5, 5.0), DVec3::NEG_Z);
-    let hit = Recording::of_ray(&scene, &ray).tree.root.hit.unwrap();
+    let root = Recording::of_ray(&scene, &ray).tree.root;
+    let hit = root.hit.unwrap();
     assert_eq!(hit.triangle, Some(1));
     assert!((hit.normal - DVec3::Z).length() < 1e-12, "{}", hit.normal);
+    // Its corners all take the face's own normal.
+    let corners = root.corner_normals.unwrap();
+    assert!(
+        corners.iter().all(|n| (*n - DVec3::Z).length() < 1e-12),
+        "{corners:?}"
+    );
     // The face that names its normals is still smooth.
     let ray = raytree::Ray::new(DVec3::new(0.5, -0.5, 5.0), DVec3::NEG_Z);
     let hit = Recording::of_ray(&scene, &ray).tree.root.hit.unwrap();

@@ -290,6 +290,18 @@ impl Scene {
         mesh.smooth_normal(index - mesh.primitives.start, triangle.barycentric(point))
     }
 
+    /// The normals at the corners of triangle `triangle` (its index among the file's
+    /// triangles) of the smooth mesh that is object `object`: what its shading normal
+    /// interpolates. None for a flat mesh, another object, or a triangle left out.
+    pub fn corner_normals(&self, object: usize, triangle: u32) -> Option<[DVec3; 3]> {
+        let mesh = self.meshes.get(object.checked_sub(self.objects.len())?)?;
+        let normals = mesh.normals.as_ref()?;
+        let kept = &self.primitives[mesh.primitives.clone()];
+        // The mesh's primitives are its kept triangles in the file's order.
+        let k = kept.binary_search_by_key(&triangle, |p| p.part).ok()?;
+        Some(normals.at(k))
+    }
+
     /// Whether the surface colour of object `index` depends on where the ray hits.
     #[inline]
     pub fn patterned(&self, index: usize) -> bool {

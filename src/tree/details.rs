@@ -95,6 +95,14 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
                 "  (smooth: the vertex normals (1 − u − v)·na + u·nb + v·nc, normalised; the face's own is {})",
                 vector(face)
             ));
+            if let Some([na, nb, nc]) = node.corner_normals {
+                out.push(format!(
+                    "  na = {}  nb = {}  nc = {}",
+                    vector(na),
+                    vector(nb),
+                    vector(nc)
+                ));
+            }
         }
     } else if node.outcome == Outcome::Miss {
         out.push("nearest: none → background colour".to_string());

@@ -99,6 +99,11 @@ pub struct RayNode {
     pub outcome: Outcome,
     /// The nearest hit, for a ray that hit.
     pub hit: Option<Hit>,
+    /// For a hit on a triangle of a smooth mesh: the normals at its corners a, b and c,
+    /// which the normal it is shaded by interpolates (each the face's own where a corner
+    /// of the face names no usable normal in the file).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub corner_normals: Option<[DVec3; 3]>,
     /// RT_shade's ambient term, for a ray that hit.
     pub ambient: Option<DVec3>,
     /// Each light's terms, for a ray that hit, in the order of the scene's lights.

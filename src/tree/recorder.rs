@@ -140,6 +140,7 @@ impl<'s> TreeRecorder<'s> {
             boxes: None,
             outcome: Outcome::Miss,
             hit: None,
+            corner_normals: None,
             ambient: None,
             lighting: Vec::new(),
             shadows: Vec::new(),
@@ -264,8 +265,12 @@ impl Recorder for TreeRecorder<'_> {
     }
 
     fn nearest(&mut self, hit: Option<&Hit>) {
+        let scene = self.scene;
         let Some(node) = self.current() else { return };
         node.hit = hit.copied();
+        node.corner_normals = hit
+            .filter(|hit| hit.face_normal.is_some())
+            .and_then(|hit| scene.corner_normals(hit.object, hit.triangle?));
         node.outcome = if hit.is_some() {
             Outcome::Hit
         } else {
