@@ -80,9 +80,14 @@ fn set_undo_and_redo_from_the_command_line() {
         Shown::Compare,
         "the comparison shows what changed"
     );
+    assert!(message(&app).contains(":write saves"), "{}", message(&app));
     press(&mut app, &[Char('u')]);
     assert_eq!(radius(&app.state().scene, "glass"), 0.8);
-    assert!(message(&app).starts_with("undid set spheres.0.radius 0.5"));
+    // Every edit undone: nothing to save, and the status line says so.
+    assert_eq!(
+        message(&app),
+        "undid set spheres.0.radius 0.5 · as in the file again, Ctrl-R redoes"
+    );
     app.key(KeyEvent::new(Char('r'), KeyModifiers::CONTROL));
     app.work_here();
     assert_eq!(radius(&app.state().scene, "glass"), 0.5);

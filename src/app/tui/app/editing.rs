@@ -319,8 +319,16 @@ impl App {
         self.trace_preview(true);
         self.compare();
         self.quit_asked = false;
-        self.state.say(format!(
-            "{what} · u undoes, :write saves, 6 compares with before"
-        ));
+        let edited = self
+            .state
+            .editor
+            .as_ref()
+            .is_some_and(|e| !e.edits().is_empty());
+        self.state.say(if edited {
+            format!("{what} · u undoes, :write saves, 6 compares with before")
+        } else {
+            // Every edit undone: there is nothing to save.
+            format!("{what} · as in the file again, Ctrl-R redoes")
+        });
     }
 }
