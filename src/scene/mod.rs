@@ -314,11 +314,6 @@ impl Scene {
         for mesh in &self.meshes {
             let (name, total) = (&mesh.name, mesh.triangles);
             let dropped = total - mesh.primitives.len();
-            let (have, are) = if dropped == 1 {
-                ("has", "is")
-            } else {
-                ("have", "are")
-            };
             if total == 0 {
                 warnings.push(format!(
                     "mesh {name}: {} holds no triangles: the mesh draws nothing",
@@ -326,19 +321,14 @@ impl Scene {
                 ));
                 continue;
             }
-            if dropped == total {
-                let all = if total == 1 {
-                    "its one triangle".to_string()
+            if dropped > 0 {
+                let (some, [have, are, _]) = some_triangles(dropped, total);
+                let end = if dropped == total {
+                    ": the mesh draws nothing".to_string()
                 } else {
-                    format!("all its {total} triangles")
+                    format!(" and {are} left out")
                 };
-                warnings.push(format!(
-                    "mesh {name}: {all} {have} no area: the mesh draws nothing"
-                ));
-            } else if dropped > 0 {
-                warnings.push(format!(
-                    "mesh {name}: {dropped} of its {total} triangles {have} no area and {are} left out"
-                ));
+                warnings.push(format!("mesh {name}: {some} {have} no area{end}"));
             }
             if mesh.smooth_without_normals {
                 warnings.push(format!(
@@ -348,13 +338,7 @@ impl Scene {
             }
             let flat = mesh.normals.as_ref().map_or(0, |n| n.flat);
             if flat > 0 {
-                let kept = mesh.primitives.len();
-                let (of, have, they) = match (flat, kept) {
-                    (1, 1) => ("its one triangle".to_string(), "has", "it is"),
-                    (1, _) => (format!("1 of its {kept} triangles"), "has", "it is"),
-                    (n, k) if n == k => (format!("all its {k} triangles"), "have", "they are"),
-                    (n, k) => (format!("{n} of its {k} triangles"), "have", "they are"),
-                };
+                let (of, [have, _, they]) = some_triangles(flat, mesh.primitives.len());
                 warnings.push(format!(
                     "mesh {name}: smooth = true, but {of} {have} a corner without a usable normal in {}: {they} shaded flat",
                     mesh.file
@@ -387,4 +371,21 @@ impl Scene {
         }
         warnings
     }
+}
+
+/// `n` of a mesh's `total` triangles in words ("its one triangle", "all its 4
+/// triangles", "3 of its 4 triangles"), and the verbs that agree with it: has/have,
+/// is/are, it is/they are.
+fn some_triangles(n: usize, total: usize) -> (String, [&'static str; 3]) {
+    let some = match (n, total) {
+        (1, 1) => "its one triangle".to_string(),
+        (n, total) if n == total => format!("all its {total} triangles"),
+        (n, total) => format!("{n} of its {total} triangles"),
+    };
+    let verbs = if n == 1 {
+        ["has", "is", "it is"]
+    } else {
+        ["have", "are", "they are"]
+    };
+    (some, verbs)
 }

@@ -3,22 +3,16 @@
 //! first normal at its first corner), so a smooth mesh would shade the face by another
 //! face's normal; the face lines are read here again to find those faces.
 
-use super::halves::{corner_normals, first_word};
+use super::halves::{TWO_THREADS_MIN, corner_normals, first_word, next_line};
 
 /// The file's triangles (each face of n corners makes n − 2, in order, as `tobj` cuts
 /// it) whose face has a corner without a normal, in order. A large file is read in two
 /// halves at once.
 pub(super) fn without_normals(bytes: &[u8]) -> Vec<u32> {
-    const TWO_THREADS_MIN: usize = 4 << 20;
     if bytes.len() < TWO_THREADS_MIN {
         return in_part(bytes).0;
     }
-    let middle = bytes.len() / 2;
-    let cut = bytes[middle..]
-        .iter()
-        .position(|&b| b == b'\n')
-        .map_or(bytes.len(), |i| middle + i + 1);
-    let (head, tail) = bytes.split_at(cut);
+    let (head, tail) = bytes.split_at(next_line(bytes, bytes.len() / 2));
     let ((mut found, made), (rest, _)) = std::thread::scope(|scope| {
         let second = scope.spawn(|| in_part(tail));
         let first = in_part(head);

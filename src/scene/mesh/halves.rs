@@ -20,9 +20,9 @@
 //!   corner names a normal where there is one near the middle, and [`agree`] checks the
 //!   rest.
 
-/// Below this many bytes a file is read on one thread: the second thread would not pay
-/// for copying the lines it needs.
-const TWO_THREADS_MIN: usize = 4 << 20;
+/// Below this many bytes a file is read on one thread (by `tobj`, and its face lines
+/// again by faces.rs): a second thread would not pay for itself.
+pub(super) const TWO_THREADS_MIN: usize = 4 << 20;
 
 /// How far past the middle of the faces the cut may move to find a face whose first
 /// corner names a normal.
@@ -82,7 +82,7 @@ fn names_a_normal(line: &[u8]) -> bool {
 }
 
 /// The start of the line after the one `offset` is in (the file's length past its last).
-fn next_line(bytes: &[u8], offset: usize) -> usize {
+pub(super) fn next_line(bytes: &[u8], offset: usize) -> usize {
     bytes[offset..]
         .iter()
         .position(|&b| b == b'\n')
