@@ -4,7 +4,8 @@
 //! kilobytes for every table, so a 16 MiB file of tiny `[[lights]]` tables would cost over
 //! a gigabyte. Counting the tables first, with a scan that only tells strings and comments
 //! from the rest, refuses such a file at the first table past the limit, in the time it
-//! takes to read it.
+//! takes to read it. (The plain reader of large files counts them as it reads, in a tree
+//! a fraction of the size, and leaves a text past the limit to this scan.)
 
 /// The most tables a scene file may open: `[headers]`, `[[headers]]` and inline `{ }`
 /// tables (every object, light and named or inline material is one). The parsed document

@@ -100,21 +100,25 @@ pub(super) fn read_and_build(
     plain: bool,
 ) -> Result<Scene, SceneError> {
     let here = Locator { name, text };
-    if let Some(at) = too_many_tables(text) {
-        return Err(here.at(
-            at..at,
-            format!(
-                "expected at most {MAX_TABLES} tables (objects, lights, materials, inline tables) in a scene, found more"
-            ),
-        ));
-    }
+    // The plain reader counts the tables as it goes (and gives up past the limit), so
+    // only a text it does not take needs the scan that counts them first.
     let file: SceneFile = match plain.then(|| plain::read(text)).flatten() {
         Some(file) => file,
-        None => toml::from_str(text).map_err(|e| {
-            let span = e.span().unwrap_or(0..0);
-            let message = plainer(e.message(), text.get(span.clone()).unwrap_or(""));
-            here.at(span, message)
-        })?,
+        None => {
+            if let Some(at) = too_many_tables(text) {
+                return Err(here.at(
+                    at..at,
+                    format!(
+                        "expected at most {MAX_TABLES} tables (objects, lights, materials, inline tables) in a scene, found more"
+                    ),
+                ));
+            }
+            toml::from_str(text).map_err(|e| {
+                let span = e.span().unwrap_or(0..0);
+                let message = plainer(e.message(), text.get(span.clone()).unwrap_or(""));
+                here.at(span, message)
+            })?
+        }
     };
     build::build(&here, file, outside)
 }

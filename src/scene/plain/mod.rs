@@ -12,6 +12,7 @@
 
 mod de;
 mod parse;
+mod tables;
 
 use serde::Deserialize;
 

@@ -1,6 +1,8 @@
 //! The plain subset of TOML, read into a tree of values with their spans. Anything
 //! outside the subset, or anything TOML would refuse, makes [`document`] return None.
 
+use super::tables::{Header, close, insert};
+use crate::scene::limits::MAX_TABLES;
 use std::ops::Range;
 
 /// A value and the bytes it was read from (as the `toml` crate spans it: a header table
@@ -38,6 +40,7 @@ pub(super) fn document(text: &str) -> Option<Entries<'_>> {
         bytes: text.as_bytes(),
         at: 0,
         depth: 0,
+        tables: 0,
     };
     let mut root = Entries::new();
     // The table the key/value lines go into, and the header that opened it.
@@ -72,90 +75,6 @@ pub(super) fn document(text: &str) -> Option<Entries<'_>> {
     Some(root)
 }
 
-/// A `[a.b]` or `[[a.b]]` line: its keys and span.
-struct Header<'t> {
-    /// Its keys, each with its span.
-    path: Vec<(&'t str, Range<usize>)>,
-    span: Range<usize>,
-    array: bool,
-}
-
-/// Put a finished header's table where its path says.
-fn close<'t>(root: &mut Entries<'t>, header: Header<'t>, entries: Entries<'t>) -> Option<()> {
-    let ((last, _), parents) = header.path.split_last()?;
-    let mut at = root;
-    for (key, key_span) in parents {
-        if !at.iter().any(|(k, _)| k == key) {
-            // An implicit table (`materials` of `[materials.glass]`), spanned by its key
-            // as the toml crate spans it: later headers may not define it, which TOML
-            // would allow; such files take the full reader.
-            let implicit = Node {
-                span: key_span.clone(),
-                value: Value::Table {
-                    entries: Entries::new(),
-                    header: true,
-                },
-            };
-            insert(at, key, implicit)?;
-        }
-        at = match &mut at.iter_mut().find(|(k, _)| k == key)?.1.value {
-            Value::Table {
-                entries,
-                header: true,
-            } => entries,
-            _ => return None,
-        };
-    }
-    let table = Node {
-        span: header.span.clone(),
-        value: Value::Table {
-            entries,
-            header: true,
-        },
-    };
-    if !header.array {
-        return insert(at, last, table);
-    }
-    match at.iter_mut().find(|(k, _)| k == last) {
-        Some((
-            _,
-            Node {
-                value:
-                    Value::Array {
-                        items,
-                        tables: true,
-                    },
-                ..
-            },
-        )) => items.push(table),
-        Some(_) => return None,
-        None => {
-            let array = Node {
-                span: header.span,
-                value: Value::Array {
-                    items: vec![table],
-                    tables: true,
-                },
-            };
-            return insert(at, last, array);
-        }
-    }
-    Some(())
-}
-
-/// The most keys a table may have in plain TOML: a scene's tables have a few dozen at
-/// most, and the search for a key given twice goes through the table's keys.
-const MAX_KEYS: usize = 64;
-
-/// Add a key to a table; a key given twice is TOML's error.
-fn insert<'t>(entries: &mut Entries<'t>, key: &'t str, node: Node<'t>) -> Option<()> {
-    if entries.len() == MAX_KEYS || entries.iter().any(|(k, _)| *k == key) {
-        return None;
-    }
-    entries.push((key, node));
-    Some(())
-}
-
 /// Arrays and inline tables nested deeper than this are left to the full reader (a
 /// scene nests three deep at most), so that no text can overflow the stack.
 const MAX_DEPTH: usize = 8;
@@ -166,9 +85,17 @@ struct Reader<'t> {
     at: usize,
     /// Arrays and inline tables open around the value being read.
     depth: usize,
+    /// Tables opened so far (headers and inline tables), held to the scene's limit.
+    tables: usize,
 }
 
 impl<'t> Reader<'t> {
+    /// Count a table; past the limit give up (`limits::too_many_tables` locates it).
+    fn open_table(&mut self) -> Option<()> {
+        self.tables += 1;
+        (self.tables <= MAX_TABLES).then_some(())
+    }
+
     fn peek(&self) -> Option<u8> {
         self.bytes.get(self.at).copied()
     }
@@ -252,6 +179,7 @@ impl<'t> Reader<'t> {
     fn header(&mut self) -> Option<Header<'t>> {
         let start = self.at;
         self.expect(b'[')?;
+        self.open_table()?;
         let array = self.expect(b'[').is_some();
         let mut path = Vec::new();
         loop {
@@ -350,6 +278,7 @@ impl<'t> Reader<'t> {
     /// `{ k = v, ... }` on one line, without a trailing comma.
     fn inline_table(&mut self) -> Option<Value<'t>> {
         self.expect(b'{')?;
+        self.open_table()?;
         let mut entries = Entries::new();
         self.skip_blank();
         if self.expect(b'}').is_none() {

@@ -202,6 +202,18 @@ fn values_nest_eight_deep() {
 }
 
 #[test]
+fn tables_past_the_scene_limit_are_left_to_the_full_reader() {
+    use crate::scene::MAX_TABLES;
+    // Headers and inline tables count alike: the scan before the full reader (which
+    // locates the table past the limit) counts both.
+    let pair = "[[spheres]]\nmaterial = {}\n";
+    let at_limit = pair.repeat(MAX_TABLES / 2);
+    assert!(document(&at_limit).is_some());
+    assert!(document(&format!("{at_limit}[[spheres]]\n")).is_none());
+    assert!(document(&format!("{at_limit}x = [{{}}]\n")).is_none());
+}
+
+#[test]
 fn tables_nest_as_their_headers_say() {
     let text = "top = 1\n[a.b]\nc = 'd'\n[[e]]\nf = [1, 2,]\n[[e]]\n[a.g]\n";
     let root = document(text).unwrap();
