@@ -145,19 +145,32 @@ fn sah_split(items: &mut [(u32, Aabb)], extent: &Extent) -> Option<Split> {
         }
     }
     let (_, axis, first_right) = best?;
-    // Partition by the bins the costs were counted in, folding each child's extent on
-    // the way.
-    let (mut at, mut left, mut right) = (0, Extent::EMPTY, Extent::EMPTY);
+    // Each child's box is the box around its bins' boxes; partition by the bins the
+    // costs were counted in, folding only the box around each child's centres.
+    let join = |bins: &[(Aabb, usize)]| bins.iter().fold(Aabb::EMPTY, |a, b| a.union(b.0));
+    let (left, right) = bins[axis].split_at(first_right);
+    let (left, right) = (join(left), join(right));
+    let (mut at, mut left_centres, mut right_centres) = (0, Aabb::EMPTY, Aabb::EMPTY);
     for i in 0..items.len() {
-        let b = items[i].1;
-        let c = b.centre();
+        let c = items[i].1.centre();
+        let point = Aabb { min: c, max: c };
         if bin((c[axis] - lo[axis]) * scale[axis]) < first_right {
             items.swap(i, at);
             at += 1;
-            left = left.with(b, c);
+            left_centres = left_centres.union(point);
         } else {
-            right = right.with(b, c);
+            right_centres = right_centres.union(point);
         }
     }
-    Some(Split { at, left, right })
+    Some(Split {
+        at,
+        left: Extent {
+            bounds: left,
+            centres: left_centres,
+        },
+        right: Extent {
+            bounds: right,
+            centres: right_centres,
+        },
+    })
 }
