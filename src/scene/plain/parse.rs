@@ -315,21 +315,7 @@ impl<'t> Reader<'t> {
             "false" => return Some(Value::Bool(false)),
             _ => {}
         }
-        let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
-        let unsigned = word.strip_prefix(['+', '-']).unwrap_or(word);
-        let (mantissa, exponent) = match unsigned.split_once(['e', 'E']) {
-            Some((m, e)) => (m, Some(e.strip_prefix(['+', '-']).unwrap_or(e))),
-            None => (unsigned, None),
-        };
-        let (whole, fraction) = match mantissa.split_once('.') {
-            Some((w, f)) => (w, Some(f)),
-            None => (mantissa, None),
-        };
-        let whole_ok = whole == "0" || (digits(whole) && !whole.starts_with('0'));
-        if !whole_ok || !fraction.is_none_or(digits) || !exponent.is_none_or(digits) {
-            return None;
-        }
-        if fraction.is_none() && exponent.is_none() {
+        if !number_shape(word.as_bytes())? {
             return word.parse().ok().map(Value::Int);
         }
         word.parse::<f64>()
@@ -337,4 +323,36 @@ impl<'t> Reader<'t> {
             .filter(|x| x.is_finite())
             .map(Value::Float)
     }
+}
+
+/// Whether `word` is written as a float (true) or an integer (false), if it is a plain
+/// TOML number at all: `[+-](0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?`, in one pass.
+fn number_shape(word: &[u8]) -> Option<bool> {
+    let mut at = usize::from(matches!(word.first(), Some(b'+' | b'-')));
+    // The digits from `at` on: how many.
+    let digits = |at: &mut usize| {
+        let start = *at;
+        while word.get(*at).is_some_and(u8::is_ascii_digit) {
+            *at += 1;
+        }
+        *at - start
+    };
+    let whole = at;
+    let whole_digits = digits(&mut at);
+    if whole_digits == 0 || (whole_digits > 1 && word[whole] == b'0') {
+        return None;
+    }
+    let mut float = false;
+    if word.get(at) == Some(&b'.') {
+        at += 1;
+        (digits(&mut at) > 0).then_some(())?;
+        float = true;
+    }
+    if matches!(word.get(at), Some(b'e' | b'E')) {
+        at += 1;
+        at += usize::from(matches!(word.get(at), Some(b'+' | b'-')));
+        (digits(&mut at) > 0).then_some(())?;
+        float = true;
+    }
+    (at == word.len()).then_some(float)
 }

@@ -137,6 +137,12 @@ fn anything_but_plain_toml_is_left_to_the_full_reader() {
         "x = 9223372036854775808",
         "x = 1e999",
         "x = --1",
+        "x = +",
+        "x = 00.5",
+        "x = 1.5e",
+        "x = 1e+",
+        "x = 1e5.5",
+        "x = 1.2.3",
         // Strings with escapes, multi-line or unclosed ones, control characters.
         "x = \"a\\nb\"",
         "x = \"\"\"a\"\"\"",
