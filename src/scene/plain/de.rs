@@ -77,7 +77,7 @@ impl<'de> de::Deserializer<'de> for Node<'de> {
         visitor: V,
     ) -> Result<V::Value, Refused> {
         if is_spanned(name) {
-            let span = self.span.clone();
+            let span = self.bytes();
             return visitor.visit_map(SpannedDeserializer::new(self, span));
         }
         self.deserialize_any(visitor)

@@ -9,8 +9,24 @@ use std::ops::Range;
 /// by its header, any other value by its own text, quotes and brackets included).
 #[derive(Debug, PartialEq)]
 pub(super) struct Node<'t> {
-    pub span: Range<usize>,
+    pub span: Span,
     pub value: Value<'t>,
+}
+
+/// Byte offsets in 32 bits: a node is a sixth smaller, and a document of 100,000 spheres
+/// some 8 MB (the plain reader takes texts of up to 4 GiB; scenes are at most 16 MiB).
+pub(super) type Span = Range<u32>;
+
+/// The span of bytes `range` of a text the plain reader takes.
+pub(super) fn span(range: Range<usize>) -> Span {
+    range.start as u32..range.end as u32
+}
+
+impl Node<'_> {
+    /// The bytes of the text the node was read from.
+    pub fn bytes(&self) -> Range<usize> {
+        self.span.start as usize..self.span.end as usize
+    }
 }
 
 #[derive(Debug, PartialEq)]
@@ -35,6 +51,8 @@ pub(super) type Entries<'t> = Vec<(&'t str, Node<'t>)>;
 
 /// The document's root table.
 pub(super) fn document(text: &str) -> Option<Entries<'_>> {
+    // Offsets in 32 bits (see Span).
+    u32::try_from(text.len()).ok()?;
     let mut reader = Reader {
         text,
         bytes: text.as_bytes(),
@@ -217,7 +235,7 @@ impl<'t> Reader<'t> {
             _ => self.scalar()?,
         };
         Some(Node {
-            span: start..self.at,
+            span: span(start..self.at),
             value,
         })
     }

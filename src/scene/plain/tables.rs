@@ -1,7 +1,7 @@
 //! The tables of a document as its headers and inline tables make them: where a
 //! finished `[header]`'s table goes, and keys added to a table.
 
-use super::parse::{Entries, Node, Value};
+use super::parse::{Entries, Node, Value, span};
 use std::ops::Range;
 
 /// A `[a.b]` or `[[a.b]]` line: its keys and span.
@@ -26,7 +26,7 @@ pub(super) fn close<'t>(
             // as the toml crate spans it: later headers may not define it, which TOML
             // would allow; such files take the full reader.
             let implicit = Node {
-                span: key_span.clone(),
+                span: span(key_span.clone()),
                 value: Value::Table {
                     entries: Entries::new(),
                     header: true,
@@ -43,7 +43,7 @@ pub(super) fn close<'t>(
         };
     }
     let table = Node {
-        span: header.span.clone(),
+        span: span(header.span.clone()),
         value: Value::Table {
             entries,
             header: true,
@@ -67,7 +67,7 @@ pub(super) fn close<'t>(
         Some(_) => return None,
         None => {
             let array = Node {
-                span: header.span,
+                span: span(header.span),
                 value: Value::Array {
                     items: vec![table],
                     tables: true,

@@ -1,4 +1,4 @@
-use super::parse::{Node, Value, document};
+use super::parse::{Value, document};
 use crate::scene::read::read_and_build;
 use crate::scene::reuse::Outside;
 use crate::scene::spec::SceneFile;
@@ -240,16 +240,15 @@ fn tables_nest_as_their_headers_say() {
     assert_eq!(items.len(), 2);
     // A header table is spanned by its header, as the toml crate spans it (the
     // readers' spans are compared in `same_values`).
-    assert_eq!(&text[items[1].span.clone()], "[[e]]");
+    assert_eq!(&text[items[1].bytes()], "[[e]]");
     // An implicit table is spanned by its key, in the first header that names it.
     assert_eq!(root[1].1.span, 9..10);
-    let Node { value, span } = &entries[0].1;
-    assert_eq!(&text[span.clone()], "[a.b]");
-    let Value::Table { entries, .. } = value else {
+    assert_eq!(&text[entries[0].1.bytes()], "[a.b]");
+    let Value::Table { entries, .. } = &entries[0].1.value else {
         panic!("b is a table")
     };
     assert_eq!(entries[0].1.value, Value::Str("d"));
-    assert_eq!(&text[entries[0].1.span.clone()], "'d'");
+    assert_eq!(&text[entries[0].1.bytes()], "'d'");
 }
 
 /// Every scene of the project, as text.
