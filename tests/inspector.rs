@@ -77,6 +77,20 @@ fn tab_visits_the_panels_in_reading_order() {
 }
 
 #[test]
+fn enter_in_the_preview_goes_to_the_picked_pixels_tree() {
+    let mut app = app_for(Path::new(SCENE));
+    screen(&mut app, 120, 40);
+    assert_eq!(app.focus(), Focus::Preview);
+    pick_glass(&mut app);
+    press(&mut app, &[Enter]);
+    assert_eq!(app.focus(), Focus::Tree);
+    // The pixel stays picked, and the tree's keys now move through its rays.
+    assert_eq!(app.state().cursor, (250, 180));
+    press(&mut app, &[Down]);
+    assert_eq!(app.selected_ray(), 1);
+}
+
+#[test]
 fn blocked_shadow_details() {
     let mut app = app_for(Path::new(SCENE));
     // To the floor in the mirror's shadow, (100,170).

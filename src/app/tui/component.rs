@@ -46,6 +46,8 @@ pub enum Action {
     Edit(crate::app::edit::Edit),
     /// Open the command line holding this text.
     Prompt(String),
+    /// Give this panel the keys.
+    Focus(crate::app::tui::focus::Focus),
 }
 
 /// A key and what it does: a word or two for the key bar, a phrase for the help.

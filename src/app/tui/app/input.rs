@@ -96,10 +96,7 @@ impl App {
             KeyCode::Tab | KeyCode::BackTab => {
                 let by = if key.code == KeyCode::Tab { 1 } else { -1 };
                 let details_apart = self.details_apart();
-                self.focus = self.focus.next(by, details_apart);
-                if self.zoom {
-                    self.trace_preview(false);
-                }
+                self.focus_on(self.focus.next(by, details_apart));
             }
             KeyCode::Char('7') => self.open_edit(self.panels.edit.target.clone()),
             KeyCode::Char(digit @ '1'..='6') => self.jump_to(digit),
@@ -154,6 +151,11 @@ impl App {
             }
             self.show_tab(tab);
         }
+        self.focus_on(focus);
+    }
+
+    /// Give `focus` the keys (zoomed in, the panel then fills the screen).
+    fn focus_on(&mut self, focus: Focus) {
         self.focus = focus;
         if self.zoom {
             self.trace_preview(false);
@@ -251,6 +253,7 @@ impl App {
             }
             Action::Edit(edit) => self.edit(edit),
             Action::Prompt(text) => self.prompt(&text),
+            Action::Focus(focus) => self.focus_on(focus),
             // A step shown: its ray is selected.
             Action::GoToStep(index) => {
                 self.panels.steps.step = index;

@@ -5,6 +5,7 @@ use crate::app::palette::{brightness, ramp};
 use crate::app::preview::ColorMode;
 use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
 use crate::app::tui::fit;
+use crate::app::tui::focus::Focus;
 use crate::app::tui::jobs::preview_budget;
 use crate::app::tui::picture::Shows;
 use crate::app::tui::theme;
@@ -38,6 +39,7 @@ const HINTS: &[Hint] = &[
         "pick",
         "pick a pixel (again: the cell's other half)",
     ),
+    Hint::new("⏎", "tree", "go to the picked pixel's ray tree (as 2 does)"),
 ];
 
 impl Component for PreviewPanel {
@@ -158,6 +160,8 @@ impl Component for PreviewPanel {
             KeyCode::Char('L') => (BIG_STEP, 0),
             KeyCode::Char('K') => (0, -BIG_STEP),
             KeyCode::Char('J') => (0, BIG_STEP),
+            // The pixel is picked as the cursor moves; Enter is where a student goes next.
+            KeyCode::Enter => return Handled::Do(Action::Focus(Focus::Tree)),
             _ => return Handled::No,
         };
         let cam = &ctx.state.scene.camera;
