@@ -25,6 +25,20 @@ measure() {
   echo "$best_wall $best_cpu $best_mem"
 }
 
+# `measure` of a command run alternately with the classic scene, and the classic scene's
+# best wall time of those runs: a ratio of runs made side by side, as the machine's speed
+# drifts within a run.
+measure_beside_classic() {
+  local best="999999 0 0" classic=999999 line c
+  for _ in $(seq "$runs"); do
+    c=$(runs=1 measure "$bin" render benches/scenes/classic.toml -o "$out/classic.png")
+    line=$(runs=1 measure "$@")
+    if awk "BEGIN{exit !(${c%% *} < $classic)}"; then classic=${c%% *}; fi
+    if awk "BEGIN{exit !(${line%% *} < ${best%% *})}"; then best=$line; fi
+  done
+  echo "$best $classic"
+}
+
 # The rays the render says it traced.
 rays() { grep -o '[0-9]* rays (' "$out/stderr" | grep -o '[0-9]*' || echo 0; }
 
@@ -70,15 +84,15 @@ aa "adaptive, threshold 0.1, 2 levels" --set 'render.antialias.mode="adaptive"'
 aa "16-sample rect light (light 1)" --set 'lights.0.shape="rect"' --set 'lights.0.edge_u=[2,0,0]' --set 'lights.0.edge_v=[0,0,2]' --set lights.0.samples=4
 
 echo
-echo "## Random spheres on a floor (scripts/gen-spheres.py), 1920x1080"
+echo "## Random spheres on a floor (scripts/gen-spheres.py), 1920x1080 (x classic: against the classic scene rendered alternately with each)"
 mkdir -p benches/scenes/generated
 printf "%8s %8s %8s %10s %12s %10s %14s\n" objects wall cpu "peak KB" rays "M rays/s" "x classic"
 for n in 1 10 100 1000 10000 100000; do
   scene=benches/scenes/generated/spheres-$n.toml
   [ -f "$scene" ] || python3 scripts/gen-spheres.py "$n" > "$scene"
-  read -r wall cpu mem < <(measure "$bin" render "$scene" -o "$out/spheres.png")
+  read -r wall cpu mem classic < <(measure_beside_classic "$bin" render "$scene" -o "$out/spheres.png")
   printf "%8s %8s %8s %10s %12s %10.2f %14.2f\n" "$n" "$wall" "$cpu" "$mem" "$(rays)" \
-    "$(awk "BEGIN{print $(rays) / $wall / 1e6}")" "$(awk "BEGIN{print $wall / $classic_wall}")"
+    "$(awk "BEGIN{print $(rays) / $wall / 1e6}")" "$(awk "BEGIN{print $wall / $classic}")"
 done
 
 echo
