@@ -558,6 +558,39 @@ fn inspect_checks_its_starting_pixel() {
     );
 }
 
+#[test]
+fn the_text_tree_gives_the_obj_line_of_each_mesh_triangle_hit() {
+    let text = stdout(&raytree(&[
+        "tree",
+        "tests/scenes/mesh.toml",
+        "--pixel",
+        "60,80",
+    ]));
+    let k: usize = text
+        .split_once("hit terrain[")
+        .and_then(|(_, rest)| rest.split_once(']'))
+        .and_then(|(k, _)| k.parse().ok())
+        .expect("pixel 60,80 sees the terrain");
+    // Every face of terrain.obj is a triangle: triangle k is the file's face k + 1.
+    let obj = std::fs::read_to_string("tests/scenes/terrain.obj").unwrap();
+    let (line, face) = obj
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| l.starts_with("f "))
+        .nth(k)
+        .unwrap();
+    let expected = format!("terrain[{k}]: terrain.obj line {}: {face}\n", line + 1);
+    assert!(
+        text.ends_with(&format!(
+            "Mesh triangles hit, from their files:\n  {expected}"
+        )),
+        "{text}"
+    );
+    // A scene without meshes has no such part.
+    let lesson = stdout(&raytree(&["tree", "--lesson", "1", "--pixel", "200,150"]));
+    assert!(!lesson.contains("Mesh triangles"), "{lesson}");
+}
+
 /// Run `raytree ARGS` for at most ten seconds.
 fn raytree_within_seconds(args: &[&str]) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_raytree"))

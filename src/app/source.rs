@@ -79,6 +79,16 @@ impl SceneText {
     }
 }
 
+/// The bytes of mesh file `file` (as a scene names it) of a scene in `folder`.
+pub fn read_mesh_file(folder: &Path, file: &str) -> Result<Vec<u8>, LoadError> {
+    read_regular_file(
+        &folder.join(file),
+        MAX_MESH_BYTES,
+        "mesh",
+        "a mesh file (.obj)",
+    )
+}
+
 /// Parse a scene's text (named `name` in errors), its mesh files read from `folder`;
 /// with `reuse`, what the scene read with it before has that comes out the same is taken
 /// again.
@@ -89,15 +99,7 @@ pub fn parse_scene(
     folder: &Path,
     reuse: Option<&Reuse>,
 ) -> Result<Scene, SceneError> {
-    let read = |file: &str| {
-        read_regular_file(
-            &folder.join(file),
-            MAX_MESH_BYTES,
-            "mesh",
-            "a mesh file (.obj)",
-        )
-        .map_err(|e| e.to_string())
-    };
+    let read = |file: &str| read_mesh_file(folder, file).map_err(|e| e.to_string());
     match reuse {
         Some(reuse) => Scene::parse_reusing(name, text, settings, &read, reuse),
         None => Scene::parse_with_files(name, text, settings, &read),
@@ -105,6 +107,14 @@ pub fn parse_scene(
 }
 
 impl SceneSource {
+    /// The folder the scene's mesh files are named from: the scene file's own.
+    pub fn folder(&self) -> PathBuf {
+        match self.path().parent() {
+            Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
+            _ => PathBuf::from("."),
+        }
+    }
+
     /// The scene's text: the file's, or the lesson's (from its editable copy if there is
     /// one here).
     pub fn read(&self) -> Result<SceneText, LoadError> {
@@ -120,14 +130,10 @@ impl SceneSource {
                 }
             }
         };
-        let folder = match path.parent() {
-            Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
-            _ => PathBuf::from("."),
-        };
         Ok(SceneText {
             name: path.to_string_lossy().into_owned(),
             text,
-            folder,
+            folder: self.folder(),
         })
     }
 

@@ -1,11 +1,16 @@
 //! `raytree tree`: one pixel's ray tree as text, JSON, Graphviz or SVG.
 
 use super::{CommandError, SceneArgs, SettingsArgs, SizeArgs, parse_pixel, pixel_samples, print};
+use crate::app::source::read_mesh_file;
 use crate::app::svg::tree_svg;
+use crate::printable;
+use crate::scene::{FaceLine, Scene, face_lines};
 use crate::tree::{RayTree, to_dot, to_text};
 use serde::Serialize;
 use serde_json::ser::{Formatter, PrettyFormatter};
+use std::collections::BTreeSet;
 use std::io;
+use std::path::Path;
 
 /// Print one pixel's binary ray tree.
 #[derive(clap::Args, Debug)]
@@ -44,9 +49,8 @@ pub enum TreeFormat {
 impl Tree {
     /// Run the command.
     pub fn run(self) -> Result<(), CommandError> {
-        let scene = self
-            .size
-            .load(&self.scene.source(), self.settings.settings())?;
+        let source = self.scene.source();
+        let scene = self.size.load(&source, self.settings.settings())?;
         let pixel = pixel_samples(&scene, self.pixel)?;
         let mut trees: Vec<RayTree> = pixel.samples.into_iter().map(|r| r.tree).collect();
         if let Some(k) = self.sample {
@@ -65,7 +69,7 @@ impl Tree {
         let text = match (self.format, trees.as_slice()) {
             (TreeFormat::Text, _) => {
                 let texts: Vec<String> = trees.iter().map(to_text).collect();
-                texts.join("\n")
+                texts.join("\n") + &faces_hit(&scene, &source.folder(), &trees)
             }
             (TreeFormat::Json, [tree]) => to_json(tree)? + "\n",
             (TreeFormat::Json, _) => to_json(&trees)? + "\n",
@@ -75,6 +79,60 @@ impl Tree {
         };
         print(&text)
     }
+}
+
+/// The lines of their OBJ files that the mesh triangles the trees' rays hit come from,
+/// under a heading; empty when no ray hit a mesh. A renderer's author looks a pixel's
+/// triangle up in the file by them (the tree names a triangle by its index).
+fn faces_hit(scene: &Scene, folder: &Path, trees: &[RayTree]) -> String {
+    let hits: BTreeSet<(usize, u32)> = trees
+        .iter()
+        .flat_map(|tree| tree.nodes())
+        .filter_map(|node| node.hit.and_then(|hit| Some((hit.object, hit.triangle?))))
+        .collect();
+    let mut lines = Vec::new();
+    for (index, mesh) in scene.meshes.iter().enumerate() {
+        let object = scene.objects.len() + index;
+        let wanted: Vec<u32> = hits
+            .iter()
+            .filter(|(o, _)| *o == object)
+            .map(|&(_, k)| k)
+            .collect();
+        if wanted.is_empty() {
+            continue;
+        }
+        let file = printable::line(&mesh.file);
+        let faces = match read_mesh_file(folder, &mesh.file) {
+            Ok(bytes) => face_lines(&bytes, &wanted),
+            Err(e) => {
+                lines.push(format!("  {file}: not read again: {e}"));
+                continue;
+            }
+        };
+        for (k, face) in wanted.iter().zip(faces) {
+            let name = trees[0].part_name(object, Some(*k));
+            lines.push(match face {
+                Some(FaceLine { line, text, cut }) => {
+                    let cut = match cut {
+                        (_, 1) => String::new(),
+                        (at, of) => format!(" (the face's triangle {} of {of})", at + 1),
+                    };
+                    format!(
+                        "  {name}: {file} line {line}: {}{cut}",
+                        printable::line(&text)
+                    )
+                }
+                None => format!("  {name}: not in {file} (it has fewer triangles now)"),
+            });
+        }
+    }
+    if lines.is_empty() {
+        return String::new();
+    }
+    format!(
+        "\nMesh triangles hit, from their files:\n{}\n",
+        lines.join("\n")
+    )
 }
 
 /// The tree as indented JSON, every number at full precision. JSON obliges a writer to

@@ -1,7 +1,8 @@
 //! What `tobj` does not say about an OBJ file's faces: which name no normal at some
-//! corner. `tobj` gives such a corner the normal of the corner before it (the object's
-//! first normal at its first corner), so a smooth mesh would shade the face by another
-//! face's normal; the face lines are read here again to find those faces.
+//! corner, and which line of the file a triangle comes from. `tobj` gives a corner
+//! without a normal the normal of the corner before it (the object's first normal at its
+//! first corner), so a smooth mesh would shade the face by another face's normal; the
+//! face lines are read here again to find those faces.
 
 use super::halves::{TWO_THREADS_MIN, corner_normals, first_word, next_line};
 
@@ -24,6 +25,49 @@ pub(super) fn without_normals(bytes: &[u8]) -> Vec<u32> {
         )
     });
     found.extend(rest.into_iter().map(|t| t + made));
+    found
+}
+
+/// The face of the file that a triangle comes from.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FaceLine {
+    /// The line, counted from 1.
+    pub line: usize,
+    /// Its text, as the file has it (print it through `printable::line`).
+    pub text: String,
+    /// Which of the face's triangles it is (from 0), and how many the face makes: `tobj`
+    /// cuts a face of n corners into n − 2, each with the first corner.
+    pub cut: (u32, u32),
+}
+
+/// The face line of each of the file's triangles `wanted` (numbered as `tobj` numbers
+/// them, as a mesh's tree names them), or None for a number past the file's triangles;
+/// in one pass that stops at the last one wanted.
+pub fn face_lines(bytes: &[u8], wanted: &[u32]) -> Vec<Option<FaceLine>> {
+    let mut found = vec![None; wanted.len()];
+    let Some(&last) = wanted.iter().max() else {
+        return found;
+    };
+    let mut first = 0u32;
+    for (index, line) in bytes.split(|&b| b == b'\n').enumerate() {
+        let Some((corners, _)) = corners(line) else {
+            continue;
+        };
+        let made = corners.saturating_sub(2) as u32;
+        for (slot, &triangle) in found.iter_mut().zip(wanted) {
+            if (first..first + made).contains(&triangle) {
+                *slot = Some(FaceLine {
+                    line: index + 1,
+                    text: String::from_utf8_lossy(line.trim_ascii_end()).into_owned(),
+                    cut: (triangle - first, made),
+                });
+            }
+        }
+        first += made;
+        if first > last {
+            break;
+        }
+    }
     found
 }
 
@@ -122,6 +166,36 @@ mod tests {
         assert_eq!(made as usize, faces + faces.div_ceil(7));
         assert!(one_pass.len() > faces / 11);
         assert_eq!(without_normals(text.as_bytes()), one_pass);
+    }
+
+    #[test]
+    fn a_triangle_is_found_on_its_faces_line() {
+        let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n\
+                    f 1 2 3\n\
+                    # a quad\n\
+                    f 1 2 4 3\r\n\
+                    l 1 2\n\
+                    f 2 4 3\n";
+        let line = |line, text: &str, cut| {
+            Some(FaceLine {
+                line,
+                text: text.to_string(),
+                cut,
+            })
+        };
+        assert_eq!(
+            face_lines(text.as_bytes(), &[2, 0, 1, 3, 4]),
+            vec![
+                // The quad's second triangle, on line 7 (the \r is not shown).
+                line(7, "f 1 2 4 3", (1, 2)),
+                line(5, "f 1 2 3", (0, 1)),
+                line(7, "f 1 2 4 3", (0, 2)),
+                // The `l` line of two corners makes none.
+                line(9, "f 2 4 3", (0, 1)),
+                None,
+            ]
+        );
+        assert_eq!(face_lines(text.as_bytes(), &[]), vec![]);
     }
 
     #[test]

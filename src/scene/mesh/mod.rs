@@ -3,7 +3,8 @@
 //!
 //! The OBJ text is parsed by `tobj` (`read`, a large file on two threads: `halves`); the
 //! core reads no file, so the layer above hands over the bytes of each file a scene names
-//! ([`MeshFiles`]). `tobj` says what is wrong but not where: `obj_lines` finds the line.
+//! ([`MeshFiles`]). `tobj` says what is wrong but not where: `obj_lines` finds the line
+//! (and [`face_lines`] a triangle's).
 
 mod faces;
 mod halves;
@@ -15,6 +16,7 @@ use super::read::Locator;
 use super::reuse::{KeptMesh, Outside, mesh_key};
 use super::spec::MeshSpec;
 use crate::geometry::{Shape, Triangle};
+pub use faces::{FaceLine, face_lines};
 use glam::{DMat3, DVec3};
 use obj_lines::{at_line, non_finite_vertex};
 use read::models;
