@@ -91,6 +91,39 @@ fn enter_in_the_preview_goes_to_the_picked_pixels_tree() {
 }
 
 #[test]
+fn the_details_of_a_mesh_hit_give_the_obj_line_of_its_triangle() {
+    let mut app = app_for(Path::new("tests/scenes/mesh.toml"));
+    let hit = recording(&app)
+        .tree
+        .root
+        .hit
+        .expect("the centre sees the terrain");
+    let k = hit.triangle.expect("a mesh triangle") as usize;
+    // Every face of terrain.obj is a triangle: triangle k is the file's face k + 1.
+    let obj = std::fs::read_to_string("tests/scenes/terrain.obj").unwrap();
+    let (line, face) = obj
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| l.starts_with("f "))
+        .nth(k)
+        .unwrap();
+    let shown = screen(&mut app, 120, 40);
+    // Under the summary, wrapped to the panel: the line's number, then its text.
+    let from = format!("from terrain.obj line {}:", line + 1);
+    let rows: Vec<&str> = shown.lines().collect();
+    let at = rows.iter().position(|r| r.contains(&from));
+    assert!(
+        at.is_some_and(
+            |at| rows[at - 1].contains(&format!("hit terrain[{k}]")) && rows[at + 1].contains(face)
+        ),
+        "{from} {face}\n{shown}"
+    );
+    // A shadow ray hits nothing: no line.
+    press(&mut app, &[Tab, Down]);
+    assert!(!screen(&mut app, 120, 40).contains("from terrain.obj"));
+}
+
+#[test]
 fn blocked_shadow_details() {
     let mut app = app_for(Path::new(SCENE));
     // To the floor in the mirror's shadow, (100,170).

@@ -6,6 +6,7 @@
 
 pub mod commands;
 pub mod edit;
+pub mod faces;
 pub mod output;
 pub mod palette;
 pub mod preview;

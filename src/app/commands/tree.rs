@@ -1,14 +1,12 @@
 //! `raytree tree`: one pixel's ray tree as text, JSON, Graphviz or SVG.
 
 use super::{CommandError, SceneArgs, SettingsArgs, SizeArgs, parse_pixel, pixel_samples, print};
-use crate::app::source::read_mesh_file;
+use crate::app::faces::faces_hit;
 use crate::app::svg::tree_svg;
-use crate::printable;
-use crate::scene::{FaceLine, Scene, face_lines};
+use crate::scene::Scene;
 use crate::tree::{RayTree, to_dot, to_text};
 use serde::Serialize;
 use serde_json::ser::{Formatter, PrettyFormatter};
-use std::collections::BTreeSet;
 use std::io;
 use std::path::Path;
 
@@ -69,7 +67,7 @@ impl Tree {
         let text = match (self.format, trees.as_slice()) {
             (TreeFormat::Text, _) => {
                 let texts: Vec<String> = trees.iter().map(to_text).collect();
-                texts.join("\n") + &faces_hit(&scene, &source.folder(), &trees)
+                texts.join("\n") + &faces_text(&scene, &source.folder(), &trees)
             }
             (TreeFormat::Json, [tree]) => to_json(tree)? + "\n",
             (TreeFormat::Json, _) => to_json(&trees)? + "\n",
@@ -82,53 +80,19 @@ impl Tree {
 }
 
 /// The lines of their OBJ files that the mesh triangles the trees' rays hit come from,
-/// under a heading; empty when no ray hit a mesh. A renderer's author looks a pixel's
-/// triangle up in the file by them (the tree names a triangle by its index).
-fn faces_hit(scene: &Scene, folder: &Path, trees: &[RayTree]) -> String {
-    let hits: BTreeSet<(usize, u32)> = trees
-        .iter()
-        .flat_map(|tree| tree.nodes())
-        .filter_map(|node| node.hit.and_then(|hit| Some((hit.object, hit.triangle?))))
-        .collect();
-    let mut lines = Vec::new();
-    for (index, mesh) in scene.meshes.iter().enumerate() {
-        let object = scene.objects.len() + index;
-        let wanted: Vec<u32> = hits
-            .iter()
-            .filter(|(o, _)| *o == object)
-            .map(|&(_, k)| k)
-            .collect();
-        if wanted.is_empty() {
-            continue;
-        }
-        let file = printable::line(&mesh.file);
-        let faces = match read_mesh_file(folder, &mesh.file) {
-            Ok(bytes) => face_lines(&bytes, &wanted),
-            Err(e) => {
-                lines.push(format!("  {file}: not read again: {e}"));
-                continue;
-            }
-        };
-        for (k, face) in wanted.iter().zip(faces) {
-            let name = trees[0].part_name(object, Some(*k));
-            lines.push(match face {
-                Some(FaceLine { line, text, cut }) => {
-                    let cut = match cut {
-                        (_, 1) => String::new(),
-                        (at, of) => format!(" (the face's triangle {} of {of})", at + 1),
-                    };
-                    format!(
-                        "  {name}: {file} line {line}: {}{cut}",
-                        printable::line(&text)
-                    )
-                }
-                None => format!("  {name}: not in {file} (it has fewer triangles now)"),
-            });
-        }
-    }
-    if lines.is_empty() {
+/// under a heading; empty when no ray hit a mesh.
+fn faces_text(scene: &Scene, folder: &Path, trees: &[RayTree]) -> String {
+    let faces = faces_hit(scene, folder, trees);
+    if faces.is_empty() {
         return String::new();
     }
+    let lines: Vec<String> = faces
+        .iter()
+        .map(|face| {
+            let name = trees[0].part_name(face.object, Some(face.triangle));
+            format!("  {name}: {}", face.from)
+        })
+        .collect();
     format!(
         "\nMesh triangles hit, from their files:\n{}\n",
         lines.join("\n")

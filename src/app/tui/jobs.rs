@@ -7,6 +7,7 @@ use crate::app::reference::{Difference, ReferenceImage};
 use crate::app::render::render_until;
 use crate::scene::Scene;
 use crate::tree::{PixelRecording, Work};
+use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU32, AtomicU64};
 
@@ -38,6 +39,8 @@ pub struct TreeJob {
     pub pixel: (u32, u32),
     /// The most rays to trace; None: the full computation.
     pub budget: Option<u64>,
+    /// The folder the scene's mesh files are named from.
+    pub folder: PathBuf,
 }
 
 /// The preview to trace, at a size that fits its panel.

@@ -3,6 +3,7 @@
 //! event loop carries them between the app and the background.
 
 use super::jobs::{DifferenceJob, PreviewJob, TreeJob};
+use crate::app::faces::{FaceHit, faces_hit};
 use crate::app::output::OutputPath;
 use crate::app::preview::Pixels;
 use crate::app::reference::Difference;
@@ -41,6 +42,8 @@ pub enum Msg {
         id: u64,
         /// The pixel's trees and steps, one per primary ray.
         recording: Box<PixelRecording>,
+        /// The OBJ lines of the mesh triangles its rays hit.
+        faces: Vec<FaceHit>,
     },
     /// A preview job's answer.
     PreviewTraced {
@@ -94,10 +97,13 @@ pub enum Effect {
 }
 
 impl Msg {
-    /// The answer to a tree job.
+    /// The answer to a tree job, with the lines of the mesh files its triangles come
+    /// from (read where the job ran: a large file takes a moment).
     pub fn tree(job: &TreeJob, recording: PixelRecording) -> Msg {
+        let trees: Vec<_> = recording.samples.iter().map(|r| r.tree.clone()).collect();
         Msg::TreeTraced {
             id: job.id,
+            faces: faces_hit(&job.scene, &job.folder, &trees),
             recording: Box::new(recording),
         }
     }

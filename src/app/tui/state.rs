@@ -6,6 +6,7 @@ use super::message::Effect;
 use super::picture::{Picture, Shows};
 use super::quiz::QuizRun;
 use crate::app::edit::Editor;
+use crate::app::faces::FaceHit;
 use crate::app::output::{OutputPath, free_name};
 use crate::app::preview::{ColorMode, Pixels};
 use crate::app::reference::{Difference, ReferenceImage};
@@ -40,6 +41,9 @@ pub struct State {
     pub samples: Vec<Recording>,
     /// Which of `samples` is shown.
     pub sample: usize,
+    /// The OBJ lines of the mesh triangles the pixel's rays hit (the details show the
+    /// selected ray's).
+    pub faces: Vec<FaceHit>,
     /// The preview, traced for the preview panel's size.
     pub preview: Option<Pixels>,
     /// What the preview shows: the image, a debug view, the difference from a reference.
@@ -118,6 +122,7 @@ impl State {
             recording: None,
             samples: Vec::new(),
             sample: 0,
+            faces: Vec::new(),
             preview: None,
             shows: Shows::View(View::Shaded),
             picture: None,

@@ -225,10 +225,14 @@ impl App {
                 Ok(scene) => self.switch_to(source, *scene),
                 Err(e) => self.state.say(e.to_string()),
             },
-            Msg::TreeTraced { id, recording } => {
+            Msg::TreeTraced {
+                id,
+                recording,
+                faces,
+            } => {
                 if self.state.tree_job.is_some_and(|(job, _)| job == id) {
                     self.state.tree_job = None;
-                    self.take_trees(*recording);
+                    self.take_trees(*recording, faces);
                 }
             }
             Msg::PreviewTraced { id, pixels } => {

@@ -2,6 +2,7 @@
 //! what it does with the answers.
 
 use super::App;
+use crate::app::faces::FaceHit;
 use crate::app::preview::{self, Pixels};
 use crate::app::tui::focus::Tab;
 use crate::app::tui::jobs::{PreviewJob, Progress, TREE_BUDGET, TreeJob};
@@ -65,6 +66,7 @@ impl App {
             scene: Arc::clone(&self.state.scene),
             pixel: self.state.cursor,
             budget,
+            folder: self.state.source.folder(),
         }));
     }
 
@@ -72,7 +74,8 @@ impl App {
     /// tree has those rays: on the next pixel the same rays are in view. Another pixel's
     /// steps start at the selected ray's first step; the same pixel's after an edit stay
     /// where they were, and a pinned tree is compared with it.
-    pub(super) fn take_trees(&mut self, pixel: PixelRecording) {
+    pub(super) fn take_trees(&mut self, pixel: PixelRecording, faces: Vec<FaceHit>) {
+        self.state.faces = faces;
         let mut samples = pixel.samples;
         let same_pixel = self
             .state

@@ -87,7 +87,16 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
         .into_iter()
         .map(|l| Line::styled(l, theme::ray_kind(node.kind).add_modifier(Modifier::BOLD)))
         .collect();
-    for line in node_details(tree, node) {
+    // A mesh triangle hit: the line of its file it comes from, under the summary.
+    let face = node.hit.and_then(|hit| {
+        let triangle = hit.triangle?;
+        let faces = &ctx.state.faces;
+        faces
+            .iter()
+            .find(|f| (f.object, f.triangle) == (hit.object, triangle))
+    });
+    let face = face.map(|f| format!("from {}", f.from));
+    for line in face.into_iter().chain(node_details(tree, node)) {
         let line = ctx.state.hidden(&line);
         lines.extend(fit::wrap(&line, room).into_iter().map(Line::from));
     }

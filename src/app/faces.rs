@@ -1,0 +1,66 @@
+//! The lines of their OBJ files that the mesh triangles a pixel's rays hit come from: a
+//! tree names a triangle by its mesh and index, and a renderer's author looks the face
+//! up in the file by its line. The core reads no file; this layer reads the mesh files
+//! again, from the scene's folder, as loading did.
+
+use crate::app::source::read_mesh_file;
+use crate::printable;
+use crate::scene::{FaceLine, Scene, face_lines};
+use crate::tree::RayTree;
+use std::collections::BTreeSet;
+use std::path::Path;
+
+/// A mesh triangle a ray hit, and the line of its file it comes from.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FaceHit {
+    /// The mesh, as trees number objects (after the scene's objects).
+    pub object: usize,
+    /// The triangle's index among its file's triangles.
+    pub triangle: u32,
+    /// Where it comes from: `terrain.obj line 231: f 39//39 48//48 40//40`, safe to print.
+    pub from: String,
+}
+
+/// The mesh triangles the trees' rays hit, each with its face line, in the order of the
+/// scene's meshes and the triangles' indices. Each mesh file is read once.
+pub fn faces_hit(scene: &Scene, folder: &Path, trees: &[RayTree]) -> Vec<FaceHit> {
+    let hits: BTreeSet<(usize, u32)> = trees
+        .iter()
+        .flat_map(|tree| tree.nodes())
+        .filter_map(|node| node.hit.and_then(|hit| Some((hit.object, hit.triangle?))))
+        .collect();
+    let mut found = Vec::new();
+    for (index, mesh) in scene.meshes.iter().enumerate() {
+        let object = scene.objects.len() + index;
+        let wanted: Vec<u32> = hits
+            .range((object, 0)..=(object, u32::MAX))
+            .map(|&(_, k)| k)
+            .collect();
+        if wanted.is_empty() {
+            continue;
+        }
+        let file = printable::line(&mesh.file);
+        let faces = read_mesh_file(folder, &mesh.file).map(|bytes| face_lines(&bytes, &wanted));
+        for (at, &triangle) in wanted.iter().enumerate() {
+            let from = match &faces {
+                Ok(faces) => match &faces[at] {
+                    Some(FaceLine { line, text, cut }) => {
+                        let cut = match *cut {
+                            (_, 1) => String::new(),
+                            (k, of) => format!(" (the face's triangle {} of {of})", k + 1),
+                        };
+                        format!("{file} line {line}: {}{cut}", printable::line(text))
+                    }
+                    None => format!("not in {file} (it has fewer triangles now)"),
+                },
+                Err(e) => format!("{file} not read again: {e}"),
+            };
+            found.push(FaceHit {
+                object,
+                triangle,
+                from,
+            });
+        }
+    }
+    found
+}
