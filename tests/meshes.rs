@@ -9,7 +9,7 @@ use raytree::scene::Reuse;
 use raytree::trace::{NoRecord, trace_pixel};
 use raytree::tree::{PixelRecording, Work};
 use raytree::{RayTree, Recording, Scene, SceneError};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// A scene of one mesh `file` (given by `obj`) with `keys`, under a lamp.
 fn scene_text(keys: &str) -> String {
@@ -286,6 +286,26 @@ fn every_pixel_of_the_mesh_scene_is_its_trees_colour() {
                 image.rgb[at..at + 3],
                 "pixel {x},{y}"
             );
+        }
+    }
+}
+
+#[test]
+fn a_mesh_file_over_the_size_given_is_not_read_again_for_its_face_lines() {
+    use raytree::app::faces::faces_hit;
+    let scene = mesh_scene();
+    let tree = RayTree::of_pixel(&scene, 60, 80);
+    let k = tree.root.hit.and_then(|h| h.triangle).expect("the terrain");
+    let folder = Path::new("tests/scenes");
+    let size = std::fs::metadata(folder.join("terrain.obj")).unwrap().len();
+    let trees = [tree];
+    for (largest, read) in [(None, true), (Some(size), true), (Some(size - 1), false)] {
+        let faces = faces_hit(&scene, folder, &trees, largest);
+        assert_eq!(faces.len(), 1);
+        assert_eq!(faces[0].triangle, k);
+        match &faces[0].from {
+            Ok(line) => assert!(read && line.starts_with("terrain.obj line "), "{line}"),
+            Err(why) => assert!(!read && why.contains("terrain.obj is large"), "{why}"),
         }
     }
 }

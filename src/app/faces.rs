@@ -17,13 +17,20 @@ pub struct FaceHit {
     pub object: usize,
     /// The triangle's index among its file's triangles.
     pub triangle: u32,
-    /// Where it comes from: `terrain.obj line 231: f 39//39 48//48 40//40`, safe to print.
-    pub from: String,
+    /// Where it comes from, `terrain.obj line 231: f 39//39 48//48 40//40`, or why that
+    /// is not known; safe to print either way.
+    pub from: Result<String, String>,
 }
 
 /// The mesh triangles the trees' rays hit, each with its face line, in the order of the
-/// scene's meshes and the triangles' indices. Each mesh file is read once.
-pub fn faces_hit(scene: &Scene, folder: &Path, trees: &[RayTree]) -> Vec<FaceHit> {
+/// scene's meshes and the triangles' indices. Each mesh file is read once, unless it is
+/// longer than `largest` bytes.
+pub fn faces_hit(
+    scene: &Scene,
+    folder: &Path,
+    trees: &[RayTree],
+    largest: Option<u64>,
+) -> Vec<FaceHit> {
     let hits: BTreeSet<(usize, u32)> = trees
         .iter()
         .flat_map(|tree| tree.nodes())
@@ -40,7 +47,17 @@ pub fn faces_hit(scene: &Scene, folder: &Path, trees: &[RayTree]) -> Vec<FaceHit
             continue;
         }
         let file = printable::line(&mesh.file);
-        let faces = read_mesh_file(folder, &mesh.file).map(|bytes| face_lines(&bytes, &wanted));
+        let path = folder.join(&mesh.file);
+        let size = std::fs::metadata(&path).map_or(0, |m| m.len());
+        let faces = match largest {
+            Some(largest) if size > largest => Err(format!(
+                "its line is not looked up here: {file} is large ({} MB); raytree tree gives it",
+                size / 1_000_000
+            )),
+            _ => read_mesh_file(folder, &mesh.file)
+                .map(|bytes| face_lines(&bytes, &wanted))
+                .map_err(|e| format!("{file} not read again: {e}")),
+        };
         for (at, &triangle) in wanted.iter().enumerate() {
             let from = match &faces {
                 Ok(faces) => match &faces[at] {
@@ -49,11 +66,14 @@ pub fn faces_hit(scene: &Scene, folder: &Path, trees: &[RayTree]) -> Vec<FaceHit
                             (_, 1) => String::new(),
                             (k, of) => format!(" (the face's triangle {} of {of})", k + 1),
                         };
-                        format!("{file} line {line}: {}{cut}", printable::line(text))
+                        Ok(format!(
+                            "{file} line {line}: {}{cut}",
+                            printable::line(text)
+                        ))
                     }
-                    None => format!("not in {file} (it has fewer triangles now)"),
+                    None => Err(format!("not in {file} (it has fewer triangles now)")),
                 },
-                Err(e) => format!("{file} not read again: {e}"),
+                Err(why) => Err(why.clone()),
             };
             found.push(FaceHit {
                 object,

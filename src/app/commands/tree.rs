@@ -82,7 +82,7 @@ impl Tree {
 /// The lines of their OBJ files that the mesh triangles the trees' rays hit come from,
 /// under a heading; empty when no ray hit a mesh.
 fn faces_text(scene: &Scene, folder: &Path, trees: &[RayTree]) -> String {
-    let faces = faces_hit(scene, folder, trees);
+    let faces = faces_hit(scene, folder, trees, None);
     if faces.is_empty() {
         return String::new();
     }
@@ -90,7 +90,8 @@ fn faces_text(scene: &Scene, folder: &Path, trees: &[RayTree]) -> String {
         .iter()
         .map(|face| {
             let name = trees[0].part_name(face.object, Some(face.triangle));
-            format!("  {name}: {}", face.from)
+            let (Ok(from) | Err(from)) = &face.from;
+            format!("  {name}: {from}")
         })
         .collect();
     format!(

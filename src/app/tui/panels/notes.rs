@@ -95,7 +95,10 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
             .iter()
             .find(|f| (f.object, f.triangle) == (hit.object, triangle))
     });
-    let face = face.map(|f| format!("from {}", f.from));
+    let face = face.map(|f| match &f.from {
+        Ok(from) => format!("from {from}"),
+        Err(why) => why.clone(),
+    });
     for line in face.into_iter().chain(node_details(tree, node)) {
         let line = ctx.state.hidden(&line);
         lines.extend(fit::wrap(&line, room).into_iter().map(Line::from));
