@@ -103,7 +103,7 @@ pub const FACE_LOOKUP_BYTES: u64 = 8 << 20;
 
 impl Msg {
     /// The answer to a tree job, with the lines of the mesh files its triangles come
-    /// from (read where the job ran), for files of at most [`FACE_LOOKUP_BYTES`].
+    /// from (read where the job ran), for files of at most `FACE_LOOKUP_BYTES`.
     pub fn tree(job: &TreeJob, recording: PixelRecording) -> Msg {
         let trees: Vec<_> = recording.samples.iter().map(|r| r.tree.clone()).collect();
         Msg::TreeTraced {
