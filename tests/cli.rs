@@ -1,5 +1,7 @@
 //! The `raytree` binary as a user runs it: exit codes, messages and files.
 
+mod common;
+
 use std::path::Path;
 use std::process::{Command, Output};
 
@@ -571,15 +573,8 @@ fn the_text_tree_gives_the_obj_line_of_each_mesh_triangle_hit() {
         .and_then(|(_, rest)| rest.split_once(']'))
         .and_then(|(k, _)| k.parse().ok())
         .expect("pixel 60,80 sees the terrain");
-    // Every face of terrain.obj is a triangle: triangle k is the file's face k + 1.
-    let obj = std::fs::read_to_string("tests/scenes/terrain.obj").unwrap();
-    let (line, face) = obj
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| l.starts_with("f "))
-        .nth(k)
-        .unwrap();
-    let expected = format!("terrain[{k}]: terrain.obj line {}: {face}\n", line + 1);
+    let (line, face) = common::terrain_face(k);
+    let expected = format!("terrain[{k}]: terrain.obj line {line}: {face}\n");
     assert!(
         text.ends_with(&format!(
             "Mesh triangles hit, from their files:\n  {expected}"

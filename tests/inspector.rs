@@ -99,23 +99,15 @@ fn the_details_of_a_mesh_hit_give_the_obj_line_of_its_triangle() {
         .hit
         .expect("the centre sees the terrain");
     let k = hit.triangle.expect("a mesh triangle") as usize;
-    // Every face of terrain.obj is a triangle: triangle k is the file's face k + 1.
-    let obj = std::fs::read_to_string("tests/scenes/terrain.obj").unwrap();
-    let (line, face) = obj
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| l.starts_with("f "))
-        .nth(k)
-        .unwrap();
+    let (line, face) = common::terrain_face(k);
     let shown = screen(&mut app, 120, 40);
     // Under the summary, wrapped to the panel: the line's number, then its text.
-    let from = format!("from terrain.obj line {}:", line + 1);
+    let from = format!("from terrain.obj line {line}:");
     let rows: Vec<&str> = shown.lines().collect();
     let at = rows.iter().position(|r| r.contains(&from));
     assert!(
-        at.is_some_and(
-            |at| rows[at - 1].contains(&format!("hit terrain[{k}]")) && rows[at + 1].contains(face)
-        ),
+        at.is_some_and(|at| rows[at - 1].contains(&format!("hit terrain[{k}]"))
+            && rows[at + 1].contains(&face)),
         "{from} {face}\n{shown}"
     );
     // A shadow ray hits nothing: no line.

@@ -190,3 +190,16 @@ pub fn crop(buffer: &Buffer, area: ratatui::layout::Rect) -> Buffer {
     }
     out
 }
+
+/// The line (counted from 1) and text of the face of tests/scenes/terrain.obj that makes
+/// its triangle `k`: every face of that file is a triangle, so it is the file's face k + 1.
+pub fn terrain_face(k: usize) -> (usize, String) {
+    let obj = std::fs::read_to_string("tests/scenes/terrain.obj").unwrap();
+    let (line, face) = obj
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| l.starts_with("f "))
+        .nth(k)
+        .expect("the terrain has that many triangles");
+    (line + 1, face.to_string())
+}
