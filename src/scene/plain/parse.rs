@@ -122,10 +122,14 @@ impl<'t> Reader<'t> {
         (self.peek() == Some(byte)).then(|| self.at += 1)
     }
 
+    /// Step over the bytes that `keep` takes, from here on.
+    fn skip_while(&mut self, keep: impl Fn(u8) -> bool) {
+        let rest = self.bytes.get(self.at..).unwrap_or_default();
+        self.at += rest.iter().take_while(|&&b| keep(b)).count();
+    }
+
     fn skip_blank(&mut self) {
-        while matches!(self.peek(), Some(b' ' | b'\t')) {
-            self.at += 1;
-        }
+        self.skip_while(|b| matches!(b, b' ' | b'\t'));
     }
 
     /// LF or CR LF; a lone CR is not a line end in TOML.
@@ -176,12 +180,7 @@ impl<'t> Reader<'t> {
     /// A bare key: letters, digits, `_` and `-` (quoted and dotted keys are not plain).
     fn key(&mut self) -> Option<&'t str> {
         let start = self.at;
-        while matches!(
-            self.peek(),
-            Some(b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'_' | b'-')
-        ) {
-            self.at += 1;
-        }
+        self.skip_while(|b| matches!(b, b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'_' | b'-'));
         (self.at > start).then(|| &self.text[start..self.at])
     }
 
@@ -321,12 +320,9 @@ impl<'t> Reader<'t> {
     /// Underscores, other bases, inf, nan and dates are not plain.
     fn scalar(&mut self) -> Option<Value<'t>> {
         let start = self.at;
-        while matches!(
-            self.peek(),
-            Some(b'0'..=b'9' | b'a'..=b'z' | b'A'..=b'Z' | b'+' | b'-' | b'.' | b'_' | b':')
-        ) {
-            self.at += 1;
-        }
+        self.skip_while(|b| {
+            matches!(b, b'0'..=b'9' | b'a'..=b'z' | b'A'..=b'Z' | b'+' | b'-' | b'.' | b'_' | b':')
+        });
         let word = &self.text[start..self.at];
         match word {
             "true" => return Some(Value::Bool(true)),
