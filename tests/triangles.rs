@@ -114,3 +114,29 @@ fn questions_ask_for_the_determinant_and_the_barycentric_weights() {
         assert_eq!(got.value, Value::Number(expected), "{quantity}");
     }
 }
+
+#[test]
+fn a_triangle_that_blocks_a_shadow_ray_says_so_after_its_t() {
+    // A floor behind the triangle (z = -1) and the lamp between them and the camera
+    // (z = 2): the floor points behind the triangle are in its shadow.
+    let text = SCENE.replace("position = [0, 0, 8]", "position = [0, 0, 2]")
+        + "[[planes]]\npoint = [0, 0, -1]\nnormal = [0, 0, 1]\n";
+    let scene = scene(&text);
+    let tree = (0..30)
+        .flat_map(|y| (0..40).map(move |x| (x, y)))
+        .map(|(x, y)| RayTree::of_pixel(&scene, x, y))
+        .find(|t| {
+            t.root
+                .shadows
+                .first()
+                .is_some_and(|s| s.blockers.iter().any(|b| t.object_name(b.object) == "tri"))
+        })
+        .expect("a floor pixel in the triangle's shadow");
+    let text = raytree::to_text(&tree);
+    // Its line ends with the verdict, not with "blocks at" and nothing after.
+    let line = text
+        .lines()
+        .find(|l| l.contains("t = e2·((o − a) × e1) / det = "))
+        .expect("the triangle's t");
+    assert!(line.ends_with(" → blocks"), "{line}");
+}

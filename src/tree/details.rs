@@ -193,8 +193,14 @@ pub(super) fn test_lines(test: &ShapeTest, shadow: bool) -> Vec<String> {
     }
 }
 
+/// What becomes of a root that is kept, before its t: "blocks at t = …" for a shadow ray.
 fn kept_word(shadow: bool) -> &'static str {
     if shadow { "blocks at" } else { "kept" }
+}
+
+/// What becomes of a crossing that is kept, after its t ("t = … → blocks").
+fn kept_verdict(shadow: bool) -> &'static str {
+    if shadow { "blocks" } else { "kept" }
 }
 
 fn sphere_lines(s: &SphereTest, shadow: bool) -> Vec<String> {
@@ -251,7 +257,7 @@ fn plane_line(p: &PlaneTest, shadow: bool) -> String {
     };
     let verdict = match p.rejected {
         Some(r) => format!("rejected: {}", r.describe()),
-        None => kept_word(shadow).to_string(),
+        None => kept_verdict(shadow).to_string(),
     };
     format!(
         "d·n = {}  t = (p − o)·n / d·n = {} → {verdict}",
@@ -335,7 +341,7 @@ fn triangle_lines(t: &TriangleTest, shadow: bool) -> Vec<String> {
     if let Some(time) = t.t {
         let verdict = match t.rejected {
             Some(r) => format!("rejected: {}", r.describe()),
-            None => kept_word(shadow).to_string(),
+            None => kept_verdict(shadow).to_string(),
         };
         out.push(format!(
             "t = e2·((o − a) × e1) / det = {} → {verdict}",
