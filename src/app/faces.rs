@@ -66,9 +66,11 @@ pub fn faces_hit(
                             (_, 1) => String::new(),
                             (k, of) => format!(" (the face's triangle {} of {of})", k + 1),
                         };
+                        // Tabs between a face's corners show as spaces, not as escapes.
+                        let text = text.replace('\t', " ");
                         Ok(format!(
                             "{file} line {line}: {}{cut}",
-                            printable::line(text)
+                            printable::line(&text)
                         ))
                     }
                     None => Err(format!("not in {file} (it has fewer triangles now)")),
