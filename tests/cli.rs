@@ -586,6 +586,28 @@ fn the_text_tree_gives_the_obj_line_of_each_mesh_triangle_hit() {
     assert!(!lesson.contains("Mesh triangles"), "{lesson}");
 }
 
+#[test]
+fn a_face_lines_tabs_show_as_spaces() {
+    let scratch = scratch();
+    let dir = scratch.path();
+    std::fs::write(
+        dir.join("tab.obj"),
+        "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf\t1\t2 3\n",
+    )
+    .unwrap();
+    let scene = dir.join("tab.toml");
+    let text = "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\nwidth = 40\nheight = 30\n\
+                [[meshes]]\nfile = \"tab.obj\"\nmaterial = { color = [1, 0, 0] }\n";
+    std::fs::write(&scene, text).unwrap();
+    let text = stdout(&raytree(&[
+        "tree",
+        scene.to_str().unwrap(),
+        "--pixel",
+        "20,15",
+    ]));
+    assert!(text.ends_with(": tab.obj line 4: f 1 2 3\n"), "{text}");
+}
+
 /// Run `raytree ARGS` for at most ten seconds.
 fn raytree_within_seconds(args: &[&str]) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_raytree"))
