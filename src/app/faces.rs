@@ -25,14 +25,14 @@ pub struct FaceHit {
 /// The mesh triangles the trees' rays hit, each with its face line, in the order of the
 /// scene's meshes and the triangles' indices. Each mesh file is read once, unless it is
 /// longer than `largest` bytes.
-pub fn faces_hit(
+pub fn faces_hit<'t>(
     scene: &Scene,
     folder: &Path,
-    trees: &[RayTree],
+    trees: impl IntoIterator<Item = &'t RayTree>,
     largest: Option<u64>,
 ) -> Vec<FaceHit> {
     let hits: BTreeSet<(usize, u32)> = trees
-        .iter()
+        .into_iter()
         .flat_map(|tree| tree.nodes())
         .filter_map(|node| node.hit.and_then(|hit| Some((hit.object, hit.triangle?))))
         .collect();
@@ -47,10 +47,9 @@ pub fn faces_hit(
             continue;
         }
         let file = printable::line(&mesh.file);
-        let path = folder.join(&mesh.file);
-        let size = std::fs::metadata(&path).map_or(0, |m| m.len());
-        let faces = match largest {
-            Some(largest) if size > largest => Err(format!(
+        let size = || std::fs::metadata(folder.join(&mesh.file)).map_or(0, |m| m.len());
+        let faces = match largest.map(|largest| (largest, size())) {
+            Some((largest, size)) if size > largest => Err(format!(
                 "its line is not looked up here: {file} is large ({} MB); raytree tree gives it",
                 size / 1_000_000
             )),

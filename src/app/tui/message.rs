@@ -96,19 +96,20 @@ pub enum Effect {
     Quit,
 }
 
-/// The longest mesh file whose face lines the inspector looks up with each tree: one of
-/// 8 MB (some 100,000 triangles) is read and scanned in a few milliseconds; the 77 MB of
-/// a million triangles took about 120 ms a tree, which the cursor would wait for.
+/// The longest mesh file whose face lines the inspector looks up with each tree: the
+/// 7 MB of 100,000 triangles cost at most some 10 ms a tree, the 77 MB of a million
+/// about 120 ms, which the cursor would wait for (`raytree tree`'s text, which looks the
+/// lines up, against its JSON, which does not, in interleaved runs).
 pub const FACE_LOOKUP_BYTES: u64 = 8 << 20;
 
 impl Msg {
     /// The answer to a tree job, with the lines of the mesh files its triangles come
     /// from (read where the job ran), for files of at most `FACE_LOOKUP_BYTES`.
     pub fn tree(job: &TreeJob, recording: PixelRecording) -> Msg {
-        let trees: Vec<_> = recording.samples.iter().map(|r| r.tree.clone()).collect();
+        let trees = recording.samples.iter().map(|r| &r.tree);
         Msg::TreeTraced {
             id: job.id,
-            faces: faces_hit(&job.scene, &job.folder, &trees, Some(FACE_LOOKUP_BYTES)),
+            faces: faces_hit(&job.scene, &job.folder, trees, Some(FACE_LOOKUP_BYTES)),
             recording: Box::new(recording),
         }
     }
