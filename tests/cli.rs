@@ -577,7 +577,7 @@ fn the_text_tree_gives_the_obj_line_of_each_mesh_triangle_hit() {
     let expected = format!("terrain[{k}]: terrain.obj line {line}: {face}\n");
     assert!(
         text.ends_with(&format!(
-            "Mesh triangles hit, from their files:\n  {expected}"
+            "Mesh triangles met, from their files:\n  {expected}"
         )),
         "{text}"
     );

@@ -116,6 +116,29 @@ fn the_details_of_a_mesh_hit_give_the_obj_line_of_its_triangle() {
 }
 
 #[test]
+fn the_details_of_a_shadow_ray_give_the_obj_line_of_the_triangle_in_its_way() {
+    let source = SceneSource::File(PathBuf::from("tests/scenes/canopy.toml"));
+    let mut app = common::app_on(source, Some((80, 64)), ColorMode::TrueColor);
+    press(&mut app, &[Tab, Down]);
+    let tree = &recording(&app).tree;
+    let node = tree.node(app.selected_ray()).unwrap();
+    let k = node.blockers[0].triangle.expect("the canopy's triangle") as usize;
+    let (line, face) = common::terrain_face(k);
+    let shown = screen(&mut app, 120, 40);
+    // Named, as a shadow ray may meet several, then the line's number and its text.
+    let from = format!("canopy[{k}] from terrain.obj line {line}:");
+    let rows: Vec<&str> = shown.lines().collect();
+    let at = rows.iter().position(|r| r.contains(&from));
+    assert!(
+        at.is_some_and(
+            |at| rows[at - 1].contains(&format!("blocked by canopy[{k}] t="))
+                && rows[at + 1].contains(&face)
+        ),
+        "{from} {face}\n{shown}"
+    );
+}
+
+#[test]
 fn blocked_shadow_details() {
     let mut app = app_for(Path::new(SCENE));
     // To the floor in the mirror's shadow, (100,170).

@@ -1,6 +1,8 @@
 //! Triangle meshes from OBJ files: the transform, located errors, smooth normals, the
 //! tree's names for a mesh's triangles, and the one code path from tree to image.
 
+mod common;
+
 use glam::DVec3;
 use raytree::app::render::render;
 use raytree::app::source::SceneSource;
@@ -308,4 +310,38 @@ fn a_mesh_file_over_the_size_given_is_not_read_again_for_its_face_lines() {
             Err(why) => assert!(!read && why.contains("terrain.obj is large"), "{why}"),
         }
     }
+}
+
+#[test]
+fn a_shadow_ray_names_the_mesh_triangle_in_its_way_and_its_obj_line() {
+    use raytree::app::faces::{FaceHit, faces_hit};
+    let scene = SceneSource::File(PathBuf::from("tests/scenes/canopy.toml"))
+        .load()
+        .unwrap_or_else(|e| panic!("{e}"));
+    // The floor under the canopy, in its shadow.
+    let tree = RayTree::of_pixel(&scene, 80, 64);
+    let hit = tree.root.hit.expect("pixel 80,64 sees the floor");
+    assert_eq!(tree.object_name(hit.object), "floor");
+    let shadow = &tree.root.shadows[0];
+    let [blocker] = shadow.blockers[..] else {
+        panic!("one blocker: {:?}", shadow.blockers);
+    };
+    assert_eq!(tree.object_name(blocker.object), "canopy");
+    let k = blocker.triangle.expect("a mesh blocker names its triangle");
+    assert!(shadow.tests.iter().any(|t| t.triangle == Some(k)));
+    let text = raytree::to_text(&tree);
+    assert!(
+        text.contains(&format!("blocked by canopy[{k}] t=")),
+        "{text}"
+    );
+    // Its face line, as the text tree and the inspector give it.
+    let (line, face) = common::terrain_face(k as usize);
+    let faces = faces_hit(&scene, Path::new("tests/scenes"), [&tree], None);
+    let from = Ok(format!("terrain.obj line {line}: {face}"));
+    let expected = FaceHit {
+        object: blocker.object,
+        triangle: k,
+        from,
+    };
+    assert_eq!(faces, [expected]);
 }

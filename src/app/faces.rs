@@ -1,4 +1,5 @@
-//! The lines of their OBJ files that the mesh triangles a pixel's rays hit come from: a
+//! The lines of their OBJ files that the mesh triangles a pixel's rays met (hit, or found
+//! in a shadow ray's way) come from: a
 //! tree names a triangle by its mesh and index, and a renderer's author looks the face
 //! up in the file by its line. The core reads no file; this layer reads the mesh files
 //! again, from the scene's folder, as loading did.
@@ -10,7 +11,7 @@ use crate::tree::RayTree;
 use std::collections::BTreeSet;
 use std::path::Path;
 
-/// A mesh triangle a ray hit, and the line of its file it comes from.
+/// A mesh triangle a ray hit or a shadow ray met, and the line of its file it comes from.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FaceHit {
     /// The mesh, as trees number objects (after the scene's objects).
@@ -22,7 +23,7 @@ pub struct FaceHit {
     pub from: Result<String, String>,
 }
 
-/// The mesh triangles the trees' rays hit, each with its face line, in the order of the
+/// The mesh triangles the trees' rays met, each with its face line, in the order of the
 /// scene's meshes and the triangles' indices. Each mesh file is read once, unless it is
 /// longer than `largest` bytes.
 pub fn faces_hit<'t>(
@@ -34,7 +35,7 @@ pub fn faces_hit<'t>(
     let hits: BTreeSet<(usize, u32)> = trees
         .into_iter()
         .flat_map(|tree| tree.nodes())
-        .filter_map(|node| node.hit.and_then(|hit| Some((hit.object, hit.triangle?))))
+        .flat_map(|node| node.mesh_triangles())
         .collect();
     let mut found = Vec::new();
     for (index, mesh) in scene.meshes.iter().enumerate() {

@@ -88,6 +88,9 @@ pub struct Hit {
 pub struct Blocker {
     /// The object, an index into the scene's objects (a mesh counts after them).
     pub object: usize,
+    /// For a mesh: the triangle in the way, by its index among the file's triangles.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub triangle: Option<u32>,
     /// Where the shadow ray meets it: 0 < t < 1 between point and light.
     pub t: f64,
     /// The share of light it lets through under the shadow policy.

@@ -186,7 +186,8 @@ fn shadow_ray<R: Recorder>(
             let primitive = &scene.primitives[index];
             let object = primitive.object as usize;
             let (test, kept) = primitive.shape.test(&ray, span);
-            rec.object_test(object, scene.triangle(primitive), &test);
+            let triangle = scene.triangle(primitive);
+            rec.object_test(object, triangle, &test);
             let Some(t) = kept else {
                 return Some(span.max);
             };
@@ -198,6 +199,7 @@ fn shadow_ray<R: Recorder>(
             };
             rec.blocker(&Blocker {
                 object,
+                triangle,
                 t,
                 transmission,
             });

@@ -359,7 +359,7 @@ fn shadow_lines(tree: &RayTree, node: &RayNode) -> Vec<String> {
         .map(|b| {
             format!(
                 "blocker {} at t = {} (0 < t < 1: between point and light) lets through {}",
-                tree.object_name(b.object),
+                tree.part_name(b.object, b.triangle),
                 number(b.t),
                 number(b.transmission)
             )

@@ -281,6 +281,16 @@ impl RayNode {
         self.blockers.iter().map(|b| b.transmission).product()
     }
 
+    /// The mesh triangles this ray met, as (object, triangle): the one it hit, or for a
+    /// shadow ray those in the way of its light, in the order met.
+    pub fn mesh_triangles(&self) -> impl Iterator<Item = (usize, u32)> + '_ {
+        let hit = self.hit.map(|h| (h.object, h.triangle));
+        let blockers = self.blockers.iter().map(|b| (b.object, b.triangle));
+        hit.into_iter()
+            .chain(blockers)
+            .filter_map(|(object, triangle)| Some((object, triangle?)))
+    }
+
     /// The children in the order they were traced: shadow rays, reflected, refracted.
     pub fn children(&self) -> impl Iterator<Item = &RayNode> {
         self.shadows

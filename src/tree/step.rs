@@ -184,7 +184,7 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
         StepEvent::Blocker(i) => node.blockers.get(i).map_or_else(String::new, |b| {
             format!(
                 "blocked by {} at t = {}, lets through {}",
-                tree.object_name(b.object),
+                tree.part_name(b.object, b.triangle),
                 number(b.t),
                 number(b.transmission)
             )

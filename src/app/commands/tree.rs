@@ -79,8 +79,8 @@ impl Tree {
     }
 }
 
-/// The lines of their OBJ files that the mesh triangles the trees' rays hit come from,
-/// under a heading; empty when no ray hit a mesh.
+/// The lines of their OBJ files that the mesh triangles the trees' rays met (hit, or
+/// found in a shadow ray's way) come from, under a heading; empty when no ray met a mesh.
 fn faces_text(scene: &Scene, folder: &Path, trees: &[RayTree]) -> String {
     let faces = faces_hit(scene, folder, trees, None);
     if faces.is_empty() {
@@ -95,7 +95,7 @@ fn faces_text(scene: &Scene, folder: &Path, trees: &[RayTree]) -> String {
         })
         .collect();
     format!(
-        "\nMesh triangles hit, from their files:\n{}\n",
+        "\nMesh triangles met, from their files:\n{}\n",
         lines.join("\n")
     )
 }

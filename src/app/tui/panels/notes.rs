@@ -87,19 +87,25 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
         .into_iter()
         .map(|l| Line::styled(l, theme::ray_kind(node.kind).add_modifier(Modifier::BOLD)))
         .collect();
-    // A mesh triangle hit: the line of its file it comes from, under the summary.
-    let face = node.hit.and_then(|hit| {
-        let triangle = hit.triangle?;
-        let faces = &ctx.state.faces;
-        faces
-            .iter()
-            .find(|f| (f.object, f.triangle) == (hit.object, triangle))
+    // The mesh triangles it met: the line of its file each comes from, under the summary
+    // (a shadow ray's blockers by name, as it may meet several).
+    let faces = node.mesh_triangles().filter_map(|(object, triangle)| {
+        let face =
+            (ctx.state.faces.iter()).find(|f| (f.object, f.triangle) == (object, triangle))?;
+        let from = match &face.from {
+            Ok(from) => format!("from {from}"),
+            Err(why) => why.clone(),
+        };
+        Some(match node.hit {
+            Some(_) => from,
+            None => format!("{} {from}", tree.part_name(object, Some(triangle))),
+        })
     });
-    let face = face.map(|f| match &f.from {
-        Ok(from) => format!("from {from}"),
-        Err(why) => why.clone(),
-    });
-    for line in face.into_iter().chain(node_details(tree, node)) {
+    for line in faces
+        .collect::<Vec<_>>()
+        .into_iter()
+        .chain(node_details(tree, node))
+    {
         let line = ctx.state.hidden(&line);
         lines.extend(fit::wrap(&line, room).into_iter().map(Line::from));
     }
