@@ -158,18 +158,26 @@ fn a_face_naming_no_normal_in_a_smooth_mesh_is_shaded_flat_and_warned_of() {
     let root = Recording::of_ray(&scene, &ray).tree.root;
     let hit = root.hit.unwrap();
     assert_eq!(hit.triangle, Some(1));
-    assert!((hit.normal - DVec3::Z).length() < 1e-12, "{}", hit.normal);
-    // Its corners all take the face's own normal.
-    let corners = root.corner_normals.unwrap();
+    // Shaded as in a flat mesh, by its own normal, and the tree says why.
+    assert_eq!((hit.normal, hit.face_normal), (DVec3::Z, None));
+    assert_eq!(root.corner_normals, None);
+    assert!(root.shaded_flat);
+    let text = raytree::to_text(&Recording::of_ray(&scene, &ray).tree);
     assert!(
-        corners.iter().all(|n| (*n - DVec3::Z).length() < 1e-12),
-        "{corners:?}"
+        text.contains("(shaded flat, by the face's own normal, though the mesh is smooth: a corner of its face names no usable normal in the file)"),
+        "{text}"
+    );
+    assert!(
+        !text.contains("(smooth: ") && !text.contains("na = "),
+        "{text}"
     );
     // The face that names its normals is still smooth.
     let ray = raytree::Ray::new(DVec3::new(0.5, -0.5, 5.0), DVec3::NEG_Z);
-    let hit = Recording::of_ray(&scene, &ray).tree.root.hit.unwrap();
+    let root = Recording::of_ray(&scene, &ray).tree.root;
+    let hit = root.hit.unwrap();
     assert_eq!(hit.triangle, Some(0));
     assert!(hit.normal.x > 0.1, "{}", hit.normal);
+    assert!(root.corner_normals.is_some() && !root.shaded_flat);
     assert_eq!(
         scene.warnings(),
         [

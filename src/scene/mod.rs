@@ -292,14 +292,29 @@ impl Scene {
 
     /// The normals at the corners of triangle `triangle` (its index among the file's
     /// triangles) of the smooth mesh that is object `object`: what its shading normal
-    /// interpolates. None for a flat mesh, another object, or a triangle left out.
+    /// interpolates. None for a flat mesh, another object, a triangle left out or one
+    /// shaded flat.
     pub fn corner_normals(&self, object: usize, triangle: u32) -> Option<[DVec3; 3]> {
+        let (normals, k) = self.smooth_triangle(object, triangle)?;
+        normals.at(k)
+    }
+
+    /// Whether triangle `triangle` of a smooth mesh, object `object`, is shaded flat by
+    /// its own normal: a corner of its face names no usable normal in the file.
+    pub fn shaded_flat(&self, object: usize, triangle: u32) -> bool {
+        self.smooth_triangle(object, triangle)
+            .is_some_and(|(normals, k)| normals.at(k).is_none())
+    }
+
+    /// The normals of the smooth mesh that is object `object`, and which of its kept
+    /// triangles is the file's triangle `triangle`.
+    fn smooth_triangle(&self, object: usize, triangle: u32) -> Option<(&SmoothNormals, usize)> {
         let mesh = self.meshes.get(object.checked_sub(self.objects.len())?)?;
         let normals = mesh.normals.as_ref()?;
         let kept = &self.primitives[mesh.primitives.clone()];
         // The mesh's primitives are its kept triangles in the file's order.
         let k = kept.binary_search_by_key(&triangle, |p| p.part).ok()?;
-        Some(normals.at(k))
+        Some((normals, k))
     }
 
     /// Whether the surface colour of object `index` depends on where the ray hits.

@@ -103,6 +103,11 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
                     vector(nc)
                 ));
             }
+        } else if node.shaded_flat {
+            out.push(
+                "  (shaded flat, by the face's own normal, though the mesh is smooth: a corner of its face names no usable normal in the file)"
+                    .to_string(),
+            );
         }
     } else if node.outcome == Outcome::Miss {
         out.push("nearest: none → background colour".to_string());

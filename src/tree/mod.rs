@@ -100,10 +100,13 @@ pub struct RayNode {
     /// The nearest hit, for a ray that hit.
     pub hit: Option<Hit>,
     /// For a hit on a triangle of a smooth mesh: the normals at its corners a, b and c,
-    /// which the normal it is shaded by interpolates (each the face's own where a corner
-    /// of the face names no usable normal in the file).
+    /// which the normal it is shaded by interpolates.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub corner_normals: Option<[DVec3; 3]>,
+    /// For a hit on a triangle of a smooth mesh that is shaded flat, by its own normal:
+    /// a corner of its face names no usable normal in the file.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub shaded_flat: bool,
     /// RT_shade's ambient term, for a ray that hit.
     pub ambient: Option<DVec3>,
     /// Each light's terms, for a ray that hit, in the order of the scene's lights.

@@ -141,6 +141,7 @@ impl<'s> TreeRecorder<'s> {
             outcome: Outcome::Miss,
             hit: None,
             corner_normals: None,
+            shaded_flat: false,
             ambient: None,
             lighting: Vec::new(),
             shadows: Vec::new(),
@@ -271,6 +272,10 @@ impl Recorder for TreeRecorder<'_> {
         node.corner_normals = hit
             .filter(|hit| hit.face_normal.is_some())
             .and_then(|hit| scene.corner_normals(hit.object, hit.triangle?));
+        node.shaded_flat = hit.is_some_and(|hit| {
+            hit.triangle
+                .is_some_and(|k| scene.shaded_flat(hit.object, k))
+        });
         node.outcome = if hit.is_some() {
             Outcome::Hit
         } else {

@@ -54,28 +54,32 @@ pub struct Mesh {
 /// million-triangle mesh keeps 24 MB of them, not the 72 MB of three per triangle).
 #[derive(Clone, Debug, PartialEq)]
 pub struct SmoothNormals {
-    /// The file's normals, transformed and of unit length, and the own normal of each
-    /// triangle that has a corner without a usable one.
+    /// The file's normals, transformed and of unit length.
     pub normals: Vec<DVec3>,
-    /// For each kept triangle, the normals at a, b and c.
+    /// For each kept triangle, the normals at a, b and c; [`FLAT`] for one shaded flat.
     pub corners: Vec<[u32; 3]>,
-    /// Kept triangles shaded flat, their face's own normal at each corner: a corner of
+    /// Kept triangles shaded flat, by their own normal, as in a flat mesh: a corner of
     /// their face names no normal in the file, or one that cannot be normalised.
     pub flat: usize,
 }
 
+/// The corners of a triangle of a smooth mesh that is shaded flat.
+pub const FLAT: [u32; 3] = [u32::MAX; 3];
+
 impl SmoothNormals {
-    /// The normals at the corners of kept triangle `k`.
-    pub fn at(&self, k: usize) -> [DVec3; 3] {
-        self.corners[k].map(|i| self.normals[i as usize])
+    /// The normals at the corners of kept triangle `k`; None when it is shaded flat.
+    #[inline]
+    pub fn at(&self, k: usize) -> Option<[DVec3; 3]> {
+        let corners = self.corners[k];
+        (corners != FLAT).then(|| corners.map(|i| self.normals[i as usize]))
     }
 }
 
 impl Mesh {
     /// The normal to shade by at barycentric (u, v) of kept triangle `k`: the vertex
-    /// normals interpolated, or None for a flat mesh.
+    /// normals interpolated, or None for a flat mesh or a triangle shaded flat.
     pub fn smooth_normal(&self, k: usize, (u, v): (f64, f64)) -> Option<DVec3> {
-        let [na, nb, nc] = self.normals.as_ref()?.at(k);
+        let [na, nb, nc] = self.normals.as_ref()?.at(k)?;
         (na * (1.0 - u - v) + nb * u + nc * v).try_normalize()
     }
 }
@@ -193,8 +197,8 @@ fn read_obj(
             .collect();
         let vertex = |i: u32| positions[i as usize];
         // The model's normals, transformed, go after those of the models before it; a
-        // normal that cannot be normalised is left out (None), and its corners take the
-        // face's own.
+        // normal that cannot be normalised is left out (None), and a face with such a
+        // corner is shaded flat.
         let first = normals.as_ref().map_or(0, |n| n.normals.len()) as u32;
         let mut usable = Vec::new();
         if let Some(list) = &mut normals {
@@ -224,10 +228,9 @@ fn read_obj(
                         .filter(|_| named)
                         .and_then(|n| Some([normal(n[0])?, normal(n[1])?, normal(n[2])?]));
                     let corners = at_corners.unwrap_or_else(|| {
-                        // A corner without a usable normal: the face's own, at all three.
-                        list.normals.push(e1.cross(e2).normalize());
+                        // A corner without a usable normal: shaded by the face's own.
                         list.flat += 1;
-                        [list.normals.len() as u32 - 1; 3]
+                        FLAT
                     });
                     list.corners.push(corners);
                 }
@@ -390,7 +393,7 @@ mod tests {
         let t = Transform::new(DVec3::ONE, DVec3::new(90.0, 0.0, 0.0), DVec3::ZERO);
         let mut primitives = Vec::new();
         let read = read_obj(CUBE_CORNER.as_bytes(), &t, true, (&mut primitives, 0)).unwrap();
-        let [na, _, _] = read.normals.unwrap().at(0);
+        let [na, _, _] = read.normals.unwrap().at(0).unwrap();
         assert!((na - DVec3::NEG_Y).length() < 1e-12, "{na}");
         assert_eq!((read.total, primitives.len()), (1, 1));
     }
