@@ -9,7 +9,7 @@ use raytree::app::preview;
 use raytree::app::preview::ColorMode;
 use raytree::app::source::SceneSource;
 use raytree::app::tui::{App, Effect, PreviewJob, Progress};
-use raytree::geometry::{Accel, Ray, Shape, Span, Sphere};
+use raytree::geometry::{Accel, Ray, Shape, Span, Sphere, Triangle};
 use raytree::scene::Scene;
 use raytree::trace::{NoRecord, trace_pixel};
 use raytree::tree::Recording;
@@ -145,6 +145,26 @@ fn bvh_build(bencher: Bencher, n: usize) {
                 ),
                 radius: 0.3,
             })
+        })
+        .collect();
+    bencher.bench(|| Accel::build(black_box(&shapes).iter()));
+}
+
+/// The hierarchy over a terrain of `n` triangles, in rows as a mesh file gives them (the
+/// million of scripts/gen-mesh.py's largest, without reading a file).
+#[divan::bench(args = [100_000, 1_000_000], sample_count = 10)]
+fn bvh_build_terrain(bencher: Bencher, n: usize) {
+    let side = ((n / 2) as f64).sqrt() as usize;
+    let vertex = |x: usize, z: usize| {
+        let (u, v) = (x as f64 / side as f64, z as f64 / side as f64);
+        DVec3::new(u, ((u * 9.0).sin() + (v * 7.0).cos()) * 0.1, v)
+    };
+    let shapes: Vec<Shape> = (0..side * side)
+        .flat_map(|k| {
+            let (x, z) = (k % side, k / side);
+            let [a, b, c, d] =
+                [(x, z), (x + 1, z), (x, z + 1), (x + 1, z + 1)].map(|(x, z)| vertex(x, z));
+            [[a, b, c], [b, d, c]].map(|vertices| Shape::Triangle(Triangle { vertices }))
         })
         .collect();
     bencher.bench(|| Accel::build(black_box(&shapes).iter()));
