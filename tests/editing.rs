@@ -12,7 +12,7 @@ use raytree::app::source::SceneSource;
 use raytree::app::tui::{App, Effect, FileWatch, Msg, Tab as Shown};
 use raytree::geometry::Shape;
 use raytree::scene::Scene;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// The test scene copied into a scratch folder, and the inspector on its glass sphere.
 fn scratch_app() -> (tempfile::TempDir, PathBuf, App) {
@@ -341,4 +341,99 @@ fn the_edit_panel_turns_a_mesh_and_the_tree_follows() {
     assert_eq!(hit(&app).triangle, Some(53));
     press(&mut app, &[Char('u')]);
     assert_eq!(hit(&app).triangle, Some(68));
+}
+
+/// The mesh scene and its OBJ file copied into a scratch folder, the inspector on the
+/// terrain at the centre.
+fn scratch_mesh_app() -> (tempfile::TempDir, PathBuf, App) {
+    let dir = tempfile::tempdir().unwrap();
+    for file in ["mesh.toml", "terrain.obj"] {
+        std::fs::copy(format!("tests/scenes/{file}"), dir.path().join(file)).unwrap();
+    }
+    let app = app_on(
+        SceneSource::File(dir.path().join("mesh.toml")),
+        None,
+        ColorMode::TrueColor,
+    );
+    let obj = dir.path().join("terrain.obj");
+    (dir, obj, app)
+}
+
+/// The line the inspector gives for the triangle the picked pixel's primary ray hit.
+fn face_line_shown(app: &App) -> String {
+    let faces = &app.state().faces;
+    assert_eq!(faces.len(), 1, "{faces:?}");
+    faces[0].from.clone().unwrap()
+}
+
+#[test]
+fn a_comment_added_to_a_mesh_file_moves_the_obj_line_shown() {
+    let (_dir, obj, mut app) = scratch_mesh_app();
+    let mut watch = FileWatch::new(app.state().source.clone());
+    let before = face_line_shown(&app);
+    let text = std::fs::read_to_string(&obj).unwrap();
+    std::fs::write(&obj, format!("# a comment\n{text}")).unwrap();
+    let result = watch.poll().expect("the mesh file changed");
+    app.handle(Msg::Reloaded {
+        source: app.state().source.clone(),
+        result,
+    });
+    app.work_here();
+    // The same triangles, so the same tree; its face is one line further down.
+    let line = |from: &str| -> usize {
+        let at = from.split(" line ").nth(1).unwrap();
+        at.split(':').next().unwrap().parse().unwrap()
+    };
+    let after = face_line_shown(&app);
+    assert_eq!(line(&after), line(&before) + 1, "{before} → {after}");
+}
+
+#[test]
+fn a_mesh_file_changed_while_the_scene_is_edited_is_shown() {
+    let (_dir, obj, mut app) = scratch_mesh_app();
+    let mut watch = FileWatch::new(app.state().source.clone());
+    // An edit unsaved, or saved (the scene file is then the editor's text): either way the
+    // mesh file's change is taken.
+    for save in [false, true] {
+        mesh_file_changed_while_edited(&mut app, &mut watch, &obj, save);
+    }
+}
+
+fn mesh_file_changed_while_edited(app: &mut App, watch: &mut FileWatch, obj: &Path, save: bool) {
+    command(app, "set render.max_depth 3");
+    if save {
+        command(app, "w");
+        // The write is the app's own: nothing to take from it.
+        if let Some(result) = watch.poll() {
+            app.handle(Msg::Reloaded {
+                source: app.state().source.clone(),
+                result,
+            });
+            app.work_here();
+        }
+    }
+    let before = root_hit(app).t;
+    // The whole terrain 0.1 lower: the centre's ray meets it further away.
+    let text = std::fs::read_to_string(obj).unwrap();
+    let lowered: Vec<String> = text
+        .lines()
+        .map(|l| match l.strip_prefix("v ") {
+            Some(xyz) => {
+                let v: Vec<f64> = xyz.split_whitespace().map(|n| n.parse().unwrap()).collect();
+                format!("v {} {} {}", v[0], v[1] - 0.1, v[2])
+            }
+            None => l.to_string(),
+        })
+        .collect();
+    std::fs::write(obj, lowered.join("\n") + "\n").unwrap();
+    let result = watch.poll().expect("the mesh file changed");
+    app.handle(Msg::Reloaded {
+        source: app.state().source.clone(),
+        result,
+    });
+    app.work_here();
+    let after = root_hit(app).t;
+    assert!(after > before, "saved {save}: {before} → {after}");
+    // And the edit stays.
+    assert_eq!(app.state().scene.settings.max_depth, 3);
 }

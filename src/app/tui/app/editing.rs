@@ -238,14 +238,17 @@ impl App {
         }
     }
 
-    /// The scene file changed on disk and loads as `scene`. With edits unsaved, they are
-    /// applied again to the file's new text (those that no longer apply are said); the
-    /// file written back from here is no change at all.
+    /// The scene file or one of its mesh files changed on disk, and the scene loads as
+    /// `scene`. With edits unsaved, they are applied again to the file's new text (those
+    /// that no longer apply are said); the file written back from here, with its mesh
+    /// files unchanged, is no change at all.
     pub(super) fn reloaded(&mut self, scene: Scene) {
         self.state.reload_error = None;
         let mut note = String::new();
-        let scene = match (self.state.editor.as_mut(), self.state.source.read()) {
-            (Some(editor), Ok(text)) if editor.holds(&text.text) => return,
+        let (scene, rebased) = match (self.state.editor.as_mut(), self.state.source.read()) {
+            // The file is the editor's text: `scene` is the editor's, with the mesh files
+            // as they are now.
+            (Some(editor), Ok(text)) if editor.holds(&text.text) => (scene, false),
             (Some(editor), Ok(text)) => match editor.rebase(&text.text) {
                 Ok((edited, dropped)) => {
                     if editor.unsaved() {
@@ -254,13 +257,22 @@ impl App {
                     for refused in dropped {
                         note += &format!("; dropped {refused}");
                     }
-                    edited
+                    (edited, true)
                 }
-                Err(_) => scene,
+                Err(_) => (scene, false),
             },
-            (None, _) if scene == *self.state.scene => return,
-            _ => scene,
+            _ => (scene, false),
         };
+        if !rebased && scene == *self.state.scene {
+            // Nothing to show anew; but the lines of the mesh files that the tree's
+            // triangles come from may have moved (a comment added), so they are looked
+            // up again with the tree.
+            if !scene.meshes.is_empty() {
+                let (x, y) = self.state.cursor;
+                self.pick(x, y);
+            }
+            return;
+        }
         self.state.scene = Arc::new(scene);
         self.state
             .say(format!("reloaded {}{note}", self.state.path_shown()));
