@@ -56,7 +56,8 @@ pub struct Mesh {
 pub struct SmoothNormals {
     /// The file's normals, transformed and of unit length.
     pub normals: Vec<DVec3>,
-    /// For each kept triangle, the normals at a, b and c; [`FLAT`] for one shaded flat.
+    /// For each kept triangle, the normals at a, b and c; `u32::MAX` at each for one
+    /// shaded flat.
     pub corners: Vec<[u32; 3]>,
     /// Kept triangles shaded flat, by their own normal, as in a flat mesh: a corner of
     /// their face names no normal in the file, or one that cannot be normalised.
@@ -64,7 +65,7 @@ pub struct SmoothNormals {
 }
 
 /// The corners of a triangle of a smooth mesh that is shaded flat.
-pub const FLAT: [u32; 3] = [u32::MAX; 3];
+const FLAT: [u32; 3] = [u32::MAX; 3];
 
 impl SmoothNormals {
     /// The normals at the corners of kept triangle `k`; None when it is shaded flat.
