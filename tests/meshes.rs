@@ -184,6 +184,17 @@ fn a_face_naming_no_normal_in_a_smooth_mesh_is_shaded_flat_and_warned_of() {
             "mesh m: smooth = true, but 1 of its 2 triangles has a corner without a usable normal in m.obj: it is shaded flat"
         ]
     );
+    // Normal 0, which OBJ's counting from 1 does not have, is no normal either (tobj
+    // would give that corner the one before), in an ASCII line or not (a no-break space,
+    // which tobj splits at too).
+    for face in ["f 1//1 3//2 4//0", "f 1//1\u{a0}3//2 4//0"] {
+        let obj = LEANING.replace("f 1//1 3//2 4//1", face);
+        let scene = with_obj("smooth = true\n", &obj).unwrap();
+        let ray = raytree::Ray::new(DVec3::new(-0.5, 0.5, 5.0), DVec3::NEG_Z);
+        let root = Recording::of_ray(&scene, &ray).tree.root;
+        assert!(root.shaded_flat && root.hit.unwrap().face_normal.is_none());
+        assert_eq!(scene.warnings().len(), 1, "{:?}", scene.warnings());
+    }
     // One corner without a normal is enough; a quad of two triangles counts as two.
     let quad = "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0 0 1\n\
                 f 1//1 2//1 3\nf 1 2 3 4\nf 1//1 2//1 3//1\n";

@@ -99,8 +99,8 @@ fn corners(line: &[u8]) -> Option<(usize, bool)> {
         });
     }
     // Nearly every line, by bytes in one pass: words split at white space as `tobj`
-    // splits them (for ASCII, `char::is_whitespace`), a corner naming a normal when
-    // something follows its second `/` (before any third).
+    // splits them (for ASCII, `char::is_whitespace`), a corner naming a normal when a
+    // digit other than 0 follows its second `/` (before any third; see corner_normals).
     let space = |b: u8| char::from(b).is_whitespace();
     let mut at = line.iter().position(|&b| !space(b))?;
     if !matches!(line[at], b'f' | b'l') || line.get(at + 1).is_some_and(|&b| !space(b)) {
@@ -117,7 +117,7 @@ fn corners(line: &[u8]) -> Option<(usize, bool)> {
         while at < line.len() && !space(line[at]) {
             match line[at] {
                 b'/' => slashes += 1,
-                _ if slashes == 2 => normal = true,
+                b'1'..=b'9' if slashes == 2 => normal = true,
                 _ => {}
             }
             at += 1;

@@ -56,7 +56,8 @@ fn is_element(line: &[u8]) -> bool {
 }
 
 /// The corners of a face line that name a normal (`a//n` or `a/t/n`), in order; none
-/// for any other line.
+/// for any other line. Normal 0, which OBJ's counting from 1 does not have, names none:
+/// `tobj` reads it as no normal at all.
 pub(super) fn corner_normals(line: &[u8]) -> impl Iterator<Item = bool> + '_ {
     let words = std::str::from_utf8(line)
         .ok()
@@ -66,7 +67,7 @@ pub(super) fn corner_normals(line: &[u8]) -> impl Iterator<Item = bool> + '_ {
         corner
             .split('/')
             .nth(2)
-            .is_some_and(|normal| !normal.is_empty())
+            .is_some_and(|normal| normal.bytes().any(|b| matches!(b, b'1'..=b'9')))
     })
 }
 
