@@ -77,6 +77,13 @@ fn obj_errors_name_the_scene_key_the_obj_file_and_its_line() {
         ),
         "{err}"
     );
+    // A face of no corners, which tobj refuses only where its object ends.
+    let empty = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf\nf 1 2 3\n# end\n";
+    let err = with_obj("", empty).unwrap_err().to_string();
+    assert!(
+        err.contains("in mesh file \"m.obj\", line 5 (`f`): expected a face: f and its corners"),
+        "{err}"
+    );
     let err = with_obj("scale = 0\n", ONE).unwrap_err().to_string();
     assert!(
         err.contains("mesh.toml:13:9: expected a scale: a number, or [x, y, z], finite and not 0"),

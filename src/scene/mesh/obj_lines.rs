@@ -84,6 +84,15 @@ pub(super) fn face_out_of_bounds(bytes: &[u8], which: usize, prefix: &str) -> Op
     None
 }
 
+/// The first face line of no corners at all (`f` alone): `tobj` refuses it as an
+/// invalid polygon only when its object ends, lines later.
+pub(super) fn empty_face(bytes: &[u8]) -> Option<usize> {
+    lines(bytes).find_map(|(number, line)| {
+        let mut words = line.split_whitespace();
+        (words.next() == Some("f") && words.next().is_none()).then_some(number)
+    })
+}
+
 /// The first `v` line with a coordinate that is not a finite number (tobj reads `nan`,
 /// `inf` and `1e999` as numbers).
 pub(super) fn non_finite_vertex(bytes: &[u8]) -> Option<usize> {

@@ -2,7 +2,7 @@
 //! on one when that fails, so that an error is located in the file as a whole.
 
 use super::halves;
-use super::obj_lines::{Counting, at_line, face_out_of_bounds};
+use super::obj_lines::{Counting, at_line, empty_face, face_out_of_bounds};
 
 /// What `tobj` is asked for: triangles, and no points or lines.
 const OPTIONS: tobj::LoadOptions = tobj::LoadOptions {
@@ -69,6 +69,10 @@ fn models_in_one(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
                         at_line(bytes, line)
                     )
                 }
+                None if error == tobj::LoadError::InvalidPolygon => format!(
+                    "{}: expected a face: f and its corners, each a vertex index",
+                    at_line(bytes, empty_face(bytes).unwrap_or(reader.line()))
+                ),
                 // tobj reads lines of text: a byte that is not UTF-8 ends the reading.
                 None if error == tobj::LoadError::ReadError => format!(
                     "line {}: not UTF-8 text; expected an OBJ file, which is text",
