@@ -437,3 +437,40 @@ fn mesh_file_changed_while_edited(app: &mut App, watch: &mut FileWatch, obj: &Pa
     // And the edit stays.
     assert_eq!(app.state().scene.settings.max_depth, 3);
 }
+
+#[test]
+fn no_obj_line_is_looked_up_in_a_mesh_file_that_does_not_load() {
+    let (_dir, obj, mut app) = scratch_mesh_app();
+    let mut watch = FileWatch::new(app.state().source.clone());
+    let before = face_line_shown(&app);
+    let text = std::fs::read_to_string(&obj).unwrap();
+    let mut reload = |app: &mut App| {
+        let result = watch.poll().expect("the mesh file changed");
+        app.handle(Msg::Reloaded {
+            source: app.state().source.clone(),
+            result,
+        });
+        app.work_here();
+    };
+    // Ten faces fewer and a vertex that does not read: the last good scene stays, and
+    // its triangles' lines are not those of the file now.
+    let first_faces = text.find("\nf ").unwrap() + 1;
+    let tenth_face_ends = first_faces + text[first_faces..].match_indices('\n').nth(9).unwrap().0;
+    let broken = format!("{}{}", &text[..first_faces], &text[tenth_face_ends + 1..]);
+    std::fs::write(&obj, broken + "v 1 nope 0\n").unwrap();
+    reload(&mut app);
+    assert!(app.state().reload_error.is_some());
+    press(&mut app, &[Char('l'), Char('h')]);
+    let faces = &app.state().faces;
+    assert_eq!(faces.len(), 1, "{faces:?}");
+    let why = faces[0].from.clone().unwrap_err();
+    assert!(
+        why.contains("the scene's files on disk do not load"),
+        "{why}"
+    );
+    // Mended, the lines are looked up again.
+    std::fs::write(&obj, &text).unwrap();
+    reload(&mut app);
+    assert!(app.state().reload_error.is_none());
+    assert_eq!(face_line_shown(&app), before);
+}

@@ -328,7 +328,7 @@ fn a_mesh_file_over_the_size_given_is_not_read_again_for_its_face_lines() {
     let size = std::fs::metadata(folder.join("terrain.obj")).unwrap().len();
     let trees = [tree];
     for (largest, read) in [(None, true), (Some(size), true), (Some(size - 1), false)] {
-        let faces = faces_hit(&scene, folder, &trees, largest);
+        let faces = faces_hit(&scene, Some(folder), &trees, largest);
         assert_eq!(faces.len(), 1);
         assert_eq!(faces[0].triangle, k);
         match &faces[0].from {
@@ -362,7 +362,7 @@ fn a_shadow_ray_names_the_mesh_triangle_in_its_way_and_its_obj_line() {
     );
     // Its face line, as the text tree and the inspector give it.
     let (line, face) = common::terrain_face(k as usize);
-    let faces = faces_hit(&scene, Path::new("tests/scenes"), [&tree], None);
+    let faces = faces_hit(&scene, Some(Path::new("tests/scenes")), [&tree], None);
     let from = Ok(format!("terrain.obj line {line}: {face}"));
     let expected = FaceHit {
         object: blocker.object,

@@ -24,11 +24,12 @@ pub struct FaceHit {
 }
 
 /// The mesh triangles the trees' rays met, each with its face line, in the order of the
-/// scene's meshes and the triangles' indices. Each mesh file is read once, unless it is
-/// longer than `largest` bytes.
+/// scene's meshes and the triangles' indices. Each mesh file is read once from `folder`,
+/// unless it is longer than `largest` bytes; none is read without a folder (the files
+/// there are not known to be those the scene was read from).
 pub fn faces_hit<'t>(
     scene: &Scene,
-    folder: &Path,
+    folder: Option<&Path>,
     trees: impl IntoIterator<Item = &'t RayTree>,
     largest: Option<u64>,
 ) -> Vec<FaceHit> {
@@ -48,16 +49,7 @@ pub fn faces_hit<'t>(
             continue;
         }
         let file = printable::line(&mesh.file);
-        let size = || std::fs::metadata(folder.join(&mesh.file)).map_or(0, |m| m.len());
-        let faces = match largest.map(|largest| (largest, size())) {
-            Some((largest, size)) if size > largest => Err(format!(
-                "its line is not looked up here: {file} is large ({} MB); raytree tree gives it",
-                size / 1_000_000
-            )),
-            _ => read_mesh_file(folder, &mesh.file)
-                .map(|bytes| face_lines(&bytes, &wanted))
-                .map_err(|e| format!("{file} not read again: {e}")),
-        };
+        let faces = faces_of(folder, &mesh.file, &wanted, largest);
         for (at, &triangle) in wanted.iter().enumerate() {
             let from = match &faces {
                 Ok(faces) => match &faces[at] {
@@ -85,4 +77,33 @@ pub fn faces_hit<'t>(
         }
     }
     found
+}
+
+/// The face lines of triangles `wanted` of mesh file `file`, read from `folder`, or why
+/// they are not looked up.
+fn faces_of(
+    folder: Option<&Path>,
+    file: &str,
+    wanted: &[u32],
+    largest: Option<u64>,
+) -> Result<Vec<Option<FaceLine>>, String> {
+    let shown = printable::line(file);
+    let Some(folder) = folder else {
+        return Err(format!(
+            "its line is not looked up now: the scene's files on disk do not load, and \
+             {shown} may not be the one the scene shown was read from"
+        ));
+    };
+    if let Some(largest) = largest {
+        let size = std::fs::metadata(folder.join(file)).map_or(0, |m| m.len());
+        if size > largest {
+            return Err(format!(
+                "its line is not looked up here: {shown} is large ({:.1} MB); raytree tree gives it",
+                size as f64 / 1e6
+            ));
+        }
+    }
+    read_mesh_file(folder, file)
+        .map(|bytes| face_lines(&bytes, wanted))
+        .map_err(|e| format!("{shown} not read again: {e}"))
 }

@@ -82,7 +82,7 @@ impl Tree {
 /// The lines of their OBJ files that the mesh triangles the trees' rays met (hit, or
 /// found in a shadow ray's way) come from, under a heading; empty when no ray met a mesh.
 fn faces_text(scene: &Scene, folder: &Path, trees: &[RayTree]) -> String {
-    let faces = faces_hit(scene, folder, trees, None);
+    let faces = faces_hit(scene, Some(folder), trees, None);
     if faces.is_empty() {
         return String::new();
     }

@@ -100,7 +100,7 @@ pub enum Effect {
 /// 7 MB of 100,000 triangles cost at most some 10 ms a tree, the 77 MB of a million
 /// about 120 ms, which the cursor would wait for (`raytree tree`'s text, which looks the
 /// lines up, against its JSON, which does not, in interleaved runs).
-pub const FACE_LOOKUP_BYTES: u64 = 8 << 20;
+pub const FACE_LOOKUP_BYTES: u64 = 8_000_000;
 
 impl Msg {
     /// The answer to a tree job, with the lines of the mesh files its triangles come
@@ -109,7 +109,12 @@ impl Msg {
         let trees = recording.samples.iter().map(|r| &r.tree);
         Msg::TreeTraced {
             id: job.id,
-            faces: faces_hit(&job.scene, &job.folder, trees, Some(FACE_LOOKUP_BYTES)),
+            faces: faces_hit(
+                &job.scene,
+                job.folder.as_deref(),
+                trees,
+                Some(FACE_LOOKUP_BYTES),
+            ),
             recording: Box::new(recording),
         }
     }
