@@ -146,7 +146,16 @@ fn smooth_normals_are_the_corners_normals_weighted_by_u_and_v() {
     let hit = root.hit.unwrap();
     assert_eq!((hit.normal, hit.face_normal), (DVec3::Z, None));
     assert_eq!(root.corner_normals, None);
+    assert!(
+        !root.shaded_flat,
+        "a flat mesh is not said to be shaded flat"
+    );
     assert!(flat.warnings().is_empty());
+    // Asked to be smooth, a file without normals is shaded flat, and its trees say so.
+    let bare = "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3\nf 1 3 4\n";
+    let without = with_obj("smooth = true\n", bare).unwrap();
+    let root = Recording::of_ray(&without, &ray).tree.root;
+    assert!(root.shaded_flat && root.hit.unwrap().face_normal.is_none());
     let without = with_obj("smooth = true\n", ONE).unwrap();
     assert!(
         without.warnings()[0].contains("has no vertex normals"),
@@ -171,7 +180,7 @@ fn a_face_naming_no_normal_in_a_smooth_mesh_is_shaded_flat_and_warned_of() {
     assert!(root.shaded_flat);
     let text = raytree::to_text(&Recording::of_ray(&scene, &ray).tree);
     assert!(
-        text.contains("(shaded flat, by the face's own normal, though the mesh is smooth: a corner of its face names no usable normal in the file)"),
+        text.contains("(shaded flat, by the face's own normal, though the mesh is smooth: the file gives no usable normal at some corner of its face)"),
         "{text}"
     );
     assert!(

@@ -299,11 +299,17 @@ impl Scene {
         normals.at(k)
     }
 
-    /// Whether triangle `triangle` of a smooth mesh, object `object`, is shaded flat by
-    /// its own normal: a corner of its face names no usable normal in the file.
+    /// Whether triangle `triangle` of a mesh asked to be smooth, object `object`, is
+    /// shaded flat by its own normal: the file gives no usable normal at some corner of
+    /// its face (or none at all).
     pub fn shaded_flat(&self, object: usize, triangle: u32) -> bool {
-        self.smooth_triangle(object, triangle)
-            .is_some_and(|(normals, k)| normals.at(k).is_none())
+        let mesh = object
+            .checked_sub(self.objects.len())
+            .and_then(|m| self.meshes.get(m));
+        mesh.is_some_and(|mesh| mesh.smooth_without_normals)
+            || self
+                .smooth_triangle(object, triangle)
+                .is_some_and(|(normals, k)| normals.at(k).is_none())
     }
 
     /// The normals of the smooth mesh that is object `object`, and which of its kept

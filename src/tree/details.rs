@@ -105,7 +105,7 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
             }
         } else if node.shaded_flat {
             out.push(
-                "  (shaded flat, by the face's own normal, though the mesh is smooth: a corner of its face names no usable normal in the file)"
+                "  (shaded flat, by the face's own normal, though the mesh is smooth: the file gives no usable normal at some corner of its face)"
                     .to_string(),
             );
         }

@@ -104,7 +104,7 @@ pub struct RayNode {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub corner_normals: Option<[DVec3; 3]>,
     /// For a hit on a triangle of a smooth mesh that is shaded flat, by its own normal:
-    /// a corner of its face names no usable normal in the file.
+    /// the file gives no usable normal at some corner of its face (or none at all).
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub shaded_flat: bool,
     /// RT_shade's ambient term, for a ray that hit.
