@@ -295,7 +295,7 @@ fn edits_are_applied_again_when_the_file_changes_on_disk() {
     let scene = &app.state().scene;
     assert_eq!((scene.settings.max_depth, radius(scene, "glass")), (2, 0.5));
     assert!(
-        message(&app).contains("your 1 edits applied to it again"),
+        message(&app).contains("your edit applied to it again"),
         "{}",
         message(&app)
     );

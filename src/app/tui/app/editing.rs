@@ -252,7 +252,11 @@ impl App {
             (Some(editor), Ok(text)) => match editor.rebase(&text.text) {
                 Ok((edited, dropped)) => {
                     if editor.unsaved() {
-                        note = format!(", your {} edits applied to it again", editor.edits().len());
+                        let edits = match editor.edits().len() {
+                            1 => "edit".to_string(),
+                            n => format!("{n} edits"),
+                        };
+                        note = format!(", your {edits} applied to it again");
                     }
                     for refused in dropped {
                         note += &format!("; dropped {refused}");

@@ -181,7 +181,7 @@ pub fn draw_reload_error(error: &str, area: Rect, buf: &mut Buffer) {
     };
     Clear.render(popup, buf);
     let mut lines = vec![Line::styled(
-        "The edited scene has an error; showing the last good one:",
+        "The scene's files on disk do not load; showing the last good scene:",
         theme::ERROR,
     )];
     lines.extend(error.lines().map(|l| Line::raw(l.to_string())));
