@@ -4,7 +4,7 @@
 //! first corner), so a smooth mesh would shade the face by another face's normal; the
 //! face lines are read here again to find those faces.
 
-use super::halves::{TWO_THREADS_MIN, corner_normals, first_word, next_line};
+use super::halves::{TWO_THREADS_MIN, before_comment, corner_normals, first_word, next_line};
 
 /// The file's triangles (each face of n corners makes n − 2, in order, as `tobj` cuts
 /// it) whose face has a corner without a normal, in order. A large file is read in two
@@ -93,6 +93,7 @@ fn in_part(bytes: &[u8]) -> (Vec<u32>, u32) {
 /// `tobj` reads `l` lines as faces too (of two corners, a line it leaves out; of more,
 /// a polygon).
 fn corners(line: &[u8]) -> Option<(usize, bool)> {
+    let line = before_comment(line);
     if !line.is_ascii() {
         return matches!(first_word(line), b"f" | b"l").then(|| {
             corner_normals(line).fold((0, true), |(n, all), named| (n + 1, all && named))

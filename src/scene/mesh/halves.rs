@@ -49,6 +49,11 @@ pub(super) fn first_word(line: &[u8]) -> &[u8] {
         .as_bytes()
 }
 
+/// A line without its comment: OBJ's comments run from `#` to the end of the line.
+pub(super) fn before_comment(line: &[u8]) -> &[u8] {
+    line.split(|&b| b == b'#').next().unwrap_or(line)
+}
+
 /// Lines the second part does not take from the first: the elements (faces, and the
 /// lines and points `tobj` is told to leave out).
 fn is_element(line: &[u8]) -> bool {
@@ -59,6 +64,7 @@ fn is_element(line: &[u8]) -> bool {
 /// for any other line. Normal 0, which OBJ's counting from 1 does not have, names none:
 /// `tobj` reads it as no normal at all.
 pub(super) fn corner_normals(line: &[u8]) -> impl Iterator<Item = bool> + '_ {
+    let line = before_comment(line);
     let words = std::str::from_utf8(line)
         .ok()
         .filter(|_| first_word(line) == b"f")

@@ -1,7 +1,7 @@
 //! Reading an OBJ file with `tobj`: a large one on two threads (see `halves`), and again
 //! on one when that fails, so that an error is located in the file as a whole.
 
-use super::halves;
+use super::halves::{self, before_comment};
 use super::obj_lines::{Counting, at_line, empty_face, face_out_of_bounds};
 
 /// What `tobj` is asked for: triangles, and no points or lines.
@@ -19,10 +19,36 @@ fn load(text: &mut impl std::io::BufRead) -> Result<Vec<tobj::Model>, tobj::Load
         .map(|(models, _)| models)
 }
 
-/// `tobj`'s models of an OBJ file, a large one read on two threads (see [`super::halves`]).
+/// `tobj`'s models of an OBJ file. `tobj` takes comments only on lines of their own, and
+/// only in UTF-8; a file it refuses that has comments is read again with each cut off
+/// at its `#` (so that every line keeps its number), for a face line that ends in one
+/// (`f 1 2 3 # roof`) or a comment in another encoding. An error is then the first one
+/// past the comments, shown with its line as written.
 pub(super) fn models(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
+    match models_of(bytes, bytes) {
+        Err(_) if bytes.contains(&b'#') => models_of(&without_comments(bytes), bytes),
+        read => read,
+    }
+}
+
+/// The text with every comment cut off its line, the line ends kept.
+fn without_comments(bytes: &[u8]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(bytes.len());
+    for line in bytes.split_inclusive(|&b| b == b'\n') {
+        let kept = before_comment(line);
+        out.extend_from_slice(kept);
+        if kept.len() < line.len() && line.ends_with(b"\n") {
+            out.push(b'\n');
+        }
+    }
+    out
+}
+
+/// `tobj`'s models of OBJ text, a large one read on two threads (see [`super::halves`]);
+/// an error is shown with its line of `shown`, the file as written (the same lines).
+fn models_of(bytes: &[u8], shown: &[u8]) -> Result<Vec<tobj::Model>, String> {
     let Some(at) = halves::cut(bytes) else {
-        return models_in_one(bytes);
+        return models_in_one(bytes, shown);
     };
     let (first, second) = std::thread::scope(|scope| {
         let second = scope.spawn(|| {
@@ -41,12 +67,13 @@ pub(super) fn models(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
         }
         // A part that failed, or one that read what the other did not: the whole file
         // on one thread says why, and where.
-        _ => models_in_one(bytes),
+        _ => models_in_one(bytes, shown),
     }
 }
 
-/// `tobj`'s models of an OBJ file read on one thread, or its error located.
-fn models_in_one(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
+/// `tobj`'s models of OBJ text read on one thread, or its error located (and shown
+/// with its line of `shown`).
+fn models_in_one(bytes: &[u8], shown: &[u8]) -> Result<Vec<tobj::Model>, String> {
     let mut reader = Counting {
         rest: bytes,
         lines: 0,
@@ -66,19 +93,19 @@ fn models_in_one(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
                     let line = face_out_of_bounds(bytes, which, prefix).unwrap_or(reader.line());
                     format!(
                         "{}: a face names a {what} the file does not have (OBJ indices count from 1, or back from -1 from the last given before the face)",
-                        at_line(bytes, line)
+                        at_line(shown, line)
                     )
                 }
                 None if error == tobj::LoadError::InvalidPolygon => format!(
                     "{}: expected a face: f and its corners, each a vertex index",
-                    at_line(bytes, empty_face(bytes).unwrap_or(reader.line()))
+                    at_line(shown, empty_face(bytes).unwrap_or(reader.line()))
                 ),
                 // tobj reads lines of text: a byte that is not UTF-8 ends the reading.
                 None if error == tobj::LoadError::ReadError => format!(
                     "line {}: not UTF-8 text; expected an OBJ file, which is text",
                     reader.line()
                 ),
-                None => format!("{}: {}", at_line(bytes, reader.line()), expected(&error)),
+                None => format!("{}: {}", at_line(shown, reader.line()), expected(&error)),
             })
         }
     }
@@ -137,7 +164,7 @@ mod tests {
             "{} bytes are cut",
             bytes.len()
         );
-        let one = models_in_one(bytes).unwrap();
+        let one = models_in_one(bytes, bytes).unwrap();
         let two = models(bytes).unwrap();
         assert!(corners(&one) == corners(&two));
         assert!(corners(&one).len() > 10_000);
