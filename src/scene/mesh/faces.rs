@@ -93,15 +93,16 @@ fn in_part(bytes: &[u8]) -> (Vec<u32>, u32) {
 /// `tobj` reads `l` lines as faces too (of two corners, a line it leaves out; of more,
 /// a polygon).
 fn corners(line: &[u8]) -> Option<(usize, bool)> {
-    let line = before_comment(line);
     if !line.is_ascii() {
+        let line = before_comment(line);
         return matches!(first_word(line), b"f" | b"l").then(|| {
             corner_normals(line).fold((0, true), |(n, all), named| (n + 1, all && named))
         });
     }
     // Nearly every line, by bytes in one pass: words split at white space as `tobj`
     // splits them (for ASCII, `char::is_whitespace`), a corner naming a normal when a
-    // digit other than 0 follows its second `/` (before any third; see corner_normals).
+    // digit other than 0 follows its second `/` (before any third; see corner_normals),
+    // up to a comment's `#`.
     let space = |b: u8| char::from(b).is_whitespace();
     let mut at = line.iter().position(|&b| !space(b))?;
     if !matches!(line[at], b'f' | b'l') || line.get(at + 1).is_some_and(|&b| !space(b)) {
@@ -109,13 +110,13 @@ fn corners(line: &[u8]) -> Option<(usize, bool)> {
     }
     at += 1;
     let (mut corners, mut all_named) = (0, true);
-    while at < line.len() {
+    while at < line.len() && line[at] != b'#' {
         if space(line[at]) {
             at += 1;
             continue;
         }
         let (mut slashes, mut normal) = (0, false);
-        while at < line.len() && !space(line[at]) {
+        while at < line.len() && !space(line[at]) && line[at] != b'#' {
             match line[at] {
                 b'/' => slashes += 1,
                 b'1'..=b'9' if slashes == 2 => normal = true,
