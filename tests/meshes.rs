@@ -420,3 +420,44 @@ fn comments_after_a_face_or_in_another_encoding_are_read_past() {
         "{err}"
     );
 }
+
+#[test]
+fn a_shadow_ray_through_an_edge_two_triangles_share_crosses_the_surface_once() {
+    // A square pane (one quad: two triangles sharing the diagonal from (−1, 1, −1) to
+    // (1, 1, 1)) that lets half the light through, over a floor, the lamp above the
+    // diagonal's line.
+    let pane = "v -1 1 -1\nv 1 1 -1\nv 1 1 1\nv -1 1 1\nf 1 2 3 4\n";
+    let keys = "material = { transmission = 0.5 }\n\n[[planes]]\npoint = [0, 0, 0]\n\
+                normal = [0, 1, 0]\n";
+    let text = scene_text(keys).replace("position = [0, 0, 10]", "position = [0.5, 5, 0.5]");
+    let read = |_: &str| Ok(pane.as_bytes().to_vec());
+    let scene = Scene::parse_with_files("mesh.toml", &text, &[], &read).unwrap();
+    // Down to the floor at x = z: the shadow ray to the lamp crosses the diagonal.
+    let down = |x: f64, z: f64| raytree::Ray::new(DVec3::new(x, 0.5, z), DVec3::NEG_Y);
+    let shadow =
+        |x: f64, z: f64| Recording::of_ray(&scene, &down(x, z)).tree.root.shadows[0].clone();
+    let on_edge = shadow(0.3, 0.3);
+    let met: Vec<_> = on_edge
+        .blockers
+        .iter()
+        .map(|b| (b.triangle, b.repeats))
+        .collect();
+    assert_eq!(
+        met.len(),
+        2,
+        "both triangles meet it: {:?}",
+        on_edge.blockers
+    );
+    assert_eq!(
+        met[1].1,
+        Some(0),
+        "the second is the first's crossing again"
+    );
+    assert_ne!(met[0].0, met[1].0);
+    // The light through it is the pane's once, as beside the edge.
+    assert_eq!(on_edge.visibility(), 0.5);
+    assert_eq!(shadow(0.3, 0.31).visibility(), 0.5);
+    let text = raytree::to_text(&Recording::of_ray(&scene, &down(0.3, 0.3)).tree);
+    assert!(text.contains("(same crossing) vis=0.5000"), "{text}");
+    assert!(text.contains("so its light is taken once"), "{text}");
+}

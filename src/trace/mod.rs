@@ -93,8 +93,13 @@ pub struct Blocker {
     pub triangle: Option<u32>,
     /// Where the shadow ray meets it: 0 < t < 1 between point and light.
     pub t: f64,
-    /// The share of light it lets through under the shadow policy.
+    /// The share of light it lets through under the shadow policy (1 for a repeat).
     pub transmission: f64,
+    /// For a triangle of a mesh met at the point of an earlier blocker of that mesh (the
+    /// ray crosses an edge or corner the triangles share): that blocker's index. It is
+    /// one crossing of the surface, so its light is taken once.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub repeats: Option<usize>,
 }
 
 /// One light's contribution at a hit point.

@@ -162,6 +162,12 @@ fn phong(r_dot_v: f64, shininess: f64) -> f64 {
     }
 }
 
+/// Whether two crossings of a shadow ray, at t and s, are at one point, up to the
+/// rounding by which two triangles' tests of their shared edge differ.
+fn same_point(s: f64, t: f64) -> bool {
+    (s - t).abs() <= 1e-9 * s.max(t)
+}
+
 /// Trace the shadow ray from `point` to a light at `point + to_light`: blockers lie at
 /// epsilon < t < 1. Returns the share of the light that arrives.
 fn shadow_ray<R: Recorder>(
@@ -178,6 +184,10 @@ fn shadow_ray<R: Recorder>(
     rec.begin_ray(RayKind::Shadow, depth, &ray, 1.0);
     let span = Span::segment(scene.settings.epsilon);
     let mut visibility = 1.0;
+    // The mesh crossings counted so far (object, t, blocker index), to know a repeat:
+    // only a ray through a transparent mesh fills it (an opaque blocker ends the ray).
+    let mut crossings: Vec<(usize, f64, usize)> = Vec::new();
+    let mut blockers = 0;
     let boxes = scene.accel.visit(
         &ray,
         span,
@@ -191,18 +201,30 @@ fn shadow_ray<R: Recorder>(
             let Some(t) = kept else {
                 return Some(span.max);
             };
-            let transmission = match policy {
-                ShadowPolicy::Attenuate => scene.materials[scene.material_index(object)]
+            let repeats = triangle.and_then(|_| {
+                crossings
+                    .iter()
+                    .find(|&&(o, s, _)| o == object && same_point(s, t))
+                    .map(|&(_, _, index)| index)
+            });
+            let transmission = match (repeats, policy) {
+                (Some(_), _) => 1.0,
+                (None, ShadowPolicy::Attenuate) => scene.materials[scene.material_index(object)]
                     .transmission
                     .min(1.0),
-                _ => 0.0,
+                (None, _) => 0.0,
             };
             rec.blocker(&Blocker {
                 object,
                 triangle,
                 t,
                 transmission,
+                repeats,
             });
+            if triangle.is_some() && repeats.is_none() {
+                crossings.push((object, t, blockers));
+            }
+            blockers += 1;
             visibility *= transmission;
             // Nothing more can be taken from a light that is fully blocked
             (visibility > 0.0).then_some(span.max)

@@ -362,12 +362,19 @@ fn shadow_lines(tree: &RayTree, node: &RayNode) -> Vec<String> {
         .blockers
         .iter()
         .map(|b| {
-            format!(
-                "blocker {} at t = {} (0 < t < 1: between point and light) lets through {}",
-                tree.part_name(b.object, b.triangle),
-                number(b.t),
-                number(b.transmission)
-            )
+            let name = tree.part_name(b.object, b.triangle);
+            match b.repeats.and_then(|i| node.blockers.get(i)) {
+                Some(first) => format!(
+                    "blocker {name} at t = {}: the same crossing as {} (at an edge or corner they share), so its light is taken once",
+                    number(b.t),
+                    tree.part_name(first.object, first.triangle)
+                ),
+                None => format!(
+                    "blocker {name} at t = {} (0 < t < 1: between point and light) lets through {}",
+                    number(b.t),
+                    number(b.transmission)
+                ),
+            }
         })
         .collect();
     out.push(format!("visibility {}", number(visibility)));

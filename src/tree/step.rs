@@ -182,12 +182,19 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
             )
         }),
         StepEvent::Blocker(i) => node.blockers.get(i).map_or_else(String::new, |b| {
-            format!(
-                "blocked by {} at t = {}, lets through {}",
-                tree.part_name(b.object, b.triangle),
-                number(b.t),
-                number(b.transmission)
-            )
+            let name = tree.part_name(b.object, b.triangle);
+            match b.repeats.and_then(|i| node.blockers.get(i)) {
+                Some(first) => format!(
+                    "{name} at t = {}: the same crossing as {}, taken once",
+                    number(b.t),
+                    tree.part_name(first.object, first.triangle)
+                ),
+                None => format!(
+                    "blocked by {name} at t = {}, lets through {}",
+                    number(b.t),
+                    number(b.transmission)
+                ),
+            }
         }),
         StepEvent::LightTerms(i) => node.lighting.get(i).map_or_else(String::new, |t| {
             let lines: Vec<String> = light_lines(tree, node, t)

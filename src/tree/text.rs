@@ -53,7 +53,15 @@ pub fn node_summary(tree: &RayTree, node: &RayNode) -> String {
             let names: Vec<String> = node
                 .blockers
                 .iter()
-                .map(|b| format!("{} t={}", tree.part_name(b.object, b.triangle), number(b.t)))
+                .map(|b| {
+                    let again = if b.repeats.is_some() {
+                        " (same crossing)"
+                    } else {
+                        ""
+                    };
+                    let name = tree.part_name(b.object, b.triangle);
+                    format!("{name} t={}{again}", number(b.t))
+                })
                 .collect();
             // A clear ray with blockers passed through objects that let all light through.
             let how = if node.outcome == Outcome::Clear {
