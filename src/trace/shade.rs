@@ -185,7 +185,8 @@ fn shadow_ray<R: Recorder>(
     let span = Span::segment(scene.settings.epsilon);
     let mut visibility = 1.0;
     // The mesh crossings counted so far (object, t, blocker index), to know a repeat:
-    // only a ray through a transparent mesh fills it (an opaque blocker ends the ray).
+    // only a crossing the ray goes on past is kept, so an opaque blocker, which ends
+    // the ray, allocates nothing.
     let mut crossings: Vec<(usize, f64, usize)> = Vec::new();
     let mut blockers = 0;
     let boxes = scene.accel.visit(
@@ -221,13 +222,14 @@ fn shadow_ray<R: Recorder>(
                 transmission,
                 repeats,
             });
-            if triangle.is_some() && repeats.is_none() {
+            visibility *= transmission;
+            // Nothing more can be taken from a light that is fully blocked
+            let goes_on = visibility > 0.0;
+            if goes_on && triangle.is_some() && repeats.is_none() {
                 crossings.push((object, t, blockers));
             }
             blockers += 1;
-            visibility *= transmission;
-            // Nothing more can be taken from a light that is fully blocked
-            (visibility > 0.0).then_some(span.max)
+            goes_on.then_some(span.max)
         },
     );
     if let Some(boxes) = boxes {
