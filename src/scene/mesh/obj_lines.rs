@@ -72,7 +72,9 @@ pub(super) fn face_out_of_bounds(bytes: &[u8], which: usize, prefix: &str) -> Op
                         .nth(which)
                         .filter(|s| !s.is_empty())
                         .and_then(|s| s.parse::<i64>().ok())
-                        .is_some_and(|i| i == 0 || i > total || -i > given)
+                        // Index 0 is a fault for a vertex; for a texture coordinate or a
+                        // normal `tobj` reads it as none given.
+                        .is_some_and(|i| (i == 0 && which == 0) || i > total || -i > given)
                 });
                 if bad {
                     return Some(number);
@@ -84,20 +86,29 @@ pub(super) fn face_out_of_bounds(bytes: &[u8], which: usize, prefix: &str) -> Op
     None
 }
 
-/// The first face line of no corners at all (`f` alone): `tobj` refuses it as an
-/// invalid polygon only when its object ends, lines later.
+/// The first face (or line) of no corners at all (`f` or `l` alone, a comment cut
+/// off): `tobj` refuses it as an invalid polygon only when its object ends, lines later.
 pub(super) fn empty_face(bytes: &[u8]) -> Option<usize> {
     lines(bytes).find_map(|(number, line)| {
-        let mut words = line.split_whitespace();
-        (words.next() == Some("f") && words.next().is_none()).then_some(number)
+        let mut words = line
+            .split('#')
+            .next()
+            .unwrap_or_default()
+            .split_whitespace();
+        (matches!(words.next(), Some("f" | "l")) && words.next().is_none()).then_some(number)
     })
 }
 
 /// The first `v` line with a coordinate that is not a finite number (tobj reads `nan`,
-/// `inf` and `1e999` as numbers).
+/// `inf` and `1e999` as numbers), a comment cut off (`v 0 0 inf# c`, read again
+/// without it).
 pub(super) fn non_finite_vertex(bytes: &[u8]) -> Option<usize> {
     lines(bytes).find_map(|(number, line)| {
-        let mut words = line.split_whitespace();
+        let mut words = line
+            .split('#')
+            .next()
+            .unwrap_or_default()
+            .split_whitespace();
         (words.next() == Some("v")
             && words
                 .take(3)

@@ -97,7 +97,7 @@ fn models_in_one(bytes: &[u8], shown: &[u8]) -> Result<Vec<tobj::Model>, String>
                     )
                 }
                 None if error == tobj::LoadError::InvalidPolygon => format!(
-                    "{}: expected a face: f and its corners, each a vertex index",
+                    "{}: expected corners after it, each a vertex index",
                     at_line(shown, empty_face(bytes).unwrap_or(reader.line()))
                 ),
                 // tobj reads lines of text: a byte that is not UTF-8 ends the reading.
