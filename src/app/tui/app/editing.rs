@@ -7,6 +7,7 @@ use crate::app::output::OutputPath;
 use crate::app::source::SceneSource;
 use crate::app::tui::command_line::{CommandLine, Typed, remember};
 use crate::app::tui::focus::{Focus, Tab};
+use crate::app::tui::jobs::TREE_BUDGET;
 use crate::app::tui::message::Effect;
 use crate::app::tui::panels::edit::number_text;
 use crate::app::tui::panels::overlay::Overlay;
@@ -270,10 +271,12 @@ impl App {
         if !rebased && scene == *self.state.scene {
             // Nothing to show anew; but the lines of the mesh files that the tree's
             // triangles come from may have moved (a comment added), so they are looked
-            // up again with the tree.
+            // up again with the tree, traced as far as the one shown was (`F` may have
+            // traced all of it).
             if !scene.meshes.is_empty() {
-                let (x, y) = self.state.cursor;
-                self.pick(x, y);
+                let shown = self.state.recording.as_ref();
+                let whole = shown.is_some_and(|r| !r.tree.unfinished);
+                self.trace_tree((!whole).then_some(TREE_BUDGET));
             }
             return;
         }
