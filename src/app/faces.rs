@@ -98,8 +98,9 @@ fn faces_of(
         let size = std::fs::metadata(folder.join(file)).map_or(0, |m| m.len());
         if size > largest {
             return Err(format!(
-                "its line is not looked up here: {shown} is large ({:.1} MB); raytree tree gives it",
-                size as f64 / 1e6
+                "its line is not looked up here: {shown} is {:.1} MB, over the {} MB read again with each tree; raytree tree gives it",
+                size as f64 / 1e6,
+                largest / 1_000_000
             ));
         }
     }

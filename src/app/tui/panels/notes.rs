@@ -89,23 +89,24 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
         .collect();
     // The mesh triangles it met: the line of its file each comes from, under the summary
     // (a shadow ray's blockers by name, as it may meet several).
-    let faces = node.mesh_triangles().filter_map(|(object, triangle)| {
-        let face =
-            (ctx.state.faces.iter()).find(|f| (f.object, f.triangle) == (object, triangle))?;
-        let from = match &face.from {
-            Ok(from) => format!("from {from}"),
-            Err(why) => why.clone(),
+    let mut faces: Vec<String> = Vec::new();
+    for (object, triangle) in node.mesh_triangles() {
+        let mut found = ctx.state.faces.iter();
+        let Some(face) = found.find(|f| (f.object, f.triangle) == (object, triangle)) else {
+            continue;
         };
-        Some(match node.hit {
-            Some(_) => from,
-            None => format!("{} {from}", tree.part_name(object, Some(triangle))),
-        })
-    });
-    for line in faces
-        .collect::<Vec<_>>()
-        .into_iter()
-        .chain(node_details(tree, node))
-    {
+        let part = tree.part_name(object, Some(triangle));
+        let line = match (&face.from, node.hit) {
+            (Ok(from), Some(_)) => format!("from {from}"),
+            (Ok(from), None) => format!("{part} from {from}"),
+            (Err(why), _) => why.clone(),
+        };
+        // Why lines are not looked up is said once, not for each triangle.
+        if !faces.contains(&line) {
+            faces.push(line);
+        }
+    }
+    for line in faces.into_iter().chain(node_details(tree, node)) {
         let line = ctx.state.hidden(&line);
         lines.extend(fit::wrap(&line, room).into_iter().map(Line::from));
     }
