@@ -281,9 +281,7 @@ impl Scene {
     #[inline]
     pub fn smooth_normal(&self, index: usize, point: DVec3) -> Option<DVec3> {
         let primitive = &self.primitives[index];
-        let mesh = self
-            .meshes
-            .get((primitive.object as usize).checked_sub(self.objects.len())?)?;
+        let mesh = self.mesh(primitive.object as usize)?;
         let Shape::Triangle(triangle) = primitive.shape else {
             return None;
         };
@@ -303,19 +301,24 @@ impl Scene {
     /// shaded flat by its own normal: the file gives no usable normal at some corner of
     /// its face (or none at all).
     pub fn shaded_flat(&self, object: usize, triangle: u32) -> bool {
-        let mesh = object
-            .checked_sub(self.objects.len())
-            .and_then(|m| self.meshes.get(m));
-        mesh.is_some_and(|mesh| mesh.smooth_without_normals)
+        self.mesh(object)
+            .is_some_and(|mesh| mesh.smooth_without_normals)
             || self
                 .smooth_triangle(object, triangle)
                 .is_some_and(|(normals, k)| normals.at(k).is_none())
     }
 
+    /// The mesh that is object `object` (meshes count after the objects); None for
+    /// another object.
+    #[inline]
+    fn mesh(&self, object: usize) -> Option<&Mesh> {
+        self.meshes.get(object.checked_sub(self.objects.len())?)
+    }
+
     /// The normals of the smooth mesh that is object `object`, and which of its kept
     /// triangles is the file's triangle `triangle`.
     fn smooth_triangle(&self, object: usize, triangle: u32) -> Option<(&SmoothNormals, usize)> {
-        let mesh = self.meshes.get(object.checked_sub(self.objects.len())?)?;
+        let mesh = self.mesh(object)?;
         let normals = mesh.normals.as_ref()?;
         let kept = &self.primitives[mesh.primitives.clone()];
         // The mesh's primitives are its kept triangles in the file's order.
