@@ -403,14 +403,13 @@ fn mesh_file_changed_while_edited(app: &mut App, watch: &mut FileWatch, obj: &Pa
     command(app, "set render.max_depth 3");
     if save {
         command(app, "w");
-        // The write is the app's own: nothing to take from it.
-        if let Some(result) = watch.poll() {
-            app.handle(Msg::Reloaded {
-                source: app.state().source.clone(),
-                result,
-            });
-            app.work_here();
-        }
+        // The write is the app's own: the watch sees it, and there is nothing to take.
+        let result = watch.poll().expect("the scene file was written");
+        app.handle(Msg::Reloaded {
+            source: app.state().source.clone(),
+            result,
+        });
+        app.work_here();
     }
     let before = root_hit(app).t;
     // The whole terrain 0.1 lower: the centre's ray meets it further away.

@@ -81,7 +81,19 @@ fn obj_errors_name_the_scene_key_the_obj_file_and_its_line() {
     let empty = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf\nf 1 2 3\n# end\n";
     let err = with_obj("", empty).unwrap_err().to_string();
     assert!(
-        err.contains("in mesh file \"m.obj\", line 5 (`f`): expected a face: f and its corners"),
+        err.contains(
+            "in mesh file \"m.obj\", line 5 (`f`): expected corners after it, each a vertex index"
+        ),
+        "{err}"
+    );
+    // Or a line of no corners, an `l`; and normal 0 is no normal, not the fault.
+    let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//0 2//1 3//1\nl\n";
+    let err = with_obj("", obj).unwrap_err().to_string();
+    assert!(err.contains("line 6 (`l`): expected corners"), "{err}");
+    let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//0 2//1 3//1\nf 1//9 2//1 3//1\n";
+    let err = with_obj("", obj).unwrap_err().to_string();
+    assert!(
+        err.contains("line 6 (`f 1//9 2//1 3//1`): a face names a normal"),
         "{err}"
     );
     let err = with_obj("scale = 0\n", ONE).unwrap_err().to_string();
@@ -209,7 +221,12 @@ fn a_face_naming_no_normal_in_a_smooth_mesh_is_shaded_flat_and_warned_of() {
         let ray = raytree::Ray::new(DVec3::new(-0.5, 0.5, 5.0), DVec3::NEG_Z);
         let root = Recording::of_ray(&scene, &ray).tree.root;
         assert!(root.shaded_flat && root.hit.unwrap().face_normal.is_none());
-        assert_eq!(scene.warnings().len(), 1, "{:?}", scene.warnings());
+        let warned = scene.warnings();
+        assert!(
+            warned.len() == 1
+                && warned[0].contains("1 of its 2 triangles has a corner without a usable normal"),
+            "{warned:?}"
+        );
     }
     // One corner without a normal is enough; a quad of two triangles counts as two.
     let quad = "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0 0 1\n\
@@ -342,7 +359,12 @@ fn a_mesh_file_over_the_size_given_is_not_read_again_for_its_face_lines() {
         assert_eq!(faces[0].triangle, k);
         match &faces[0].from {
             Ok(line) => assert!(read && line.starts_with("terrain.obj line "), "{line}"),
-            Err(why) => assert!(!read && why.contains("terrain.obj is large"), "{why}"),
+            Err(why) => assert!(
+                !read
+                    && why.contains("terrain.obj is ")
+                    && why.contains(" MB read again with each tree"),
+                "{why}"
+            ),
         }
     }
 }
@@ -393,7 +415,12 @@ fn comments_after_a_face_or_in_another_encoding_are_read_past() {
     let scene = parse(obj.to_vec()).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(scene.meshes[0].triangles, 2);
     // The comment names no normal: the first face is smooth, the second shaded flat.
-    assert_eq!(scene.warnings().len(), 1, "{:?}", scene.warnings());
+    let warned = scene.warnings();
+    assert!(
+        warned.len() == 1
+            && warned[0].contains("1 of its 2 triangles has a corner without a usable normal"),
+        "{warned:?}"
+    );
     let object = scene.objects.len();
     assert!(scene.corner_normals(object, 0).is_some() && scene.shaded_flat(object, 1));
     // The face lines, as written, at their lines.
@@ -410,6 +437,13 @@ fn comments_after_a_face_or_in_another_encoding_are_read_past() {
         .to_string();
     assert!(
         err.contains("line 8 (`v 0 nope 0`): expected a vertex"),
+        "{err}"
+    );
+    let err = parse([obj, b"v 0 0 inf# far\nf 1 2 4\n"].concat())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("line 8 (`v 0 0 inf# far`): expected a vertex"),
         "{err}"
     );
     let err = parse([obj, b"f 1 2 9 # past the end\n"].concat())
