@@ -241,7 +241,17 @@ fn shadow_ray<R: Recorder>(
 
 #[cfg(test)]
 mod tests {
-    use super::phong;
+    use super::{phong, same_point};
+
+    #[test]
+    fn two_crossings_are_one_point_up_to_rounding_only() {
+        let t: f64 = 0.2;
+        // Two triangles' tests of their shared edge differ in the last bits.
+        assert!(same_point(t, t) && same_point(t, t + 4.0 * f64::EPSILON));
+        assert!(same_point(t + 4.0 * f64::EPSILON, t));
+        // A face a millionth of the way further on is another crossing.
+        assert!(!same_point(t, t + 1e-6) && !same_point(t + 1e-6, t));
+    }
 
     #[test]
     fn phong_agrees_with_the_general_power() {
