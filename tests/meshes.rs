@@ -495,3 +495,21 @@ fn a_shadow_ray_through_an_edge_two_triangles_share_crosses_the_surface_once() {
     assert!(text.contains("(same crossing) vis=0.5000"), "{text}");
     assert!(text.contains("so its light is taken once"), "{text}");
 }
+
+#[test]
+fn a_byte_order_mark_before_the_first_vertex_leaves_it_in() {
+    // tobj would read the mark as part of the first word: `\u{feff}v`, no vertex, and
+    // every index after it would name the next vertex along.
+    let obj = "\u{feff}v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\n";
+    let scene = with_obj("", obj).unwrap_or_else(|e| panic!("{e}"));
+    match scene.primitives[0].shape {
+        Shape::Triangle(t) => assert_eq!(t.vertices, [DVec3::ZERO, DVec3::X, DVec3::Y]),
+        ref other => panic!("{other:?}"),
+    }
+    let faces = raytree::scene::face_lines(obj.as_bytes(), &[0]);
+    assert_eq!(faces[0].as_ref().map(|f| f.line), Some(5));
+    // A face on the first line is found after the mark too.
+    let first = "\u{feff}f 1 2 3\n";
+    let faces = raytree::scene::face_lines(first.as_bytes(), &[0]);
+    assert_eq!(faces[0].as_ref().map(|f| f.line), Some(1));
+}

@@ -5,6 +5,7 @@
 //! face lines are read here again to find those faces.
 
 use super::halves::{TWO_THREADS_MIN, before_comment, corner_normals, first_word, next_line};
+use super::obj_lines::without_bom;
 
 /// The file's triangles (each face of n corners makes n − 2, in order, as `tobj` cuts
 /// it) whose face has a corner without a normal, in order. A large file is read in two
@@ -44,6 +45,7 @@ pub struct FaceLine {
 /// them, as a mesh's tree names them), or None for a number past the file's triangles;
 /// in one pass that stops at the last one wanted.
 pub fn face_lines(bytes: &[u8], wanted: &[u32]) -> Vec<Option<FaceLine>> {
+    let bytes = without_bom(bytes);
     let mut found = vec![None; wanted.len()];
     let Some(&last) = wanted.iter().max() else {
         return found;

@@ -18,7 +18,7 @@ use super::spec::MeshSpec;
 use crate::geometry::{Shape, Triangle};
 pub use faces::{FaceLine, face_lines};
 use glam::{DMat3, DVec3};
-use obj_lines::{at_line, non_finite_vertex};
+use obj_lines::{at_line, non_finite_vertex, without_bom};
 use read::models;
 use std::ops::Range;
 
@@ -154,6 +154,7 @@ fn read_obj(
     smooth: bool,
     (primitives, entity): (&mut Vec<super::Primitive>, u32),
 ) -> Result<Triangles, String> {
+    let bytes = without_bom(bytes);
     let models = models(bytes)?;
     if models
         .iter()

@@ -86,6 +86,13 @@ pub(super) fn face_out_of_bounds(bytes: &[u8], which: usize, prefix: &str) -> Op
     None
 }
 
+/// The text after a UTF-8 byte order mark, if it starts with one (as some exporters
+/// write): `tobj` would take the mark as part of the first line's first word, and a
+/// vertex there would be left out without a word, every index after it shifted.
+pub(super) fn without_bom(bytes: &[u8]) -> &[u8] {
+    bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes)
+}
+
 /// The first face (or line) of no corners at all (`f` or `l` alone, a comment cut
 /// off): `tobj` refuses it as an invalid polygon only when its object ends, lines later.
 pub(super) fn empty_face(bytes: &[u8]) -> Option<usize> {
