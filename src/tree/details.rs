@@ -365,7 +365,7 @@ fn shadow_lines(tree: &RayTree, node: &RayNode) -> Vec<String> {
             let name = tree.part_name(b.object, b.triangle);
             match b.repeats.and_then(|i| node.blockers.get(i)) {
                 Some(first) => format!(
-                    "blocker {name} at t = {}: the same crossing as {} (at an edge or corner they share), so its light is taken once",
+                    "blocker {name} at t = {}: the same crossing as {} (at an edge or corner they share, or where two faces of the mesh lie on each other), so its light is taken once",
                     number(b.t),
                     tree.part_name(first.object, first.triangle)
                 ),
