@@ -406,7 +406,8 @@ fn a_shadow_ray_names_the_mesh_triangle_in_its_way_and_its_obj_line() {
 #[test]
 fn comments_after_a_face_or_in_another_encoding_are_read_past() {
     // tobj refuses both: a comment at the end of a face line, and one in Latin-1.
-    let obj: &[u8] = b"# caf\xe9\nv 0 0 0\nv 1 0 0 # x\nv 0 1 0\nvn 0 0 1\n\
+    // A name's `#` is no comment (`usemtl #2`).
+    let obj: &[u8] = b"# caf\xe9\nv 0 0 0\nv 1 0 0 # x\nv 0 1 0\nvn 0 0 1\nusemtl #2\n\
                        f 1//1 2//1 3//1 # roof\r\nf 1 3 2#\n";
     let parse = |bytes: Vec<u8>| {
         let read = move |_: &str| Ok(bytes.clone());
@@ -428,29 +429,29 @@ fn comments_after_a_face_or_in_another_encoding_are_read_past() {
     let at = |k: usize| faces[k].as_ref().map(|f| (f.line, f.text.clone(), f.cut));
     assert_eq!(
         at(0),
-        Some((6, "f 1//1 2//1 3//1 # roof".to_string(), (0, 1)))
+        Some((7, "f 1//1 2//1 3//1 # roof".to_string(), (0, 1)))
     );
-    assert_eq!(at(1), Some((7, "f 1 3 2#".to_string(), (0, 1))));
+    assert_eq!(at(1), Some((8, "f 1 3 2#".to_string(), (0, 1))));
     // An error after them is at its own line, shown as written.
     let err = parse([obj, b"v 0 nope 0\n"].concat())
         .unwrap_err()
         .to_string();
     assert!(
-        err.contains("line 8 (`v 0 nope 0`): expected a vertex"),
+        err.contains("line 9 (`v 0 nope 0`): expected a vertex"),
         "{err}"
     );
     let err = parse([obj, b"v 0 0 inf# far\nf 1 2 4\n"].concat())
         .unwrap_err()
         .to_string();
     assert!(
-        err.contains("line 8 (`v 0 0 inf# far`): expected a vertex"),
+        err.contains("line 9 (`v 0 0 inf# far`): expected a vertex"),
         "{err}"
     );
     let err = parse([obj, b"f 1 2 9 # past the end\n"].concat())
         .unwrap_err()
         .to_string();
     assert!(
-        err.contains("line 8 (`f 1 2 9 # past the end`): a face names a vertex"),
+        err.contains("line 9 (`f 1 2 9 # past the end`): a face names a vertex"),
         "{err}"
     );
 }

@@ -1,7 +1,7 @@
 //! Reading an OBJ file with `tobj`: a large one on two threads (see `halves`), and again
 //! on one when that fails, so that an error is located in the file as a whole.
 
-use super::halves::{self, before_comment};
+use super::halves::{self, before_comment, first_word};
 use super::obj_lines::{Counting, at_line, empty_face, face_out_of_bounds};
 
 /// What `tobj` is asked for: triangles, and no points or lines.
@@ -31,11 +31,20 @@ pub(super) fn models(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
     }
 }
 
-/// The text with every comment cut off its line, the line ends kept.
+/// The text with the comments cut off its lines, the line ends kept: lines that are a
+/// comment, and the comment after an element (a vertex, normal, texture coordinate,
+/// face, line or point). A name may hold a `#` (`usemtl #2`), so other statements stay
+/// as written.
 fn without_comments(bytes: &[u8]) -> Vec<u8> {
     let mut out = Vec::with_capacity(bytes.len());
     for line in bytes.split_inclusive(|&b| b == b'\n') {
-        let kept = before_comment(line);
+        let comment = line.iter().find(|b| !b.is_ascii_whitespace()) == Some(&b'#');
+        let element = matches!(first_word(line), b"v" | b"vt" | b"vn" | b"f" | b"l" | b"p");
+        let kept = if comment || element {
+            before_comment(line)
+        } else {
+            line
+        };
         out.extend_from_slice(kept);
         if kept.len() < line.len() && line.ends_with(b"\n") {
             out.push(b'\n');
