@@ -363,7 +363,7 @@ fn scratch_mesh_app() -> (tempfile::TempDir, PathBuf, App) {
 fn face_line_shown(app: &App) -> String {
     let faces = &app.state().faces;
     assert_eq!(faces.len(), 1, "{faces:?}");
-    faces[0].from.clone().unwrap()
+    faces[0].from().unwrap()
 }
 
 #[test]
@@ -462,7 +462,7 @@ fn no_obj_line_is_looked_up_in_a_mesh_file_that_does_not_load() {
     press(&mut app, &[Char('l'), Char('h')]);
     let faces = &app.state().faces;
     assert_eq!(faces.len(), 1, "{faces:?}");
-    let why = faces[0].from.clone().unwrap_err();
+    let why = faces[0].from().unwrap_err();
     assert!(
         why.contains("the scene's files on disk do not load"),
         "{why}"

@@ -357,7 +357,7 @@ fn a_mesh_file_over_the_size_given_is_not_read_again_for_its_face_lines() {
         let faces = faces_hit(&scene, Some(folder), &trees, largest);
         assert_eq!(faces.len(), 1);
         assert_eq!(faces[0].triangle, k);
-        match &faces[0].from {
+        match faces[0].from() {
             Ok(line) => assert!(read && line.starts_with("terrain.obj line "), "{line}"),
             Err(why) => assert!(
                 !read
@@ -371,7 +371,7 @@ fn a_mesh_file_over_the_size_given_is_not_read_again_for_its_face_lines() {
 
 #[test]
 fn a_shadow_ray_names_the_mesh_triangle_in_its_way_and_its_obj_line() {
-    use raytree::app::faces::{FaceHit, faces_hit};
+    use raytree::app::faces::faces_hit;
     let scene = SceneSource::File(PathBuf::from("tests/scenes/canopy.toml"))
         .load()
         .unwrap_or_else(|e| panic!("{e}"));
@@ -394,13 +394,11 @@ fn a_shadow_ray_names_the_mesh_triangle_in_its_way_and_its_obj_line() {
     // Its face line, as the text tree and the inspector give it.
     let (line, face) = common::terrain_face(k as usize);
     let faces = faces_hit(&scene, Some(Path::new("tests/scenes")), [&tree], None);
-    let from = Ok(format!("terrain.obj line {line}: {face}"));
-    let expected = FaceHit {
-        object: blocker.object,
-        triangle: k,
-        from,
-    };
-    assert_eq!(faces, [expected]);
+    assert_eq!(faces.len(), 1, "{faces:?}");
+    let found = &faces[0];
+    assert_eq!((found.object, found.triangle), (blocker.object, k));
+    let from = format!("terrain.obj line {line}: {face}");
+    assert_eq!(found.from(), Ok(from));
 }
 
 #[test]

@@ -18,9 +18,30 @@ pub struct FaceHit {
     pub object: usize,
     /// The triangle's index among its file's triangles.
     pub triangle: u32,
-    /// Where it comes from, `terrain.obj line 231: f 39//39 48//48 40//40`, or why that
-    /// is not known; safe to print either way.
-    pub from: Result<String, String>,
+    /// The mesh file, as the scene names it.
+    pub file: String,
+    /// Its face line, or why that is not known (safe to print).
+    pub face: Result<FaceLine, String>,
+}
+
+impl FaceHit {
+    /// Where it comes from, `terrain.obj line 231: f 39//39 48//48 40//40` (and which of
+    /// the face's triangles it is, for a polygon), or why that is not known; safe to
+    /// print either way.
+    pub fn from(&self) -> Result<String, String> {
+        let FaceLine { line, text, cut } = self.face.as_ref().map_err(String::clone)?;
+        let cut = match *cut {
+            (_, 1) => String::new(),
+            (k, of) => format!(" (the face's triangle {} of {of})", k + 1),
+        };
+        // Tabs between a face's corners show as spaces, not as escapes.
+        let text = text.replace('\t', " ");
+        Ok(format!(
+            "{} line {line}: {}{cut}",
+            printable::line(&self.file),
+            printable::line(&text)
+        ))
+    }
 }
 
 /// The mesh triangles the trees' rays met, each with its face line, in the order of the
@@ -51,28 +72,17 @@ pub fn faces_hit<'t>(
         let file = printable::line(&mesh.file);
         let faces = faces_of(folder, &mesh.file, &wanted, largest);
         for (at, &triangle) in wanted.iter().enumerate() {
-            let from = match &faces {
-                Ok(faces) => match &faces[at] {
-                    Some(FaceLine { line, text, cut }) => {
-                        let cut = match *cut {
-                            (_, 1) => String::new(),
-                            (k, of) => format!(" (the face's triangle {} of {of})", k + 1),
-                        };
-                        // Tabs between a face's corners show as spaces, not as escapes.
-                        let text = text.replace('\t', " ");
-                        Ok(format!(
-                            "{file} line {line}: {}{cut}",
-                            printable::line(&text)
-                        ))
-                    }
-                    None => Err(format!("not in {file} (it has fewer triangles now)")),
-                },
+            let face = match &faces {
+                Ok(faces) => faces[at]
+                    .clone()
+                    .ok_or_else(|| format!("not in {file} (it has fewer triangles now)")),
                 Err(why) => Err(why.clone()),
             };
             found.push(FaceHit {
                 object,
                 triangle,
-                from,
+                file: mesh.file.clone(),
+                face,
             });
         }
     }

@@ -96,10 +96,10 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
             continue;
         };
         let part = tree.part_name(object, Some(triangle));
-        let line = match (&face.from, node.hit) {
+        let line = match (face.from(), node.hit) {
             (Ok(from), Some(_)) => format!("from {from}"),
             (Ok(from), None) => format!("{part} from {from}"),
-            (Err(why), _) => why.clone(),
+            (Err(why), _) => why,
         };
         // Why lines are not looked up is said once, not for each triangle.
         if !faces.contains(&line) {
