@@ -587,6 +587,35 @@ fn the_text_tree_gives_the_obj_line_of_each_mesh_triangle_hit() {
 }
 
 #[test]
+fn the_json_tree_gives_the_obj_line_of_each_mesh_triangle_met() {
+    let args = [
+        "tree",
+        "tests/scenes/canopy.toml",
+        "--pixel",
+        "80,64",
+        "--format",
+        "json",
+    ];
+    let tree: serde_json::Value = serde_json::from_str(&stdout(&raytree(&args))).unwrap();
+    // The floor's shadow ray is blocked by a triangle of the canopy.
+    let blocker = &tree["root"]["shadows"][0]["blockers"][0];
+    let k = blocker["triangle"].as_u64().expect("a mesh blocker") as usize;
+    let (line, face) = common::terrain_face(k);
+    let faces = tree["mesh_faces"].as_array().expect("the faces met");
+    assert_eq!(faces.len(), 1, "{faces:?}");
+    let expected = serde_json::json!({
+        "object": blocker["object"], "triangle": k, "file": "terrain.obj",
+        "line": line, "text": face, "cut": [0, 1],
+    });
+    assert_eq!(faces[0], expected);
+    // A scene without meshes has no such part.
+    let lesson = stdout(&raytree(&[
+        "tree", "--lesson", "1", "--pixel", "200,150", "--format", "json",
+    ]));
+    assert!(!lesson.contains("mesh_faces"), "{lesson}");
+}
+
+#[test]
 fn a_face_lines_tabs_show_as_spaces() {
     let scratch = scratch();
     let dir = scratch.path();

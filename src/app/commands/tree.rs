@@ -1,12 +1,13 @@
 //! `raytree tree`: one pixel's ray tree as text, JSON, Graphviz or SVG.
 
 use super::{CommandError, SceneArgs, SettingsArgs, SizeArgs, parse_pixel, pixel_samples, print};
-use crate::app::faces::faces_hit;
+use crate::app::faces::{FaceHit, faces_hit};
 use crate::app::svg::tree_svg;
 use crate::scene::Scene;
 use crate::tree::{RayTree, to_dot, to_text};
 use serde::Serialize;
 use serde_json::ser::{Formatter, PrettyFormatter};
+use std::collections::BTreeSet;
 use std::io;
 use std::path::Path;
 
@@ -69,8 +70,18 @@ impl Tree {
                 let texts: Vec<String> = trees.iter().map(to_text).collect();
                 texts.join("\n") + &faces_text(&scene, &source.folder(), &trees)
             }
-            (TreeFormat::Json, [tree]) => to_json(tree)? + "\n",
-            (TreeFormat::Json, _) => to_json(&trees)? + "\n",
+            (TreeFormat::Json, _) => {
+                let faces = faces_hit(&scene, Some(&source.folder()), &trees, None);
+                let with_faces: Vec<TreeWithFaces> = trees
+                    .iter()
+                    .map(|tree| TreeWithFaces::of(tree, &faces))
+                    .collect();
+                let json = match with_faces.as_slice() {
+                    [tree] => to_json(tree)?,
+                    all => to_json(&all)?,
+                };
+                json + "\n"
+            }
             (TreeFormat::Dot, [first, ..]) => to_dot(first),
             (TreeFormat::Svg, [first, ..]) => tree_svg(first),
             (_, []) => unreachable!("a pixel has at least one primary ray"),
@@ -90,7 +101,7 @@ fn faces_text(scene: &Scene, folder: &Path, trees: &[RayTree]) -> String {
         .iter()
         .map(|face| {
             let name = trees[0].part_name(face.object, Some(face.triangle));
-            let (Ok(from) | Err(from)) = &face.from;
+            let (Ok(from) | Err(from)) = face.from();
             format!("  {name}: {from}")
         })
         .collect();
@@ -98,6 +109,62 @@ fn faces_text(scene: &Scene, folder: &Path, trees: &[RayTree]) -> String {
         "\nMesh triangles met, from their files:\n{}\n",
         lines.join("\n")
     )
+}
+
+/// A tree as `raytree tree` writes it in JSON: with the face lines of the mesh
+/// triangles its rays met, when they met any.
+#[derive(Serialize)]
+struct TreeWithFaces<'a> {
+    #[serde(flatten)]
+    tree: &'a RayTree,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    mesh_faces: Vec<MeshFace<'a>>,
+}
+
+/// A mesh triangle's face line, in JSON.
+#[derive(Serialize)]
+struct MeshFace<'a> {
+    object: usize,
+    triangle: u32,
+    file: &'a str,
+    /// The line, counted from 1, and its text as the file has it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    line: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    text: Option<&'a str>,
+    /// Which of the face's triangles it is (from 0) and how many the face makes.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cut: Option<(u32, u32)>,
+    /// Why the line is not known.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    unknown: Option<&'a str>,
+}
+
+impl<'a> TreeWithFaces<'a> {
+    fn of(tree: &'a RayTree, faces: &'a [FaceHit]) -> Self {
+        let met: BTreeSet<(usize, u32)> = tree
+            .nodes()
+            .iter()
+            .flat_map(|node| node.mesh_triangles())
+            .collect();
+        let mesh_faces = faces
+            .iter()
+            .filter(|f| met.contains(&(f.object, f.triangle)))
+            .map(|f| {
+                let face = f.face.as_ref().ok();
+                MeshFace {
+                    object: f.object,
+                    triangle: f.triangle,
+                    file: &f.file,
+                    line: face.map(|face| face.line),
+                    text: face.map(|face| face.text.as_str()),
+                    cut: face.map(|face| face.cut),
+                    unknown: f.face.as_ref().err().map(String::as_str),
+                }
+            })
+            .collect();
+        TreeWithFaces { tree, mesh_faces }
+    }
 }
 
 /// The tree as indented JSON, every number at full precision. JSON obliges a writer to
