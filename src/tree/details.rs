@@ -2,6 +2,7 @@
 //! tree, the step-through and the comparison of trees all read them from here.
 
 use super::format::{number, vector};
+use super::shadow::{sampled, shadow_lines};
 use super::{Outcome, RayNode, RayTree};
 use crate::geometry::{
     DiscTest, PlaneTest, QuadTest, Roots, ShapeTest, SphereTest, TriangleMiss, TriangleTest,
@@ -141,23 +142,6 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
         out.push(format!("colour returned {}", vector(node.color)));
     }
     out
-}
-
-/// How a distributed light's shadow rays fared: `9 of 16 shadow rays reach, their mean`.
-pub(super) fn sampled(node: &RayNode, term: &LightTerm) -> String {
-    format!(
-        "{} of {} shadow rays reach; the mean of what each lets through",
-        reaching(node, term.light),
-        term.samples
-    )
-}
-
-/// How many of the shadow rays from `node`'s hit to `light` let some of it through.
-pub(super) fn reaching(node: &RayNode, light: usize) -> usize {
-    node.shadows
-        .iter()
-        .filter(|s| s.light == Some(light) && s.outcome != Outcome::Blocked)
-        .count()
 }
 
 /// What a ray was inside when it met a transparent surface.
@@ -353,31 +337,6 @@ fn triangle_lines(t: &TriangleTest, shadow: bool) -> Vec<String> {
             number(time)
         ));
     }
-    out
-}
-
-fn shadow_lines(tree: &RayTree, node: &RayNode) -> Vec<String> {
-    let visibility = node.visibility();
-    let mut out: Vec<String> = node
-        .blockers
-        .iter()
-        .map(|b| {
-            let name = tree.part_name(b.object, b.triangle);
-            match b.repeats.and_then(|i| node.blockers.get(i)) {
-                Some(first) => format!(
-                    "blocker {name} at t = {}: the same crossing as {} (at an edge or corner they share, or where two faces of the mesh lie on each other), so its light is taken once",
-                    number(b.t),
-                    tree.part_name(first.object, first.triangle)
-                ),
-                None => format!(
-                    "blocker {name} at t = {} (0 < t < 1: between point and light) lets through {}",
-                    number(b.t),
-                    number(b.transmission)
-                ),
-            }
-        })
-        .collect();
-    out.push(format!("visibility {}", number(visibility)));
     out
 }
 

@@ -10,6 +10,7 @@ mod format;
 mod path;
 mod pixel;
 mod recorder;
+mod shadow;
 mod share;
 mod step;
 mod text;

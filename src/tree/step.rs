@@ -3,6 +3,7 @@
 
 use super::details::{light_lines, test_lines};
 use super::format::{number, vector};
+use super::shadow::blocker_line;
 use super::{Outcome, RayTree};
 use crate::scene::ShadowPolicy;
 use crate::trace::RayKind;
@@ -181,21 +182,10 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
                 }
             )
         }),
-        StepEvent::Blocker(i) => node.blockers.get(i).map_or_else(String::new, |b| {
-            let name = tree.part_name(b.object, b.triangle);
-            match b.repeats.and_then(|i| node.blockers.get(i)) {
-                Some(first) => format!(
-                    "{name} at t = {}: the same crossing as {}, taken once",
-                    number(b.t),
-                    tree.part_name(first.object, first.triangle)
-                ),
-                None => format!(
-                    "blocked by {name} at t = {}, lets through {}",
-                    number(b.t),
-                    number(b.transmission)
-                ),
-            }
-        }),
+        StepEvent::Blocker(i) => node
+            .blockers
+            .get(i)
+            .map_or_else(String::new, |b| blocker_line(tree, node, b, false)),
         StepEvent::LightTerms(i) => node.lighting.get(i).map_or_else(String::new, |t| {
             let lines: Vec<String> = light_lines(tree, node, t)
                 .iter()

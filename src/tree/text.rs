@@ -1,8 +1,9 @@
 //! The ray tree as text a person reads: what `raytree tree` prints and the snapshot tests
 //! keep, and the one-line summary of a ray that every view of the tree shows.
 
-use super::details::{node_details, reaching};
+use super::details::node_details;
 use super::format::{number, vector};
+use super::shadow::reaching;
 use super::{MAX_NODES, MAX_TESTS, Outcome, RayNode, RayTree};
 use crate::geometry::ShapeTest;
 use crate::trace::RayKind;

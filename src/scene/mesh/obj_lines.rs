@@ -97,13 +97,17 @@ pub(super) fn without_bom(bytes: &[u8]) -> &[u8] {
 /// off): `tobj` refuses it as an invalid polygon only when its object ends, lines later.
 pub(super) fn empty_face(bytes: &[u8]) -> Option<usize> {
     lines(bytes).find_map(|(number, line)| {
-        let mut words = line
-            .split('#')
-            .next()
-            .unwrap_or_default()
-            .split_whitespace();
+        let mut words = words(&line);
         (matches!(words.next(), Some("f" | "l")) && words.next().is_none()).then_some(number)
     })
+}
+
+/// The words of a line before its comment.
+fn words(line: &str) -> std::str::SplitWhitespace<'_> {
+    line.split('#')
+        .next()
+        .unwrap_or_default()
+        .split_whitespace()
 }
 
 /// The first `v` line with a coordinate that is not a finite number (tobj reads `nan`,
@@ -111,11 +115,7 @@ pub(super) fn empty_face(bytes: &[u8]) -> Option<usize> {
 /// without it).
 pub(super) fn non_finite_vertex(bytes: &[u8]) -> Option<usize> {
     lines(bytes).find_map(|(number, line)| {
-        let mut words = line
-            .split('#')
-            .next()
-            .unwrap_or_default()
-            .split_whitespace();
+        let mut words = words(&line);
         (words.next() == Some("v")
             && words
                 .take(3)
