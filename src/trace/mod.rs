@@ -96,8 +96,9 @@ pub struct Blocker {
     /// The share of light it lets through under the shadow policy (1 for a repeat).
     pub transmission: f64,
     /// For a triangle of a mesh met at the point of an earlier blocker of that mesh (the
-    /// ray crosses an edge or corner the triangles share): that blocker's index. It is
-    /// one crossing of the surface, so its light is taken once.
+    /// ray crosses an edge or corner the triangles share, or two faces lying on each
+    /// other): that blocker's index. It is one crossing of the surface, so its light is
+    /// taken once.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub repeats: Option<usize>,
 }

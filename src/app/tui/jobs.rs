@@ -40,7 +40,7 @@ pub struct TreeJob {
     /// The most rays to trace; None: the full computation.
     pub budget: Option<u64>,
     /// The folder the scene's mesh files are named from, where the lines of the faces
-    /// hit are looked up; None while the files there do not load (the last good scene
+    /// met are looked up; None while the files there do not load (the last good scene
     /// shows, and its mesh files may have changed since it was read).
     pub folder: Option<PathBuf>,
 }

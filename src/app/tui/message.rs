@@ -42,7 +42,7 @@ pub enum Msg {
         id: u64,
         /// The pixel's trees and steps, one per primary ray.
         recording: Box<PixelRecording>,
-        /// The OBJ lines of the mesh triangles its rays hit.
+        /// The OBJ lines of the mesh triangles its rays met.
         faces: Vec<FaceHit>,
     },
     /// A preview job's answer.

@@ -41,7 +41,7 @@ pub struct State {
     pub samples: Vec<Recording>,
     /// Which of `samples` is shown.
     pub sample: usize,
-    /// The OBJ lines of the mesh triangles the pixel's rays hit (the details show the
+    /// The OBJ lines of the mesh triangles the pixel's rays met (the details show the
     /// selected ray's).
     pub faces: Vec<FaceHit>,
     /// The preview, traced for the preview panel's size.

@@ -1,5 +1,6 @@
 //! Reading an OBJ file with `tobj`: a large one on two threads (see `halves`), and again
-//! on one when that fails, so that an error is located in the file as a whole.
+//! on one when that fails, so that an error is located in the file as a whole; and a
+//! file refused that has comments, again without them (`models`).
 
 use super::halves::{self, before_comment, first_word};
 use super::obj_lines::{Counting, at_line, empty_face, face_out_of_bounds};
