@@ -6,7 +6,7 @@
 mod common;
 
 use common::{
-    app_for, app_on, click, crop, draw, press, screen, styled, styled_buffer, text, wheel,
+    app_for, app_on, click, crop, draw, press, reload, screen, styled, styled_buffer, text, wheel,
 };
 use insta::assert_snapshot;
 use ratatui::buffer::Buffer;
@@ -18,7 +18,7 @@ use raytree::app::preview::ColorMode;
 use raytree::app::reference::ReferenceImage;
 use raytree::app::render::{render, write_png};
 use raytree::app::source::SceneSource;
-use raytree::app::tui::{App, Effect, Focus, Msg, Shows, Tab as Shown};
+use raytree::app::tui::{App, Effect, Focus, Shows, Tab as Shown};
 use raytree::app::view::View;
 use std::path::Path;
 
@@ -151,9 +151,7 @@ fn the_comparison_takes_the_full_width() {
     let mut app = app_on(source.clone(), Some((250, 60)), ColorMode::TrueColor);
     press(&mut app, &[Char('c')]);
     std::fs::write(&path, text.replace("[render]\n", "[render]\nepsilon = 0\n")).unwrap();
-    let result = watch.poll().expect("the file changed");
-    app.handle(Msg::Reloaded { source, result });
-    app.work_here();
+    reload(&mut app, &mut watch);
     assert_eq!(app.tab(), Shown::Compare);
     assert!(app.state().reload_error.is_none());
     let comparison = app.state().comparison.as_deref().unwrap_or_default();

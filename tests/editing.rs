@@ -4,12 +4,12 @@
 
 mod common;
 
-use common::{app_on, click, press, screen};
+use common::{app_on, click, press, reload, screen};
 use ratatui::crossterm::event::KeyCode::{self, Char, Down, Enter, Esc, Tab};
 use ratatui::crossterm::event::{KeyEvent, KeyModifiers};
 use raytree::app::preview::ColorMode;
 use raytree::app::source::SceneSource;
-use raytree::app::tui::{App, Effect, FileWatch, Msg, Tab as Shown};
+use raytree::app::tui::{App, Effect, FileWatch, Tab as Shown};
 use raytree::geometry::Shape;
 use raytree::scene::Scene;
 use std::path::{Path, PathBuf};
@@ -286,12 +286,7 @@ fn edits_are_applied_again_when_the_file_changes_on_disk() {
     command(&mut app, "set spheres.0.radius 0.5");
     let text = std::fs::read_to_string(&path).unwrap();
     std::fs::write(&path, text.replace("max_depth = 5", "max_depth = 2")).unwrap();
-    let result = watch.poll().expect("the file changed");
-    app.handle(Msg::Reloaded {
-        source: app.state().source.clone(),
-        result,
-    });
-    app.work_here();
+    reload(&mut app, &mut watch);
     let scene = &app.state().scene;
     assert_eq!((scene.settings.max_depth, radius(scene, "glass")), (2, 0.5));
     assert!(
@@ -373,12 +368,7 @@ fn a_comment_added_to_a_mesh_file_moves_the_obj_line_shown() {
     let before = face_line_shown(&app);
     let text = std::fs::read_to_string(&obj).unwrap();
     std::fs::write(&obj, format!("# a comment\n{text}")).unwrap();
-    let result = watch.poll().expect("the mesh file changed");
-    app.handle(Msg::Reloaded {
-        source: app.state().source.clone(),
-        result,
-    });
-    app.work_here();
+    reload(&mut app, &mut watch);
     // The same triangles, so the same tree; its face is one line further down.
     let line = |from: &str| -> usize {
         let at = from.split(" line ").nth(1).unwrap();
@@ -404,12 +394,7 @@ fn mesh_file_changed_while_edited(app: &mut App, watch: &mut FileWatch, obj: &Pa
     if save {
         command(app, "w");
         // The write is the app's own: the watch sees it, and there is nothing to take.
-        let result = watch.poll().expect("the scene file was written");
-        app.handle(Msg::Reloaded {
-            source: app.state().source.clone(),
-            result,
-        });
-        app.work_here();
+        reload(app, watch);
     }
     let before = root_hit(app).t;
     // The whole terrain 0.1 lower: the centre's ray meets it further away.
@@ -425,12 +410,7 @@ fn mesh_file_changed_while_edited(app: &mut App, watch: &mut FileWatch, obj: &Pa
         })
         .collect();
     std::fs::write(obj, lowered.join("\n") + "\n").unwrap();
-    let result = watch.poll().expect("the mesh file changed");
-    app.handle(Msg::Reloaded {
-        source: app.state().source.clone(),
-        result,
-    });
-    app.work_here();
+    reload(app, watch);
     let after = root_hit(app).t;
     assert!(after > before, "saved {save}: {before} → {after}");
     // And the edit stays.
@@ -443,21 +423,13 @@ fn no_obj_line_is_looked_up_in_a_mesh_file_that_does_not_load() {
     let mut watch = FileWatch::new(app.state().source.clone());
     let before = face_line_shown(&app);
     let text = std::fs::read_to_string(&obj).unwrap();
-    let mut reload = |app: &mut App| {
-        let result = watch.poll().expect("the mesh file changed");
-        app.handle(Msg::Reloaded {
-            source: app.state().source.clone(),
-            result,
-        });
-        app.work_here();
-    };
     // Ten faces fewer and a vertex that does not read: the last good scene stays, and
     // its triangles' lines are not those of the file now.
     let first_faces = text.find("\nf ").unwrap() + 1;
     let tenth_face_ends = first_faces + text[first_faces..].match_indices('\n').nth(9).unwrap().0;
     let broken = format!("{}{}", &text[..first_faces], &text[tenth_face_ends + 1..]);
     std::fs::write(&obj, broken + "v 1 nope 0\n").unwrap();
-    reload(&mut app);
+    reload(&mut app, &mut watch);
     assert!(app.state().reload_error.is_some());
     press(&mut app, &[Char('l'), Char('h')]);
     let faces = &app.state().faces;
@@ -469,7 +441,7 @@ fn no_obj_line_is_looked_up_in_a_mesh_file_that_does_not_load() {
     );
     // Mended, the lines are looked up again.
     std::fs::write(&obj, &text).unwrap();
-    reload(&mut app);
+    reload(&mut app, &mut watch);
     assert!(app.state().reload_error.is_none());
     assert_eq!(face_line_shown(&app), before);
 }

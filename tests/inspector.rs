@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{app_for, click, press, screen, shift};
+use common::{app_for, click, press, reload, screen, shift};
 use insta::assert_snapshot;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
@@ -211,14 +211,6 @@ fn the_key_bar_shows_the_focused_panels_keys() {
 fn too_small_asks_for_room() {
     let mut app = app_for(Path::new(SCENE));
     assert_snapshot!("too_small_50x12", screen(&mut app, 50, 12));
-}
-
-/// What the watch on `app`'s file reports now, handed to the app.
-fn reload(app: &mut App, watch: &mut FileWatch) {
-    let result = watch.poll().expect("the file changed");
-    let source = app.state().source.clone();
-    app.handle(Msg::Reloaded { source, result });
-    app.work_here();
 }
 
 #[test]

@@ -431,27 +431,21 @@ fn comments_after_a_face_or_in_another_encoding_are_read_past() {
     );
     assert_eq!(at(1), Some((8, "f 1 3 2#".to_string(), (0, 1))));
     // An error after them is at its own line, shown as written.
-    let err = parse([obj, b"v 0 nope 0\n"].concat())
-        .unwrap_err()
-        .to_string();
-    assert!(
-        err.contains("line 9 (`v 0 nope 0`): expected a vertex"),
-        "{err}"
-    );
-    let err = parse([obj, b"v 0 0 inf# far\nf 1 2 4\n"].concat())
-        .unwrap_err()
-        .to_string();
-    assert!(
-        err.contains("line 9 (`v 0 0 inf# far`): expected a vertex"),
-        "{err}"
-    );
-    let err = parse([obj, b"f 1 2 9 # past the end\n"].concat())
-        .unwrap_err()
-        .to_string();
-    assert!(
-        err.contains("line 9 (`f 1 2 9 # past the end`): a face names a vertex"),
-        "{err}"
-    );
+    let faults: [(&[u8], &str); 3] = [
+        (b"v 0 nope 0\n", "line 9 (`v 0 nope 0`): expected a vertex"),
+        (
+            b"v 0 0 inf# far\nf 1 2 4\n",
+            "line 9 (`v 0 0 inf# far`): expected a vertex",
+        ),
+        (
+            b"f 1 2 9 # past the end\n",
+            "line 9 (`f 1 2 9 # past the end`): a face names a vertex",
+        ),
+    ];
+    for (fault, expected) in faults {
+        let err = parse([obj, fault].concat()).unwrap_err().to_string();
+        assert!(err.contains(expected), "{err}");
+    }
 }
 
 #[test]

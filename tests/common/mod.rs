@@ -14,7 +14,7 @@ use ratatui::crossterm::event::{
 use ratatui::style::{Color, Modifier, Style};
 use raytree::app::preview::ColorMode;
 use raytree::app::source::SceneSource;
-use raytree::app::tui::{App, Effect, Msg};
+use raytree::app::tui::{App, Effect, FileWatch, Msg};
 use std::path::{Path, PathBuf};
 
 /// The inspector on `source` at `pixel` (None: the centre), its first tree traced.
@@ -202,4 +202,13 @@ pub fn terrain_face(k: usize) -> (usize, String) {
         .nth(k)
         .expect("the terrain has that many triangles");
     (line + 1, face.to_string())
+}
+
+/// What the watch on `app`'s files reports now (it must see a change), handed to the
+/// app, and the jobs it asks for done.
+pub fn reload(app: &mut App, watch: &mut FileWatch) {
+    let result = watch.poll().expect("a file changed");
+    let source = app.state().source.clone();
+    app.handle(Msg::Reloaded { source, result });
+    app.work_here();
 }
