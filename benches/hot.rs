@@ -10,7 +10,7 @@ use raytree::app::preview::ColorMode;
 use raytree::app::source::SceneSource;
 use raytree::app::tui::{App, Effect, PreviewJob, Progress};
 use raytree::geometry::{Accel, Ray, Shape, Span, Sphere, Triangle};
-use raytree::scene::Scene;
+use raytree::scene::{FaceIndex, Scene, face_lines};
 use raytree::trace::{NoRecord, trace_pixel};
 use raytree::tree::Recording;
 
@@ -168,4 +168,35 @@ fn bvh_build_terrain(bencher: Bencher, n: usize) {
         })
         .collect();
     bencher.bench(|| Accel::build(black_box(&shapes).iter()));
+}
+
+/// The OBJ file named by RAYTREE_BENCH_OBJ (scripts/bench.sh makes a terrain of a million
+/// triangles), or the small terrain of the tests, from memory.
+fn bench_obj() -> Vec<u8> {
+    let path = std::env::var("RAYTREE_BENCH_OBJ").unwrap_or("tests/scenes/terrain.obj".into());
+    std::fs::read(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// The index the inspector makes of a mesh file the first time it looks a face line up.
+#[divan::bench(sample_count = 10)]
+fn face_index(bencher: Bencher) {
+    let bytes = bench_obj();
+    bencher.bench(|| FaceIndex::read(black_box(&bytes[..])).unwrap());
+}
+
+/// A tree's face lines looked up with the index (five triangles, spread over the file),
+/// and read from the whole file.
+#[divan::bench(args = ["index", "whole"])]
+fn face_lines_of_five(bencher: Bencher, how: &str) {
+    let bytes = bench_obj();
+    let index = FaceIndex::read(&bytes[..]).unwrap();
+    let wanted: Vec<u32> = (1..=5).map(|k| index.triangles() / 6 * k).collect();
+    match how {
+        "index" => bencher.bench(|| {
+            index
+                .face_lines(std::io::Cursor::new(&bytes), black_box(&wanted))
+                .unwrap()
+        }),
+        _ => bencher.bench(|| face_lines(black_box(&bytes), black_box(&wanted))),
+    }
 }

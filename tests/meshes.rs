@@ -345,28 +345,58 @@ fn every_pixel_of_the_mesh_scene_is_its_trees_colour() {
 }
 
 #[test]
-fn a_mesh_file_over_the_size_given_is_not_read_again_for_its_face_lines() {
+fn the_face_lines_of_a_large_mesh_file_are_its_lines_again_after_it_changes() {
     use raytree::app::faces::faces_hit;
-    let scene = mesh_scene();
-    let tree = RayTree::of_pixel(&scene, 60, 80);
-    let k = tree.root.hit.and_then(|h| h.triangle).expect("the terrain");
-    let folder = Path::new("tests/scenes");
-    let size = std::fs::metadata(folder.join("terrain.obj")).unwrap().len();
-    let trees = [tree];
-    for (largest, read) in [(None, true), (Some(size), true), (Some(size - 1), false)] {
-        let faces = faces_hit(&scene, Some(folder), &trees, largest);
-        assert_eq!(faces.len(), 1);
-        assert_eq!(faces[0].triangle, k);
-        match faces[0].from() {
-            Ok(line) => assert!(read && line.starts_with("terrain.obj line "), "{line}"),
-            Err(why) => assert!(
-                !read
-                    && why.contains("terrain.obj is ")
-                    && why.contains(" MB read again with each tree"),
-                "{why}"
-            ),
+    use raytree::scene::face_lines;
+    // A grid of 120 by 120 vertices in quads, some 500 KB: the lookups read pieces of it.
+    let n = 120;
+    let mut obj = String::from("o grid\n");
+    for i in 0..n * n {
+        obj.push_str(&format!("v {} 0 {}\n", i % n, i / n));
+    }
+    for row in 0..n - 1 {
+        for col in 1..n {
+            let a = row * n + col;
+            obj.push_str(&format!("f {a} {} {} {}\n", a + n, a + n + 1, a + 1));
         }
     }
+    assert!(obj.len() > 400_000);
+    let dir = tempfile::tempdir().unwrap();
+    let scene = "[camera]\neye = [60, 90, -30]\nlook_at = [60, 0, 60]\nfov = 50\n\
+                 width = 40\nheight = 30\n\n[[lights]]\nposition = [60, 100, 60]\n\n\
+                 [[meshes]]\nname = \"grid\"\nfile = \"grid.obj\"\n\
+                 material = { color = [0.5, 0.5, 0.5] }\n";
+    std::fs::write(dir.path().join("grid.toml"), scene).unwrap();
+    std::fs::write(dir.path().join("grid.obj"), &obj).unwrap();
+    let scene = SceneSource::File(dir.path().join("grid.toml"))
+        .load()
+        .unwrap_or_else(|e| panic!("{e}"));
+    let trees: Vec<RayTree> = [(20, 8), (10, 20), (20, 15), (0, 29), (39, 29)]
+        .iter()
+        .map(|&(x, y)| RayTree::of_pixel(&scene, x, y))
+        .collect();
+    // Each triangle's line, as the whole file gives it.
+    let lines_in = |obj: &str| {
+        let faces = faces_hit(&scene, Some(dir.path()), &trees);
+        assert_eq!(faces.len(), trees.len(), "{faces:?}");
+        for hit in &faces {
+            let whole = face_lines(obj.as_bytes(), &[hit.triangle]).remove(0);
+            assert_eq!(hit.face.as_ref().ok(), whole.as_ref());
+        }
+        let lines: Vec<usize> = faces
+            .iter()
+            .map(|f| f.face.as_ref().unwrap().line)
+            .collect();
+        lines
+    };
+    let before = lines_in(&obj);
+    // Far apart in the file: in different pieces of it.
+    assert!(before.iter().max().unwrap() - before.iter().min().unwrap() > 5_000);
+    // A comment at the top: the same triangles, each a line further down.
+    let obj = format!("# moved\n{obj}");
+    std::fs::write(dir.path().join("grid.obj"), &obj).unwrap();
+    let after = lines_in(&obj);
+    assert_eq!(after, before.iter().map(|l| l + 1).collect::<Vec<_>>());
 }
 
 #[test]
@@ -393,7 +423,7 @@ fn a_shadow_ray_names_the_mesh_triangle_in_its_way_and_its_obj_line() {
     );
     // Its face line, as the text tree and the inspector give it.
     let (line, face) = common::terrain_face(k as usize);
-    let faces = faces_hit(&scene, Some(Path::new("tests/scenes")), [&tree], None);
+    let faces = faces_hit(&scene, Some(Path::new("tests/scenes")), [&tree]);
     assert_eq!(faces.len(), 1, "{faces:?}");
     let found = &faces[0];
     assert_eq!((found.object, found.triangle), (blocker.object, k));

@@ -2,14 +2,18 @@
 //! in a shadow ray's way) come from: a
 //! tree names a triangle by its mesh and index, and a renderer's author looks the face
 //! up in the file by its line. The core reads no file; this layer reads the mesh files
-//! again, from the scene's folder, as loading did.
+//! again, from the scene's folder, as loading did: the whole file once, for its
+//! [`FaceIndex`], and then the pieces of it the triangles are in.
 
-use crate::app::source::read_mesh_file;
+use crate::app::source::open_mesh_file;
 use crate::printable;
-use crate::scene::{FaceLine, Scene, face_lines};
+use crate::scene::{FaceIndex, FaceLine, Scene};
 use crate::tree::RayTree;
-use std::collections::BTreeSet;
-use std::path::Path;
+use std::collections::{BTreeMap, BTreeSet};
+use std::fs::{File, Metadata};
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex, PoisonError};
+use std::time::SystemTime;
 
 /// A mesh triangle a ray hit or a shadow ray met, and the line of its file it comes from.
 #[derive(Clone, Debug, PartialEq)]
@@ -45,14 +49,13 @@ impl FaceHit {
 }
 
 /// The mesh triangles the trees' rays met, each with its face line, in the order of the
-/// scene's meshes and the triangles' indices. Each mesh file is read once from `folder`,
-/// unless it is longer than `largest` bytes; none is read without a folder (the files
-/// there are not known to be those the scene was read from).
+/// scene's meshes and the triangles' indices. Each mesh file is looked up in from
+/// `folder` through its [`FaceIndex`]; none without a folder (the files there are not
+/// known to be those the scene was read from).
 pub fn faces_hit<'t>(
     scene: &Scene,
     folder: Option<&Path>,
     trees: impl IntoIterator<Item = &'t RayTree>,
-    largest: Option<u64>,
 ) -> Vec<FaceHit> {
     let hits: BTreeSet<(usize, u32)> = trees
         .into_iter()
@@ -70,7 +73,7 @@ pub fn faces_hit<'t>(
             continue;
         }
         let file = printable::line(&mesh.file);
-        let faces = faces_of(folder, &mesh.file, &wanted, largest);
+        let faces = faces_of(folder, &mesh.file, &wanted);
         for (at, &triangle) in wanted.iter().enumerate() {
             let face = match &faces {
                 Ok(faces) => faces[at]
@@ -95,7 +98,6 @@ fn faces_of(
     folder: Option<&Path>,
     file: &str,
     wanted: &[u32],
-    largest: Option<u64>,
 ) -> Result<Vec<Option<FaceLine>>, String> {
     let shown = printable::line(file);
     let Some(folder) = folder else {
@@ -104,17 +106,34 @@ fn faces_of(
              {shown} may not be the one the scene shown was read from"
         ));
     };
-    if let Some(largest) = largest {
-        let size = std::fs::metadata(folder.join(file)).map_or(0, |m| m.len());
-        if size > largest {
-            return Err(format!(
-                "its line is not looked up here: {shown} is {:.1} MB, over the {} MB read again with each tree; raytree tree gives it",
-                size as f64 / 1e6,
-                largest / 1_000_000
-            ));
-        }
+    let not_read = |e: &dyn std::fmt::Display| format!("{shown} not read again: {e}");
+    let (mut opened, meta) = open_mesh_file(folder, file).map_err(|e| not_read(&e))?;
+    let index = index_of(&folder.join(file), &meta, &mut opened).map_err(|e| not_read(&e))?;
+    index
+        .face_lines(&mut opened, wanted)
+        .map_err(|e| not_read(&e))
+}
+
+/// The index of each mesh file looked up in, with the length and time of change the file
+/// had when it was made: a tree after the first reads only the pieces of the file its
+/// triangles are in, until the file changes.
+static INDEXES: Mutex<BTreeMap<PathBuf, (Stamp, Arc<FaceIndex>)>> = Mutex::new(BTreeMap::new());
+
+/// A file's length and time of last change.
+type Stamp = (u64, Option<SystemTime>);
+
+/// The index of the mesh file at `path`, opened as `file`: the one made before while the
+/// file is unchanged, else made now (and kept).
+fn index_of(path: &Path, meta: &Metadata, file: &mut File) -> std::io::Result<Arc<FaceIndex>> {
+    let stamp = (meta.len(), meta.modified().ok());
+    // A lookup that panicked left no index half made: the map is whole.
+    let mut indexes = INDEXES.lock().unwrap_or_else(PoisonError::into_inner);
+    if let Some((made, index)) = indexes.get(path)
+        && *made == stamp
+    {
+        return Ok(Arc::clone(index));
     }
-    read_mesh_file(folder, file)
-        .map(|bytes| face_lines(&bytes, wanted))
-        .map_err(|e| format!("{shown} not read again: {e}"))
+    let index = Arc::new(FaceIndex::read(file)?);
+    indexes.insert(path.to_path_buf(), (stamp, Arc::clone(&index)));
+    Ok(index)
 }

@@ -81,13 +81,20 @@ impl SceneText {
 
 /// The bytes of mesh file `file` (as a scene names it) of a scene in `folder`.
 pub fn read_mesh_file(folder: &Path, file: &str) -> Result<Vec<u8>, LoadError> {
-    read_regular_file(
-        &folder.join(file),
-        MAX_MESH_BYTES,
-        "mesh",
-        "a mesh file (.obj)",
-    )
+    read_regular_file(&folder.join(file), MAX_MESH_BYTES, "mesh", MESH_FILE)
 }
+
+/// A mesh file named in a scene opened (its `file` from the scene's `folder`), with its
+/// metadata, refused as [`read_mesh_file`] refuses it.
+pub fn open_mesh_file(
+    folder: &Path,
+    file: &str,
+) -> Result<(std::fs::File, std::fs::Metadata), LoadError> {
+    open_regular_file(&folder.join(file), MAX_MESH_BYTES, "mesh", MESH_FILE)
+}
+
+/// What a mesh file should be, for messages.
+const MESH_FILE: &str = "a mesh file (.obj)";
 
 /// Parse a scene's text (named `name` in errors), its mesh files read from `folder`;
 /// with `reuse`, what the scene read with it before has that comes out the same is taken
@@ -188,43 +195,60 @@ pub fn read_regular_file(
     what: &'static str,
     expected: &str,
 ) -> Result<Vec<u8>, LoadError> {
-    let read_error = |source| LoadError::Read {
-        file: path.to_path_buf(),
-        what,
-        source,
-    };
-    let fault = |reason: String| LoadError::Unfit {
-        file: path.to_path_buf(),
-        reason,
-    };
-    let file = open_without_blocking(path).map_err(read_error)?;
-    let meta = file.metadata().map_err(read_error)?;
-    if !meta.is_file() {
-        return Err(fault(format!(
-            "is {}; expected {expected}, a regular file",
-            kind_of(&meta)
-        )));
-    }
-    let too_large = || {
-        fault(format!(
-            "is larger than {} MiB, the most read as a {what}; expected {expected}",
-            limit / (1024 * 1024)
-        ))
-    };
-    // Refuse a large file before reading any of it.
-    if meta.len() > limit {
-        return Err(too_large());
-    }
+    let (file, _) = open_regular_file(path, limit, what, expected)?;
     let mut bytes = Vec::new();
     // Read one byte past the limit to tell "at the limit" from "over it", even for
     // files whose size the metadata does not know (/proc).
     file.take(limit + 1)
         .read_to_end(&mut bytes)
-        .map_err(read_error)?;
+        .map_err(|source| LoadError::Read {
+            file: path.to_path_buf(),
+            what,
+            source,
+        })?;
     if bytes.len() as u64 > limit {
-        return Err(too_large());
+        return Err(too_large(path, limit, what, expected));
     }
     Ok(bytes)
+}
+
+/// A file opened to be read as a `what` (`expected` says what it should be), refused
+/// unless it is a regular file of at most `limit` bytes; and its metadata.
+fn open_regular_file(
+    path: &Path,
+    limit: u64,
+    what: &'static str,
+    expected: &str,
+) -> Result<(std::fs::File, std::fs::Metadata), LoadError> {
+    let read_error = |source| LoadError::Read {
+        file: path.to_path_buf(),
+        what,
+        source,
+    };
+    let file = open_without_blocking(path).map_err(read_error)?;
+    let meta = file.metadata().map_err(read_error)?;
+    if !meta.is_file() {
+        return Err(LoadError::Unfit {
+            file: path.to_path_buf(),
+            reason: format!("is {}; expected {expected}, a regular file", kind_of(&meta)),
+        });
+    }
+    // Refuse a large file before reading any of it.
+    if meta.len() > limit {
+        return Err(too_large(path, limit, what, expected));
+    }
+    Ok((file, meta))
+}
+
+/// A file over `limit` bytes, refused as a `what`.
+fn too_large(path: &Path, limit: u64, what: &str, expected: &str) -> LoadError {
+    LoadError::Unfit {
+        file: path.to_path_buf(),
+        reason: format!(
+            "is larger than {} MiB, the most read as a {what}; expected {expected}",
+            limit / (1024 * 1024)
+        ),
+    }
 }
 
 /// Open for reading without waiting: a FIFO opens at once (and is then refused as not a

@@ -26,7 +26,9 @@ pub use light::{Light, LightShape};
 pub use limits::{
     MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_QUESTIONS, MAX_TABLES, MAX_TEXT_BYTES,
 };
-pub use mesh::{FaceLine, MAX_MESH_TRIANGLES, Mesh, MeshFiles, SmoothNormals, face_lines};
+pub use mesh::{
+    FaceIndex, FaceLine, MAX_MESH_TRIANGLES, Mesh, MeshFiles, SmoothNormals, face_lines,
+};
 pub use overrides::{MAX_KEY_LENGTH, MAX_KEY_PARTS, Override, check_key};
 pub use question::{PathStep, Quantity, Question, RayPathSpec};
 pub use reuse::Reuse;

@@ -96,25 +96,14 @@ pub enum Effect {
     Quit,
 }
 
-/// The longest mesh file whose face lines the inspector looks up with each tree: the
-/// 7 MB of 100,000 triangles cost at most some 10 ms a tree, the 77 MB of a million
-/// about 120 ms, which the cursor would wait for (`raytree tree`'s text, which looks the
-/// lines up, against its JSON, which does not, in interleaved runs).
-pub const FACE_LOOKUP_BYTES: u64 = 8_000_000;
-
 impl Msg {
     /// The answer to a tree job, with the lines of the mesh files its triangles come
-    /// from (read where the job ran), for files of at most `FACE_LOOKUP_BYTES`.
+    /// from (read where the job ran).
     pub fn tree(job: &TreeJob, recording: PixelRecording) -> Msg {
         let trees = recording.samples.iter().map(|r| &r.tree);
         Msg::TreeTraced {
             id: job.id,
-            faces: faces_hit(
-                &job.scene,
-                job.folder.as_deref(),
-                trees,
-                Some(FACE_LOOKUP_BYTES),
-            ),
+            faces: faces_hit(&job.scene, job.folder.as_deref(), trees),
             recording: Box::new(recording),
         }
     }

@@ -45,30 +45,52 @@ pub struct FaceLine {
 /// them, as a mesh's tree names them), or None for a number past the file's triangles;
 /// in one pass that stops at the last one wanted.
 pub fn face_lines(bytes: &[u8], wanted: &[u32]) -> Vec<Option<FaceLine>> {
-    let bytes = without_bom(bytes);
+    face_lines_from(without_bom(bytes), Place::default(), wanted)
+}
+
+/// A line's start in an OBJ file: its byte offset, its number (counted from 0) and the
+/// triangles of the faces before it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(super) struct Place {
+    pub offset: u64,
+    pub line: usize,
+    pub triangle: u32,
+}
+
+/// The triangles a line makes when it is a face: `tobj` cuts a face of n corners into
+/// n − 2 (an `l` line of two corners, which it reads as a face and leaves out, makes none).
+pub(super) fn triangles_made(line: &[u8]) -> Option<u32> {
+    corners(line).map(|(corners, _)| corners.saturating_sub(2) as u32)
+}
+
+/// [`face_lines`] of the lines from `place` on (`bytes` starting at it).
+pub(super) fn face_lines_from(bytes: &[u8], place: Place, wanted: &[u32]) -> Vec<Option<FaceLine>> {
     let mut found = vec![None; wanted.len()];
-    let Some(&last) = wanted.iter().max() else {
-        return found;
-    };
-    let mut first = 0u32;
+    // The wanted triangles in the order their faces come, met in turn.
+    let mut order: Vec<usize> = (0..wanted.len()).collect();
+    order.sort_by_key(|&at| wanted[at]);
+    let mut order = order.into_iter().peekable();
+    let mut first = place.triangle;
     for (index, line) in bytes.split(|&b| b == b'\n').enumerate() {
-        let Some((corners, _)) = corners(line) else {
+        let Some(made) = triangles_made(line) else {
             continue;
         };
-        let made = corners.saturating_sub(2) as u32;
-        for (slot, &triangle) in found.iter_mut().zip(wanted) {
-            if (first..first + made).contains(&triangle) {
-                *slot = Some(FaceLine {
-                    line: index + 1,
+        let end = first.saturating_add(made);
+        while let Some(at) = order.next_if(|&at| wanted[at] < end) {
+            let triangle = wanted[at];
+            // One before the lines given is not found in them.
+            if triangle >= first {
+                found[at] = Some(FaceLine {
+                    line: place.line + index + 1,
                     text: String::from_utf8_lossy(line.trim_ascii_end()).into_owned(),
                     cut: (triangle - first, made),
                 });
             }
         }
-        first += made;
-        if first > last {
+        if order.peek().is_none() {
             break;
         }
+        first = end;
     }
     found
 }

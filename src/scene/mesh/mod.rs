@@ -4,8 +4,9 @@
 //! The OBJ text is parsed by `tobj` (`read`, a large file on two threads: `halves`); the
 //! core reads no file, so the layer above hands over the bytes of each file a scene names
 //! ([`MeshFiles`]). `tobj` says what is wrong but not where: `obj_lines` finds the line
-//! (and [`face_lines`] a triangle's).
+//! (and [`face_lines`] a triangle's, or a [`FaceIndex`] without reading the whole file).
 
+mod face_index;
 mod faces;
 mod halves;
 mod obj_lines;
@@ -16,6 +17,7 @@ use super::read::Locator;
 use super::reuse::{KeptMesh, Outside, mesh_key};
 use super::spec::MeshSpec;
 use crate::geometry::{Shape, Triangle};
+pub use face_index::FaceIndex;
 pub use faces::{FaceLine, face_lines};
 use glam::{DMat3, DVec3};
 use obj_lines::{at_line, non_finite_vertex, without_bom};
