@@ -114,9 +114,23 @@ fn a_missing_mesh_file_is_named_relative_to_the_scene() {
     let path = dir.path().join("scene.toml");
     std::fs::write(&path, scene_text("")).unwrap();
     let err = SceneSource::File(path).load().unwrap_err().to_string();
-    assert!(err.contains("cannot read the mesh"), "{err}");
+    // Said as the other faults of a mesh file are, with where it was looked for.
+    let looked_at = dir.path().join("m.obj").display().to_string();
     assert!(
-        err.contains(&dir.path().join("m.obj").display().to_string()),
+        err.contains(&format!(
+            "scene.toml:12:8: in mesh file \"m.obj\": cannot read {looked_at}: No such file"
+        )),
+        "{err}"
+    );
+    // A directory of that name is refused for what it is.
+    std::fs::create_dir(dir.path().join("m.obj")).unwrap();
+    let err = SceneSource::File(dir.path().join("scene.toml"))
+        .load()
+        .unwrap_err();
+    assert!(
+        err.to_string().contains(&format!(
+            "in mesh file \"m.obj\": {looked_at}: is a directory; expected a mesh file (.obj), a regular file"
+        )),
         "{err}"
     );
 }

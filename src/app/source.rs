@@ -106,7 +106,15 @@ pub fn parse_scene(
     folder: &Path,
     reuse: Option<&Reuse>,
 ) -> Result<Scene, SceneError> {
-    let read = |file: &str| read_mesh_file(folder, file).map_err(|e| e.to_string());
+    // Said after the file's name as the scene gives it: where it was looked for.
+    let read = |file: &str| {
+        read_mesh_file(folder, file).map_err(|e| match e {
+            LoadError::Read { file, source, .. } => {
+                format!("cannot read {}: {source}", shown(&file))
+            }
+            e => e.to_string(),
+        })
+    };
     match reuse {
         Some(reuse) => Scene::parse_reusing(name, text, settings, &read, reuse),
         None => Scene::parse_with_files(name, text, settings, &read),

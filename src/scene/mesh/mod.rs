@@ -285,7 +285,7 @@ pub(super) fn meshes(
         let entity = (first_entity + i) as u32;
         let read = {
             // The file's bytes go as soon as its triangles are read.
-            let bytes = files(file).map_err(&at)?;
+            let bytes = files(file).map_err(|why| at(format!("in mesh file \"{file}\": {why}")))?;
             // Only a reading that may reuse pays for hashing the file.
             let numbers = [scale, rotate, translate].map(|v| v.to_array()).concat();
             let key = outside
