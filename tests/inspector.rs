@@ -139,6 +139,65 @@ fn the_details_of_a_shadow_ray_give_the_obj_line_of_the_triangle_in_its_way() {
 }
 
 #[test]
+fn the_details_of_a_distributed_lights_row_give_the_obj_lines_of_all_its_rays() {
+    // The canopy's lamp made a 3 × 3 rect light: nine shadow rays from a point under it.
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string("tests/scenes/canopy.toml").unwrap();
+    let lamp = "position = [0.5, 6, 1]\n";
+    assert!(text.contains(lamp));
+    let rect = "shape = \"rect\"\nedge_u = [1.5, 0, 0]\nedge_v = [0, 0, 1.5]\nsamples = 3\n";
+    let text = text.replace(lamp, &format!("{lamp}{rect}"));
+    std::fs::write(dir.path().join("soft.toml"), text).unwrap();
+    std::fs::copy("tests/scenes/terrain.obj", dir.path().join("terrain.obj")).unwrap();
+    let source = SceneSource::File(dir.path().join("soft.toml"));
+    let mut app = common::app_on(source, Some((80, 64)), ColorMode::TrueColor);
+    // The lamp's row, which stands for its nine rays.
+    press(&mut app, &[Tab, Down]);
+    let tree = &recording(&app).tree;
+    let first = tree.node(app.selected_ray()).unwrap();
+    assert_eq!(first.sample, Some(0));
+    let id = first.id;
+    let mut met: Vec<u32> = tree
+        .root
+        .shadows
+        .iter()
+        .flat_map(|s| &s.blockers)
+        .filter_map(|b| b.triangle)
+        .collect();
+    met.sort();
+    met.dedup();
+    let own = first.blockers.iter().filter_map(|b| b.triangle).count();
+    assert!(
+        met.len() > own,
+        "the other rays meet triangles the first does not: {met:?}"
+    );
+    let shown = screen(&mut app, 120, 40);
+    assert!(
+        shown.contains(&format!(" Details of [{}] shadow rays to lamp ", id)),
+        "{shown}"
+    );
+    assert!(
+        shown.contains("shadow d1 → lamp: 0 of 9 reach → visibility 0"),
+        "{shown}"
+    );
+    for k in met {
+        let (line, face) = common::terrain_face(k as usize);
+        let from = format!("canopy[{k}] from terrain.obj line {line}:");
+        let rows: Vec<&str> = shown.lines().collect();
+        let at = rows.iter().position(|r| r.contains(&from));
+        assert!(
+            at.is_some_and(|at| rows[at + 1].contains(&face)),
+            "{from} {face}\n{shown}"
+        );
+    }
+    // Then the first ray's own numbers.
+    assert!(
+        shown.contains("the first of the 9 (→ opens the row to each):"),
+        "{shown}"
+    );
+}
+
+#[test]
 fn blocked_shadow_details() {
     let mut app = app_for(Path::new(SCENE));
     // To the floor in the mirror's shadow, (100,170).

@@ -215,6 +215,31 @@ impl TreeView {
     }
 }
 
+/// The shadow rays a distributed light's row stands for: from `parent`'s hit to `light`.
+pub struct LightGroup<'t> {
+    /// The ray whose hit they start from.
+    pub parent: &'t RayNode,
+    /// The light.
+    pub light: usize,
+    /// All of them, the first (whose row it is) first.
+    pub rays: Vec<&'t RayNode>,
+}
+
+impl<'t> LightGroup<'t> {
+    /// The group whose row is ray `id`'s, if its row stands for more rays than its own.
+    pub fn of(tree: &'t RayTree, id: usize) -> Option<LightGroup<'t>> {
+        let parent = tree.node(TreeView::parent_of(tree, id)?)?;
+        let (first, rest) = shown_children(parent)
+            .into_iter()
+            .find(|(head, rest)| head.id == id && !rest.is_empty())?;
+        Some(LightGroup {
+            parent,
+            light: first.light?,
+            rays: std::iter::once(first).chain(rest).collect(),
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -6,8 +6,9 @@ use crate::app::tui::component::{Component, Context, Handled, Hint, panel};
 use crate::app::tui::fit;
 use crate::app::tui::layout::inner;
 use crate::app::tui::theme;
+use crate::app::tui::tree_list::LightGroup;
 use crate::quiz;
-use crate::tree::{node_details, node_summary};
+use crate::tree::{RayNode, RayTree, light_group_summary, node_details, node_summary};
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::KeyEvent;
 use ratatui::layout::Rect;
@@ -77,40 +78,87 @@ impl Component for NotesPanel {
 }
 
 /// Every number of the selected ray, under its summary, wrapped to `room` columns between
-/// formulas.
+/// formulas. A distributed light's row stands for all its rays: what they found
+/// together comes first, then its first ray's own numbers.
 fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     let tree = &ctx.state.recording.as_ref()?.tree;
     let node = tree.node(ctx.selected)?;
-    let title = format!(" Details of [{}] {} ray ", node.id, node.kind.name());
-    let summary = format!("[{}] {}", node.id, node_summary(tree, node));
-    let mut lines: Vec<Line> = fit::wrap(&ctx.state.hidden(&summary), room)
-        .into_iter()
-        .map(|l| Line::styled(l, theme::ray_kind(node.kind).add_modifier(Modifier::BOLD)))
-        .collect();
-    // The mesh triangles it met: the line of its file each comes from, under the summary
-    // (a shadow ray's blockers by name, as it may meet several).
-    let mut faces: Vec<String> = Vec::new();
-    for (object, triangle) in node.mesh_triangles() {
-        let mut found = ctx.state.faces.iter();
-        let Some(face) = found.find(|f| (f.object, f.triangle) == (object, triangle)) else {
-            continue;
+    let group = LightGroup::of(tree, node.id);
+    let (title, mut head, rays) = match &group {
+        Some(g) => (
+            format!(
+                " Details of [{}] shadow rays to {} ",
+                node.id,
+                tree.light_name(g.light)
+            ),
+            vec![
+                light_group_summary(tree, g.parent, g.light),
+                format!(
+                    "the first of the {} (→ opens the row to each):",
+                    g.rays.len()
+                ),
+            ],
+            g.rays.as_slice(),
+        ),
+        None => (
+            format!(" Details of [{}] {} ray ", node.id, node.kind.name()),
+            Vec::new(),
+            std::slice::from_ref(&node),
+        ),
+    };
+    head.push(format!("[{}] {}", node.id, node_summary(tree, node)));
+    let mut lines: Vec<Line> = Vec::new();
+    for (at, summary) in head.iter().enumerate() {
+        // The group's line and the ray's summary in bold; what joins them plain.
+        let style = if at == 0 || at + 1 == head.len() {
+            theme::ray_kind(node.kind).add_modifier(Modifier::BOLD)
+        } else {
+            Style::default()
         };
-        let part = tree.part_name(object, Some(triangle));
-        let line = match (face.from(), node.hit) {
-            (Ok(from), Some(_)) => format!("from {from}"),
-            (Ok(from), None) => format!("{part} from {from}"),
-            (Err(why), _) => why,
-        };
-        // Why lines are not looked up is said once, not for each triangle.
-        if !faces.contains(&line) {
-            faces.push(line);
+        let summary = ctx.state.hidden(summary);
+        lines.extend(
+            fit::wrap(&summary, room)
+                .into_iter()
+                .map(|l| Line::styled(l, style)),
+        );
+        // The mesh triangles the rays met: the line of its file each comes from, under
+        // the first summary (a shadow ray's blockers by name, as it may meet several).
+        if at == 0 {
+            for line in face_lines(ctx, tree, rays) {
+                let line = ctx.state.hidden(&line);
+                lines.extend(fit::wrap(&line, room).into_iter().map(Line::from));
+            }
         }
     }
-    for line in faces.into_iter().chain(node_details(tree, node)) {
+    for line in node_details(tree, node) {
         let line = ctx.state.hidden(&line);
         lines.extend(fit::wrap(&line, room).into_iter().map(Line::from));
     }
     Some((title, lines))
+}
+
+/// The lines of their files that the mesh triangles `rays` met come from, each once.
+fn face_lines(ctx: &Context, tree: &RayTree, rays: &[&RayNode]) -> Vec<String> {
+    let mut faces: Vec<String> = Vec::new();
+    for ray in rays {
+        for (object, triangle) in ray.mesh_triangles() {
+            let mut found = ctx.state.faces.iter();
+            let Some(face) = found.find(|f| (f.object, f.triangle) == (object, triangle)) else {
+                continue;
+            };
+            let part = tree.part_name(object, Some(triangle));
+            let line = match (face.from(), ray.hit) {
+                (Ok(from), Some(_)) => format!("from {from}"),
+                (Ok(from), None) => format!("{part} from {from}"),
+                (Err(why), _) => why,
+            };
+            // Why lines are not looked up is said once, not for each triangle.
+            if !faces.contains(&line) {
+                faces.push(line);
+            }
+        }
+    }
+    faces
 }
 
 /// The comparison of the pinned tree with the current one: two trees side by side, so

@@ -7,7 +7,7 @@ use crate::app::tui::fit;
 use crate::app::tui::layout::inner;
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
-use crate::app::tui::tree_list::{Row, TreeView};
+use crate::app::tui::tree_list::{LightGroup, Row, TreeView};
 use crate::tree::{RayTree, light_group_summary, node_summary};
 use glam::DVec3;
 use ratatui::buffer::Buffer;
@@ -59,22 +59,12 @@ const HINTS: &[Hint] = &[
 
 /// The row of a distributed light's rays: what they found together, and what they
 /// bring to the pixel together.
-fn light_row(
-    tree: &RayTree,
-    first: usize,
-    light: usize,
-    shares: Option<&[DVec3]>,
-) -> (String, DVec3) {
-    let Some(parent) = TreeView::parent_of(tree, first).and_then(|p| tree.node(p)) else {
+fn light_row(tree: &RayTree, first: usize, shares: Option<&[DVec3]>) -> (String, DVec3) {
+    let Some(group) = LightGroup::of(tree, first) else {
         return (String::new(), DVec3::ZERO);
     };
-    let share = parent
-        .shadows
-        .iter()
-        .filter(|s| s.light == Some(light))
-        .filter_map(|s| shares?.get(s.id))
-        .sum();
-    (light_group_summary(tree, parent, light), share)
+    let share = group.rays.iter().filter_map(|s| shares?.get(s.id)).sum();
+    (light_group_summary(tree, group.parent, group.light), share)
 }
 
 impl Component for TreePanel {
@@ -134,7 +124,7 @@ impl Component for TreePanel {
                     .copied()
                     .unwrap_or_default();
                 let (summary, share) = match row.group {
-                    Some(light) => light_row(tree, row.id, light, shares.map(Vec::as_slice)),
+                    Some(_) => light_row(tree, row.id, shares.map(Vec::as_slice)),
                     None => (node_summary(tree, node), share),
                 };
                 let text = format!(
