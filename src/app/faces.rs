@@ -6,6 +6,7 @@
 //! [`FaceIndex`], and then the pieces of it the triangles are in.
 
 use crate::app::source::open_mesh_file;
+use crate::app::stamp::Stamp;
 use crate::printable;
 use crate::scene::{FaceIndex, FaceLine, Scene};
 use crate::tree::RayTree;
@@ -13,7 +14,6 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::fs::{File, Metadata};
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex, PoisonError};
-use std::time::SystemTime;
 
 /// A mesh triangle a ray hit or a shadow ray met, and the line of its file it comes from.
 #[derive(Clone, Debug, PartialEq)]
@@ -114,18 +114,15 @@ fn faces_of(
         .map_err(|e| not_read(&e))
 }
 
-/// The index of each mesh file looked up in, with the length and time of change the file
-/// had when it was made: a tree after the first reads only the pieces of the file its
-/// triangles are in, until the file changes.
+/// The index of each mesh file looked up in, with the stamp the file had when it was
+/// made: a tree after the first reads only the pieces of the file its triangles are in,
+/// until the file changes.
 static INDEXES: Mutex<BTreeMap<PathBuf, (Stamp, Arc<FaceIndex>)>> = Mutex::new(BTreeMap::new());
-
-/// A file's length and time of last change.
-type Stamp = (u64, Option<SystemTime>);
 
 /// The index of the mesh file at `path`, opened as `file`: the one made before while the
 /// file is unchanged, else made now (and kept).
 fn index_of(path: &Path, meta: &Metadata, file: &mut File) -> std::io::Result<Arc<FaceIndex>> {
-    let stamp = (meta.len(), meta.modified().ok());
+    let stamp = Stamp::of(meta);
     // A lookup that panicked left no index half made: the map is whole.
     let mut indexes = INDEXES.lock().unwrap_or_else(PoisonError::into_inner);
     if let Some((made, index)) = indexes.get(path)

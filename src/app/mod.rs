@@ -14,6 +14,7 @@ pub mod progress;
 pub mod reference;
 pub mod render;
 pub mod source;
+pub mod stamp;
 pub mod svg;
 pub mod tui;
 pub mod view;

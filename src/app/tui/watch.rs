@@ -9,6 +9,7 @@
 //! stamps too: a mesh exported again reloads the scene.
 
 use crate::app::source::{LoadError, SceneSource, SceneText};
+use crate::app::stamp::Stamp;
 use crate::scene::{Scene, SceneDocument};
 use std::hash::{DefaultHasher, Hash, Hasher};
 use std::path::PathBuf;
@@ -16,30 +17,6 @@ use std::time::{Duration, SystemTime};
 
 /// Within this of its modification a file may still change without its stamp changing.
 const RACY: Duration = Duration::from_secs(2);
-
-/// What identifies a version of a file cheaply.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-struct Stamp {
-    len: u64,
-    modified: Option<SystemTime>,
-    /// (change time in ns, inode): the change time moves on every write and every
-    /// change of the modification time, and cannot be set back.
-    #[cfg(unix)]
-    changed: (i64, i64, u64),
-}
-
-impl Stamp {
-    fn of(meta: &std::fs::Metadata) -> Stamp {
-        #[cfg(unix)]
-        use std::os::unix::fs::MetadataExt;
-        Stamp {
-            len: meta.len(),
-            modified: meta.modified().ok(),
-            #[cfg(unix)]
-            changed: (meta.ctime(), meta.ctime_nsec(), meta.ino()),
-        }
-    }
-}
 
 /// The watch on one scene source's file.
 pub struct FileWatch {
