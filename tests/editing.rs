@@ -376,6 +376,11 @@ fn a_comment_added_to_a_mesh_file_moves_the_obj_line_shown() {
     };
     let after = face_line_shown(&app);
     assert_eq!(line(&after), line(&before) + 1, "{before} → {after}");
+    // Said, though nothing else on screen changes.
+    assert_eq!(
+        app.state().message.as_deref(),
+        Some("terrain.obj changed; the scene is the same (its OBJ lines looked up again)")
+    );
 }
 
 #[test]
@@ -413,6 +418,12 @@ fn mesh_file_changed_while_edited(app: &mut App, watch: &mut FileWatch, obj: &Pa
     reload(app, watch);
     let after = root_hit(app).t;
     assert!(after > before, "saved {save}: {before} → {after}");
+    // The file that changed is named.
+    let said = app.state().message.clone().unwrap_or_default();
+    assert!(
+        said.starts_with("reloaded ") && said.contains("mesh.toml (terrain.obj changed)"),
+        "{said}"
+    );
     // And the edit stays.
     assert_eq!(app.state().scene.settings.max_depth, 3);
 }

@@ -236,6 +236,7 @@ fn the_inspector_shows_a_broken_reload_escaped() {
         app.handle(Msg::Reloaded {
             source: source.clone(),
             result,
+            meshes_changed: Vec::new(),
         });
         let error = app
             .state()

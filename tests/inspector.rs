@@ -313,6 +313,7 @@ fn a_reload_of_a_lesson_left_since_is_ignored() {
     app.handle(Msg::Reloaded {
         source: other,
         result,
+        meshes_changed: Vec::new(),
     });
     assert_eq!(
         app.state().scene.objects.len(),

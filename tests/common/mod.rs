@@ -209,6 +209,11 @@ pub fn terrain_face(k: usize) -> (usize, String) {
 pub fn reload(app: &mut App, watch: &mut FileWatch) {
     let result = watch.poll().expect("a file changed");
     let source = app.state().source.clone();
-    app.handle(Msg::Reloaded { source, result });
+    let meshes_changed = watch.meshes_changed().to_vec();
+    app.handle(Msg::Reloaded {
+        source,
+        result,
+        meshes_changed,
+    });
     app.work_here();
 }

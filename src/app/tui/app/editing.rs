@@ -13,6 +13,7 @@ use crate::app::tui::panels::edit::number_text;
 use crate::app::tui::panels::overlay::Overlay;
 use crate::app::tui::panels::scroll::Scroll;
 use crate::geometry::Shape;
+use crate::printable;
 use crate::scene::{Override, Scene};
 use ratatui::crossterm::event::KeyEvent;
 use std::path::PathBuf;
@@ -243,7 +244,7 @@ impl App {
     /// `scene`. With edits unsaved, they are applied again to the file's new text (those
     /// that no longer apply are said); the file written back from here, with its mesh
     /// files unchanged, is no change at all.
-    pub(super) fn reloaded(&mut self, scene: Scene) {
+    pub(super) fn reloaded(&mut self, scene: Scene, meshes_changed: &[String]) {
         self.state.reload_error = None;
         let mut note = String::new();
         let (scene, rebased) = match (self.state.editor.as_mut(), self.state.source.read()) {
@@ -268,6 +269,12 @@ impl App {
             },
             _ => (scene, false),
         };
+        // Which mesh files changed, when the scene file did not.
+        let files = meshes_changed
+            .iter()
+            .map(|f| printable::line(f))
+            .collect::<Vec<_>>()
+            .join(", ");
         if !rebased && scene == *self.state.scene {
             // Nothing to show anew; but the lines of the mesh files that the tree's
             // triangles come from may have moved (a comment added), so they are looked
@@ -278,11 +285,21 @@ impl App {
                 let whole = shown.is_some_and(|r| !r.tree.unfinished);
                 self.trace_tree((!whole).then_some(TREE_BUDGET));
             }
+            if !files.is_empty() {
+                self.state.say(format!(
+                    "{files} changed; the scene is the same (its OBJ lines looked up again)"
+                ));
+            }
             return;
         }
         self.state.scene = Arc::new(scene);
+        let why = if files.is_empty() {
+            String::new()
+        } else {
+            format!(" ({files} changed)")
+        };
         self.state
-            .say(format!("reloaded {}{note}", self.state.path_shown()));
+            .say(format!("reloaded {}{why}{note}", self.state.path_shown()));
         // The same pixel, inside the new image, and a fresh preview (the old one shows
         // until it comes).
         let (x, y) = self.state.cursor;

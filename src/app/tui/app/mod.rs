@@ -211,13 +211,17 @@ impl App {
             }
             Msg::Input(Event::Resize(width, height)) => self.resize(width, height),
             Msg::Input(_) => {}
-            Msg::Reloaded { source, result } => {
+            Msg::Reloaded {
+                source,
+                result,
+                meshes_changed,
+            } => {
                 // A reload of a lesson the student has left since is of no interest.
                 if source != self.state.source {
                     return;
                 }
                 match result {
-                    Ok(scene) => self.reloaded(*scene),
+                    Ok(scene) => self.reloaded(*scene, &meshes_changed),
                     Err(e) => self.state.reload_failed(e.to_string()),
                 }
             }
