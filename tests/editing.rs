@@ -442,17 +442,35 @@ fn no_obj_line_is_looked_up_in_a_mesh_file_that_does_not_load() {
     std::fs::write(&obj, broken + "v 1 nope 0\n").unwrap();
     reload(&mut app, &mut watch);
     assert!(app.state().reload_error.is_some());
+    // Looked up again at once, not only when the pixel moves.
+    let why = |app: &App| {
+        let faces = &app.state().faces;
+        assert_eq!(faces.len(), 1, "{faces:?}");
+        faces[0].from().unwrap_err()
+    };
+    let changed = "its line is not looked up now: terrain.obj changed on disk since the scene shown was read from it";
+    assert_eq!(why(&app), changed);
     press(&mut app, &[Char('l'), Char('h')]);
-    let faces = &app.state().faces;
-    assert_eq!(faces.len(), 1, "{faces:?}");
-    let why = faces[0].from().unwrap_err();
-    assert!(
-        why.contains("the scene's files on disk do not load"),
-        "{why}"
-    );
+    assert_eq!(why(&app), changed);
     // Mended, the lines are looked up again.
     std::fs::write(&obj, &text).unwrap();
     reload(&mut app, &mut watch);
     assert!(app.state().reload_error.is_none());
+    assert_eq!(face_line_shown(&app), before);
+}
+
+#[test]
+fn obj_lines_are_looked_up_while_only_the_scene_file_does_not_load() {
+    let (dir, _obj, mut app) = scratch_mesh_app();
+    let mut watch = FileWatch::new(app.state().source.clone());
+    let before = face_line_shown(&app);
+    let path = dir.path().join("mesh.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    std::fs::write(&path, format!("{text}\n[[spheres]]\nradius = \"big\"\n")).unwrap();
+    reload(&mut app, &mut watch);
+    assert!(app.state().reload_error.is_some());
+    // The mesh file is the one the scene shown was read from.
+    assert_eq!(face_line_shown(&app), before);
+    press(&mut app, &[Char('l'), Char('h')]);
     assert_eq!(face_line_shown(&app), before);
 }

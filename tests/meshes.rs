@@ -25,7 +25,7 @@ fn scene_text(keys: &str) -> String {
 fn with_obj(keys: &str, obj: &str) -> Result<Scene, SceneError> {
     let read = |file: &str| {
         assert_eq!(file, "m.obj");
-        Ok(obj.as_bytes().to_vec())
+        Ok(obj.as_bytes().to_vec().into())
     };
     Scene::parse_with_files("mesh.toml", &scene_text(keys), &[], &read)
 }
@@ -285,7 +285,7 @@ fn a_scene_read_again_takes_its_unchanged_mesh_and_hierarchy_again() {
     let reuse = Reuse::default();
     let (obj, other) = (LEANING.to_string(), format!("{LEANING}v 5 5 5\n"));
     let read_with = |keys: &str, obj: &str| {
-        let read = |_: &str| Ok(obj.as_bytes().to_vec());
+        let read = |_: &str| Ok(obj.as_bytes().to_vec().into());
         let text = scene_text(keys);
         let reused = Scene::parse_reusing("mesh.toml", &text, &[], &read, &reuse).unwrap();
         // Whatever is taken again, the scene is the one read afresh.
@@ -382,16 +382,22 @@ fn the_face_lines_of_a_large_mesh_file_are_its_lines_again_after_it_changes() {
                  material = { color = [0.5, 0.5, 0.5] }\n";
     std::fs::write(dir.path().join("grid.toml"), scene).unwrap();
     std::fs::write(dir.path().join("grid.obj"), &obj).unwrap();
-    let scene = SceneSource::File(dir.path().join("grid.toml"))
-        .load()
-        .unwrap_or_else(|e| panic!("{e}"));
-    let trees: Vec<RayTree> = [(20, 8), (10, 20), (20, 15), (0, 29), (39, 29)]
-        .iter()
-        .map(|&(x, y)| RayTree::of_pixel(&scene, x, y))
-        .collect();
+    let load = || {
+        SceneSource::File(dir.path().join("grid.toml"))
+            .load()
+            .unwrap_or_else(|e| panic!("{e}"))
+    };
+    let pixels = [(20, 8), (10, 20), (20, 15), (0, 29), (39, 29)];
+    let trees_of = |scene: &Scene| -> Vec<RayTree> {
+        pixels
+            .iter()
+            .map(|&(x, y)| RayTree::of_pixel(scene, x, y))
+            .collect()
+    };
     // Each triangle's line, as the whole file gives it.
-    let lines_in = |obj: &str| {
-        let faces = faces_hit(&scene, Some(dir.path()), &trees);
+    let lines_in = |scene: &Scene, obj: &str| {
+        let trees = trees_of(scene);
+        let faces = faces_hit(scene, dir.path(), &trees);
         assert_eq!(faces.len(), trees.len(), "{faces:?}");
         for hit in &faces {
             let whole = face_lines(obj.as_bytes(), &[hit.triangle]).remove(0);
@@ -403,13 +409,23 @@ fn the_face_lines_of_a_large_mesh_file_are_its_lines_again_after_it_changes() {
             .collect();
         lines
     };
-    let before = lines_in(&obj);
+    let scene = load();
+    let before = lines_in(&scene, &obj);
     // Far apart in the file: in different pieces of it.
     assert!(before.iter().max().unwrap() - before.iter().min().unwrap() > 5_000);
-    // A comment at the top: the same triangles, each a line further down.
+    // A comment at the top: the scene read before is not looked up in the file now...
     let obj = format!("# moved\n{obj}");
     std::fs::write(dir.path().join("grid.obj"), &obj).unwrap();
-    let after = lines_in(&obj);
+    let trees = trees_of(&scene);
+    for hit in faces_hit(&scene, dir.path(), &trees) {
+        let why = hit.face.unwrap_err();
+        assert!(
+            why.contains("grid.obj changed on disk since the scene shown was read"),
+            "{why}"
+        );
+    }
+    // ... and the scene read again has the same triangles, each a line further down.
+    let after = lines_in(&load(), &obj);
     assert_eq!(after, before.iter().map(|l| l + 1).collect::<Vec<_>>());
 }
 
@@ -437,7 +453,7 @@ fn a_shadow_ray_names_the_mesh_triangle_in_its_way_and_its_obj_line() {
     );
     // Its face line, as the text tree and the inspector give it.
     let (line, face) = common::terrain_face(k as usize);
-    let faces = faces_hit(&scene, Some(Path::new("tests/scenes")), [&tree]);
+    let faces = faces_hit(&scene, Path::new("tests/scenes"), [&tree]);
     assert_eq!(faces.len(), 1, "{faces:?}");
     let found = &faces[0];
     assert_eq!((found.object, found.triangle), (blocker.object, k));
@@ -452,7 +468,7 @@ fn comments_after_a_face_or_in_another_encoding_are_read_past() {
     let obj: &[u8] = b"# caf\xe9\nv 0 0 0\nv 1 0 0 # x\nv 0 1 0\nvn 0 0 1\nusemtl #2\n\
                        f 1//1 2//1 3//1 # roof\r\nf 1 3 2#\n";
     let parse = |bytes: Vec<u8>| {
-        let read = move |_: &str| Ok(bytes.clone());
+        let read = move |_: &str| Ok(bytes.clone().into());
         Scene::parse_with_files("mesh.toml", &scene_text("smooth = true\n"), &[], &read)
     };
     let scene = parse(obj.to_vec()).unwrap_or_else(|e| panic!("{e}"));
@@ -501,7 +517,7 @@ fn a_shadow_ray_through_an_edge_two_triangles_share_crosses_the_surface_once() {
     let keys = "material = { transmission = 0.5 }\n\n[[planes]]\npoint = [0, 0, 0]\n\
                 normal = [0, 1, 0]\n";
     let text = scene_text(keys).replace("position = [0, 0, 10]", "position = [0.5, 5, 0.5]");
-    let read = |_: &str| Ok(pane.as_bytes().to_vec());
+    let read = |_: &str| Ok(pane.as_bytes().to_vec().into());
     let scene = Scene::parse_with_files("mesh.toml", &text, &[], &read).unwrap();
     // Down to the floor at x = z: the shadow ray to the lamp crosses the diagonal.
     let down = |x: f64, z: f64| raytree::Ray::new(DVec3::new(x, 0.5, z), DVec3::NEG_Y);

@@ -159,7 +159,7 @@ fn parse_mesh(obj: &str, smooth: bool) {
     let text = format!(
         "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\nwidth = 8\nheight = 6\n[[lights]]\nposition = [1, 2, 3]\n[[meshes]]\nfile = \"m.obj\"\nsmooth = {smooth}\nscale = [1, 2, -1]\nrotate = [10, 20, 30]\n"
     );
-    let read = |_: &str| Ok(obj.as_bytes().to_vec());
+    let read = |_: &str| Ok(obj.as_bytes().to_vec().into());
     match Scene::parse_with_files("mesh.toml", &text, &[], &read) {
         Ok(scene) => trace_a_little(&scene),
         Err(SceneError::Invalid(at)) => {

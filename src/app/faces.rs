@@ -5,13 +5,13 @@
 //! again, from the scene's folder, as loading did: the whole file once, for its
 //! [`FaceIndex`], and then the pieces of it the triangles are in.
 
-use crate::app::source::open_mesh_file;
+use crate::app::source::{mesh_file_fault, open_mesh_file};
 use crate::app::stamp::Stamp;
 use crate::printable;
-use crate::scene::{FaceIndex, FaceLine, Scene};
+use crate::scene::{FaceIndex, FaceLine, Mesh, Scene};
 use crate::tree::RayTree;
 use std::collections::{BTreeMap, BTreeSet};
-use std::fs::{File, Metadata};
+use std::fs::File;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex, PoisonError};
 
@@ -38,8 +38,13 @@ impl FaceHit {
             (_, 1) => String::new(),
             (k, of) => format!(" (the face's triangle {} of {of})", k + 1),
         };
-        // Tabs between a face's corners show as spaces, not as escapes.
-        let text = text.replace('\t', " ");
+        // Tabs between a face's corners show as spaces, not as escapes; a line longer
+        // than a face's corners need (a long comment after them) is cut.
+        let mut text = text.replace('\t', " ");
+        if let Some((end, _)) = text.char_indices().nth(LONGEST_SHOWN) {
+            text.truncate(end);
+            text.push('…');
+        }
         Ok(format!(
             "{} line {line}: {}{cut}",
             printable::line(&self.file),
@@ -48,13 +53,16 @@ impl FaceHit {
     }
 }
 
+/// The most characters of a face line shown.
+const LONGEST_SHOWN: usize = 200;
+
 /// The mesh triangles the trees' rays met, each with its face line, in the order of the
 /// scene's meshes and the triangles' indices. Each mesh file is looked up in from
-/// `folder` through its [`FaceIndex`]; none without a folder (the files there are not
-/// known to be those the scene was read from).
+/// `folder` (the scene's) through its [`FaceIndex`], while it is the version the mesh
+/// was read from.
 pub fn faces_hit<'t>(
     scene: &Scene,
-    folder: Option<&Path>,
+    folder: &Path,
     trees: impl IntoIterator<Item = &'t RayTree>,
 ) -> Vec<FaceHit> {
     let hits: BTreeSet<(usize, u32)> = trees
@@ -73,7 +81,7 @@ pub fn faces_hit<'t>(
             continue;
         }
         let file = printable::line(&mesh.file);
-        let faces = faces_of(folder, &mesh.file, &wanted);
+        let faces = faces_of(folder, mesh, &wanted);
         for (at, &triangle) in wanted.iter().enumerate() {
             let face = match &faces {
                 Ok(faces) => faces[at]
@@ -92,26 +100,27 @@ pub fn faces_hit<'t>(
     found
 }
 
-/// The face lines of triangles `wanted` of mesh file `file`, read from `folder`, or why
+/// The face lines of triangles `wanted` of `mesh`, its file read from `folder`, or why
 /// they are not looked up.
-fn faces_of(
-    folder: Option<&Path>,
-    file: &str,
-    wanted: &[u32],
-) -> Result<Vec<Option<FaceLine>>, String> {
-    let shown = printable::line(file);
-    let Some(folder) = folder else {
+fn faces_of(folder: &Path, mesh: &Mesh, wanted: &[u32]) -> Result<Vec<Option<FaceLine>>, String> {
+    let file = &mesh.file;
+    let not_read = |why: String| format!("its line is not looked up: {why}");
+    let (mut opened, meta) =
+        open_mesh_file(folder, file).map_err(|e| not_read(mesh_file_fault(e)))?;
+    let stamp = Stamp::of(&meta);
+    // A file changed since the mesh was read has other lines, until the scene is read
+    // again from it.
+    if stamp.version().0 != mesh.version.0 {
         return Err(format!(
-            "its line is not looked up now: the scene's files on disk do not load, and \
-             {shown} may not be the one the scene shown was read from"
+            "its line is not looked up now: {} changed on disk since the scene shown was read from it",
+            printable::line(file)
         ));
-    };
-    let not_read = |e: &dyn std::fmt::Display| format!("{shown} not read again: {e}");
-    let (mut opened, meta) = open_mesh_file(folder, file).map_err(|e| not_read(&e))?;
-    let index = index_of(&folder.join(file), &meta, &mut opened).map_err(|e| not_read(&e))?;
+    }
+    let path = folder.join(file);
+    let index = index_of(&path, stamp, &mut opened).map_err(|e| not_read(e.to_string()))?;
     index
         .face_lines(&mut opened, wanted)
-        .map_err(|e| not_read(&e))
+        .map_err(|e| not_read(e.to_string()))
 }
 
 /// The index of each mesh file looked up in, with the stamp the file had when it was
@@ -119,10 +128,9 @@ fn faces_of(
 /// until the file changes.
 static INDEXES: Mutex<BTreeMap<PathBuf, (Stamp, Arc<FaceIndex>)>> = Mutex::new(BTreeMap::new());
 
-/// The index of the mesh file at `path`, opened as `file`: the one made before while the
-/// file is unchanged, else made now (and kept).
-fn index_of(path: &Path, meta: &Metadata, file: &mut File) -> std::io::Result<Arc<FaceIndex>> {
-    let stamp = Stamp::of(meta);
+/// The index of the mesh file at `path`, opened as `file` (with `stamp`): the one made
+/// before while the file is unchanged, else made now (and kept).
+fn index_of(path: &Path, stamp: Stamp, file: &mut File) -> std::io::Result<Arc<FaceIndex>> {
     // A lookup that panicked left no index half made: the map is whole.
     let mut indexes = INDEXES.lock().unwrap_or_else(PoisonError::into_inner);
     if let Some((made, index)) = indexes.get(path)
@@ -133,4 +141,29 @@ fn index_of(path: &Path, meta: &Metadata, file: &mut File) -> std::io::Result<Ar
     let index = Arc::new(FaceIndex::read(file)?);
     indexes.insert(path.to_path_buf(), (stamp, Arc::clone(&index)));
     Ok(index)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_long_face_line_is_cut() {
+        let hit = |text: String| FaceHit {
+            object: 0,
+            triangle: 0,
+            file: "m.obj".into(),
+            face: Ok(FaceLine {
+                line: 3,
+                text,
+                cut: (0, 1),
+            }),
+        };
+        let face = "f 1 2 3 # é";
+        assert_eq!(hit(face.into()).from(), Ok(format!("m.obj line 3: {face}")));
+        let long = format!("{face}{}", "é".repeat(500));
+        let from = hit(long.clone()).from().unwrap();
+        let kept: String = long.chars().take(LONGEST_SHOWN).collect();
+        assert_eq!(from, format!("m.obj line 3: {kept}…"));
+    }
 }

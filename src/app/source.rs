@@ -1,8 +1,9 @@
 //! Where a command's scene comes from, a file or a lesson, and reading scene files.
 
+use crate::app::stamp::Stamp;
 use crate::lesson::{self, NoLesson};
 use crate::printable;
-use crate::scene::{Override, Reuse, Scene, SceneError};
+use crate::scene::{MeshFile, Override, Reuse, Scene, SceneError};
 use std::borrow::Cow;
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -79,9 +80,23 @@ impl SceneText {
     }
 }
 
-/// The bytes of mesh file `file` (as a scene names it) of a scene in `folder`.
-pub fn read_mesh_file(folder: &Path, file: &str) -> Result<Vec<u8>, LoadError> {
-    read_regular_file(&folder.join(file), MAX_MESH_BYTES, "mesh", MESH_FILE)
+/// Mesh file `file` (as a scene names it) of a scene in `folder`: its bytes, and its
+/// version by its stamp when it was opened.
+pub fn read_mesh_file(folder: &Path, file: &str) -> Result<MeshFile, LoadError> {
+    let (bytes, meta) = read_with_metadata(&folder.join(file), MAX_MESH_BYTES, "mesh", MESH_FILE)?;
+    Ok(MeshFile {
+        bytes,
+        version: Stamp::of(&meta).version(),
+    })
+}
+
+/// Why a mesh file cannot be read, said after its name as the scene gives it: where
+/// it was looked for, and what the system said or what it is instead.
+pub fn mesh_file_fault(error: LoadError) -> String {
+    match error {
+        LoadError::Read { file, source, .. } => format!("cannot read {}: {source}", shown(&file)),
+        e => e.to_string(),
+    }
 }
 
 /// A mesh file named in a scene opened (its `file` from the scene's `folder`), with its
@@ -106,15 +121,7 @@ pub fn parse_scene(
     folder: &Path,
     reuse: Option<&Reuse>,
 ) -> Result<Scene, SceneError> {
-    // Said after the file's name as the scene gives it: where it was looked for.
-    let read = |file: &str| {
-        read_mesh_file(folder, file).map_err(|e| match e {
-            LoadError::Read { file, source, .. } => {
-                format!("cannot read {}: {source}", shown(&file))
-            }
-            e => e.to_string(),
-        })
-    };
+    let read = |file: &str| read_mesh_file(folder, file).map_err(mesh_file_fault);
     match reuse {
         Some(reuse) => Scene::parse_reusing(name, text, settings, &read, reuse),
         None => Scene::parse_with_files(name, text, settings, &read),
@@ -203,7 +210,17 @@ pub fn read_regular_file(
     what: &'static str,
     expected: &str,
 ) -> Result<Vec<u8>, LoadError> {
-    let (file, _) = open_regular_file(path, limit, what, expected)?;
+    read_with_metadata(path, limit, what, expected).map(|(bytes, _)| bytes)
+}
+
+/// [`read_regular_file`], and the file's metadata when it was opened.
+fn read_with_metadata(
+    path: &Path,
+    limit: u64,
+    what: &'static str,
+    expected: &str,
+) -> Result<(Vec<u8>, std::fs::Metadata), LoadError> {
+    let (file, meta) = open_regular_file(path, limit, what, expected)?;
     let mut bytes = Vec::new();
     // Read one byte past the limit to tell "at the limit" from "over it", even for
     // files whose size the metadata does not know (/proc).
@@ -217,7 +234,7 @@ pub fn read_regular_file(
     if bytes.len() as u64 > limit {
         return Err(too_large(path, limit, what, expected));
     }
-    Ok(bytes)
+    Ok((bytes, meta))
 }
 
 /// A file opened to be read as a `what` (`expected` says what it should be), refused

@@ -1,10 +1,12 @@
 //! What identifies a version of a file cheaply: its stamp, read from its metadata
 //! without reading the file.
 
+use crate::scene::FileVersion;
+use std::hash::{DefaultHasher, Hash, Hasher};
 use std::time::SystemTime;
 
 /// A file's length, time of modification and, on Unix, change time and inode.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Stamp {
     len: u64,
     modified: Option<SystemTime>,
@@ -25,5 +27,12 @@ impl Stamp {
             #[cfg(unix)]
             changed: (meta.ctime(), meta.ctime_nsec(), meta.ino()),
         }
+    }
+
+    /// The version of a mesh file this stamp tells.
+    pub fn version(&self) -> FileVersion {
+        let mut hash = DefaultHasher::new();
+        self.hash(&mut hash);
+        FileVersion(hash.finish())
     }
 }

@@ -71,7 +71,7 @@ impl Tree {
                 texts.join("\n") + &faces_text(&scene, &source.folder(), &trees)
             }
             (TreeFormat::Json, _) => {
-                let faces = faces_hit(&scene, Some(&source.folder()), &trees);
+                let faces = faces_hit(&scene, &source.folder(), &trees);
                 let with_faces: Vec<TreeWithFaces> = trees
                     .iter()
                     .map(|tree| TreeWithFaces::of(tree, &faces))
@@ -93,7 +93,7 @@ impl Tree {
 /// The lines of their OBJ files that the mesh triangles the trees' rays met (hit, or
 /// found in a shadow ray's way) come from, under a heading; empty when no ray met a mesh.
 fn faces_text(scene: &Scene, folder: &Path, trees: &[RayTree]) -> String {
-    let faces = faces_hit(scene, Some(folder), trees);
+    let faces = faces_hit(scene, folder, trees);
     if faces.is_empty() {
         return String::new();
     }

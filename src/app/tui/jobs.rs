@@ -40,9 +40,8 @@ pub struct TreeJob {
     /// The most rays to trace; None: the full computation.
     pub budget: Option<u64>,
     /// The folder the scene's mesh files are named from, where the lines of the faces
-    /// met are looked up; None while the files there do not load (the last good scene
-    /// shows, and its mesh files may have changed since it was read).
-    pub folder: Option<PathBuf>,
+    /// met are looked up.
+    pub folder: PathBuf,
 }
 
 /// The preview to trace, at a size that fits its panel.

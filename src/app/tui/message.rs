@@ -106,7 +106,7 @@ impl Msg {
         let trees = recording.samples.iter().map(|r| &r.tree);
         Msg::TreeTraced {
             id: job.id,
-            faces: faces_hit(&job.scene, job.folder.as_deref(), trees),
+            faces: faces_hit(&job.scene, &job.folder, trees),
             recording: Box::new(recording),
         }
     }

@@ -8,6 +8,7 @@
 
 mod face_index;
 mod faces;
+mod file;
 mod halves;
 mod obj_lines;
 mod read;
@@ -19,6 +20,7 @@ use super::spec::MeshSpec;
 use crate::geometry::{Shape, Triangle};
 pub use face_index::FaceIndex;
 pub use faces::{FaceLine, face_lines};
+pub use file::{FileVersion, MeshFile, MeshFiles};
 use glam::{DMat3, DVec3};
 use obj_lines::{at_line, non_finite_vertex, without_bom};
 use read::models;
@@ -27,9 +29,6 @@ use std::ops::Range;
 /// The most triangles a mesh may have. A mesh is held as the scene's primitives and
 /// their hierarchy, some 300 bytes a triangle, so this many cost about 6 GB.
 pub const MAX_MESH_TRIANGLES: usize = 20_000_000;
-
-/// Gives the bytes of a mesh file named in a scene (its `file`, as written), or why not.
-pub type MeshFiles<'a> = &'a dyn Fn(&str) -> Result<Vec<u8>, String>;
 
 /// A mesh of the scene: its triangles are the primitives `first..first + count` of
 /// [`super::Scene::primitives`].
@@ -50,6 +49,8 @@ pub struct Mesh {
     pub normals: Option<SmoothNormals>,
     /// `smooth = true` asked for normals the file does not have.
     pub smooth_without_normals: bool,
+    /// The version of the file it was read from.
+    pub version: FileVersion,
 }
 
 /// The vertex normals of a smooth mesh, shared by the triangles that meet at a vertex (a
@@ -283,9 +284,10 @@ pub(super) fn meshes(
         let material = material(i, spec)?;
         let start = primitives.len();
         let entity = (first_entity + i) as u32;
-        let read = {
+        let (read, version) = {
             // The file's bytes go as soon as its triangles are read.
-            let bytes = files(file).map_err(|why| at(format!("in mesh file \"{file}\": {why}")))?;
+            let MeshFile { bytes, version } =
+                files(file).map_err(|why| at(format!("in mesh file \"{file}\": {why}")))?;
             // Only a reading that may reuse pays for hashing the file.
             let numbers = [scale, rotate, translate].map(|v| v.to_array()).concat();
             let key = outside
@@ -300,7 +302,7 @@ pub(super) fn meshes(
                         had_normals: mesh.had_normals,
                     };
                     kept.push(mesh);
-                    read
+                    (read, version)
                 }
                 None => {
                     let read = read_obj(&bytes, &transform, spec.smooth, (primitives, entity))
@@ -314,7 +316,7 @@ pub(super) fn meshes(
                             had_normals: read.had_normals,
                         });
                     }
-                    read
+                    (read, version)
                 }
             }
         };
@@ -326,6 +328,7 @@ pub(super) fn meshes(
             triangles: read.total,
             normals: read.normals,
             smooth_without_normals: spec.smooth && !read.had_normals,
+            version,
         });
     }
     if let Some(reuse) = outside.reuse {

@@ -240,6 +240,18 @@ impl App {
         }
     }
 
+    /// The lines of the mesh files the tree's triangles come from looked up again (a
+    /// file changed on disk), with the tree traced as far as the one shown was (`F` may
+    /// have traced all of it).
+    pub(super) fn look_faces_up_again(&mut self) {
+        if self.state.scene.meshes.is_empty() {
+            return;
+        }
+        let shown = self.state.recording.as_ref();
+        let whole = shown.is_some_and(|r| !r.tree.unfinished);
+        self.trace_tree((!whole).then_some(TREE_BUDGET));
+    }
+
     /// The scene file or one of its mesh files changed on disk, and the scene loads as
     /// `scene`. With edits unsaved, they are applied again to the file's new text (those
     /// that no longer apply are said); the file written back from here, with its mesh
@@ -277,14 +289,10 @@ impl App {
             .join(", ");
         if !rebased && scene == *self.state.scene {
             // Nothing to show anew; but the lines of the mesh files that the tree's
-            // triangles come from may have moved (a comment added), so they are looked
-            // up again with the tree, traced as far as the one shown was (`F` may have
-            // traced all of it).
-            if !scene.meshes.is_empty() {
-                let shown = self.state.recording.as_ref();
-                let whole = shown.is_some_and(|r| !r.tree.unfinished);
-                self.trace_tree((!whole).then_some(TREE_BUDGET));
-            }
+            // triangles come from may have moved (a comment added): the scene read now
+            // knows the versions of the files they are in.
+            self.state.scene = Arc::new(scene);
+            self.look_faces_up_again();
             if !files.is_empty() {
                 self.state.say(format!(
                     "{files} changed; the scene is the same (its OBJ lines looked up again)"

@@ -222,7 +222,11 @@ impl App {
                 }
                 match result {
                     Ok(scene) => self.reloaded(*scene, &meshes_changed),
-                    Err(e) => self.state.reload_failed(e.to_string()),
+                    Err(e) => {
+                        self.state.reload_failed(e.to_string());
+                        // The mesh files shown may be those that changed.
+                        self.look_faces_up_again();
+                    }
                 }
             }
             Msg::Opened { source, result } => match result {

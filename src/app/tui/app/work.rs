@@ -66,7 +66,7 @@ impl App {
             scene: Arc::clone(&self.state.scene),
             pixel: self.state.cursor,
             budget,
-            folder: (self.state.reload_error.is_none()).then(|| self.state.source.folder()),
+            folder: self.state.source.folder(),
         }));
     }
 
