@@ -192,7 +192,7 @@ fn the_details_of_a_distributed_lights_row_give_the_obj_lines_of_all_its_rays() 
     }
     // Then the first ray's own numbers.
     assert!(
-        shown.contains("the first of the 9 (→ opens the row to each):"),
+        shown.contains("the row's own ray (→ opens the other 8):"),
         "{shown}"
     );
 }

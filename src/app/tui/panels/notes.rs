@@ -93,9 +93,10 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
             ),
             vec![
                 light_group_summary(tree, g.parent, g.light),
+                // The row is the first ray's: opened, it shows the others.
                 format!(
-                    "the first of the {} (→ opens the row to each):",
-                    g.rays.len()
+                    "the row's own ray (→ opens the other {}):",
+                    g.rays.len() - 1
                 ),
             ],
             g.rays.as_slice(),
