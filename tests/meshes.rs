@@ -417,7 +417,9 @@ fn the_face_lines_of_a_large_mesh_file_are_its_lines_again_after_it_changes() {
     let obj = format!("# moved\n{obj}");
     std::fs::write(dir.path().join("grid.obj"), &obj).unwrap();
     let trees = trees_of(&scene);
-    for hit in faces_hit(&scene, dir.path(), &trees) {
+    let faces = faces_hit(&scene, dir.path(), &trees);
+    assert_eq!(faces.len(), trees.len(), "{faces:?}");
+    for hit in faces {
         let why = hit.face.unwrap_err();
         assert!(
             why.contains("grid.obj changed on disk since the scene shown was read"),
@@ -427,6 +429,24 @@ fn the_face_lines_of_a_large_mesh_file_are_its_lines_again_after_it_changes() {
     // ... and the scene read again has the same triangles, each a line further down.
     let after = lines_in(&load(), &obj);
     assert_eq!(after, before.iter().map(|l| l + 1).collect::<Vec<_>>());
+}
+
+#[test]
+fn the_face_lines_of_a_mesh_given_from_memory_are_looked_up_in_its_file() {
+    use raytree::app::faces::faces_hit;
+    // A version of the file is not known: its lines are those of the file there.
+    let text = std::fs::read_to_string("tests/scenes/mesh.toml").unwrap();
+    let obj = std::fs::read("tests/scenes/terrain.obj").unwrap();
+    let read = |_: &str| Ok(obj.clone().into());
+    let scene = Scene::parse_with_files("mesh.toml", &text, &[], &read).unwrap();
+    let tree = RayTree::of_pixel(&scene, 60, 80);
+    let k = tree.root.hit.and_then(|h| h.triangle).expect("the terrain");
+    let faces = faces_hit(&scene, Path::new("tests/scenes"), [&tree]);
+    let (line, face) = common::terrain_face(k as usize);
+    assert_eq!(
+        faces[0].from(),
+        Ok(format!("terrain.obj line {line}: {face}"))
+    );
 }
 
 #[test]

@@ -86,7 +86,7 @@ pub fn faces_hit<'t>(
             let face = match &faces {
                 Ok(faces) => faces[at]
                     .clone()
-                    .ok_or_else(|| format!("not in {file} (it has fewer triangles now)")),
+                    .ok_or_else(|| format!("not found among the faces of {file}")),
                 Err(why) => Err(why.clone()),
             };
             found.push(FaceHit {
@@ -110,17 +110,26 @@ fn faces_of(folder: &Path, mesh: &Mesh, wanted: &[u32]) -> Result<Vec<Option<Fac
     let stamp = Stamp::of(&meta);
     // A file changed since the mesh was read has other lines, until the scene is read
     // again from it.
-    if stamp.version().0 != mesh.version.0 {
+    if stamp.version().other_than(mesh.version) {
         return Err(format!(
             "its line is not looked up now: {} changed on disk since the scene shown was read from it",
             printable::line(file)
         ));
     }
+    let shown = printable::line(file);
+    let io = |e: std::io::Error| not_read(format!("{shown}: {e}"));
     let path = folder.join(file);
-    let index = index_of(&path, stamp, &mut opened).map_err(|e| not_read(e.to_string()))?;
-    index
-        .face_lines(&mut opened, wanted)
-        .map_err(|e| not_read(e.to_string()))
+    let index = index_of(&path, stamp, &mut opened).map_err(io)?;
+    let lines = index.face_lines(&mut opened, wanted).map_err(io)?;
+    // Written to while it was read (in place: a file put in its place is another, and
+    // the one opened reads as it was), its lines are of no one version.
+    if Stamp::of(&opened.metadata().map_err(io)?) != stamp {
+        forget_index(&path);
+        return Err(format!(
+            "its line is not looked up now: {shown} changed while it was read"
+        ));
+    }
+    Ok(lines)
 }
 
 /// The index of each mesh file looked up in, with the stamp the file had when it was
@@ -143,6 +152,14 @@ fn index_of(path: &Path, stamp: Stamp, file: &mut File) -> std::io::Result<Arc<F
     Ok(index)
 }
 
+/// Forget the index of the file at `path` (it may have been made from a file changing).
+fn forget_index(path: &Path) {
+    INDEXES
+        .lock()
+        .unwrap_or_else(PoisonError::into_inner)
+        .remove(path);
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -161,7 +178,13 @@ mod tests {
         };
         let face = "f 1 2 3 # é";
         assert_eq!(hit(face.into()).from(), Ok(format!("m.obj line 3: {face}")));
-        let long = format!("{face}{}", "é".repeat(500));
+        // Of 200 characters, whole; of 201, cut.
+        let full = format!("{face}{}", "x".repeat(LONGEST_SHOWN - face.chars().count()));
+        assert_eq!(
+            hit(full.clone()).from(),
+            Ok(format!("m.obj line 3: {full}"))
+        );
+        let long = format!("{full}é");
         let from = hit(long.clone()).from().unwrap();
         let kept: String = long.chars().take(LONGEST_SHOWN).collect();
         assert_eq!(from, format!("m.obj line 3: {kept}…"));

@@ -10,8 +10,8 @@ use std::time::SystemTime;
 pub struct Stamp {
     len: u64,
     modified: Option<SystemTime>,
-    /// (change time in ns, inode): the change time moves on every write and every
-    /// change of the modification time, and cannot be set back.
+    /// (change time: seconds and nanoseconds, inode): the change time moves on every
+    /// write and every change of the modification time, and cannot be set back.
     #[cfg(unix)]
     changed: (i64, i64, u64),
 }
@@ -33,6 +33,6 @@ impl Stamp {
     pub fn version(&self) -> FileVersion {
         let mut hash = DefaultHasher::new();
         self.hash(&mut hash);
-        FileVersion(hash.finish())
+        FileVersion(Some(hash.finish()))
     }
 }

@@ -21,9 +21,9 @@ pub struct Row {
     pub has_children: bool,
     /// Whether they are shown.
     pub expanded: bool,
-    /// For the first shadow ray of a distributed light, its light: the row stands for
-    /// all of the light's rays, which it opens to.
-    pub group: Option<usize>,
+    /// For the first shadow ray of a distributed light: the row stands for all of the
+    /// light's rays, and opens to the others (its `LightGroup`).
+    pub group: bool,
 }
 
 /// A ray's children as the panel shows them: each with the rays its row stands for
@@ -91,7 +91,7 @@ impl TreeView {
             level: path.0.len(),
             has_children,
             expanded,
-            group: None,
+            group: false,
         });
         if !expanded {
             return;
@@ -107,7 +107,7 @@ impl TreeView {
                     level: path.0.len(),
                     has_children: true,
                     expanded: open,
-                    group: child.light,
+                    group: true,
                 });
                 if open {
                     rows.extend(rest.iter().map(|r| Row {
@@ -115,7 +115,7 @@ impl TreeView {
                         level: path.0.len() + 1,
                         has_children: false,
                         expanded: false,
-                        group: None,
+                        group: false,
                     }));
                 }
             }

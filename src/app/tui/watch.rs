@@ -29,13 +29,13 @@ pub struct FileWatch {
     /// read it again.
     racy: bool,
     /// The mesh files the text names, with their stamps when last looked at.
-    meshes: Vec<MeshFile>,
+    meshes: Vec<Watched>,
     /// The mesh files the last change reported was of, when the text stayed the same.
     changed: Vec<String>,
 }
 
 /// A mesh file the scene names: as the text gives it, where it is, and its stamp.
-struct MeshFile {
+struct Watched {
     file: String,
     path: PathBuf,
     stamp: Option<Stamp>,
@@ -43,7 +43,7 @@ struct MeshFile {
 
 /// The mesh files a scene's text names (`meshes.N.file`, from its folder), read from
 /// the text alone: the meshes themselves are not loaded to learn which files to watch.
-fn mesh_files(text: &SceneText) -> Vec<MeshFile> {
+fn mesh_files(text: &SceneText) -> Vec<Watched> {
     let Ok(doc) = SceneDocument::parse(&text.text) else {
         return Vec::new();
     };
@@ -57,7 +57,7 @@ fn mesh_files(text: &SceneText) -> Vec<MeshFile> {
                 .to_string();
             let path = text.folder.join(&file);
             let stamp = std::fs::metadata(&path).ok().map(|m| Stamp::of(&m));
-            Some(MeshFile { file, path, stamp })
+            Some(Watched { file, path, stamp })
         })
         .collect()
 }
@@ -100,7 +100,8 @@ impl FileWatch {
         let mut changed = Vec::new();
         for mesh in &mut self.meshes {
             let now = std::fs::metadata(&mesh.path).ok().map(|m| Stamp::of(&m));
-            if now != mesh.stamp {
+            // A file two meshes name is one change.
+            if now != mesh.stamp && !changed.contains(&mesh.file) {
                 changed.push(mesh.file.clone());
             }
             mesh.stamp = now;
@@ -120,6 +121,7 @@ impl FileWatch {
             Err(e) => {
                 // Report a read error once, not on every look.
                 self.digest = None;
+                self.changed.clear();
                 return Some(Err(e));
             }
         };

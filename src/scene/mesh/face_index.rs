@@ -106,12 +106,12 @@ impl FaceIndex {
             let place = self.places[piece];
             let mut bytes = Vec::new();
             file.seek(SeekFrom::Start(place.offset))?;
-            match self.places.get(piece + 1) {
-                Some(end) => (&mut file)
-                    .take(end.offset - place.offset)
-                    .read_to_end(&mut bytes)?,
-                None => file.read_to_end(&mut bytes)?,
-            };
+            // Up to the next place, or the end of the lines indexed (not what a file
+            // grown since holds after them).
+            let end = self.places.get(piece + 1).unwrap_or(&self.next).offset;
+            (&mut file)
+                .take(end - place.offset)
+                .read_to_end(&mut bytes)?;
             let triangles: Vec<u32> = in_piece.iter().map(|&at| wanted[at]).collect();
             let lines = face_lines_from(&bytes, place, &triangles);
             for (&at, line) in in_piece.iter().zip(lines) {
@@ -203,5 +203,9 @@ mod tests {
             lines[0].as_ref().map(|f| (f.line, &f.text[..])),
             Some((5, "f 3 2 1"))
         );
+        // A face the file has gained since it was indexed is not found in it.
+        let grown = [&short[..], b"\nf 1 2 3\n"].concat();
+        let lines = index.face_lines(Cursor::new(&grown), &[1, 2]).unwrap();
+        assert!(lines[0].is_some() && lines[1].is_none(), "{lines:?}");
     }
 }

@@ -24,12 +24,20 @@ impl From<Vec<u8>> for MeshFile {
 }
 
 /// Which version of its file a mesh was read from, as the layer that read the file
-/// tells versions apart (by its stamp on disk): the core reads no file and only keeps
-/// it, so that the lines of the file a triangle comes from are looked up only in the
-/// version it was read from. It says nothing about what the mesh is: meshes read alike
-/// are equal whatever versions of their files they came from.
+/// tells versions apart (by its stamp on disk), or none for bytes given from memory:
+/// the core reads no file and only keeps it, so that the lines of the file a triangle
+/// comes from are looked up only in the version it was read from. It says nothing about
+/// what the mesh is: meshes read alike are equal whatever versions of their files they
+/// came from (compare versions with [`FileVersion::other_than`]).
 #[derive(Clone, Copy, Debug, Default, Eq)]
-pub struct FileVersion(pub u64);
+pub struct FileVersion(pub Option<u64>);
+
+impl FileVersion {
+    /// Whether both versions are known and differ: the file is not the one read.
+    pub fn other_than(self, read: FileVersion) -> bool {
+        matches!((self.0, read.0), (Some(a), Some(b)) if a != b)
+    }
+}
 
 impl PartialEq for FileVersion {
     fn eq(&self, _: &FileVersion) -> bool {

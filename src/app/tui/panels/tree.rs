@@ -123,9 +123,10 @@ impl Component for TreePanel {
                     .and_then(|s| s.get(row.id))
                     .copied()
                     .unwrap_or_default();
-                let (summary, share) = match row.group {
-                    Some(_) => light_row(tree, row.id, shares.map(Vec::as_slice)),
-                    None => (node_summary(tree, node), share),
+                let (summary, share) = if row.group {
+                    light_row(tree, row.id, shares.map(Vec::as_slice))
+                } else {
+                    (node_summary(tree, node), share)
                 };
                 let text = format!(
                     " {} {}{marker}[{}] {summary}",
