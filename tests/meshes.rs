@@ -281,6 +281,32 @@ fn a_mesh_that_draws_nothing_or_drops_triangles_is_warned_of() {
 }
 
 #[test]
+fn a_scene_read_from_files_gives_its_mesh_and_hierarchy_to_the_next_reading() {
+    use raytree::app::source::parse_scene;
+    // The inspector's editor starts from the scene shown.
+    let dir = tempfile::tempdir().unwrap();
+    for file in ["mesh.toml", "terrain.obj"] {
+        std::fs::copy(format!("tests/scenes/{file}"), dir.path().join(file)).unwrap();
+    }
+    let text = std::fs::read_to_string(dir.path().join("mesh.toml")).unwrap();
+    let shown = SceneSource::File(dir.path().join("mesh.toml"))
+        .load()
+        .unwrap();
+    let read =
+        |reuse: &Reuse| parse_scene("mesh.toml", &text, &[], dir.path(), Some(reuse)).unwrap();
+    let reuse = Reuse::of(&shown);
+    assert_eq!(read(&reuse), shown);
+    assert_eq!(reuse.taken(), 2, "the mesh and the hierarchy");
+    // A file changed since (a comment added) is read again; the hierarchy, over the
+    // same shapes, is taken still.
+    let obj = std::fs::read_to_string(dir.path().join("terrain.obj")).unwrap();
+    std::fs::write(dir.path().join("terrain.obj"), format!("{obj}# later\n")).unwrap();
+    let reuse = Reuse::of(&shown);
+    assert_eq!(read(&reuse), shown);
+    assert_eq!(reuse.taken(), 1, "the hierarchy only");
+}
+
+#[test]
 fn a_scene_read_again_takes_its_unchanged_mesh_and_hierarchy_again() {
     let reuse = Reuse::default();
     let (obj, other) = (LEANING.to_string(), format!("{LEANING}v 5 5 5\n"));

@@ -2,7 +2,7 @@
 //! edits of a scene with a large mesh read the whole scene again for every step of a
 //! value, where the mesh's file, transform and the hierarchy mostly stay the same.
 
-use super::{MeshFiles, Primitive, SmoothNormals};
+use super::{FileVersion, MeshFiles, Primitive, Scene, SmoothNormals};
 use crate::geometry::{Accel, Shape};
 use glam::DVec3;
 use std::fmt;
@@ -66,14 +66,41 @@ impl Reuse {
         }
     }
 
+    /// What `scene` may give the next scene read: its meshes of files whose versions
+    /// are known (their bytes are not kept to hash) and its hierarchy. The inspector's
+    /// editor starts from the scene shown, so that its first reading of the same files
+    /// does not read a large mesh again.
+    pub fn of(scene: &Scene) -> Reuse {
+        let objects = scene.objects.len();
+        let meshes = scene
+            .meshes
+            .iter()
+            .enumerate()
+            .filter(|(_, m)| m.version.0.is_some());
+        let meshes = meshes.map(|(i, m)| KeptMesh {
+            key: mesh_key(
+                (&[], m.version),
+                m.transform,
+                m.smooth(),
+                (objects + i) as u32,
+            ),
+            primitives: scene.primitives[m.primitives.clone()].to_vec(),
+            normals: m.normals.clone(),
+            total: m.triangles,
+            // Read only for a smooth mesh, which had normals unless it is said not to.
+            had_normals: !m.smooth_without_normals,
+        });
+        Reuse {
+            meshes: Mutex::new(meshes.collect()),
+            accel: Mutex::new(Some((accel_key(&scene.primitives), scene.accel.clone()))),
+            taken: AtomicUsize::new(0),
+        }
+    }
+
     /// The hierarchy over `primitives`: the one kept if it was built over the same
     /// shapes, else a new one, kept for the next scene.
     pub(super) fn accel(&self, primitives: &[Primitive]) -> Accel {
-        let mut hash = DefaultHasher::new();
-        for p in primitives {
-            shape_bits(&p.shape, &mut hash);
-        }
-        let key = hash.finish();
+        let key = accel_key(primitives);
         let Ok(mut kept) = self.accel.lock() else {
             return Accel::build(primitives.iter().map(|p| &p.shape));
         };
@@ -95,15 +122,33 @@ pub(super) struct Outside<'a> {
     pub reuse: Option<&'a Reuse>,
 }
 
-/// The key of a mesh: its file's bytes, and the numbers its triangles are made with.
-pub(super) fn mesh_key(bytes: &[u8], numbers: &[f64], smooth: bool, entity: u32) -> u64 {
+/// The key of a mesh: its file's version (its bytes, when that is not known), and the
+/// numbers its triangles are made with.
+pub(super) fn mesh_key(
+    (bytes, version): (&[u8], FileVersion),
+    numbers: [DVec3; 3],
+    smooth: bool,
+    entity: u32,
+) -> u64 {
     let mut hash = DefaultHasher::new();
-    hash.write(bytes);
-    for x in numbers {
+    match version.0 {
+        Some(version) => hash.write_u64(version),
+        None => hash.write(bytes),
+    }
+    for x in numbers.iter().flat_map(|v| v.to_array()) {
         hash.write_u64(x.to_bits());
     }
     hash.write_u8(u8::from(smooth));
     hash.write_u32(entity);
+    hash.finish()
+}
+
+/// The key of a hierarchy: every number of the shapes it is built over.
+fn accel_key(primitives: &[Primitive]) -> u64 {
+    let mut hash = DefaultHasher::new();
+    for p in primitives {
+        shape_bits(&p.shape, &mut hash);
+    }
     hash.finish()
 }
 

@@ -135,9 +135,11 @@ pub struct Editor {
 }
 
 impl Editor {
-    /// An editor on a file's text (named `name` in errors), which must load as a scene.
-    pub fn new(name: &str, text: &str, folder: &Path) -> Result<Editor, SceneError> {
-        let reuse = Arc::new(Reuse::default());
+    /// An editor on a file's text (named `name` in errors), which must load as a scene;
+    /// its reading takes from `reuse` (the scene shown's, [`Reuse::of`]) what comes out
+    /// the same.
+    pub fn new(name: &str, text: &str, folder: &Path, reuse: Reuse) -> Result<Editor, SceneError> {
+        let reuse = Arc::new(reuse);
         parse_scene(name, text, &[], folder, Some(&reuse))?;
         let current = SceneDocument::parse(text).expect("a scene that loads is TOML");
         Ok(Editor {
@@ -304,7 +306,7 @@ mod tests {
 
     #[test]
     fn edits_apply_undo_and_redo() {
-        let mut editor = Editor::new("t.toml", TEXT, Path::new(".")).unwrap();
+        let mut editor = Editor::new("t.toml", TEXT, Path::new("."), Reuse::default()).unwrap();
         assert!(!editor.unsaved());
         let scene = editor.apply(set("spheres.0.radius", "0.5")).unwrap();
         assert_eq!(radius(&scene), 0.5);
@@ -325,7 +327,7 @@ mod tests {
 
     #[test]
     fn a_value_the_loader_refuses_is_not_applied_and_named() {
-        let mut editor = Editor::new("t.toml", TEXT, Path::new(".")).unwrap();
+        let mut editor = Editor::new("t.toml", TEXT, Path::new("."), Reuse::default()).unwrap();
         let refused = editor.apply(set("spheres.0.radius", "-1")).unwrap_err();
         let message = refused.to_string();
         assert!(
@@ -345,7 +347,7 @@ mod tests {
 
     #[test]
     fn objects_and_materials_are_added_and_removed() {
-        let mut editor = Editor::new("t.toml", TEXT, Path::new(".")).unwrap();
+        let mut editor = Editor::new("t.toml", TEXT, Path::new("."), Reuse::default()).unwrap();
         let add = Edit::Add {
             kind: "sphere".into(),
             name: Some("small".into()),
@@ -383,7 +385,7 @@ mod tests {
 
     #[test]
     fn edits_are_applied_again_to_a_changed_file() {
-        let mut editor = Editor::new("t.toml", TEXT, Path::new(".")).unwrap();
+        let mut editor = Editor::new("t.toml", TEXT, Path::new("."), Reuse::default()).unwrap();
         editor.apply(set("spheres.0.radius", "0.5")).unwrap();
         editor.apply(set("lights.0.color", "[1, 0, 0]")).unwrap();
         // The file gains a line and loses its light.

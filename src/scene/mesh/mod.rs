@@ -12,6 +12,7 @@ mod file;
 mod halves;
 mod obj_lines;
 mod read;
+mod transform;
 
 use super::build::name_or;
 use super::read::Locator;
@@ -21,10 +22,11 @@ use crate::geometry::{Shape, Triangle};
 pub use face_index::FaceIndex;
 pub use faces::{FaceLine, face_lines};
 pub use file::{FileVersion, MeshFile, MeshFiles};
-use glam::{DMat3, DVec3};
+use glam::DVec3;
 use obj_lines::{at_line, non_finite_vertex, without_bom};
 use read::models;
 use std::ops::Range;
+use transform::{Transform, scale};
 
 /// The most triangles a mesh may have. A mesh is held as the scene's primitives and
 /// their hierarchy, some 300 bytes a triangle, so this many cost about 6 GB.
@@ -51,6 +53,16 @@ pub struct Mesh {
     pub smooth_without_normals: bool,
     /// The version of the file it was read from.
     pub version: FileVersion,
+    /// The numbers its triangles were made with: scale, rotation (degrees about x, y,
+    /// z) and translation.
+    pub transform: [DVec3; 3],
+}
+
+impl Mesh {
+    /// Whether the scene asked for it smooth (`smooth = true`).
+    pub fn smooth(&self) -> bool {
+        self.normals.is_some() || self.smooth_without_normals
+    }
 }
 
 /// The vertex normals of a smooth mesh, shared by the triangles that meet at a vertex (a
@@ -85,60 +97,6 @@ impl Mesh {
     pub fn smooth_normal(&self, k: usize, (u, v): (f64, f64)) -> Option<DVec3> {
         let [na, nb, nc] = self.normals.as_ref()?.at(k)?;
         (na * (1.0 - u - v) + nb * u + nc * v).try_normalize()
-    }
-}
-
-/// The transform of a mesh: each vertex is scaled, rotated about x, then y, then z, and
-/// then moved by `translate` (so `translate` is where the file's origin lands).
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Transform {
-    linear: DMat3,
-    translate: DVec3,
-    /// The inverse transpose of `linear`, which carries normals.
-    normals: DMat3,
-}
-
-impl Transform {
-    fn new(scale: DVec3, degrees: DVec3, translate: DVec3) -> Transform {
-        let rotate = DMat3::from_rotation_z(degrees.z.to_radians())
-            * DMat3::from_rotation_y(degrees.y.to_radians())
-            * DMat3::from_rotation_x(degrees.x.to_radians());
-        let linear = rotate * DMat3::from_diagonal(scale);
-        Transform {
-            linear,
-            translate,
-            normals: rotate * DMat3::from_diagonal(scale.recip()),
-        }
-    }
-
-    fn point(&self, p: DVec3) -> DVec3 {
-        self.linear * p + self.translate
-    }
-}
-
-/// The scale of a mesh: one number or one per axis, none of them zero.
-fn scale(here: &Locator, spec: &MeshSpec) -> Result<DVec3, super::SceneError> {
-    let Some(value) = &spec.scale else {
-        return Ok(DVec3::ONE);
-    };
-    let number = |v: &toml::Value| match v {
-        toml::Value::Float(x) => Some(*x),
-        toml::Value::Integer(i) => Some(*i as f64),
-        _ => None,
-    };
-    let scale = match value.get_ref() {
-        toml::Value::Array(axes) if axes.len() == 3 => {
-            let axes: Option<Vec<f64>> = axes.iter().map(number).collect();
-            axes.map(|a| DVec3::new(a[0], a[1], a[2]))
-        }
-        v => number(v).map(DVec3::splat),
-    };
-    match scale {
-        Some(s) if s.is_finite() && s.cmpne(DVec3::ZERO).all() => Ok(s),
-        _ => Err(here.at(
-            value.span(),
-            "expected a scale: a number, or [x, y, z], finite and not 0".into(),
-        )),
     }
 }
 
@@ -288,11 +246,15 @@ pub(super) fn meshes(
             // The file's bytes go as soon as its triangles are read.
             let MeshFile { bytes, version } =
                 files(file).map_err(|why| at(format!("in mesh file \"{file}\": {why}")))?;
-            // Only a reading that may reuse pays for hashing the file.
-            let numbers = [scale, rotate, translate].map(|v| v.to_array()).concat();
-            let key = outside
-                .reuse
-                .map(|reuse| (reuse, mesh_key(&bytes, &numbers, spec.smooth, entity)));
+            // Only a reading that may reuse pays for a key (a hash of the file's bytes
+            // when their version is not known).
+            let key = outside.reuse.map(|reuse| {
+                let numbers = [scale, rotate, translate];
+                (
+                    reuse,
+                    mesh_key((&bytes, version), numbers, spec.smooth, entity),
+                )
+            });
             match key.and_then(|(reuse, key)| reuse.take_mesh(key)) {
                 Some(mesh) => {
                     primitives.extend_from_slice(&mesh.primitives);
@@ -329,6 +291,7 @@ pub(super) fn meshes(
             normals: read.normals,
             smooth_without_normals: spec.smooth && !read.had_normals,
             version,
+            transform: [scale, rotate, translate],
         });
     }
     if let Some(reuse) = outside.reuse {

@@ -14,7 +14,7 @@ use crate::app::tui::panels::overlay::Overlay;
 use crate::app::tui::panels::scroll::Scroll;
 use crate::geometry::Shape;
 use crate::printable;
-use crate::scene::{Override, Scene};
+use crate::scene::{Override, Reuse, Scene};
 use ratatui::crossterm::event::KeyEvent;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -336,7 +336,8 @@ impl App {
     fn editor(&mut self) -> Result<&mut Editor, String> {
         if self.state.editor.is_none() {
             let text = self.state.source.read().map_err(|e| e.to_string())?;
-            let editor = Editor::new(&text.name, &text.text, &text.folder).map_err(|e| {
+            let shown = Reuse::of(&self.state.scene);
+            let editor = Editor::new(&text.name, &text.text, &text.folder, shown).map_err(|e| {
                 format!("the scene file does not load as it is, so it cannot be edited here: {e}")
             })?;
             self.state.editor = Some(editor);
