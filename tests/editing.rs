@@ -448,7 +448,7 @@ fn no_obj_line_is_looked_up_in_a_mesh_file_that_does_not_load() {
         assert_eq!(faces.len(), 1, "{faces:?}");
         faces[0].from().unwrap_err()
     };
-    let changed = "its line is not looked up now: terrain.obj changed on disk since the scene shown was read from it";
+    let changed = "its line is not looked up now: terrain.obj changed on disk since the scene was read from it";
     assert_eq!(why(&app), changed);
     press(&mut app, &[Char('l'), Char('h')]);
     assert_eq!(why(&app), changed);
@@ -457,6 +457,26 @@ fn no_obj_line_is_looked_up_in_a_mesh_file_that_does_not_load() {
     reload(&mut app, &mut watch);
     assert!(app.state().reload_error.is_none());
     assert_eq!(face_line_shown(&app), before);
+}
+
+#[test]
+fn a_mesh_file_changed_while_the_scene_file_was_broken_is_named_once_it_loads() {
+    let (dir, obj, mut app) = scratch_mesh_app();
+    let mut watch = FileWatch::new(app.state().source.clone());
+    let path = dir.path().join("mesh.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    std::fs::write(&path, format!("{text}\nbogus = \n")).unwrap();
+    reload(&mut app, &mut watch);
+    assert!(app.state().reload_error.is_some());
+    let mesh = std::fs::read_to_string(&obj).unwrap();
+    std::fs::write(&obj, format!("# a comment\n{mesh}")).unwrap();
+    std::fs::write(&path, &text).unwrap();
+    reload(&mut app, &mut watch);
+    assert!(app.state().reload_error.is_none());
+    assert_eq!(
+        app.state().message.as_deref(),
+        Some("terrain.obj changed; the scene is the same (its OBJ lines looked up again)")
+    );
 }
 
 #[test]

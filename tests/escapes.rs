@@ -236,7 +236,6 @@ fn the_inspector_shows_a_broken_reload_escaped() {
         app.handle(Msg::Reloaded {
             source: source.clone(),
             result,
-            meshes_changed: Vec::new(),
         });
         let error = app
             .state()

@@ -180,19 +180,26 @@ fn the_details_of_a_distributed_lights_row_give_the_obj_lines_of_all_its_rays() 
         shown.contains("shadow d1 → lamp: 0 of 9 reach → visibility 0"),
         "{shown}"
     );
+    assert!(
+        shown.contains("in the way of any of them, by triangle:"),
+        "{shown}"
+    );
+    // Each triangle's line, in the order of their indices (`met` is sorted).
+    let rows: Vec<&str> = shown.lines().collect();
+    let mut last = 0;
     for k in met {
         let (line, face) = common::terrain_face(k as usize);
         let from = format!("canopy[{k}] from terrain.obj line {line}:");
-        let rows: Vec<&str> = shown.lines().collect();
         let at = rows.iter().position(|r| r.contains(&from));
         assert!(
-            at.is_some_and(|at| rows[at + 1].contains(&face)),
-            "{from} {face}\n{shown}"
+            at.is_some_and(|at| at > last && rows[at + 1].contains(&face)),
+            "{from} {face} after row {last}\n{shown}"
         );
+        last = at.unwrap();
     }
     // Then the first ray's own numbers.
     assert!(
-        shown.contains("the row's own ray (→ opens the other 8):"),
+        shown.contains("this row's ray (→ in the tree shows 8 more):"),
         "{shown}"
     );
 }
@@ -313,7 +320,6 @@ fn a_reload_of_a_lesson_left_since_is_ignored() {
     app.handle(Msg::Reloaded {
         source: other,
         result,
-        meshes_changed: Vec::new(),
     });
     assert_eq!(
         app.state().scene.objects.len(),

@@ -448,7 +448,7 @@ fn the_face_lines_of_a_large_mesh_file_are_its_lines_again_after_it_changes() {
     for hit in faces {
         let why = hit.face.unwrap_err();
         assert!(
-            why.contains("grid.obj changed on disk since the scene shown was read"),
+            why.contains("grid.obj changed on disk since the scene was read"),
             "{why}"
         );
     }

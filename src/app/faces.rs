@@ -112,7 +112,7 @@ fn faces_of(folder: &Path, mesh: &Mesh, wanted: &[u32]) -> Result<Vec<Option<Fac
     // again from it.
     if stamp.version().other_than(mesh.version) {
         return Err(format!(
-            "its line is not looked up now: {} changed on disk since the scene shown was read from it",
+            "its line is not looked up now: {} changed on disk since the scene was read from it",
             printable::line(file)
         ));
     }

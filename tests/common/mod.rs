@@ -209,11 +209,6 @@ pub fn terrain_face(k: usize) -> (usize, String) {
 pub fn reload(app: &mut App, watch: &mut FileWatch) {
     let result = watch.poll().expect("a file changed");
     let source = app.state().source.clone();
-    let meshes_changed = watch.meshes_changed().to_vec();
-    app.handle(Msg::Reloaded {
-        source,
-        result,
-        meshes_changed,
-    });
+    app.handle(Msg::Reloaded { source, result });
     app.work_here();
 }

@@ -202,19 +202,26 @@ impl Editor {
 
     /// The file changed on disk: its new text, with the edits applied again. Edits that
     /// no longer apply are dropped and come back; an error if the new text itself does
-    /// not load (the editor keeps what it had).
-    pub fn rebase(&mut self, text: &str) -> Result<(Scene, Vec<Refused>), SceneError> {
-        parse_scene(&self.name, text, &[], &self.folder, Some(&self.reuse))?;
+    /// not load (the editor keeps what it had). Its readings take from `reuse` (that of
+    /// the new text read already, [`Reuse::of`]) what comes out the same.
+    pub fn rebase(
+        &mut self,
+        text: &str,
+        reuse: Reuse,
+    ) -> Result<(Scene, Vec<Refused>), SceneError> {
+        let reuse = Arc::new(reuse);
+        let mut scene = parse_scene(&self.name, text, &[], &self.folder, Some(&reuse))?;
+        self.reuse = reuse;
         self.base = text.to_string();
         let edits = std::mem::take(&mut self.edits);
         self.current = SceneDocument::parse(text).expect("a scene that loads is TOML");
         let mut dropped = Vec::new();
         for edit in edits {
-            if let Err(refused) = self.apply(edit) {
-                dropped.push(refused);
+            match self.apply(edit) {
+                Ok(edited) => scene = edited,
+                Err(refused) => dropped.push(refused),
             }
         }
-        let scene = self.scene();
         Ok((scene, dropped))
     }
 
@@ -393,7 +400,7 @@ mod tests {
             "[[lights]]\nposition = [2, 3, 4]\n",
             "[render]\nmax_depth = 2\n",
         );
-        let (scene, dropped) = editor.rebase(&changed).unwrap();
+        let (scene, dropped) = editor.rebase(&changed, Reuse::default()).unwrap();
         assert_eq!((radius(&scene), scene.settings.max_depth), (0.5, 2));
         assert_eq!(dropped.len(), 1, "the light's edit no longer applies");
         assert!(dropped[0].to_string().starts_with("set lights.0.color"));

@@ -122,7 +122,6 @@ impl Background {
                     let reloaded = Msg::Reloaded {
                         source: source.clone(),
                         result,
-                        meshes_changed: watch.meshes_changed().to_vec(),
                     };
                     if tx.send(reloaded).is_err() {
                         return;

@@ -28,9 +28,6 @@ pub enum Msg {
         source: SceneSource,
         /// The new scene, or the error.
         result: Result<Box<Scene>, LoadError>,
-        /// The mesh files it was reloaded for (as the scene names them), when the
-        /// scene's own text stayed the same.
-        meshes_changed: Vec<String>,
     },
     /// A scene asked for with [`Effect::Open`], loaded (or why not).
     Opened {

@@ -29,35 +29,22 @@ pub struct FileWatch {
     /// read it again.
     racy: bool,
     /// The mesh files the text names, with their stamps when last looked at.
-    meshes: Vec<Watched>,
-    /// The mesh files the last change reported was of, when the text stayed the same.
-    changed: Vec<String>,
-}
-
-/// A mesh file the scene names: as the text gives it, where it is, and its stamp.
-struct Watched {
-    file: String,
-    path: PathBuf,
-    stamp: Option<Stamp>,
+    meshes: Vec<(PathBuf, Option<Stamp>)>,
 }
 
 /// The mesh files a scene's text names (`meshes.N.file`, from its folder), read from
 /// the text alone: the meshes themselves are not loaded to learn which files to watch.
-fn mesh_files(text: &SceneText) -> Vec<Watched> {
+fn mesh_files(text: &SceneText) -> Vec<(PathBuf, Option<Stamp>)> {
     let Ok(doc) = SceneDocument::parse(&text.text) else {
         return Vec::new();
     };
     (0..)
         .map_while(|i| doc.get(&format!("meshes.{i}.file")))
         .filter_map(|value| {
-            let file = value
-                .parse::<toml_edit::Value>()
-                .ok()?
-                .as_str()?
-                .to_string();
-            let path = text.folder.join(&file);
+            let file = value.parse::<toml_edit::Value>().ok()?;
+            let path = text.folder.join(file.as_str()?);
             let stamp = std::fs::metadata(&path).ok().map(|m| Stamp::of(&m));
-            Some(Watched { file, path, stamp })
+            Some((path, stamp))
         })
         .collect()
 }
@@ -72,16 +59,9 @@ impl FileWatch {
             digest: None,
             racy: false,
             meshes: Vec::new(),
-            changed: Vec::new(),
         };
         watch.look();
         watch
-    }
-
-    /// The mesh files (as the scene names them) whose change the last report was of,
-    /// when the scene's own text stayed the same; none when the text changed.
-    pub fn meshes_changed(&self) -> &[String] {
-        &self.changed
     }
 
     /// The file's new scene (or why it does not load) if its content changed since the
@@ -97,16 +77,12 @@ impl FileWatch {
         // nothing: the last good scene stays until a file is there again.
         let meta = std::fs::metadata(&self.path).ok()?;
         let stamp = Stamp::of(&meta);
-        let mut changed = Vec::new();
-        for mesh in &mut self.meshes {
-            let now = std::fs::metadata(&mesh.path).ok().map(|m| Stamp::of(&m));
-            // A file two meshes name is one change.
-            if now != mesh.stamp && !changed.contains(&mesh.file) {
-                changed.push(mesh.file.clone());
-            }
-            mesh.stamp = now;
+        let mut meshes_changed = false;
+        for (path, last) in &mut self.meshes {
+            let now = std::fs::metadata(path).ok().map(|m| Stamp::of(&m));
+            meshes_changed |= now != *last;
+            *last = now;
         }
-        let meshes_changed = !changed.is_empty();
         if Some(stamp) == self.stamp && !self.racy && !meshes_changed {
             return None;
         }
@@ -121,7 +97,6 @@ impl FileWatch {
             Err(e) => {
                 // Report a read error once, not on every look.
                 self.digest = None;
-                self.changed.clear();
                 return Some(Err(e));
             }
         };
@@ -131,10 +106,6 @@ impl FileWatch {
         if Some(digest) == self.digest && !meshes_changed {
             return None;
         }
-        if Some(digest) != self.digest {
-            changed.clear();
-        }
-        self.changed = changed;
         self.digest = Some(digest);
         self.meshes = mesh_files(&text);
         Some(Ok(text))
@@ -211,8 +182,9 @@ mod tests {
         let mesh = dir.path().join("m.obj");
         let triangle = |x: f64| format!("v 0 0 0\nv {x} 0 0\nv 0 1 0\nf 1 2 3\n");
         std::fs::write(&mesh, triangle(1.0)).unwrap();
-        let text = "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\n[[meshes]]\nfile = \"m.obj\"\n";
-        std::fs::write(&path, text).unwrap();
+        let scene =
+            "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\n[[meshes]]\nfile = \"m.obj\"\n";
+        std::fs::write(&path, scene).unwrap();
         let mut watch = FileWatch::new(SceneSource::File(path.clone()));
         assert!(watch.poll().is_none(), "nothing changed yet");
         std::fs::write(&mesh, triangle(2.0)).unwrap();
@@ -221,13 +193,7 @@ mod tests {
             crate::geometry::Shape::Triangle(t) => assert_eq!(t.vertices[1].x, 2.0),
             other => panic!("{other:?}"),
         }
-        assert_eq!(watch.meshes_changed(), ["m.obj"]);
         assert!(watch.poll().is_none(), "seen once");
-        // The scene's text changed too: the reload is of the scene.
-        std::fs::write(&mesh, triangle(3.0)).unwrap();
-        std::fs::write(&path, format!("{text}\n# moved\n")).unwrap();
-        assert!(watch.poll().expect("both changed").is_ok());
-        assert!(watch.meshes_changed().is_empty());
     }
 
     #[test]

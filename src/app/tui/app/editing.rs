@@ -256,14 +256,14 @@ impl App {
     /// `scene`. With edits unsaved, they are applied again to the file's new text (those
     /// that no longer apply are said); the file written back from here, with its mesh
     /// files unchanged, is no change at all.
-    pub(super) fn reloaded(&mut self, scene: Scene, meshes_changed: &[String]) {
+    pub(super) fn reloaded(&mut self, scene: Scene) {
         self.state.reload_error = None;
         let mut note = String::new();
         let (scene, rebased) = match (self.state.editor.as_mut(), self.state.source.read()) {
             // The file is the editor's text: `scene` is the editor's, with the mesh files
             // as they are now.
             (Some(editor), Ok(text)) if editor.holds(&text.text) => (scene, false),
-            (Some(editor), Ok(text)) => match editor.rebase(&text.text) {
+            (Some(editor), Ok(text)) => match editor.rebase(&text.text, Reuse::of(&scene)) {
                 Ok((edited, dropped)) => {
                     if editor.unsaved() {
                         let edits = match editor.edits().len() {
@@ -281,12 +281,7 @@ impl App {
             },
             _ => (scene, false),
         };
-        // Which mesh files changed, when the scene file did not.
-        let files = meshes_changed
-            .iter()
-            .map(|f| printable::line(f))
-            .collect::<Vec<_>>()
-            .join(", ");
+        let files = files_changed(&self.state.scene, &scene);
         if !rebased && scene == *self.state.scene {
             // Nothing to show anew; but the lines of the mesh files that the tree's
             // triangles come from may have moved (a comment added): the scene read now
@@ -376,4 +371,18 @@ impl App {
             format!("{what} · as in the file again, Ctrl-R redoes")
         });
     }
+}
+
+/// The mesh files of `new` read from another version of the file than `shown`'s mesh
+/// of that file was, as the status line names them (each once).
+fn files_changed(shown: &Scene, new: &Scene) -> String {
+    let mut files: Vec<_> = Vec::new();
+    for mesh in &new.meshes {
+        let before = shown.meshes.iter().find(|m| m.file == mesh.file);
+        let file = printable::line(&mesh.file);
+        if before.is_some_and(|m| mesh.version.other_than(m.version)) && !files.contains(&file) {
+            files.push(file);
+        }
+    }
+    files.join(", ")
 }

@@ -211,17 +211,13 @@ impl App {
             }
             Msg::Input(Event::Resize(width, height)) => self.resize(width, height),
             Msg::Input(_) => {}
-            Msg::Reloaded {
-                source,
-                result,
-                meshes_changed,
-            } => {
+            Msg::Reloaded { source, result } => {
                 // A reload of a lesson the student has left since is of no interest.
                 if source != self.state.source {
                     return;
                 }
                 match result {
-                    Ok(scene) => self.reloaded(*scene, &meshes_changed),
+                    Ok(scene) => self.reloaded(*scene),
                     Err(e) => {
                         self.state.reload_failed(e.to_string());
                         // The mesh files shown may be those that changed.

@@ -95,7 +95,7 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
                 light_group_summary(tree, g.parent, g.light),
                 // The row is the first ray's: opened, it shows the others.
                 format!(
-                    "the row's own ray (→ opens the other {}):",
+                    "this row's ray (→ in the tree shows {} more):",
                     g.rays.len() - 1
                 ),
             ],
@@ -125,7 +125,11 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
         // The mesh triangles the rays met: the line of its file each comes from, under
         // the first summary (a shadow ray's blockers by name, as it may meet several).
         if at == 0 {
-            for line in face_lines(ctx, tree, rays) {
+            let mut faces = face_lines(ctx, tree, rays);
+            if group.is_some() && !faces.is_empty() {
+                faces.insert(0, "in the way of any of them, by triangle:".to_string());
+            }
+            for line in faces {
                 let line = ctx.state.hidden(&line);
                 lines.extend(fit::wrap(&line, room).into_iter().map(Line::from));
             }
@@ -138,25 +142,31 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     Some((title, lines))
 }
 
-/// The lines of their files that the mesh triangles `rays` met come from, each once.
+/// The lines of their files that the mesh triangles `rays` met come from, each once:
+/// one ray's in the order it met them, several rays' by triangle.
 fn face_lines(ctx: &Context, tree: &RayTree, rays: &[&RayNode]) -> Vec<String> {
+    let mut met: Vec<(&RayNode, (usize, u32))> = rays
+        .iter()
+        .flat_map(|ray| ray.mesh_triangles().map(move |t| (*ray, t)))
+        .collect();
+    if rays.len() > 1 {
+        met.sort_by_key(|&(_, t)| t);
+    }
     let mut faces: Vec<String> = Vec::new();
-    for ray in rays {
-        for (object, triangle) in ray.mesh_triangles() {
-            let mut found = ctx.state.faces.iter();
-            let Some(face) = found.find(|f| (f.object, f.triangle) == (object, triangle)) else {
-                continue;
-            };
-            let part = tree.part_name(object, Some(triangle));
-            let line = match (face.from(), ray.hit) {
-                (Ok(from), Some(_)) => format!("from {from}"),
-                (Ok(from), None) => format!("{part} from {from}"),
-                (Err(why), _) => why,
-            };
-            // Why lines are not looked up is said once, not for each triangle.
-            if !faces.contains(&line) {
-                faces.push(line);
-            }
+    for (ray, (object, triangle)) in met {
+        let mut found = ctx.state.faces.iter();
+        let Some(face) = found.find(|f| (f.object, f.triangle) == (object, triangle)) else {
+            continue;
+        };
+        let part = tree.part_name(object, Some(triangle));
+        let line = match (face.from(), ray.hit) {
+            (Ok(from), Some(_)) => format!("from {from}"),
+            (Ok(from), None) => format!("{part} from {from}"),
+            (Err(why), _) => why,
+        };
+        // Why lines are not looked up is said once, not for each triangle.
+        if !faces.contains(&line) {
+            faces.push(line);
         }
     }
     faces
