@@ -361,6 +361,10 @@ fn face_line_shown(app: &App) -> String {
     faces[0].from().unwrap()
 }
 
+/// What the status line says when a mesh file changed but the scene read from it did not.
+const SAME_SCENE: &str =
+    "terrain.obj changed; the scene is the same (its OBJ lines looked up again)";
+
 #[test]
 fn a_comment_added_to_a_mesh_file_moves_the_obj_line_shown() {
     let (_dir, obj, mut app) = scratch_mesh_app();
@@ -377,10 +381,7 @@ fn a_comment_added_to_a_mesh_file_moves_the_obj_line_shown() {
     let after = face_line_shown(&app);
     assert_eq!(line(&after), line(&before) + 1, "{before} → {after}");
     // Said, though nothing else on screen changes.
-    assert_eq!(
-        app.state().message.as_deref(),
-        Some("terrain.obj changed; the scene is the same (its OBJ lines looked up again)")
-    );
+    assert_eq!(app.state().message.as_deref(), Some(SAME_SCENE));
 }
 
 #[test]
@@ -473,10 +474,7 @@ fn a_mesh_file_changed_while_the_scene_file_was_broken_is_named_once_it_loads() 
     std::fs::write(&path, &text).unwrap();
     reload(&mut app, &mut watch);
     assert!(app.state().reload_error.is_none());
-    assert_eq!(
-        app.state().message.as_deref(),
-        Some("terrain.obj changed; the scene is the same (its OBJ lines looked up again)")
-    );
+    assert_eq!(app.state().message.as_deref(), Some(SAME_SCENE));
 }
 
 #[test]
