@@ -313,6 +313,42 @@ fn broken_edit_keeps_the_last_good_scene_and_shows_the_error() {
 }
 
 #[test]
+fn the_status_line_says_while_the_scene_is_read_again() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("s.toml");
+    let good = std::fs::read_to_string(SCENE).unwrap();
+    std::fs::write(&path, &good).unwrap();
+    let mut app = app_for(&path);
+    let mut watch = FileWatch::new(app.state().source.clone());
+    let reading = "changed on disk: reading it again…";
+    assert!(!screen(&mut app, 120, 40).contains(reading));
+    std::fs::write(&path, good.replace("radius = 0.8", "radius = 0.7")).unwrap();
+    // What the watch's thread says once it sees the change, before it reads the scene.
+    let mut said = Vec::new();
+    let result = watch.poll_with(|| {
+        said.push(Msg::Rereading {
+            source: app.state().source.clone(),
+        })
+    });
+    assert_eq!(said.len(), 1);
+    for msg in said {
+        app.handle(msg);
+    }
+    let shown = screen(&mut app, 120, 40);
+    assert!(shown.contains(reading), "{shown}");
+    let source = app.state().source.clone();
+    app.handle(Msg::Reloaded {
+        source,
+        result: result.expect("the file changed"),
+    });
+    let shown = screen(&mut app, 120, 40);
+    assert!(
+        !shown.contains(reading) && shown.contains("reloaded "),
+        "{shown}"
+    );
+}
+
+#[test]
 fn a_reload_of_a_lesson_left_since_is_ignored() {
     let mut app = app_for(Path::new(SCENE));
     let other = SceneSource::Lesson(3);

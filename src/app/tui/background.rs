@@ -118,7 +118,12 @@ impl Background {
             let mut watch = FileWatch::new(source.clone());
             while !stopped.load(Ordering::Relaxed) {
                 std::thread::sleep(FILE_POLL);
-                if let Some(result) = watch.poll() {
+                let reading = || {
+                    let _ = tx.send(Msg::Rereading {
+                        source: source.clone(),
+                    });
+                };
+                if let Some(result) = watch.poll_with(reading) {
                     let reloaded = Msg::Reloaded {
                         source: source.clone(),
                         result,

@@ -22,6 +22,11 @@ pub enum Msg {
     Input(Event),
     /// A signal that ends the inspector (SIGTERM, SIGHUP, SIGINT, SIGQUIT).
     Signal(i32),
+    /// The watched files changed, and the scene is being read again.
+    Rereading {
+        /// The source that is watched.
+        source: SceneSource,
+    },
     /// The watched scene file changed: the scene it now holds, or why it does not load.
     Reloaded {
         /// The source that was watched (a reload of a lesson left since is ignored).

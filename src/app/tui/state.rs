@@ -77,6 +77,9 @@ pub struct State {
     pub reload_error: Option<String>,
     /// Esc put the reload error's box away (the status line still shows the error).
     pub reload_error_hidden: bool,
+    /// The watched files changed and the scene is being read again (a large one takes a
+    /// second or more).
+    pub rereading: bool,
     /// A background render's progress, 0 to 1, while it runs.
     pub render_progress: Option<f64>,
     /// The scene's file and the edits made to it, once the user edits (or opens the
@@ -139,6 +142,7 @@ impl State {
             log: VecDeque::new(),
             reload_error: None,
             reload_error_hidden: false,
+            rereading: false,
             render_progress: None,
             editor: None,
             command: None,

@@ -67,7 +67,14 @@ impl FileWatch {
     /// The file's new scene (or why it does not load) if its content changed since the
     /// last look.
     pub fn poll(&mut self) -> Option<Result<Box<Scene>, LoadError>> {
+        self.poll_with(|| {})
+    }
+
+    /// [`FileWatch::poll`], calling `reading` when a change is seen, before the scene
+    /// is read (which takes a second or more for a large mesh).
+    pub fn poll_with(&mut self, reading: impl FnOnce()) -> Option<Result<Box<Scene>, LoadError>> {
         let text = self.look()?;
+        reading();
         Some(text.and_then(|t| Ok(Box::new(t.parse(&[])?))))
     }
 

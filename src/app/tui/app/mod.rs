@@ -211,11 +211,13 @@ impl App {
             }
             Msg::Input(Event::Resize(width, height)) => self.resize(width, height),
             Msg::Input(_) => {}
+            Msg::Rereading { source } => self.state.rereading = source == self.state.source,
             Msg::Reloaded { source, result } => {
                 // A reload of a lesson the student has left since is of no interest.
                 if source != self.state.source {
                     return;
                 }
+                self.state.rereading = false;
                 match result {
                     Ok(scene) => self.reloaded(*scene),
                     Err(e) => {

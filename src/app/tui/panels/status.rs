@@ -49,6 +49,9 @@ fn status_line(state: &State) -> Line<'static> {
         }
     };
     let mut spans = vec![Span::raw(pixel)];
+    if state.rereading {
+        spans.push(Span::raw("│ changed on disk: reading it again… "));
+    }
     if let Some(error) = &state.reload_error {
         let first = error.lines().next().unwrap_or_default();
         spans.push(Span::styled(
