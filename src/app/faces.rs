@@ -104,6 +104,7 @@ pub fn faces_hit<'t>(
 /// they are not looked up.
 fn faces_of(folder: &Path, mesh: &Mesh, wanted: &[u32]) -> Result<Vec<Option<FaceLine>>, String> {
     let file = &mesh.file;
+    let shown = printable::line(file);
     let not_read = |why: String| format!("its line is not looked up: {why}");
     let (mut opened, meta) =
         open_mesh_file(folder, file).map_err(|e| not_read(mesh_file_fault(e)))?;
@@ -112,11 +113,9 @@ fn faces_of(folder: &Path, mesh: &Mesh, wanted: &[u32]) -> Result<Vec<Option<Fac
     // again from it.
     if stamp.version().other_than(mesh.version) {
         return Err(format!(
-            "its line is not looked up now: {} changed on disk since the scene was read from it",
-            printable::line(file)
+            "its line is not looked up now: {shown} changed on disk since the scene was read from it"
         ));
     }
-    let shown = printable::line(file);
     let io = |e: std::io::Error| not_read(format!("{shown}: {e}"));
     let path = folder.join(file);
     let index = index_of(&path, stamp, &mut opened).map_err(io)?;

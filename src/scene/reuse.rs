@@ -69,7 +69,7 @@ impl Reuse {
     /// What `scene` may give the next scene read: its meshes of files whose versions
     /// are known (their bytes are not kept to hash) and its hierarchy. The inspector's
     /// editor starts from the scene shown, so that its first reading of the same files
-    /// does not read a large mesh again.
+    /// does not parse a large mesh or build its hierarchy again.
     pub fn of(scene: &Scene) -> Reuse {
         let objects = scene.objects.len();
         let meshes = scene

@@ -83,61 +83,52 @@ impl Component for NotesPanel {
 fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     let tree = &ctx.state.recording.as_ref()?.tree;
     let node = tree.node(ctx.selected)?;
-    let group = LightGroup::of(tree, node.id);
-    let (title, mut head, rays) = match &group {
-        Some(g) => (
-            format!(
-                " Details of [{}] shadow rays to {} ",
-                node.id,
-                tree.light_name(g.light)
-            ),
-            vec![
-                light_group_summary(tree, g.parent, g.light),
-                // The row is the first ray's: opened, it shows the others.
-                format!(
-                    "this row's ray (→ in the tree shows {} more):",
-                    g.rays.len() - 1
-                ),
-            ],
-            g.rays.as_slice(),
-        ),
-        None => (
-            format!(" Details of [{}] {} ray ", node.id, node.kind.name()),
-            Vec::new(),
-            std::slice::from_ref(&node),
-        ),
-    };
-    head.push(format!("[{}] {}", node.id, node_summary(tree, node)));
+    let bold = theme::ray_kind(node.kind).add_modifier(Modifier::BOLD);
     let mut lines: Vec<Line> = Vec::new();
-    for (at, summary) in head.iter().enumerate() {
-        // The group's line and the ray's summary in bold; what joins them plain.
-        let style = if at == 0 || at + 1 == head.len() {
-            theme::ray_kind(node.kind).add_modifier(Modifier::BOLD)
-        } else {
-            Style::default()
-        };
-        let summary = ctx.state.hidden(summary);
+    let mut put = |text: &str, style: Style| {
+        let text = ctx.state.hidden(text);
         lines.extend(
-            fit::wrap(&summary, room)
+            fit::wrap(&text, room)
                 .into_iter()
                 .map(|l| Line::styled(l, style)),
         );
-        // The mesh triangles the rays met: the line of its file each comes from, under
-        // the first summary (a shadow ray's blockers by name, as it may meet several).
-        if at == 0 {
-            let mut faces = face_lines(ctx, tree, rays);
-            if group.is_some() && !faces.is_empty() {
-                faces.insert(0, "in the way of any of them, by triangle:".to_string());
+    };
+    let summary = format!("[{}] {}", node.id, node_summary(tree, node));
+    // The mesh triangles the rays met, under the first summary: the line of its file
+    // each comes from (a shadow ray's blockers by name, as it may meet several).
+    let title = match LightGroup::of(tree, node.id) {
+        Some(group) => {
+            put(&light_group_summary(tree, group.parent, group.light), bold);
+            let faces = face_lines(ctx, tree, &group.rays);
+            if !faces.is_empty() {
+                put("in the way of any of them, by triangle:", Style::default());
             }
-            for line in faces {
-                let line = ctx.state.hidden(&line);
-                lines.extend(fit::wrap(&line, room).into_iter().map(Line::from));
+            for face in &faces {
+                put(face, Style::default());
             }
+            // The row is the first ray's: opened, it shows the others.
+            let more = group.rays.len() - 1;
+            put(
+                &format!("this row's ray (→ in the tree shows {more} more):"),
+                Style::default(),
+            );
+            put(&summary, bold);
+            format!(
+                " Details of [{}] shadow rays to {} ",
+                node.id,
+                tree.light_name(group.light)
+            )
         }
-    }
+        None => {
+            put(&summary, bold);
+            for face in face_lines(ctx, tree, &[node]) {
+                put(&face, Style::default());
+            }
+            format!(" Details of [{}] {} ray ", node.id, node.kind.name())
+        }
+    };
     for line in node_details(tree, node) {
-        let line = ctx.state.hidden(&line);
-        lines.extend(fit::wrap(&line, room).into_iter().map(Line::from));
+        put(&line, Style::default());
     }
     Some((title, lines))
 }
