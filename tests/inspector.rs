@@ -20,7 +20,7 @@ fn recording(app: &App) -> &Recording {
     app.state().recording.as_ref().expect("a tree is traced")
 }
 
-use KeyCode::{Char, Down, Enter, Tab};
+use KeyCode::{Char, Down, Enter, Left, Right, Tab};
 
 /// From the centre (200,150) to the glass sphere at (250,180) with Shift+L and Shift+J.
 fn pick_glass(app: &mut App) {
@@ -153,10 +153,11 @@ fn the_details_of_a_distributed_lights_row_give_the_obj_lines_of_all_its_rays() 
     let mut app = common::app_on(source, Some((80, 64)), ColorMode::TrueColor);
     // The lamp's row, which stands for its nine rays.
     press(&mut app, &[Tab, Down]);
-    let tree = &recording(&app).tree;
+    let tree = recording(&app).tree.clone();
     let first = tree.node(app.selected_ray()).unwrap();
     assert_eq!(first.sample, Some(0));
     let id = first.id;
+    let ids = format!("[{id}–{}]", id + 8);
     let mut met: Vec<u32> = tree
         .root
         .shadows
@@ -173,8 +174,12 @@ fn the_details_of_a_distributed_lights_row_give_the_obj_lines_of_all_its_rays() 
     );
     let shown = screen(&mut app, 120, 40);
     assert!(
-        shown.contains(&format!(" Details of [{}] shadow rays to lamp ", id)),
+        shown.contains(&format!(" Details of {ids} shadow rays to lamp ")),
         "{shown}"
+    );
+    assert!(
+        shown.contains(&format!("▸ {ids} shadow d1 → lamp: 0 of 9")),
+        "the tree's row: {shown}"
     );
     assert!(
         shown.contains("shadow d1 → lamp: 0 of 9 reach → visibility 0"),
@@ -197,9 +202,32 @@ fn the_details_of_a_distributed_lights_row_give_the_obj_lines_of_all_its_rays() 
         );
         last = at.unwrap();
     }
-    // Then the first ray's own numbers.
+    // Below them, each ray's summary, its first too (on a taller screen).
+    let shown = screen(&mut app, 120, 90);
+    let rows: Vec<&str> = shown.lines().collect();
+    let faces = rows.iter().position(|r| r.contains("in the way of any"));
+    let listed = rows.iter().position(|r| r.contains("its rays"));
+    assert!(listed > faces && faces.is_some(), "{shown}");
+    let mut at = listed.unwrap();
+    for ray in &tree.root.shadows {
+        let head = format!("[{}] shadow d1 → lamp #{}:", ray.id, ray.sample.unwrap());
+        let found = rows[at + 1..].iter().position(|r| r.contains(&head));
+        assert!(found.is_some(), "{head} after row {at}\n{shown}");
+        at += 1 + found.unwrap();
+    }
+    // Opened, the first of its rows is its first ray, with its own numbers.
+    press(&mut app, &[Right, Right]);
+    assert_eq!(app.selected_ray(), id);
+    let shown = screen(&mut app, 120, 40);
     assert!(
-        shown.contains("this row's ray (→ in the tree shows 8 more):"),
+        shown.contains(&format!(" Details of [{id}] shadow ray ")),
+        "{shown}"
+    );
+    // Up again is the group's row.
+    press(&mut app, &[Left]);
+    let shown = screen(&mut app, 120, 40);
+    assert!(
+        shown.contains(&format!(" Details of {ids} shadow rays")),
         "{shown}"
     );
 }

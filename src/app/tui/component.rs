@@ -14,8 +14,11 @@ use ratatui::widgets::{Block, BorderType};
 pub struct Context<'a> {
     /// The scene, the picked pixel, its recording and the rest of the shared state.
     pub state: &'a State,
-    /// The ray selected in the tree, which the details and the diagram show.
+    /// The ray selected in the tree, which the details and the diagram show (of a
+    /// distributed light's row, its first ray).
     pub selected: usize,
+    /// The row selected in the tree: the ray's path, or a distributed light's group's.
+    pub selected_row: crate::tree::RayPath,
     /// Whether this component has the keys.
     pub focused: bool,
     /// The number key that focuses it, shown in its title (a tab's is in the tab bar).
@@ -40,6 +43,8 @@ pub enum Action {
     Pick(u32, u32),
     /// Select this ray of the tree (and show its ancestors).
     SelectRay(usize),
+    /// Select this row of the tree panel (a ray's or a distributed light's group's).
+    SelectRow(crate::tree::RayPath),
     /// Show this step of the computation, and select its ray.
     GoToStep(usize),
     /// Change the scene.

@@ -152,6 +152,7 @@ impl Widget for Screen<'_> {
         let at = |focus: Focus| Context {
             state: self.state,
             selected: self.panels.selected(self.state),
+            selected_row: self.panels.selected_row(self.state),
             focused: self.focus == focus,
             number: match focus {
                 Focus::Preview => Some('1'),

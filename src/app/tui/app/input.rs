@@ -236,20 +236,15 @@ impl App {
                 self.state.message = None;
                 self.pick(x, y);
             }
-            // A ray selected: its steps start, unless the step shown is one of its own.
             Action::SelectRay(node) => {
-                let Some(recording) = &self.state.recording else {
-                    return;
-                };
-                self.panels.tree.view.reveal(&recording.tree, node);
-                let steps = &recording.steps;
-                let shown = steps.get(self.panels.steps.step).map(|s| s.node);
-                if shown != Some(node)
-                    && let Some(first) = steps.iter().position(|s| s.node == node)
-                {
-                    self.panels.steps.step = first;
+                if let Some(recording) = &self.state.recording {
+                    self.panels.tree.view.reveal(&recording.tree, node);
+                    self.follow_selection();
                 }
-                self.scroll_details_up();
+            }
+            Action::SelectRow(path) => {
+                self.panels.tree.view.select(path);
+                self.follow_selection();
             }
             Action::Edit(edit) => self.edit(edit),
             Action::Prompt(text) => self.prompt(&text),
@@ -266,6 +261,23 @@ impl App {
                 }
             }
         }
+    }
+
+    /// A row selected: its ray's steps start, unless the step shown is one of its own;
+    /// its details are read from their top.
+    fn follow_selection(&mut self) {
+        let Some(recording) = &self.state.recording else {
+            return;
+        };
+        let node = self.panels.tree.view.selected(&recording.tree);
+        let steps = &recording.steps;
+        let shown = steps.get(self.panels.steps.step).map(|s| s.node);
+        if shown != Some(node)
+            && let Some(first) = steps.iter().position(|s| s.node == node)
+        {
+            self.panels.steps.step = first;
+        }
+        self.scroll_details_up();
     }
 
     /// Select the ray after (or before) the selected one, in the order they were traced.

@@ -405,6 +405,7 @@ fn context<'a>(state: &'a State, panels: &Panels, focused: bool) -> Context<'a> 
     Context {
         state,
         selected: panels.selected(state),
+        selected_row: panels.selected_row(state),
         focused,
         number: None,
     }

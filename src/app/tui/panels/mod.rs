@@ -12,6 +12,7 @@ pub mod steps;
 pub mod tree;
 
 use super::state::State;
+use crate::tree::RayPath;
 
 /// The panels, each with its own view state.
 pub struct Panels {
@@ -40,5 +41,14 @@ impl Panels {
             .recording
             .as_ref()
             .map_or(0, |r| self.tree.view.selected(&r.tree))
+    }
+
+    /// The row selected in the tree panel, in the tree on screen.
+    pub fn selected_row(&self, state: &State) -> RayPath {
+        state
+            .recording
+            .as_ref()
+            .map(|r| self.tree.view.selected_path(&r.tree))
+            .unwrap_or_default()
     }
 }

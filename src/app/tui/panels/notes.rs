@@ -79,7 +79,7 @@ impl Component for NotesPanel {
 
 /// Every number of the selected ray, under its summary, wrapped to `room` columns between
 /// formulas. A distributed light's row stands for all its rays: what they found
-/// together comes first, then its first ray's own numbers.
+/// together, the triangles in their way, and each ray's summary.
 fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     let tree = &ctx.state.recording.as_ref()?.tree;
     let node = tree.node(ctx.selected)?;
@@ -93,44 +93,41 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
                 .map(|l| Line::styled(l, style)),
         );
     };
-    let summary = format!("[{}] {}", node.id, node_summary(tree, node));
     // The mesh triangles the rays met, under the first summary: the line of its file
     // each comes from (a shadow ray's blockers by name, as it may meet several).
-    let title = match LightGroup::of(tree, node.id) {
-        Some(group) => {
-            put(&light_group_summary(tree, group.parent, group.light), bold);
-            let faces = face_lines(ctx, tree, &group.rays);
-            if !faces.is_empty() {
-                put("in the way of any of them, by triangle:", Style::default());
-            }
-            for face in &faces {
-                put(face, Style::default());
-            }
-            // The row is the first ray's: opened, it shows the others.
-            let more = group.rays.len() - 1;
+    if let Some(group) = LightGroup::at(tree, &ctx.selected_row) {
+        put(&light_group_summary(tree, group.parent, group.light), bold);
+        let faces = face_lines(ctx, tree, &group.rays);
+        if !faces.is_empty() {
+            put("in the way of any of them, by triangle:", Style::default());
+        }
+        for face in &faces {
+            put(face, Style::default());
+        }
+        put("its rays (→ opens them in the tree):", Style::default());
+        for ray in &group.rays {
             put(
-                &format!("this row's ray (→ in the tree shows {more} more):"),
+                &format!("[{}] {}", ray.id, node_summary(tree, ray)),
                 Style::default(),
             );
-            put(&summary, bold);
-            format!(
-                " Details of [{}] shadow rays to {} ",
-                node.id,
-                tree.light_name(group.light)
-            )
         }
-        None => {
-            put(&summary, bold);
-            for face in face_lines(ctx, tree, &[node]) {
-                put(&face, Style::default());
-            }
-            format!(" Details of [{}] {} ray ", node.id, node.kind.name())
-        }
-    };
+        let light = tree.light_name(group.light);
+        return Some((
+            format!(" Details of {} shadow rays to {light} ", group.ids()),
+            lines,
+        ));
+    }
+    put(&format!("[{}] {}", node.id, node_summary(tree, node)), bold);
+    for face in face_lines(ctx, tree, &[node]) {
+        put(&face, Style::default());
+    }
     for line in node_details(tree, node) {
         put(&line, Style::default());
     }
-    Some((title, lines))
+    Some((
+        format!(" Details of [{}] {} ray ", node.id, node.kind.name()),
+        lines,
+    ))
 }
 
 /// The lines of their files that the mesh triangles `rays` met come from, each once:

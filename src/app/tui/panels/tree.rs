@@ -8,7 +8,7 @@ use crate::app::tui::layout::inner;
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
 use crate::app::tui::tree_list::{LightGroup, Row, TreeView};
-use crate::tree::{RayTree, light_group_summary, node_summary};
+use crate::tree::{RayPath, RayTree, light_group_summary, node_summary};
 use glam::DVec3;
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
@@ -28,8 +28,8 @@ pub struct TreePanel {
 /// how many rows are above and below them.
 fn visible(view: &TreeView, tree: &RayTree, height: u16) -> (Vec<Row>, usize, usize) {
     let rows = view.rows(tree);
-    let chosen = view.selected(tree);
-    let selected = rows.iter().position(|r| r.id == chosen).unwrap_or(0);
+    let chosen = view.selected_path(tree);
+    let selected = rows.iter().position(|r| r.path == chosen).unwrap_or(0);
     let height = usize::from(height);
     let first = selected.saturating_sub(height.saturating_sub(1));
     let below = rows.len().saturating_sub(first + height);
@@ -57,14 +57,17 @@ const HINTS: &[Hint] = &[
     ),
 ];
 
-/// The row of a distributed light's rays: what they found together, and what they
-/// bring to the pixel together.
-fn light_row(tree: &RayTree, first: usize, shares: Option<&[DVec3]>) -> (String, DVec3) {
-    let Some(group) = LightGroup::of(tree, first) else {
-        return (String::new(), DVec3::ZERO);
+/// The row of a distributed light's rays: their ids and what they found together,
+/// what they bring to the pixel together, and the colour they return on average (the
+/// light's times their visibility).
+fn light_row(tree: &RayTree, row: &Row, shares: Option<&[DVec3]>) -> (String, DVec3, DVec3) {
+    let Some(group) = LightGroup::at(tree, &row.path) else {
+        return (String::new(), DVec3::ZERO, DVec3::ZERO);
     };
     let share = group.rays.iter().filter_map(|s| shares?.get(s.id)).sum();
-    (light_group_summary(tree, group.parent, group.light), share)
+    let color = group.rays.iter().map(|r| r.color).sum::<DVec3>() / group.rays.len() as f64;
+    let summary = light_group_summary(tree, group.parent, group.light);
+    (format!("{} {summary}", group.ids()), share, color)
 }
 
 impl Component for TreePanel {
@@ -123,24 +126,24 @@ impl Component for TreePanel {
                     .and_then(|s| s.get(row.id))
                     .copied()
                     .unwrap_or_default();
-                let (summary, share) = if row.group {
-                    light_row(tree, row.id, shares.map(Vec::as_slice))
+                let (summary, share, color) = if row.group {
+                    light_row(tree, row, shares.map(Vec::as_slice))
                 } else {
-                    (node_summary(tree, node), share)
+                    let summary = format!("[{}] {}", node.id, node_summary(tree, node));
+                    (summary, share, node.color)
                 };
                 let text = format!(
-                    " {} {}{marker}[{}] {summary}",
+                    " {} {}{marker}{summary}",
                     percent(share.element_sum(), pixel),
                     "  ".repeat(row.level),
-                    node.id,
                 );
-                let style = if row.id == ctx.selected {
+                let style = if row.path == ctx.selected_row {
                     theme::SELECTED
                 } else {
                     theme::ray_kind(node.kind)
                 };
                 // The colour the ray returns; without colour, its brightness.
-                let rgb = state.scene.settings.tone.to_rgb8(node.color);
+                let rgb = state.scene.settings.tone.to_rgb8(color);
                 let swatch = if state.color_mode == ColorMode::Plain {
                     Span::raw(ramp(brightness(rgb)).to_string().repeat(2))
                 } else {
@@ -165,33 +168,33 @@ impl Component for TreePanel {
         let Some(tree) = ctx.state.recording.as_ref().map(|r| &r.tree) else {
             return Handled::No;
         };
-        let selected = ctx.selected;
+        let selected = &ctx.selected_row;
         // Moving the selection is the app's to do: the steps follow the ray.
-        let select = |id| Handled::Do(Action::SelectRay(id));
+        let select = |path| Handled::Do(Action::SelectRow(path));
         match key.code {
             KeyCode::Up | KeyCode::Char('k') => return select(self.view.moved_by(tree, -1)),
             KeyCode::Down | KeyCode::Char('j') => return select(self.view.moved_by(tree, 1)),
-            KeyCode::Enter | KeyCode::Char(' ') => self.view.toggle(tree, selected),
-            // Right opens a ray; on an open one it goes to its first child.
+            KeyCode::Enter | KeyCode::Char(' ') => self.view.toggle(selected),
+            // Right opens a row; on an open one it goes to its first child.
             KeyCode::Right | KeyCode::Char('l') => {
-                if self.view.is_expanded(tree, selected)
+                if self.view.is_expanded(selected)
                     && let Some(child) = self.view.first_shown_child(tree, selected)
                 {
                     return select(child);
                 }
-                self.view.expand(tree, selected);
+                self.view.expand(selected);
             }
             KeyCode::Left | KeyCode::Char('h') => {
-                if self.view.is_expanded(tree, selected) {
-                    self.view.collapse(tree, selected);
-                } else if let Some(parent) = TreeView::parent_of(tree, selected) {
+                if self.view.is_expanded(selected) {
+                    self.view.collapse(selected);
+                } else if let Some(parent) = self.view.parent_row(tree, selected) {
                     return select(parent);
                 }
             }
             KeyCode::Char('*') => self.view.expand_all(tree),
             KeyCode::Char('-') => {
                 self.view.collapse_all();
-                return select(tree.root.id);
+                return select(RayPath::default());
             }
             _ => return Handled::No,
         }
@@ -216,11 +219,11 @@ impl Component for TreePanel {
         let Some(row) = rows.get(usize::from(at.y - inside.y)) else {
             return Handled::No;
         };
-        if row.id == ctx.selected {
-            self.view.toggle(&recording.tree, row.id);
+        if row.path == ctx.selected_row {
+            self.view.toggle(&row.path);
             Handled::Yes
         } else {
-            Handled::Do(Action::SelectRay(row.id))
+            Handled::Do(Action::SelectRow(row.path.clone()))
         }
     }
 }

@@ -1,20 +1,20 @@
 //! The ray diagram panel: the picked pixel's rays in a cross-section of the scene, drawn
 //! with Braille dots on ratatui's Canvas. It takes the place of the preview (`d`).
 
+mod labels;
+
 use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
-use crate::app::tui::fit;
 use crate::app::tui::layout::inner;
 use crate::app::tui::theme;
-use crate::diagram::labels::{LabelRequest, place};
+use crate::app::tui::tree_list::LightGroup;
 use crate::diagram::{self, Figure, RaySegment, Section, View};
-use crate::trace::RayKind;
 use glam::DVec2;
+use labels::{draw_labels, legend_lines};
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::{Position, Rect};
-use ratatui::style::{Color, Style};
+use ratatui::style::Color;
 use ratatui::symbols::Marker;
-use ratatui::text::{Line as TextLine, Span};
 use ratatui::widgets::canvas::{Canvas, Circle, Context as Paint, Line};
 use ratatui::widgets::{Clear, Widget};
 
@@ -125,6 +125,13 @@ impl Component for DiagramPanel {
         let inner = block.inner(area);
         let layout = self.layout(ctx, inner);
         let selected = ctx.selected;
+        // A distributed light's row selected: all its rays are drawn as chosen.
+        let tree = ctx.state.recording.as_ref().map(|r| &r.tree);
+        let highlighted: Vec<usize> = match tree.and_then(|t| LightGroup::at(t, &ctx.selected_row))
+        {
+            Some(group) => group.rays.iter().map(|r| r.id).collect(),
+            None => vec![selected],
+        };
         Canvas::default()
             .block(block)
             .marker(Marker::Braille)
@@ -135,15 +142,15 @@ impl Component for DiagramPanel {
                     draw_scene_figure(paint, figure);
                 }
                 paint.layer();
-                // Rays over the scene, the selected one last so that it shows on top.
+                // Rays over the scene, the selected ones last so that they show on top.
                 let rays = layout.figures.iter().filter_map(|f| match f {
                     Figure::Ray(r) => Some(r),
                     _ => None,
                 });
                 let (chosen, others): (Vec<&RaySegment>, Vec<&RaySegment>) =
-                    rays.partition(|r| r.node == selected);
+                    rays.partition(|r| highlighted.contains(&r.node));
                 for ray in others.iter().chain(&chosen) {
-                    draw_ray(paint, ray, ray.node == selected);
+                    draw_ray(paint, ray, highlighted.contains(&ray.node));
                 }
             })
             .render(area, buf);
@@ -264,10 +271,6 @@ fn line(ctx: &mut Paint, from: DVec2, to: DVec2, color: Color) {
     });
 }
 
-/// Rays shorter than this many cells are drawn without a label (unless selected): where
-/// many rays leave one point their labels would only crowd each other out.
-const LABEL_CELLS: f64 = 6.0;
-
 fn draw_ray(ctx: &mut Paint, ray: &RaySegment, selected: bool) {
     let color = ray_color(ray, selected);
     // Projections of rays that leave the plane are dashed: the picture must not pass
@@ -292,125 +295,4 @@ fn ray_color(ray: &RaySegment, selected: bool) -> Color {
     } else {
         theme::ray_color(ray.kind, ray.blocked)
     }
-}
-
-/// The labels of the diagram, placed so that none covers another: the selected ray's
-/// first, then the eye, the lights, the objects and the other rays; those that find no
-/// room are left out, and so are those of points outside the view.
-fn draw_labels(layout: &DiagramLayout, selected: usize, area: Rect, buf: &mut Buffer) {
-    let (width, height) = (f64::from(area.width.max(1)), f64::from(area.height.max(1)));
-    let cell_of = |p: DVec2| {
-        let fx = (p.x - layout.x[0]) / (layout.x[1] - layout.x[0]);
-        let fy = (layout.y[1] - p.y) / (layout.y[1] - layout.y[0]);
-        ((fx * width).floor(), (fy * height).floor())
-    };
-    // Scene units per cell, to leave out labels of rays too short to carry one.
-    let cell = (layout.x[1] - layout.x[0]) / width;
-    let mut labels: Vec<(u8, String, DVec2, Color)> = Vec::new();
-    for figure in &layout.figures {
-        let label = match figure {
-            Figure::Ray(ray) => {
-                let mark = if ray.projected { "⊥" } else { "" };
-                let chosen = ray.node == selected;
-                if !chosen && (ray.grouped || (ray.to - ray.from).length() < LABEL_CELLS * cell) {
-                    continue;
-                }
-                let text = if chosen {
-                    format!("[{}] {}{mark}", ray.node, ray.kind.name())
-                } else {
-                    format!("{}{mark}", ray.node)
-                };
-                let priority = if chosen { 0 } else { 4 };
-                (
-                    priority,
-                    text,
-                    ray.from.lerp(ray.to, 0.5),
-                    ray_color(ray, chosen),
-                )
-            }
-            Figure::Eye { at } => (
-                1,
-                "◉ eye".to_string(),
-                *at,
-                theme::ray_color(RayKind::Primary, false),
-            ),
-            Figure::Light {
-                name,
-                at,
-                off_plane,
-                ..
-            } => {
-                let off = if *off_plane { " (off plane)" } else { "" };
-                (2, format!("✶ {name}{off}"), *at, theme::DIAGRAM_LIGHT)
-            }
-            Figure::Circle {
-                name,
-                center,
-                radius,
-                cut,
-            } => (
-                3,
-                name.clone(),
-                *center + DVec2::new(0.0, *radius),
-                circle_color(*cut),
-            ),
-            Figure::Segment { name, .. } if name.is_empty() => continue,
-            Figure::Segment { name, from, to, .. } => {
-                (3, name.clone(), (*from + *to) / 2.0, theme::DIAGRAM_DIM)
-            }
-            Figure::ImagePlane { .. } => continue,
-        };
-        labels.push(label);
-    }
-    labels.retain(|(_, _, at, _)| {
-        let (x, y) = cell_of(*at);
-        (0.0..width).contains(&x) && (0.0..height).contains(&y)
-    });
-    labels.sort_by_key(|(priority, ..)| *priority);
-    let requests: Vec<LabelRequest> = labels
-        .iter()
-        .map(|(_, text, at, _)| {
-            let (x, y) = cell_of(*at);
-            LabelRequest {
-                width: fit::width(text) as i32,
-                anchor: (x as i32, y as i32),
-            }
-        })
-        .collect();
-    let places = place(&requests, i32::from(area.width), i32::from(area.height));
-    for ((_, text, _, color), spot) in labels.iter().zip(places) {
-        if let Some((x, y)) = spot {
-            buf.set_string(
-                area.x + x as u16,
-                area.y + y as u16,
-                text,
-                Style::new().fg(*color),
-            );
-        }
-    }
-}
-
-/// The legend, whole: its entries in as many lines as the width needs.
-fn legend_lines(width: u16) -> Vec<TextLine<'static>> {
-    let entries = [
-        ("━ primary", theme::ray_color(RayKind::Primary, false)),
-        ("━ reflected", theme::ray_color(RayKind::Reflected, false)),
-        ("━ refracted", theme::ray_color(RayKind::Refracted, false)),
-        ("━ shadow", theme::ray_color(RayKind::Shadow, false)),
-        ("━ blocked", theme::ray_color(RayKind::Shadow, true)),
-        ("╍ ⊥ off the plane", theme::DIAGRAM_DIM),
-    ];
-    let mut lines: Vec<TextLine> = vec![TextLine::default()];
-    for (text, color) in entries {
-        let line = lines.last_mut().expect("one line at least");
-        if line.width() > 0 && line.width() + 1 + fit::width(text) > usize::from(width) {
-            lines.push(TextLine::default());
-        }
-        let line = lines.last_mut().expect("one line at least");
-        if line.width() > 0 {
-            line.spans.push(Span::raw(" "));
-        }
-        line.spans.push(Span::styled(text, color));
-    }
-    lines
 }
