@@ -116,6 +116,38 @@ fn the_details_of_a_mesh_hit_give_the_obj_line_of_its_triangle() {
 }
 
 #[test]
+fn a_face_line_shows_as_its_file_has_it_under_where_it_is() {
+    // The terrain's face the centre sees, with runs of spaces between its corners.
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::copy("tests/scenes/mesh.toml", dir.path().join("mesh.toml")).unwrap();
+    let app = app_for(Path::new("tests/scenes/mesh.toml"));
+    let k = recording(&app).tree.root.hit.unwrap().triangle.unwrap() as usize;
+    let (line, face) = common::terrain_face(k);
+    let spaced = face.replacen(' ', "   ", 1).replace(' ', "  ");
+    let obj = std::fs::read_to_string("tests/scenes/terrain.obj").unwrap();
+    let mut lines: Vec<&str> = obj.lines().collect();
+    lines[line - 1] = &spaced;
+    std::fs::write(dir.path().join("terrain.obj"), lines.join("\n")).unwrap();
+    let source = SceneSource::File(dir.path().join("mesh.toml"));
+    let mut app = common::app_on(source, None, ColorMode::TrueColor);
+    assert_eq!(
+        recording(&app).tree.root.hit.unwrap().triangle,
+        Some(k as u32)
+    );
+    // At 80 × 24 the details are a tab (3): where the line is, whole, then the line.
+    screen(&mut app, 80, 24);
+    press(&mut app, &[Char('3')]);
+    let shown = screen(&mut app, 80, 24);
+    let rows: Vec<&str> = shown.lines().collect();
+    let from = format!("from terrain.obj line {line}:");
+    let at = rows.iter().position(|r| r.contains(&from));
+    assert!(
+        at.is_some_and(|at| rows[at + 1].contains(&format!("  {spaced}"))),
+        "{spaced}\n{shown}"
+    );
+}
+
+#[test]
 fn the_details_of_a_shadow_ray_give_the_obj_line_of_the_triangle_in_its_way() {
     let source = SceneSource::File(PathBuf::from("tests/scenes/canopy.toml"));
     let mut app = common::app_on(source, Some((80, 64)), ColorMode::TrueColor);

@@ -33,6 +33,12 @@ impl FaceHit {
     /// the face's triangles it is, for a polygon), or why that is not known; safe to
     /// print either way.
     pub fn from(&self) -> Result<String, String> {
+        self.quote().map(|(place, text)| format!("{place}: {text}"))
+    }
+
+    /// Where it comes from and what that line says, apart: `terrain.obj line 231` and
+    /// `f 39//39 48//48 40//40`, or why that is not known; safe to print either way.
+    pub fn quote(&self) -> Result<(String, String), String> {
         let FaceLine { line, text, cut } = self.face.as_ref().map_err(String::clone)?;
         let cut = match *cut {
             (_, 1) => String::new(),
@@ -45,10 +51,9 @@ impl FaceHit {
             text.truncate(end);
             text.push('…');
         }
-        Ok(format!(
-            "{} line {line}: {}{cut}",
-            printable::line(&self.file),
-            printable::line(&text)
+        Ok((
+            format!("{} line {line}", printable::line(&self.file)),
+            format!("{}{cut}", printable::line(&text)),
         ))
     }
 }

@@ -32,6 +32,37 @@ pub fn clip(text: &str, room: usize) -> Cow<'_, str> {
     Cow::Owned(out)
 }
 
+/// `text` quoted as it is, its runs of spaces kept, in lines of at most `room` columns
+/// indented by `indent`: each broken after a space in its second half where it has
+/// one, else where the room ends.
+pub fn quote(text: &str, room: usize, indent: usize) -> Vec<String> {
+    let pad = " ".repeat(indent.min(room.saturating_sub(1)));
+    let room = room.saturating_sub(pad.len()).max(1);
+    let mut out = Vec::new();
+    let mut rest = text;
+    while !rest.is_empty() {
+        // The longest head that fits, a character at least.
+        let ends = rest.char_indices().map(|(i, c)| i + c.len_utf8());
+        let first = ends.clone().next().unwrap_or(rest.len());
+        let fits = ends
+            .take_while(|&end| width(&rest[..end]) <= room)
+            .last()
+            .unwrap_or(first);
+        let at = if fits == rest.len() {
+            fits
+        } else {
+            rest[..fits]
+                .rfind(' ')
+                .map(|i| i + 1)
+                .filter(|&at| at > fits / 2)
+                .unwrap_or(fits)
+        };
+        out.push(format!("{pad}{}", &rest[..at]));
+        rest = &rest[at..];
+    }
+    out
+}
+
 /// `line` wrapped to `room` columns between its formulas: at the two spaces that separate
 /// them, before an arrow, after a comma, semicolon or colon. A formula longer than the room alone breaks
 /// before an `=`, then at a space. Continuation lines are indented under the first.
@@ -165,7 +196,33 @@ fn split_inside(line: &str, room: usize, indent: usize) -> (String, String) {
 
 #[cfg(test)]
 mod tests {
-    use super::{clip, wrap};
+    use super::{clip, quote, wrap};
+
+    #[test]
+    fn a_quoted_line_keeps_its_spaces_and_breaks_after_one() {
+        assert_eq!(quote("f   1 2  3", 40, 2), ["  f   1 2  3"]);
+        assert_eq!(
+            quote("f 191125//191125   191126//191126 191127//191127", 24, 2),
+            [
+                "  f 191125//191125   ",
+                "  191126//191126 ",
+                "  191127//191127"
+            ]
+        );
+        // No space in the second half: broken where the room ends.
+        assert_eq!(quote("abcdefghij", 6, 2), ["  abcd", "  efgh", "  ij"]);
+        // However narrow, every line holds a character.
+        assert_eq!(quote("ab", 1, 2), ["a", "b"]);
+        // Put back together, the text is whole.
+        let text = "f 1//1  2//2\t3//3 # a comment with  two spaces and ümlauts";
+        assert_eq!(
+            quote(text, 11, 2)
+                .iter()
+                .map(|l| &l[2..])
+                .collect::<String>(),
+            text
+        );
+    }
 
     #[test]
     fn details_wrap_between_formulas() {

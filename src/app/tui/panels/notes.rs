@@ -84,55 +84,68 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     let tree = &ctx.state.recording.as_ref()?.tree;
     let node = tree.node(ctx.selected)?;
     let bold = theme::ray_kind(node.kind).add_modifier(Modifier::BOLD);
-    let mut lines: Vec<Line> = Vec::new();
-    let mut put = |text: &str, style: Style| {
-        let text = ctx.state.hidden(text);
-        lines.extend(
-            fit::wrap(&text, room)
-                .into_iter()
-                .map(|l| Line::styled(l, style)),
-        );
+    let mut lines = Lines {
+        ctx,
+        room,
+        lines: Vec::new(),
     };
     // The mesh triangles the rays met, under the first summary: the line of its file
     // each comes from (a shadow ray's blockers by name, as it may meet several).
     if let Some(group) = LightGroup::at(tree, &ctx.selected_row) {
-        put(&light_group_summary(tree, group.parent, group.light), bold);
+        lines.put(&light_group_summary(tree, group.parent, group.light), bold);
         let faces = face_lines(ctx, tree, &group.rays);
         if !faces.is_empty() {
-            put("in the way of any of them, by triangle:", Style::default());
+            lines.put("in the way of any of them, by triangle:", Style::default());
         }
-        for face in &faces {
-            put(face, Style::default());
-        }
-        put("its rays (→ opens them in the tree):", Style::default());
+        lines.faces(&faces);
+        lines.put("its rays (→ opens them in the tree):", Style::default());
         for ray in &group.rays {
-            put(
-                &format!("[{}] {}", ray.id, node_summary(tree, ray)),
-                Style::default(),
-            );
+            let summary = format!("[{}] {}", ray.id, node_summary(tree, ray));
+            lines.put(&summary, Style::default());
         }
         let light = tree.light_name(group.light);
-        return Some((
-            format!(" Details of {} shadow rays to {light} ", group.ids()),
-            lines,
-        ));
+        let title = format!(" Details of {} shadow rays to {light} ", group.ids());
+        return Some((title, lines.lines));
     }
-    put(&format!("[{}] {}", node.id, node_summary(tree, node)), bold);
-    for face in face_lines(ctx, tree, &[node]) {
-        put(&face, Style::default());
-    }
+    lines.put(&format!("[{}] {}", node.id, node_summary(tree, node)), bold);
+    lines.faces(&face_lines(ctx, tree, &[node]));
     for line in node_details(tree, node) {
-        put(&line, Style::default());
+        lines.put(&line, Style::default());
     }
-    Some((
-        format!(" Details of [{}] {} ray ", node.id, node.kind.name()),
-        lines,
-    ))
+    let title = format!(" Details of [{}] {} ray ", node.id, node.kind.name());
+    Some((title, lines.lines))
+}
+
+/// The details' lines as they are made, each wrapped to the room.
+struct Lines<'c, 'a> {
+    ctx: &'c Context<'c>,
+    room: usize,
+    lines: Vec<Line<'a>>,
+}
+
+impl Lines<'_, '_> {
+    /// A line of the tracer's words and numbers, wrapped between its formulas.
+    fn put(&mut self, text: &str, style: Style) {
+        let text = self.ctx.state.hidden(text);
+        let wrapped = fit::wrap(&text, self.room).into_iter();
+        self.lines.extend(wrapped.map(|l| Line::styled(l, style)));
+    }
+
+    /// Where each face line is, and the line as its file has it: its runs of spaces kept.
+    fn faces(&mut self, faces: &[(String, Option<String>)]) {
+        for (place, text) in faces {
+            self.put(place, Style::default());
+            for quoted in text.iter().flat_map(|t| fit::quote(t, self.room, 2)) {
+                self.lines.push(Line::raw(quoted));
+            }
+        }
+    }
 }
 
 /// The lines of their files that the mesh triangles `rays` met come from, each once:
-/// one ray's in the order it met them, several rays' by triangle.
-fn face_lines(ctx: &Context, tree: &RayTree, rays: &[&RayNode]) -> Vec<String> {
+/// where it is (`canopy[104] from terrain.obj line 267:`) and what it says, or why that
+/// is not known. One ray's in the order it met them, several rays' by triangle.
+fn face_lines(ctx: &Context, tree: &RayTree, rays: &[&RayNode]) -> Vec<(String, Option<String>)> {
     let mut met: Vec<(&RayNode, (usize, u32))> = rays
         .iter()
         .flat_map(|ray| ray.mesh_triangles().map(move |t| (*ray, t)))
@@ -140,17 +153,17 @@ fn face_lines(ctx: &Context, tree: &RayTree, rays: &[&RayNode]) -> Vec<String> {
     if rays.len() > 1 {
         met.sort_by_key(|&(_, t)| t);
     }
-    let mut faces: Vec<String> = Vec::new();
+    let mut faces = Vec::new();
     for (ray, (object, triangle)) in met {
         let mut found = ctx.state.faces.iter();
         let Some(face) = found.find(|f| (f.object, f.triangle) == (object, triangle)) else {
             continue;
         };
         let part = tree.part_name(object, Some(triangle));
-        let line = match (face.from(), ray.hit) {
-            (Ok(from), Some(_)) => format!("from {from}"),
-            (Ok(from), None) => format!("{part} from {from}"),
-            (Err(why), _) => why,
+        let line = match (face.quote(), ray.hit) {
+            (Ok((place, text)), Some(_)) => (format!("from {place}:"), Some(text)),
+            (Ok((place, text)), None) => (format!("{part} from {place}:"), Some(text)),
+            (Err(why), _) => (why, None),
         };
         // Why lines are not looked up is said once, not for each triangle.
         if !faces.contains(&line) {
