@@ -637,6 +637,47 @@ fn a_face_lines_tabs_show_as_spaces() {
     assert!(text.ends_with(": tab.obj line 4: f 1 2 3\n"), "{text}");
 }
 
+#[test]
+fn the_image_commands_say_what_a_mesh_file_holds_that_draws_nothing() {
+    let scratch = scratch();
+    let dir = scratch.path();
+    // Vertices and no face: an export that lost its faces.
+    std::fs::write(dir.join("bare.obj"), "v -1 -1 0\nv 1 -1 0\nv 0 1 0\n").unwrap();
+    let scene = dir.join("bare.toml");
+    let text = "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\nwidth = 40\nheight = 30\n\
+                [[lights]]\nposition = [0, 5, 5]\n\
+                [[meshes]]\nname = \"thing\"\nfile = \"bare.obj\"\n";
+    std::fs::write(&scene, text).unwrap();
+    let said = "warning: mesh thing: bare.obj holds no triangles: the mesh draws nothing\n";
+    let png = dir.join("out.png");
+    let (scene, png) = (scene.to_str().unwrap(), png.to_str().unwrap());
+    for args in [
+        &["render", scene, "-o", png][..],
+        &["tree", scene, "--pixel", "20,15"],
+        &["preview", scene],
+    ] {
+        let out = raytree(args);
+        assert!(out.status.success(), "{args:?}: {}", stderr(&out));
+        assert_eq!(
+            stderr(&out).matches(said).count(),
+            1,
+            "{args:?}: {}",
+            stderr(&out)
+        );
+    }
+    assert!(std::fs::metadata(png).unwrap().len() > 0);
+    // A scene file's own oddities stay `check`'s: lesson 1 has no lights, meant so.
+    let out = raytree(&["render", "lessons/01-first-ray.toml", "-o", png]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(!stderr(&out).contains("warning"), "{}", stderr(&out));
+    let out = raytree(&["check", "lessons/01-first-ray.toml"]);
+    assert!(
+        stdout(&out).contains("warning: the scene has no lights"),
+        "{}",
+        stdout(&out)
+    );
+}
+
 /// Run `raytree ARGS` for at most ten seconds.
 fn raytree_within_seconds(args: &[&str]) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_raytree"))

@@ -361,6 +361,41 @@ fn face_line_shown(app: &App) -> String {
     faces[0].from().unwrap()
 }
 
+#[test]
+fn a_mesh_file_that_draws_nothing_is_said_on_start_reload_and_edit() {
+    let said = |file: &str| {
+        format!("warning: mesh terrain: {file} holds no triangles: the mesh draws nothing")
+    };
+    // An edit to a file of vertices only: said once, not again with the next edit.
+    let (dir, _, mut app) = scratch_mesh_app();
+    let bare = "v -1 -1 0\nv 1 -1 0\nv 0 1 0\n";
+    std::fs::write(dir.path().join("bare.obj"), bare).unwrap();
+    assert!(app.state().message.is_none());
+    command(&mut app, "set meshes.0.file \"bare.obj\"");
+    assert_eq!(message(&app), said("bare.obj"));
+    command(&mut app, "set materials.rock.specular 0.5");
+    assert!(!message(&app).contains("warning"), "{}", message(&app));
+    // Started on it: said.
+    let scene = std::fs::read_to_string(dir.path().join("mesh.toml")).unwrap();
+    let edited = scene.replace("\"terrain.obj\"", "\"bare.obj\"");
+    std::fs::write(dir.path().join("bare.toml"), edited).unwrap();
+    let source = SceneSource::File(dir.path().join("bare.toml"));
+    let started = app_on(source, None, ColorMode::TrueColor);
+    assert_eq!(started.state().message.as_deref(), Some(&*said("bare.obj")));
+    // Reloaded after the mesh file lost its faces: said after the reload's own line.
+    let (_dir, obj, mut app) = scratch_mesh_app();
+    let mut watch = FileWatch::new(app.state().source.clone());
+    std::fs::write(&obj, bare).unwrap();
+    reload(&mut app, &mut watch);
+    assert_eq!(message(&app), said("terrain.obj"));
+    let log: Vec<&String> = app.state().log.iter().rev().take(2).collect();
+    assert!(
+        log[1].ends_with("mesh.toml (terrain.obj changed)"),
+        "{log:?}"
+    );
+    assert!(log[1].starts_with("reloaded "), "{log:?}");
+}
+
 /// What the status line says when a mesh file changed but the scene read from it did not.
 const SAME_SCENE: &str =
     "terrain.obj changed; the scene is the same (its OBJ lines looked up again)";

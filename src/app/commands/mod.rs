@@ -25,6 +25,7 @@ pub use tree::{Tree, TreeFormat, to_json};
 use super::output::OutputError;
 use super::source::{LoadError, SceneSource};
 use super::tui::InspectError;
+use crate::printable;
 use crate::scene::{MAX_PIXELS, MAX_SIDE, Override, Scene};
 use crate::tree::{PixelRecording, Recording, Work};
 use std::io::Write;
@@ -175,9 +176,15 @@ impl SizeArgs {
         Ok(scene.resized(width, height))
     }
 
-    /// The scene of `source`, with `settings` applied, at the requested size.
+    /// The scene of `source`, with `settings` applied, at the requested size; what its
+    /// mesh files hold that is probably not meant (no triangles at all, say) is said on
+    /// stderr, as a blank image would not say why.
     pub fn load(self, source: &SceneSource, settings: &[Override]) -> Result<Scene, CommandError> {
-        self.apply(source.load_with(settings)?)
+        let scene = self.apply(source.load_with(settings)?)?;
+        for warning in scene.mesh_warnings() {
+            eprintln!("warning: {}", printable::line(&warning));
+        }
+        Ok(scene)
     }
 }
 

@@ -303,12 +303,26 @@ impl App {
         };
         self.state
             .say(format!("reloaded {}{why}{note}", self.state.path_shown()));
+        self.warn_about_meshes(None);
         // The same pixel, inside the new image, and a fresh preview (the old one shows
         // until it comes).
         let (x, y) = self.state.cursor;
         self.pick(x, y);
         self.trace_preview(true);
         self.compare();
+    }
+
+    /// Say what the scene's mesh files hold that is probably not meant (no triangles at
+    /// all, say), each in turn: the last stays on the status line, `m` lists them all.
+    /// After an edit, only what the scene `before` it did not hold.
+    pub(super) fn warn_about_meshes(&mut self, before: Option<&Scene>) {
+        let known = before.map(Scene::mesh_warnings).unwrap_or_default();
+        for warning in self.state.scene.mesh_warnings() {
+            if !known.contains(&warning) {
+                self.state
+                    .say(format!("warning: {}", printable::line(&warning)));
+            }
+        }
     }
 
     /// The edit panel, on `target` (None: what the picked pixel shows).
@@ -353,7 +367,7 @@ impl App {
 
     /// Show the edited scene: the same pixel's tree, a new preview.
     fn show_edited(&mut self, scene: Scene, what: &str) {
-        self.state.scene = Arc::new(scene);
+        let before = std::mem::replace(&mut self.state.scene, Arc::new(scene));
         let (x, y) = self.state.cursor;
         self.pick(x, y);
         self.trace_preview(true);
@@ -370,6 +384,7 @@ impl App {
             // Every edit undone: there is nothing to save.
             format!("{what} · as in the file again, Ctrl-R redoes")
         });
+        self.warn_about_meshes(Some(&before));
     }
 }
 

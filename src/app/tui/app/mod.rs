@@ -91,6 +91,7 @@ impl App {
             screen: Rect::default(),
             effects: Vec::new(),
         };
+        app.warn_about_meshes(None);
         app.trace_tree(Some(TREE_BUDGET));
         app
     }

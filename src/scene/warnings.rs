@@ -1,0 +1,125 @@
+//! What a scene allows but its author probably did not mean: `check` says all of it,
+//! and every command that loads a scene says what its mesh files hold.
+
+use super::{Light, Object, Scene, ShadowPolicy};
+use crate::geometry::Shape;
+
+impl Scene {
+    /// Things that are allowed but probably not meant, for `check`: the meshes' (see
+    /// [`Scene::mesh_warnings`]), then the scene file's own.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut warnings = self.mesh_warnings();
+        if self.objects.is_empty() && self.meshes.is_empty() {
+            warnings.push("the scene has no objects: every pixel is background".to_string());
+        }
+        if self.lights.is_empty() {
+            warnings.push("the scene has no lights: surfaces get only ambient light".to_string());
+        }
+        for light in &self.lights {
+            for object in &self.objects {
+                if let Shape::Sphere(s) = object.shape
+                    && (light.position - s.center).length() < s.radius
+                {
+                    warnings.push(self.light_inside(light, object));
+                }
+            }
+        }
+        for m in &self.materials {
+            if m.reflection + m.transmission > 1.0 {
+                warnings.push(format!(
+                    "material {}: reflection + transmission = {} > 1 adds light",
+                    m.name,
+                    m.reflection + m.transmission
+                ));
+            }
+        }
+        warnings
+    }
+
+    /// What the meshes' files hold that is probably not meant: no triangles, triangles of
+    /// no area, smooth shading without normals. Every command that loads a scene says
+    /// these, as the files are not the scene's text (a scene file's own oddities, such as
+    /// a lesson's missing lights, are meant more often and only `check` says them).
+    pub fn mesh_warnings(&self) -> Vec<String> {
+        let mut warnings = Vec::new();
+        for mesh in &self.meshes {
+            let (name, total) = (&mesh.name, mesh.triangles);
+            let dropped = total - mesh.primitives.len();
+            if total == 0 {
+                warnings.push(format!(
+                    "mesh {name}: {} holds no triangles: the mesh draws nothing",
+                    mesh.file
+                ));
+                continue;
+            }
+            if dropped > 0 {
+                let (some, [have, are, _]) = some_triangles(dropped, total);
+                let end = if dropped == total {
+                    ": the mesh draws nothing".to_string()
+                } else {
+                    format!(" and {are} left out")
+                };
+                warnings.push(format!("mesh {name}: {some} {have} no area{end}"));
+            }
+            if mesh.smooth_without_normals {
+                warnings.push(format!(
+                    "mesh {name}: smooth = true, but {} has no vertex normals: it is shaded flat",
+                    mesh.file
+                ));
+            }
+            let flat = mesh.normals.as_ref().map_or(0, |n| n.flat);
+            if flat > 0 {
+                let (of, [have, _, they]) = some_triangles(flat, mesh.primitives.len());
+                warnings.push(format!(
+                    "mesh {name}: smooth = true, but {of} {have} a corner without a usable normal in {}: {they} shaded flat",
+                    mesh.file
+                ));
+            }
+        }
+        warnings
+    }
+
+    /// What a light inside a sphere means for the shadow rays of points outside it, which
+    /// all cross the sphere, under the scene's shadow policy.
+    fn light_inside(&self, light: &Light, sphere: &Object) -> String {
+        let inside = format!("light {} is inside sphere {}", light.name, sphere.name);
+        let transmission = self.material(sphere).transmission.min(1.0);
+        match self.settings.shadows {
+            ShadowPolicy::Off => format!(
+                "{inside}; shadows are off, so it lights every point facing it as if {} were not there",
+                sphere.name
+            ),
+            ShadowPolicy::Opaque => {
+                format!(
+                    "{inside}: under opaque shadows every shadow ray from outside it is blocked"
+                )
+            }
+            ShadowPolicy::Attenuate if transmission == 0.0 => format!(
+                "{inside}, which transmits nothing: every shadow ray from outside it is blocked"
+            ),
+            ShadowPolicy::Attenuate if transmission == 1.0 => format!(
+                "{inside}, which lets all light through: shadow rays from outside it pass it unchanged"
+            ),
+            ShadowPolicy::Attenuate => format!(
+                "{inside}: shadow rays from outside it are attenuated, keeping {transmission} of the light"
+            ),
+        }
+    }
+}
+
+/// `n` of a mesh's `total` triangles in words ("its one triangle", "all its 4
+/// triangles", "3 of its 4 triangles"), and the verbs that agree with it: has/have,
+/// is/are, it is/they are.
+fn some_triangles(n: usize, total: usize) -> (String, [&'static str; 3]) {
+    let some = match (n, total) {
+        (1, 1) => "its one triangle".to_string(),
+        (n, total) if n == total => format!("all its {total} triangles"),
+        (n, total) => format!("{n} of its {total} triangles"),
+    };
+    let verbs = if n == 1 {
+        ["has", "is", "it is"]
+    } else {
+        ["have", "are", "they are"]
+    };
+    (some, verbs)
+}
