@@ -140,7 +140,7 @@ fn unreadable_scenes_get_a_clear_error() {
     let scratch = scratch();
     let dir = scratch.path();
     let out = raytree(&["check", dir.to_str().unwrap()]);
-    assert!(stderr(&out).contains("is a directory; expected a scene file"));
+    assert!(stderr(&out).contains("is a directory, not a file; expected a scene file"));
     let missing = dir.join("nope.toml");
     let out = raytree(&["check", missing.to_str().unwrap()]);
     assert!(!out.status.success());
@@ -707,13 +707,27 @@ fn only_regular_files_are_read_as_scenes() {
     let out = raytree_within_seconds(&["check", fifo.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(1));
     assert!(
-        stderr(&out).contains("scene.toml: is a FIFO (named pipe); expected a scene file"),
+        stderr(&out).contains(
+            "scene.toml: is a FIFO (named pipe), not a regular file; expected a scene file"
+        ),
         "{}",
         stderr(&out)
     );
     let out = raytree_within_seconds(&["tree", "/dev/null", "--pixel", "0,0"]);
     assert!(
-        stderr(&out).contains("/dev/null: is a device; expected a scene file"),
+        stderr(&out).contains("/dev/null: is a device, not a regular file; expected a scene file"),
+        "{}",
+        stderr(&out)
+    );
+    // A link to nothing is named as one, not as a missing file.
+    let link = scratch.path().join("link.toml");
+    std::os::unix::fs::symlink("gone.toml", &link).unwrap();
+    let out = raytree(&["check", link.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        stderr(&out).contains(
+            "link.toml: is a symbolic link to gone.toml, which does not exist; expected a scene file"
+        ),
         "{}",
         stderr(&out)
     );

@@ -129,7 +129,19 @@ fn a_missing_mesh_file_is_named_relative_to_the_scene() {
         .unwrap_err();
     assert!(
         err.to_string().contains(&format!(
-            "in mesh file \"m.obj\": {looked_at}: is a directory; expected a mesh file (.obj), a regular file"
+            "in mesh file \"m.obj\": {looked_at}: is a directory, not a file; expected a mesh file (.obj)"
+        )),
+        "{err}"
+    );
+    // A link to a file that is gone says where it points.
+    std::fs::remove_dir(dir.path().join("m.obj")).unwrap();
+    std::os::unix::fs::symlink("exported/m.obj", dir.path().join("m.obj")).unwrap();
+    let err = SceneSource::File(dir.path().join("scene.toml"))
+        .load()
+        .unwrap_err();
+    assert!(
+        err.to_string().contains(&format!(
+            "in mesh file \"m.obj\": {looked_at}: is a symbolic link to exported/m.obj, which does not exist"
         )),
         "{err}"
     );

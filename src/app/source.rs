@@ -250,12 +250,28 @@ fn open_regular_file(
         what,
         source,
     };
-    let file = open_without_blocking(path).map_err(read_error)?;
+    let file = match open_without_blocking(path) {
+        Ok(file) => file,
+        // A link to nothing says so: "no such file" names a file that is there.
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            return Err(match std::fs::read_link(path) {
+                Ok(target) => LoadError::Unfit {
+                    file: path.to_path_buf(),
+                    reason: format!(
+                        "is a symbolic link to {}, which does not exist; expected {expected}",
+                        shown(&target)
+                    ),
+                },
+                Err(_) => read_error(e),
+            });
+        }
+        Err(e) => return Err(read_error(e)),
+    };
     let meta = file.metadata().map_err(read_error)?;
     if !meta.is_file() {
         return Err(LoadError::Unfit {
             file: path.to_path_buf(),
-            reason: format!("is {}; expected {expected}, a regular file", kind_of(&meta)),
+            reason: format!("is {}; expected {expected}", kind_of(&meta)),
         });
     }
     // Refuse a large file before reading any of it.
@@ -289,21 +305,21 @@ fn open_without_blocking(path: &Path) -> std::io::Result<std::fs::File> {
     options.open(path)
 }
 
-/// What a file that is not a regular one is, for messages.
+/// What a file that is not a regular one is, for messages: `a directory, not a file`.
 fn kind_of(meta: &std::fs::Metadata) -> &'static str {
     if meta.is_dir() {
-        return "a directory";
+        return "a directory, not a file";
     }
     #[cfg(unix)]
     {
         use std::os::unix::fs::FileTypeExt;
         let kind = meta.file_type();
         if kind.is_fifo() {
-            return "a FIFO (named pipe)";
+            return "a FIFO (named pipe), not a regular file";
         } else if kind.is_socket() {
-            return "a socket";
+            return "a socket, not a regular file";
         } else if kind.is_char_device() || kind.is_block_device() {
-            return "a device";
+            return "a device, not a regular file";
         }
     }
     "not a regular file"
