@@ -140,7 +140,7 @@ fn unreadable_scenes_get_a_clear_error() {
     let scratch = scratch();
     let dir = scratch.path();
     let out = raytree(&["check", dir.to_str().unwrap()]);
-    assert!(stderr(&out).contains("is a directory, not a file; expected a scene file"));
+    assert!(stderr(&out).contains("is a directory, not a regular file; expected a scene file"));
     let missing = dir.join("nope.toml");
     let out = raytree(&["check", missing.to_str().unwrap()]);
     assert!(!out.status.success());
@@ -666,6 +666,36 @@ fn the_image_commands_say_what_a_mesh_file_holds_that_draws_nothing() {
         );
     }
     assert!(std::fs::metadata(png).unwrap().len() > 0);
+    // diff says the second scene's too, once: through a file or through --set.
+    let good = dir.join("good.toml");
+    std::fs::write(&good, text.replace("bare.obj", "good.obj")).unwrap();
+    std::fs::write(
+        dir.join("good.obj"),
+        "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n",
+    )
+    .unwrap();
+    let good = good.to_str().unwrap();
+    for args in [
+        &["diff", good, scene, "--pixel", "20,15"][..],
+        &[
+            "diff",
+            good,
+            "--pixel",
+            "20,15",
+            "--set",
+            "meshes.0.file=bare.obj",
+        ],
+        &["diff", scene, scene, "--pixel", "20,15"],
+    ] {
+        let out = raytree(args);
+        assert!(out.status.success(), "{args:?}: {}", stderr(&out));
+        assert_eq!(
+            stderr(&out).matches(said).count(),
+            1,
+            "{args:?}: {}",
+            stderr(&out)
+        );
+    }
     // A scene file's own oddities stay `check`'s: lesson 1 has no lights, meant so.
     let out = raytree(&["render", "lessons/01-first-ray.toml", "-o", png]);
     assert!(out.status.success(), "{}", stderr(&out));

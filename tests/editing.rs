@@ -375,6 +375,19 @@ fn a_mesh_file_that_draws_nothing_is_said_on_start_reload_and_edit() {
     assert_eq!(message(&app), said("bare.obj"));
     command(&mut app, "set materials.rock.specular 0.5");
     assert!(!message(&app).contains("warning"), "{}", message(&app));
+    // Two at once: the first on the status line, both in the log.
+    let half = "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nv 2 -1 0\nf 1 2 3\nf 1 2 4\n";
+    std::fs::write(dir.path().join("half.obj"), half).unwrap();
+    command(&mut app, "set meshes.0.file \"half.obj\"");
+    let first =
+        "warning: mesh terrain: 1 of its 2 triangles in half.obj has no area and is left out";
+    assert_eq!(message(&app), format!("{first} (and 1 more: m lists them)"));
+    let log: Vec<&String> = app.state().log.iter().rev().take(2).collect();
+    assert_eq!(log[1], first);
+    assert!(
+        log[0].contains("smooth = true, but half.obj has no vertex normals"),
+        "{log:?}"
+    );
     // Started on it: said.
     let scene = std::fs::read_to_string(dir.path().join("mesh.toml")).unwrap();
     let edited = scene.replace("\"terrain.obj\"", "\"bare.obj\"");

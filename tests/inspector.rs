@@ -168,6 +168,12 @@ fn the_details_of_a_shadow_ray_give_the_obj_line_of_the_triangle_in_its_way() {
         ),
         "{from} {face}\n{shown}"
     );
+    // At 80 × 24, where the details are a tab, "line" and its number stay together.
+    screen(&mut app, 80, 24);
+    press(&mut app, &[Char('3')]);
+    let shown = screen(&mut app, 80, 24);
+    assert!(shown.contains(" Details of "), "{shown}");
+    assert!(shown.contains(&format!("line {line}:")), "{shown}");
 }
 
 #[test]
@@ -262,6 +268,19 @@ fn the_details_of_a_distributed_lights_row_give_the_obj_lines_of_all_its_rays() 
         shown.contains(&format!(" Details of {ids} shadow rays")),
         "{shown}"
     );
+    // In the order the rays were traced, the first ray comes next (N), the primary ray
+    // before (P).
+    press(&mut app, &[Char('N')]);
+    assert_eq!(app.selected_ray(), id);
+    let shown = screen(&mut app, 120, 40);
+    assert!(
+        shown.contains(&format!(" Details of [{id}] shadow ray ")),
+        "{shown}"
+    );
+    press(&mut app, &[Char('N')]);
+    assert_eq!(app.selected_ray(), id + 1);
+    press(&mut app, &[Left, Char('P')]);
+    assert_eq!(app.selected_ray(), 0);
 }
 
 #[test]

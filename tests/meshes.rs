@@ -129,7 +129,7 @@ fn a_missing_mesh_file_is_named_relative_to_the_scene() {
         .unwrap_err();
     assert!(
         err.to_string().contains(&format!(
-            "in mesh file \"m.obj\": {looked_at}: is a directory, not a file; expected a mesh file (.obj)"
+            "in mesh file \"m.obj\": {looked_at}: is a directory, not a regular file; expected a mesh file (.obj)"
         )),
         "{err}"
     );
@@ -279,16 +279,21 @@ fn a_mesh_that_draws_nothing_or_drops_triangles_is_warned_of() {
     let flat = "v 0 0 0\nv 1 0 0\nv 2 0 0\n";
     assert_eq!(
         warned("", &format!("{flat}f 1 2 3\n")),
-        ["mesh m: its one triangle has no area: the mesh draws nothing"]
+        ["mesh m: its one triangle in m.obj has no area: the mesh draws nothing"]
     );
     assert_eq!(
         warned("", &format!("{flat}f 1 2 3\nf 3 2 1\n")),
-        ["mesh m: all its 2 triangles have no area: the mesh draws nothing"]
+        ["mesh m: all its 2 triangles in m.obj have no area: the mesh draws nothing"]
+    );
+    // Smooth without normals too: drawing nothing is all that is said.
+    assert_eq!(
+        warned("smooth = true\n", &format!("{flat}f 1 2 3\nf 3 2 1\n")),
+        ["mesh m: all its 2 triangles in m.obj have no area: the mesh draws nothing"]
     );
     let one_flat = format!("{flat}v 0 1 0\nf 1 2 3\nf 1 2 4\n");
     assert_eq!(
         warned("", &one_flat),
-        ["mesh m: 1 of its 2 triangles has no area and is left out"]
+        ["mesh m: 1 of its 2 triangles in m.obj has no area and is left out"]
     );
 }
 

@@ -33,12 +33,13 @@ impl FaceHit {
     /// the face's triangles it is, for a polygon), or why that is not known; safe to
     /// print either way.
     pub fn from(&self) -> Result<String, String> {
-        self.quote().map(|(place, text)| format!("{place}: {text}"))
+        let Quote { file, line, text } = self.quote()?;
+        Ok(format!("{file} line {line}: {text}"))
     }
 
-    /// Where it comes from and what that line says, apart: `terrain.obj line 231` and
-    /// `f 39//39 48//48 40//40`, or why that is not known; safe to print either way.
-    pub fn quote(&self) -> Result<(String, String), String> {
+    /// Where it comes from and what that line says, apart, or why that is not known;
+    /// safe to print either way.
+    pub fn quote(&self) -> Result<Quote, String> {
         let FaceLine { line, text, cut } = self.face.as_ref().map_err(String::clone)?;
         let cut = match *cut {
             (_, 1) => String::new(),
@@ -51,11 +52,24 @@ impl FaceHit {
             text.truncate(end);
             text.push('…');
         }
-        Ok((
-            format!("{} line {line}", printable::line(&self.file)),
-            format!("{}{cut}", printable::line(&text)),
-        ))
+        Ok(Quote {
+            file: printable::line(&self.file).into_owned(),
+            line: *line,
+            text: format!("{}{cut}", printable::line(&text)),
+        })
     }
+}
+
+/// A triangle's face line and where it is, each safe to print: `terrain.obj`, line 231,
+/// `f 39//39 48//48 40//40` (with which of the face's triangles it is, for a polygon).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Quote {
+    /// The mesh file, as the scene names it.
+    pub file: String,
+    /// The line, counted from 1.
+    pub line: usize,
+    /// The line's text.
+    pub text: String,
 }
 
 /// The most characters of a face line shown.

@@ -305,10 +305,11 @@ fn open_without_blocking(path: &Path) -> std::io::Result<std::fs::File> {
     options.open(path)
 }
 
-/// What a file that is not a regular one is, for messages: `a directory, not a file`.
+/// What a file that is not a regular one is, for messages: `a directory, not a regular
+/// file`.
 fn kind_of(meta: &std::fs::Metadata) -> &'static str {
     if meta.is_dir() {
-        return "a directory, not a file";
+        return "a directory, not a regular file";
     }
     #[cfg(unix)]
     {

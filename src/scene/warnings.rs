@@ -40,13 +40,14 @@ impl Scene {
     /// no area, smooth shading without normals. Every command that loads a scene says
     /// these, as the files are not the scene's text (a scene file's own oddities, such as
     /// a lesson's missing lights, are meant more often and only `check` says them).
+    /// Those of meshes that draw nothing come first: they matter most.
     pub fn mesh_warnings(&self) -> Vec<String> {
-        let mut warnings = Vec::new();
+        let (mut nothing, mut warnings) = (Vec::new(), Vec::new());
         for mesh in &self.meshes {
             let (name, total) = (&mesh.name, mesh.triangles);
             let dropped = total - mesh.primitives.len();
             if total == 0 {
-                warnings.push(format!(
+                nothing.push(format!(
                     "mesh {name}: {} holds no triangles: the mesh draws nothing",
                     mesh.file
                 ));
@@ -54,12 +55,17 @@ impl Scene {
             }
             if dropped > 0 {
                 let (some, [have, are, _]) = some_triangles(dropped, total);
-                let end = if dropped == total {
-                    ": the mesh draws nothing".to_string()
-                } else {
-                    format!(" and {are} left out")
-                };
-                warnings.push(format!("mesh {name}: {some} {have} no area{end}"));
+                let some = format!("{some} in {}", mesh.file);
+                if dropped == total {
+                    // Nothing is drawn: how it would be shaded does not matter.
+                    nothing.push(format!(
+                        "mesh {name}: {some} {have} no area: the mesh draws nothing"
+                    ));
+                    continue;
+                }
+                warnings.push(format!(
+                    "mesh {name}: {some} {have} no area and {are} left out"
+                ));
             }
             if mesh.smooth_without_normals {
                 warnings.push(format!(
@@ -76,7 +82,8 @@ impl Scene {
                 ));
             }
         }
-        warnings
+        nothing.extend(warnings);
+        nothing
     }
 
     /// What a light inside a sphere means for the shadow rays of points outside it, which

@@ -1,7 +1,9 @@
 //! `raytree diff`: one pixel's tree in two scenes, or in one scene before and after
 //! `--set` changes, side by side with the first difference marked.
 
-use super::{CommandError, SceneArgs, SizeArgs, parse_pixel, pixel_recording, print};
+use super::{
+    CommandError, SceneArgs, SizeArgs, parse_pixel, pixel_recording, print, warn_about_meshes,
+};
 use crate::app::source::SceneSource;
 use crate::scene::Override;
 use crate::tree::diff_recordings;
@@ -37,6 +39,8 @@ impl Diff {
         let b = self.other.map_or_else(|| a.clone(), SceneSource::File);
         let scene_a = self.size.load(&a, &[])?;
         let scene_b = self.size.apply(b.load_with(&self.settings)?)?;
+        // The second scene's warnings, but for those of the first, said already.
+        warn_about_meshes(&scene_b, &scene_a.mesh_warnings());
         let tree_a = pixel_recording(&scene_a, self.pixel)?;
         let tree_b = pixel_recording(&scene_b, self.pixel)?;
         let mut label_b = b.path().display().to_string();

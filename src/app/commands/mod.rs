@@ -181,10 +181,18 @@ impl SizeArgs {
     /// stderr, as a blank image would not say why.
     pub fn load(self, source: &SceneSource, settings: &[Override]) -> Result<Scene, CommandError> {
         let scene = self.apply(source.load_with(settings)?)?;
-        for warning in scene.mesh_warnings() {
+        warn_about_meshes(&scene, &[]);
+        Ok(scene)
+    }
+}
+
+/// Say on stderr what `scene`'s mesh files hold that is probably not meant, but for the
+/// warnings `known` (said already, of another scene).
+pub fn warn_about_meshes(scene: &Scene, known: &[String]) {
+    for warning in scene.mesh_warnings() {
+        if !known.contains(&warning) {
             eprintln!("warning: {}", printable::line(&warning));
         }
-        Ok(scene)
     }
 }
 

@@ -32,6 +32,36 @@ pub fn clip(text: &str, room: usize) -> Cow<'_, str> {
     Cow::Owned(out)
 }
 
+/// `words` in lines of at most `room` columns, joined by single spaces, each whole where
+/// a line holds it (continuation lines hang two cells in); a word wider than a line is
+/// wrapped as a line of details is.
+pub fn pack(words: &[&str], room: usize) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    let mut current = String::new();
+    for word in words {
+        let joined = if current.is_empty() {
+            word.to_string()
+        } else {
+            format!("{current} {word}")
+        };
+        if width(&joined) <= room {
+            current = joined;
+            continue;
+        }
+        if !current.is_empty() {
+            out.push(std::mem::take(&mut current));
+        }
+        let lead = if out.is_empty() { "" } else { "  " };
+        let mut wrapped = wrap(&format!("{lead}{word}"), room);
+        current = wrapped.pop().unwrap_or_default();
+        out.extend(wrapped);
+    }
+    if !current.is_empty() {
+        out.push(current);
+    }
+    out
+}
+
 /// `text` quoted as it is, its runs of spaces kept, in lines of at most `room` columns
 /// indented by `indent`: each broken after a space in its second half where it has
 /// one, else where the room ends.
@@ -196,7 +226,26 @@ fn split_inside(line: &str, room: usize, indent: usize) -> (String, String) {
 
 #[cfg(test)]
 mod tests {
-    use super::{clip, quote, wrap};
+    use super::{clip, pack, quote, wrap};
+
+    #[test]
+    fn packed_words_stay_whole_where_a_line_holds_them() {
+        let words = ["canopy[88]", "from terrain.obj", "line 251:"];
+        assert_eq!(pack(&words, 40), ["canopy[88] from terrain.obj line 251:"]);
+        assert_eq!(
+            pack(&words, 30),
+            ["canopy[88] from terrain.obj", "  line 251:"]
+        );
+        assert_eq!(
+            pack(&words, 18),
+            ["canopy[88]", "  from terrain.obj", "  line 251:"]
+        );
+        // A word wider than a line wraps, the rest following it where there is room.
+        assert_eq!(
+            pack(&["from a/very/long/path/terrain.obj", "line 2:"], 20),
+            ["from", "  a/very/long/path/t", "  errain.obj line 2:"]
+        );
+    }
 
     #[test]
     fn a_quoted_line_keeps_its_spaces_and_breaks_after_one() {

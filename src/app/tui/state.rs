@@ -164,6 +164,21 @@ impl State {
         });
     }
 
+    /// Say the first of `texts` (the one that matters most) in the status line, with how
+    /// many more there are, and keep all of them in the log.
+    pub fn say_first_of(&mut self, texts: &[String]) {
+        let Some((first, rest)) = texts.split_first() else {
+            return;
+        };
+        self.say(first.as_str());
+        for text in rest {
+            self.remember(text);
+        }
+        if !rest.is_empty() {
+            self.message = Some(format!("{first} (and {} more: m lists them)", rest.len()));
+        }
+    }
+
     /// A reload failed: its error shows over the panels until the file loads again.
     pub fn reload_failed(&mut self, error: String) {
         self.remember(&error);

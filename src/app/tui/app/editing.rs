@@ -313,16 +313,15 @@ impl App {
     }
 
     /// Say what the scene's mesh files hold that is probably not meant (no triangles at
-    /// all, say), each in turn: the last stays on the status line, `m` lists them all.
-    /// After an edit, only what the scene `before` it did not hold.
+    /// all, say): the first on the status line, all of them in the log (`m`). After an
+    /// edit, only what the scene `before` it did not hold.
     pub(super) fn warn_about_meshes(&mut self, before: Option<&Scene>) {
         let known = before.map(Scene::mesh_warnings).unwrap_or_default();
-        for warning in self.state.scene.mesh_warnings() {
-            if !known.contains(&warning) {
-                self.state
-                    .say(format!("warning: {}", printable::line(&warning)));
-            }
-        }
+        let new: Vec<String> = (self.state.scene.mesh_warnings().into_iter())
+            .filter(|w| !known.contains(w))
+            .map(|w| format!("warning: {}", printable::line(&w)))
+            .collect();
+        self.state.say_first_of(&new);
     }
 
     /// The edit panel, on `target` (None: what the picked pixel shows).

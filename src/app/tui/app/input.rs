@@ -6,6 +6,7 @@ use crate::app::tui::component::{Action, Component, Handled};
 use crate::app::tui::focus::{Focus, Tab};
 use crate::app::tui::panels::overlay::Overlay;
 use crate::app::tui::panels::scroll::Scroll;
+use crate::app::tui::tree_list::LightGroup;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 use ratatui::layout::Position;
 
@@ -287,6 +288,13 @@ impl App {
         };
         let count = recording.tree.nodes().len();
         let at = self.panels.selected(&self.state);
+        // A distributed light's row comes before its first ray, the ray its id is.
+        let group = LightGroup::at(&recording.tree, &self.panels.selected_row(&self.state));
+        let by = if group.is_some() && by > 0 {
+            by - 1
+        } else {
+            by
+        };
         let to = at.saturating_add_signed(by).min(count.saturating_sub(1));
         self.act(Action::SelectRay(to));
     }

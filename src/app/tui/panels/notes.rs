@@ -2,6 +2,7 @@
 //! tree against the current one, each an instance of its own.
 
 use super::scroll::{self, Scroll};
+use crate::app::faces::Quote;
 use crate::app::tui::component::{Component, Context, Handled, Hint, panel};
 use crate::app::tui::fit;
 use crate::app::tui::layout::inner;
@@ -98,7 +99,10 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
             lines.put("in the way of any of them, by triangle:", Style::default());
         }
         lines.faces(&faces);
-        lines.put("its rays (→ opens them in the tree):", Style::default());
+        lines.put(
+            "its rays (each one's numbers on its own row):",
+            Style::default(),
+        );
         for ray in &group.rays {
             let summary = format!("[{}] {}", ray.id, node_summary(tree, ray));
             lines.put(&summary, Style::default());
@@ -131,10 +135,13 @@ impl Lines<'_, '_> {
         self.lines.extend(wrapped.map(|l| Line::styled(l, style)));
     }
 
-    /// Where each face line is, and the line as its file has it: its runs of spaces kept.
-    fn faces(&mut self, faces: &[(String, Option<String>)]) {
+    /// Where each face line is, its words kept together (`line 251:` stays one), and
+    /// the line as its file has it: its runs of spaces kept.
+    fn faces(&mut self, faces: &[(Vec<String>, Option<String>)]) {
         for (place, text) in faces {
-            self.put(place, Style::default());
+            let words: Vec<&str> = place.iter().map(String::as_str).collect();
+            self.lines
+                .extend(fit::pack(&words, self.room).into_iter().map(Line::raw));
             for quoted in text.iter().flat_map(|t| fit::quote(t, self.room, 2)) {
                 self.lines.push(Line::raw(quoted));
             }
@@ -143,9 +150,13 @@ impl Lines<'_, '_> {
 }
 
 /// The lines of their files that the mesh triangles `rays` met come from, each once:
-/// where it is (`canopy[104] from terrain.obj line 267:`) and what it says, or why that
-/// is not known. One ray's in the order it met them, several rays' by triangle.
-fn face_lines(ctx: &Context, tree: &RayTree, rays: &[&RayNode]) -> Vec<(String, Option<String>)> {
+/// where it is (`canopy[104]`, `from terrain.obj`, `line 267:`) and what it says, or why
+/// that is not known. One ray's in the order it met them, several rays' by triangle.
+fn face_lines(
+    ctx: &Context,
+    tree: &RayTree,
+    rays: &[&RayNode],
+) -> Vec<(Vec<String>, Option<String>)> {
     let mut met: Vec<(&RayNode, (usize, u32))> = rays
         .iter()
         .flat_map(|ray| ray.mesh_triangles().map(move |t| (*ray, t)))
@@ -160,10 +171,16 @@ fn face_lines(ctx: &Context, tree: &RayTree, rays: &[&RayNode]) -> Vec<(String, 
             continue;
         };
         let part = tree.part_name(object, Some(triangle));
-        let line = match (face.quote(), ray.hit) {
-            (Ok((place, text)), Some(_)) => (format!("from {place}:"), Some(text)),
-            (Ok((place, text)), None) => (format!("{part} from {place}:"), Some(text)),
-            (Err(why), _) => (why, None),
+        let line = match face.quote() {
+            Ok(Quote { file, line, text }) => {
+                // A shadow ray may meet several: each is named.
+                let named = ray.hit.is_none().then(|| part.into_owned());
+                let place = named
+                    .into_iter()
+                    .chain([format!("from {file}"), format!("line {line}:")]);
+                (place.collect(), Some(text))
+            }
+            Err(why) => (vec![why], None),
         };
         // Why lines are not looked up is said once, not for each triangle.
         if !faces.contains(&line) {

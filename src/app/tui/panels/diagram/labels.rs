@@ -19,8 +19,15 @@ const LABEL_CELLS: f64 = 6.0;
 
 /// The labels of the diagram, placed so that none covers another: the selected ray's
 /// first, then the eye, the lights, the objects and the other rays; those that find no
-/// room are left out, and so are those of points outside the view.
-pub(super) fn draw_labels(layout: &DiagramLayout, selected: usize, area: Rect, buf: &mut Buffer) {
+/// room are left out, and so are those of points outside the view. `selected` is the
+/// selected ray and, when a distributed light's row is selected (its first ray), the ids
+/// that row names.
+pub(super) fn draw_labels(
+    layout: &DiagramLayout,
+    (selected, ids): (usize, Option<&str>),
+    area: Rect,
+    buf: &mut Buffer,
+) {
     let (width, height) = (f64::from(area.width.max(1)), f64::from(area.height.max(1)));
     let cell_of = |p: DVec2| {
         let fx = (p.x - layout.x[0]) / (layout.x[1] - layout.x[0]);
@@ -39,7 +46,8 @@ pub(super) fn draw_labels(layout: &DiagramLayout, selected: usize, area: Rect, b
                     continue;
                 }
                 let text = if chosen {
-                    format!("[{}] {}{mark}", ray.node, ray.kind.name())
+                    let ids = ids.map_or_else(|| format!("[{}]", ray.node), str::to_string);
+                    format!("{ids} {}{mark}", ray.kind.name())
                 } else {
                     format!("{}{mark}", ray.node)
                 };

@@ -125,13 +125,15 @@ impl Component for DiagramPanel {
         let inner = block.inner(area);
         let layout = self.layout(ctx, inner);
         let selected = ctx.selected;
-        // A distributed light's row selected: all its rays are drawn as chosen.
+        // A distributed light's row selected: all its rays are drawn as chosen, and the
+        // label on the first names them all.
         let tree = ctx.state.recording.as_ref().map(|r| &r.tree);
-        let highlighted: Vec<usize> = match tree.and_then(|t| LightGroup::at(t, &ctx.selected_row))
-        {
+        let group = tree.and_then(|t| LightGroup::at(t, &ctx.selected_row));
+        let highlighted: Vec<usize> = match &group {
             Some(group) => group.rays.iter().map(|r| r.id).collect(),
             None => vec![selected],
         };
+        let ids = group.map(|g| g.ids());
         Canvas::default()
             .block(block)
             .marker(Marker::Braille)
@@ -159,7 +161,7 @@ impl Component for DiagramPanel {
             height: inner.height.saturating_sub(legend.len() as u16),
             ..inner
         };
-        draw_labels(&layout, selected, drawing, buf);
+        draw_labels(&layout, (selected, ids.as_deref()), drawing, buf);
         for (i, line) in legend.into_iter().enumerate() {
             let row = Rect {
                 y: drawing.bottom() + i as u16,
