@@ -9,7 +9,7 @@ use ratatui::crossterm::event::KeyCode::{self, Char, Down, Enter, Esc, Tab};
 use ratatui::crossterm::event::{KeyEvent, KeyModifiers};
 use raytree::app::preview::ColorMode;
 use raytree::app::source::SceneSource;
-use raytree::app::tui::{App, Effect, FileWatch, Tab as Shown};
+use raytree::app::tui::{App, Effect, FileWatch, Msg, Tab as Shown};
 use raytree::geometry::Shape;
 use raytree::scene::Scene;
 use std::path::{Path, PathBuf};
@@ -407,6 +407,25 @@ fn a_mesh_file_that_draws_nothing_is_said_on_start_reload_and_edit() {
         "{log:?}"
     );
     assert!(log[1].starts_with("reloaded "), "{log:?}");
+}
+
+#[test]
+fn a_reload_that_fails_the_same_way_again_is_logged_once() {
+    let (dir, obj, mut app) = scratch_mesh_app();
+    let failed = |app: &mut App| {
+        let result = Err(raytree::app::source::LoadError::Unfit {
+            file: obj.clone(),
+            reason: "is a directory, not a regular file".into(),
+        });
+        let source = app.state().source.clone();
+        app.handle(Msg::Reloaded { source, result });
+    };
+    let before = app.state().log.len();
+    failed(&mut app);
+    failed(&mut app);
+    assert_eq!(app.state().log.len(), before + 1, "{:?}", app.state().log);
+    assert!(app.state().reload_error.is_some());
+    drop(dir);
 }
 
 /// What the status line says when a mesh file changed but the scene read from it did not.

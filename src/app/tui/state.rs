@@ -179,8 +179,13 @@ impl State {
         }
     }
 
-    /// A reload failed: its error shows over the panels until the file loads again.
+    /// A reload failed: its error shows over the panels until the file loads again. The
+    /// same error again (the watch looking at a file that stays broken) is not logged
+    /// again, nor shown again once hidden.
     pub fn reload_failed(&mut self, error: String) {
+        if self.reload_error.as_ref() == Some(&error) {
+            return;
+        }
         self.remember(&error);
         self.reload_error = Some(error);
         self.reload_error_hidden = false;

@@ -81,8 +81,16 @@ impl FileWatch {
     /// Look at the file; the text, when it changed.
     fn look(&mut self) -> Option<Result<crate::app::source::SceneText, LoadError>> {
         // A file that is gone (an editor saving by renaming, a deleted copy) changes
-        // nothing: the last good scene stays until a file is there again.
-        let meta = std::fs::metadata(&self.path).ok()?;
+        // nothing: the last good scene stays until a file is there again. A symbolic
+        // link to nothing is there, though: that is said, once.
+        let Ok(meta) = std::fs::metadata(&self.path) else {
+            let link = std::fs::symlink_metadata(&self.path).is_ok();
+            if link && self.stamp.take().is_some() {
+                self.digest = None;
+                return Some(self.source.read());
+            }
+            return None;
+        };
         let stamp = Stamp::of(&meta);
         let mut meshes_changed = false;
         for (path, last) in &mut self.meshes {
@@ -180,6 +188,27 @@ mod tests {
         // Nothing writes to it: a plain open would wait for ever.
         let error = watch.poll().unwrap().unwrap_err().to_string();
         assert!(error.contains("is a FIFO (named pipe)"), "{error}");
+    }
+
+    #[test]
+    fn a_scene_that_becomes_a_link_to_nothing_is_said_once() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("s.toml");
+        std::fs::write(&path, SCENE).unwrap();
+        let mut watch = FileWatch::new(SceneSource::File(path.clone()));
+        // Gone: nothing to say (an editor may be saving by renaming).
+        std::fs::remove_file(&path).unwrap();
+        assert!(watch.poll().is_none());
+        std::os::unix::fs::symlink("gone.toml", &path).unwrap();
+        let error = watch.poll().unwrap().unwrap_err().to_string();
+        assert!(
+            error.contains("is a symbolic link to gone.toml, which does not exist"),
+            "{error}"
+        );
+        assert!(watch.poll().is_none(), "said once");
+        // The file it names comes: the scene loads.
+        std::fs::write(dir.path().join("gone.toml"), SCENE.replace("1.5", "0.5")).unwrap();
+        assert_eq!(radius(watch.poll()), Some(0.5));
     }
 
     #[test]
