@@ -683,6 +683,24 @@ fn the_steps_follow_the_selected_ray_and_the_tree_stays_open_from_pixel_to_pixel
 }
 
 #[test]
+fn a_probe_pixel_says_its_note_in_place_of_the_last_message() {
+    let mut app = common::app_on(SceneSource::Lesson(8), None, ColorMode::TrueColor);
+    app.say("a long message about the pixel left behind, which would take the status line's rows");
+    press(&mut app, &[Char('g'), Char('g')]);
+    assert_eq!(app.state().cursor, (230, 200));
+    assert_eq!(app.state().message, None);
+    // At 80 × 24 the whole note shows, to its end.
+    let shown = screen(&mut app, 80, 24);
+    let flat: String = shown
+        .lines()
+        .map(|l| l.trim_matches('"').trim_end())
+        .collect::<Vec<_>>()
+        .join(" ");
+    assert!(flat.contains("probe 2/4: in the penumbra"), "{shown}");
+    assert!(flat.contains("share of the unshadowed one"), "{shown}");
+}
+
+#[test]
 fn a_probe_opens_its_whole_tree() {
     let source = SceneSource::Lesson(20);
     let scene = source.load().unwrap();

@@ -375,6 +375,9 @@ impl App {
     /// anywhere in it.
     fn next_probe(&mut self) {
         if let Some((index, (x, y))) = self.state.next_probe() {
+            // The user moves on, as with any pick: the last message was about the pixel
+            // left, and the probe's note takes its room.
+            self.state.message = None;
             self.pick(x, y);
             self.state.probe = Some(index);
             self.open_everything = true;

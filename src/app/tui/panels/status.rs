@@ -97,6 +97,10 @@ pub fn draw_status(state: &State, area: Rect, buf: &mut Buffer) {
         .style(theme::STATUS)
         .wrap(Wrap { trim: false })
         .render(area, buf);
+    // More than the rows it may take: the last one ends in an ellipsis, not mid-word.
+    if rows(state, area.width) > area.height && !area.is_empty() {
+        buf[(area.right() - 1, area.bottom() - 1)].set_symbol("…");
+    }
     if let Some(fraction) = state.render_progress {
         let width = area.width.min(30);
         let gauge_area = Rect {
