@@ -86,10 +86,10 @@ fn obj_errors_name_the_scene_key_the_obj_file_and_its_line() {
         ),
         "{err}"
     );
-    // Or a line of no corners, an `l`; and normal 0 is no normal, not the fault.
+    // A polyline of no corners is no fault: polylines are not read.
     let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//0 2//1 3//1\nl\n";
-    let err = with_obj("", obj).unwrap_err().to_string();
-    assert!(err.contains("line 6 (`l`): expected corners"), "{err}");
+    assert_eq!(with_obj("", obj).unwrap().meshes[0].triangles, 1);
+    // Normal 0 is no normal, not the fault.
     let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//0 2//1 3//1\nf 1//9 2//1 3//1\n";
     let err = with_obj("", obj).unwrap_err().to_string();
     assert!(
@@ -295,6 +295,31 @@ fn a_mesh_that_draws_nothing_or_drops_triangles_is_warned_of() {
         warned("", &one_flat),
         ["mesh m: 1 of its 2 triangles in m.obj has no area and is left out"]
     );
+}
+
+#[test]
+fn a_polyline_is_no_surface() {
+    // tobj reads `l 1 2 3` as a face of three corners; a polyline is left out, however
+    // it is written, and the triangles after it keep their lines.
+    for polyline in ["l 1 2 3", "  l\t1 2 3 4", "l 1/1 2/1 3/1 # an edge"] {
+        let obj = format!("v -1 -1 0\nv 1 -1 0\nv 0 1 0\nv 0 2 0\nvt 0 0\n{polyline}\nf 1 2 3\n");
+        let scene = with_obj("", &obj).unwrap();
+        assert_eq!(scene.meshes[0].triangles, 1, "{polyline}");
+        assert_eq!(triangle(&scene, 0)[2], DVec3::new(0.0, 1.0, 0.0));
+        let line = raytree::scene::face_lines(obj.as_bytes(), &[0])
+            .remove(0)
+            .unwrap();
+        assert_eq!((line.line, line.text.as_str()), (7, "f 1 2 3"));
+    }
+    // Only polylines: nothing drawn, and said.
+    let obj = "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nl 1 2 3\n";
+    assert_eq!(
+        with_obj("", obj).unwrap().warnings(),
+        ["mesh m: m.obj holds no triangles: the mesh draws nothing"]
+    );
+    // A name with an l in it is no polyline.
+    let obj = "mtllib l.mtl\nv -1 -1 0\nv 1 -1 0\nv 0 1 0\nusemtl l\nf 1 2 3\n";
+    assert_eq!(with_obj("", obj).unwrap().meshes[0].triangles, 1);
 }
 
 #[test]

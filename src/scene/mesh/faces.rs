@@ -58,7 +58,8 @@ pub(super) struct Place {
 }
 
 /// The triangles a line makes when it is a face: `tobj` cuts a face of n corners into
-/// n − 2 (an `l` line of two corners, which it reads as a face and leaves out, makes none).
+/// n − 2 (a face of fewer than three, which it leaves out, makes none; an `l` line, a
+/// polyline, is no face: the reading makes it a comment before `tobj` sees it).
 pub(super) fn triangles_made(line: &[u8]) -> Option<u32> {
     corners(line).map(|(corners, _)| corners.saturating_sub(2) as u32)
 }
@@ -114,12 +115,10 @@ fn in_part(bytes: &[u8]) -> (Vec<u32>, u32) {
 }
 
 /// A face line's corners, and whether every one names a normal; None for another line.
-/// `tobj` reads `l` lines as faces too (of two corners, a line it leaves out; of more,
-/// a polygon).
 fn corners(line: &[u8]) -> Option<(usize, bool)> {
     if !line.is_ascii() {
         let line = before_comment(line);
-        return matches!(first_word(line), b"f" | b"l").then(|| {
+        return (first_word(line) == b"f").then(|| {
             corner_normals(line).fold((0, true), |(n, all), named| (n + 1, all && named))
         });
     }
@@ -129,7 +128,7 @@ fn corners(line: &[u8]) -> Option<(usize, bool)> {
     // up to a comment's `#`.
     let space = |b: u8| char::from(b).is_whitespace();
     let mut at = line.iter().position(|&b| !space(b))?;
-    if !matches!(line[at], b'f' | b'l') || line.get(at + 1).is_some_and(|&b| !space(b)) {
+    if line[at] != b'f' || line.get(at + 1).is_some_and(|&b| !space(b)) {
         return None;
     }
     at += 1;
@@ -167,10 +166,11 @@ mod tests {
                     f 2/1/1 4/1/1 3/1/1\n\
                     g other\n\
                     f\t1//1 2 3//1\r\n\
-                    l 1//1 2//1 3//1\n";
+                    l 1 2 3\n\
+                    f 1 2 3\n";
         // Triangle 0; the quad's 1 and 2, without normals; a line, none; 3; then a face
-        // with one corner without a normal, 4; and an `l` polygon, 5.
-        assert_eq!(without_normals(text.as_bytes()), vec![1, 2, 4]);
+        // with one corner without a normal, 4; a polyline of three corners, none; and 5.
+        assert_eq!(without_normals(text.as_bytes()), vec![1, 2, 4, 5]);
     }
 
     #[test]

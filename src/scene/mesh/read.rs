@@ -26,10 +26,42 @@ fn load(text: &mut impl std::io::BufRead) -> Result<Vec<tobj::Model>, tobj::Load
 /// (`f 1 2 3 # roof`) or a comment in another encoding. An error is then the first one
 /// past the comments, shown with its line as written.
 pub(super) fn models(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
-    match models_of(bytes, bytes) {
-        Err(_) if bytes.contains(&b'#') => models_of(&without_comments(bytes), bytes),
+    let shown = bytes;
+    let masked = without_polylines(bytes);
+    let bytes = masked.as_deref().unwrap_or(bytes);
+    match models_of(bytes, shown) {
+        Err(_) if bytes.contains(&b'#') => models_of(&without_comments(bytes), shown),
         read => read,
     }
+}
+
+/// The text with its `l` lines (polylines) made comments, the same length, when it has
+/// any: `tobj` reads an `l` line of three corners or more as a face, which it fills,
+/// but a polyline is no surface. An OBJ file's numbers hold no `l`, so the few there
+/// are (in `mtllib`, `usemtl`, comments) are found at once.
+fn without_polylines(bytes: &[u8]) -> Option<Vec<u8>> {
+    let mut polylines = Vec::new();
+    let mut next = 0;
+    for at in memchr::memchr_iter(b'l', bytes) {
+        if at < next {
+            continue;
+        }
+        let start = memchr::memrchr(b'\n', &bytes[..at]).map_or(0, |i| i + 1);
+        let end = memchr::memchr(b'\n', &bytes[at..]).map_or(bytes.len(), |i| at + i);
+        // The line's first `l` is its first word's only if it is the line's first one.
+        if first_word(&bytes[start..end]) == b"l" && !bytes[start..at].contains(&b'l') {
+            polylines.push(at);
+        }
+        next = end;
+    }
+    if polylines.is_empty() {
+        return None;
+    }
+    let mut masked = bytes.to_vec();
+    for at in polylines {
+        masked[at] = b'#';
+    }
+    Some(masked)
 }
 
 /// The text with the comments cut off its lines, the line ends kept: lines that are a
