@@ -258,6 +258,35 @@ fn signal_ends_the_inspector(signal: &str, code: i32) {
 }
 
 #[test]
+fn a_signal_says_the_edits_it_left_unsaved() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("edited.toml");
+    std::fs::copy("tests/scenes/whitted.toml", &scene).unwrap();
+    let text = std::fs::read_to_string(&scene).unwrap();
+    let tmux = run_inspector("unsaved", "", &format!("inspect {}", scene.display()));
+    tmux.wait_for("Ray tree of pixel 200,150");
+    tmux.keys(&[":set spheres.0.radius 0.5", "Enter"]);
+    tmux.wait_for("u undoes");
+    let pid = inspector_pid(&tmux);
+    assert!(
+        Command::new("kill")
+            .args(["-TERM", &pid])
+            .status()
+            .unwrap()
+            .success()
+    );
+    tmux.wait_for("exited-143");
+    let shown = tmux.screen().replace('\n', "");
+    assert!(shown.contains("warning: 1 edit to "), "{shown}");
+    assert!(
+        shown.contains("edited.toml not written (:write saves them)"),
+        "{shown}"
+    );
+    // The file is as it was.
+    assert_eq!(std::fs::read_to_string(&scene).unwrap(), text);
+}
+
+#[test]
 fn sigterm_ends_the_inspector_and_gives_the_terminal_back() {
     signal_ends_the_inspector("TERM", 143);
 }

@@ -120,6 +120,20 @@ pub fn run(source: SceneSource, scene: Scene, start: Start) -> Result<Option<i32
         });
     terminal::leave();
     background.stop();
+    // A signal ends the inspector without asking: edits it had not saved are said, so
+    // that they are not lost unnoticed (`q` asks first).
+    if let Ok(Some(_)) = result
+        && let Some(editor) = app.state().editor.as_ref().filter(|e| e.unsaved())
+    {
+        let edits = match editor.edits().len() {
+            1 => "1 edit".to_string(),
+            n => format!("{n} edits"),
+        };
+        eprintln!(
+            "warning: {edits} to {} not written (:write saves them)",
+            app.state().path_shown()
+        );
+    }
     result
 }
 
