@@ -339,13 +339,14 @@ fn a_scene_read_from_files_gives_its_mesh_and_hierarchy_to_the_next_reading() {
     let reuse = Reuse::of(&shown);
     assert_eq!(read(&reuse), shown);
     assert_eq!(reuse.taken(), 2, "the mesh and the hierarchy");
-    // A file changed since (a comment added) is read again; the hierarchy, over the
-    // same shapes, is taken still.
+    // A file changed since (a comment added) is read again, and the hierarchy built
+    // again: it is known by what its shapes are made from (the file's version), not by
+    // every number of a million triangles.
     let obj = std::fs::read_to_string(dir.path().join("terrain.obj")).unwrap();
     std::fs::write(dir.path().join("terrain.obj"), format!("{obj}# later\n")).unwrap();
     let reuse = Reuse::of(&shown);
     assert_eq!(read(&reuse), shown);
-    assert_eq!(reuse.taken(), 1, "the hierarchy only");
+    assert_eq!(reuse.taken(), 0, "nothing");
 }
 
 #[test]
@@ -377,11 +378,43 @@ fn a_scene_read_again_takes_its_unchanged_mesh_and_hierarchy_again() {
     read_with("rotate = [0, 10, 0]\n", &other);
     assert_eq!(
         reuse.taken(),
-        4,
-        "a vertex no face uses: the same triangles again"
+        3,
+        "other bytes (a vertex no face uses): all of it anew"
     );
     read_with("rotate = [0, 10, 0]\n", &other);
-    assert_eq!(reuse.taken(), 6);
+    assert_eq!(reuse.taken(), 5);
+}
+
+#[test]
+fn a_mesh_taken_again_is_not_read_again() {
+    use raytree::scene::{FileVersion, MeshFile};
+    use std::sync::Arc;
+    use std::sync::atomic::{AtomicUsize, Ordering::SeqCst};
+    let reads = Arc::new(AtomicUsize::new(0));
+    let version = AtomicUsize::new(7);
+    let files = |_: &str| {
+        let reads = reads.clone();
+        let version = FileVersion(Some(version.load(SeqCst) as u64));
+        Ok(MeshFile::later(version, move || {
+            reads.fetch_add(1, SeqCst);
+            Ok(LEANING.as_bytes().to_vec())
+        }))
+    };
+    let reuse = Reuse::default();
+    let read = |keys: &str| {
+        let text = scene_text(keys);
+        Scene::parse_reusing("mesh.toml", &text, &[], &files, &reuse).unwrap()
+    };
+    let first = read("smooth = true\n");
+    assert_eq!(reads.load(SeqCst), 1);
+    // Another light: the mesh of the same version is taken again, its file not read.
+    let again = read("smooth = true\n[[lights]]\nposition = [1, 2, 3]\n");
+    assert_eq!((reads.load(SeqCst), reuse.taken()), (1, 2));
+    assert_eq!(again.primitives, first.primitives);
+    // Another version of the file: read again.
+    version.store(8, SeqCst);
+    read("smooth = true\n");
+    assert_eq!(reads.load(SeqCst), 2);
 }
 
 fn mesh_scene() -> Scene {

@@ -83,11 +83,14 @@ impl SceneText {
 /// Mesh file `file` (as a scene names it) of a scene in `folder`: its bytes, and its
 /// version by its stamp when it was opened.
 pub fn read_mesh_file(folder: &Path, file: &str) -> Result<MeshFile, LoadError> {
-    let (bytes, meta) = read_with_metadata(&folder.join(file), MAX_MESH_BYTES, "mesh", MESH_FILE)?;
-    Ok(MeshFile {
-        bytes,
-        version: Stamp::of(&meta).version(),
-    })
+    let path = folder.join(file);
+    let (opened, meta) = open_regular_file(&path, MAX_MESH_BYTES, "mesh", MESH_FILE)?;
+    // Its version is its stamp when opened; its bytes are read from the file opened
+    // then, if they are needed at all.
+    let read = move || {
+        read_opened(opened, &path, MAX_MESH_BYTES, ("mesh", MESH_FILE)).map_err(mesh_file_fault)
+    };
+    Ok(MeshFile::later(Stamp::of(&meta).version(), read))
 }
 
 /// Why a mesh file cannot be read, said after its name as the scene gives it: where
@@ -221,6 +224,16 @@ fn read_with_metadata(
     expected: &str,
 ) -> Result<(Vec<u8>, std::fs::Metadata), LoadError> {
     let (file, meta) = open_regular_file(path, limit, what, expected)?;
+    Ok((read_opened(file, path, limit, (what, expected))?, meta))
+}
+
+/// The bytes of `file`, opened from `path` as [`read_regular_file`] opens it.
+fn read_opened(
+    file: std::fs::File,
+    path: &Path,
+    limit: u64,
+    (what, expected): (&'static str, &str),
+) -> Result<Vec<u8>, LoadError> {
     let mut bytes = Vec::new();
     // Read one byte past the limit to tell "at the limit" from "over it", even for
     // files whose size the metadata does not know (/proc).
@@ -234,7 +247,7 @@ fn read_with_metadata(
     if bytes.len() as u64 > limit {
         return Err(too_large(path, limit, what, expected));
     }
-    Ok((bytes, meta))
+    Ok(bytes)
 }
 
 /// A file opened to be read as a `what` (`expected` says what it should be), refused

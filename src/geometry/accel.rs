@@ -2,12 +2,15 @@
 //! as the paper does, the bounding volume hierarchy for large ones.
 
 use super::{Bvh, Ray, Shape, Span};
+use std::sync::Arc;
 
 /// How a scene finds the objects a ray may hit.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Accel {
-    /// None: test every object in order, as the paper does.
-    bvh: Option<Bvh>,
+    /// None: test every object in order, as the paper does. Shared: scenes read again
+    /// for an edit take the hierarchy of the one before, which for a million triangles
+    /// is some 60 MB to copy.
+    bvh: Option<Arc<Bvh>>,
     /// Objects no box can hold (planes), tested before the hierarchy.
     unbounded: Vec<usize>,
     count: usize,
@@ -37,7 +40,7 @@ impl Accel {
             }
         }
         Accel {
-            bvh: Some(Bvh::build(items)),
+            bvh: Some(Arc::new(Bvh::build(items))),
             unbounded,
             count,
         }

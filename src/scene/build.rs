@@ -91,7 +91,7 @@ pub(super) fn build(
         lights,
         materials: materials.list,
         accel: match outside.reuse {
-            Some(reuse) => reuse.accel(&primitives),
+            Some(reuse) => reuse.accel(&primitives, objects.len()),
             None => Accel::build(primitives.iter().map(|p| &p.shape)),
         },
         objects,

@@ -25,7 +25,7 @@ pub struct Reuse {
 /// A mesh as reading its file left it: its primitives, and what else was read.
 #[derive(Debug)]
 pub(super) struct KeptMesh {
-    pub key: u64,
+    pub key: MeshKey,
     pub primitives: Vec<Primitive>,
     pub normals: Option<SmoothNormals>,
     pub total: usize,
@@ -52,7 +52,7 @@ impl Reuse {
     }
 
     /// The mesh kept under `key`, if any, taken out (the scene read now keeps it again).
-    pub(super) fn take_mesh(&self, key: u64) -> Option<KeptMesh> {
+    pub(super) fn take_mesh(&self, key: MeshKey) -> Option<KeptMesh> {
         let mut kept = self.meshes.lock().ok()?;
         let at = kept.iter().position(|m| m.key == key)?;
         self.taken.fetch_add(1, Ordering::Relaxed);
@@ -77,7 +77,7 @@ impl Reuse {
             .iter()
             .enumerate()
             .filter(|(_, m)| m.version.0.is_some());
-        let meshes = meshes.map(|(i, m)| KeptMesh {
+        let meshes: Vec<KeptMesh> = (meshes.map(|(i, m)| KeptMesh {
             key: mesh_key(
                 (&[], m.version),
                 m.transform,
@@ -89,26 +89,41 @@ impl Reuse {
             total: m.triangles,
             // Read only for a smooth mesh, which had normals unless it is said not to.
             had_normals: !m.smooth_without_normals,
+        }))
+        .collect();
+        // The hierarchy is known by its meshes' keys: when every mesh has one.
+        let keys = meshes.iter().map(|m| m.key.shapes);
+        let accel = (meshes.len() == scene.meshes.len()).then(|| {
+            (
+                accel_key(&scene.primitives[..objects], keys),
+                scene.accel.clone(),
+            )
         });
         Reuse {
-            meshes: Mutex::new(meshes.collect()),
-            accel: Mutex::new(Some((accel_key(&scene.primitives), scene.accel.clone()))),
+            meshes: Mutex::new(meshes),
+            accel: Mutex::new(accel),
             taken: AtomicUsize::new(0),
         }
     }
 
-    /// The hierarchy over `primitives`: the one kept if it was built over the same
-    /// shapes, else a new one, kept for the next scene.
-    pub(super) fn accel(&self, primitives: &[Primitive]) -> Accel {
-        let key = accel_key(primitives);
+    /// The hierarchy over `primitives`, the scene's `objects` and then the triangles of
+    /// the meshes just kept: the one kept if it was built over the same shapes, else a
+    /// new one, kept for the next scene.
+    pub(super) fn accel(&self, primitives: &[Primitive], objects: usize) -> Accel {
+        let build = || Accel::build(primitives.iter().map(|p| &p.shape));
+        let Ok(meshes) = self.meshes.lock() else {
+            return build();
+        };
+        let key = accel_key(&primitives[..objects], meshes.iter().map(|m| m.key.shapes));
+        drop(meshes);
         let Ok(mut kept) = self.accel.lock() else {
-            return Accel::build(primitives.iter().map(|p| &p.shape));
+            return build();
         };
         if let Some((_, accel)) = kept.as_ref().filter(|(k, _)| *k == key) {
             self.taken.fetch_add(1, Ordering::Relaxed);
             return accel.clone();
         }
-        let accel = Accel::build(primitives.iter().map(|p| &p.shape));
+        let accel = build();
         *kept = Some((key, accel.clone()));
         accel
     }
@@ -122,14 +137,22 @@ pub(super) struct Outside<'a> {
     pub reuse: Option<&'a Reuse>,
 }
 
-/// The key of a mesh: its file's version (its bytes, when that is not known), and the
-/// numbers its triangles are made with.
+/// What a mesh is known by: what its triangles' shapes are made from (its file's version,
+/// or its bytes when that is not known, and the numbers of its transform), and the
+/// whole mesh (those, its smoothness and its place among the scene's objects).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) struct MeshKey {
+    pub shapes: u64,
+    pub mesh: u64,
+}
+
+/// The key of a mesh read from `bytes` of `version` with the transform's `numbers`.
 pub(super) fn mesh_key(
     (bytes, version): (&[u8], FileVersion),
     numbers: [DVec3; 3],
     smooth: bool,
     entity: u32,
-) -> u64 {
+) -> MeshKey {
     let mut hash = DefaultHasher::new();
     match version.0 {
         Some(version) => hash.write_u64(version),
@@ -138,16 +161,25 @@ pub(super) fn mesh_key(
     for x in numbers.iter().flat_map(|v| v.to_array()) {
         hash.write_u64(x.to_bits());
     }
+    let shapes = hash.finish();
     hash.write_u8(u8::from(smooth));
     hash.write_u32(entity);
-    hash.finish()
+    MeshKey {
+        shapes,
+        mesh: hash.finish(),
+    }
 }
 
-/// The key of a hierarchy: every number of the shapes it is built over.
-fn accel_key(primitives: &[Primitive]) -> u64 {
+/// The key of a hierarchy: every number of the objects' shapes, then what the shapes
+/// of the meshes' triangles after them are made from (so that a million triangles are
+/// not hashed again with each edit; a mesh read flat or smooth has the same shapes).
+fn accel_key(objects: &[Primitive], meshes: impl Iterator<Item = u64>) -> u64 {
     let mut hash = DefaultHasher::new();
-    for p in primitives {
+    for p in objects {
         shape_bits(&p.shape, &mut hash);
+    }
+    for key in meshes {
+        hash.write_u64(key);
     }
     hash.finish()
 }

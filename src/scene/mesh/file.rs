@@ -1,25 +1,67 @@
-//! A mesh file as the layer above reads it for a scene: its bytes, and which version of
-//! the file they are.
+//! A mesh file as the layer above gives it for a scene: which version of the file it is,
+//! and its bytes, read when they are needed.
+
+use std::fmt;
 
 /// Gives a mesh file named in a scene (its `file`, as written), or why not.
 pub type MeshFiles<'a> = &'a dyn Fn(&str) -> Result<MeshFile, String>;
 
-/// A mesh file as read for a scene.
-#[derive(Clone, Debug, Default)]
+/// A mesh file as given for a scene: which version of the file it is, and its bytes,
+/// given or read the first time they are asked for. A mesh kept from the reading
+/// before, of a file of the same version, needs none: the inspector's edits of a scene
+/// with a large mesh do not read its file again for each step.
 pub struct MeshFile {
-    /// Its bytes.
-    pub bytes: Vec<u8>,
-    /// Which version of the file they are, as the reader tells versions apart.
+    /// Which version of the file it is, as the reader tells versions apart.
     pub version: FileVersion,
+    bytes: Option<Vec<u8>>,
+    read: Option<Reading>,
+}
+
+/// How a mesh file's bytes are read, when they are.
+type Reading = Box<dyn FnOnce() -> Result<Vec<u8>, String>>;
+
+impl MeshFile {
+    /// A file of a known `version`, whose bytes `read` gives when they are needed.
+    pub fn later(
+        version: FileVersion,
+        read: impl FnOnce() -> Result<Vec<u8>, String> + 'static,
+    ) -> MeshFile {
+        MeshFile {
+            version,
+            bytes: None,
+            read: Some(Box::new(read)),
+        }
+    }
+
+    /// Its bytes, read now if they were not (or why they cannot be).
+    pub fn bytes(&mut self) -> Result<&[u8], String> {
+        if let Some(read) = self.read.take() {
+            self.bytes = Some(read()?);
+        }
+        self.bytes
+            .as_deref()
+            .ok_or_else(|| "it could not be read".to_string())
+    }
 }
 
 impl From<Vec<u8>> for MeshFile {
     /// The bytes of a file whose versions are not told apart (given from memory).
     fn from(bytes: Vec<u8>) -> MeshFile {
         MeshFile {
-            bytes,
             version: FileVersion::default(),
+            bytes: Some(bytes),
+            read: None,
         }
+    }
+}
+
+impl fmt::Debug for MeshFile {
+    // The version and how many bytes are read, not the bytes.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("MeshFile")
+            .field("version", &self.version)
+            .field("bytes", &self.bytes.as_ref().map(Vec::len))
+            .finish()
     }
 }
 

@@ -244,17 +244,25 @@ pub(super) fn meshes(
         let entity = (first_entity + i) as u32;
         let (read, version) = {
             // The file's bytes go as soon as its triangles are read.
-            let MeshFile { bytes, version } =
-                files(file).map_err(|why| at(format!("in mesh file \"{file}\": {why}")))?;
+            let cannot_read = |why| at(format!("in mesh file \"{file}\": {why}"));
+            let mut mesh_file = files(file).map_err(cannot_read)?;
+            let version = mesh_file.version;
             // Only a reading that may reuse pays for a key (a hash of the file's bytes
-            // when their version is not known).
-            let key = outside.reuse.map(|reuse| {
-                let numbers = [scale, rotate, translate];
-                (
-                    reuse,
-                    mesh_key((&bytes, version), numbers, spec.smooth, entity),
-                )
-            });
+            // when their version is not known: only then are they read for it).
+            let key = match outside.reuse {
+                Some(reuse) => {
+                    let bytes = match version.0 {
+                        Some(_) => &[][..],
+                        None => mesh_file.bytes().map_err(cannot_read)?,
+                    };
+                    let numbers = [scale, rotate, translate];
+                    Some((
+                        reuse,
+                        mesh_key((bytes, version), numbers, spec.smooth, entity),
+                    ))
+                }
+                None => None,
+            };
             match key.and_then(|(reuse, key)| reuse.take_mesh(key)) {
                 Some(mesh) => {
                     primitives.extend_from_slice(&mesh.primitives);
@@ -267,7 +275,8 @@ pub(super) fn meshes(
                     (read, version)
                 }
                 None => {
-                    let read = read_obj(&bytes, &transform, spec.smooth, (primitives, entity))
+                    let bytes = mesh_file.bytes().map_err(cannot_read)?;
+                    let read = read_obj(bytes, &transform, spec.smooth, (primitives, entity))
                         .map_err(|why| at(format!("in mesh file \"{file}\", {why}")))?;
                     if let Some((_, key)) = key {
                         kept.push(KeptMesh {
