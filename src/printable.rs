@@ -4,7 +4,9 @@
 //! download; a control character among them (ESC starting a sequence that sets the
 //! terminal's title or writes the clipboard, BEL, a C1 code) must never reach a terminal
 //! raw. Everything that echoes such text to a terminal or into a figure passes it through
-//! here, which shows each control character as a visible `\u{..}` escape.
+//! here, which shows each control character as a visible `\u{..}` escape; so are the
+//! characters that reorder the text around them (the bidirectional overrides and
+//! isolates), with which a name could show as another.
 
 use std::borrow::Cow;
 use std::fmt::Write;
@@ -25,7 +27,7 @@ pub fn describe(c: char) -> String {
 }
 
 fn escape(text: &str, keep: impl Fn(char) -> bool) -> Cow<'_, str> {
-    let unsafe_char = |c: char| c.is_control() && !keep(c);
+    let unsafe_char = |c: char| (c.is_control() || reorders(c)) && !keep(c);
     if !text.chars().any(unsafe_char) {
         return Cow::Borrowed(text);
     }
@@ -40,6 +42,12 @@ fn escape(text: &str, keep: impl Fn(char) -> bool) -> Cow<'_, str> {
     Cow::Owned(out)
 }
 
+/// Whether `c` changes the order in which the text around it is shown: the embeddings
+/// and overrides (U+202A–U+202E) and the isolates (U+2066–U+2069).
+fn reorders(c: char) -> bool {
+    matches!(c, '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}')
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -51,5 +59,8 @@ mod tests {
         assert_eq!(line("two\nlines"), "two\\u{a}lines");
         assert_eq!(text("two\nlines\tand\r"), "two\nlines\tand\\u{d}");
         assert!(matches!(line("plain · text"), Cow::Borrowed(_)));
+        // A right-to-left override would show "lamp\u{202e}gnp" as "lamppng".
+        assert_eq!(line("lamp\u{202e}gnp"), "lamp\\u{202e}gnp");
+        assert_eq!(text("a\u{2066}b\n"), "a\\u{2066}b\n");
     }
 }

@@ -666,7 +666,9 @@ fn the_image_commands_say_what_a_mesh_file_holds_that_draws_nothing() {
         );
     }
     assert!(std::fs::metadata(png).unwrap().len() > 0);
-    // diff says the second scene's too, once: through a file or through --set.
+    // diff says the second scene's too, once, naming the scene: through a file or
+    // through --set.
+    let said = "mesh thing: bare.obj holds no triangles: the mesh draws nothing\n";
     let good = dir.join("good.toml");
     std::fs::write(&good, text.replace("bare.obj", "good.obj")).unwrap();
     std::fs::write(
@@ -693,6 +695,15 @@ fn the_image_commands_say_what_a_mesh_file_holds_that_draws_nothing() {
             stderr(&out).matches(said).count(),
             1,
             "{args:?}: {}",
+            stderr(&out)
+        );
+        let named = [
+            "bare.toml: mesh thing",
+            "meshes.0.file=bare.obj: mesh thing",
+        ];
+        assert!(
+            named.iter().any(|n| stderr(&out).contains(n)),
+            "{}",
             stderr(&out)
         );
     }

@@ -37,17 +37,19 @@ impl Diff {
         }
         let a = self.scene.source();
         let b = self.other.map_or_else(|| a.clone(), SceneSource::File);
-        let scene_a = self.size.load(&a, &[])?;
+        let scene_a = self.size.apply(a.load()?)?;
         let scene_b = self.size.apply(b.load_with(&self.settings)?)?;
-        // The second scene's warnings, but for those of the first, said already.
-        warn_about_meshes(&scene_b, &scene_a.mesh_warnings());
-        let tree_a = pixel_recording(&scene_a, self.pixel)?;
-        let tree_b = pixel_recording(&scene_b, self.pixel)?;
+        let label_a = a.path().display().to_string();
         let mut label_b = b.path().display().to_string();
         for s in &self.settings {
             label_b += &format!(" --set {}", s.text);
         }
-        let diff = diff_recordings(&tree_a, &a.path().display().to_string(), &tree_b, &label_b);
+        // Each scene's warnings, named: the second's but for those of the first.
+        warn_about_meshes(&scene_a, &[], Some(&label_a));
+        warn_about_meshes(&scene_b, &scene_a.mesh_warnings(), Some(&label_b));
+        let tree_a = pixel_recording(&scene_a, self.pixel)?;
+        let tree_b = pixel_recording(&scene_b, self.pixel)?;
+        let diff = diff_recordings(&tree_a, &label_a, &tree_b, &label_b);
         print(&diff.text)
     }
 }

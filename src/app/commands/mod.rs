@@ -181,17 +181,19 @@ impl SizeArgs {
     /// stderr, as a blank image would not say why.
     pub fn load(self, source: &SceneSource, settings: &[Override]) -> Result<Scene, CommandError> {
         let scene = self.apply(source.load_with(settings)?)?;
-        warn_about_meshes(&scene, &[]);
+        warn_about_meshes(&scene, &[], None);
         Ok(scene)
     }
 }
 
 /// Say on stderr what `scene`'s mesh files hold that is probably not meant, but for the
-/// warnings `known` (said already, of another scene).
-pub fn warn_about_meshes(scene: &Scene, known: &[String]) {
+/// warnings `known` (said already, of another scene); `of` names the scene, when a
+/// command reads two.
+pub fn warn_about_meshes(scene: &Scene, known: &[String], of: Option<&str>) {
+    let of = of.map_or_else(String::new, |name| format!("{}: ", printable::line(name)));
     for warning in scene.mesh_warnings() {
         if !known.contains(&warning) {
-            eprintln!("warning: {}", printable::line(&warning));
+            eprintln!("warning: {of}{}", printable::line(&warning));
         }
     }
 }
