@@ -410,6 +410,66 @@ fn a_mesh_file_that_draws_nothing_is_said_on_start_reload_and_edit() {
 }
 
 #[test]
+fn a_mesh_file_only_an_edit_names_is_watched() {
+    let (dir, obj, mut app) = scratch_mesh_app();
+    let other = dir.path().join("other.obj");
+    std::fs::copy(&obj, &other).unwrap();
+    let mut watch = FileWatch::new(app.state().source.clone());
+    let effects = command(&mut app, "set meshes.0.file \"other.obj\"");
+    // The app hands the watch the files the edited scene read.
+    let files = effects.into_iter().find_map(|e| match e {
+        Effect::WatchMeshes(files) => Some(files),
+        _ => None,
+    });
+    let files = files.expect("the mesh files to watch");
+    assert!(
+        files.iter().any(|(f, _)| f.ends_with("other.obj")),
+        "{files:?}"
+    );
+    watch.also_watch(files);
+    assert!(watch.poll().is_none());
+    // other.obj changes on disk: the scene is read again, the edit applied again.
+    let text = std::fs::read_to_string(&other).unwrap();
+    std::fs::write(&other, format!("# moved\n{text}")).unwrap();
+    reload(&mut app, &mut watch);
+    assert!(
+        message(&app).contains("other.obj changed"),
+        "{}",
+        message(&app)
+    );
+    assert_eq!(app.state().scene.meshes[0].file, "other.obj");
+}
+
+#[test]
+fn each_set_typed_is_an_edit_of_its_own() {
+    let (_dir, _, mut app) = scratch_app();
+    command(&mut app, "set spheres.0.radius 0.6");
+    command(&mut app, "set spheres.0.radius 0.7");
+    assert_eq!(radius(&app.state().scene, "glass"), 0.7);
+    press(&mut app, &[Char('u')]);
+    assert_eq!(radius(&app.state().scene, "glass"), 0.6);
+}
+
+#[test]
+fn an_edit_refused_while_a_reload_failed_is_said_beside_it() {
+    let (_dir, _, mut app) = scratch_mesh_app();
+    let result = Err(raytree::app::source::LoadError::Unfit {
+        file: "terrain.obj".into(),
+        reason: "is a directory, not a regular file".into(),
+    });
+    let source = app.state().source.clone();
+    app.handle(Msg::Reloaded { source, result });
+    command(&mut app, "set lights.0.intensity -1");
+    let shown = screen(&mut app, 160, 40);
+    let status: String = shown.lines().rev().take(4).collect();
+    assert!(status.contains("reload failed"), "{shown}");
+    assert!(
+        status.contains("refused: set lights.0.intensity -1"),
+        "{shown}"
+    );
+}
+
+#[test]
 fn a_reload_that_fails_the_same_way_again_is_logged_once() {
     let (dir, obj, mut app) = scratch_mesh_app();
     let failed = |app: &mut App| {

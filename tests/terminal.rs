@@ -279,7 +279,7 @@ fn a_signal_says_the_edits_it_left_unsaved() {
     let shown = tmux.screen().replace('\n', "");
     assert!(shown.contains("warning: 1 edit to "), "{shown}");
     assert!(
-        shown.contains("edited.toml not written (:write saves them)"),
+        shown.contains("edited.toml not written (:write saves it)"),
         "{shown}"
     );
     // The file is as it was.

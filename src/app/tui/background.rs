@@ -10,7 +10,8 @@ use crate::app::output::OutputPath;
 use crate::app::render::{render_in, write_png};
 use crate::app::source::SceneSource;
 use crate::app::view::View;
-use crate::scene::Scene;
+use crate::scene::{FileVersion, Scene};
+use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 use std::sync::mpsc::Sender;
 use std::sync::{Arc, Condvar, Mutex};
@@ -28,9 +29,14 @@ pub struct Background {
     trees: Worker<TreeJob>,
     previews: Worker<PreviewJob>,
     differences: Worker<DifferenceJob>,
-    watch: Option<Arc<AtomicBool>>,
+    /// The watch's thread: its stop switch, and the mesh files of the scene shown it is
+    /// to watch too (taken at its next look).
+    watch: Option<(Arc<AtomicBool>, ShownMeshes)>,
     render: Option<RenderJob>,
 }
+
+/// Mesh files handed to the watch's thread, each with the version the scene shown read.
+type ShownMeshes = Arc<Mutex<Option<Vec<(PathBuf, FileVersion)>>>>;
 
 impl Background {
     /// Start the workers and the watch on `source`; results go to `tx`.
@@ -79,6 +85,13 @@ impl Background {
             Effect::Preview(job) => self.previews.submit(job),
             Effect::Compare(job) => self.differences.submit(job),
             Effect::Watch(source) => self.watch(source),
+            Effect::WatchMeshes(files) => {
+                if let Some((_, shown)) = &self.watch
+                    && let Ok(mut shown) = shown.lock()
+                {
+                    *shown = Some(files);
+                }
+            }
             Effect::Open(source) => {
                 let tx = self.tx.clone();
                 std::thread::spawn(move || {
@@ -106,18 +119,23 @@ impl Background {
 
     /// Watch `source` from now on, and no other.
     fn watch(&mut self, source: SceneSource) {
-        if let Some(old) = self.watch.take() {
+        if let Some((old, _)) = self.watch.take() {
             // Not joined: a look at the file may be slow, and the old thread's last report
             // is ignored by the app (it names its source).
             old.store(true, Ordering::Relaxed);
         }
         let stop = Arc::new(AtomicBool::new(false));
         let stopped = Arc::clone(&stop);
+        let shown: ShownMeshes = Arc::default();
+        let meshes = Arc::clone(&shown);
         let tx = self.tx.clone();
         std::thread::spawn(move || {
             let mut watch = FileWatch::new(source.clone());
             while !stopped.load(Ordering::Relaxed) {
                 std::thread::sleep(FILE_POLL);
+                if let Some(files) = meshes.lock().ok().and_then(|mut m| m.take()) {
+                    watch.also_watch(files);
+                }
                 let reading = || {
                     let _ = tx.send(Msg::Rereading {
                         source: source.clone(),
@@ -134,14 +152,14 @@ impl Background {
                 }
             }
         });
-        self.watch = Some(stop);
+        self.watch = Some((stop, shown));
     }
 
     /// Stop every thread. A render still tracing is left to end with the process (it
     /// has written nothing yet); one writing its file is waited for, so that no
     /// temporary file is left behind.
     pub fn stop(&mut self) {
-        if let Some(watch) = self.watch.take() {
+        if let Some((watch, _)) = self.watch.take() {
             watch.store(true, Ordering::Relaxed);
         }
         self.trees.stop();

@@ -9,7 +9,7 @@ use crate::app::preview::Pixels;
 use crate::app::reference::Difference;
 use crate::app::source::{LoadError, SceneSource};
 use crate::app::view::View;
-use crate::scene::Scene;
+use crate::scene::{FileVersion, Scene};
 use crate::tree::PixelRecording;
 use ratatui::crossterm::event::Event;
 use std::path::PathBuf;
@@ -97,6 +97,9 @@ pub enum Effect {
     Open(SceneSource),
     /// Watch this source's file for changes from now on (and no other).
     Watch(SceneSource),
+    /// Watch these mesh files too, each against the version the scene shown read: an
+    /// edit may name a file the scene's own text does not.
+    WatchMeshes(Vec<(PathBuf, FileVersion)>),
     /// Leave the inspector.
     Quit,
 }

@@ -125,12 +125,12 @@ pub fn run(source: SceneSource, scene: Scene, start: Start) -> Result<Option<i32
     if let Ok(Some(_)) = result
         && let Some(editor) = app.state().editor.as_ref().filter(|e| e.unsaved())
     {
-        let edits = match editor.edits().len() {
-            1 => "1 edit".to_string(),
-            n => format!("{n} edits"),
+        let (edits, them) = match editor.edits().len() {
+            1 => ("1 edit".to_string(), "it"),
+            n => (format!("{n} edits"), "them"),
         };
         eprintln!(
-            "warning: {edits} to {} not written (:write saves them)",
+            "warning: {edits} to {} not written (:write saves {them})",
             app.state().path_shown()
         );
     }

@@ -186,6 +186,8 @@ impl State {
         if self.reload_error.as_ref() == Some(&error) {
             return;
         }
+        // The error takes the status line; what is said after it shows beside it.
+        self.message = None;
         self.remember(&error);
         self.reload_error = Some(error);
         self.reload_error_hidden = false;

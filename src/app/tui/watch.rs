@@ -10,7 +10,7 @@
 
 use crate::app::source::{LoadError, SceneSource, SceneText};
 use crate::app::stamp::Stamp;
-use crate::scene::{Scene, SceneDocument};
+use crate::scene::{FileVersion, Scene, SceneDocument};
 use std::hash::{DefaultHasher, Hash, Hasher};
 use std::path::PathBuf;
 use std::time::{Duration, SystemTime};
@@ -30,6 +30,9 @@ pub struct FileWatch {
     racy: bool,
     /// The mesh files the text names, with their stamps when last looked at.
     meshes: Vec<(PathBuf, Option<Stamp>)>,
+    /// The mesh files the scene shown read (an edit may name one the text does not),
+    /// with the versions it read, or the version last looked at.
+    shown: Vec<(PathBuf, Option<FileVersion>)>,
 }
 
 /// The mesh files a scene's text names (`meshes.N.file`, from its folder), read from
@@ -59,9 +62,15 @@ impl FileWatch {
             digest: None,
             racy: false,
             meshes: Vec::new(),
+            shown: Vec::new(),
         };
         watch.look();
         watch
+    }
+
+    /// Watch the mesh files the scene shown read too, against the versions it read.
+    pub fn also_watch(&mut self, files: Vec<(PathBuf, FileVersion)>) {
+        self.shown = files.into_iter().map(|(f, v)| (f, Some(v))).collect();
     }
 
     /// The file's new scene (or why it does not load) if its content changed since the
@@ -96,6 +105,18 @@ impl FileWatch {
         for (path, last) in &mut self.meshes {
             let now = std::fs::metadata(path).ok().map(|m| Stamp::of(&m));
             meshes_changed |= now != *last;
+            *last = now;
+        }
+        for (path, last) in &mut self.shown {
+            let now = std::fs::metadata(path)
+                .ok()
+                .map(|m| Stamp::of(&m).version());
+            // A version is compared by `other_than` (its `==` says nothing).
+            let changed = match (now, *last) {
+                (Some(now), Some(last)) => now.other_than(last),
+                (now, last) => now.is_some() != last.is_some(),
+            };
+            meshes_changed |= changed;
             *last = now;
         }
         if Some(stamp) == self.stamp && !self.racy && !meshes_changed {
@@ -209,6 +230,27 @@ mod tests {
         // The file it names comes: the scene loads.
         std::fs::write(dir.path().join("gone.toml"), SCENE.replace("1.5", "0.5")).unwrap();
         assert_eq!(radius(watch.poll()), Some(0.5));
+    }
+
+    #[test]
+    fn a_mesh_file_the_scene_shown_read_is_watched_too() {
+        // An edit made the scene shown read m.obj, which its file does not name.
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("s.toml");
+        std::fs::write(&path, SCENE).unwrap();
+        let mesh = dir.path().join("m.obj");
+        std::fs::write(&mesh, "v 0 0 0\n").unwrap();
+        let version = Stamp::of(&std::fs::metadata(&mesh).unwrap()).version();
+        let mut watch = FileWatch::new(SceneSource::File(path.clone()));
+        watch.also_watch(vec![(mesh.clone(), version)]);
+        assert!(watch.poll().is_none(), "the version read");
+        std::fs::write(&mesh, "v 0 0 0\nv 1 0 0\n").unwrap();
+        assert_eq!(
+            radius(watch.poll()),
+            Some(1.5),
+            "the scene file's text, read again"
+        );
+        assert!(watch.poll().is_none(), "seen once");
     }
 
     #[test]

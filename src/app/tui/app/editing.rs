@@ -24,10 +24,11 @@ impl App {
     /// Start with `--set` settings applied: edits of the scene not yet saved.
     pub fn apply_settings(&mut self, settings: &[Override]) {
         for setting in settings {
-            self.edit(Edit::Set {
+            let set = Edit::Set {
                 key: setting.key.clone(),
                 value: setting.value.clone(),
-            });
+            };
+            self.edit(set, false);
         }
     }
 
@@ -67,7 +68,7 @@ impl App {
             Err(why) => return self.state.say(why),
         };
         match command {
-            Command::Edit(edit) => self.edit(edit),
+            Command::Edit(edit) => self.edit(edit, false),
             Command::Undo => self.undo(),
             Command::Redo => self.redo(),
             Command::Write(path) => self.write(path),
@@ -79,15 +80,14 @@ impl App {
 
     /// Change the scene: the edit is checked as the file would be, and refused with the
     /// loader's own message if it does not load. The tree before it stays pinned, to
-    /// compare with.
-    pub fn edit(&mut self, edit: Edit) {
-        let merging = matches!(
-            (self.state.editor.as_ref().and_then(|e| e.edits().last()), &edit),
-            (Some(Edit::Set { key: a, .. }), Edit::Set { key: b, .. }) if a == b
-        );
+    /// compare with. With `step` (the edit panel's + and −), a new value for the key the
+    /// last edit set replaces that edit, and the tree pinned before it stays.
+    pub fn edit(&mut self, edit: Edit, step: bool) {
+        let merging =
+            step && (self.state.editor.as_ref()).is_some_and(|editor| editor.steps_last(&edit));
         let what = edit.to_string();
         let result = match self.editor() {
-            Ok(editor) => editor.apply(edit),
+            Ok(editor) => editor.apply(edit, step),
             Err(why) => return self.state.say(why),
         };
         match result {
@@ -224,7 +224,7 @@ impl App {
                 .count()
         };
         let before = spheres(&self.state.scene);
-        self.edit(Edit::Add {
+        let add = Edit::Add {
             kind: "sphere".into(),
             name: None,
             fields: vec![
@@ -234,7 +234,8 @@ impl App {
                 ),
                 ("radius".into(), number_text(radius)),
             ],
-        });
+        };
+        self.edit(add, false);
         if spheres(&self.state.scene) > before {
             self.open_edit(Some(format!("spheres.{before}")));
         }
@@ -287,6 +288,7 @@ impl App {
             // triangles come from may have moved (a comment added): the scene read now
             // knows the versions of the files they are in.
             self.state.scene = Arc::new(scene);
+            self.watch_meshes_shown();
             self.look_faces_up_again();
             if !files.is_empty() {
                 self.state.say(format!(
@@ -304,12 +306,23 @@ impl App {
         self.state
             .say(format!("reloaded {}{why}{note}", self.state.path_shown()));
         self.warn_about_meshes(None);
+        self.watch_meshes_shown();
         // The same pixel, inside the new image, and a fresh preview (the old one shows
         // until it comes).
         let (x, y) = self.state.cursor;
         self.pick(x, y);
         self.trace_preview(true);
         self.compare();
+    }
+
+    /// Have the watch look at the mesh files the scene shown read, against the versions
+    /// it read: an edit may name one the scene file does not (`:set meshes.0.file`).
+    pub(super) fn watch_meshes_shown(&mut self) {
+        let folder = self.state.source.folder();
+        let files = (self.state.scene.meshes.iter())
+            .map(|m| (folder.join(&m.file), m.version))
+            .collect();
+        self.effects.push(Effect::WatchMeshes(files));
     }
 
     /// Say what the scene's mesh files hold that is probably not meant (no triangles at
@@ -384,6 +397,7 @@ impl App {
             format!("{what} · as in the file again, Ctrl-R redoes")
         });
         self.warn_about_meshes(Some(&before));
+        self.watch_meshes_shown();
     }
 }
 

@@ -247,7 +247,8 @@ impl App {
                 self.panels.tree.view.select(path);
                 self.follow_selection();
             }
-            Action::Edit(edit) => self.edit(edit),
+            // The edit panel's steps of a value.
+            Action::Edit(edit) => self.edit(edit, true),
             Action::Prompt(text) => self.prompt(&text),
             Action::Focus(focus) => self.focus_on(focus),
             // A step shown: its ray is selected.

@@ -65,7 +65,10 @@ fn status_line(state: &State) -> Line<'static> {
             ),
             theme::ERROR,
         ));
-    } else if let Some(message) = &state.message {
+    }
+    // Said after the reload failed (that clears the message before it): an edit refused
+    // meanwhile must not look applied.
+    if let Some(message) = &state.message {
         spans.push(Span::raw(format!("│ {message} ")));
     }
     // A probe's note, while the cursor is on its pixel.
