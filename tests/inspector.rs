@@ -701,6 +701,21 @@ fn a_probe_pixel_says_its_note_in_place_of_the_last_message() {
 }
 
 #[test]
+fn a_status_line_wrapped_by_words_gets_the_rows_it_needs() {
+    // Messages of words that leave the ends of rows empty: counted by characters they
+    // would fit a row fewer than they take, and their last word would be cut.
+    for n in 8..20 {
+        let mut app = app_for(Path::new(SCENE));
+        let words: Vec<String> = (0..n)
+            .map(|i| format!("word{i}-{}", "x".repeat(i % 9)))
+            .collect();
+        app.say(format!("{} finis", words.join(" ")));
+        let shown = screen(&mut app, 80, 24);
+        assert!(shown.contains("finis"), "{n} words\n{shown}");
+    }
+}
+
+#[test]
 fn a_probe_opens_its_whole_tree() {
     let source = SceneSource::Lesson(20);
     let scene = source.load().unwrap();

@@ -85,11 +85,13 @@ fn status_line(state: &State) -> Line<'static> {
     Line::from(spans)
 }
 
-/// The rows the status line needs at `width` columns: a long message wraps rather than
-/// being cut (up to the layout's limit).
+/// The rows the status line needs at `width` columns, wrapped by words as it is drawn: a
+/// long message wraps rather than being cut (up to the layout's limit).
 pub fn rows(state: &State, width: u16) -> u16 {
-    let chars = status_line(state).width();
-    chars.div_ceil(usize::from(width.max(1))).max(1) as u16
+    let wrapped = Paragraph::new(status_line(state)).wrap(Wrap { trim: false });
+    wrapped
+        .line_count(width.max(1))
+        .clamp(1, usize::from(u16::MAX)) as u16
 }
 
 /// The status line, wrapped to its area (its rows above the last over the panels).
