@@ -651,19 +651,20 @@ fn the_image_commands_say_what_a_mesh_file_holds_that_draws_nothing() {
     let said = "warning: mesh thing: bare.obj holds no triangles: the mesh draws nothing\n";
     let png = dir.join("out.png");
     let (scene, png) = (scene.to_str().unwrap(), png.to_str().unwrap());
+    // Each command runs and says the warning once; what it said on stderr.
+    let says_once = |args: &[&str], said: &str| {
+        let out = raytree(args);
+        assert!(out.status.success(), "{args:?}: {}", stderr(&out));
+        let text = stderr(&out);
+        assert_eq!(text.matches(said).count(), 1, "{args:?}: {text}");
+        text
+    };
     for args in [
         &["render", scene, "-o", png][..],
         &["tree", scene, "--pixel", "20,15"],
         &["preview", scene],
     ] {
-        let out = raytree(args);
-        assert!(out.status.success(), "{args:?}: {}", stderr(&out));
-        assert_eq!(
-            stderr(&out).matches(said).count(),
-            1,
-            "{args:?}: {}",
-            stderr(&out)
-        );
+        says_once(args, said);
     }
     assert!(std::fs::metadata(png).unwrap().len() > 0);
     // diff says the second scene's too, once, naming the scene: through a file or
@@ -689,23 +690,12 @@ fn the_image_commands_say_what_a_mesh_file_holds_that_draws_nothing() {
         ],
         &["diff", scene, scene, "--pixel", "20,15"],
     ] {
-        let out = raytree(args);
-        assert!(out.status.success(), "{args:?}: {}", stderr(&out));
-        assert_eq!(
-            stderr(&out).matches(said).count(),
-            1,
-            "{args:?}: {}",
-            stderr(&out)
-        );
+        let text = says_once(args, said);
         let named = [
             "bare.toml: mesh thing",
             "meshes.0.file=bare.obj: mesh thing",
         ];
-        assert!(
-            named.iter().any(|n| stderr(&out).contains(n)),
-            "{}",
-            stderr(&out)
-        );
+        assert!(named.iter().any(|n| text.contains(n)), "{text}");
     }
     // A scene file's own oddities stay `check`'s: lesson 1 has no lights, meant so.
     let out = raytree(&["render", "lessons/01-first-ray.toml", "-o", png]);

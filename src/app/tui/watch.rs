@@ -154,6 +154,15 @@ mod tests {
 
     const SCENE: &str = "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\n[[spheres]]\ncenter = [0, 0, 0]\nradius = 1.5\n";
 
+    /// A folder of its own holding the scene `SCENE` as s.toml, and a watch on it.
+    fn watched() -> (tempfile::TempDir, PathBuf, FileWatch) {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("s.toml");
+        std::fs::write(&path, SCENE).unwrap();
+        let watch = FileWatch::new(SceneSource::File(path.clone()));
+        (dir, path, watch)
+    }
+
     fn radius(result: Option<Result<Box<Scene>, LoadError>>) -> Option<f64> {
         let scene = result?.expect("the scene loads");
         match scene.objects[0].shape {
@@ -187,10 +196,7 @@ mod tests {
 
     #[test]
     fn a_save_that_changes_nothing_is_not_a_reload() {
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("s.toml");
-        std::fs::write(&path, SCENE).unwrap();
-        let mut watch = FileWatch::new(SceneSource::File(path.clone()));
+        let (_dir, path, mut watch) = watched();
         std::fs::write(&path, SCENE).unwrap();
         assert_eq!(radius(watch.poll()), None);
         std::fs::write(&path, SCENE.replace("1.5", "2.5")).unwrap();
@@ -199,10 +205,7 @@ mod tests {
 
     #[test]
     fn a_scene_replaced_by_a_fifo_is_refused_without_blocking() {
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("s.toml");
-        std::fs::write(&path, SCENE).unwrap();
-        let mut watch = FileWatch::new(SceneSource::File(path.clone()));
+        let (_dir, path, mut watch) = watched();
         std::fs::remove_file(&path).unwrap();
         let made = std::process::Command::new("mkfifo").arg(&path).status();
         assert!(made.unwrap().success());
@@ -213,10 +216,7 @@ mod tests {
 
     #[test]
     fn a_scene_that_becomes_a_link_to_nothing_is_said_once() {
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("s.toml");
-        std::fs::write(&path, SCENE).unwrap();
-        let mut watch = FileWatch::new(SceneSource::File(path.clone()));
+        let (dir, path, mut watch) = watched();
         // Gone: nothing to say (an editor may be saving by renaming).
         std::fs::remove_file(&path).unwrap();
         assert!(watch.poll().is_none());
@@ -235,13 +235,10 @@ mod tests {
     #[test]
     fn a_mesh_file_the_scene_shown_read_is_watched_too() {
         // An edit made the scene shown read m.obj, which its file does not name.
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("s.toml");
-        std::fs::write(&path, SCENE).unwrap();
+        let (dir, _, mut watch) = watched();
         let mesh = dir.path().join("m.obj");
         std::fs::write(&mesh, "v 0 0 0\n").unwrap();
         let version = Stamp::of(&std::fs::metadata(&mesh).unwrap()).version();
-        let mut watch = FileWatch::new(SceneSource::File(path.clone()));
         watch.also_watch(vec![(mesh.clone(), version)]);
         assert!(watch.poll().is_none(), "the version read");
         std::fs::write(&mesh, "v 0 0 0\nv 1 0 0\n").unwrap();
@@ -276,10 +273,7 @@ mod tests {
 
     #[test]
     fn a_broken_edit_is_reported_and_a_missing_file_is_not() {
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("s.toml");
-        std::fs::write(&path, SCENE).unwrap();
-        let mut watch = FileWatch::new(SceneSource::File(path.clone()));
+        let (_dir, path, mut watch) = watched();
         std::fs::write(&path, SCENE.replace("1.5", "-1.5")).unwrap();
         let error = watch.poll().unwrap().unwrap_err().to_string();
         assert!(

@@ -137,8 +137,8 @@ impl Lines<'_, '_> {
 
     /// Where each face line is, its words kept together (`line 251:` stays one), and
     /// the line as its file has it: its runs of spaces kept.
-    fn faces(&mut self, faces: &[(Vec<String>, Option<String>)]) {
-        for (place, text) in faces {
+    fn faces(&mut self, faces: &[FaceNote]) {
+        for FaceNote { place, text } in faces {
             let words: Vec<&str> = place.iter().map(String::as_str).collect();
             self.lines
                 .extend(fit::pack(&words, self.room).into_iter().map(Line::raw));
@@ -149,14 +149,18 @@ impl Lines<'_, '_> {
     }
 }
 
+/// Where a face line is, in words kept whole (`canopy[104]`, `from terrain.obj`,
+/// `line 267:`), and the line as its file has it; or why it is not known, and no line.
+#[derive(PartialEq)]
+struct FaceNote {
+    place: Vec<String>,
+    text: Option<String>,
+}
+
 /// The lines of their files that the mesh triangles `rays` met come from, each once:
 /// where it is (`canopy[104]`, `from terrain.obj`, `line 267:`) and what it says, or why
 /// that is not known. One ray's in the order it met them, several rays' by triangle.
-fn face_lines(
-    ctx: &Context,
-    tree: &RayTree,
-    rays: &[&RayNode],
-) -> Vec<(Vec<String>, Option<String>)> {
+fn face_lines(ctx: &Context, tree: &RayTree, rays: &[&RayNode]) -> Vec<FaceNote> {
     let mut met: Vec<(&RayNode, (usize, u32))> = rays
         .iter()
         .flat_map(|ray| ray.mesh_triangles().map(move |t| (*ray, t)))
@@ -178,9 +182,15 @@ fn face_lines(
                 let place = named
                     .into_iter()
                     .chain([format!("from {file}"), format!("line {line}:")]);
-                (place.collect(), Some(text))
+                FaceNote {
+                    place: place.collect(),
+                    text: Some(text),
+                }
             }
-            Err(why) => (vec![why], None),
+            Err(why) => FaceNote {
+                place: vec![why],
+                text: None,
+            },
         };
         // Why lines are not looked up is said once, not for each triangle.
         if !faces.contains(&line) {
