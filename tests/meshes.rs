@@ -365,24 +365,24 @@ fn a_scene_read_again_takes_its_unchanged_mesh_and_hierarchy_again() {
     // Another light: the mesh and the hierarchy over the same shapes are taken again.
     read_with("smooth = true\n[[lights]]\nposition = [1, 2, 3]\n", &obj);
     assert_eq!(reuse.taken(), 2);
-    // Turned, or read flat, or from other bytes: the mesh is read anew, and a hierarchy
-    // over other shapes built anew.
+    // Turned: the file's triangles as read are transformed again, and a hierarchy over
+    // the other shapes built anew.
     read_with("smooth = true\nrotate = [0, 10, 0]\n", &obj);
-    assert_eq!(reuse.taken(), 2);
+    assert_eq!(reuse.taken(), 3, "the file's triangles");
     read_with("rotate = [0, 10, 0]\n", &obj);
     assert_eq!(
         reuse.taken(),
-        3,
-        "the same triangles, read flat: their hierarchy"
+        5,
+        "the same triangles, read flat: the file's triangles and their hierarchy"
     );
     read_with("rotate = [0, 10, 0]\n", &other);
     assert_eq!(
         reuse.taken(),
-        3,
+        5,
         "other bytes (a vertex no face uses): all of it anew"
     );
     read_with("rotate = [0, 10, 0]\n", &other);
-    assert_eq!(reuse.taken(), 5);
+    assert_eq!(reuse.taken(), 7);
 }
 
 #[test]
@@ -411,10 +411,43 @@ fn a_mesh_taken_again_is_not_read_again() {
     let again = read("smooth = true\n[[lights]]\nposition = [1, 2, 3]\n");
     assert_eq!((reads.load(SeqCst), reuse.taken()), (1, 2));
     assert_eq!(again.primitives, first.primitives);
+    // Turned: the file's triangles as read are transformed again, not read again, and
+    // come out as a reading without anything kept makes them.
+    let fresh = |keys: &str| {
+        let text = scene_text(keys);
+        Scene::parse_with_files("mesh.toml", &text, &[], &files).unwrap()
+    };
+    let turned = "smooth = true\nrotate = [0, 10, 0]\nscale = 2\n";
+    let edited = read(turned);
+    assert_eq!((reads.load(SeqCst), reuse.taken()), (1, 3));
+    assert_eq!(edited, fresh(turned));
+    assert_ne!(edited.primitives, first.primitives);
     // Another version of the file: read again.
     version.store(8, SeqCst);
     read("smooth = true\n");
-    assert_eq!(reads.load(SeqCst), 2);
+    assert_eq!(reads.load(SeqCst), 3);
+    // Read flat, then made smooth: the faces that name no normal are found in the file,
+    // which is read for them (once).
+    let reuse = Reuse::default();
+    let read = |keys: &str| {
+        let text = scene_text(keys);
+        Scene::parse_reusing("mesh.toml", &text, &[], &files, &reuse).unwrap()
+    };
+    read("");
+    assert_eq!(reads.load(SeqCst), 4);
+    let smooth = read("smooth = true\n");
+    assert_eq!(
+        (reads.load(SeqCst), reuse.taken()),
+        (5, 2),
+        "the file's triangles and their hierarchy taken, the file read"
+    );
+    assert_eq!(smooth, fresh("smooth = true\n"));
+    read("smooth = true\nrotate = [0, 0, 5]\n");
+    assert_eq!(
+        (reads.load(SeqCst), reuse.taken()),
+        (6, 3),
+        "the faces without normals known: not read again"
+    );
 }
 
 fn mesh_scene() -> Scene {

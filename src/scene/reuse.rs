@@ -2,18 +2,21 @@
 //! edits of a scene with a large mesh read the whole scene again for every step of a
 //! value, where the mesh's file, transform and the hierarchy mostly stay the same.
 
+use super::mesh::Parsed;
 use super::{FileVersion, MeshFiles, Primitive, Scene, SmoothNormals};
 use crate::geometry::{Accel, Shape};
 use glam::DVec3;
 use std::fmt;
 use std::hash::{DefaultHasher, Hasher};
-use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 
 /// The meshes read and the hierarchy built for the scene read last, taken again by the
 /// next scene where they would come out the same (a mesh of the same file bytes,
-/// transform, smoothness and place among the objects; a hierarchy over the same shapes).
-/// It holds one scene's meshes and hierarchy, so it costs about their memory.
+/// transform, smoothness and place among the objects; a hierarchy over the same shapes;
+/// a file's triangles as read, before a transform, for a mesh of the same file bytes).
+/// It holds one scene's meshes and hierarchy and its files' triangles, so it costs
+/// about their memory (for a million-triangle file, some 50 MB of the last).
 #[derive(Default)]
 pub struct Reuse {
     meshes: Mutex<Vec<KeptMesh>>,
@@ -30,6 +33,10 @@ pub(super) struct KeptMesh {
     pub normals: Option<SmoothNormals>,
     pub total: usize,
     pub had_normals: bool,
+    /// Its file's triangles as read, before the transform, so that a mesh of the same
+    /// file with another transform or smoothness does not read the file again; None for
+    /// a mesh of a scene shown ([`Reuse::of`]: a scene does not keep them).
+    pub parsed: Option<Arc<Parsed>>,
 }
 
 impl fmt::Debug for Reuse {
@@ -57,6 +64,15 @@ impl Reuse {
         let at = kept.iter().position(|m| m.key == key)?;
         self.taken.fetch_add(1, Ordering::Relaxed);
         Some(kept.swap_remove(at))
+    }
+
+    /// The triangles as read of the file known by `file` (a [`MeshKey`]'s), if a mesh
+    /// kept has them.
+    pub(super) fn parsed(&self, file: u64) -> Option<Arc<Parsed>> {
+        let kept = self.meshes.lock().ok()?;
+        let parsed = kept.iter().find(|m| m.key.file == file)?.parsed.clone()?;
+        self.taken.fetch_add(1, Ordering::Relaxed);
+        Some(parsed)
     }
 
     /// Keep the meshes of the scene just read, in place of those of the one before.
@@ -89,6 +105,7 @@ impl Reuse {
             total: m.triangles,
             // Read only for a smooth mesh, which had normals unless it is said not to.
             had_normals: !m.smooth_without_normals,
+            parsed: None,
         }))
         .collect();
         // The hierarchy is known by its meshes' keys: when every mesh has one.
@@ -137,11 +154,13 @@ pub(super) struct Outside<'a> {
     pub reuse: Option<&'a Reuse>,
 }
 
-/// What a mesh is known by: what its triangles' shapes are made from (its file's version,
-/// or its bytes when that is not known, and the numbers of its transform), and the
-/// whole mesh (those, its smoothness and its place among the scene's objects).
+/// What a mesh is known by: its file (the file's version, or its bytes when that is not
+/// known), what its triangles' shapes are made from (the file and the numbers of its
+/// transform), and the whole mesh (those, its smoothness and its place among the scene's
+/// objects).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(super) struct MeshKey {
+    pub file: u64,
     pub shapes: u64,
     pub mesh: u64,
 }
@@ -158,6 +177,7 @@ pub(super) fn mesh_key(
         Some(version) => hash.write_u64(version),
         None => hash.write(bytes),
     }
+    let file = hash.finish();
     for x in numbers.iter().flat_map(|v| v.to_array()) {
         hash.write_u64(x.to_bits());
     }
@@ -165,6 +185,7 @@ pub(super) fn mesh_key(
     hash.write_u8(u8::from(smooth));
     hash.write_u32(entity);
     MeshKey {
+        file,
         shapes,
         mesh: hash.finish(),
     }

@@ -11,6 +11,7 @@ mod faces;
 mod file;
 mod halves;
 mod obj_lines;
+mod parsed;
 mod read;
 mod transform;
 
@@ -18,14 +19,14 @@ use super::build::name_or;
 use super::read::Locator;
 use super::reuse::{KeptMesh, Outside, mesh_key};
 use super::spec::MeshSpec;
-use crate::geometry::{Shape, Triangle};
 pub use face_index::FaceIndex;
 pub use faces::{FaceLine, face_lines};
 pub use file::{FileVersion, MeshFile, MeshFiles};
 use glam::DVec3;
-use obj_lines::{at_line, non_finite_vertex, without_bom};
-use read::models;
+pub(super) use parsed::Parsed;
+use parsed::Triangles;
 use std::ops::Range;
+use std::sync::Arc;
 use transform::{Transform, scale};
 
 /// The most triangles a mesh may have. A mesh is held as the scene's primitives and
@@ -100,119 +101,6 @@ impl Mesh {
     }
 }
 
-/// What reading an OBJ file found beside its triangles: the normals of a smooth mesh.
-struct Triangles {
-    normals: Option<SmoothNormals>,
-    total: usize,
-    had_normals: bool,
-}
-
-/// Read an OBJ file's bytes, its triangles (transformed, those with area) appended to
-/// `primitives` as parts of object `entity`; errors name the file's line.
-fn read_obj(
-    bytes: &[u8],
-    transform: &Transform,
-    smooth: bool,
-    (primitives, entity): (&mut Vec<super::Primitive>, u32),
-) -> Result<Triangles, String> {
-    let bytes = without_bom(bytes);
-    let models = models(bytes)?;
-    if models
-        .iter()
-        .any(|m| m.mesh.positions.iter().any(|x| !x.is_finite()))
-    {
-        let line = non_finite_vertex(bytes).unwrap_or(1);
-        return Err(format!(
-            "{}: expected a vertex of three finite numbers",
-            at_line(bytes, line)
-        ));
-    }
-    let total: usize = models.iter().map(|m| m.mesh.indices.len() / 3).sum();
-    if total > MAX_MESH_TRIANGLES {
-        return Err(format!(
-            "expected at most {MAX_MESH_TRIANGLES} triangles in a mesh, found {total}"
-        ));
-    }
-    let had_normals = models.iter().any(|m| !m.mesh.normal_indices.is_empty());
-    let smooth = smooth && had_normals;
-    primitives.reserve(total);
-    let mut normals = smooth.then(|| SmoothNormals {
-        normals: Vec::new(),
-        corners: Vec::with_capacity(total),
-        flat: 0,
-    });
-    // The triangles whose face names no normal at some corner, in order (tobj gave
-    // those corners another face's).
-    let unnamed = if smooth {
-        faces::without_normals(bytes)
-    } else {
-        Vec::new()
-    };
-    let mut unnamed = unnamed.iter().peekable();
-    let mut index = 0u32;
-    for model in &models {
-        let mesh = &model.mesh;
-        // Each vertex and normal transformed once, not once for every face it is in.
-        let positions: Vec<DVec3> = mesh
-            .positions
-            .chunks_exact(3)
-            .map(|p| transform.point(DVec3::new(p[0], p[1], p[2])))
-            .collect();
-        let vertex = |i: u32| positions[i as usize];
-        // The model's normals, transformed, go after those of the models before it; a
-        // normal that cannot be normalised is left out (None), and a face with such a
-        // corner is shaded flat.
-        let first = normals.as_ref().map_or(0, |n| n.normals.len()) as u32;
-        let mut usable = Vec::new();
-        if let Some(list) = &mut normals {
-            for n in mesh.normals.chunks_exact(3) {
-                let turned = (transform.normals * DVec3::new(n[0], n[1], n[2])).try_normalize();
-                usable.push(turned.is_some());
-                list.normals.push(turned.unwrap_or(DVec3::ZERO));
-            }
-        }
-        let normal = |i: u32| {
-            usable
-                .get(i as usize)
-                .copied()
-                .unwrap_or(false)
-                .then_some(first + i)
-        };
-        for (face, corners) in mesh.indices.chunks_exact(3).enumerate() {
-            let named = unnamed.next_if_eq(&&index).is_none();
-            let vertices = [vertex(corners[0]), vertex(corners[1]), vertex(corners[2])];
-            let (e1, e2) = (vertices[1] - vertices[0], vertices[2] - vertices[0]);
-            let area = e1.cross(e2).length();
-            if area > 1e-12 * e1.length() * e2.length() && area.is_finite() {
-                if let Some(list) = &mut normals {
-                    let at_corners = mesh
-                        .normal_indices
-                        .get(face * 3..face * 3 + 3)
-                        .filter(|_| named)
-                        .and_then(|n| Some([normal(n[0])?, normal(n[1])?, normal(n[2])?]));
-                    let corners = at_corners.unwrap_or_else(|| {
-                        // A corner without a usable normal: shaded by the face's own.
-                        list.flat += 1;
-                        FLAT
-                    });
-                    list.corners.push(corners);
-                }
-                primitives.push(super::Primitive {
-                    shape: Shape::Triangle(Triangle { vertices }),
-                    object: entity,
-                    part: index,
-                });
-            }
-            index += 1;
-        }
-    }
-    Ok(Triangles {
-        normals,
-        total,
-        had_normals,
-    })
-}
-
 /// The scene's meshes, their triangles appended to `shapes` as primitives (with the
 /// index of the mesh's entity and of the triangle in its file).
 pub(super) fn meshes(
@@ -275,9 +163,34 @@ pub(super) fn meshes(
                     (read, version)
                 }
                 None => {
-                    let bytes = mesh_file.bytes().map_err(cannot_read)?;
-                    let read = read_obj(bytes, &transform, spec.smooth, (primitives, entity))
-                        .map_err(|why| at(format!("in mesh file \"{file}\", {why}")))?;
+                    // The file's triangles as read for a mesh of the same file version
+                    // (another of this scene, or one of the scene before, kept by the
+                    // editor) are transformed again; else the file is read.
+                    let parsed = key.and_then(|(reuse, key)| {
+                        kept.iter()
+                            .find(|m| m.key.file == key.file)
+                            .and_then(|m| m.parsed.clone())
+                            .or_else(|| reuse.parsed(key.file))
+                    });
+                    let parsed = match parsed {
+                        Some(parsed) => parsed,
+                        None => {
+                            let bytes = mesh_file.bytes().map_err(cannot_read)?;
+                            Arc::new(
+                                Parsed::read(bytes)
+                                    .map_err(|why| at(format!("in mesh file \"{file}\", {why}")))?,
+                            )
+                        }
+                    };
+                    let bytes = &mut mesh_file;
+                    let read = parsed
+                        .mesh(
+                            &transform,
+                            spec.smooth,
+                            move || bytes.bytes(),
+                            (primitives, entity),
+                        )
+                        .map_err(cannot_read)?;
                     if let Some((_, key)) = key {
                         kept.push(KeptMesh {
                             key,
@@ -285,6 +198,7 @@ pub(super) fn meshes(
                             normals: read.normals.clone(),
                             total: read.total,
                             had_normals: read.had_normals,
+                            parsed: Some(parsed),
                         });
                     }
                     (read, version)
@@ -317,10 +231,7 @@ mod tests {
 
     /// The error of reading OBJ bytes untransformed.
     fn error_of(bytes: &[u8]) -> String {
-        let identity = Transform::new(DVec3::ONE, DVec3::ZERO, DVec3::ZERO);
-        read_obj(bytes, &identity, false, (&mut Vec::new(), 0))
-            .err()
-            .unwrap()
+        Parsed::read(bytes).err().unwrap()
     }
 
     #[test]
@@ -371,7 +282,11 @@ mod tests {
         // The normal (0, 0, 1) turned 90° about x points along −y.
         let t = Transform::new(DVec3::ONE, DVec3::new(90.0, 0.0, 0.0), DVec3::ZERO);
         let mut primitives = Vec::new();
-        let read = read_obj(CUBE_CORNER.as_bytes(), &t, true, (&mut primitives, 0)).unwrap();
+        let bytes = CUBE_CORNER.as_bytes();
+        let parsed = Parsed::read(bytes).unwrap();
+        let read = parsed
+            .mesh(&t, true, || Ok(bytes), (&mut primitives, 0))
+            .unwrap();
         let [na, _, _] = read.normals.unwrap().at(0).unwrap();
         assert!((na - DVec3::NEG_Y).length() < 1e-12, "{na}");
         assert_eq!((read.total, primitives.len()), (1, 1));
