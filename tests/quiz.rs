@@ -2,13 +2,20 @@
 //! from standard input, the teacher's key, and the progress kept per user.
 
 use std::io::Write;
+use std::path::Path;
 use std::process::{Command, Output, Stdio};
 
 /// Run `raytree quiz ARGS` with `input` on standard input and its own data folder.
-fn quiz(args: &[&str], input: &str, data: &std::path::Path) -> Output {
+fn quiz(args: &[&str], input: &str, data: &Path) -> Output {
+    quiz_in(Path::new("."), args, input, data)
+}
+
+/// [`quiz`], run in folder `dir`.
+fn quiz_in(dir: &Path, args: &[&str], input: &str, data: &Path) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_raytree"))
         .arg("quiz")
         .args(args)
+        .current_dir(dir)
         .env("XDG_DATA_HOME", data)
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
@@ -120,27 +127,162 @@ fn input_that_is_not_an_answer_is_said_so_without_a_panic() {
 }
 
 #[test]
-fn progress_is_kept_per_user_and_can_be_reset() {
+fn answers_from_a_file_keep_no_progress_and_reset_forgets_it() {
+    // Answers from a file or pipe are homework being checked: the progress kept is that
+    // of a student typing at a terminal (tests/terminal.rs), not the teacher's.
     let data = tempfile::tempdir().unwrap();
     let key = text(&quiz(&["3", "--key"], "", data.path()).stdout);
     let asked = key.lines().count();
-    quiz(&["3"], &key, data.path());
-    // A thousand is far from every answer of lesson 3 (colours and cosines).
-    let second = quiz(&["3"], &"1000\n".repeat(asked), data.path());
-    let said = text(&second.stdout);
+    let run = quiz(&["3"], &key, data.path());
+    let said = text(&run.stdout);
     assert!(
         said.contains(&format!(
-            "0 of {asked} right; so far in lesson 3: {asked} of {} right",
-            2 * asked
+            "{asked} of {asked} right (answers read from a file or pipe: no progress kept)"
         )),
         "{said}"
     );
     let file = data.path().join("raytree/progress.json");
-    let kept: serde_json::Value = serde_json::from_slice(&std::fs::read(&file).unwrap()).unwrap();
-    assert_eq!(kept["lessons"]["lesson 3"]["asked"], 2 * asked);
-    assert_eq!(kept["lessons"]["lesson 3"]["right"], asked);
+    assert!(!file.exists(), "no progress written");
+    // Some progress, as a terminal's quiz keeps it, is forgotten by --reset.
+    std::fs::create_dir_all(file.parent().unwrap()).unwrap();
+    let kept = r#"{"lessons": {"lesson 3": {"asked": 4, "right": 3}}}"#;
+    std::fs::write(&file, kept).unwrap();
     let reset = quiz(&["--reset"], "", data.path());
     assert!(reset.status.success());
+    assert_eq!(text(&reset.stdout), "progress forgotten\n");
     let kept: serde_json::Value = serde_json::from_slice(&std::fs::read(&file).unwrap()).unwrap();
     assert_eq!(kept["lessons"], serde_json::json!({}));
+}
+
+#[test]
+fn blank_lines_between_answers_are_passed_over_and_answers_past_the_last_warned_of() {
+    let data = tempfile::tempdir().unwrap();
+    let key = text(&quiz(&["2", "--key"], "", data.path()).stdout);
+    let lines: Vec<&str> = key.lines().collect();
+    assert_eq!(lines.len(), 4);
+    // A blank line first, two between answers, then two answers too many.
+    let input = format!(
+        "\n{}\n{}\n\n  \n{}\n{}\n0.5\n\n7\n",
+        lines[0], lines[1], lines[2], lines[3]
+    );
+    let run = quiz(&["2"], &input, data.path());
+    let said = text(&run.stdout);
+    assert!(run.status.success(), "{said}");
+    assert!(said.contains("4 of 4 right"), "{said}");
+    // Each answer shown with the line it was read from.
+    assert!(
+        said.contains(&format!("> {}   (line 2)", lines[0])),
+        "{said}"
+    );
+    assert!(
+        said.contains(&format!("> {}   (line 6)", lines[2])),
+        "{said}"
+    );
+    assert_eq!(
+        text(&run.stderr),
+        "warning: 2 more lines after the answers to the 4 questions, from line 8, not checked: are they this lesson's?\n"
+    );
+    // Answers in line: no warning.
+    let run = quiz(&["2"], &key, data.path());
+    assert_eq!(text(&run.stderr), "");
+}
+
+#[test]
+fn a_closed_output_pipe_ends_the_report_but_not_the_grading() {
+    let data = tempfile::tempdir().unwrap();
+    let key = text(&quiz(&["2", "--key"], "", data.path()).stdout);
+    let wrong = key.replacen(key.lines().next().unwrap(), "1000", 1);
+    for (input, code) in [(&key, 0), (&wrong, 1)] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_raytree"))
+            .args(["quiz", "2"])
+            .env("XDG_DATA_HOME", data.path())
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        // The reader goes before anything is written (`| head -0`).
+        drop(child.stdout.take());
+        let mut stdin = child.stdin.take().unwrap();
+        stdin.write_all(input.as_bytes()).unwrap();
+        drop(stdin);
+        let run = child.wait_with_output().unwrap();
+        let errors = text(&run.stderr);
+        assert!(!errors.contains("panicked"), "{errors}");
+        assert_eq!(run.status.code(), Some(code), "{errors}");
+    }
+}
+
+#[test]
+fn a_question_the_tracer_cannot_answer_is_located_by_quiz_and_check() {
+    let dir = tempfile::tempdir().unwrap();
+    let lesson = std::fs::read_to_string("lessons/06-shadows.toml").unwrap();
+    // The floor reflects nothing: its pixel's tree has no reflected ray.
+    let bad = lesson.replacen(
+        "ray = \"primary.shadow[right]\"",
+        "ray = \"primary.reflected\"",
+        1,
+    );
+    assert_ne!(bad, lesson);
+    let line = bad
+        .lines()
+        .position(|l| l == "ray = \"primary.reflected\"")
+        .unwrap()
+        + 1;
+    std::fs::write(dir.path().join("bad.toml"), &bad).unwrap();
+    let run = quiz_in(dir.path(), &["bad.toml"], "", dir.path());
+    assert_eq!(run.status.code(), Some(1));
+    let said = text(&run.stderr);
+    assert!(
+        said.starts_with(&format!(
+            "error: bad.toml:{line}:7: question 1 (pixel 212,87, ray primary.reflected, t) cannot be answered: the tree has no ray primary.reflected"
+        )),
+        "{said}"
+    );
+    assert_eq!(text(&run.stdout), "", "nothing asked");
+    let check = Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args(["check", "bad.toml"])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    let summary = text(&check.stdout);
+    assert!(
+        summary.contains("questions  3 of 4 answered by the tracer\n"),
+        "{summary}"
+    );
+    assert!(
+        summary.contains(&format!(
+            "warning: bad.toml:{line}:7: question 1 (pixel 212,87"
+        )),
+        "{summary}"
+    );
+    assert!(!summary.contains("\nok\n"), "{summary}");
+}
+
+#[test]
+fn a_lesson_read_from_this_folders_edited_copy_is_said_to_be() {
+    let dir = tempfile::tempdir().unwrap();
+    let copy = dir.path().join("lessons/06-shadows.toml");
+    std::fs::create_dir_all(copy.parent().unwrap()).unwrap();
+    let lesson = std::fs::read_to_string("lessons/06-shadows.toml").unwrap();
+    // The built-in lesson's copy as it is: nothing to say.
+    std::fs::write(&copy, &lesson).unwrap();
+    let key = quiz_in(dir.path(), &["6", "--key"], "", dir.path());
+    assert!(key.status.success());
+    assert_eq!(text(&key.stderr), "");
+    let built_in = text(&key.stdout);
+    // Edited (the blue ball moved): its key is another, and the note says where from.
+    let moved = lesson.replacen(
+        "center = [1.269, 0.7, -0.6418]",
+        "center = [1.3, 0.7, -0.6418]",
+        1,
+    );
+    assert_ne!(moved, lesson);
+    std::fs::write(&copy, moved).unwrap();
+    let key = quiz_in(dir.path(), &["6", "--key"], "", dir.path());
+    assert_eq!(
+        text(&key.stderr),
+        "note: lesson 6 is read from lessons/06-shadows.toml, this folder's copy, which is not the built-in lesson\n"
+    );
+    assert_ne!(text(&key.stdout), built_in);
 }

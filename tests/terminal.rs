@@ -108,6 +108,44 @@ impl Drop for Tmux {
 }
 
 #[test]
+fn a_quiz_typed_at_a_terminal_keeps_the_students_progress() {
+    let data = tempfile::tempdir().unwrap();
+    let key = Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args(["quiz", "3", "--key"])
+        .output()
+        .unwrap();
+    let key = String::from_utf8(key.stdout).unwrap();
+    let asked = key.lines().count();
+    let env = format!("XDG_DATA_HOME={}", data.path().display());
+    let tmux = run_inspector("quiz", &env, "quiz 3");
+    // A blank Enter asks again; then each answer, the first one wrong.
+    tmux.wait_for("Question 1 of");
+    tmux.keys(&["Enter"]);
+    for (i, answer) in key.lines().enumerate() {
+        tmux.wait_for(&format!("Question {} of", i + 1));
+        let answer = if i == 0 { "1000" } else { answer };
+        tmux.keys(&["-l", answer]);
+        tmux.keys(&["Enter"]);
+    }
+    let screen = tmux.wait_for("exited-1");
+    let right = asked - 1;
+    assert!(
+        screen.contains(&format!(
+            "{right} of {asked} right; so far in lesson 3: {right} of {asked} right"
+        )),
+        "{screen}"
+    );
+    assert!(
+        !screen.contains("not a number"),
+        "the blank line is no answer: {screen}"
+    );
+    let file = data.path().join("raytree/progress.json");
+    let kept: serde_json::Value = serde_json::from_slice(&std::fs::read(&file).unwrap()).unwrap();
+    assert_eq!(kept["lessons"]["lesson 3"]["asked"], asked);
+    assert_eq!(kept["lessons"]["lesson 3"]["right"], right);
+}
+
+#[test]
 fn inspector_shows_the_picked_pixels_tree_and_gives_the_terminal_back() {
     let tmux = run_inspector("keys", "", "inspect tests/scenes/whitted.toml");
     tmux.wait_for("Ray tree of pixel 200,150");

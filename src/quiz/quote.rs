@@ -119,6 +119,7 @@ fn parse(mark: &str, pixel: Option<(u32, u32)>) -> Result<Quote, String> {
             light,
             set: Vec::new(),
             tolerance: None,
+            written: 0..0,
         },
     })
 }

@@ -56,6 +56,30 @@ impl Located {
     }
 }
 
+impl Located {
+    /// `name:line:column: message` on one line, without the line shown (for a warning
+    /// among others).
+    pub fn brief(&self) -> String {
+        format!(
+            "{}:{}:{}: {}",
+            printable::line(&self.name),
+            self.line,
+            self.column,
+            printable::line(&self.message)
+        )
+    }
+}
+
+impl SceneError {
+    /// The error on one line: a located one without its line shown.
+    pub fn brief(&self) -> String {
+        match self {
+            SceneError::Invalid(at) => at.brief(),
+            other => other.to_string(),
+        }
+    }
+}
+
 fn floor_char_boundary(text: &str, mut index: usize) -> usize {
     while !text.is_char_boundary(index) {
         index -= 1;
@@ -71,14 +95,7 @@ impl fmt::Display for Located {
     /// `name:line:column: message`, then the line with a caret under the column. Every
     /// part that comes from the text is escaped: the line may hold a control character.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(
-            f,
-            "{}:{}:{}: {}",
-            printable::line(&self.name),
-            self.line,
-            self.column,
-            printable::line(&self.message)
-        )?;
+        writeln!(f, "{}", self.brief())?;
         // The window of the line shown: all of it, or SHOWN characters around the column.
         let chars: Vec<char> = self.source_line.chars().collect();
         let at = (self.column - 1).min(chars.len());

@@ -7,6 +7,7 @@ use super::read::Locator;
 use super::spec::QuestionSpec;
 use super::{Light, SceneError};
 use std::fmt;
+use std::ops::Range;
 use std::str::FromStr;
 
 /// One question of a lesson.
@@ -31,6 +32,10 @@ pub struct Question {
     /// How far a numeric answer may be from the tracer's; None: 1% of it (at least
     /// 1e-6).
     pub tolerance: Option<f64>,
+    /// Where its `ray` (or, without one, its `pixel`) is written in the scene's text, for
+    /// a message that the tracer cannot answer it; empty for a question a quoted number
+    /// of a lesson's text makes.
+    pub written: Range<usize>,
 }
 
 /// A ray named by its path: `primary.refracted.shadow[sun]`, `primary.reflected`,
@@ -346,5 +351,9 @@ pub(super) fn build(
         light: spec.light.map(|l| l.into_inner().0),
         set,
         tolerance: spec.tolerance.map(|t| t.0),
+        written: spec
+            .ray
+            .as_ref()
+            .map_or_else(|| spec.pixel.span(), |r| r.span()),
     })
 }

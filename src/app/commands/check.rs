@@ -1,6 +1,7 @@
 //! `raytree check`: validate a scene and summarise it.
 
 use super::{CommandError, SceneArgs, SettingsArgs, print};
+use crate::app::source::LoadError;
 use crate::printable;
 use crate::scene::{Antialias, LightShape, Scene};
 use crate::trace::Tone;
@@ -17,13 +18,25 @@ pub struct Check {
 impl Check {
     /// Run the command.
     pub fn run(self) -> Result<(), CommandError> {
-        let scene = self.scene.source().load_with(self.settings.settings())?;
-        print(&summary(&scene))
+        let text = self.scene.source().read()?;
+        let settings = self.settings.settings();
+        let scene = text.parse(settings).map_err(LoadError::from)?;
+        // Each question answered as the quiz answers it, so that a lesson whose quiz
+        // cannot run is not said to be ok.
+        let questions = scene.lesson.as_ref().map_or(&[][..], |l| &l.questions);
+        let unanswered = questions
+            .iter()
+            .enumerate()
+            .filter_map(|(i, q)| super::quiz::answer(&text, settings, i, q).err())
+            .map(|e| e.brief())
+            .collect();
+        print(&summary(&scene, (questions.len(), unanswered)))
     }
 }
 
-/// The summary `check` prints: what the scene holds, then its warnings or `ok`.
-pub fn summary(scene: &Scene) -> String {
+/// The summary `check` prints: what the scene holds, then its warnings or `ok`; with
+/// the count of the lesson's questions and why those the tracer cannot answer cannot be.
+fn summary(scene: &Scene, (questions, unanswered): (usize, Vec<String>)) -> String {
     let mut kinds: Vec<(&str, usize)> = Vec::new();
     let kinds_of = scene.objects.iter().map(|o| o.shape.kind());
     for kind in kinds_of.chain(scene.meshes.iter().map(|_| "mesh")) {
@@ -119,6 +132,11 @@ pub fn summary(scene: &Scene) -> String {
     if quoted > 0 {
         out += &format!("quoted     {quoted} numbers checked against the tracer\n");
     }
+    if questions > 0 {
+        let answered = questions - unanswered.len();
+        out += &format!("questions  {answered} of {questions} answered by the tracer\n");
+    }
+    warnings.extend(unanswered);
     if warnings.is_empty() {
         out += "ok\n";
     } else {

@@ -12,7 +12,7 @@ mod quiz;
 mod render;
 mod tree;
 
-pub use check::{Check, summary};
+pub use check::Check;
 pub use diagram::Diagram;
 pub use diff::Diff;
 pub use inspect::{Inspect, LessonCommand, default_job};
@@ -236,9 +236,46 @@ fn check_pixel(scene: &Scene, (x, y): (u32, u32)) -> Result<(), CommandError> {
 
 /// Print to stdout; a closed pipe (`| head`) ends quietly.
 fn print(text: &str) -> Result<(), CommandError> {
-    let mut out = std::io::stdout().lock();
-    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        other => Ok(other?),
+    let mut out = Stdout::default();
+    out.write_all(text.as_bytes())?;
+    Ok(out.flush()?)
+}
+
+/// Standard output, which once its reader is gone (a closed pipe: `| head`) takes the
+/// rest without a word: what is left to say has no reader, and the work it reports on
+/// (a quiz's grading) goes on. Other faults (a full disk) are errors.
+#[derive(Default)]
+struct Stdout {
+    gone: bool,
+}
+
+impl Stdout {
+    /// `result` of a write, with a closed pipe taken as the reader gone.
+    fn unless_gone<T>(&mut self, result: std::io::Result<T>, all: T) -> std::io::Result<T> {
+        match result {
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
+                self.gone = true;
+                Ok(all)
+            }
+            other => other,
+        }
+    }
+}
+
+impl Write for Stdout {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        if self.gone {
+            return Ok(buf.len());
+        }
+        let written = std::io::stdout().lock().write(buf);
+        self.unless_gone(written, buf.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        if self.gone {
+            return Ok(());
+        }
+        let flushed = std::io::stdout().lock().flush();
+        self.unless_gone(flushed, ())
     }
 }

@@ -3,13 +3,13 @@
 //! of the computation gave it. Answers are read from standard input one a line, so that
 //! homework can be checked by a script.
 
-use super::CommandError;
+use super::{CommandError, Stdout};
 use crate::app::progress::Progress;
 use crate::app::source::{LoadError, SceneSource, SceneText};
-use crate::printable;
 use crate::quiz::{self, Answer, Judgement};
-use crate::scene::{Question, Scene};
+use crate::scene::{Located, Override, Question, Scene, SceneError};
 use crate::tree::number;
+use crate::{lesson, printable};
 use std::io::{BufRead, IsTerminal, Write};
 use std::path::PathBuf;
 
@@ -31,9 +31,10 @@ pub struct Quiz {
 impl Quiz {
     /// Run the command.
     pub fn run(self) -> Result<(), CommandError> {
+        let mut out = Stdout::default();
         if self.reset {
             Progress::reset()?;
-            println!("progress forgotten");
+            writeln!(out, "progress forgotten")?;
             return Ok(());
         }
         let what = self.lesson.unwrap_or_default();
@@ -42,6 +43,16 @@ impl Quiz {
             Err(_) => SceneSource::File(PathBuf::from(&what)),
         };
         let text = source.read()?;
+        // A lesson is read from this folder's copy when there is one: say so when it is
+        // not the built-in lesson, whose answers it may not give.
+        if let SceneSource::Lesson(n) = source
+            && lesson::find(n).is_ok_and(|l| l.text != text.text)
+        {
+            eprintln!(
+                "note: lesson {n} is read from {}, this folder's copy, which is not the built-in lesson",
+                printable::line(&text.name)
+            );
+        }
         let scene = text.parse(&[]).map_err(LoadError::from)?;
         let questions = scene
             .lesson
@@ -58,29 +69,47 @@ impl Quiz {
         // found before the student is asked anything.
         let answers = questions
             .iter()
-            .map(|q| answer(&text, q))
-            .collect::<Result<Vec<_>, _>>()?;
+            .enumerate()
+            .map(|(i, q)| answer(&text, &[], i, q))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(LoadError::from)?;
         if self.key {
             let key: Vec<String> = answers.iter().map(|a| a.value.to_string()).collect();
             return super::print(&(key.join("\n") + "\n"));
         }
         let stdin = std::io::stdin();
-        let right = ask(&scene, &questions, &answers, &mut stdin.lock())?;
+        let typed = stdin.is_terminal();
+        let mut input = Answers::new(stdin.lock());
+        let right = ask(&scene, &questions, &answers, &mut input, typed, &mut out)?;
+        if !typed {
+            input.warn_of_more(questions.len())?;
+        }
         let asked = questions.len();
         let name = match &source {
             SceneSource::Lesson(n) => format!("lesson {n}"),
             SceneSource::File(path) => path.display().to_string(),
         };
         let summary = format!("{right} of {asked} right");
-        match Progress::record(&name, asked as u64, right as u64) {
-            Ok(tally) => println!(
-                "{summary}; so far in {}: {} of {} right",
-                printable::line(&name),
-                tally.right,
-                tally.asked
-            ),
-            Err(e) => println!("{summary} (progress not kept: {e})"),
+        // Only a student at the keyboard is kept count of: answers from a file are
+        // homework being checked, by a teacher whose own progress they are not.
+        if !typed {
+            writeln!(
+                out,
+                "{summary} (answers read from a file or pipe: no progress kept)"
+            )?;
+        } else {
+            match Progress::record(&name, asked as u64, right as u64) {
+                Ok(tally) => writeln!(
+                    out,
+                    "{summary}; so far in {}: {} of {} right",
+                    printable::line(&name),
+                    tally.right,
+                    tally.asked
+                )?,
+                Err(e) => writeln!(out, "{summary} (progress not kept: {e})")?,
+            }
         }
+        out.flush()?;
         if right == asked {
             Ok(())
         } else {
@@ -89,20 +118,90 @@ impl Quiz {
     }
 }
 
-/// The tracer's answer to a question, in the scene with the question's changes made.
-fn answer(text: &SceneText, question: &Question) -> Result<Answer, CommandError> {
-    let scene = text.parse(&question.set).map_err(LoadError::from)?;
-    quiz::answer(&scene, question).map_err(|e| CommandError::Usage(format!("{}: {e}", text.name)))
+/// The tracer's answer to question `i` (from 0), in the scene with `settings` and the
+/// question's changes made; a question it cannot answer is an error at the question's
+/// place in the file.
+pub(super) fn answer(
+    text: &SceneText,
+    settings: &[Override],
+    i: usize,
+    question: &Question,
+) -> Result<Answer, SceneError> {
+    let settings: Vec<Override> = settings.iter().chain(&question.set).cloned().collect();
+    let scene = text.parse(&settings)?;
+    quiz::answer(&scene, question).map_err(|e| {
+        let message = format!(
+            "question {} (pixel {},{}, ray {}, {}) cannot be answered: {}",
+            i + 1,
+            e.x,
+            e.y,
+            e.ray,
+            e.quantity,
+            e.why
+        );
+        let place = Located::new(&text.name, &text.text, question.written.clone(), message);
+        SceneError::Invalid(place)
+    })
 }
 
-/// Ask each question, read a line for each, say how it went; the number right.
+/// The answers read from standard input: one a line, blank lines between them passed
+/// over, each with its line's number.
+struct Answers<R> {
+    input: R,
+    line: usize,
+    text: String,
+}
+
+impl<R: BufRead> Answers<R> {
+    fn new(input: R) -> Answers<R> {
+        Answers {
+            input,
+            line: 0,
+            text: String::new(),
+        }
+    }
+
+    /// The next line and its number (blank or not), or None when the input ends.
+    fn next(&mut self) -> std::io::Result<Option<(usize, &str)>> {
+        self.text.clear();
+        if self.input.read_line(&mut self.text)? == 0 {
+            return Ok(None);
+        }
+        self.line += 1;
+        Ok(Some((self.line, self.text.trim())))
+    }
+
+    /// Warn of answers past the last of `asked` questions: a file of another version of
+    /// the lesson, or answers out of line with its questions.
+    fn warn_of_more(&mut self, asked: usize) -> std::io::Result<()> {
+        let (mut more, mut first) = (0, None);
+        while let Some((line, text)) = self.next()? {
+            if !text.is_empty() {
+                more += 1;
+                first.get_or_insert(line);
+            }
+        }
+        if let Some(line) = first {
+            eprintln!(
+                "warning: {more} more {} after the answers to the {asked} questions, from line {line}, not checked: are they this lesson's?",
+                if more == 1 { "line" } else { "lines" }
+            );
+        }
+        Ok(())
+    }
+}
+
+/// Ask each question, read an answer for each, say how it went; the number right.
+/// Answers `typed` at a terminal are asked for again after a blank line; those of a
+/// file or pipe are shown with their lines' numbers.
 fn ask(
     scene: &Scene,
     questions: &[Question],
     answers: &[Answer],
-    input: &mut impl BufRead,
+    input: &mut Answers<impl BufRead>,
+    typed: bool,
+    out: &mut impl Write,
 ) -> Result<usize, CommandError> {
-    let mut out = std::io::stdout().lock();
     let title = scene.lesson.as_ref().map_or("", |l| l.title.as_str());
     writeln!(
         out,
@@ -111,7 +210,6 @@ fn ask(
         questions.len()
     )?;
     let mut right = 0;
-    let mut line = String::new();
     for (i, (q, a)) in questions.iter().zip(answers).enumerate() {
         let (x, y) = q.pixel;
         let changes: Vec<&str> = q.set.iter().map(|s| s.text.as_str()).collect();
@@ -128,23 +226,35 @@ fn ask(
             q.ray,
             printable::line(&q.ask)
         )?;
-        write!(out, "> ")?;
-        out.flush()?;
-        line.clear();
-        let read = input.read_line(&mut line)?;
-        let guess = line.trim();
-        // A script's answers do not show as they are typed: show them.
-        if !std::io::stdin().is_terminal() && read > 0 {
-            writeln!(out, "{}", printable::line(guess))?;
-        }
-        if read == 0 {
+        let guess = loop {
+            if typed {
+                write!(out, "> ")?;
+                out.flush()?;
+            }
+            match input.next()? {
+                Some((_, "")) => continue,
+                Some((line, guess)) => {
+                    // A script's answers do not show as they are typed: show them.
+                    if !typed {
+                        writeln!(out, "> {}   (line {line})", printable::line(guess))?;
+                    }
+                    break Some(guess);
+                }
+                None => break None,
+            }
+        };
+        let Some(guess) = guess else {
+            if typed {
+                // After the prompt, where the input ended.
+                writeln!(out)?;
+            }
             writeln!(
                 out,
-                "\n  no answer: the input ended. The tracer says {}",
+                "  no answer: the input ended. The tracer says {}",
                 a.shown()
             )?;
             continue;
-        }
+        };
         let verdict = match a.judge(q, guess) {
             Judgement::Right => {
                 right += 1;
