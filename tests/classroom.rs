@@ -10,7 +10,7 @@ use common::{
 };
 use insta::assert_snapshot;
 use ratatui::buffer::Buffer;
-use ratatui::crossterm::event::KeyCode::{Char, Down, Esc, Tab};
+use ratatui::crossterm::event::KeyCode::{Char, Down, Enter, Esc, Tab};
 use ratatui::layout::Rect;
 use ratatui::style::Color;
 use raytree::app::output::OutputPath;
@@ -308,4 +308,49 @@ fn number_keys_go_to_panels_and_tabs() {
             .contains("nothing is pinned")
     );
     assert_eq!(go(&mut app, '1'), (Focus::Preview, Shown::Lesson));
+}
+
+/// Every question of every lesson, asked in the inspector at 80×24, shows whole on the
+/// status line, its last words and the keys after them (the panels of text end above
+/// it). No quiz is finished, so no progress is kept.
+#[test]
+fn every_lessons_questions_show_whole_at_80x24() {
+    for lesson in raytree::lesson::all() {
+        let questions = lesson.scene().unwrap().lesson.unwrap().questions;
+        let mut app = app_on(
+            SceneSource::Lesson(lesson.number),
+            None,
+            ColorMode::TrueColor,
+        );
+        press(&mut app, &[Char('Q')]);
+        for (i, q) in questions.iter().enumerate() {
+            let shown = screen(&mut app, 80, 24);
+            // The status line's rows: those under the panels' bottom borders.
+            let lines: Vec<&str> = shown.lines().collect();
+            let panels_end = lines
+                .iter()
+                .rposition(|l| l.contains('┘') || l.contains('┛'));
+            // (Each line of `screen` is quoted.)
+            let status: Vec<&str> = lines[panels_end.unwrap() + 1..]
+                .iter()
+                .map(|l| l.trim_matches('"'))
+                .collect();
+            let status = status.join(" ");
+            let status = status.split_whitespace().collect::<Vec<_>>().join(" ");
+            // The prompt's last words, blanked as the panels are; then the keys.
+            let last: Vec<&str> = q.ask.split_whitespace().rev().take(2).collect();
+            let words_shown = last
+                .iter()
+                .all(|w| w.chars().any(|c| c.is_ascii_digit()) || shown.contains(w));
+            assert!(
+                words_shown && status.contains("Q to come back") && !status.contains('…'),
+                "lesson {} question {}:\n{shown}",
+                lesson.number,
+                i + 1
+            );
+            if i + 1 < questions.len() {
+                press(&mut app, &[Char('0'), Enter, Char('Q')]);
+            }
+        }
+    }
 }

@@ -20,7 +20,7 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     press(&mut app, &[Char('Q')]);
     let asking = screen(&mut app, 160, 50);
     assert!(
-        asking.contains("Question 1 of 4 (pixel 200,150, ray primary)"),
+        asking.contains("Question 1 of 4, ray primary: "),
         "{asking}"
     );
     assert!(asking.contains("your prediction> "), "{asking}");
@@ -28,6 +28,8 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     assert!(!asking.contains("4.607"), "{asking}");
     assert!(asking.contains("t=▒▒▒▒▒"), "{asking}");
     assert!(asking.contains("t0 = ▒▒▒▒▒"), "{asking}");
+    // The pixel's colour in bytes would give a colour's answer away: none show.
+    assert!(asking.contains("= rgb ▒▒▒ "), "{asking}");
     let keys: Vec<_> = "4.6".chars().map(Char).chain([Enter]).collect();
     press(&mut app, &keys);
     let revealed = screen(&mut app, 160, 50);
@@ -40,6 +42,7 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
         "{revealed}"
     );
     assert!(revealed.contains("t0 = 4.607"), "{revealed}");
+    assert!(!revealed.contains("rgb ▒▒▒"), "{revealed}");
     assert!(
         revealed.contains("Step 2/"),
         "the step it comes from is shown: {revealed}"
@@ -47,7 +50,7 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     // The next question moves to its pixel; a wrong guess is said so.
     press(&mut app, &[Char('Q')]);
     let second = screen(&mut app, 160, 50);
-    assert!(second.contains("Question 2 of 4 (pixel 316,92"), "{second}");
+    assert!(second.contains("Question 2 of 4, ray primary"), "{second}");
     assert!(second.contains("Ray tree of pixel 316,92"), "{second}");
     let keys: Vec<_> = "0.5".chars().map(Char).chain([Enter]).collect();
     press(&mut app, &keys);

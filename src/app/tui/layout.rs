@@ -19,6 +19,10 @@ pub const MIN_HEIGHT: u16 = 16;
 const LARGE: (u16, u16) = (90, 26);
 /// The fewest rows the tabbed panel has on a large screen.
 const TABS_ROWS: u16 = 9;
+/// The most rows the status line wraps to, on a screen of fewer than 4 × as many rows
+/// (a quarter of the panels' rows on a taller one): a quiz question or a probe's note
+/// is read whole.
+const STATUS_ROWS: u16 = 5;
 
 /// The panels' areas. A panel that is not on screen has an empty area.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -59,14 +63,17 @@ impl Areas {
             return None;
         }
         // The panels keep their places whatever the status line says: a long message
-        // wraps upward over the bottom of the panels while it shows.
+        // wraps upward over the bottom of the panels while it shows, and the panels of
+        // text there end above it (the preview stays as it is, so that the picture is
+        // not traced again for a message).
         let [body, _, keys] = Layout::vertical([
             Constraint::Fill(1),
             Constraint::Length(1),
             Constraint::Length(1),
         ])
         .areas(area);
-        let status_rows = arrangement.status_rows.clamp(1, 4).min(body.height);
+        let most = STATUS_ROWS.max(body.height / 4);
+        let status_rows = arrangement.status_rows.clamp(1, most).min(body.height);
         let status = Rect {
             y: keys.y - status_rows,
             height: status_rows,
@@ -91,7 +98,11 @@ impl Areas {
                 ..areas
             };
         }
+        let above = |panel: Rect| above_status(panel, status);
         Some(Areas {
+            tree: above(areas.tree),
+            details: above(areas.details),
+            tabs: above(areas.tabs),
             status,
             keys,
             ..areas
@@ -166,7 +177,54 @@ fn small(body: Rect) -> Areas {
     }
 }
 
+/// A panel of text that reaches under the status line ends above it, so that no line
+/// of it is hidden (the steps' own text is at a panel's bottom), when enough of it is
+/// left to show a line.
+fn above_status(panel: Rect, status: Rect) -> Rect {
+    let height = status.y.saturating_sub(panel.y);
+    if panel.bottom() <= status.y || height < 3 {
+        return panel;
+    }
+    Rect { height, ..panel }
+}
+
 /// The inside of a bordered panel.
 pub fn inner(area: Rect) -> Rect {
     Block::bordered().inner(area)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn areas(width: u16, height: u16, status_rows: u16) -> Areas {
+        let arrangement = Arrangement {
+            aspect: 4.0 / 3.0,
+            tab: Tab::Steps,
+            zoomed: None,
+            status_rows,
+            compare_rows: 0,
+        };
+        Areas::of(Rect::new(0, 0, width, height), arrangement).unwrap()
+    }
+
+    #[test]
+    fn the_panels_of_text_end_above_a_wrapped_status_line_and_the_preview_stays() {
+        for (width, height) in [(80, 24), (120, 40)] {
+            let one = areas(width, height, 1);
+            let wrapped = areas(width, height, 5);
+            assert_eq!(wrapped.status.height, 5);
+            assert_eq!(wrapped.status.bottom(), one.keys.y);
+            for panel in [wrapped.tree, wrapped.details, wrapped.tabs] {
+                assert!(panel.bottom() <= wrapped.status.y, "{panel:?} {wrapped:?}");
+            }
+            // Only the bottom panels shrink, by the rows the status line took.
+            assert_eq!(wrapped.tabs.height, one.tabs.height - 4);
+            assert_eq!(wrapped.tree, one.tree);
+            assert_eq!(wrapped.preview, one.preview);
+        }
+        // A tall screen lets it wrap to a quarter of the panels' rows; a short one to 5.
+        assert_eq!(areas(120, 40, 30).status.height, 9);
+        assert_eq!(areas(80, 24, 30).status.height, 5);
+    }
 }

@@ -46,10 +46,10 @@ impl QuizRun {
         self.questions.is_empty()
     }
 
-    /// The question in a line: its number, pixel and ray, the changes, the words.
+    /// The question in a line: its number and ray, the changes, the words, and the keys
+    /// (the status line it is said on names the pixel, which the question picks).
     pub fn prompt(&self) -> String {
         let q = self.question();
-        let (x, y) = q.pixel;
         let changes: Vec<&str> = q.set.iter().map(|s| s.text.as_str()).collect();
         let with = if changes.is_empty() {
             String::new()
@@ -57,12 +57,12 @@ impl QuizRun {
             // The tree on screen is the scene's as it is: the change is for the student
             // to think through.
             format!(
-                ", with --set {} (the tree shows the scene without it)",
+                " with --set {} (not in the tree shown)",
                 changes.join(" --set ")
             )
         };
         format!(
-            "Question {} of {} (pixel {x},{y}, ray {}{with}): {} · type your prediction and Enter (Esc to look around first, then Q)",
+            "Question {} of {}, ray {}{with}: {} · Esc to look around, Q to come back",
             self.at + 1,
             self.len(),
             q.ray,
@@ -78,12 +78,14 @@ impl QuizRun {
             return Cow::Borrowed(text);
         }
         match &self.answers[self.at].value {
-            Value::Word(w) if text.contains(w.as_str()) => {
-                Cow::Owned(text.replace(w.as_str(), &"▒".repeat(w.chars().count())))
-            }
-            Value::Word(_) => Cow::Borrowed(text),
+            Value::Word(w) => blank_words(text, w),
             Value::Number(x) => blank_numbers(text, *x),
         }
+    }
+
+    /// Whether the answer to the question asked now is kept out of sight.
+    pub fn hiding(&self) -> bool {
+        !self.revealed
     }
 
     /// Judge the student's prediction and reveal the answer: what to tell them, and the
@@ -182,9 +184,54 @@ fn blank_numbers(text: &str, x: f64) -> Cow<'_, str> {
     Cow::Owned(out)
 }
 
+/// `text` with every word that begins with `answer` (in any case) blanked whole: the
+/// word, and the words made of it (`misses`, `Missed` for miss), which would give it
+/// away as much, or by the letters left.
+fn blank_words<'a>(text: &'a str, answer: &str) -> Cow<'a, str> {
+    let answer = answer.to_lowercase();
+    let mut out = String::new();
+    let mut copied = 0;
+    let mut words = text.char_indices().peekable();
+    while let Some((start, c)) = words.next() {
+        if !c.is_alphanumeric() {
+            continue;
+        }
+        let mut end = start + c.len_utf8();
+        while let Some(&(at, c)) = words.peek().filter(|(_, c)| c.is_alphanumeric()) {
+            end = at + c.len_utf8();
+            words.next();
+        }
+        let word = &text[start..end];
+        if word.to_lowercase().starts_with(&answer) {
+            out.push_str(&text[copied..start]);
+            out.push_str(&"▒".repeat(word.chars().count()));
+            copied = end;
+        }
+    }
+    if copied == 0 {
+        return Cow::Borrowed(text);
+    }
+    out.push_str(&text[copied..]);
+    Cow::Owned(out)
+}
+
 #[cfg(test)]
 mod tests {
-    use super::blank_numbers;
+    use super::{blank_numbers, blank_words};
+
+    #[test]
+    fn the_word_answered_is_blanked_whole_with_the_words_made_of_it() {
+        assert_eq!(
+            blank_words("passes just outside the sphere and misses: a miss", "miss"),
+            "passes just outside the sphere and ▒▒▒▒▒▒: a ▒▒▒▒"
+        );
+        // At a sentence's start, and not inside another word (white holds hit).
+        assert_eq!(
+            blank_words("Hits the white ball: hit", "hit"),
+            "▒▒▒▒ the white ball: ▒▒▒"
+        );
+        assert_eq!(blank_words("clear of it", "blocked"), "clear of it");
+    }
 
     #[test]
     fn every_rounding_of_the_answer_is_blanked_and_nothing_else() {

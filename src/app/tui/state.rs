@@ -97,6 +97,11 @@ pub struct State {
 }
 
 impl State {
+    /// Whether a quiz keeps an answer out of sight now.
+    pub fn hiding(&self) -> bool {
+        self.quiz.as_ref().is_some_and(|q| q.hiding())
+    }
+
     /// `text` as the panels show it: while a question waits for the student's
     /// prediction, its answer is blanked out.
     pub fn hidden<'a>(&self, text: &'a str) -> Cow<'a, str> {

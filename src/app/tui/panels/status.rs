@@ -22,9 +22,14 @@ fn status_line(state: &State) -> Line<'static> {
             let tree = &recording.tree;
             let [x, y] = tree.pixel;
             let color = tree.sample.map_or(tree.root.color, |s| s.pixel_color);
-            let [r, g, b] = state.scene.settings.tone.to_rgb8(color);
+            // The bytes would give a colour's answer away (13 is 0.05 of 255), which the
+            // blanking of the answer's roundings does not see: none show while it is kept.
+            let rgb = match state.scene.settings.tone.to_rgb8(color) {
+                _ if state.hiding() => "▒▒▒".to_string(),
+                [r, g, b] => format!("{r},{g},{b}"),
+            };
             let mut text = format!(
-                " pixel {x},{y} of {width}x{height}  colour {} = rgb {r},{g},{b} ",
+                " pixel {x},{y} of {width}x{height}  colour {} = rgb {rgb} ",
                 state.hidden(&vector(color))
             );
             if let Some(s) = tree.sample {
@@ -71,8 +76,9 @@ fn status_line(state: &State) -> Line<'static> {
     if let Some(message) = &state.message {
         spans.push(Span::raw(format!("│ {message} ")));
     }
-    // A probe's note, while the cursor is on its pixel.
-    if let Some((index, count, note)) = state.probe_here() {
+    // A probe's note, while the cursor is on its pixel; not while a question waits for
+    // a prediction, which is then what the student is to read whole.
+    if let Some((index, count, note)) = state.probe_here().filter(|_| !state.hiding()) {
         spans.push(Span::styled(
             format!(
                 "│ probe {}/{count}: {} ",
