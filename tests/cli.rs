@@ -72,7 +72,7 @@ fn bad_scenes_name_file_line_column_and_expectation() {
             "radius = 1",
             "radius = \"big\"",
             "15:10",
-            "invalid type: string \"big\"",
+            "expected a number, found the text \"big\"",
         ),
         (
             "material = \"red\"",

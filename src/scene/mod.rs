@@ -18,6 +18,7 @@ mod reuse;
 mod spec;
 mod values;
 mod warnings;
+mod wording;
 
 pub use antialias::Antialias;
 pub use camera::Camera;

@@ -5,8 +5,7 @@ use super::limits::{MAX_TABLES, too_many_tables};
 use super::plain::{self, PLAIN_FROM};
 use super::reuse::Outside;
 use super::spec::SceneFile;
-use super::{Located, MeshFiles, Override, Reuse, Scene, SceneError, build, overrides};
-use crate::printable;
+use super::{Located, MeshFiles, Override, Reuse, Scene, SceneError, build, overrides, wording};
 use std::ops::Range;
 
 impl Scene {
@@ -115,25 +114,10 @@ pub(super) fn read_and_build(
             }
             toml::from_str(text).map_err(|e| {
                 let span = e.span().unwrap_or(0..0);
-                let message = plainer(e.message(), text.get(span.clone()).unwrap_or(""));
+                let message = wording::plainer(e.message(), text.get(span.clone()).unwrap_or(""));
                 here.at(span, message)
             })?
         }
     };
     build::build(&here, file, outside)
-}
-
-/// The toml crate's message, in words a scene's author reads more easily where its own
-/// are terse; `at` is the text it points at.
-fn plainer(message: &str, at: &str) -> String {
-    match message {
-        "duplicate key" => format!(
-            "\"{}\" is given twice: a key (or a [table]) may be given once",
-            printable::line(at)
-        ),
-        "invalid float, expected nothing" => {
-            "expected a number such as 2, -0.5 or 1e-3 to end here".to_string()
-        }
-        _ => message.to_string(),
-    }
 }

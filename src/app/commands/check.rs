@@ -130,7 +130,8 @@ fn summary(scene: &Scene, (questions, unanswered): (usize, Vec<String>)) -> Stri
     let (quoted, wrong) = crate::quiz::check_lesson(scene);
     warnings.extend(wrong.into_iter().map(|w| format!("quoted number: {w}")));
     if quoted > 0 {
-        out += &format!("quoted     {quoted} numbers checked against the tracer\n");
+        let numbers = if quoted == 1 { "number" } else { "numbers" };
+        out += &format!("quoted     {quoted} {numbers} checked against the tracer\n");
     }
     if questions > 0 {
         let answered = questions - unanswered.len();

@@ -39,8 +39,9 @@ pub(super) fn index<'a>(at: &'a mut Item, part: &str) -> Result<&'a mut Item, St
         )
     })?;
     if i >= len {
+        let entries = if len == 1 { "entry" } else { "entries" };
         return Err(format!(
-            "index {i} is past the end: the array has {len} entries"
+            "index {i} is past the end: the array has {len} {entries}"
         ));
     }
     Ok(at.get_mut(i).expect("checked against the length"))

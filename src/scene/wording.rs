@@ -1,0 +1,120 @@
+//! The toml crate's and serde's messages about a scene's text, in words a scene's author
+//! reads more easily where theirs are terse or speak of Rust's types (`expected f64`).
+
+use crate::printable;
+
+/// `message` (the toml crate's, about the text `at` it points at) in plainer words.
+pub(super) fn plainer(message: &str, at: &str) -> String {
+    match message {
+        "duplicate key" => format!(
+            "\"{}\" is given twice: a key (or a [table]) may be given once",
+            printable::line(at)
+        ),
+        "invalid float, expected nothing" => {
+            "expected a number such as 2, -0.5 or 1e-3 to end here".to_string()
+        }
+        _ => serde_plainer(message).unwrap_or_else(|| message.to_string()),
+    }
+}
+
+/// serde's messages of a value of the wrong type or length, or a missing key.
+fn serde_plainer(message: &str) -> Option<String> {
+    if let Some(rest) = message.strip_prefix("invalid type: ") {
+        let (found, expected) = rest.rsplit_once(", expected ")?;
+        return Some(format!(
+            "expected {}, found {}",
+            expected_words(expected),
+            found_words(found)
+        ));
+    }
+    if let Some(rest) = message.strip_prefix("invalid length ") {
+        let (length, expected) = rest.split_once(", expected ")?;
+        let n: usize = length.parse().ok()?;
+        let values = if n == 1 { "value" } else { "values" };
+        return Some(format!("expected {expected}, found {n} {values}"));
+    }
+    let field = message.strip_prefix("missing field `")?.strip_suffix('`')?;
+    Some(format!("expected `{field}`, which has no default"))
+}
+
+/// What serde says was expected, without Rust's type names.
+fn expected_words(expected: &str) -> &str {
+    match expected {
+        "f64" | "f32" => "a number",
+        "u8" | "u16" | "u32" | "u64" | "usize" => "a whole number, 0 or more",
+        "i8" | "i16" | "i32" | "i64" | "isize" => "a whole number",
+        "a sequence" => "an array",
+        other => other,
+    }
+}
+
+/// What serde says was found, in TOML's words (an array, not a sequence).
+fn found_words(found: &str) -> String {
+    let kinds = [
+        ("string ", "the text "),
+        ("floating point ", "the number "),
+        ("integer ", "the whole number "),
+        ("boolean ", ""),
+    ];
+    for (serde, toml) in kinds {
+        if let Some(value) = found.strip_prefix(serde) {
+            return format!("{toml}{}", printable::line(value.trim_matches('`')));
+        }
+    }
+    match found {
+        "sequence" => "an array".to_string(),
+        "map" => "a table".to_string(),
+        other => other.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::plainer;
+
+    #[test]
+    fn serde_speaks_of_numbers_arrays_and_tables_not_rust_types() {
+        let cases = [
+            (
+                "invalid type: string \"big\", expected f64",
+                "expected a number, found the text \"big\"",
+            ),
+            (
+                "invalid type: sequence, expected f64",
+                "expected a number, found an array",
+            ),
+            (
+                "invalid type: floating point `1.5`, expected u32",
+                "expected a whole number, 0 or more, found the number 1.5",
+            ),
+            (
+                "invalid type: boolean `true`, expected a string",
+                "expected a string, found true",
+            ),
+            (
+                "invalid type: map, expected a sequence",
+                "expected an array, found a table",
+            ),
+            (
+                "invalid length 2, expected an array of length 3",
+                "expected an array of length 3, found 2 values",
+            ),
+            (
+                "invalid length 1, expected an array of length 3",
+                "expected an array of length 3, found 1 value",
+            ),
+            (
+                "missing field `camera`",
+                "expected `camera`, which has no default",
+            ),
+            // What it does not know stays as it is.
+            (
+                "unknown field `raduis`, expected one of `center`, `radius`",
+                "unknown field `raduis`, expected one of `center`, `radius`",
+            ),
+        ];
+        for (message, plain) in cases {
+            assert_eq!(plainer(message, ""), plain, "{message}");
+        }
+    }
+}
