@@ -701,6 +701,22 @@ fn a_probe_pixel_says_its_note_in_place_of_the_last_message() {
 }
 
 #[test]
+fn g_goes_on_from_the_probe_the_cursor_is_on() {
+    // Lesson 18 opens on its first probe's pixel: the first g goes to the second.
+    let source = SceneSource::Lesson(18);
+    let probes = source.load().unwrap().lesson.unwrap().probes;
+    let mut app = common::app_on(source.clone(), None, ColorMode::TrueColor);
+    assert_eq!(app.state().cursor, probes[0].pixel);
+    press(&mut app, &[Char('g')]);
+    assert_eq!(app.state().cursor, probes[1].pixel);
+    // Opened on the last probe's pixel, g goes round to the first.
+    let last = probes.last().unwrap().pixel;
+    let mut app = common::app_on(source, Some(last), ColorMode::TrueColor);
+    press(&mut app, &[Char('g')]);
+    assert_eq!(app.state().cursor, probes[0].pixel);
+}
+
+#[test]
 fn a_status_line_wrapped_by_words_gets_the_rows_it_needs() {
     // Messages of words that leave the ends of rows empty: counted by characters they
     // would fit a row fewer than they take, and their last word would be cut.

@@ -75,9 +75,16 @@ impl Edit {
             Edit::Add { kind, name, fields } => {
                 let mut fields = fields.clone();
                 if kind == "material" {
-                    let name = name
-                        .as_deref()
-                        .ok_or("a material needs a name: add material NAME key=value …")?;
+                    let Some(name) = name.as_deref() else {
+                        // What was read instead shows what went wrong: a name holding
+                        // `[` reads on to the next `]`, as an array does.
+                        let found = fields.first().map_or(String::new(), |(k, v)| {
+                            format!(", found \"{}={}\"", printable::line(k), printable::line(v))
+                        });
+                        return Err(format!(
+                            "a material needs a name before its KEY=VALUE pairs: add material NAME key=value …{found}"
+                        ));
+                    };
                     return doc.add_material(name, &fields).map(drop);
                 }
                 if let Some(name) = name {

@@ -58,7 +58,18 @@ fn a_value_the_loader_refuses_is_not_applied_and_named() {
         .unwrap_err();
     assert_eq!(
         refused.to_string(),
-        "set spheres.3.radius 1: index 3 is past the end: the array has 1 entries"
+        "set spheres.3.radius 1: index 3 is past the end: the array has 1 entry"
+    );
+    // A material's name holding `[` reads on to the next `]`, as an array does: what
+    // was read is said, not that no name was given.
+    let unnamed = Edit::Add {
+        kind: "material".into(),
+        name: None,
+        fields: vec![("evil\u{1b}[31m color".into(), "[1,0,0]".into())],
+    };
+    assert_eq!(
+        editor.apply(unnamed, false).unwrap_err().to_string(),
+        "add material evil\u{1b}[31m color=[1,0,0]: a material needs a name before its KEY=VALUE pairs: add material NAME key=value …, found \"evil\\u{1b}[31m color=[1,0,0]\""
     );
     assert!(!editor.unsaved(), "nothing was applied");
     assert_eq!(editor.text(), TEXT);

@@ -276,7 +276,10 @@ impl State {
             return None;
         }
         let count = lesson.probes.len();
-        let index = self.probe.map_or(0, |i| (i + 1) % count);
+        // After the probe the cursor is on (a lesson may open on its first probe's
+        // pixel: the first `g` goes on to the second), else the one gone to last.
+        let current = self.probe_here().map(|(i, _, _)| i).or(self.probe);
+        let index = current.map_or(0, |i| (i + 1) % count);
         Some((index, lesson.probes[index].pixel))
     }
 

@@ -74,7 +74,8 @@ fn status_line(state: &State) -> Line<'static> {
     // Said after the reload failed (that clears the message before it): an edit refused
     // meanwhile must not look applied.
     if let Some(message) = &state.message {
-        spans.push(Span::raw(format!("│ {message} ")));
+        // Escaped here whatever said it: a message may quote what was typed or pasted.
+        spans.push(Span::raw(format!("│ {} ", printable::line(message))));
     }
     // A probe's note, while the cursor is on its pixel; not while a question waits for
     // a prediction, which is then what the student is to read whole.
