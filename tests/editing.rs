@@ -619,3 +619,61 @@ fn obj_lines_are_looked_up_while_only_the_scene_file_does_not_load() {
     press(&mut app, &[Char('l'), Char('h')]);
     assert_eq!(face_line_shown(&app), before);
 }
+
+/// A probe's note is written for the lesson as it is: after an edit moves what it speaks
+/// of, the status line says which of its numbers this scene's tree no longer gives.
+#[test]
+fn a_probe_note_whose_numbers_an_edit_changed_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("06-shadows.toml");
+    std::fs::copy("lessons/06-shadows.toml", &path).unwrap();
+    let mut app = app_on(SceneSource::File(path), None, ColorMode::TrueColor);
+    press(&mut app, &[Char('g')]);
+    let flat = |app: &mut App| {
+        let shown = screen(app, 120, 40);
+        let lines: Vec<&str> = shown.lines().map(|l| l.trim_matches('"').trim()).collect();
+        lines.join(" ")
+    };
+    let before = flat(&mut app);
+    assert!(before.contains("blocked by blue at t = 0.1149"), "{before}");
+    assert!(!before.contains("written for the lesson"), "{before}");
+    command(&mut app, "set spheres.1.center [1.4, 0.7, -0.6418]");
+    let after = flat(&mut app);
+    assert!(
+        after.contains("(written for the lesson as it was: 0.1149 is 0.1249 here)"),
+        "{after}"
+    );
+    // Moved out of the shadow ray's way: the blocker's t is not in the tree at all.
+    command(&mut app, "set spheres.1.center [3, 0.7, -0.6418]");
+    let after = flat(&mut app);
+    assert!(
+        after.contains("(written for the lesson as it was: 0.1149 is not in this tree)"),
+        "{after}"
+    );
+    // Undone, the note holds again.
+    press(&mut app, &[Char('u'), Char('u')]);
+    assert!(!flat(&mut app).contains("written for the lesson"));
+}
+
+/// Every probe of every lesson as written holds on screen: no note is said to be stale.
+#[test]
+fn no_lessons_probe_note_is_said_to_be_stale() {
+    for lesson in raytree::lesson::all() {
+        let probes = lesson.scene().unwrap().lesson.unwrap().probes;
+        let mut app = app_on(
+            SceneSource::Lesson(lesson.number),
+            None,
+            ColorMode::TrueColor,
+        );
+        for i in 0..probes.len() {
+            press(&mut app, &[Char('g')]);
+            let shown = screen(&mut app, 160, 50);
+            assert!(
+                !shown.contains("written for the lesson"),
+                "lesson {} probe {}:\n{shown}",
+                lesson.number,
+                i + 1
+            );
+        }
+    }
+}

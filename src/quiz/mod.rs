@@ -3,7 +3,7 @@
 
 mod quote;
 
-pub use quote::{BadQuote, Quote, check_lesson, plain, quotes};
+pub use quote::{BadQuote, Quote, check_lesson, plain, quotes, stale_in};
 
 use crate::geometry::ShapeTest;
 use crate::scene::{PathStep, Quantity, Question, Scene};
@@ -70,7 +70,13 @@ pub enum Judgement {
 /// `set` changes already made).
 pub fn answer(scene: &Scene, question: &Question) -> Result<Answer, Unanswerable> {
     let (x, y) = question.pixel;
-    let recording = Recording::of_pixel(scene, x, y);
+    answer_in(&Recording::of_pixel(scene, x, y), question)
+}
+
+/// The answer to `question` in `recording`, the tree of its pixel (of its first sample,
+/// traced in full) already traced.
+pub fn answer_in(recording: &Recording, question: &Question) -> Result<Answer, Unanswerable> {
+    let (x, y) = question.pixel;
     let missing = |why: String| Unanswerable {
         x,
         y,
@@ -80,7 +86,7 @@ pub fn answer(scene: &Scene, question: &Question) -> Result<Answer, Unanswerable
     };
     let node = find(&recording.tree, question).map_err(missing)?;
     let (value, event) = value(&recording.tree, node, question).map_err(missing)?;
-    let step = step_of(&recording, node.id, event);
+    let step = step_of(recording, node.id, event);
     Ok(Answer {
         value,
         step: step.map(|(i, s)| (i + 1, step_text(&recording.tree, s))),

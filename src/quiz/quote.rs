@@ -7,8 +7,9 @@
 //! primary ray), in the tree of pixel X,Y (default: the probe's own pixel, for a probe's
 //! note). The number must be the tracer's value rounded to the digits written.
 
-use super::{Value, answer};
+use super::{Value, answer_in};
 use crate::scene::{Question, RayPathSpec, Scene};
+use crate::tree::Recording;
 use std::borrow::Cow;
 
 /// One marked number.
@@ -21,13 +22,15 @@ pub struct Quote {
 }
 
 /// A quote that does not hold, or a mark that cannot be read.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error("\"{mark}\": {why}")]
 pub struct BadQuote {
     /// The mark as written.
     pub mark: String,
     /// What is wrong.
     pub why: String,
+    /// The tracer's number, when it gives one the number written is not a rounding of.
+    pub tracer: Option<f64>,
 }
 
 /// `text` as it is shown: each mark replaced by its number.
@@ -68,6 +71,7 @@ pub fn quotes(text: &str, pixel: Option<(u32, u32)>) -> Vec<Result<Quote, BadQuo
         out.push(parse(mark, pixel).map_err(|why| BadQuote {
             mark: format!("{{{mark}}}"),
             why,
+            tracer: None,
         }));
         rest = after;
     }
@@ -128,29 +132,54 @@ impl Quote {
     /// Whether the tracer, in `scene`, gives the number quoted (rounded to the digits
     /// written); what it gives otherwise.
     pub fn check(&self, scene: &Scene) -> Result<(), BadQuote> {
-        let fail = |why: String| BadQuote {
+        let (x, y) = self.question.pixel;
+        self.check_in(&Recording::of_pixel(scene, x, y))
+    }
+
+    /// [`Quote::check`] in `recording`, the tree of the quote's pixel (of its first
+    /// sample, traced in full) already traced.
+    pub fn check_in(&self, recording: &Recording) -> Result<(), BadQuote> {
+        let fail = |why: String, tracer: Option<f64>| BadQuote {
             mark: self.written.clone(),
             why,
+            tracer,
         };
-        let value = answer(scene, &self.question)
-            .map_err(|e| fail(e.to_string()))?
+        let value = answer_in(recording, &self.question)
+            .map_err(|e| fail(e.to_string(), None))?
             .value;
         let Value::Number(x) = value else {
-            return Err(fail(format!(
-                "the quantity is a word ({value}), not a number"
-            )));
+            return Err(fail(
+                format!("the quantity is a word ({value}), not a number"),
+                None,
+            ));
         };
         if super::rounds_to(&self.written, x) {
             Ok(())
         } else {
             let (px, py) = self.question.pixel;
-            Err(fail(format!(
-                "the tracer gives {x} for {} at pixel {px},{py}, ray {}",
-                self.question.quantity.name(),
-                self.question.ray
-            )))
+            Err(fail(
+                format!(
+                    "the tracer gives {x} for {} at pixel {px},{py}, ray {}",
+                    self.question.quantity.name(),
+                    self.question.ray
+                ),
+                Some(x),
+            ))
         }
     }
+}
+
+/// The marks of `note`, a probe's note of the pixel whose tree `recording` is, that do
+/// not hold in it: a note written for the lesson as it was, shown after the scene
+/// changed. Marks of other pixels are left out (their trees are not at hand).
+pub fn stale_in(note: &str, recording: &Recording) -> Vec<BadQuote> {
+    let [x, y] = recording.tree.pixel;
+    quotes(note, Some((x, y)))
+        .into_iter()
+        .filter_map(Result::ok)
+        .filter(|q| q.question.pixel == (x, y))
+        .filter_map(|q| q.check_in(recording).err())
+        .collect()
 }
 
 /// Every quoted number of the scene's lesson (its text, probe notes, exercises and

@@ -88,8 +88,33 @@ fn status_line(state: &State) -> Line<'static> {
             ),
             theme::PROBE,
         ));
+        if let Some(stale) = stale_note(state, note) {
+            spans.push(Span::styled(stale, theme::ERROR));
+        }
     }
     Line::from(spans)
+}
+
+/// What the probe's `note` says that the tree on screen does not, once the scene was
+/// changed (a live edit, a reload): the first of its numbers that no longer holds.
+/// Only the tree the note is of is looked at: the pixel's first ray, traced in full.
+fn stale_note(state: &State, note: &str) -> Option<String> {
+    let recording = state.recording.as_ref()?;
+    let (x, y) = state.cursor;
+    if recording.tree.pixel != [x, y] || recording.tree.unfinished || state.sample != 0 {
+        return None;
+    }
+    let stale = crate::quiz::stale_in(note, recording);
+    let first = stale.first()?;
+    // The tree shows what happens instead when the quantity is not in it.
+    let now = first.tracer.map_or_else(
+        || "not in this tree".to_string(),
+        |x| format!("{} here", number(x)),
+    );
+    Some(format!(
+        "(written for the lesson as it was: {} is {now}) ",
+        printable::line(&first.mark)
+    ))
 }
 
 /// The rows the status line needs at `width` columns, wrapped by words as it is drawn: a
