@@ -114,7 +114,7 @@ pub(super) fn read_and_build(
             }
             toml::from_str(text).map_err(|e| {
                 let span = e.span().unwrap_or(0..0);
-                let message = wording::plainer(e.message(), text.get(span.clone()).unwrap_or(""));
+                let message = wording::plainer(e.message(), text, span.clone());
                 here.at(span, message)
             })?
         }

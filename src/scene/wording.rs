@@ -2,9 +2,14 @@
 //! reads more easily where theirs are terse or speak of Rust's types (`expected f64`).
 
 use crate::printable;
+use std::ops::Range;
 
-/// `message` (the toml crate's, about the text `at` it points at) in plainer words.
-pub(super) fn plainer(message: &str, at: &str) -> String {
+/// `message` (the toml crate's, about `span` of `text`) in plainer words.
+pub(super) fn plainer(message: &str, text: &str, span: Range<usize>) -> String {
+    let at = text.get(span.clone()).unwrap_or("");
+    let line_start = text
+        .get(..span.start)
+        .is_some_and(|before| before.is_empty() || before.ends_with('\n'));
     match message {
         "duplicate key" => format!(
             "\"{}\" is given twice: a key (or a [table]) may be given once",
@@ -12,6 +17,21 @@ pub(super) fn plainer(message: &str, at: &str) -> String {
         ),
         "invalid float, expected nothing" => {
             "expected a number such as 2, -0.5 or 1e-3 to end here".to_string()
+        }
+        // At a line's start, the array was left open on a line before.
+        "missing comma between array elements, expected `,`" if line_start => {
+            "expected `,` and another value, or `]` to close the array: is the `]` of the line before missing?"
+                .to_string()
+        }
+        "missing comma between array elements, expected `,`" => {
+            "expected `,` between the array's values, or `]` to close it".to_string()
+        }
+        "string values must be quoted, expected literal string" => {
+            "expected a value: a number (2, -0.5, 1e-3), a \"quoted string\", an [array], an { inline = \"table\" } or true or false (a name or other text must be quoted)"
+                .to_string()
+        }
+        "invalid basic string, expected `\"`" => {
+            "expected `\"` to close the string opened on this line".to_string()
         }
         _ => serde_plainer(message).unwrap_or_else(|| message.to_string()),
     }
@@ -114,7 +134,40 @@ mod tests {
             ),
         ];
         for (message, plain) in cases {
-            assert_eq!(plainer(message, ""), plain, "{message}");
+            assert_eq!(plainer(message, "", 0..0), plain, "{message}");
         }
+    }
+
+    #[test]
+    fn a_missing_bracket_or_quote_is_named() {
+        let missing = "missing comma between array elements, expected `,`";
+        let text = "center = [1, 2, 3\nradius = 1\n";
+        let next_line = text.find("radius").unwrap();
+        assert_eq!(
+            plainer(missing, text, next_line..next_line + 1),
+            "expected `,` and another value, or `]` to close the array: is the `]` of the line before missing?"
+        );
+        let text = "center = [1, 2 3]\n";
+        let at = text.find(" 3").unwrap() + 1;
+        assert_eq!(
+            plainer(missing, text, at..at + 1),
+            "expected `,` between the array's values, or `]` to close it"
+        );
+        assert_eq!(
+            plainer(
+                "invalid basic string, expected `\"`",
+                "name = \"orange\n",
+                14..14
+            ),
+            "expected `\"` to close the string opened on this line"
+        );
+        assert!(
+            plainer(
+                "string values must be quoted, expected literal string",
+                "r = \n",
+                4..4
+            )
+            .starts_with("expected a value: a number (2, -0.5, 1e-3), a \"quoted string\"")
+        );
     }
 }
