@@ -7,7 +7,7 @@ use crate::printable;
 mod walk;
 
 use toml_edit::{ArrayOfTables, DocumentMut, Item, Table, Value};
-use walk::{collect, index, keep_decor, not_a_table, parse_value, step};
+use walk::{collect, example_key, index, keep_decor, not_a_table, parse_value, step};
 
 /// The lists a scene file holds, each with the kind of its entries (their default name
 /// is the kind and the 1-based position: `sphere#2`).
@@ -78,6 +78,21 @@ impl SceneDocument {
             Item::Value(Value::Array(_)) | Item::ArrayOfTables(_) => index(at, last)?,
             _ => return Err(not_a_table(last)),
         };
+        // A table (an entry of [[spheres]], or [render]) holds keys, not one value: the
+        // value would take its place, and the file would lose it.
+        if let Some(kind) = match slot {
+            Item::Table(_) => Some("a table, not a value: set one of its keys"),
+            Item::ArrayOfTables(_) => {
+                Some("a list of tables, not a value: set a key of one of its entries")
+            }
+            _ => None,
+        } {
+            return Err(format!(
+                "{} is {kind}, such as {}",
+                printable::line(key),
+                example_key(key, slot)
+            ));
+        }
         if let Item::Value(old) = slot {
             keep_decor(old, &mut value);
         }
@@ -287,6 +302,20 @@ mod tests {
             "{err}"
         );
         assert!(d.set("render..x", "1").is_err());
+        // A table holds keys: a value in its place would drop it from the file.
+        assert_eq!(
+            d.set("spheres.0", "5").unwrap_err(),
+            "spheres.0 is a table, not a value: set one of its keys, such as spheres.0.name"
+        );
+        assert_eq!(
+            d.set("spheres", "{ radius = 1 }").unwrap_err(),
+            "spheres is a list of tables, not a value: set a key of one of its entries, such as spheres.0.name"
+        );
+        assert!(
+            d.set("render", "5")
+                .unwrap_err()
+                .starts_with("render is a table")
+        );
         assert_eq!(d.text(), TEXT, "a refused setting changes nothing");
     }
 

@@ -47,6 +47,18 @@ pub(super) fn index<'a>(at: &'a mut Item, part: &str) -> Result<&'a mut Item, St
     Ok(at.get_mut(i).expect("checked against the length"))
 }
 
+/// A key inside the table (or the first entry of the list of tables) at `key`, for a
+/// message: `spheres.0.radius`.
+pub(super) fn example_key(key: &str, item: &Item) -> String {
+    let (prefix, table) = match item {
+        Item::ArrayOfTables(entries) => (format!("{key}.0"), entries.get(0)),
+        Item::Table(table) => (key.to_string(), Some(table)),
+        _ => (key.to_string(), None),
+    };
+    let first = table.and_then(|t| t.iter().find(|(_, v)| v.is_value()).map(|(k, _)| k));
+    format!("{prefix}.{}", printable::line(first.unwrap_or("KEY")))
+}
+
 pub(super) fn not_a_table(part: &str) -> String {
     format!(
         "\"{}\" is inside a value that is not a table",
