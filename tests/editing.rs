@@ -297,6 +297,45 @@ fn edits_are_applied_again_when_the_file_changes_on_disk() {
 }
 
 #[test]
+fn write_does_not_replace_a_file_changed_on_disk_that_does_not_load() {
+    let (_dir, path, mut app) = scratch_app();
+    let mut watch = FileWatch::new(app.state().source.clone());
+    command(&mut app, "set spheres.0.radius 0.5");
+    // Changed on disk, broken: the reload fails, the edit stays on the text before.
+    let text = std::fs::read_to_string(&path).unwrap();
+    let broken = text.replace("max_depth = 5", "max_depth = 5x\nadded = 1");
+    assert_ne!(broken, text);
+    std::fs::write(&path, &broken).unwrap();
+    reload(&mut app, &mut watch);
+    assert!(app.state().reload_error.is_some());
+    command(&mut app, "write");
+    assert!(
+        message(&app).starts_with("not written: ")
+            && message(&app).contains("changed on disk since it was read, and does not load"),
+        "{}",
+        message(&app)
+    );
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), broken, "kept");
+    assert!(app.state().editor.as_ref().unwrap().unsaved());
+    // Fixed there, it loads with the edit applied again, and writes.
+    std::fs::write(&path, broken.replace("5x\nadded = 1", "4")).unwrap();
+    reload(&mut app, &mut watch);
+    command(&mut app, "write");
+    let written = std::fs::read_to_string(&path).unwrap();
+    assert!(
+        written.contains("max_depth = 4") && written.contains("radius = 0.5"),
+        "{written}"
+    );
+    // Broken again: w! replaces it with the scene shown.
+    std::fs::write(&path, "not toml [").unwrap();
+    reload(&mut app, &mut watch);
+    command(&mut app, "set spheres.0.radius 0.6");
+    command(&mut app, "w!");
+    let written = std::fs::read_to_string(&path).unwrap();
+    assert!(written.contains("radius = 0.6"), "{written}");
+}
+
+#[test]
 fn the_command_line_completes_and_recalls() {
     let (_dir, _, mut app) = scratch_app();
     press(&mut app, &[Char(':'), Char('s'), Char('e'), Tab]);

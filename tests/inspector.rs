@@ -611,6 +611,53 @@ fn a_pixel_past_the_work_budget_stops_and_says_so_and_f_traces_it_all() {
 }
 
 #[test]
+fn f_says_when_the_whole_tree_is_traced_and_a_tree_listing_its_first_rays_says_so() {
+    let mut app = app_for(Path::new(SCENE));
+    app.key(KeyEvent::new(Char('F'), KeyModifiers::SHIFT));
+    let effects = app.take_effects();
+    let Some(Effect::Tree(job)) = effects.first() else {
+        panic!("F asks for a tree: {effects:?}")
+    };
+    let (x, y) = app.state().cursor;
+    assert!(
+        app.state()
+            .message
+            .as_deref()
+            .unwrap()
+            .starts_with("tracing all of pixel")
+    );
+    let mut traced = job.run(&Progress::default());
+    let rays = traced.samples[0].tree.nodes().len();
+    // Its answer (the same tree as before: a whole one) ends the message.
+    app.handle(Msg::TreeTraced {
+        id: job.id,
+        recording: Box::new(traced.clone()),
+        faces: Vec::new(),
+    });
+    assert_eq!(
+        app.state().message.as_deref(),
+        Some(format!("traced all of pixel {x},{y}: {rays} rays").as_str())
+    );
+    // A tree past the most rays a tree keeps says the rest are not listed.
+    traced.samples[0].tree.truncated = true;
+    app.key(KeyEvent::new(Char('F'), KeyModifiers::SHIFT));
+    let Some(Effect::Tree(job)) = app.take_effects().into_iter().next() else {
+        panic!("a tree job")
+    };
+    app.handle(Msg::TreeTraced {
+        id: job.id,
+        recording: Box::new(traced),
+        faces: Vec::new(),
+    });
+    let shown = screen(&mut app, 120, 40);
+    assert!(
+        shown.contains("only the first 20000 rays (and 200000 object")
+            && shown.contains("are in the colour"),
+        "{shown}"
+    );
+}
+
+#[test]
 fn the_next_lesson_is_opened_off_the_ui_thread_and_switched_to() {
     let source = SceneSource::Lesson(4);
     let scene = source.load().unwrap();

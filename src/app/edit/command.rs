@@ -15,7 +15,12 @@ pub enum Command {
     /// Redo the last edit undone.
     Redo,
     /// Write the scene to its file, or to another.
-    Write(Option<PathBuf>),
+    Write {
+        /// Another file than the scene's own.
+        path: Option<PathBuf>,
+        /// `w!`: even over a scene file changed on disk since it was read.
+        force: bool,
+    },
     /// Drop every edit: the file as saved.
     Reset,
     /// Leave the inspector (`force`: even with edits unsaved).
@@ -42,7 +47,7 @@ pub const COMMANDS: [(&str, &str); 8] = [
     ("redo", "redo: the last undone edit again (also Ctrl-R)"),
     (
         "write",
-        "write [PATH]: save the scene to its file, or to PATH",
+        "write [PATH]: save the scene to its file, or to PATH (write!: over a file changed on disk)",
     ),
     ("reset", "reset: drop every edit, back to the file as saved"),
     ("quit", "quit (q!: without saving)"),
@@ -181,10 +186,13 @@ impl Command {
                 arguments(0)?;
                 Command::Redo
             }
-            "write" | "w" => match rest {
-                [] => Command::Write(None),
-                [path] => Command::Write(Some(PathBuf::from(path))),
-                _ => return Err("write: expected at most one path".into()),
+            "write" | "w" | "write!" | "w!" => Command::Write {
+                path: match rest {
+                    [] => None,
+                    [path] => Some(PathBuf::from(path)),
+                    _ => return Err("write: expected at most one path".into()),
+                },
+                force: first.ends_with('!'),
             },
             "reset" => {
                 arguments(0)?;
@@ -323,7 +331,10 @@ mod tests {
         );
         assert_eq!(
             Command::parse("w out.toml").unwrap(),
-            Command::Write(Some("out.toml".into()))
+            Command::Write {
+                path: Some("out.toml".into()),
+                force: false
+            }
         );
         assert_eq!(Command::parse("q!").unwrap(), Command::Quit { force: true });
         assert!(

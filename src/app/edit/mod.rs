@@ -271,6 +271,11 @@ impl Editor {
         !self.edits.is_empty()
     }
 
+    /// The text the edits apply to: the file as it was read (or last written).
+    pub fn base(&self) -> &str {
+        &self.base
+    }
+
     /// Whether `text` is the text the editor holds now (the file, written back).
     pub fn holds(&self, text: &str) -> bool {
         self.text() == text

@@ -59,6 +59,8 @@ pub struct State {
     pub difference_job: Option<u64>,
     /// The tree job asked for last, while it runs, and the rays it has traced so far.
     pub tree_job: Option<(u64, u64)>,
+    /// Whether that job is `F`'s, the whole tree without a budget: its end is said.
+    pub tracing_all: bool,
     /// The preview job asked for last, while it runs, and its share of rows done.
     pub preview_job: Option<(u64, f64)>,
     /// How colours reach the terminal.
@@ -138,6 +140,7 @@ impl State {
             difference: None,
             difference_job: None,
             tree_job: None,
+            tracing_all: false,
             preview_job: None,
             color_mode,
             pinned: None,

@@ -1,10 +1,8 @@
-//! Changing the scene from the inspector: the command line, edits with undo and redo,
-//! writing the file, a sphere put where the pixel looks, and quitting with edits unsaved.
+//! Changing the scene from the inspector: the command line, edits with undo and redo, a
+//! sphere put where the pixel looks, and the scene read again after a change on disk.
 
 use super::App;
 use crate::app::edit::{Command, Edit, Editor};
-use crate::app::output::OutputPath;
-use crate::app::source::SceneSource;
 use crate::app::tui::command_line::{CommandLine, Typed, remember};
 use crate::app::tui::focus::{Focus, Tab};
 use crate::app::tui::jobs::TREE_BUDGET;
@@ -16,9 +14,7 @@ use crate::geometry::Shape;
 use crate::printable;
 use crate::scene::{Override, Reuse, Scene};
 use ratatui::crossterm::event::KeyEvent;
-use std::path::PathBuf;
 use std::sync::Arc;
-use std::sync::atomic::AtomicBool;
 
 impl App {
     /// Start with `--set` settings applied: edits of the scene not yet saved.
@@ -71,7 +67,7 @@ impl App {
             Command::Edit(edit) => self.edit(edit, false),
             Command::Undo => self.undo(),
             Command::Redo => self.redo(),
-            Command::Write(path) => self.write(path),
+            Command::Write { path, force } => self.write(path, force),
             Command::Reset => self.reset(),
             Command::Quit { force } => self.quit(force),
             Command::Help => self.overlay = Some((Overlay::Help, Scroll::default())),
@@ -143,63 +139,6 @@ impl App {
             }
             _ => self.state.say("no edits to drop"),
         }
-    }
-
-    /// Write the scene to its file (or to `path`), its comments and layout kept. A
-    /// built-in lesson has no file: the command line offers where its copy goes.
-    fn write(&mut self, path: Option<PathBuf>) {
-        let text = match self.editor() {
-            Ok(editor) => editor.text(),
-            Err(why) => return self.state.say(why),
-        };
-        let own = self.state.source.path();
-        let target = match path {
-            Some(path) => path,
-            None if self.state.built_in => {
-                let shown = own.display().to_string();
-                self.prompt(&format!("write {shown}"));
-                return self.state.say(format!(
-                    "the lesson is built in: Enter writes an editable copy to {shown} (or type another path)"
-                ));
-            }
-            None => own.clone(),
-        };
-        let is_own = target == own;
-        // A lesson's copy goes to ./lessons/, made if it is missing.
-        if is_own && let (SceneSource::Lesson(_), Some(folder)) = (&self.state.source, own.parent())
-        {
-            let _ = std::fs::create_dir_all(folder);
-        }
-        let written = OutputPath::new(&target, "toml")
-            .and_then(|output| output.write(text.as_bytes(), &AtomicBool::new(false)));
-        if let Err(e) = written {
-            return self.state.say(format!("cannot write: {e}"));
-        }
-        if !is_own {
-            return self.state.say(format!(
-                "wrote {}; the scene's own file keeps its text",
-                target.display()
-            ));
-        }
-        if let Some(editor) = self.state.editor.as_mut() {
-            editor.saved();
-        }
-        if std::mem::take(&mut self.state.built_in) {
-            // Its copy is the lesson now: watch it for edits.
-            self.effects.push(Effect::Watch(self.state.source.clone()));
-        }
-        self.state.say(format!("wrote {}", target.display()));
-    }
-
-    /// Leave, unless edits are unsaved: then say so once, and leave the second time.
-    pub(super) fn quit(&mut self, force: bool) {
-        let unsaved = self.state.editor.as_ref().is_some_and(Editor::unsaved);
-        if unsaved && !force && !std::mem::replace(&mut self.quit_asked, true) {
-            return self
-                .state
-                .say("edits not saved: :write saves them, q again (or :q!) quits without saving");
-        }
-        self.effects.push(Effect::Quit);
     }
 
     /// Put a sphere where the picked pixel's ray meets a surface, resting on it, and open
@@ -354,7 +293,7 @@ impl App {
     }
 
     /// The editor of the scene's file, read now if there is none yet.
-    fn editor(&mut self) -> Result<&mut Editor, String> {
+    pub(super) fn editor(&mut self) -> Result<&mut Editor, String> {
         if self.state.editor.is_none() {
             let text = self.state.source.read().map_err(|e| e.to_string())?;
             let shown = Reuse::of(&self.state.scene);

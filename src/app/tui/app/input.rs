@@ -121,6 +121,7 @@ impl App {
             KeyCode::Char('P') => self.select_next_ray(-1),
             KeyCode::Char('F') => {
                 self.trace_tree(None);
+                self.state.tracing_all = true;
                 let (x, y) = self.state.cursor;
                 self.state.say(format!(
                     "tracing all of pixel {x},{y}, without a budget (move the cursor to stop)"

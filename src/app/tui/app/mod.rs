@@ -6,6 +6,7 @@
 mod editing;
 mod input;
 mod quizzing;
+mod saving;
 mod views;
 mod work;
 
@@ -236,12 +237,7 @@ impl App {
                 id,
                 recording,
                 faces,
-            } => {
-                if self.state.tree_job.is_some_and(|(job, _)| job == id) {
-                    self.state.tree_job = None;
-                    self.take_trees(*recording, faces);
-                }
-            }
+            } => self.tree_traced(id, *recording, faces),
             Msg::PreviewTraced { id, pixels } => {
                 if self.state.preview_job.is_some_and(|(job, _)| job == id) {
                     self.state.preview_job = None;

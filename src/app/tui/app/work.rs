@@ -61,6 +61,7 @@ impl App {
     pub(super) fn trace_tree(&mut self, budget: Option<u64>) {
         let id = job_id();
         self.state.tree_job = Some((id, 0));
+        self.state.tracing_all = false;
         self.effects.push(Effect::Tree(TreeJob {
             id,
             scene: Arc::clone(&self.state.scene),
@@ -68,6 +69,22 @@ impl App {
             budget,
             folder: self.state.source.folder(),
         }));
+    }
+
+    /// The answer of tree job `id`, taken if it is the one asked for last; the end of
+    /// `F`'s whole computation is said.
+    pub(super) fn tree_traced(&mut self, id: u64, recording: PixelRecording, faces: Vec<FaceHit>) {
+        if self.state.tree_job.is_none_or(|(job, _)| job != id) {
+            return;
+        }
+        self.state.tree_job = None;
+        let rays: usize = recording.samples.iter().map(|s| s.tree.nodes().len()).sum();
+        let [x, y] = recording.samples[0].tree.pixel;
+        self.take_trees(recording, faces);
+        if std::mem::take(&mut self.state.tracing_all) {
+            self.state
+                .say(format!("traced all of pixel {x},{y}: {rays} rays"));
+        }
     }
 
     /// A tree arrived. What is open and selected stays so, by path, wherever the new

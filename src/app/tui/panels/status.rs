@@ -97,11 +97,13 @@ fn status_line(state: &State) -> Line<'static> {
 
 /// What the probe's `note` says that the tree on screen does not, once the scene was
 /// changed (a live edit, a reload): the first of its numbers that no longer holds.
-/// Only the tree the note is of is looked at: the pixel's first ray, traced in full.
+/// Only the tree the note is of is looked at: the pixel's first ray, traced in full and
+/// all of it listed.
 fn stale_note(state: &State, note: &str) -> Option<String> {
     let recording = state.recording.as_ref()?;
     let (x, y) = state.cursor;
-    if recording.tree.pixel != [x, y] || recording.tree.unfinished || state.sample != 0 {
+    let tree = &recording.tree;
+    if tree.pixel != [x, y] || tree.unfinished || tree.truncated || state.sample != 0 {
         return None;
     }
     let stale = crate::quiz::stale_in(note, recording);

@@ -8,7 +8,7 @@ use crate::app::tui::layout::inner;
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
 use crate::app::tui::tree_list::{LightGroup, Row, TreeView};
-use crate::tree::{RayPath, RayTree, light_group_summary, node_summary};
+use crate::tree::{MAX_NODES, MAX_TESTS, RayPath, RayTree, light_group_summary, node_summary};
 use glam::DVec3;
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
@@ -228,14 +228,18 @@ impl Component for TreePanel {
     }
 }
 
-/// What the panel says above the rows, while a tree is traced anew or when the budget
-/// cut it, and where: the rows below it.
+/// What the panel says above the rows, while a tree is traced anew, when the budget cut
+/// it or when it lists only its first rays, and where: the rows below it.
 fn split_notice(state: &State, inside: Rect) -> (Option<(String, Rect)>, Rect) {
     let tree = state.recording.as_ref().map(|r| &r.tree);
     let text = if state.tree_job.is_some() {
         tracing(state)
     } else if tree.is_some_and(|t| t.unfinished) {
         "cut by the work budget: F traces all of it".to_string()
+    } else if tree.is_some_and(|t| t.truncated) {
+        format!(
+            "only the first {MAX_NODES} rays (and {MAX_TESTS} object tests) are listed: the rest were traced, and are in the colour"
+        )
     } else {
         return (None, inside);
     };
