@@ -1144,3 +1144,72 @@ fn check_and_render_tell_of_area_lights_antialiasing_and_pruning() {
     let cut: u64 = line.split(' ').nth(2).unwrap().parse().unwrap();
     assert!(cut > 1000, "{line}");
 }
+
+#[test]
+fn diff_compares_every_primary_ray_of_an_anti_aliased_pixel() {
+    // Lesson 17's pixel 62,30 on the ball's edge: 18 rays, of which some see the ball.
+    let run = raytree(&[
+        "diff",
+        "--lesson",
+        "17",
+        "--pixel",
+        "62,30",
+        "--set",
+        "render.background=[0,0,0]",
+    ]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    let said = stdout(&run);
+    assert_eq!(
+        said.matches("A: lessons/17-antialiasing.toml").count(),
+        1,
+        "{said}"
+    );
+    for k in 1..=18 {
+        assert!(
+            said.contains(&format!("the trees are of its primary ray {k} of 18")),
+            "{said}"
+        );
+    }
+    // The colours are the pixel's (its rays' weighted sum), not the first ray's.
+    let tree = stdout(&raytree(&[
+        "tree", "--lesson", "17", "--pixel", "62,30", "--sample", "0",
+    ]));
+    assert!(
+        tree.contains("the pixel's colour is (0.5027, 0.08899, 0.07391)"),
+        "{tree}"
+    );
+    assert!(
+        said.contains("A colour (0.5027, 0.08899, 0.07391)"),
+        "{said}"
+    );
+    // One of them, or one it does not have.
+    let one = raytree(&[
+        "diff",
+        "--lesson",
+        "17",
+        "--pixel",
+        "62,30",
+        "--set",
+        "render.max_depth=2",
+        "--sample",
+        "3",
+    ]);
+    assert!(stdout(&one).contains("primary ray 4 of 18") && !stdout(&one).contains("ray 1 of 18"));
+    let past = raytree(&[
+        "diff",
+        "--lesson",
+        "17",
+        "--pixel",
+        "62,30",
+        "--set",
+        "render.max_depth=2",
+        "--sample",
+        "18",
+    ]);
+    assert_eq!(past.status.code(), Some(2));
+    assert!(
+        stderr(&past).contains("--sample 18: pixel 62,30 has 18 primary rays (0 to 17)"),
+        "{}",
+        stderr(&past)
+    );
+}

@@ -201,6 +201,34 @@ fn diff_of_an_ior_change_is_a_different_refraction() {
 }
 
 #[test]
+fn a_narrow_comparison_gives_each_tree_half_its_width() {
+    // The inspector's comparison at 80 columns: B's rays show beside A's, each cut.
+    let a = lesson(10);
+    let set: Override = "materials.glass.ior=1.3".parse().unwrap();
+    let b = SceneSource::Lesson(10).load_with(&[set]).unwrap();
+    let diff = diff_recordings(
+        &recording(&a, (135, 150)),
+        "A",
+        &recording(&b, (135, 150)),
+        "B",
+    );
+    let text = diff.text_within(80);
+    let rows: Vec<&str> = text.lines().filter(|l| l.contains("] primary")).collect();
+    assert_eq!(rows.len(), 1, "{text}");
+    // Pointer and space, A's column of 37, two spaces, the sign, two spaces, then B.
+    let chars: Vec<char> = rows[0].chars().collect();
+    assert_eq!(chars[2 + 37 + 2], '≠', "{text}");
+    let b_column: String = chars[2 + 37 + 5..].iter().collect();
+    assert!(b_column.starts_with("[0] primary d1: hit"), "{text}");
+    // raytree diff's text keeps A's column up to 72 wide.
+    assert!(
+        diff.text.lines().any(|l| l.chars().count() > 100),
+        "{}",
+        diff.text
+    );
+}
+
+#[test]
 fn diff_pairs_rays_by_their_path_not_their_order() {
     use raytree::tree::{Mark, pair_rays};
     // Lesson 20's glass pixel with shadows off: every shadow ray goes, and with them the
@@ -250,7 +278,12 @@ fn the_same_scene_twice_has_no_difference() {
     let r = recording(&a, (255, 150));
     let diff = diff_recordings(&r, "A", &r, "A again");
     assert!(diff.first.is_none());
-    assert!(diff.text.ends_with("the trees are the same\n"));
+    // Lesson 20 is anti-aliased: the recording is of the pixel's first primary ray.
+    assert!(
+        diff.text.ends_with("this ray's trees are the same\n"),
+        "{}",
+        diff.text
+    );
 }
 
 #[test]

@@ -13,11 +13,67 @@ use std::fmt::Write;
 
 /// The comparison of two trees, as text.
 pub struct TreeDiff {
-    /// The comparison, as `raytree diff` prints it.
+    /// The comparison, as `raytree diff` prints it (A's column at most 72 wide).
     pub text: String,
     /// The first step of the computation that differs, and the ray it concerns (its id
     /// in A, or in B where A has no such step).
     pub first: Option<(usize, usize)>,
+    /// The two trees' labels (`A: scene.toml`), first.
+    labels: String,
+    /// The pixels' colours (and which primary ray of them), above the rows.
+    head: String,
+    /// The rays side by side, when the trees differ.
+    rows: Vec<SideBySide>,
+    /// The legend and the first difference under the rows, or that the trees are the
+    /// same.
+    tail: String,
+}
+
+/// A row of the two trees side by side: a ray of A, how it compares, the ray of B.
+#[derive(Clone, Debug, PartialEq)]
+struct SideBySide {
+    /// The row of the first difference.
+    first: bool,
+    a: String,
+    sign: char,
+    b: String,
+}
+
+/// The widest A's column is in `raytree diff`'s text.
+const A_COLUMN: usize = 72;
+
+impl TreeDiff {
+    /// The comparison for `columns` of room: A's column takes at most half of it (and
+    /// at most 72), so that B's rays show beside it.
+    pub fn text_within(&self, columns: usize) -> String {
+        self.labels.clone() + &self.unlabelled(columns)
+    }
+
+    /// [`TreeDiff::text_within`] without the labels, for a comparison of several
+    /// primary rays of a pixel under one pair of labels.
+    pub fn unlabelled(&self, columns: usize) -> String {
+        let mut text = self.head.clone();
+        if self.rows.is_empty() {
+            return text + &self.tail;
+        }
+        let longest = self.rows.iter().map(|r| r.a.chars().count()).max();
+        let width = longest
+            .unwrap_or(0)
+            .min(A_COLUMN)
+            .min(columns.saturating_sub(6) / 2);
+        let _ = writeln!(text, "\n  {:width$}     B", "A");
+        for row in &self.rows {
+            let pointer = if row.first { '▶' } else { ' ' };
+            let a = if row.a.chars().count() > width {
+                let kept: String = row.a.chars().take(width.saturating_sub(1)).collect();
+                kept + "…"
+            } else {
+                row.a.clone()
+            };
+            let _ = writeln!(text, "{pointer} {a:width$}  {}  {}", row.sign, row.b);
+        }
+        text + &self.tail
+    }
 }
 
 /// How a pair of rays compares.
@@ -176,31 +232,53 @@ pub fn diff_recordings(a: &Recording, a_label: &str, b: &Recording, b_label: &st
             (k, node)
         });
 
-    let mut text = format!(
+    let labels = format!(
         "A: {}\nB: {}\n",
         printable::line(a_label),
         printable::line(b_label)
     );
+    let mut head = String::new();
+    // A pixel of several primary rays: its colour is theirs together, and the trees
+    // compared are of the ray each recording holds.
+    let colour = |t: &RayTree| vector(t.sample.map_or(t.root.color, |s| s.pixel_color));
     let ([ax, ay], [bx, by]) = (ta.pixel, tb.pixel);
-    let (ca, cb) = (vector(ta.root.color), vector(tb.root.color));
+    let (ca, cb) = (colour(ta), colour(tb));
     let _ = if ta.pixel == tb.pixel {
-        writeln!(text, "pixel {ax},{ay}: A colour {ca}, B colour {cb}")
+        writeln!(head, "pixel {ax},{ay}: A colour {ca}, B colour {cb}")
     } else {
         writeln!(
-            text,
+            head,
             "A: pixel {ax},{ay} colour {ca}; B: pixel {bx},{by} colour {cb}"
         )
     };
+    let sample = ta.sample.or(tb.sample);
+    if let Some(s) = sample {
+        let _ = writeln!(
+            head,
+            "the trees are of its primary ray {} of {} (the colours are the whole pixel's)",
+            s.index + 1,
+            s.count
+        );
+    }
     let Some((k, node)) = first else {
-        text += "the trees are the same\n";
-        return TreeDiff { text, first };
+        let same = match sample {
+            Some(_) => "this ray's trees are the same",
+            None => "the trees are the same",
+        };
+        return TreeDiff {
+            text: format!("{labels}{head}{same}\n"),
+            first,
+            labels,
+            head,
+            rows: Vec::new(),
+            tail: format!("{same}\n"),
+        };
     };
     // The ray of the first difference, in whichever tree holds the step.
     let first_path = match a.steps.get(k) {
         Some(s) => ta.path_of(s.node),
         None => b.steps.get(k).and_then(|s| tb.path_of(s.node)),
     };
-    let rows = pair_rays(ta, tb);
     let cell = |tree: &RayTree, node: Option<&RayNode>, path: &RayPath| {
         node.map(|n| {
             format!(
@@ -212,37 +290,31 @@ pub fn diff_recordings(a: &Recording, a_label: &str, b: &Recording, b_label: &st
         })
         .unwrap_or_default()
     };
-    let left: Vec<String> = rows.iter().map(|r| cell(ta, r.a, &r.path)).collect();
-    let width = left
+    let rows: Vec<SideBySide> = pair_rays(ta, tb)
         .iter()
-        .map(|l| l.chars().count())
-        .max()
-        .unwrap_or(0)
-        .min(72);
-    let _ = writeln!(text, "\n  {:width$}     B", "A");
-    for (row, left) in rows.iter().zip(&left) {
-        let pointer = if Some(&row.path) == first_path.as_ref() {
-            "▶"
-        } else {
-            " "
-        };
-        let padded: String = left.chars().take(width).collect();
-        let right = cell(tb, row.b, &row.path);
-        // A ray whose line reads the same in both: what differs is in its details.
-        let sign = if row.mark == Mark::Differs && *left == right {
-            '≈'
-        } else {
-            row.mark.sign()
-        };
-        let _ = writeln!(text, "{pointer} {padded:width$}  {sign}  {right}");
-    }
-    let _ = writeln!(text, "  {LEGEND}");
+        .map(|row| {
+            let (a, b) = (cell(ta, row.a, &row.path), cell(tb, row.b, &row.path));
+            // A ray whose line reads the same in both: what differs is in its details.
+            let sign = if row.mark == Mark::Differs && a == b {
+                '≈'
+            } else {
+                row.mark.sign()
+            };
+            SideBySide {
+                first: Some(&row.path) == first_path.as_ref(),
+                a,
+                sign,
+                b,
+            }
+        })
+        .collect();
+    let mut tail = format!("  {LEGEND}\n");
     let ray = first_path.map_or_else(String::new, |p| {
         let tree = if a.steps.get(k).is_some() { ta } else { tb };
         format!(": {}", p.describe(tree))
     });
     let _ = writeln!(
-        text,
+        tail,
         "\nfirst difference: step {} of the computation, in ray [{node}]{ray}",
         k + 1
     );
@@ -251,15 +323,24 @@ pub fn diff_recordings(a: &Recording, a_label: &str, b: &Recording, b_label: &st
             Some((line, _, what)) => {
                 let code = PSEUDO_CODE.get(line).map_or("", |c| c.trim());
                 let _ = writeln!(
-                    text,
+                    tail,
                     "  {label} | line {}: {code}\n  {label} |   {what}",
                     line + 1
                 );
             }
             None => {
-                let _ = writeln!(text, "  {label} | (the computation has already ended)");
+                let _ = writeln!(tail, "  {label} | (the computation has already ended)");
             }
         }
     }
-    TreeDiff { text, first }
+    let mut diff = TreeDiff {
+        text: String::new(),
+        first,
+        labels,
+        head,
+        rows,
+        tail,
+    };
+    diff.text = diff.text_within(usize::MAX);
+    diff
 }

@@ -10,9 +10,10 @@ pub fn to_dot(tree: &RayTree) -> String {
     let mut out = String::from("digraph raytree {\n  node [fontname=\"monospace\"];\n");
     let _ = writeln!(
         out,
-        "  label=\"pixel {},{}: colour {}\";",
+        "  label=\"pixel {},{}: {} {}\";",
         tree.pixel[0],
         tree.pixel[1],
+        super::text::colour_of(tree),
         vector(tree.root.color)
     );
     write_node(&mut out, tree, &tree.root);

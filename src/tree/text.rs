@@ -107,15 +107,25 @@ pub fn light_group_summary(tree: &RayTree, node: &RayNode, light: usize) -> Stri
     )
 }
 
+/// What the tree's colour is of: the pixel, or (with anti-aliasing) one of its primary
+/// rays, whose colours the pixel's is the weighted sum of.
+pub(super) fn colour_of(tree: &RayTree) -> &'static str {
+    match tree.sample {
+        Some(_) => "this ray's colour",
+        None => "colour",
+    }
+}
+
 /// The whole tree, indented by depth in the tree: what `raytree tree` prints.
 pub fn to_text(tree: &RayTree) -> String {
     let mut out = format!(
-        "pixel {},{} of {}x{} (max depth {}): colour {}\n",
+        "pixel {},{} of {}x{} (max depth {}): {} {}\n",
         tree.pixel[0],
         tree.pixel[1],
         tree.image[0],
         tree.image[1],
         tree.max_depth,
+        colour_of(tree),
         vector(tree.root.color)
     );
     if let Some(s) = &tree.sample {

@@ -1,6 +1,8 @@
 //! `raytree diagram`: a pixel's ray diagram as an SVG figure.
 
-use super::{CommandError, SceneArgs, SettingsArgs, SizeArgs, parse_pixel, pixel_recording};
+use super::{
+    CommandError, SceneArgs, SettingsArgs, SizeArgs, checked_sample, parse_pixel, pixel_samples,
+};
 use crate::app::output::OutputPath;
 use crate::app::svg::diagram_svg;
 use crate::diagram::View;
@@ -22,6 +24,9 @@ pub struct Diagram {
     /// Which plane through the primary ray to draw.
     #[arg(long, value_enum, default_value = "side")]
     view: View,
+    /// With anti-aliasing, the primary ray of the pixel to draw (0 first).
+    #[arg(long, value_name = "K", default_value_t = 0)]
+    sample: usize,
     #[command(flatten)]
     size: SizeArgs,
     #[command(flatten)]
@@ -52,10 +57,20 @@ impl Diagram {
         let scene = self
             .size
             .load(&self.scene.source(), self.settings.settings())?;
-        let tree = pixel_recording(&scene, self.pixel)?.tree;
-        let svg = diagram_svg(&scene, &tree, self.view);
+        let mut samples = pixel_samples(&scene, self.pixel)?.samples;
+        let count = samples.len();
+        let recording = samples.swap_remove(checked_sample(count, self.sample, self.pixel)?);
+        let svg = diagram_svg(&scene, &recording.tree, self.view);
         output.write(svg.as_bytes(), &AtomicBool::new(false))?;
-        eprintln!("wrote {}", output.path().display());
+        let which = if count > 1 {
+            format!(
+                " (primary ray {} of the pixel's {count}; --sample K for another)",
+                self.sample + 1
+            )
+        } else {
+            String::new()
+        };
+        eprintln!("wrote {}{which}", output.path().display());
         Ok(())
     }
 }

@@ -2,11 +2,12 @@
 //! `--set` changes, side by side with the first difference marked.
 
 use super::{
-    CommandError, SceneArgs, SizeArgs, parse_pixel, pixel_recording, print, warn_about_meshes,
+    CommandError, SceneArgs, SizeArgs, checked_sample, parse_pixel, pixel_samples, print,
+    warn_about_meshes,
 };
 use crate::app::source::SceneSource;
 use crate::scene::Override;
-use crate::tree::diff_recordings;
+use crate::tree::{TreeDiff, diff_recordings};
 use std::path::PathBuf;
 
 /// Compare one pixel's tree in two scenes, or in one scene with --set changes.
@@ -23,6 +24,10 @@ pub struct Diff {
     /// Change a value of the second scene, e.g. render.epsilon=0 or render.shadows=opaque.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     settings: Vec<Override>,
+    /// With anti-aliasing, only this primary ray of the pixel (0 first); without it,
+    /// every ray is compared with the same ray of the other scene.
+    #[arg(long, value_name = "K")]
+    sample: Option<usize>,
     #[command(flatten)]
     size: SizeArgs,
 }
@@ -47,9 +52,35 @@ impl Diff {
         // Each scene's warnings, named: the second's but for those of the first.
         warn_about_meshes(&scene_a, &[], Some(&label_a));
         warn_about_meshes(&scene_b, &scene_a.mesh_warnings(), Some(&label_b));
-        let tree_a = pixel_recording(&scene_a, self.pixel)?;
-        let tree_b = pixel_recording(&scene_b, self.pixel)?;
-        let diff = diff_recordings(&tree_a, &label_a, &tree_b, &label_b);
-        print(&diff.text)
+        let (a, b) = (
+            pixel_samples(&scene_a, self.pixel)?.samples,
+            pixel_samples(&scene_b, self.pixel)?.samples,
+        );
+        // Each primary ray against the same ray of the other: with anti-aliasing, a
+        // difference may be in any of them.
+        let count = a.len().min(b.len());
+        let rays = match self.sample {
+            Some(k) => vec![checked_sample(count, k, self.pixel)?],
+            None => (0..count).collect(),
+        };
+        let diffs: Vec<TreeDiff> = rays
+            .into_iter()
+            .map(|k| diff_recordings(&a[k], &label_a, &b[k], &label_b))
+            .collect();
+        // One pair of labels over all of them.
+        let mut text = diffs.first().map_or_else(String::new, |d| d.text.clone());
+        for diff in diffs.iter().skip(1) {
+            text += "\n";
+            text += &diff.unlabelled(usize::MAX);
+        }
+        if a.len() != b.len() {
+            text += &format!(
+                "\nA has {} primary rays at this pixel and B {}: the first {} are compared\n",
+                a.len(),
+                b.len(),
+                count
+            );
+        }
+        print(&text)
     }
 }

@@ -27,7 +27,7 @@ use super::source::{LoadError, SceneSource};
 use super::tui::InspectError;
 use crate::printable;
 use crate::scene::{MAX_PIXELS, MAX_SIDE, Override, Scene};
-use crate::tree::{PixelRecording, Recording, Work};
+use crate::tree::{PixelRecording, Work};
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -210,17 +210,23 @@ pub fn parse_pixel(text: &str) -> Result<(u32, u32), String> {
     Ok((number(x)?, number(y)?))
 }
 
-/// The tree and steps of one pixel (with anti-aliasing, of its first primary ray),
-/// after checking that the pixel is in the image.
-pub fn pixel_recording(scene: &Scene, (x, y): (u32, u32)) -> Result<Recording, CommandError> {
-    check_pixel(scene, (x, y))?;
-    Ok(Recording::of_pixel(scene, x, y))
-}
-
 /// The trees of every primary ray of one pixel, after checking that it is in the image.
 pub fn pixel_samples(scene: &Scene, (x, y): (u32, u32)) -> Result<PixelRecording, CommandError> {
     check_pixel(scene, (x, y))?;
     Ok(PixelRecording::of_pixel(scene, x, y, Work::default()))
+}
+
+/// `--sample K` checked against the `count` primary rays of pixel (x, y): K (from 0)
+/// when the pixel has it, else a usage error.
+fn checked_sample(count: usize, k: usize, (x, y): (u32, u32)) -> Result<usize, CommandError> {
+    if k < count {
+        return Ok(k);
+    }
+    Err(CommandError::Usage(format!(
+        "--sample {k}: pixel {x},{y} has {count} primary ray{} (0 to {})",
+        if count == 1 { "" } else { "s" },
+        count.saturating_sub(1)
+    )))
 }
 
 /// A pixel outside the image is a usage error.

@@ -1,6 +1,9 @@
 //! `raytree tree`: one pixel's ray tree as text, JSON, Graphviz or SVG.
 
-use super::{CommandError, SceneArgs, SettingsArgs, SizeArgs, parse_pixel, pixel_samples, print};
+use super::{
+    CommandError, SceneArgs, SettingsArgs, SizeArgs, checked_sample, parse_pixel, pixel_samples,
+    print,
+};
 use crate::app::faces::{FaceHit, faces_hit};
 use crate::app::svg::tree_svg;
 use crate::scene::Scene;
@@ -53,16 +56,7 @@ impl Tree {
         let pixel = pixel_samples(&scene, self.pixel)?;
         let mut trees: Vec<RayTree> = pixel.samples.into_iter().map(|r| r.tree).collect();
         if let Some(k) = self.sample {
-            if k >= trees.len() {
-                return Err(CommandError::Usage(format!(
-                    "--sample {k}: pixel {},{} has {} primary ray{} (0 to {})",
-                    self.pixel.0,
-                    self.pixel.1,
-                    trees.len(),
-                    if trees.len() == 1 { "" } else { "s" },
-                    trees.len() - 1
-                )));
-            }
+            let k = checked_sample(trees.len(), k, self.pixel)?;
             trees = vec![trees.swap_remove(k)];
         }
         let text = match (self.format, trees.as_slice()) {

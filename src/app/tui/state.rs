@@ -14,7 +14,7 @@ use crate::app::source::SceneSource;
 use crate::app::view::View;
 use crate::printable;
 use crate::scene::Scene;
-use crate::tree::{Recording, diff_recordings};
+use crate::tree::{Recording, TreeDiff, diff_recordings};
 use std::borrow::Cow;
 use std::collections::VecDeque;
 use std::path::PathBuf;
@@ -68,7 +68,7 @@ pub struct State {
     /// A tree kept for comparison: after a reload it is compared with the new tree.
     pub pinned: Option<Recording>,
     /// The comparison of the pinned tree with the current one.
-    pub comparison: Option<String>,
+    pub comparison: Option<TreeDiff>,
     /// The probe pixel jumped to last.
     pub probe: Option<usize>,
     /// A line for the status bar: a saved render, a reload.
@@ -239,9 +239,12 @@ impl State {
     /// Compare the pinned tree, if any, with the current one.
     pub fn compare_with_pinned(&mut self) {
         self.comparison = match (&self.pinned, &self.recording) {
-            (Some(pinned), Some(now)) => {
-                Some(diff_recordings(pinned, "the pinned tree", now, "the tree now").text)
-            }
+            (Some(pinned), Some(now)) => Some(diff_recordings(
+                pinned,
+                "the pinned tree",
+                now,
+                "the tree now",
+            )),
             _ => None,
         };
     }

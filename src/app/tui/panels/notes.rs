@@ -200,10 +200,11 @@ fn face_lines(ctx: &Context, tree: &RayTree, rays: &[&RayNode]) -> Vec<FaceNote>
     faces
 }
 
-/// The comparison of the pinned tree with the current one: two trees side by side, so
-/// its lines are cut (with an ellipsis) rather than wrapped under each other.
+/// The comparison of the pinned tree with the current one: two trees side by side, each
+/// in half of the room, so its lines are cut (with an ellipsis) rather than wrapped
+/// under each other.
 fn comparison<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
-    let text = ctx.state.comparison.as_ref()?;
+    let text = ctx.state.comparison.as_ref()?.text_within(room);
     let lines = text
         .lines()
         .map(|l| Line::raw(fit::clip(l, room).into_owned()))
