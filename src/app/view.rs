@@ -91,8 +91,10 @@ impl View {
         };
         let share = scale.share(reading);
         match self {
-            // Near is light; the farthest hit stays visible against a miss's black.
-            View::Depth => [(255.0 * (1.0 - 0.8 * share)).round() as u8; 3],
+            // Near is light; the farthest hit stays visible against a miss's black. On a
+            // log scale: a floor to the horizon (t from 3 to 12,000) would paint all but
+            // its last rows white.
+            View::Depth => [(255.0 * (1.0 - 0.8 * scale.log_share(reading))).round() as u8; 3],
             View::Shadows => mix([40, 60, 190], [255, 235, 130], share),
             _ => heat(share),
         }
@@ -108,7 +110,7 @@ impl View {
                     .to_string()
             }
             View::Depth => format!(
-                "depth: t of the primary hit, white t = {low} … grey t = {high}; black: no hit"
+                "depth: t of the primary hit, white t = {low} … grey t = {high} (log scale); black: no hit"
             ),
             View::Rays => format!(
                 "rays per pixel, shadow rays included: {low} black … red … yellow … {high} white"
@@ -169,6 +171,20 @@ impl Scale {
             ((reading - self.low) / (self.high - self.low)).clamp(0.0, 1.0)
         } else {
             0.0
+        }
+    }
+
+    /// [`Scale::share`] of the logarithms, for readings above 0 (depths): each doubling
+    /// of the reading as far along as the next.
+    fn log_share(self, reading: f64) -> f64 {
+        if self.low > 0.0 && reading > 0.0 {
+            Scale {
+                low: self.low.ln(),
+                high: self.high.ln(),
+            }
+            .share(reading.ln())
+        } else {
+            self.share(reading)
         }
     }
 }
@@ -284,6 +300,12 @@ mod tests {
             View::Depth.scaled_color(Some(3.0), scale),
             [51; 3],
             "far: grey"
+        );
+        // Depths on a log scale: halfway in grey is the readings' geometric mean.
+        let horizon = View::Depth.scale([3.0, 3.0 * 4096.0].into_iter(), 1);
+        assert_eq!(
+            View::Depth.scaled_color(Some(3.0 * 64.0), horizon),
+            [153; 3]
         );
         let lights = View::Shadows.scale([1.0].into_iter(), 2);
         assert_eq!(
