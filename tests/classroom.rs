@@ -150,6 +150,13 @@ fn the_comparison_takes_the_full_width() {
     let mut watch = raytree::app::tui::FileWatch::new(source.clone());
     let mut app = app_on(source.clone(), Some((250, 60)), ColorMode::TrueColor);
     press(&mut app, &[Char('c')]);
+    let said = app.state().message.clone().unwrap_or_default();
+    assert!(
+        said.starts_with(
+            "pinned the tree of pixel 250,60: a change of the scene (an edit, or its file saved)"
+        ),
+        "{said}"
+    );
     std::fs::write(&path, text.replace("[render]\n", "[render]\nepsilon = 0\n")).unwrap();
     reload(&mut app, &mut watch);
     assert_eq!(app.tab(), Shown::Compare);

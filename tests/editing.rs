@@ -139,6 +139,14 @@ fn objects_and_materials_are_added_and_removed() {
     assert_eq!(radius(scene, "ball"), 0.4);
     command(&mut app, "remove ball");
     assert_eq!(app.state().scene.objects.len(), count);
+    // "glass" names a sphere and a material: the message says which went.
+    command(&mut app, "remove glass");
+    assert!(
+        message(&app).starts_with("remove glass (spheres.0)"),
+        "{}",
+        message(&app)
+    );
+    assert_eq!(app.state().scene.objects.len(), count - 1);
     command(&mut app, "remove nothing");
     assert!(message(&app).contains("no object, light or material named \"nothing\""));
 }

@@ -199,6 +199,20 @@ fn the_inspector_can_start_on_a_given_pixel() {
 }
 
 #[test]
+fn settings_that_resize_the_image_start_on_its_centre() {
+    let tmux = run_inspector(
+        "resized",
+        "",
+        "inspect tests/scenes/whitted.toml --set camera.width=160 --set camera.height=120",
+    );
+    // The file's image is 400x300: its centre, 200,150, is outside the one the settings
+    // make, and was clamped to its corner.
+    tmux.wait_for("Ray tree of pixel 80,60");
+    tmux.keys(&["q", "q"]);
+    tmux.wait_for("exited-0");
+}
+
+#[test]
 fn inspector_without_a_terminal_points_to_tree_and_preview() {
     let out = Command::new(env!("CARGO_BIN_EXE_raytree"))
         .args(["inspect", "tests/scenes/whitted.toml"])

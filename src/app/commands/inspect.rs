@@ -95,6 +95,13 @@ fn inspect(
         // The same check as `tree`: a pixel outside the image is a usage error.
         check_pixel(&edited, pixel)?;
     }
+    // The settings are made after the scene opens: one that resizes the image starts on
+    // the centre of the image they make, not the file's.
+    let size = |scene: &crate::scene::Scene| (scene.camera.width, scene.camera.height);
+    let resized = file
+        .as_ref()
+        .is_some_and(|file| size(file) != size(&edited));
+    let pixel = pixel.or_else(|| resized.then(|| (size(&edited).0 / 2, size(&edited).1 / 2)));
     let start = tui::Start {
         pixel,
         color_mode: ColorMode::from_env(),

@@ -238,19 +238,33 @@ fn draw_tab_bar(tabs: &[Tab], shown: Tab, area: Rect, buf: &mut Buffer) {
         Tab::Compare => 6,
         Tab::Edit => 7,
     };
-    let mut spans = Vec::new();
-    for (i, &tab) in tabs.iter().enumerate() {
-        if i > 0 {
-            spans.push(Span::styled("│", theme::BORDER));
+    // Named, or where the names do not fit, the others by their numbers only: each tab
+    // stays on the border, and its key with it.
+    let bar = |named: fn(Tab, Tab) -> bool| {
+        let mut spans = Vec::new();
+        for (i, &tab) in tabs.iter().enumerate() {
+            if i > 0 {
+                spans.push(Span::styled("│", theme::BORDER));
+            }
+            let text = if named(tab, shown) {
+                format!(" {} {} ", number(tab), tab.name())
+            } else {
+                format!(" {} ", number(tab))
+            };
+            spans.push(if tab == shown {
+                Span::styled(text, theme::SELECTED)
+            } else {
+                Span::styled(text, theme::BORDER)
+            });
         }
-        let text = format!(" {} {} ", number(tab), tab.name());
-        spans.push(if tab == shown {
-            Span::styled(text, theme::SELECTED)
-        } else {
-            Span::styled(text, theme::BORDER)
-        });
-    }
-    let line = Line::from(spans);
+        Line::from(spans)
+    };
+    let line = bar(|_, _| true);
+    let line = if line.width() + 4 <= usize::from(area.width) {
+        line
+    } else {
+        bar(|tab, shown| tab == shown)
+    };
     let width = (line.width() as u16).min(area.width.saturating_sub(4));
     let bar = Rect {
         x: area.right().saturating_sub(width + 2),

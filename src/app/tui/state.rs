@@ -254,7 +254,7 @@ impl State {
     pub fn toggle_pin(&mut self) -> bool {
         if self.pinned.take().is_some() {
             self.comparison = None;
-            self.say("unpinned");
+            self.say("unpinned the tree compared with (c pins the one shown)");
             return false;
         }
         let Some(recording) = &self.recording else {
@@ -265,7 +265,7 @@ impl State {
         self.pinned = Some(recording.clone());
         self.compare_with_pinned();
         self.say(format!(
-            "pinned the tree of pixel {x},{y}: edit and save the scene to compare"
+            "pinned the tree of pixel {x},{y}: a change of the scene (an edit, or its file saved) is compared with it (6)"
         ));
         true
     }

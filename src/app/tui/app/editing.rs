@@ -81,9 +81,17 @@ impl App {
     pub fn edit(&mut self, edit: Edit, step: bool) {
         let merging =
             step && (self.state.editor.as_ref()).is_some_and(|editor| editor.steps_last(&edit));
-        let what = edit.to_string();
+        let mut what = edit.to_string();
         let result = match self.editor() {
-            Ok(editor) => editor.apply(edit, step),
+            Ok(editor) => {
+                // A name may be an object's and a material's: say which one goes.
+                if let Edit::Remove { name } = &edit
+                    && let Some(key) = editor.document().find(name)
+                {
+                    what += &format!(" ({key})");
+                }
+                editor.apply(edit, step)
+            }
             Err(why) => return self.state.say(why),
         };
         match result {

@@ -56,7 +56,11 @@ impl EditPanel {
 /// The panel's keys.
 const HINTS: &[Hint] = &[
     Hint::new("↑↓", "value", "choose a value"),
-    Hint::new("+ -", "step", "step the value up / down (> < by ten steps)"),
+    Hint::new(
+        "+ - > <",
+        "step, ten",
+        "step the value up / down (> < by ten steps)",
+    ),
     Hint::new("⏎", "type", "type a new value on the command line"),
     Hint::new(
         "← →",
