@@ -231,6 +231,16 @@ fn the_debug_views_and_the_reference() {
     press(&mut app, &[Char('w')]);
     assert_eq!(app.state().cursor, (123, 45));
     assert_eq!(recording_pixel(&app), [123, 45]);
+    // An edit's answer stays on the status line when the comparison is made again.
+    let keys: Vec<_> = ":set materials.glass.ior 1.3"
+        .chars()
+        .map(Char)
+        .chain([Enter])
+        .collect();
+    press(&mut app, &keys);
+    app.work_here();
+    let said = app.state().message.clone().unwrap_or_default();
+    assert!(said.starts_with("set materials.glass.ior 1.3"), "{said}");
 }
 
 fn recording_pixel(app: &App) -> [u32; 2] {

@@ -42,10 +42,13 @@ impl App {
         let failed = result.as_ref().err().cloned();
         self.state.difference = Some(result);
         self.repaint();
-        // What it found, in the status line: why not, or the legend with its counts.
+        // What it found, in the status line: why not, or the legend with its counts,
+        // unless that says something else (an edit's or a reload's answer, which the
+        // comparison made again follows): the preview's border has the legend too.
         if let Some(why) = failed {
             self.state.say(why);
         } else if self.state.shows == Shows::Reference
+            && self.state.message.is_none()
             && let Some(picture) = &self.state.picture
         {
             let legend = picture.legend.clone();
