@@ -1089,6 +1089,8 @@ fn tree_gives_every_primary_ray_of_an_antialiased_pixel_or_the_one_asked_for() {
         serde_json::json!([0.75, 0.75])
     );
     assert_eq!(trees[3]["sample"]["weight"], serde_json::json!(0.25));
+    // --json is --format json.
+    assert_eq!(run(&["--json"]).stdout, json.stdout);
     let one = run(&["--format", "json", "--sample", "2"]);
     let tree: serde_json::Value = serde_json::from_slice(&one.stdout).unwrap();
     assert_eq!(tree["sample"]["index"], serde_json::json!(2));

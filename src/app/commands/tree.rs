@@ -25,6 +25,9 @@ pub struct Tree {
     /// How to write the tree.
     #[arg(long, value_enum, default_value_t = TreeFormat::Text)]
     format: TreeFormat,
+    /// The same as --format json.
+    #[arg(long, conflicts_with = "format")]
+    json: bool,
     /// With anti-aliasing, only the tree of this primary ray of the pixel (0 first);
     /// without it, text and JSON give every ray's tree, Graphviz and SVG the first's.
     #[arg(long, value_name = "K")]
@@ -59,7 +62,12 @@ impl Tree {
             let k = checked_sample(trees.len(), k, self.pixel)?;
             trees = vec![trees.swap_remove(k)];
         }
-        let text = match (self.format, trees.as_slice()) {
+        let format = if self.json {
+            TreeFormat::Json
+        } else {
+            self.format
+        };
+        let text = match (format, trees.as_slice()) {
             (TreeFormat::Text, _) => {
                 let texts: Vec<String> = trees.iter().map(to_text).collect();
                 texts.join("\n") + &faces_text(&scene, &source.folder(), &trees)
