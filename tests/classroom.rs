@@ -366,6 +366,23 @@ fn every_lessons_questions_show_whole_at_80x24() {
                 lesson.number,
                 i + 1
             );
+            // Nor does the status line show the answer (a sample's weight, a colour).
+            let scene = SceneSource::Lesson(lesson.number)
+                .load_with(&q.set)
+                .unwrap();
+            if let Ok(raytree::quiz::Answer {
+                value: raytree::quiz::Value::Number(x),
+                ..
+            }) = raytree::quiz::answer(&scene, q)
+            {
+                let shown_as = raytree::tree::number(x);
+                assert!(
+                    !status.contains(&format!(" {shown_as} ")),
+                    "lesson {} question {} shows its answer {shown_as}: {status}",
+                    lesson.number,
+                    i + 1
+                );
+            }
             if i + 1 < questions.len() {
                 press(&mut app, &[Char('0'), Enter, Char('Q')]);
             }

@@ -184,6 +184,10 @@ fn blank_numbers(text: &str, x: f64) -> Cow<'_, str> {
     Cow::Owned(out)
 }
 
+/// What a word answered shows as while it is kept: of one width whatever the word, whose
+/// length would tell `hit` from `miss`.
+const WORD_BLANK: &str = "▒▒▒▒▒▒";
+
 /// `text` with every word that begins with `answer` (in any case) blanked whole: the
 /// word, and the words made of it (`misses`, `Missed` for miss), which would give it
 /// away as much, or by the letters left.
@@ -204,7 +208,7 @@ fn blank_words<'a>(text: &'a str, answer: &str) -> Cow<'a, str> {
         let word = &text[start..end];
         if word.to_lowercase().starts_with(&answer) {
             out.push_str(&text[copied..start]);
-            out.push_str(&"▒".repeat(word.chars().count()));
+            out.push_str(WORD_BLANK);
             copied = end;
         }
     }
@@ -223,12 +227,12 @@ mod tests {
     fn the_word_answered_is_blanked_whole_with_the_words_made_of_it() {
         assert_eq!(
             blank_words("passes just outside the sphere and misses: a miss", "miss"),
-            "passes just outside the sphere and ▒▒▒▒▒▒: a ▒▒▒▒"
+            "passes just outside the sphere and ▒▒▒▒▒▒: a ▒▒▒▒▒▒"
         );
         // At a sentence's start, and not inside another word (white holds hit).
         assert_eq!(
             blank_words("Hits the white ball: hit", "hit"),
-            "▒▒▒▒ the white ball: ▒▒▒"
+            "▒▒▒▒▒▒ the white ball: ▒▒▒▒▒▒"
         );
         assert_eq!(blank_words("clear of it", "blocked"), "clear of it");
     }

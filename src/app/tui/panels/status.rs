@@ -34,7 +34,7 @@ fn status_line(state: &State) -> Line<'static> {
             );
             if let Some(s) = tree.sample {
                 let [u, v] = s.place.position;
-                text += &format!(
+                let ray = format!(
                     "· ray {} of {} at ({}, {}), weight {} (, . for the others) ",
                     s.index + 1,
                     s.count,
@@ -42,6 +42,7 @@ fn status_line(state: &State) -> Line<'static> {
                     number(v),
                     number(s.place.weight)
                 );
+                text += &state.hidden(&ray);
             }
             if tree.unfinished {
                 text += "(stopped at the work budget, not the image's) ";
