@@ -1166,12 +1166,26 @@ fn diff_compares_every_primary_ray_of_an_anti_aliased_pixel() {
         1,
         "{said}"
     );
+    // Each ray is compared: those whose trees differ in full, the others on one line.
+    let same_line = said
+        .lines()
+        .find(|l| l.starts_with("the trees of its primary rays "))
+        .expect("some rays see the ball, whatever the background");
+    let same: Vec<usize> = same_line["the trees of its primary rays ".len()..]
+        .split(" of 18")
+        .next()
+        .unwrap()
+        .split(", ")
+        .map(|k| k.parse().unwrap())
+        .collect();
     for k in 1..=18 {
-        assert!(
-            said.contains(&format!("the trees are of its primary ray {k} of 18")),
-            "{said}"
-        );
+        let shown = said.contains(&format!(
+            "the trees are of its primary ray {k} of 18 (--sample {};",
+            k - 1
+        ));
+        assert!(shown != same.contains(&k), "ray {k}: {said}");
     }
+    assert!(said.matches("first difference").count() == 18 - same.len());
     // The colours are the pixel's (its rays' weighted sum), not the first ray's.
     let tree = stdout(&raytree(&[
         "tree", "--lesson", "17", "--pixel", "62,30", "--sample", "0",

@@ -6,7 +6,7 @@
 //! the pairs after it alone.
 
 use super::path::{Branch, RayPath};
-use super::{PSEUDO_CODE, RayNode, RayTree, Recording, node_summary, step_text, vector};
+use super::{PSEUDO_CODE, RayNode, RayTree, Recording, StepEvent, node_summary, step_text, vector};
 use crate::printable;
 use crate::trace::{Blocker, Hit, LightTerm};
 use std::fmt::Write;
@@ -225,8 +225,16 @@ pub fn diff_recordings(a: &Recording, a_label: &str, b: &Recording, b_label: &st
             .get(k)
             .map(|s| (s.line, r.tree.path_of(s.node), step_text(&r.tree, s)))
     };
+    // Compared as shown, but for the last step of one of a pixel's several rays, which
+    // also says their sum: a difference in another ray is not this ray's.
+    let compared = |r: &Recording, k: usize| {
+        step(r, k).map(|(line, path, text)| match r.steps[k].event {
+            StepEvent::Pixel if r.tree.sample.is_some() => (line, path, vector(r.tree.root.color)),
+            _ => (line, path, text),
+        })
+    };
     let first = (0..a.steps.len().max(b.steps.len()))
-        .find(|&k| step(a, k) != step(b, k))
+        .find(|&k| compared(a, k) != compared(b, k))
         .map(|k| {
             let node = a.steps.get(k).or(b.steps.get(k)).map_or(0, |s| s.node);
             (k, node)
@@ -255,9 +263,10 @@ pub fn diff_recordings(a: &Recording, a_label: &str, b: &Recording, b_label: &st
     if let Some(s) = sample {
         let _ = writeln!(
             head,
-            "the trees are of its primary ray {} of {} (the colours are the whole pixel's)",
+            "the trees are of its primary ray {} of {} (--sample {}; the colours are the whole pixel's)",
             s.index + 1,
-            s.count
+            s.count,
+            s.index
         );
     }
     let Some((k, node)) = first else {

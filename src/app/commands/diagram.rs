@@ -64,8 +64,9 @@ impl Diagram {
         output.write(svg.as_bytes(), &AtomicBool::new(false))?;
         let which = if count > 1 {
             format!(
-                " (primary ray {} of the pixel's {count}; --sample K for another)",
-                self.sample + 1
+                " (primary ray {} of the pixel's {count}, --sample {}; --sample K, from 0, for another)",
+                self.sample + 1,
+                self.sample
             )
         } else {
             String::new()

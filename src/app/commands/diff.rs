@@ -64,15 +64,10 @@ impl Diff {
             None => (0..count).collect(),
         };
         let diffs: Vec<TreeDiff> = rays
-            .into_iter()
-            .map(|k| diff_recordings(&a[k], &label_a, &b[k], &label_b))
+            .iter()
+            .map(|&k| diff_recordings(&a[k], &label_a, &b[k], &label_b))
             .collect();
-        // One pair of labels over all of them.
-        let mut text = diffs.first().map_or_else(String::new, |d| d.text.clone());
-        for diff in diffs.iter().skip(1) {
-            text += "\n";
-            text += &diff.unlabelled(usize::MAX);
-        }
+        let mut text = side_by_side(&diffs, &rays);
         if a.len() != b.len() {
             text += &format!(
                 "\nA has {} primary rays at this pixel and B {}: the first {} are compared\n",
@@ -83,4 +78,34 @@ impl Diff {
         }
         print(&text)
     }
+}
+
+/// The comparisons of a pixel's primary rays `rays` (their indices, from 0) under one
+/// pair of labels: each ray whose trees differ in full, then those whose trees are the
+/// same on one line.
+fn side_by_side(diffs: &[TreeDiff], rays: &[usize]) -> String {
+    let differing: Vec<&TreeDiff> = diffs.iter().filter(|d| d.first.is_some()).collect();
+    let same: Vec<usize> = rays
+        .iter()
+        .zip(diffs)
+        .filter(|(_, d)| d.first.is_none())
+        .map(|(&k, _)| k)
+        .collect();
+    let Some(first) = differing.first().copied().or(diffs.first()) else {
+        return String::new();
+    };
+    let mut text = first.text.clone();
+    for diff in differing.iter().skip(1) {
+        text += "\n";
+        text += &diff.unlabelled(usize::MAX);
+    }
+    if diffs.len() > 1 && !same.is_empty() {
+        let listed: Vec<String> = same.iter().map(|k| (k + 1).to_string()).collect();
+        text += &format!(
+            "\nthe trees of its primary rays {} of {} are the same (--sample from 0)\n",
+            listed.join(", "),
+            rays.len()
+        );
+    }
+    text
 }
