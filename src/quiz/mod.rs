@@ -7,7 +7,7 @@ pub use quote::{BadQuote, Quote, check_lesson, plain, quotes, stale_in};
 
 use crate::geometry::ShapeTest;
 use crate::scene::{PathStep, Quantity, Question, Scene};
-use crate::tree::{RayNode, RayTree, Recording, Step, StepEvent, number, step_text};
+use crate::tree::{Outcome, RayNode, RayTree, Recording, Step, StepEvent, number, step_text};
 use std::fmt;
 
 /// The tracer's answer to a question.
@@ -322,7 +322,18 @@ fn value(tree: &RayTree, node: &RayNode, q: &Question) -> Result<(Value, Source)
         Q::Red => number(node.color.x, Source::Return),
         Q::Green => number(node.color.y, Source::Return),
         Q::Blue => number(node.color.z, Source::Return),
-        Q::Outcome => Ok((Value::Word(node.outcome.name().to_string()), Source::Return)),
+        // The step that decided it: the nearest hit (or none), the blocker that
+        // stopped or dimmed the light last, else the ray's return.
+        Q::Outcome => {
+            let source = match node.outcome {
+                Outcome::Hit | Outcome::Miss => Source::Nearest,
+                Outcome::Blocked | Outcome::Attenuated if !node.blockers.is_empty() => {
+                    Source::Blocker(node.blockers.len() - 1)
+                }
+                _ => Source::Return,
+            };
+            Ok((Value::Word(node.outcome.name().to_string()), source))
+        }
         Q::Rays => number(tree.nodes().len() as f64, Source::Pixel),
         Q::Samples => number(tree.sample.map_or(1, |s| s.count) as f64, Source::Pixel),
         Q::SampleWeight => number(tree.sample.map_or(1.0, |s| s.place.weight), Source::Pixel),
