@@ -6,7 +6,8 @@
 //! raw. Everything that echoes such text to a terminal or into a figure passes it through
 //! here, which shows each control character as a visible `\u{..}` escape; so are the
 //! characters that reorder the text around them (the bidirectional overrides and
-//! isolates), with which a name could show as another.
+//! isolates) and those that show as nothing (a byte order mark, a zero-width space), with
+//! which a name could show as another.
 
 use std::borrow::Cow;
 use std::fmt::Write;
@@ -27,7 +28,7 @@ pub fn describe(c: char) -> String {
 }
 
 fn escape(text: &str, keep: impl Fn(char) -> bool) -> Cow<'_, str> {
-    let unsafe_char = |c: char| (c.is_control() || reorders(c)) && !keep(c);
+    let unsafe_char = |c: char| (c.is_control() || reorders(c) || invisible(c)) && !keep(c);
     if !text.chars().any(unsafe_char) {
         return Cow::Borrowed(text);
     }
@@ -48,6 +49,17 @@ fn reorders(c: char) -> bool {
     matches!(c, '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}')
 }
 
+/// Whether `c` shows as nothing where a name or a quoted line would hide it: the byte
+/// order mark (U+FEFF), the zero-width space (U+200B), the word joiner (U+2060) and the
+/// left-to-right and right-to-left marks (U+200E, U+200F). The joiners U+200C and
+/// U+200D stay: some scripts need them inside words.
+fn invisible(c: char) -> bool {
+    matches!(
+        c,
+        '\u{feff}' | '\u{200b}' | '\u{2060}' | '\u{200e}' | '\u{200f}'
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -61,6 +73,10 @@ mod tests {
         assert!(matches!(line("plain · text"), Cow::Borrowed(_)));
         // A right-to-left override would show "lamp\u{202e}gnp" as "lamppng".
         assert_eq!(line("lamp\u{202e}gnp"), "lamp\\u{202e}gnp");
+        // A byte order mark or a zero-width space would hide in a name or an excerpt.
+        assert_eq!(line("\u{feff}[camera]"), "\\u{feff}[camera]");
+        assert_eq!(line("lamp\u{200b}"), "lamp\\u{200b}");
+        assert_eq!(line("क्\u{200d}ष"), "क्\u{200d}ष", "a joiner stays");
         assert_eq!(text("a\u{2066}b\n"), "a\\u{2066}b\n");
     }
 }

@@ -30,11 +30,25 @@ pub(super) fn plainer(message: &str, text: &str, span: Range<usize>) -> String {
             "expected a value: a number (2, -0.5, 1e-3), a \"quoted string\", an [array], an { inline = \"table\" } or true or false (a name or other text must be quoted)"
                 .to_string()
         }
+        "extra `=`, expected nothing" => "expected a value after `=`, found another `=`".to_string(),
+        // Nothing but comments (or nothing at all): the first table a scene needs is
+        // missing, but the file is the thing to say.
+        "missing field `camera`" if is_empty(text) => {
+            "the scene is empty: expected at least its [camera] table (docs/scene-format.md)"
+                .to_string()
+        }
         "invalid basic string, expected `\"`" => {
             "expected `\"` to close the string opened on this line".to_string()
         }
         _ => serde_plainer(message).unwrap_or_else(|| message.to_string()),
     }
+}
+
+/// Whether `text` holds nothing but blank lines, comments and a byte order mark.
+fn is_empty(text: &str) -> bool {
+    text.trim_start_matches('\u{feff}')
+        .lines()
+        .all(|l| l.trim().is_empty() || l.trim_start().starts_with('#'))
 }
 
 /// serde's messages of a value of the wrong type or length, or a missing key.
@@ -54,7 +68,7 @@ fn serde_plainer(message: &str) -> Option<String> {
         return Some(format!("expected {expected}, found {n} {values}"));
     }
     let field = message.strip_prefix("missing field `")?.strip_suffix('`')?;
-    Some(format!("expected `{field}`, which has no default"))
+    Some(format!("`{field}` is missing, and has no default"))
 }
 
 /// What serde says was expected, without Rust's type names.
@@ -124,8 +138,8 @@ mod tests {
                 "expected an array of length 3, found 1 value",
             ),
             (
-                "missing field `camera`",
-                "expected `camera`, which has no default",
+                "missing field `center`",
+                "`center` is missing, and has no default",
             ),
             // What it does not know stays as it is.
             (
@@ -136,6 +150,25 @@ mod tests {
         for (message, plain) in cases {
             assert_eq!(plainer(message, "", 0..0), plain, "{message}");
         }
+    }
+
+    #[test]
+    fn an_empty_scene_is_said_to_be() {
+        let missing = "missing field `camera`";
+        for text in ["", "\u{feff}", "# notes\n\n  # more\n"] {
+            assert_eq!(
+                plainer(missing, text, 0..0),
+                "the scene is empty: expected at least its [camera] table (docs/scene-format.md)"
+            );
+        }
+        assert_eq!(
+            plainer(missing, "[render]\nmax_depth = 2\n", 0..0),
+            "`camera` is missing, and has no default"
+        );
+        assert_eq!(
+            plainer("extra `=`, expected nothing", "r = = 1", 4..5),
+            "expected a value after `=`, found another `=`"
+        );
     }
 
     #[test]
