@@ -260,7 +260,7 @@ fn a_question_the_tracer_cannot_answer_is_located_by_quiz_and_check() {
 }
 
 #[test]
-fn a_lesson_read_from_this_folders_edited_copy_is_said_to_be() {
+fn a_lesson_read_from_this_folders_edited_copy_is_said_to_be_by_quiz_and_check() {
     let dir = tempfile::tempdir().unwrap();
     let copy = dir.path().join("lessons/06-shadows.toml");
     std::fs::create_dir_all(copy.parent().unwrap()).unwrap();
@@ -285,4 +285,15 @@ fn a_lesson_read_from_this_folders_edited_copy_is_said_to_be() {
         "note: lesson 6 is read from lessons/06-shadows.toml, this folder's copy, which is not the built-in lesson\n"
     );
     assert_ne!(text(&key.stdout), built_in);
+    // check says so too: the copy's numbers are what it checks.
+    let check = Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args(["check", "--lesson", "6"])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    assert!(
+        text(&check.stderr).starts_with("note: lesson 6 is read from lessons/06-shadows.toml"),
+        "{}",
+        text(&check.stderr)
+    );
 }

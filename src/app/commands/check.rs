@@ -1,6 +1,6 @@
 //! `raytree check`: validate a scene and summarise it.
 
-use super::{CommandError, SceneArgs, SettingsArgs, print};
+use super::{CommandError, SceneArgs, SettingsArgs, note_lesson_copy, print};
 use crate::app::source::LoadError;
 use crate::printable;
 use crate::scene::{Antialias, LightShape, Scene};
@@ -18,7 +18,9 @@ pub struct Check {
 impl Check {
     /// Run the command.
     pub fn run(self) -> Result<(), CommandError> {
-        let text = self.scene.source().read()?;
+        let source = self.scene.source();
+        let text = source.read()?;
+        note_lesson_copy(&source, &text);
         let settings = self.settings.settings();
         let scene = text.parse(settings).map_err(LoadError::from)?;
         // Each question answered as the quiz answers it, so that a lesson whose quiz

@@ -23,7 +23,7 @@ pub use render::Render;
 pub use tree::{Tree, TreeFormat, to_json};
 
 use super::output::OutputError;
-use super::source::{LoadError, SceneSource};
+use super::source::{LoadError, SceneSource, SceneText};
 use super::tui::InspectError;
 use crate::printable;
 use crate::scene::{MAX_PIXELS, MAX_SIDE, Override, Scene};
@@ -214,6 +214,20 @@ pub fn parse_pixel(text: &str) -> Result<(u32, u32), String> {
 pub fn pixel_samples(scene: &Scene, (x, y): (u32, u32)) -> Result<PixelRecording, CommandError> {
     check_pixel(scene, (x, y))?;
     Ok(PixelRecording::of_pixel(scene, x, y, Work::default()))
+}
+
+/// A lesson is read from this folder's copy when there is one (`raytree lessons
+/// --export`, or the inspector's `:write`): say so on stderr when that is not the
+/// built-in lesson, whose numbers and answers it may not give.
+fn note_lesson_copy(source: &SceneSource, text: &SceneText) {
+    if let SceneSource::Lesson(n) = source
+        && crate::lesson::find(*n).is_ok_and(|l| l.text != text.text)
+    {
+        eprintln!(
+            "note: lesson {n} is read from {}, this folder's copy, which is not the built-in lesson",
+            printable::line(&text.name)
+        );
+    }
 }
 
 /// `--sample K` checked against the `count` primary rays of pixel (x, y): K (from 0)

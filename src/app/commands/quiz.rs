@@ -3,13 +3,13 @@
 //! of the computation gave it. Answers are read from standard input one a line, so that
 //! homework can be checked by a script.
 
-use super::{CommandError, Stdout};
+use super::{CommandError, Stdout, note_lesson_copy};
 use crate::app::progress::Progress;
 use crate::app::source::{LoadError, SceneSource, SceneText};
+use crate::printable;
 use crate::quiz::{self, Answer, Judgement};
 use crate::scene::{Located, Override, Question, Scene, SceneError};
 use crate::tree::number;
-use crate::{lesson, printable};
 use std::io::{BufRead, IsTerminal, Write};
 use std::path::PathBuf;
 
@@ -43,16 +43,7 @@ impl Quiz {
             Err(_) => SceneSource::File(PathBuf::from(&what)),
         };
         let text = source.read()?;
-        // A lesson is read from this folder's copy when there is one: say so when it is
-        // not the built-in lesson, whose answers it may not give.
-        if let SceneSource::Lesson(n) = source
-            && lesson::find(n).is_ok_and(|l| l.text != text.text)
-        {
-            eprintln!(
-                "note: lesson {n} is read from {}, this folder's copy, which is not the built-in lesson",
-                printable::line(&text.name)
-            );
-        }
+        note_lesson_copy(&source, &text);
         let scene = text.parse(&[]).map_err(LoadError::from)?;
         let questions = scene
             .lesson
