@@ -1150,15 +1150,11 @@ fn check_and_render_tell_of_area_lights_antialiasing_and_pruning() {
 #[test]
 fn diff_compares_every_primary_ray_of_an_anti_aliased_pixel() {
     // Lesson 17's pixel 62,30 on the ball's edge: 18 rays, of which some see the ball.
-    let run = raytree(&[
-        "diff",
-        "--lesson",
-        "17",
-        "--pixel",
-        "62,30",
-        "--set",
-        "render.background=[0,0,0]",
-    ]);
+    let diff = |more: &[&str]| {
+        let head = ["diff", "--lesson", "17", "--pixel", "62,30", "--set"];
+        raytree(&[&head[..], more].concat())
+    };
+    let run = diff(&["render.background=[0,0,0]"]);
     assert!(run.status.success(), "{}", stderr(&run));
     let said = stdout(&run);
     assert_eq!(
@@ -1199,29 +1195,9 @@ fn diff_compares_every_primary_ray_of_an_anti_aliased_pixel() {
         "{said}"
     );
     // One of them, or one it does not have.
-    let one = raytree(&[
-        "diff",
-        "--lesson",
-        "17",
-        "--pixel",
-        "62,30",
-        "--set",
-        "render.max_depth=2",
-        "--sample",
-        "3",
-    ]);
+    let one = diff(&["render.max_depth=2", "--sample", "3"]);
     assert!(stdout(&one).contains("primary ray 4 of 18") && !stdout(&one).contains("ray 1 of 18"));
-    let past = raytree(&[
-        "diff",
-        "--lesson",
-        "17",
-        "--pixel",
-        "62,30",
-        "--set",
-        "render.max_depth=2",
-        "--sample",
-        "18",
-    ]);
+    let past = diff(&["render.max_depth=2", "--sample", "18"]);
     assert_eq!(past.status.code(), Some(2));
     assert!(
         stderr(&past).contains("--sample 18: pixel 62,30 has 18 primary rays (0 to 17)"),

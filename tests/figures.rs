@@ -13,7 +13,7 @@ use raytree::app::svg;
 use raytree::app::tui::{Action, App, DiagramLayout, Msg, inner};
 use raytree::diagram::{self, Figure, Section, View};
 use raytree::scene::{Override, Scene};
-use raytree::tree::{RayTree, Recording, diff_recordings};
+use raytree::tree::{RayTree, Recording, TreeDiff, diff_recordings};
 use std::process::Command;
 
 fn lesson(n: u32) -> Scene {
@@ -155,17 +155,22 @@ fn recording(scene: &Scene, pixel: (u32, u32)) -> Recording {
     Recording::of_pixel(scene, pixel.0, pixel.1)
 }
 
+/// The diff of a pixel of `scene`, a lesson's, against the same with `set` made.
+fn diff_with(scene: Scene, pixel: (u32, u32), set: &str) -> TreeDiff {
+    let number = scene.lesson.as_ref().unwrap().number;
+    let set: Override = set.parse().unwrap();
+    let changed = SceneSource::Lesson(number).load_with(&[set]).unwrap();
+    diff_recordings(
+        &recording(&scene, pixel),
+        "A",
+        &recording(&changed, pixel),
+        "B",
+    )
+}
+
 #[test]
 fn diff_finds_shadow_acne_as_a_self_hit_at_a_tiny_t() {
-    let a = lesson(6);
-    let set: Override = "render.epsilon=0".parse().unwrap();
-    let b = SceneSource::Lesson(6).load_with(&[set]).unwrap();
-    let diff = diff_recordings(
-        &recording(&a, (250, 60)),
-        "A",
-        &recording(&b, (250, 60)),
-        "B",
-    );
+    let diff = diff_with(lesson(6), (250, 60), "render.epsilon=0");
     let (_, node) = diff.first.unwrap();
     assert_eq!(node, 1, "the first shadow ray");
     // The self-hit's t is rounding noise, and its digits show it for what it is.
@@ -179,15 +184,7 @@ fn diff_finds_shadow_acne_as_a_self_hit_at_a_tiny_t() {
 
 #[test]
 fn diff_of_an_ior_change_is_a_different_refraction() {
-    let a = lesson(10);
-    let set: Override = "materials.glass.ior=1.0".parse().unwrap();
-    let b = SceneSource::Lesson(10).load_with(&[set]).unwrap();
-    let diff = diff_recordings(
-        &recording(&a, (135, 150)),
-        "A",
-        &recording(&b, (135, 150)),
-        "B",
-    );
+    let diff = diff_with(lesson(10), (135, 150), "materials.glass.ior=1.0");
     assert!(
         diff.text.contains("Snell: n1 = 1.000, n2 = 1.500"),
         "{}",
@@ -203,15 +200,7 @@ fn diff_of_an_ior_change_is_a_different_refraction() {
 #[test]
 fn a_narrow_comparison_gives_each_tree_half_its_width() {
     // The inspector's comparison at 80 columns: B's rays show beside A's, each cut.
-    let a = lesson(10);
-    let set: Override = "materials.glass.ior=1.3".parse().unwrap();
-    let b = SceneSource::Lesson(10).load_with(&[set]).unwrap();
-    let diff = diff_recordings(
-        &recording(&a, (135, 150)),
-        "A",
-        &recording(&b, (135, 150)),
-        "B",
-    );
+    let diff = diff_with(lesson(10), (135, 150), "materials.glass.ior=1.3");
     let text = diff.text_within(80);
     let rows: Vec<&str> = text.lines().filter(|l| l.contains("] primary")).collect();
     assert_eq!(rows.len(), 1, "{text}");
