@@ -161,7 +161,7 @@ fn the_comparison_takes_the_full_width() {
     reload(&mut app, &mut watch);
     assert_eq!(app.tab(), Shown::Compare);
     assert!(app.state().reload_error.is_none());
-    let comparison = app.state().comparison.as_ref().map(|c| c.text.as_str());
+    let comparison = app.state().comparison.as_ref().map(|c| c.text());
     let comparison = comparison.unwrap_or_default();
     assert!(
         comparison.contains("first difference: step 11"),

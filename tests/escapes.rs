@@ -187,7 +187,8 @@ fn every_text_form_of_a_tree_escapes_names() {
             ("svg diagram", svg::diagram_svg(&scene, tree, View::Side)),
             (
                 "diff",
-                diff_recordings(&recording, "A", &Recording::of_pixel(&named(""), 4, 3), "B").text,
+                diff_recordings(&recording, "A", &Recording::of_pixel(&named(""), 4, 3), "B")
+                    .text(),
             ),
         ];
         for (form, text) in forms {

@@ -175,25 +175,25 @@ fn diff_finds_shadow_acne_as_a_self_hit_at_a_tiny_t() {
     assert_eq!(node, 1, "the first shadow ray");
     // The self-hit's t is rounding noise, and its digits show it for what it is.
     assert!(
-        diff.text.contains("blocks at t1 = 1.356e-15"),
+        diff.text().contains("blocks at t1 = 1.356e-15"),
         "{}",
-        diff.text
+        diff.text()
     );
-    assert_snapshot!("diff_acne", diff.text);
+    assert_snapshot!("diff_acne", diff.text());
 }
 
 #[test]
 fn diff_of_an_ior_change_is_a_different_refraction() {
     let diff = diff_with(lesson(10), (135, 150), "materials.glass.ior=1.0");
     assert!(
-        diff.text.contains("Snell: n1 = 1.000, n2 = 1.500"),
+        diff.text().contains("Snell: n1 = 1.000, n2 = 1.500"),
         "{}",
-        diff.text
+        diff.text()
     );
     assert!(
-        diff.text.contains("Snell: n1 = 1.000, n2 = 1.000"),
+        diff.text().contains("Snell: n1 = 1.000, n2 = 1.000"),
         "{}",
-        diff.text
+        diff.text()
     );
 }
 
@@ -209,11 +209,14 @@ fn a_narrow_comparison_gives_each_tree_half_its_width() {
     assert_eq!(chars[2 + 37 + 2], '≠', "{text}");
     let b_column: String = chars[2 + 37 + 5..].iter().collect();
     assert!(b_column.starts_with("[0] primary d1: hit"), "{text}");
+    // Its lines, which the layout gives the comparison, whatever the width.
+    assert_eq!(diff.line_count(), text.lines().count());
+    assert_eq!(diff.line_count(), diff.text().lines().count());
     // raytree diff's text keeps A's column up to 72 wide.
     assert!(
-        diff.text.lines().any(|l| l.chars().count() > 100),
+        diff.text().lines().any(|l| l.chars().count() > 100),
         "{}",
-        diff.text
+        diff.text()
     );
 }
 
@@ -248,7 +251,7 @@ fn diff_pairs_rays_by_their_path_not_their_order() {
     // so it is marked as the same ray with differences below, not as different.
     assert_eq!(rows[0].mark, Mark::Below);
     assert!(rows.iter().any(|r| r.mark == Mark::OnlyA));
-    let text = diff_recordings(&a, "A", &b, "B").text;
+    let text = diff_recordings(&a, "A", &b, "B").text();
     let primary = text.lines().find(|l| l.contains("[0] primary")).unwrap();
     assert!(primary.contains("  ↓  [0] primary"), "{primary}");
     assert!(
@@ -269,9 +272,9 @@ fn the_same_scene_twice_has_no_difference() {
     assert!(diff.first.is_none());
     // Lesson 20 is anti-aliased: the recording is of the pixel's first primary ray.
     assert!(
-        diff.text.ends_with("this ray's trees are the same\n"),
+        diff.text().ends_with("this ray's trees are the same\n"),
         "{}",
-        diff.text
+        diff.text()
     );
 }
 

@@ -13,8 +13,6 @@ use std::fmt::Write;
 
 /// The comparison of two trees, as text.
 pub struct TreeDiff {
-    /// The comparison, as `raytree diff` prints it (A's column at most 72 wide).
-    pub text: String,
     /// The first step of the computation that differs, and the ray it concerns (its id
     /// in A, or in B where A has no such step).
     pub first: Option<(usize, usize)>,
@@ -43,6 +41,25 @@ struct SideBySide {
 const A_COLUMN: usize = 72;
 
 impl TreeDiff {
+    /// The comparison, as `raytree diff` prints it (A's column at most 72 wide).
+    pub fn text(&self) -> String {
+        self.text_within(usize::MAX)
+    }
+
+    /// The lines of the comparison, whatever its width.
+    pub fn line_count(&self) -> usize {
+        let side_by_side = if self.rows.is_empty() {
+            0
+        } else {
+            self.rows.len() + 2
+        };
+        [&self.labels, &self.head, &self.tail]
+            .iter()
+            .map(|t| t.lines().count())
+            .sum::<usize>()
+            + side_by_side
+    }
+
     /// The comparison for `columns` of room: A's column takes at most half of it (and
     /// at most 72), so that B's rays show beside it.
     pub fn text_within(&self, columns: usize) -> String {
@@ -275,7 +292,6 @@ pub fn diff_recordings(a: &Recording, a_label: &str, b: &Recording, b_label: &st
             None => "the trees are the same",
         };
         return TreeDiff {
-            text: format!("{labels}{head}{same}\n"),
             first,
             labels,
             head,
@@ -342,14 +358,11 @@ pub fn diff_recordings(a: &Recording, a_label: &str, b: &Recording, b_label: &st
             }
         }
     }
-    let mut diff = TreeDiff {
-        text: String::new(),
+    TreeDiff {
         first,
         labels,
         head,
         rows,
         tail,
-    };
-    diff.text = diff.text_within(usize::MAX);
-    diff
+    }
 }

@@ -94,7 +94,7 @@ fn side_by_side(diffs: &[TreeDiff], rays: &[usize]) -> String {
     let Some(first) = differing.first().copied().or(diffs.first()) else {
         return String::new();
     };
-    let mut text = first.text.clone();
+    let mut text = first.text();
     for diff in differing.iter().skip(1) {
         text += "\n";
         text += &diff.unlabelled(usize::MAX);

@@ -164,7 +164,7 @@ impl App {
                 .state
                 .comparison
                 .as_ref()
-                .map_or(0, |c| c.text.lines().count() as u16 + 2),
+                .map_or(0, |c| c.line_count() as u16 + 2),
         }
     }
 
