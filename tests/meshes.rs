@@ -86,6 +86,18 @@ fn obj_errors_name_the_scene_key_the_obj_file_and_its_line() {
         ),
         "{err}"
     );
+    // A face of one corner or two is no surface; a triangle of a repeated corner is
+    // kept.
+    for (face, corners) in [("f 3 1", 2), ("f 2 # a point", 1)] {
+        let obj = format!("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n{face}\nf 1 2 3\n");
+        let err = with_obj("", &obj).unwrap_err().to_string();
+        assert!(
+            err.contains(&format!("in mesh file \"m.obj\", line 5 (`{face}`): a face needs three corners or more (vertex indices), found {corners}")),
+            "{err}"
+        );
+    }
+    let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 1 2\n";
+    assert_eq!(with_obj("", obj).unwrap().meshes[0].triangles, 2);
     // A polyline of no corners is no fault: polylines are not read.
     let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//0 2//1 3//1\nl\n";
     assert_eq!(with_obj("", obj).unwrap().meshes[0].triangles, 1);

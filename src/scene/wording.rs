@@ -40,8 +40,48 @@ pub(super) fn plainer(message: &str, text: &str, span: Range<usize>) -> String {
         "invalid basic string, expected `\"`" => {
             "expected `\"` to close the string opened on this line".to_string()
         }
-        _ => serde_plainer(message).unwrap_or_else(|| message.to_string()),
+        _ => header_plainer(message, at)
+            .or_else(|| serde_plainer(message))
+            .unwrap_or_else(|| message.to_string()),
     }
+}
+
+/// A table written as a list of tables (`[[materials]]`) or a list as one table
+/// (`[lights]`): the header's brackets are the thing to change, so they are named.
+fn header_plainer(message: &str, at: &str) -> Option<String> {
+    let header = at.lines().next()?.trim();
+    let name = |brackets: usize| {
+        let inner = header.get(brackets..header.len().checked_sub(brackets)?)?;
+        Some(printable::line(inner.trim()))
+    };
+    if header.starts_with("[[") && header.ends_with("]]") {
+        let name = name(2)?;
+        // serde reads a list as a struct's fields in order, so a struct's table written
+        // as a list fails at its first field, in words of that field's type.
+        return match message {
+            "invalid type: sequence, expected a map" => Some(format!(
+                "`{name}` is a table of named entries, not a list: write [{name}.NAME] for each one, not [[{name}]]"
+            )),
+            _ if message.starts_with("invalid type: ")
+                || message.starts_with("invalid length ") =>
+            {
+                Some(format!(
+                    "`{name}` is one table, not a list: write [{name}], not [[{name}]]"
+                ))
+            }
+            _ => None,
+        };
+    }
+    if header.starts_with('[')
+        && header.ends_with(']')
+        && message == "invalid type: map, expected a sequence"
+    {
+        let name = name(1)?;
+        return Some(format!(
+            "`{name}` is a list of tables: write [[{name}]] for each one, not [{name}]"
+        ));
+    }
+    None
 }
 
 /// Whether `text` holds nothing but blank lines, comments and a byte order mark.
@@ -149,6 +189,36 @@ mod tests {
         ];
         for (message, plain) in cases {
             assert_eq!(plainer(message, "", 0..0), plain, "{message}");
+        }
+    }
+
+    #[test]
+    fn a_table_written_as_a_list_and_a_list_as_a_table_are_named() {
+        let cases = [
+            (
+                "invalid type: sequence, expected a map",
+                "[[materials]]\nname = \"m\"\n",
+                "`materials` is a table of named entries, not a list: write [materials.NAME] for each one, not [[materials]]",
+            ),
+            (
+                "invalid type: map, expected an array of length 3",
+                "[[camera]]\neye = [0, 0, 0]\n",
+                "`camera` is one table, not a list: write [camera], not [[camera]]",
+            ),
+            (
+                "invalid type: map, expected a sequence",
+                "[lights]\nposition = [0, 1, 0]\n",
+                "`lights` is a list of tables: write [[lights]] for each one, not [lights]",
+            ),
+            // An inline value of the wrong kind is not a header.
+            (
+                "invalid type: map, expected a sequence",
+                "{ x = 1 }",
+                "expected an array, found a table",
+            ),
+        ];
+        for (message, text, plain) in cases {
+            assert_eq!(plainer(message, text, 0..text.len()), plain, "{text}");
         }
     }
 

@@ -93,12 +93,17 @@ pub(super) fn without_bom(bytes: &[u8]) -> &[u8] {
     bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes)
 }
 
-/// The first face (or line) of no corners at all (`f` or `l` alone, a comment cut
-/// off): `tobj` refuses it as an invalid polygon only when its object ends, lines later.
-pub(super) fn empty_face(bytes: &[u8]) -> Option<usize> {
+/// The first face of fewer than three corners (a comment cut off), and its corners:
+/// `tobj` refuses one of none (`f` alone) only when its object ends, lines later, and
+/// takes one of one or two (`f 1 2`) as a point or a line, no surface.
+pub(super) fn face_of_few_corners(bytes: &[u8]) -> Option<(usize, usize)> {
     lines(bytes).find_map(|(number, line)| {
         let mut words = words(&line);
-        (matches!(words.next(), Some("f" | "l")) && words.next().is_none()).then_some(number)
+        if words.next() != Some("f") {
+            return None;
+        }
+        let corners = words.take(3).count();
+        (corners < 3).then_some((number, corners))
     })
 }
 

@@ -3,13 +3,15 @@
 //! file refused that has comments, again without them (`models`).
 
 use super::halves::{self, before_comment, first_word};
-use super::obj_lines::{Counting, at_line, empty_face, face_out_of_bounds};
+use super::obj_lines::{Counting, at_line, face_of_few_corners, face_out_of_bounds};
 
-/// What `tobj` is asked for: triangles, and no points or lines.
+/// What `tobj` is asked for: triangles. A face of one corner or two it makes a triangle
+/// of repeated corners, so that it is found (see [`few_corners`]) rather than left out
+/// without a word; the file's polylines (`l`) are not given to it.
 const OPTIONS: tobj::LoadOptions = tobj::LoadOptions {
     triangulate: true,
-    ignore_points: true,
-    ignore_lines: true,
+    ignore_points: false,
+    ignore_lines: false,
     single_index: false,
 };
 
@@ -29,9 +31,34 @@ pub(super) fn models(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
     let shown = bytes;
     let masked = without_polylines(bytes);
     let bytes = masked.as_deref().unwrap_or(bytes);
-    match models_of(bytes, shown) {
+    let models = match models_of(bytes, shown) {
         Err(_) if bytes.contains(&b'#') => models_of(&without_comments(bytes), shown),
         read => read,
+    }?;
+    match few_corners(&models, shown) {
+        Some(fault) => Err(fault),
+        None => Ok(models),
+    }
+}
+
+/// The fault of a face of one corner or two (`f 1 2`), which is no surface. Only a
+/// file with a triangle of a repeated corner is searched for one: such a triangle is
+/// also what `f 1 1 2` gives, and is kept.
+fn few_corners(models: &[tobj::Model], shown: &[u8]) -> Option<String> {
+    let repeats = |t: &[u32]| t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+    let any = models
+        .iter()
+        .any(|m| m.mesh.indices.chunks_exact(3).any(repeats));
+    let (line, corners) = face_of_few_corners(shown).filter(|_| any)?;
+    Some(few_corners_fault(shown, line, corners))
+}
+
+/// What a face of fewer than three corners lacks.
+fn few_corners_fault(shown: &[u8], line: usize, corners: usize) -> String {
+    let at = at_line(shown, line);
+    match corners {
+        0 => format!("{at}: expected corners after it, each a vertex index"),
+        _ => format!("{at}: a face needs three corners or more (vertex indices), found {corners}"),
     }
 }
 
@@ -138,10 +165,10 @@ fn models_in_one(bytes: &[u8], shown: &[u8]) -> Result<Vec<tobj::Model>, String>
                         at_line(shown, line)
                     )
                 }
-                None if error == tobj::LoadError::InvalidPolygon => format!(
-                    "{}: expected corners after it, each a vertex index",
-                    at_line(shown, empty_face(bytes).unwrap_or(reader.line()))
-                ),
+                None if error == tobj::LoadError::InvalidPolygon => {
+                    let (line, corners) = face_of_few_corners(shown).unwrap_or((reader.line(), 0));
+                    few_corners_fault(shown, line, corners)
+                }
                 // tobj reads lines of text: a byte that is not UTF-8 ends the reading.
                 None if error == tobj::LoadError::ReadError => format!(
                     "line {}: not UTF-8 text; expected an OBJ file, which is text",
