@@ -60,6 +60,37 @@ fn a_vertex_lands_where_the_transform_says() {
 }
 
 #[test]
+fn a_mirrored_mesh_keeps_its_front_outside() {
+    // ONE's front is towards (1, 1, 1); mirrored in x it is towards (−1, 1, 1), which the
+    // corners a, c, b give (a, b, c would face (1, −1, −1), inwards).
+    let obj = format!("{ONE}vn 1 0 0\nvn 0 1 0\nvn 0 0 1\nf 1//1 2//2 3//3\n");
+    let scene = with_obj("scale = [-1, 1, 1]\nsmooth = true\n", &obj).unwrap();
+    let [a, b, c] = triangle(&scene, 0);
+    let mirrored = |x: f64, y: f64, z: f64| DVec3::new(-x, y, z);
+    assert_eq!(
+        [a, b, c],
+        [
+            mirrored(1.0, 0.0, 0.0),
+            mirrored(0.0, 0.0, 1.0),
+            mirrored(0.0, 1.0, 0.0)
+        ]
+    );
+    let normal = (b - a).cross(c - a).normalize();
+    assert!(
+        (normal - DVec3::new(-1.0, 1.0, 1.0) / 3f64.sqrt()).length() < 1e-12,
+        "{normal}"
+    );
+    // The corners' normals go with their corners (of the second face, which names them).
+    let mesh = scene.objects.len();
+    let normals = scene.corner_normals(mesh, 1).unwrap();
+    assert_eq!(normals, [-DVec3::X, DVec3::Z, DVec3::Y]);
+    // Mirrored twice is no mirror.
+    let scene = with_obj("scale = [-1, -1, 1]\n", ONE).unwrap();
+    let [_, b, _] = triangle(&scene, 0);
+    assert_eq!(b, DVec3::new(0.0, -1.0, 0.0));
+}
+
+#[test]
 fn obj_errors_name_the_scene_key_the_obj_file_and_its_line() {
     let bad_number = "v 0 0 0\nv 1 0 0\nv 0 one 0\nf 1 2 3\n";
     let err = with_obj("", bad_number).unwrap_err().to_string();

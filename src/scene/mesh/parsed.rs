@@ -94,6 +94,13 @@ impl Parsed {
         });
         let unnamed = if smooth { self.unnamed(bytes)? } else { &[] };
         let mut unnamed = unnamed.iter().peekable();
+        // A mirroring transform takes each face's corners a, c, b, so that the front is
+        // still where the file's winding put it, and glass is still entered from outside.
+        let order = if transform.mirrors() {
+            [0, 2, 1]
+        } else {
+            [0, 1, 2]
+        };
         let mut index = 0u32;
         for model in &self.models {
             let mesh = &model.mesh;
@@ -125,7 +132,8 @@ impl Parsed {
             };
             for (face, corners) in mesh.indices.chunks_exact(3).enumerate() {
                 let named = unnamed.next_if_eq(&&index).is_none();
-                let vertices = [vertex(corners[0]), vertex(corners[1]), vertex(corners[2])];
+                let corners = order.map(|k| corners[k]);
+                let vertices = corners.map(vertex);
                 let (e1, e2) = (vertices[1] - vertices[0], vertices[2] - vertices[0]);
                 let area = e1.cross(e2).length();
                 if area > 1e-12 * e1.length() * e2.length() && area.is_finite() {
@@ -134,7 +142,10 @@ impl Parsed {
                             .normal_indices
                             .get(face * 3..face * 3 + 3)
                             .filter(|_| named)
-                            .and_then(|n| Some([normal(n[0])?, normal(n[1])?, normal(n[2])?]));
+                            .and_then(|n| {
+                                let [a, b, c] = order.map(|k| normal(n[k]));
+                                Some([a?, b?, c?])
+                            });
                         let corners = at_corners.unwrap_or_else(|| {
                             // A corner without a usable normal: shaded by the face's own.
                             list.flat += 1;

@@ -32,6 +32,12 @@ impl Transform {
     pub fn point(&self, p: DVec3) -> DVec3 {
         self.linear * p + self.translate
     }
+
+    /// Whether it mirrors (an odd number of negative scales): the file's corners then
+    /// run clockwise seen from the side that was their front.
+    pub fn mirrors(&self) -> bool {
+        self.linear.determinant() < 0.0
+    }
 }
 
 /// The scale of a mesh: one number or one per axis, none of them zero.
