@@ -3,8 +3,9 @@
 //!
 //! Four significant digits, so that a small number keeps its digits: the shadow ray that
 //! hits its own surface at t = 3.250e-16 says so, where four decimals would print 0.0000.
-//! Below 1e-3 in magnitude a number is written in scientific notation. The JSON form
-//! keeps every digit.
+//! Below 1e-3 in magnitude a number is written in scientific notation, and from 1e6 up
+//! too, where more digits would be the binary fraction's noise (`4.000e12`, not
+//! `4000000000000`). The JSON form keeps every digit.
 
 use glam::DVec3;
 
@@ -12,7 +13,7 @@ use glam::DVec3;
 const DIGITS: i32 = 4;
 
 /// A number to four significant digits: `3.810`, `-10.02`, `132.6`, `12346`, `0.09840`,
-/// `3.250e-16`; zero as `0`, with no `-0`.
+/// `3.250e-16`, `1.235e6`; zero as `0`, with no `-0`.
 pub fn number(x: f64) -> String {
     if x == 0.0 {
         return "0".to_string();
@@ -26,7 +27,7 @@ pub fn number(x: f64) -> String {
         .split_once('e')
         .and_then(|(_, e)| e.parse().ok())
         .unwrap_or(0);
-    if exponent < -3 {
+    if !(-3..6).contains(&exponent) {
         return scientific;
     }
     let decimals = (DIGITS - 1 - exponent).max(0) as usize;
@@ -48,6 +49,10 @@ mod tests {
         assert_eq!(number(-10.0199), "-10.02");
         assert_eq!(number(132.6253), "132.6");
         assert_eq!(number(12345.678), "12346");
+        assert_eq!(number(654_321.0), "654321");
+        assert_eq!(number(999_999.0), "1.000e6");
+        assert_eq!(number(1_234_567.0), "1.235e6");
+        assert_eq!(number(-4e12), "-4.000e12");
         assert_eq!(number(0.0984), "0.09840");
         assert_eq!(number(0.001), "0.001000");
         assert_eq!(number(0.000999), "9.990e-4");

@@ -269,12 +269,24 @@ mod tests {
             err,
             "line 2: not UTF-8 text; expected an OBJ file, which is text"
         );
-        let text = "v 0 0 0\nv 1 0 0\nv 0 1 nan\nf 1 2 3\n";
-        let err = error_of(text.as_bytes());
-        assert_eq!(
-            err,
-            "line 3 (`v 0 1 nan`): expected a vertex of three finite numbers"
-        );
+        // Not a number, and a number larger than a scene's may be.
+        for (text, line) in [
+            (
+                "v 0 0 0\nv 1 0 0\nv 0 1 nan\nf 1 2 3\n",
+                "line 3 (`v 0 1 nan`)",
+            ),
+            (
+                "v 0 0 0\nv 1e10 0 0\nv 0 1 0\nf 1 2 3\n",
+                "line 2 (`v 1e10 0 0`)",
+            ),
+        ] {
+            assert_eq!(
+                error_of(text.as_bytes()),
+                format!(
+                    "{line}: expected a vertex of three finite numbers, each of magnitude at most 1e9"
+                )
+            );
+        }
     }
 
     #[test]

@@ -115,16 +115,23 @@ fn words(line: &str) -> std::str::SplitWhitespace<'_> {
         .split_whitespace()
 }
 
-/// The first `v` line with a coordinate that is not a finite number (tobj reads `nan`,
-/// `inf` and `1e999` as numbers), a comment cut off (`v 0 0 inf# c`, read again
-/// without it).
-pub(super) fn non_finite_vertex(bytes: &[u8]) -> Option<usize> {
+/// Whether a vertex coordinate is one a scene may hold: finite (tobj reads `nan`, `inf`
+/// and `1e999` as numbers) and no larger than a scene's own numbers may be, so that
+/// products of coordinates (a triangle's area, Möller–Trumbore's determinant) stay far
+/// from overflow.
+pub(super) fn coordinate_in_range(x: f64) -> bool {
+    x.abs() <= crate::scene::MAX_MAGNITUDE
+}
+
+/// The first `v` line with a coordinate out of range (see [`coordinate_in_range`]), a
+/// comment cut off (`v 0 0 inf# c`, read again without it).
+pub(super) fn vertex_out_of_range(bytes: &[u8]) -> Option<usize> {
     lines(bytes).find_map(|(number, line)| {
         let mut words = words(&line);
         (words.next() == Some("v")
             && words
                 .take(3)
-                .any(|w| w.parse::<f64>().is_ok_and(|x| !x.is_finite())))
+                .any(|w| w.parse::<f64>().is_ok_and(|x| !coordinate_in_range(x))))
         .then_some(number)
     })
 }

@@ -3,7 +3,7 @@
 //! the first: a step of a mesh's transform or smoothness then transforms the triangles
 //! again instead of reading and parsing a file of a million of them.
 
-use super::obj_lines::{at_line, non_finite_vertex, without_bom};
+use super::obj_lines::{at_line, coordinate_in_range, vertex_out_of_range, without_bom};
 use super::read::models;
 use super::transform::Transform;
 use super::{FLAT, MAX_MESH_TRIANGLES, SmoothNormals, faces};
@@ -39,12 +39,13 @@ impl Parsed {
         let models = models(bytes)?;
         if models
             .iter()
-            .any(|m| m.mesh.positions.iter().any(|x| !x.is_finite()))
+            .any(|m| m.mesh.positions.iter().any(|&x| !coordinate_in_range(x)))
         {
-            let line = non_finite_vertex(bytes).unwrap_or(1);
+            let line = vertex_out_of_range(bytes).unwrap_or(1);
             return Err(format!(
-                "{}: expected a vertex of three finite numbers",
-                at_line(bytes, line)
+                "{}: expected a vertex of three finite numbers, each of magnitude at most {:e}",
+                at_line(bytes, line),
+                crate::scene::MAX_MAGNITUDE
             ));
         }
         let total: usize = models.iter().map(|m| m.mesh.indices.len() / 3).sum();
