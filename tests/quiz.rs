@@ -77,7 +77,7 @@ fn a_wrong_line_fails_the_quiz_and_says_which() {
     let said = text(&run.stdout);
     assert!(said.contains("Question 2 of 4"), "{said}");
     assert!(
-        said.contains("not quite: the tracer says 9.623e-4 (0.0009622504002777532), 0.4990 from your 0.5 (right is within 5.000e-4)"),
+        said.contains("not quite: the tracer says 9.623e-4 (0.0009622504002777532), 0.4990 from your 0.5 (answers within 5.000e-4 count as right)"),
         "{said}"
     );
     assert!(said.contains("3 of 4 right"), "{said}");
@@ -97,7 +97,9 @@ fn input_that_is_not_an_answer_is_said_so_without_a_panic() {
     assert_eq!(run.status.code(), Some(1));
     let said = text(&run.stdout);
     assert!(
-        said.contains("\"abc\" is not a number: the tracer says 4.607"),
+        said.contains(
+            "\"abc\" is not a number: type one, such as 0.25 (or 0,25); the tracer says 4.607"
+        ),
         "{said}"
     );
     assert!(!said.contains('\u{1b}'), "escapes are not echoed: {said:?}");

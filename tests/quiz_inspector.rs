@@ -30,7 +30,17 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     assert!(asking.contains("t0 = ▒▒▒▒▒"), "{asking}");
     // The pixel's colour in bytes would give a colour's answer away: none show.
     assert!(asking.contains("= rgb ▒▒▒ "), "{asking}");
-    let keys: Vec<_> = "4.6".chars().map(Char).chain([Enter]).collect();
+    // A slip is asked again, the answer still hidden; a decimal comma is a point.
+    let keys: Vec<_> = "4.6.".chars().map(Char).chain([Enter]).collect();
+    press(&mut app, &keys);
+    let slipped = screen(&mut app, 160, 50);
+    assert!(
+        slipped.contains("\"4.6.\" is not a number: type one, such as 0.25 (or 0,25)"),
+        "{slipped}"
+    );
+    assert!(slipped.contains("your prediction> "), "{slipped}");
+    assert!(!slipped.contains("4.607"), "{slipped}");
+    let keys: Vec<_> = "4,6".chars().map(Char).chain([Enter]).collect();
     press(&mut app, &keys);
     let revealed = screen(&mut app, 160, 50);
     assert!(
@@ -65,5 +75,26 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     assert!(
         done.contains("quiz done: 3 of 4 right; so far in lesson 2: 3 of 4 right"),
         "{done}"
+    );
+    // A question with --set is answered in another tree than the one shown: its step is
+    // named as of that tree, and the steps panel is not moved to the shown tree's step
+    // of that number. Lesson 6's third question sets render.epsilon=0.
+    let mut app = app_on(SceneSource::Lesson(6), None, ColorMode::TrueColor);
+    for guess in ["0.5", "0.5"] {
+        press(&mut app, &[Char('Q')]);
+        let keys: Vec<_> = guess.chars().map(Char).chain([Enter]).collect();
+        press(&mut app, &keys);
+    }
+    press(&mut app, &[Char('Q')]);
+    let keys: Vec<_> = "blocked".chars().map(Char).chain([Enter]).collect();
+    press(&mut app, &keys);
+    let revealed = screen(&mut app, 160, 50);
+    assert!(
+        revealed.contains("from step 12 of the tree with --set: blocked by blue"),
+        "{revealed}"
+    );
+    assert!(
+        !revealed.contains("Step 12/"),
+        "the steps panel stays: {revealed}"
     );
 }

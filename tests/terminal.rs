@@ -118,9 +118,13 @@ fn a_quiz_typed_at_a_terminal_keeps_the_students_progress() {
     let asked = key.lines().count();
     let env = format!("XDG_DATA_HOME={}", data.path().display());
     let tmux = run_inspector("quiz", &env, "quiz 3");
-    // A blank Enter asks again; then each answer, the first one wrong.
+    // A blank Enter asks again, and so does a slip that is no number; then each
+    // answer, the first one wrong.
     tmux.wait_for("Question 1 of");
     tmux.keys(&["Enter"]);
+    tmux.keys(&["-l", "0.1.2"]);
+    tmux.keys(&["Enter"]);
+    tmux.wait_for("\"0.1.2\" is not a number: type one");
     for (i, answer) in key.lines().enumerate() {
         tmux.wait_for(&format!("Question {} of", i + 1));
         let answer = if i == 0 { "1000" } else { answer };
@@ -135,9 +139,10 @@ fn a_quiz_typed_at_a_terminal_keeps_the_students_progress() {
         )),
         "{screen}"
     );
-    assert!(
-        !screen.contains("not a number"),
-        "the blank line is no answer: {screen}"
+    assert_eq!(
+        screen.matches("not a number").count(),
+        1,
+        "the blank line is no answer, the slip is asked again: {screen}"
     );
     let file = data.path().join("raytree/progress.json");
     let kept: serde_json::Value = serde_json::from_slice(&std::fs::read(&file).unwrap()).unwrap();

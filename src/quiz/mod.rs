@@ -2,8 +2,10 @@
 //! asked (never written in the lesson file), and how close a student's guess came.
 
 mod quote;
+mod verdict;
 
 pub use quote::{BadQuote, Quote, check_lesson, plain, quotes, stale_in};
+pub use verdict::not_a_number;
 
 use crate::geometry::ShapeTest;
 use crate::scene::{PathStep, Quantity, Question, Scene};
@@ -115,7 +117,7 @@ impl Answer {
                     Judgement::Wrong(None)
                 }
             }
-            Value::Number(x) => match guess.parse::<f64>() {
+            Value::Number(x) => match verdict::decimal(guess).parse::<f64>() {
                 Ok(g) if g.is_finite() => {
                     let off = (g - x).abs();
                     if off <= self.tolerance(question) {

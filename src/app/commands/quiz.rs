@@ -9,7 +9,6 @@ use crate::app::source::{LoadError, SceneSource, SceneText};
 use crate::printable;
 use crate::quiz::{self, Answer, Judgement};
 use crate::scene::{Located, Override, Question, Scene, SceneError};
-use crate::tree::number;
 use std::io::{BufRead, IsTerminal, Write};
 use std::path::PathBuf;
 
@@ -224,6 +223,11 @@ fn ask(
             }
             match input.next()? {
                 Some((_, "")) => continue,
+                // A slip at the keyboard is asked again; a script's next line is the next
+                // question's answer, so its slip stands.
+                Some((_, guess)) if typed && a.judge(q, guess) == Judgement::NotANumber => {
+                    writeln!(out, "  {}", quiz::not_a_number(guess))?;
+                }
                 Some((line, guess)) => {
                     // A script's answers do not show as they are typed: show them.
                     if !typed {
@@ -246,29 +250,15 @@ fn ask(
             )?;
             continue;
         };
-        let verdict = match a.judge(q, guess) {
-            Judgement::Right => {
-                right += 1;
-                format!("right: the tracer says {}", a.shown())
-            }
-            Judgement::Wrong(Some(off)) => format!(
-                "not quite: the tracer says {}, {} from your {} (right is within {})",
-                a.shown(),
-                number(off),
-                printable::line(guess),
-                number(a.tolerance(q))
-            ),
-            Judgement::Wrong(None) => format!(
-                "not quite: the tracer says {}, not {}",
-                a.shown(),
-                printable::line(guess)
-            ),
-            Judgement::NotANumber => format!(
-                "\"{}\" is not a number: the tracer says {}",
-                printable::line(guess),
+        let judged = a.judge(q, guess);
+        right += usize::from(judged == Judgement::Right);
+        let verdict = a.verdict(q, guess, &judged).unwrap_or_else(|| {
+            format!(
+                "{}; the tracer says {}",
+                quiz::not_a_number(guess),
                 a.shown()
-            ),
-        };
+            )
+        });
         writeln!(out, "  {verdict}")?;
         if let Some((step, text)) = &a.step {
             writeln!(

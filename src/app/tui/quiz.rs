@@ -3,7 +3,6 @@
 
 use crate::quiz::{Answer, Judgement, Value, rounds_to};
 use crate::scene::Question;
-use crate::tree::number;
 use std::borrow::Cow;
 
 /// The questions of a lesson, being asked one after another.
@@ -89,38 +88,32 @@ impl QuizRun {
     }
 
     /// Judge the student's prediction and reveal the answer: what to tell them, and the
-    /// step (0-based) the answer comes from.
-    pub fn judge(&mut self, guess: &str) -> (String, Option<usize>) {
+    /// step (0-based) of the tree on screen the answer comes from. A guess that is not
+    /// a number reveals nothing: what to say of it is the error.
+    pub fn judge(&mut self, guess: &str) -> Result<(String, Option<usize>), String> {
         let (q, a) = (&self.questions[self.at], &self.answers[self.at]);
-        let verdict = match a.judge(q, guess) {
-            Judgement::Right => {
-                self.right += 1;
-                format!("right: the tracer says {}", a.shown())
-            }
-            Judgement::Wrong(Some(off)) => format!(
-                "not quite: the tracer says {}, {} from your {guess} (right is within {})",
-                a.shown(),
-                number(off),
-                number(a.tolerance(q))
-            ),
-            Judgement::Wrong(None) => format!("not quite: the tracer says {}", a.shown()),
-            Judgement::NotANumber => {
-                format!("\"{guess}\" is not a number: the tracer says {}", a.shown())
-            }
-        };
+        let judged = a.judge(q, guess);
+        let verdict = a
+            .verdict(q, guess, &judged)
+            .ok_or_else(|| crate::quiz::not_a_number(guess))?;
+        self.right += usize::from(judged == Judgement::Right);
         self.revealed = true;
+        // A question with --set is answered in a tree that is not the one on screen,
+        // whose steps are other steps.
+        let shown = q.set.is_empty();
         let from = a.step.as_ref().map_or(String::new(), |(step, text)| {
-            format!("; from step {step}: {text}")
+            let of = if shown { "" } else { " of the tree with --set" };
+            format!("; from step {step}{of}: {text}")
         });
         let next = if self.at + 1 < self.len() {
             "Q for the next question"
         } else {
             "Q to finish"
         };
-        (
+        Ok((
             format!("{verdict}{from} · {next}"),
-            a.step.as_ref().map(|(step, _)| step - 1),
-        )
+            a.step.as_ref().filter(|_| shown).map(|(step, _)| step - 1),
+        ))
     }
 
     /// Go on to the next question; false when there is none.
@@ -141,8 +134,12 @@ fn blank_numbers(text: &str, x: f64) -> Cow<'_, str> {
     let mut out = String::new();
     let (mut copied, mut i) = (0, 0);
     while i < bytes.len() {
+        // A number starts a word, or follows the `w` of a tree row's weight (`w0.8000`).
+        let weight = i > 0 && bytes[i - 1] == b'w' && (i == 1 || bytes[i - 2] == b' ');
         let starts = bytes[i].is_ascii_digit()
-            && (i == 0 || !(bytes[i - 1].is_ascii_alphanumeric() || bytes[i - 1] == b'.'));
+            && (i == 0
+                || weight
+                || !(bytes[i - 1].is_ascii_alphanumeric() || bytes[i - 1] == b'.'));
         if !starts {
             i += 1;
             continue;
@@ -263,5 +260,11 @@ mod tests {
         );
         // Whole numbers only when exact: a pixel's 2 is not the answer 2.4.
         assert_eq!(blank_numbers("rays 27, depth 2", 27.0), "rays ▒▒, depth 2");
+        // A tree row's weight, and not a number inside a word.
+        assert_eq!(
+            blank_numbers("[2] reflected d2 w0.8000: miss, w0.8", 0.8),
+            "[2] reflected d2 w▒▒▒▒▒▒: miss, w▒▒▒"
+        );
+        assert_eq!(blank_numbers("draw0.8 x0.8", 0.8), "draw0.8 x0.8");
     }
 }

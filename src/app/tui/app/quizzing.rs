@@ -91,11 +91,19 @@ impl App {
         let Some(run) = &mut self.state.quiz else {
             return;
         };
-        let (said, step) = run.judge(guess);
-        self.state.say(said);
-        if let Some(step) = step {
-            self.panels.steps.step = step;
-            self.show_tab(Tab::Steps);
+        match run.judge(guess) {
+            Ok((said, step)) => {
+                self.state.say(said);
+                if let Some(step) = step {
+                    self.panels.steps.step = step;
+                    self.show_tab(Tab::Steps);
+                }
+            }
+            // Asked again.
+            Err(said) => {
+                self.state.say(said);
+                self.state.command = Some(CommandLine::answering("your prediction> "));
+            }
         }
     }
 
