@@ -50,7 +50,8 @@ fn every_lessons_key_passes_its_own_quiz() {
             count,
             "lesson {n}: one line a question"
         );
-        let run = quiz(&[&n], &answers, data.path());
+        // `--lesson N`, as every command takes it, is `N`.
+        let run = quiz(&["--lesson", &n], &answers, data.path());
         let said = text(&run.stdout);
         assert!(
             run.status.success(),

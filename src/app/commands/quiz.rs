@@ -16,8 +16,11 @@ use std::path::PathBuf;
 #[derive(clap::Args, Debug)]
 pub struct Quiz {
     /// The lesson's number, or a lesson file.
-    #[arg(value_name = "N|FILE", required_unless_present = "reset")]
-    lesson: Option<String>,
+    #[arg(value_name = "N|FILE", required_unless_present_any = ["reset", "lesson"])]
+    what: Option<String>,
+    /// Lesson N, as the other commands take it (the same as `raytree quiz N`).
+    #[arg(long, value_name = "N", conflicts_with = "what")]
+    lesson: Option<u32>,
     /// Print the answers, one a line in question order (for the teacher):
     /// `raytree quiz N --key | raytree quiz N` passes.
     #[arg(long, conflicts_with = "reset")]
@@ -36,10 +39,10 @@ impl Quiz {
             writeln!(out, "progress forgotten")?;
             return Ok(());
         }
-        let what = self.lesson.unwrap_or_default();
-        let source = match what.parse::<u32>() {
-            Ok(number) => SceneSource::Lesson(number),
-            Err(_) => SceneSource::File(PathBuf::from(&what)),
+        let what = self.what.unwrap_or_default();
+        let source = match self.lesson.or_else(|| what.parse::<u32>().ok()) {
+            Some(number) => SceneSource::Lesson(number),
+            None => SceneSource::File(PathBuf::from(&what)),
         };
         let text = source.read()?;
         note_lesson_copy(&source, &text);
