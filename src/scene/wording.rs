@@ -76,9 +76,11 @@ fn header_plainer(message: &str, at: &str) -> Option<String> {
         && header.ends_with(']')
         && message == "invalid type: map, expected a sequence"
     {
-        let name = name(1)?;
+        // `[spheres.0]` for the first sphere: the list is `spheres`.
+        let written = name(1)?;
+        let list = written.split('.').next().unwrap_or_default();
         return Some(format!(
-            "`{name}` is a list of tables: write [[{name}]] for each one, not [{name}]"
+            "`{list}` is a list of tables: write [[{list}]] for each one, not [{written}]"
         ));
     }
     None
@@ -209,6 +211,11 @@ mod tests {
                 "invalid type: map, expected a sequence",
                 "[lights]\nposition = [0, 1, 0]\n",
                 "`lights` is a list of tables: write [[lights]] for each one, not [lights]",
+            ),
+            (
+                "invalid type: map, expected a sequence",
+                "[spheres.0]\nradius = 1\n",
+                "`spheres` is a list of tables: write [[spheres]] for each one, not [spheres.0]",
             ),
             // An inline value of the wrong kind is not a header.
             (

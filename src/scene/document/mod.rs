@@ -57,7 +57,18 @@ impl SceneDocument {
                 )
             })?;
         let mut at = self.doc.as_item_mut();
-        for part in path {
+        for (i, part) in path.iter().enumerate() {
+            // A number after a key the document lacks names an entry of a list that is
+            // not there: the table made for it (`[spheres.0]`) would not be one.
+            let next = parts[i + 1];
+            if next.parse::<usize>().is_ok() && at.get(part).is_none() {
+                let so_far = parts[..=i].join(".");
+                return Err(format!(
+                    "the scene has no {so_far}: {so_far}.{next} would be an entry of a list of [[{so_far}]] tables, which it does not have",
+                    so_far = printable::line(&so_far),
+                    next = printable::line(next),
+                ));
+            }
             at = step(at, part)?;
         }
         let mut value = parse_value(value);
@@ -302,6 +313,11 @@ mod tests {
             "{err}"
         );
         assert!(d.set("render..x", "1").is_err());
+        // An entry of a list the scene does not have.
+        assert_eq!(
+            d.set("discs.0.radius", "0.5").unwrap_err(),
+            "the scene has no discs: discs.0 would be an entry of a list of [[discs]] tables, which it does not have"
+        );
         // A table holds keys: a value in its place would drop it from the file.
         assert_eq!(
             d.set("spheres.0", "5").unwrap_err(),
