@@ -177,6 +177,37 @@ fn the_edit_panel_steps_the_value_the_pixel_shows() {
 }
 
 #[test]
+fn the_edit_panel_steps_an_inline_material() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("scene.toml");
+    let scene = "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\nwidth = 40\nheight = 30\n\n\
+                 [[lights]]\nposition = [0, 5, 5]\n\n[[spheres]]\nname = \"orb\"\n\
+                 center = [0, 0, 0]\nradius = 1\nmaterial = { color = [0.5, 0.5, 0.5] }\n";
+    std::fs::write(&path, scene).unwrap();
+    let mut app = app_on(
+        SceneSource::File(path),
+        Some((20, 15)),
+        ColorMode::TrueColor,
+    );
+    press(&mut app, &[Char('e'), KeyCode::Right]);
+    let shown = screen(&mut app, 120, 40);
+    assert!(
+        shown.contains("Edit material orb.material (spheres.0.material)"),
+        "{shown}"
+    );
+    // The first row, red, stepped: the sphere's own table changes.
+    press(&mut app, &[Char('+')]);
+    let material = &app.state().scene.materials[app.state().scene.objects[0].material];
+    assert!(
+        material.color.x > 0.5,
+        "{}: {}",
+        material.color,
+        message(&app)
+    );
+    assert_eq!(material.color.y, 0.5);
+}
+
+#[test]
 fn the_edit_panel_stays_on_a_sphere_stepped_off_its_pixel() {
     let (_dir, _, mut app) = scratch_app();
     let center_y = |app: &App| match app.state().scene.objects[0].shape {

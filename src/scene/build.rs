@@ -72,7 +72,7 @@ pub(super) fn build(
         here,
         &file.meshes,
         outside,
-        |i, spec| materials.resolve(|| format!("mesh#{}", i + 1), &spec.material),
+        |i, spec| materials.resolve(|| name_or(&spec.name, "mesh", i), &spec.material),
         &mut primitives,
         objects.len(),
     )?;
@@ -251,7 +251,7 @@ fn objects(
                    material: &Option<Spanned<MaterialRef>>|
      -> Result<(), SceneError> {
         let name = name_or(name, kind, index);
-        let material = materials.resolve(|| format!("{kind}#{}", index + 1), material)?;
+        let material = materials.resolve(|| name.clone(), material)?;
         objects.push(Object {
             name,
             shape,
