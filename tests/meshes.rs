@@ -246,6 +246,42 @@ fn smooth_normals_are_the_corners_normals_weighted_by_u_and_v() {
 }
 
 #[test]
+fn normals_against_the_winding_are_turned_round_and_said_to_be() {
+    // LEANING with its normals reversed: they point to −z, the faces' fronts to +z.
+    let reversed = LEANING.replace(
+        "vn -0.6 0 0.8\nvn 0.6 0 0.8",
+        "vn 0.6 0 -0.8\nvn -0.6 0 -0.8",
+    );
+    let scene = with_obj("smooth = true\n", &reversed).unwrap();
+    assert_eq!(
+        scene.warnings(),
+        [
+            "mesh m: the vertex normals of all its 2 triangles in m.obj point to the back of their face (its front is where its corners run counter-clockwise): they are turned round for shading; are the file's normals, or its winding, reversed?"
+        ]
+    );
+    let ray = raytree::Ray::new(DVec3::new(0.5, -0.5, 5.0), DVec3::NEG_Z);
+    let tree = Recording::of_ray(&scene, &ray).tree;
+    // Shaded by the normal of the file as it was meant, and the tree says it is turned.
+    let meant = Recording::of_ray(&with_obj("smooth = true\n", LEANING).unwrap(), &ray).tree;
+    assert_eq!(
+        tree.root.hit.unwrap().normal,
+        meant.root.hit.unwrap().normal
+    );
+    let text = raytree::to_text(&tree);
+    assert!(
+        text.contains(
+            "(turned round: the weighted normals point to the face's back, against its winding)"
+        ),
+        "{text}"
+    );
+    assert!(!raytree::to_text(&meant).contains("turned round"));
+    // From behind, the ray meets the back: the face's normal turned to it, and the
+    // normals, which point its way, are not said to be turned.
+    let behind = raytree::Ray::new(DVec3::new(0.5, -0.5, -5.0), DVec3::Z);
+    assert!(!raytree::to_text(&Recording::of_ray(&scene, &behind).tree).contains("turned round"));
+}
+
+#[test]
 fn a_face_naming_no_normal_in_a_smooth_mesh_is_shaded_flat_and_warned_of() {
     // LEANING's second face, (−1, −1), (1, 1), (−1, 1), given without normals: tobj would
     // give its corners the normal of the corner before (0.6, 0, 0.8).

@@ -73,6 +73,14 @@ impl Scene {
                     mesh.file
                 ));
             }
+            let against = mesh.normals.as_ref().map_or(0, |n| n.against);
+            if against > 0 {
+                let (of, _) = some_triangles(against, mesh.primitives.len());
+                warnings.push(format!(
+                    "mesh {name}: the vertex normals of {of} in {} point to the back of their face (its front is where its corners run counter-clockwise): they are turned round for shading; are the file's normals, or its winding, reversed?",
+                    mesh.file
+                ));
+            }
             let flat = mesh.normals.as_ref().map_or(0, |n| n.flat);
             if flat > 0 {
                 let (of, [have, _, they]) = some_triangles(flat, mesh.primitives.len());

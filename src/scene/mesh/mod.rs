@@ -78,6 +78,10 @@ pub struct SmoothNormals {
     /// Kept triangles shaded flat, by their own normal, as in a flat mesh: a corner of
     /// their face names no normal in the file, or one that cannot be normalised.
     pub flat: usize,
+    /// Kept triangles whose corners' normals point, together, to the back of the face
+    /// (against its winding): the file's normals or its winding are probably reversed.
+    /// A hit turns the interpolated normal round to the side of the face's own.
+    pub against: usize,
 }
 
 /// The corners of a triangle of a smooth mesh that is shaded flat.

@@ -92,6 +92,7 @@ impl Parsed {
             normals: Vec::new(),
             corners: Vec::with_capacity(self.total),
             flat: 0,
+            against: 0,
         });
         let unnamed = if smooth { self.unnamed(bytes)? } else { &[] };
         let mut unnamed = unnamed.iter().peekable();
@@ -136,7 +137,8 @@ impl Parsed {
                 let corners = order.map(|k| corners[k]);
                 let vertices = corners.map(vertex);
                 let (e1, e2) = (vertices[1] - vertices[0], vertices[2] - vertices[0]);
-                let area = e1.cross(e2).length();
+                let face_normal = e1.cross(e2);
+                let area = face_normal.length();
                 if area > 1e-12 * e1.length() * e2.length() && area.is_finite() {
                     if let Some(list) = &mut normals {
                         let at_corners = mesh
@@ -152,6 +154,12 @@ impl Parsed {
                             list.flat += 1;
                             FLAT
                         });
+                        let sum: DVec3 = at_corners
+                            .into_iter()
+                            .flatten()
+                            .map(|i| list.normals[i as usize])
+                            .sum();
+                        list.against += usize::from(sum.dot(face_normal) < 0.0);
                         list.corners.push(corners);
                     }
                     primitives.push(super::super::Primitive {
