@@ -104,10 +104,42 @@ fn obj_errors_name_the_scene_key_the_obj_file_and_its_line() {
     let err = with_obj("", past_the_end).unwrap_err().to_string();
     assert!(
         err.contains(
-            "in mesh file \"m.obj\", line 6 (`f 1 2 9`): a face names a vertex the file does not have"
+            "in mesh file \"m.obj\", line 6 (`f 1 2 9`), column 7: a face names a vertex the file does not have: `9`, and the file has 3 vertices"
         ),
         "{err}"
     );
+    // A line continued on the next with `\`, which is not read; a comment may end in one.
+    let obj = "# C:\\models\\\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 \\\r\n3\n";
+    let err = with_obj("", obj).unwrap_err().to_string();
+    assert!(
+        err.contains("line 5 (`f 1 2 \\`): a line that ends in `\\` goes on on the next one, which raytree does not read: join the two lines"),
+        "{err}"
+    );
+    // Colours at some vertices only.
+    let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0 1 0.5 0\nf 1 2 3\n";
+    let err = with_obj("", obj).unwrap_err().to_string();
+    assert!(
+        err.contains("line 3 (`v 0 1 0 1 0.5 0`): some vertices give a colour (v x y z r g b) and others do not"),
+        "{err}"
+    );
+    // Index 0, and one counting back past the first vertex.
+    for (face, named) in [
+        (
+            "f 1 0 2",
+            "column 5: a face names a vertex the file does not have: `0`, which the counting from 1 does not have",
+        ),
+        (
+            "f 1 2 -4",
+            "column 7: a face names a vertex the file does not have: `-4`, 4 back from the last vertex before the face, and 3 vertices are given before it",
+        ),
+    ] {
+        let obj = format!("v 0 0 0\nv 1 0 0\nv 0 1 0\n{face}\n");
+        let err = with_obj("", &obj).unwrap_err().to_string();
+        assert!(
+            err.contains(&format!("line 4 (`{face}`), {named}")),
+            "{err}"
+        );
+    }
     // A face of no corners, which tobj refuses only where its object ends.
     let empty = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf\nf 1 2 3\n# end\n";
     let err = with_obj("", empty).unwrap_err().to_string();
@@ -136,7 +168,7 @@ fn obj_errors_name_the_scene_key_the_obj_file_and_its_line() {
     let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//0 2//1 3//1\nf 1//9 2//1 3//1\n";
     let err = with_obj("", obj).unwrap_err().to_string();
     assert!(
-        err.contains("line 6 (`f 1//9 2//1 3//1`): a face names a normal"),
+        err.contains("line 6 (`f 1//9 2//1 3//1`), column 3: a face names a normal the file does not have: `9`, and the file has 1 normal"),
         "{err}"
     );
     let err = with_obj("scale = 0\n", ONE).unwrap_err().to_string();
@@ -732,7 +764,7 @@ fn comments_after_a_face_or_in_another_encoding_are_read_past() {
         ),
         (
             b"f 1 2 9 # past the end\n",
-            "line 9 (`f 1 2 9 # past the end`): a face names a vertex",
+            "line 9 (`f 1 2 9 # past the end`), column 7: a face names a vertex",
         ),
     ];
     for (fault, expected) in faults {

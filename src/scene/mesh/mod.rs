@@ -250,7 +250,7 @@ mod tests {
         let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n";
         let err = error_of(text.as_bytes());
         assert!(
-            err.starts_with("line 5 (`f 1 2 4`): a face names a vertex"),
+            err.starts_with("line 5 (`f 1 2 4`), column 7: a face names a vertex"),
             "{err}"
         );
         // A positive index may name a vertex given after the face.

@@ -54,36 +54,93 @@ fn lines(bytes: &[u8]) -> impl Iterator<Item = (usize, std::borrow::Cow<'_, str>
         .map(|(i, line)| (i + 1, String::from_utf8_lossy(line)))
 }
 
-/// The first face line naming a vertex, texture coordinate or normal (by `prefix`: `v`,
-/// `vt`, `vn`) the file does not have: a positive index counts from the file's first
-/// (so it may name one given later), a negative one back from the last given before it.
-pub(super) fn face_out_of_bounds(bytes: &[u8], which: usize, prefix: &str) -> Option<usize> {
+/// A face's corner that names a vertex, texture coordinate or normal the file does not
+/// have: where, and what it names.
+pub(super) struct BadIndex {
+    /// The face's line, from 1, and the corner's column in it, from 1.
+    pub line: usize,
+    pub column: usize,
+    /// The index written.
+    pub index: i64,
+    /// How many of the kind the file has, and how many are given before the face.
+    pub total: i64,
+    pub before: i64,
+}
+
+/// The first face corner naming a vertex, texture coordinate or normal (by `prefix`:
+/// `v`, `vt`, `vn`; `which` is its place in `v/vt/vn`) the file does not have: a
+/// positive index counts from the file's first (so it may name one given later), a
+/// negative one back from the last given before it.
+pub(super) fn face_out_of_bounds(bytes: &[u8], which: usize, prefix: &str) -> Option<BadIndex> {
     let starts = |line: &str| line.split_whitespace().next() == Some(prefix);
     let total = lines(bytes).filter(|(_, line)| starts(line)).count() as i64;
-    let mut given = 0i64;
+    let mut before = 0i64;
     for (number, line) in lines(bytes) {
         let mut words = line.split_whitespace();
         match words.next() {
-            Some(p) if p == prefix => given += 1,
+            Some(p) if p == prefix => before += 1,
             Some("f") => {
-                let bad = words.any(|corner| {
-                    corner
+                for corner in words {
+                    let index = corner
                         .split('/')
                         .nth(which)
                         .filter(|s| !s.is_empty())
-                        .and_then(|s| s.parse::<i64>().ok())
-                        // Index 0 is a fault for a vertex; for a texture coordinate or a
-                        // normal `tobj` reads it as none given.
-                        .is_some_and(|i| (i == 0 && which == 0) || i > total || -i > given)
-                });
-                if bad {
-                    return Some(number);
+                        .and_then(|s| s.parse::<i64>().ok());
+                    // Index 0 is a fault for a vertex; for a texture coordinate or a
+                    // normal `tobj` reads it as none given.
+                    let Some(index) =
+                        index.filter(|&i| (i == 0 && which == 0) || i > total || -i > before)
+                    else {
+                        continue;
+                    };
+                    // The corner is a piece of the line: its place is the offset.
+                    let offset = corner.as_ptr() as usize - line.as_ptr() as usize;
+                    return Some(BadIndex {
+                        line: number,
+                        column: line[..offset].chars().count() + 1,
+                        index,
+                        total,
+                        before,
+                    });
                 }
             }
             _ => {}
         }
     }
     None
+}
+
+/// The first vertex that gives a colour (`v x y z r g b`) where the first vertex gives
+/// none, or none where it does: `tobj` keeps colours only when every vertex has one,
+/// and refuses a face that names a vertex past the ones that did.
+pub(super) fn vertex_colour_odd_one(bytes: &[u8]) -> Option<usize> {
+    let mut first = None;
+    lines(bytes).find_map(|(number, line)| {
+        let mut words = words(&line);
+        if words.next() != Some("v") {
+            return None;
+        }
+        let coloured = words.count() >= 6;
+        (*first.get_or_insert(coloured) != coloured).then_some(number)
+    })
+}
+
+/// The first element line (a vertex, normal, texture coordinate, face, line or point)
+/// that ends in `\\`: OBJ's way to go on with it on the next line, which `tobj` does not
+/// read (it takes the `\\` for a corner or a number, or leaves the rest out).
+pub(super) fn continued_line(bytes: &[u8]) -> Option<usize> {
+    let element = |line: &[u8]| {
+        matches!(
+            super::halves::first_word(line),
+            b"v" | b"vt" | b"vn" | b"f" | b"l" | b"p"
+        )
+    };
+    memchr::memchr_iter(b'\\', bytes).find_map(|at| {
+        let end = memchr::memchr(b'\n', &bytes[at..]).map_or(bytes.len(), |i| at + i);
+        let start = memchr::memrchr(b'\n', &bytes[..at]).map_or(0, |i| i + 1);
+        (bytes[at + 1..end].iter().all(u8::is_ascii_whitespace) && element(&bytes[start..at]))
+            .then(|| memchr::memchr_iter(b'\n', &bytes[..start]).count() + 1)
+    })
 }
 
 /// The text after a UTF-8 byte order mark, if it starts with one (as some exporters

@@ -3,7 +3,10 @@
 //! file refused that has comments, again without them (`models`).
 
 use super::halves::{self, before_comment, first_word};
-use super::obj_lines::{Counting, at_line, face_of_few_corners, face_out_of_bounds};
+use super::obj_lines::{
+    BadIndex, Counting, at_line, continued_line, face_of_few_corners, face_out_of_bounds,
+    vertex_colour_odd_one,
+};
 
 /// What `tobj` is asked for: triangles. A face of one corner or two it makes a triangle
 /// of repeated corners, so that it is found (see [`few_corners`]) rather than left out
@@ -28,6 +31,12 @@ fn load(text: &mut impl std::io::BufRead) -> Result<Vec<tobj::Model>, tobj::Load
 /// (`f 1 2 3 # roof`) or a comment in another encoding. An error is then the first one
 /// past the comments, shown with its line as written.
 pub(super) fn models(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
+    if let Some(line) = continued_line(bytes) {
+        return Err(format!(
+            "{}: a line that ends in `\\` goes on on the next one, which raytree does not read: join the two lines",
+            at_line(bytes, line)
+        ));
+    }
     let shown = bytes;
     let masked = without_polylines(bytes);
     let bytes = masked.as_deref().unwrap_or(bytes);
@@ -152,23 +161,36 @@ fn models_in_one(bytes: &[u8], shown: &[u8]) -> Result<Vec<tobj::Model>, String>
         Ok(models) => Ok(models),
         Err(error) => {
             let bounds = match error {
-                tobj::LoadError::FaceVertexOutOfBounds => Some((0, "v", "vertex")),
-                tobj::LoadError::FaceTexCoordOutOfBounds => Some((1, "vt", "texture coordinate")),
-                tobj::LoadError::FaceNormalOutOfBounds => Some((2, "vn", "normal")),
+                tobj::LoadError::FaceVertexOutOfBounds => Some((0, "v", ["vertex", "vertices"])),
+                tobj::LoadError::FaceTexCoordOutOfBounds => {
+                    Some((1, "vt", ["texture coordinate", "texture coordinates"]))
+                }
+                tobj::LoadError::FaceNormalOutOfBounds => Some((2, "vn", ["normal", "normals"])),
                 _ => None,
             };
             Err(match bounds {
-                Some((which, prefix, what)) => {
-                    let line = face_out_of_bounds(bytes, which, prefix).unwrap_or(reader.line());
-                    format!(
-                        "{}: a face names a {what} the file does not have (OBJ indices count from 1, or back from -1 from the last given before the face)",
-                        at_line(shown, line)
-                    )
-                }
+                Some((which, prefix, names)) => match face_out_of_bounds(bytes, which, prefix) {
+                    Some(bad) => format!(
+                        "{}, column {}: a face names a {} the file does not have: {} (OBJ indices count from 1, or back from -1 from the last given before the face)",
+                        at_line(shown, bad.line),
+                        bad.column,
+                        names[0],
+                        out_of_bounds(&bad, names)
+                    ),
+                    None => format!(
+                        "{}: a face names a {} the file does not have",
+                        at_line(shown, reader.line()),
+                        names[0]
+                    ),
+                },
                 None if error == tobj::LoadError::InvalidPolygon => {
                     let (line, corners) = face_of_few_corners(shown).unwrap_or((reader.line(), 0));
                     few_corners_fault(shown, line, corners)
                 }
+                None if error == tobj::LoadError::FaceColorOutOfBounds => format!(
+                    "{}: some vertices give a colour (v x y z r g b) and others do not: expected every vertex or none to give one (raytree does not read them)",
+                    at_line(shown, vertex_colour_odd_one(bytes).unwrap_or(reader.line()))
+                ),
                 // tobj reads lines of text: a byte that is not UTF-8 ends the reading.
                 None if error == tobj::LoadError::ReadError => format!(
                     "line {}: not UTF-8 text; expected an OBJ file, which is text",
@@ -177,6 +199,24 @@ fn models_in_one(bytes: &[u8], shown: &[u8]) -> Result<Vec<tobj::Model>, String>
                 None => format!("{}: {}", at_line(shown, reader.line()), expected(&error)),
             })
         }
+    }
+}
+
+/// What an index out of bounds names, against what the file has (`names`: the kind,
+/// one and many).
+fn out_of_bounds(bad: &BadIndex, [one, many]: [&str; 2]) -> String {
+    let (index, total, before) = (bad.index, bad.total, bad.before);
+    let count = |n: i64| format!("{n} {}", if n == 1 { one } else { many });
+    if index == 0 {
+        "`0`, which the counting from 1 does not have".to_string()
+    } else if index > 0 {
+        format!("`{index}`, and the file has {}", count(total))
+    } else {
+        format!(
+            "`{index}`, {} back from the last {one} before the face, and {} given before it",
+            -index,
+            count(before) + if before == 1 { " is" } else { " are" }
+        )
     }
 }
 
