@@ -177,6 +177,21 @@ fn check_prints_a_summary() {
         text.contains("objects    3 (1 sphere, 2 meshes)\n"),
         "{text}"
     );
+    assert!(
+        text.contains("mesh       mesh#1: 1 triangle from t.obj\n"),
+        "{text}"
+    );
+    // The file's triangles, and those of no area left out.
+    std::fs::write(
+        dir.join("t.obj"),
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 1\n",
+    )
+    .unwrap();
+    let text = stdout(&raytree(&["check", path.to_str().unwrap()]));
+    assert!(
+        text.contains("mesh       mesh#1: 2 triangles from t.obj, 1 of no area left out\n"),
+        "{text}"
+    );
 }
 
 #[test]

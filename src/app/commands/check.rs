@@ -99,12 +99,18 @@ fn summary(scene: &Scene, (questions, unanswered): (usize, Vec<String>)) -> Stri
         out += &format!("area       {}\n", printable::line(&distributed.join("; ")));
     }
     for mesh in &scene.meshes {
+        let dropped = mesh.triangles - mesh.primitives.len();
         out += &format!(
-            "mesh       {}: {} triangle{} from {}{}\n",
+            "mesh       {}: {} triangle{} from {}{}{}\n",
             printable::line(&mesh.name),
             mesh.triangles,
             if mesh.triangles == 1 { "" } else { "s" },
             printable::line(&mesh.file),
+            if dropped > 0 {
+                format!(", {dropped} of no area left out")
+            } else {
+                String::new()
+            },
             if mesh.normals.is_some() {
                 ", smooth"
             } else {
