@@ -40,7 +40,7 @@ pub const COMMANDS: [(&str, &str); 8] = [
     ),
     (
         "add",
-        "add KIND [NAME] KEY=VALUE…: add a sphere, disc, plane, quad, triangle, light or material",
+        "add KIND [NAME] KEY=VALUE…: add a sphere, disc, plane, quad, triangle, mesh, light or material",
     ),
     ("remove", "remove NAME: remove an object, light or material"),
     ("undo", "undo: the last edit undone (also u)"),
@@ -149,7 +149,7 @@ impl Command {
             "add" => {
                 let [kind, more @ ..] = rest else {
                     return Err(
-                        "add: expected a kind: sphere, disc, plane, quad, triangle, light or material"
+                        "add: expected a kind: sphere, disc, plane, quad, triangle, mesh, light or material"
                             .into(),
                     );
                 };

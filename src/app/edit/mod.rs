@@ -28,7 +28,7 @@ pub enum Edit {
         /// The value, TOML or a word.
         value: String,
     },
-    /// Add a sphere, disc, plane, quad, triangle or light with these keys, or a material.
+    /// Add a sphere, disc, plane, quad, triangle, mesh or light with these keys, or a material.
     Add {
         /// `sphere`, `disc`, `plane`, `quad`, `triangle`, `light` or `material`.
         kind: String,
