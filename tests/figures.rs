@@ -296,6 +296,23 @@ fn svg_figures() {
         figure.contains("sun (off the plane, beyond the view)"),
         "{figure}"
     );
+    // The sun's mark lies on the shadow ray drawn to it, where it leaves the view.
+    let mark = figure
+        .lines()
+        .find(|l| l.contains("r=\"5\" fill=\"#e6b800\""))
+        .unwrap();
+    let (x, y) = (
+        attribute(mark, "cx").unwrap(),
+        attribute(mark, "cy").unwrap(),
+    );
+    let on_a_ray = figure.lines().filter(|l| l.starts_with("<line")).any(|l| {
+        let [x1, y1, x2, y2] = ["x1", "y1", "x2", "y2"].map(|a| attribute(l, a).unwrap());
+        let (dx, dy) = (x2 - x1, y2 - y1);
+        // The distance of the mark from the line's segment, in SVG pixels.
+        let t = (((x - x1) * dx + (y - y1) * dy) / (dx * dx + dy * dy)).clamp(0.0, 1.0);
+        (x1 + t * dx - x).hypot(y1 + t * dy - y) < 1.0
+    });
+    assert!(on_a_ray, "{mark}");
     assert_snapshot!("diagram_svg", figure);
     // Every lesson's probes: nothing is drawn outside the viewBox, whatever the scene.
     for lesson in raytree::lesson::all() {

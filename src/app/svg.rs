@@ -131,7 +131,8 @@ pub fn tree_svg(tree: &RayTree) -> String {
 
 /// The ray diagram: the section through the pixel's primary ray, fitted to the rays.
 /// Everything drawn lies inside the viewBox: segments are clipped to it, a light or the
-/// eye beyond it is marked on its edge (toward it), and labels are placed so that none
+/// eye beyond it is marked on its edge (where a shadow ray to the light leaves it, or
+/// toward it from the centre), and labels are placed so that none
 /// covers another (those without room are left out).
 pub fn diagram_svg(scene: &Scene, tree: &RayTree, view: View) -> String {
     const WIDTH: f64 = 900.0;
@@ -257,8 +258,16 @@ pub fn diagram_svg(scene: &Scene, tree: &RayTree, view: View) -> String {
             Figure::Eye { at } => ("eye".to_string(), *at, "#222", "#222", 1, false),
             _ => continue,
         };
-        // Beyond the view: marked on its edge, on the way to it from the view's centre.
-        let (p, beyond) = onto_view(map(at), size);
+        // Beyond the view: marked on its edge where a shadow ray to it leaves the view,
+        // so that the ray points at its mark; without one, on the way to it from the
+        // view's centre.
+        let reaching = figures.iter().find_map(|f| match f {
+            Figure::Ray(ray) if ray.to.distance(at) <= 1e-9 * (1.0 + at.length()) => {
+                Some(map(ray.from))
+            }
+            _ => None,
+        });
+        let (p, beyond) = onto_view(map(at), size, reaching);
         let _ = writeln!(
             svg,
             "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"5\" fill=\"{fill}\"/>",
@@ -331,24 +340,31 @@ fn clip(a: DVec2, b: DVec2, size: DVec2) -> Option<(DVec2, DVec2)> {
 }
 
 /// `p` if it lies in the view (the rectangle from the origin to `size`, less a margin for
-/// a mark); else the point of the view's edge on the way from its centre to `p`, and true.
-fn onto_view(p: DVec2, size: DVec2) -> (DVec2, bool) {
+/// a mark); else the point of the view's edge on the way to `p` from `from` (a ray's
+/// start in the view, so that the mark is on the ray) or from the centre, and true.
+fn onto_view(p: DVec2, size: DVec2, from: Option<DVec2>) -> (DVec2, bool) {
     const MARGIN: f64 = 6.0;
     let lo = DVec2::splat(MARGIN);
     let hi = size - MARGIN;
-    if p.cmpge(lo).all() && p.cmple(hi).all() {
+    let inside = |q: DVec2| q.cmpge(lo).all() && q.cmple(hi).all();
+    if inside(p) {
         return (p, false);
     }
-    let centre = size / 2.0;
-    let d = p - centre;
-    let half = centre - MARGIN;
+    let from = from.filter(|&q| inside(q)).unwrap_or(size / 2.0);
+    let d = p - from;
     // The largest share of d that stays inside, along each axis.
-    let share = [(d.x, half.x), (d.y, half.y)]
+    let share = [(d.x, from.x, lo.x, hi.x), (d.y, from.y, lo.y, hi.y)]
         .into_iter()
-        .filter(|(v, _)| *v != 0.0)
-        .map(|(v, h)| h / v.abs())
+        .filter(|(v, ..)| *v != 0.0)
+        .map(|(v, at, lo, hi)| {
+            if v > 0.0 {
+                (hi - at) / v
+            } else {
+                (lo - at) / v
+            }
+        })
         .fold(1.0_f64, f64::min);
-    (centre + d * share, true)
+    (from + d * share, true)
 }
 
 #[cfg(test)]
@@ -376,13 +392,20 @@ mod tests {
     fn a_point_beyond_the_view_is_marked_on_its_edge() {
         let size = DVec2::new(100.0, 50.0);
         assert_eq!(
-            onto_view(DVec2::new(30.0, 20.0), size),
+            onto_view(DVec2::new(30.0, 20.0), size, None),
             (DVec2::new(30.0, 20.0), false)
         );
-        let (p, beyond) = onto_view(DVec2::new(-6413.0, 25.0), size);
+        let (p, beyond) = onto_view(DVec2::new(-6413.0, 25.0), size, None);
         assert!(beyond);
         assert!((p - DVec2::new(6.0, 25.0)).length() < 1e-9, "{p}");
-        let (p, _) = onto_view(DVec2::new(50.0, -374.0), size);
+        let (p, _) = onto_view(DVec2::new(50.0, -374.0), size, None);
+        assert!((p - DVec2::new(50.0, 6.0)).length() < 1e-9, "{p}");
+        // On the way from a ray's start inside the view: (20, 30) to (80, -30) leaves
+        // the inset view at y = 6, x = 44.
+        let (p, _) = onto_view(DVec2::new(80.0, -30.0), size, Some(DVec2::new(20.0, 30.0)));
+        assert!((p - DVec2::new(44.0, 6.0)).length() < 1e-9, "{p}");
+        // A start outside the view is no way: from the centre.
+        let (p, _) = onto_view(DVec2::new(50.0, -374.0), size, Some(DVec2::new(-5.0, 0.0)));
         assert!((p - DVec2::new(50.0, 6.0)).length() < 1e-9, "{p}");
     }
 }
