@@ -47,7 +47,7 @@ fn the_preview_fills_its_panel_at_the_images_aspect() {
     let pixels = app.state().preview.as_ref().unwrap();
     // 4:3 at 120×40: as wide as the panel, every cell two preview pixels.
     assert_eq!(u32::from(inside.width), pixels.width);
-    assert!(pixels.width >= 70, "{}", pixels.width);
+    assert!(pixels.width >= 60, "{}", pixels.width);
     assert_eq!(
         pixels.height,
         (f64::from(pixels.width) * 0.75).round() as u32

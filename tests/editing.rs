@@ -405,9 +405,9 @@ fn the_edit_panel_turns_a_mesh_and_the_tree_follows() {
     press(&mut app, &[Char('e')]);
     let shown = screen(&mut app, 120, 40);
     assert!(shown.contains("Edit mesh terrain (meshes.0)"), "{shown}");
-    // Eleven rows (scale, rotate and translate by axis, smooth, material) in six: the
+    // Eleven rows (scale, rotate and translate by axis, smooth, material) in nine: the
     // rows out of sight are counted.
-    assert!(shown.contains("key meshes.0.scale  (↓ 5 more)"), "{shown}");
+    assert!(shown.contains("key meshes.0.scale  (↓ 2 more)"), "{shown}");
     // scale x y z, rotate x, rotate y: one step turns the terrain by 5° more.
     press(&mut app, &[Down, Down, Down, Down, Char('+')]);
     assert!(screen(&mut app, 120, 40).contains("rotate y       35"));

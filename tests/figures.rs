@@ -83,7 +83,7 @@ fn diagram_of_a_blocked_shadow_ray() {
 
 #[test]
 fn a_click_on_a_ray_in_the_diagram_selects_it() {
-    let mut app = diagram_app(11, (200, 130));
+    let mut app = diagram_app(6, (212, 87));
     let panel = inner(app.areas().unwrap().preview);
     let layout = app.diagram_layout().unwrap();
     // The middle of the primary ray, in cells.
@@ -99,8 +99,8 @@ fn a_click_on_a_ray_in_the_diagram_selects_it() {
         + (primary.x - layout.x[0]) / (layout.x[1] - layout.x[0]) * panel.width as f64;
     let row = panel.y as f64
         + (layout.y[1] - primary.y) / (layout.y[1] - layout.y[0]) * panel.height as f64;
-    app.act(Action::SelectRay(3));
-    assert_eq!(app.selected_ray(), 3);
+    app.act(Action::SelectRay(2));
+    assert_eq!(app.selected_ray(), 2);
     app.handle(Msg::Input(Event::Mouse(MouseEvent {
         kind: MouseEventKind::Down(MouseButton::Left),
         column: col as u16,

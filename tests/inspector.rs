@@ -461,17 +461,17 @@ fn a_click_picks_the_pixel_under_it_and_a_second_click_its_other_half() {
     screen(&mut app, 120, 40);
     let preview = inner(app.areas().unwrap().preview);
     let pixels = app.state().preview.as_ref().unwrap();
-    // A 4:3 image in a 70-cell-wide panel: 70×53 preview pixels.
-    assert_eq!((pixels.width, pixels.height), (70, 53));
+    // A 4:3 image in a 64-cell-wide panel: 64×48 preview pixels.
+    assert_eq!((pixels.width, pixels.height), (64, 48));
     let (col, row) = (preview.x + 10, preview.y + 5);
     click(&mut app, col, row);
-    // The centre of preview pixel (10, 10): ((10 + ½) 400/70, (10 + ½) 300/53).
-    assert_eq!(app.state().cursor, (60, 59));
+    // The centre of preview pixel (10, 10): ((10 + ½) 400/64, (10 + ½) 300/48) = 65.63.
+    assert_eq!(app.state().cursor, (65, 65));
     click(&mut app, col, row);
-    // The bottom half, preview pixel (10, 11): (11 + ½) 300/53 = 65.09.
-    assert_eq!(app.state().cursor, (60, 65));
+    // The bottom half, preview pixel (10, 11): (11 + ½) 300/48 = 71.88.
+    assert_eq!(app.state().cursor, (65, 71));
     click(&mut app, col, row);
-    assert_eq!(app.state().cursor, (60, 59), "and back to the top half");
+    assert_eq!(app.state().cursor, (65, 65), "and back to the top half");
 }
 
 #[test]
@@ -652,7 +652,7 @@ fn f_says_when_the_whole_tree_is_traced_and_a_tree_listing_its_first_rays_says_s
     let shown = screen(&mut app, 120, 40);
     assert!(
         shown.contains("only the first 20000 rays (and 200000 object")
-            && shown.contains("are in the colour"),
+            && shown.contains("are listed: the rest were traced"),
         "{shown}"
     );
 }

@@ -17,7 +17,9 @@ pub const MIN_HEIGHT: u16 = 16;
 
 /// The smallest large screen.
 const LARGE: (u16, u16) = (90, 26);
-/// The fewest rows the tabbed panel has on a large screen.
+/// The fewest rows the tabbed panel has on a large screen, where it has a third of the
+/// rows at least: the lesson's text and the steps are read there, and a preview a few
+/// rows shorter shows the scene as well.
 const TABS_ROWS: u16 = 9;
 /// The most rows the status line wraps to, on a screen of fewer than 4 × as many rows
 /// (a quarter of the panels' rows on a taller one): a quiz question or a probe's note
@@ -124,12 +126,13 @@ fn large(body: Rect, arrangement: Arrangement) -> Areas {
     // The comparison, two trees side by side over the full width, takes the rows it
     // needs, up to half the height.
     let wide_tabs = arrangement.tab == Tab::Compare;
+    let fewest = TABS_ROWS.max(body.height / 3);
     let tabs_rows = if wide_tabs {
         arrangement
             .compare_rows
-            .clamp(TABS_ROWS, TABS_ROWS.max(body.height / 2))
+            .clamp(fewest, fewest.max(body.height / 2))
     } else {
-        TABS_ROWS
+        fewest
     };
     let preview_rows = image_rows.min(body.height.saturating_sub(tabs_rows));
     let image_columns =
