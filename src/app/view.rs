@@ -103,7 +103,20 @@ impl View {
     /// What the colours mean, with the numbers of this image's scale.
     pub fn legend(self, scale: Scale) -> String {
         let (low, high) = (number(scale.low), number(scale.high));
+        // One reading all over (lesson 2's one ray a pixel, no lights) is said as such,
+        // not as a range from it to itself.
+        let even = scale.low == scale.high;
         match self {
+            View::Depth if even => {
+                format!("depth: t of the primary hit, {low} at every hit; black: no hit")
+            }
+            View::Rays if even => {
+                format!("rays per pixel, shadow rays included: {low} at every pixel")
+            }
+            View::Shadows if scale.high == 0.0 => {
+                "lights reaching the primary hit: none reaches any (blue); black: no hit"
+                    .to_string()
+            }
             View::Shaded => "shaded: the image as traced".to_string(),
             View::Normals => {
                 "normals: the primary hit's normal, x y z as red green blue (n/2 + 1/2); black: no hit"
@@ -335,5 +348,18 @@ mod tests {
                 })
                 .contains("1 black")
         );
+        let even = Scale {
+            low: 1.0,
+            high: 1.0,
+        };
+        assert_eq!(
+            View::Rays.legend(even),
+            "rays per pixel, shadow rays included: 1 at every pixel"
+        );
+        let none = Scale {
+            low: 0.0,
+            high: 0.0,
+        };
+        assert!(View::Shadows.legend(none).contains("none reaches any"));
     }
 }
