@@ -185,11 +185,27 @@ fn blank_numbers(text: &str, x: f64) -> Cow<'_, str> {
 /// length would tell `hit` from `miss`.
 const WORD_BLANK: &str = "▒▒▒▒▒▒";
 
+/// The words beside an outcome in the tree and the details that say it as well as the
+/// word would (`cut by max depth`, `nearest: none → background colour`).
+const TELLING: [(&str, &[&str]); 3] = [
+    ("miss", &["none → background colour"]),
+    ("cut", &["by max depth", "= max depth"]),
+    ("pruned", &["by weight"]),
+];
+
 /// `text` with every word that begins with `answer` (in any case) blanked whole: the
 /// word, and the words made of it (`misses`, `Missed` for miss), which would give it
-/// away as much, or by the letters left.
+/// away as much, or by the letters left; and the words that say it otherwise.
 fn blank_words<'a>(text: &'a str, answer: &str) -> Cow<'a, str> {
     let answer = answer.to_lowercase();
+    let telling = TELLING.iter().find(|(word, _)| *word == answer);
+    if let Some((_, phrases)) = telling.filter(|(_, p)| p.iter().any(|p| text.contains(p))) {
+        let mut told = text.to_string();
+        for phrase in *phrases {
+            told = told.replace(phrase, WORD_BLANK);
+        }
+        return Cow::Owned(blank_words(&told, &answer).into_owned());
+    }
     let mut out = String::new();
     let mut copied = 0;
     let mut words = text.char_indices().peekable();
@@ -232,6 +248,15 @@ mod tests {
             "▒▒▒▒▒▒ the white ball: ▒▒▒▒▒▒"
         );
         assert_eq!(blank_words("clear of it", "blocked"), "clear of it");
+        // The words that say it otherwise.
+        assert_eq!(
+            blank_words("[5] reflected d4 w0.8000: cut by max depth", "cut"),
+            "[5] reflected d4 w0.8000: ▒▒▒▒▒▒ ▒▒▒▒▒▒"
+        );
+        assert_eq!(
+            blank_words("nearest: none → background colour", "miss"),
+            "nearest: ▒▒▒▒▒▒"
+        );
     }
 
     #[test]
