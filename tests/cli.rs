@@ -983,7 +983,7 @@ fn every_command_that_reads_a_scene_takes_set() {
         stderr(&out)
     );
     assert!(
-        stderr(&out).contains("with --set spheres.0.radius=-1"),
+        stderr(&out).contains("(with --set spheres.0.radius=-1):"),
         "{}",
         stderr(&out)
     );

@@ -69,7 +69,8 @@ impl Scene {
         // The changed text is the file rewritten; name it so, so that a fault the change
         // brings is not read as a line of the original.
         let changes: Vec<&str> = settings.iter().map(|s| s.text.as_str()).collect();
-        let label = format!("{name} with --set {}", changes.join(" --set "));
+        // In brackets, so that the line and column after it are not read as the value's.
+        let label = format!("{name} (with --set {})", changes.join(" --set "));
         parse(&label, &overrides::apply(text, settings)?, outside)
     }
 }
