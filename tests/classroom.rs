@@ -10,7 +10,7 @@ use common::{
 };
 use insta::assert_snapshot;
 use ratatui::buffer::Buffer;
-use ratatui::crossterm::event::KeyCode::{Char, Down, Enter, Esc, Tab};
+use ratatui::crossterm::event::KeyCode::{self, Char, Down, Enter, Esc, Tab};
 use ratatui::layout::Rect;
 use ratatui::style::Color;
 use raytree::app::output::OutputPath;
@@ -301,6 +301,24 @@ fn a_click_focuses_a_panel_and_the_wheel_scrolls_what_it_is_over() {
     click(&mut app, areas.tree.x + 12, areas.tree.y + 4);
     assert_eq!(app.focus(), Focus::Tree);
     assert_eq!(app.selected_ray(), 3, "the fourth row: [3] reflected");
+}
+
+#[test]
+fn home_and_end_scroll_the_lesson_to_its_top_and_end() {
+    let mut app = app_on(SceneSource::Lesson(8), None, ColorMode::TrueColor);
+    press(&mut app, &[Char('5'), KeyCode::End]);
+    let end = screen(&mut app, 80, 24);
+    // The last exercise ends the text, and the page holds its last line.
+    assert!(
+        end.contains("each N.") && end.contains("Home End  top/end"),
+        "{end}"
+    );
+    assert!(!end.contains("The paper names two kinds"), "{end}");
+    // Down past the end stays there; Home goes back to the top.
+    press(&mut app, &[Down, Down]);
+    assert_eq!(screen(&mut app, 80, 24), end);
+    press(&mut app, &[KeyCode::Home]);
+    assert!(screen(&mut app, 80, 24).contains("The paper names two kinds"));
 }
 
 #[test]

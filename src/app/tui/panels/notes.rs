@@ -11,7 +11,7 @@ use crate::app::tui::tree_list::LightGroup;
 use crate::quiz;
 use crate::tree::{RayNode, RayTree, light_group_summary, node_details, node_summary};
 use ratatui::buffer::Buffer;
-use ratatui::crossterm::event::KeyEvent;
+use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::Rect;
 use ratatui::style::{Modifier, Style};
 use ratatui::text::Line;
@@ -38,7 +38,20 @@ pub struct NotesPanel {
     pub scroll: Scroll,
     /// The lines it showed when drawn last: a page, for PgUp and PgDn.
     page: Cell<u16>,
+    /// The furthest it scrolls, as drawn last: its last line at the bottom.
+    last: Cell<u16>,
 }
+
+/// The keys of a text panel: its scrolling, and to its top and end.
+const HINTS: &[Hint] = &[
+    scroll::HINTS[0],
+    scroll::HINTS[1],
+    Hint::new(
+        "Home End",
+        "top/end",
+        "scroll to the top or the end of the text",
+    ),
+];
 
 impl NotesPanel {
     /// The panel showing `shows`, from its top.
@@ -47,6 +60,7 @@ impl NotesPanel {
             shows,
             scroll: Scroll::default(),
             page: Cell::new(10),
+            last: Cell::new(u16::MAX),
         }
     }
 }
@@ -62,19 +76,34 @@ impl Component for NotesPanel {
         }) else {
             return;
         };
-        Paragraph::new(lines)
-            .block(panel(&title, ctx, area))
-            .wrap(Wrap { trim: false })
-            .scroll((self.scroll.0, 0))
+        let text = Paragraph::new(lines).wrap(Wrap { trim: false });
+        let total = u16::try_from(text.line_count(inner(area).width)).unwrap_or(u16::MAX);
+        self.last.set(total.saturating_sub(inner(area).height));
+        text.block(panel(&title, ctx, area))
+            .scroll((self.scroll.0.min(self.last.get()), 0))
             .render(area, buf);
     }
 
     fn hints(&self) -> &'static [Hint] {
-        scroll::HINTS
+        HINTS
     }
 
     fn on_key(&mut self, key: KeyEvent, _ctx: &Context) -> Handled {
-        self.scroll.on_key(key, self.page.get())
+        let last = self.last.get();
+        let handled = match key.code {
+            KeyCode::Home => {
+                self.scroll.0 = 0;
+                Handled::Yes
+            }
+            KeyCode::End => {
+                self.scroll.0 = last;
+                Handled::Yes
+            }
+            _ => self.scroll.on_key(key, self.page.get()),
+        };
+        // Scrolled past the end, it would take as many keys to come back.
+        self.scroll.0 = self.scroll.0.min(last);
+        handled
     }
 }
 
