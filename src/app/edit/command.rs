@@ -36,7 +36,7 @@ pub enum Command {
 pub const COMMANDS: [(&str, &str); 8] = [
     (
         "set",
-        "set KEY VALUE: change a value (set materials.glass.ior 1.3)",
+        "set KEY VALUE: change a value (set materials.glass.ior 1.3, or KEY=VALUE)",
     ),
     (
         "add",
@@ -138,13 +138,24 @@ impl Command {
                 let [key, value @ ..] = rest else {
                     return Err("set: expected KEY VALUE, such as set spheres.0.radius 0.5".into());
                 };
+                // `set KEY=VALUE`, as --set and the lessons' exercises write it.
+                let (key, value) = match key.split_once('=') {
+                    Some((key, first)) if !key.is_empty() => {
+                        let first = [first.to_string()];
+                        let words = first.iter().chain(value).filter(|w| !w.is_empty());
+                        (
+                            key.to_string(),
+                            words.cloned().collect::<Vec<_>>().join(" "),
+                        )
+                    }
+                    _ => (key.clone(), value.join(" ")),
+                };
                 if value.is_empty() {
-                    return Err(format!("set: expected a value for {key}"));
+                    return Err(format!(
+                        "set: expected a value for {key}: set {key} VALUE (or {key}=VALUE)"
+                    ));
                 }
-                Command::Edit(Edit::Set {
-                    key: key.clone(),
-                    value: value.join(" "),
-                })
+                Command::Edit(Edit::Set { key, value })
             }
             "add" => {
                 let [kind, more @ ..] = rest else {
@@ -337,11 +348,26 @@ mod tests {
             }
         );
         assert_eq!(Command::parse("q!").unwrap(), Command::Quit { force: true });
-        assert!(
-            Command::parse("set radius")
-                .unwrap_err()
-                .contains("expected a value")
+        // KEY=VALUE, as --set writes it, is KEY VALUE.
+        for line in [
+            "set spheres.0.center=[0, 1, 0]",
+            "set spheres.0.center= [0, 1, 0]",
+            "set spheres.0.center [0, 1, 0]",
+        ] {
+            assert_eq!(
+                Command::parse(line).unwrap(),
+                Command::Edit(Edit::Set {
+                    key: "spheres.0.center".into(),
+                    value: "[0, 1, 0]".into()
+                }),
+                "{line}"
+            );
+        }
+        assert_eq!(
+            Command::parse("set radius").unwrap_err(),
+            "set: expected a value for radius: set radius VALUE (or radius=VALUE)"
         );
+        assert!(Command::parse("set radius=").is_err());
         assert!(
             Command::parse("add sphere small radius")
                 .unwrap_err()
