@@ -602,6 +602,41 @@ fn the_text_tree_gives_the_obj_line_of_each_mesh_triangle_hit() {
 }
 
 #[test]
+fn a_ray_through_a_meshs_hole_gives_the_lines_of_the_triangles_it_missed() {
+    let scratch = scratch();
+    let dir = scratch.path();
+    // A square of which the upper left triangle (1 3 4) is missing; the centre pixel's
+    // ray goes through the hole at (−0.5, 0.5), the shadow ray of the floor behind it
+    // too.
+    std::fs::write(
+        dir.join("holed.obj"),
+        "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3\n",
+    )
+    .unwrap();
+    let scene = "[camera]\neye = [-0.5, 0.5, 5]\nlook_at = [-0.5, 0.5, 0]\nwidth = 21\nheight = 21\n\n\
+                 [[lights]]\nposition = [-0.5, 0.5, 10]\n\n[[meshes]]\nname = \"m\"\nfile = \"holed.obj\"\n\n\
+                 [[planes]]\npoint = [0, 0, -1]\nnormal = [0, 0, 1]\n";
+    let path = dir.join("holed.toml");
+    std::fs::write(&path, scene).unwrap();
+    let path = path.to_str().unwrap();
+    let text = stdout(&raytree(&["tree", path, "--pixel", "10,10"]));
+    assert!(text.starts_with("pixel 10,10"), "{text}");
+    assert!(
+        text.ends_with(
+            "Mesh triangles tested and missed by rays that met none (around a hole or a gap), from their files:\n  m[0]: holed.obj line 5: f 1 2 3\n"
+        ),
+        "{text}"
+    );
+    assert!(!text.contains("Mesh triangles met"), "{text}");
+    let json = stdout(&raytree(&[
+        "tree", path, "--pixel", "10,10", "--format", "json",
+    ]));
+    let tree: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(tree["mesh_faces_missed"][0]["line"], 5, "{json}");
+    assert!(tree.get("mesh_faces").is_none(), "{json}");
+}
+
+#[test]
 fn the_json_tree_gives_the_obj_line_of_each_mesh_triangle_met() {
     let args = [
         "tree",

@@ -89,10 +89,31 @@ pub fn faces_hit<'t>(
         .flat_map(|tree| tree.nodes())
         .flat_map(|node| node.mesh_triangles())
         .collect();
+    faces_of_parts(scene, folder, &hits)
+}
+
+/// The mesh triangles that the trees' rays which met none were tested against (see
+/// [`crate::tree::RayNode::mesh_triangles_missed`]), each with its face line, as [`faces_hit`]
+/// gives them.
+pub fn faces_missed<'t>(
+    scene: &Scene,
+    folder: &Path,
+    trees: impl IntoIterator<Item = &'t RayTree>,
+) -> Vec<FaceHit> {
+    let missed: BTreeSet<(usize, u32)> = trees
+        .into_iter()
+        .flat_map(|tree| tree.nodes())
+        .flat_map(|node| node.mesh_triangles_missed())
+        .collect();
+    faces_of_parts(scene, folder, &missed)
+}
+
+/// The face lines of mesh triangles `parts`, (object, triangle), in their order.
+fn faces_of_parts(scene: &Scene, folder: &Path, parts: &BTreeSet<(usize, u32)>) -> Vec<FaceHit> {
     let mut found = Vec::new();
     for (index, mesh) in scene.meshes.iter().enumerate() {
         let object = scene.objects.len() + index;
-        let wanted: Vec<u32> = hits
+        let wanted: Vec<u32> = parts
             .range((object, 0)..=(object, u32::MAX))
             .map(|&(_, k)| k)
             .collect();

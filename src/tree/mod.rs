@@ -164,6 +164,17 @@ pub enum Outcome {
 }
 
 impl Outcome {
+    /// Every outcome, as the quiz takes their names for answers.
+    pub const ALL: [Outcome; 7] = [
+        Outcome::Hit,
+        Outcome::Miss,
+        Outcome::Cut,
+        Outcome::Pruned,
+        Outcome::Clear,
+        Outcome::Blocked,
+        Outcome::Attenuated,
+    ];
+
     /// Whether the ray was traced (not cut by the depth or the weight limit).
     pub fn traced(self) -> bool {
         !matches!(self, Outcome::Cut | Outcome::Pruned)
@@ -293,6 +304,18 @@ impl RayNode {
         hit.into_iter()
             .chain(blockers)
             .filter_map(|(object, triangle)| Some((object, triangle?)))
+    }
+
+    /// For a ray that hit no mesh triangle (not a shadow ray, whose own surface is
+    /// among those it tests), the triangles it was tested against, all missed, as
+    /// (object, triangle), in the order tested: where it went through a mesh's hole or
+    /// between its triangles.
+    pub fn mesh_triangles_missed(&self) -> impl Iterator<Item = (usize, u32)> + '_ {
+        let looked = self.kind != RayKind::Shadow && self.mesh_triangles().next().is_none();
+        self.tests
+            .iter()
+            .filter(move |_| looked)
+            .filter_map(|t| Some((t.object, t.triangle?)))
     }
 
     /// The children in the order they were traced: shadow rays, reflected, refracted.

@@ -4,7 +4,7 @@ use super::{
     CommandError, SceneArgs, SettingsArgs, SizeArgs, checked_sample, parse_pixel, pixel_samples,
     print,
 };
-use crate::app::faces::{FaceHit, faces_hit};
+use crate::app::faces::{FaceHit, faces_hit, faces_missed};
 use crate::app::svg::tree_svg;
 use crate::scene::Scene;
 use crate::tree::{RayTree, to_dot, to_text};
@@ -73,10 +73,11 @@ impl Tree {
                 texts.join("\n") + &faces_text(&scene, &source.folder(), &trees)
             }
             (TreeFormat::Json, _) => {
-                let faces = faces_hit(&scene, &source.folder(), &trees);
+                let met = faces_hit(&scene, &source.folder(), &trees);
+                let missed = faces_missed(&scene, &source.folder(), &trees);
                 let with_faces: Vec<TreeWithFaces> = trees
                     .iter()
-                    .map(|tree| TreeWithFaces::of(tree, &faces))
+                    .map(|tree| TreeWithFaces::of(tree, &met, &missed))
                     .collect();
                 let json = match with_faces.as_slice() {
                     [tree] => to_json(tree)?,
@@ -93,25 +94,45 @@ impl Tree {
 }
 
 /// The lines of their OBJ files that the mesh triangles the trees' rays met (hit, or
-/// found in a shadow ray's way) come from, under a heading; empty when no ray met a mesh.
+/// found in a shadow ray's way) come from, under a heading, and those of the triangles
+/// tested by rays that met none (the most [`MISSED_SHOWN`]: a hole's neighbours); empty
+/// when no ray met or was tested against a mesh.
 fn faces_text(scene: &Scene, folder: &Path, trees: &[RayTree]) -> String {
-    let faces = faces_hit(scene, folder, trees);
-    if faces.is_empty() {
-        return String::new();
+    let lines = |faces: &[FaceHit]| -> Vec<String> {
+        faces
+            .iter()
+            .map(|face| {
+                let name = trees[0].part_name(face.object, Some(face.triangle));
+                let (Ok(from) | Err(from)) = face.from();
+                format!("  {name}: {from}")
+            })
+            .collect()
+    };
+    let mut out = String::new();
+    let met = faces_hit(scene, folder, trees);
+    if !met.is_empty() {
+        out += &format!(
+            "\nMesh triangles met, from their files:\n{}\n",
+            lines(&met).join("\n")
+        );
     }
-    let lines: Vec<String> = faces
-        .iter()
-        .map(|face| {
-            let name = trees[0].part_name(face.object, Some(face.triangle));
-            let (Ok(from) | Err(from)) = face.from();
-            format!("  {name}: {from}")
-        })
-        .collect();
-    format!(
-        "\nMesh triangles met, from their files:\n{}\n",
-        lines.join("\n")
-    )
+    let missed = faces_missed(scene, folder, trees);
+    if !missed.is_empty() {
+        let shown = &missed[..missed.len().min(MISSED_SHOWN)];
+        let more = match missed.len() - shown.len() {
+            0 => String::new(),
+            n => format!("\n  … and {n} more (--format json lists them all)"),
+        };
+        out += &format!(
+            "\nMesh triangles tested and missed by rays that met none (around a hole or a gap), from their files:\n{}{more}\n",
+            lines(shown).join("\n")
+        );
+    }
+    out
 }
+
+/// The most triangles tested and missed the text lists.
+const MISSED_SHOWN: usize = 12;
 
 /// A tree as `raytree tree` writes it in JSON: with the face lines of the mesh
 /// triangles its rays met, when they met any.
@@ -121,6 +142,9 @@ struct TreeWithFaces<'a> {
     tree: &'a RayTree,
     #[serde(skip_serializing_if = "Vec::is_empty")]
     mesh_faces: Vec<MeshFace<'a>>,
+    /// The mesh triangles tested by its rays that met none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    mesh_faces_missed: Vec<MeshFace<'a>>,
 }
 
 /// A mesh triangle's face line, in JSON.
@@ -143,29 +167,39 @@ struct MeshFace<'a> {
 }
 
 impl<'a> TreeWithFaces<'a> {
-    fn of(tree: &'a RayTree, faces: &'a [FaceHit]) -> Self {
-        let met: BTreeSet<(usize, u32)> = tree
-            .nodes()
-            .iter()
-            .flat_map(|node| node.mesh_triangles())
-            .collect();
-        let mesh_faces = faces
-            .iter()
-            .filter(|f| met.contains(&(f.object, f.triangle)))
-            .map(|f| {
-                let face = f.face.as_ref().ok();
-                MeshFace {
-                    object: f.object,
-                    triangle: f.triangle,
-                    file: &f.file,
-                    line: face.map(|face| face.line),
-                    text: face.map(|face| face.text.as_str()),
-                    cut: face.map(|face| face.cut),
-                    unknown: f.face.as_ref().err().map(String::as_str),
-                }
-            })
-            .collect();
-        TreeWithFaces { tree, mesh_faces }
+    /// `tree` with those of `met` and `missed` (the faces of all the pixel's trees) that
+    /// are its own.
+    fn of(tree: &'a RayTree, met: &'a [FaceHit], missed: &'a [FaceHit]) -> Self {
+        let own = |faces: &'a [FaceHit], parts: BTreeSet<(usize, u32)>| -> Vec<MeshFace<'a>> {
+            faces
+                .iter()
+                .filter(|f| parts.contains(&(f.object, f.triangle)))
+                .map(|f| {
+                    let face = f.face.as_ref().ok();
+                    MeshFace {
+                        object: f.object,
+                        triangle: f.triangle,
+                        file: &f.file,
+                        line: face.map(|face| face.line),
+                        text: face.map(|face| face.text.as_str()),
+                        cut: face.map(|face| face.cut),
+                        unknown: f.face.as_ref().err().map(String::as_str),
+                    }
+                })
+                .collect()
+        };
+        let nodes = tree.nodes();
+        TreeWithFaces {
+            tree,
+            mesh_faces: own(met, nodes.iter().flat_map(|n| n.mesh_triangles()).collect()),
+            mesh_faces_missed: own(
+                missed,
+                nodes
+                    .iter()
+                    .flat_map(|n| n.mesh_triangles_missed())
+                    .collect(),
+            ),
+        }
     }
 }
 
