@@ -402,7 +402,14 @@ fn every_lessons_questions_show_whole_at_80x24() {
                 );
             }
             if i + 1 < questions.len() {
-                press(&mut app, &[Char('0'), Enter, Char('Q')]);
+                // An answer of the kind asked for (another is asked for again).
+                let guess = match q.quantity {
+                    raytree::scene::Quantity::Outcome => "hit",
+                    _ => "0",
+                };
+                let mut keys: Vec<_> = guess.chars().map(Char).collect();
+                keys.extend([Enter, Char('Q')]);
+                press(&mut app, &keys);
             }
         }
     }

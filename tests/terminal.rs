@@ -131,7 +131,9 @@ fn a_quiz_typed_at_a_terminal_keeps_the_students_progress() {
         tmux.keys(&["-l", answer]);
         tmux.keys(&["Enter"]);
     }
-    let screen = tmux.wait_for("exited-1");
+    // A round with a wrong answer is practice, not a failure, at the keyboard.
+    let screen = tmux.wait_for("exited-0");
+    assert!(!screen.contains("error:"), "{screen}");
     let right = asked - 1;
     assert!(
         screen.contains(&format!(

@@ -3,9 +3,9 @@
 
 mod quote;
 mod verdict;
+pub use verdict::slip;
 
 pub use quote::{BadQuote, Quote, check_lesson, plain, quotes, stale_in};
-pub use verdict::not_a_number;
 
 use crate::geometry::ShapeTest;
 use crate::scene::{PathStep, Quantity, Question, Scene};
@@ -66,6 +66,8 @@ pub enum Judgement {
     Wrong(Option<f64>),
     /// The guess is not a number where a number was asked for.
     NotANumber,
+    /// The guess is none of the words a ray's outcome is told in.
+    NotAWord,
 }
 
 /// The answer to `question`, traced in `scene` (the lesson's scene with the question's
@@ -110,13 +112,11 @@ impl Answer {
     pub fn judge(&self, question: &Question, guess: &str) -> Judgement {
         let guess = guess.trim();
         match &self.value {
-            Value::Word(word) => {
-                if guess.eq_ignore_ascii_case(word) {
-                    Judgement::Right
-                } else {
-                    Judgement::Wrong(None)
-                }
-            }
+            Value::Word(word) => match verdict::word(guess) {
+                Some(said) if said == *word => Judgement::Right,
+                Some(_) => Judgement::Wrong(None),
+                None => Judgement::NotAWord,
+            },
             Value::Number(x) => match verdict::decimal(guess).parse::<f64>() {
                 Ok(g) if g.is_finite() => {
                     let off = (g - x).abs();

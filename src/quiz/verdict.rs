@@ -3,13 +3,13 @@
 use super::{Answer, Judgement};
 use crate::printable;
 use crate::scene::Question;
-use crate::tree::number;
+use crate::tree::{Outcome, number};
 use std::borrow::Cow;
 
 impl Answer {
-    /// What to tell the student of a `guess` judged `judgement`; None for one that is
-    /// not a number, which they are asked for again where they type, so that a slip
-    /// (`abc`, `0.1.2`) does not give the answer away.
+    /// What to tell the student of a `guess` judged `judgement`; None for a slip (see
+    /// [`slip`]), which they are asked for again where they type, so that it does not
+    /// give the answer away.
     pub fn verdict(
         &self,
         question: &Question,
@@ -28,9 +28,39 @@ impl Answer {
             Judgement::Wrong(None) => {
                 format!("not quite: the tracer says {}, not {guess}", self.shown())
             }
-            Judgement::NotANumber => return None,
+            Judgement::NotANumber | Judgement::NotAWord => return None,
         })
     }
+}
+
+/// What to say of a guess judged `judgement` that is no answer at all (`abc` for a
+/// number, `misses` for an outcome): a slip, asked for again; None for an answer.
+pub fn slip(guess: &str, judgement: &Judgement) -> Option<String> {
+    let guess = printable::line(guess.trim());
+    match judgement {
+        Judgement::NotANumber => Some(format!(
+            "\"{guess}\" is not a number: type one, such as 0.25 (or 0,25)"
+        )),
+        Judgement::NotAWord => {
+            let words: Vec<&str> = Outcome::ALL.iter().map(|o| o.name()).collect();
+            Some(format!(
+                "\"{guess}\" is not one of the words asked for: {}",
+                words.join(", ")
+            ))
+        }
+        _ => None,
+    }
+}
+
+/// A word guessed, as an outcome's name (in any case, a full stop or such after it), or
+/// None when it is none.
+pub(super) fn word(guess: &str) -> Option<&'static str> {
+    let said = guess
+        .trim()
+        .trim_end_matches(['.', '!', ',', ';', ':'])
+        .trim()
+        .to_lowercase();
+    Outcome::ALL.iter().map(|o| o.name()).find(|n| *n == said)
 }
 
 /// A guess as a number is read: a decimal comma (`0,09`, as many write it) is taken as
@@ -43,22 +73,15 @@ pub(super) fn decimal(guess: &str) -> Cow<'_, str> {
     }
 }
 
-/// What to say of a guess that is not a number, which is asked for again.
-pub fn not_a_number(guess: &str) -> String {
-    format!(
-        "\"{}\" is not a number: type one, such as 0.25 (or 0,25)",
-        printable::line(guess.trim())
-    )
-}
-
 #[cfg(test)]
 mod tests {
     use super::super::{Answer, Judgement, Value};
+    use super::slip;
     use crate::scene::{Quantity, Question, RayPathSpec};
 
-    #[test]
-    fn a_decimal_comma_is_read_as_the_point_and_a_slip_is_no_answer() {
-        let question = Question {
+    /// A question of the primary ray's t, to within 0.001.
+    fn t_question() -> Question {
+        Question {
             ask: "t?".into(),
             pixel: (1, 2),
             ray: RayPathSpec(Vec::new()),
@@ -68,22 +91,57 @@ mod tests {
             set: Vec::new(),
             tolerance: Some(0.001),
             written: 0..0,
-        };
+        }
+    }
+
+    #[test]
+    fn a_decimal_comma_is_read_as_the_point_and_a_slip_is_no_answer() {
+        let question = t_question();
         let answer = Answer {
             value: Value::Number(0.0908),
             step: None,
         };
         assert_eq!(answer.judge(&question, " 0,0908 "), Judgement::Right);
         assert_eq!(answer.judge(&question, "0.0908"), Judgement::Right);
-        for slip in ["abc", "0,09,1", "0.1,2", ""] {
-            let judged = answer.judge(&question, slip);
-            assert_eq!(judged, Judgement::NotANumber, "{slip}");
-            assert_eq!(answer.verdict(&question, slip, &judged), None);
+        for guess in ["abc", "0,09,1", "0.1,2", ""] {
+            let judged = answer.judge(&question, guess);
+            assert_eq!(judged, Judgement::NotANumber, "{guess}");
+            assert_eq!(answer.verdict(&question, guess, &judged), None);
+            assert!(slip(guess, &judged).unwrap().contains("is not a number"));
         }
         let wrong = answer.judge(&question, "0,2");
         assert_eq!(
             answer.verdict(&question, "0,2", &wrong).unwrap(),
             "not quite: the tracer says 0.09080 (0.0908), 0.1092 from your 0,2 (answers within 0.001000 count as right)"
         );
+        assert_eq!(slip("0,2", &wrong), None);
+    }
+
+    #[test]
+    fn a_word_is_an_outcomes_name_in_any_case_and_any_other_is_a_slip() {
+        let question = Question {
+            quantity: Quantity::Outcome,
+            tolerance: None,
+            ..t_question()
+        };
+        let answer = Answer {
+            value: Value::Word("miss".into()),
+            step: None,
+        };
+        for right in ["miss", " Miss. ", "MISS!"] {
+            assert_eq!(answer.judge(&question, right), Judgement::Right, "{right}");
+        }
+        assert_eq!(answer.judge(&question, "hit"), Judgement::Wrong(None));
+        for guess in ["misses", "a miss", "1", ""] {
+            let judged = answer.judge(&question, guess);
+            assert_eq!(judged, Judgement::NotAWord, "{guess}");
+            assert_eq!(
+                slip(guess, &judged).unwrap(),
+                format!(
+                    "\"{}\" is not one of the words asked for: hit, miss, cut, pruned, clear, blocked, attenuated",
+                    guess.trim()
+                )
+            );
+        }
     }
 }

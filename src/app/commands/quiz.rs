@@ -103,7 +103,9 @@ impl Quiz {
             }
         }
         out.flush()?;
-        if right == asked {
+        // The exit status is for checking homework; a student at the keyboard has read
+        // the score, and a practice round with a wrong answer is no failure.
+        if right == asked || typed {
             Ok(())
         } else {
             Err(CommandError::Quiz { right, asked })
@@ -226,17 +228,18 @@ fn ask(
             }
             match input.next()? {
                 Some((_, "")) => continue,
-                // A slip at the keyboard is asked again; a script's next line is the next
-                // question's answer, so its slip stands.
-                Some((_, guess)) if typed && a.judge(q, guess) == Judgement::NotANumber => {
-                    writeln!(out, "  {}", quiz::not_a_number(guess))?;
-                }
                 Some((line, guess)) => {
-                    // A script's answers do not show as they are typed: show them.
-                    if !typed {
-                        writeln!(out, "> {}   (line {line})", printable::line(guess))?;
+                    // A slip at the keyboard is asked again; a script's next line is the
+                    // next question's answer, so its slip stands.
+                    match quiz::slip(guess, &a.judge(q, guess)) {
+                        Some(said) if typed => writeln!(out, "  {said}")?,
+                        _ if typed => break Some(guess),
+                        // A script's answers do not show as they are typed: show them.
+                        _ => {
+                            writeln!(out, "> {}   (line {line})", printable::line(guess))?;
+                            break Some(guess);
+                        }
                     }
-                    break Some(guess);
                 }
                 None => break None,
             }
@@ -256,11 +259,8 @@ fn ask(
         let judged = a.judge(q, guess);
         right += usize::from(judged == Judgement::Right);
         let verdict = a.verdict(q, guess, &judged).unwrap_or_else(|| {
-            format!(
-                "{}; the tracer says {}",
-                quiz::not_a_number(guess),
-                a.shown()
-            )
+            let said = quiz::slip(guess, &judged).unwrap_or_default();
+            format!("{said}; the tracer says {}", a.shown())
         });
         writeln!(out, "  {verdict}")?;
         if let Some((step, text)) = &a.step {

@@ -95,7 +95,7 @@ impl QuizRun {
         let judged = a.judge(q, guess);
         let verdict = a
             .verdict(q, guess, &judged)
-            .ok_or_else(|| crate::quiz::not_a_number(guess))?;
+            .ok_or_else(|| crate::quiz::slip(guess, &judged).unwrap_or_default())?;
         self.right += usize::from(judged == Judgement::Right);
         self.revealed = true;
         // A question with --set is answered in a tree that is not the one on screen,
@@ -188,9 +188,15 @@ const WORD_BLANK: &str = "▒▒▒▒▒▒";
 /// The words beside an outcome in the tree and the details that say it as well as the
 /// word would (`cut by max depth`, `nearest: none → background colour`).
 const TELLING: [(&str, &[&str]); 3] = [
-    ("miss", &["none → background colour"]),
-    ("cut", &["by max depth", "= max depth"]),
-    ("pruned", &["by weight"]),
+    (
+        "miss",
+        &["none → background colour", "no object hit → background"],
+    ),
+    (
+        "cut",
+        &["by max depth", "= max depth", "depth limit", "not traced"],
+    ),
+    ("pruned", &["by weight", "weight limit", "not traced"]),
 ];
 
 /// `text` with every word that begins with `answer` (in any case) blanked whole: the
