@@ -63,9 +63,40 @@ impl CommandLine {
         match key.code {
             KeyCode::Enter => return Typed::Run(self.text.trim().to_string()),
             KeyCode::Esc => return Typed::Cancelled,
-            KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => {
-                return Typed::Cancelled;
-            }
+            // The line-editing keys of a shell; other control keys type nothing.
+            KeyCode::Char(c) if key.modifiers.contains(KeyModifiers::CONTROL) => match c {
+                'c' => return Typed::Cancelled,
+                'a' => self.cursor = 0,
+                'e' => self.cursor = len,
+                'u' => {
+                    let at = self.byte(self.cursor);
+                    self.text.replace_range(..at, "");
+                    self.cursor = 0;
+                }
+                'k' => {
+                    let at = self.byte(self.cursor);
+                    self.text.truncate(at);
+                }
+                'w' => {
+                    let before: Vec<char> = self.text.chars().take(self.cursor).collect();
+                    let spaces = before
+                        .iter()
+                        .rev()
+                        .take_while(|c| c.is_whitespace())
+                        .count();
+                    let word = before[..before.len() - spaces]
+                        .iter()
+                        .rev()
+                        .take_while(|c| !c.is_whitespace())
+                        .count();
+                    let from = self.byte(self.cursor - spaces - word);
+                    let to = self.byte(self.cursor);
+                    self.text.replace_range(from..to, "");
+                    self.cursor -= spaces + word;
+                }
+                _ => {}
+            },
+            KeyCode::Char(_) if key.modifiers.contains(KeyModifiers::ALT) => {}
             KeyCode::Backspace if self.text.is_empty() => return Typed::Cancelled,
             KeyCode::Backspace if self.cursor > 0 => {
                 self.cursor -= 1;
@@ -201,6 +232,35 @@ mod tests {
         assert_eq!(line.text, "  set y 1");
         let run = line.key(KeyEvent::new(KeyCode::Enter, KeyModifiers::NONE), &[], None);
         assert_eq!(run, Typed::Run("set y 1".into()));
+    }
+
+    #[test]
+    fn the_shells_line_editing_keys_edit_and_other_control_keys_type_nothing() {
+        let control = |line: &mut CommandLine, c: char| {
+            line.key(
+                KeyEvent::new(KeyCode::Char(c), KeyModifiers::CONTROL),
+                &[],
+                None,
+            )
+        };
+        let mut line = CommandLine::default();
+        typed(&mut line, "set render.max_depth  2", None);
+        control(&mut line, 'w');
+        assert_eq!(line.text, "set render.max_depth  ");
+        control(&mut line, 'w');
+        assert_eq!(line.text, "set ");
+        control(&mut line, 'x');
+        assert_eq!(line.text, "set ", "an unknown control key types nothing");
+        control(&mut line, 'a');
+        typed(&mut line, ":", None);
+        assert_eq!((line.text.as_str(), line.cursor), (":set ", 1));
+        control(&mut line, 'k');
+        assert_eq!(line.text, ":");
+        control(&mut line, 'e');
+        typed(&mut line, "cut", None);
+        control(&mut line, 'u');
+        assert_eq!((line.text.as_str(), line.cursor), ("", 0));
+        assert_eq!(control(&mut line, 'c'), Typed::Cancelled);
     }
 
     #[test]
