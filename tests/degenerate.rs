@@ -266,7 +266,21 @@ fn empty_scenes_are_background_or_ambient() {
     let dark = scene(&format!(
         "{CAMERA}[render]\nambient = [0.5, 0.5, 0.5]\n[[spheres]]\ncenter = [0, 0.5, 0]\nradius = 1\nmaterial = {{ color = [1, 0, 0] }}\n"
     ));
-    assert!(dark.warnings().iter().any(|w| w.contains("no lights")));
+    assert_eq!(
+        dark.warnings(),
+        ["the scene has no lights: surfaces get only ambient light"]
+    );
+    let bytes = scene(&format!(
+        "{CAMERA}[[spheres]]\ncenter = [0, 0.5, 0]\nradius = 1\nmaterial = {{ color = [255, 0, 0] }}\n"
+    ));
+    assert!(
+        bytes
+            .warnings()
+            .iter()
+            .any(|w| w.contains("color [255, 0, 0] has a channel above 1")),
+        "{:?}",
+        bytes.warnings()
+    );
     let tree = RayTree::of_pixel(&dark, 16, 12);
     assert_eq!(tree.root.color, DVec3::new(0.5, 0.0, 0.0), "ambient only");
     assert_defined(&dark);
