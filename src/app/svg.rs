@@ -146,6 +146,7 @@ pub fn diagram_svg(scene: &Scene, tree: &RayTree, view: View) -> String {
     let size = DVec2::new(WIDTH, height);
     // Scene units to SVG pixels; y grows downwards in SVG.
     let map = |p: DVec2| DVec2::new((p.x - lo.x) * scale, height - (p.y - lo.y) * scale);
+    let unmap = |p: DVec2| DVec2::new(p.x / scale + lo.x, (height - p.y) / scale + lo.y);
     let view_name = match view {
         View::Side => "side view: the plane of the primary ray and the camera's up",
         View::Top => "top view: the plane of the primary ray and the camera's right",
@@ -223,11 +224,14 @@ pub fn diagram_svg(scene: &Scene, tree: &RayTree, view: View) -> String {
                 &format!(" stroke-width=\"1.5\"{dash}"),
             );
             // Short rays go unlabelled: many leave each hit point; so do a distributed
-            // light's rays after its first.
-            if !ray.grouped && (ray.to - ray.from).length() * scale >= 60.0 {
+            // light's rays after its first. A label goes by the middle of the part in
+            // view (a ray to a light far off leaves the view).
+            let shown =
+                clip(map(ray.from), map(ray.to), size).filter(|(a, b)| a.distance(*b) >= 60.0);
+            if let Some((a, b)) = shown.filter(|_| !ray.grouped) {
                 let mark = if ray.projected { " ⊥" } else { "" };
                 let text = format!("[{}] {}{mark}", ray.node, ray.kind.name());
-                labels.push((4, text, ray.from.lerp(ray.to, 0.5), color));
+                labels.push((4, text, unmap(a.lerp(b, 0.5)), color));
             }
         }
     }
@@ -280,8 +284,7 @@ pub fn diagram_svg(scene: &Scene, tree: &RayTree, view: View) -> String {
             (true, true) => format!("{name} (off the plane, beyond the view)"),
         };
         // The label goes by the mark, wherever that is.
-        let at = DVec2::new(p.x / scale + lo.x, (height - p.y) / scale + lo.y);
-        labels.push((priority, text, at, ink));
+        labels.push((priority, text, unmap(p), ink));
     }
     labels.sort_by_key(|(priority, ..)| *priority);
     let grid = (size / CELL).floor();
