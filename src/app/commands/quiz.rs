@@ -6,6 +6,7 @@
 use super::{CommandError, Stdout, note_lesson_copy};
 use crate::app::progress::Progress;
 use crate::app::source::{LoadError, SceneSource, SceneText};
+use crate::app::tui::fit;
 use crate::printable;
 use crate::quiz::{self, Answer, Judgement};
 use crate::scene::{Located, Override, Question, Scene, SceneError};
@@ -198,11 +199,20 @@ fn ask(
     out: &mut impl Write,
 ) -> Result<usize, CommandError> {
     let title = scene.lesson.as_ref().map_or("", |l| l.title.as_str());
+    // At a terminal the text is wrapped between words to its width (the terminal would
+    // cut words); a file takes each piece on one line.
+    let wrapped = |text: String| match crossterm::terminal::size() {
+        Ok((columns, _)) if typed => fit::wrap(&text, usize::from(columns.max(20) - 1)).join("\n"),
+        _ => text,
+    };
     writeln!(
         out,
-        "{}: {} questions. Predict each number, then press Enter.",
-        printable::line(title),
-        questions.len()
+        "{}",
+        wrapped(format!(
+            "{}: {} questions. Predict each number, then press Enter.",
+            printable::line(title),
+            questions.len()
+        ))
     )?;
     let mut right = 0;
     for (i, (q, a)) in questions.iter().zip(answers).enumerate() {
@@ -213,13 +223,13 @@ fn ask(
         } else {
             format!(", with --set {}", changes.join(" --set "))
         };
+        let ask = wrapped(format!("  {}", printable::line(&q.ask)));
         writeln!(
             out,
-            "\nQuestion {} of {} (pixel {x},{y}, ray {}{with}):\n  {}",
+            "\nQuestion {} of {} (pixel {x},{y}, ray {}{with}):\n{ask}",
             i + 1,
             questions.len(),
             q.ray,
-            printable::line(&q.ask)
         )?;
         let guess = loop {
             if typed {
@@ -262,13 +272,13 @@ fn ask(
             let said = quiz::slip(guess, &judged).unwrap_or_default();
             format!("{said}; the tracer says {}", a.shown())
         });
-        writeln!(out, "  {verdict}")?;
+        writeln!(out, "{}", wrapped(format!("  {verdict}")))?;
         if let Some((step, text)) = &a.step {
-            writeln!(
-                out,
+            let from = format!(
                 "  from step {step} of the computation: {}",
                 printable::line(text)
-            )?;
+            );
+            writeln!(out, "{}", wrapped(from))?;
         }
     }
     writeln!(out)?;

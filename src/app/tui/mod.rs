@@ -9,7 +9,7 @@ mod app;
 mod background;
 mod command_line;
 mod component;
-mod fit;
+pub(crate) mod fit;
 mod focus;
 mod jobs;
 mod layout;
