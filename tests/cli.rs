@@ -1255,3 +1255,45 @@ fn diff_compares_every_primary_ray_of_an_anti_aliased_pixel() {
         stderr(&past)
     );
 }
+
+#[test]
+fn a_built_in_lesson_is_named_so_where_no_copy_of_it_is() {
+    let scratch = scratch();
+    let run = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_raytree"))
+            .args(args)
+            .current_dir(scratch.path())
+            .output()
+            .unwrap()
+    };
+    let diff = run(&[
+        "diff",
+        "--lesson",
+        "6",
+        "--pixel",
+        "212,87",
+        "--set",
+        "render.epsilon=0",
+    ]);
+    assert!(
+        stdout(&diff)
+            .starts_with("A: lesson 6 (built in)\nB: lesson 6 (built in) --set render.epsilon=0\n"),
+        "{}",
+        stdout(&diff)
+    );
+    let err = run(&[
+        "tree",
+        "--lesson",
+        "6",
+        "--pixel",
+        "1,1",
+        "--set",
+        "render.max_depth=x",
+    ]);
+    assert!(
+        stderr(&err)
+            .starts_with("error: lesson 6 (built in) (with --set render.max_depth=x):11:13: "),
+        "{}",
+        stderr(&err)
+    );
+}

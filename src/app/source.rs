@@ -144,19 +144,23 @@ impl SceneSource {
     /// one here).
     pub fn read(&self) -> Result<SceneText, LoadError> {
         let path = self.path();
-        let text = match self {
-            SceneSource::File(path) => Cow::Owned(read_scene_file(path)?),
+        // A built-in lesson is named as such: its copy's path names no file here.
+        let (name, text) = match self {
+            SceneSource::File(path) => (None, Cow::Owned(read_scene_file(path)?)),
             SceneSource::Lesson(n) => {
                 let lesson = lesson::find(*n)?;
                 if path.is_file() {
-                    Cow::Owned(read_scene_file(&path)?)
+                    (None, Cow::Owned(read_scene_file(&path)?))
                 } else {
-                    Cow::Borrowed(lesson.text)
+                    (
+                        Some(format!("lesson {n} (built in)")),
+                        Cow::Borrowed(lesson.text),
+                    )
                 }
             }
         };
         Ok(SceneText {
-            name: path.to_string_lossy().into_owned(),
+            name: name.unwrap_or_else(|| path.to_string_lossy().into_owned()),
             text,
             folder: self.folder(),
         })

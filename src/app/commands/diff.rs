@@ -5,7 +5,7 @@ use super::{
     CommandError, SceneArgs, SizeArgs, checked_sample, parse_pixel, pixel_samples, print,
     warn_about_meshes,
 };
-use crate::app::source::SceneSource;
+use crate::app::source::{LoadError, SceneSource};
 use crate::scene::Override;
 use crate::tree::{TreeDiff, diff_recordings};
 use std::path::PathBuf;
@@ -42,10 +42,16 @@ impl Diff {
         }
         let a = self.scene.source();
         let b = self.other.map_or_else(|| a.clone(), SceneSource::File);
-        let scene_a = self.size.apply(a.load()?)?;
-        let scene_b = self.size.apply(b.load_with(&self.settings)?)?;
-        let label_a = a.path().display().to_string();
-        let mut label_b = b.path().display().to_string();
+        // Labelled by the names their texts were read under (a built-in lesson's).
+        let (text_a, text_b) = (a.read()?, b.read()?);
+        let scene_a = self
+            .size
+            .apply(text_a.parse(&[]).map_err(LoadError::from)?)?;
+        let scene_b = self
+            .size
+            .apply(text_b.parse(&self.settings).map_err(LoadError::from)?)?;
+        let label_a = text_a.name.clone();
+        let mut label_b = text_b.name.clone();
         for s in &self.settings {
             label_b += &format!(" --set {}", s.text);
         }
