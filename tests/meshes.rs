@@ -115,6 +115,18 @@ fn obj_errors_name_the_scene_key_the_obj_file_and_its_line() {
         err.contains("line 5 (`f 1 2 \\`): a line that ends in `\\` goes on on the next one, which raytree does not read: join the two lines"),
         "{err}"
     );
+    // A comment may end in `\`; a w of 1e-7 takes x past 1e9, said at its line; an
+    // index past i64's range says so too.
+    let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 # C:\\models\\\n";
+    assert_eq!(with_obj("", obj).unwrap().meshes[0].triangles, 1);
+    let obj = "v 0 0 0\nv 1000 0 0 1e-7\nv 0 1 0\nf 1 2 3\n";
+    let err = with_obj("", obj).unwrap_err().to_string();
+    assert!(
+        err.contains("line 2 (`v 1000 0 0 1e-7`): expected a vertex"),
+        "{err}"
+    );
+    let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -9223372036854775808\n";
+    assert!(with_obj("", obj).is_err());
     // Colours at some vertices only.
     let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0 1 0.5 0\nf 1 2 3\n";
     let err = with_obj("", obj).unwrap_err().to_string();

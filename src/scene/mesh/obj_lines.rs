@@ -89,7 +89,7 @@ pub(super) fn face_out_of_bounds(bytes: &[u8], which: usize, prefix: &str) -> Op
                     // Index 0 is a fault for a vertex; for a texture coordinate or a
                     // normal `tobj` reads it as none given.
                     let Some(index) =
-                        index.filter(|&i| (i == 0 && which == 0) || i > total || -i > before)
+                        index.filter(|&i| (i == 0 && which == 0) || i > total || i < -before)
                     else {
                         continue;
                     };
@@ -138,8 +138,12 @@ pub(super) fn continued_line(bytes: &[u8]) -> Option<usize> {
     memchr::memchr_iter(b'\\', bytes).find_map(|at| {
         let end = memchr::memchr(b'\n', &bytes[at..]).map_or(bytes.len(), |i| at + i);
         let start = memchr::memrchr(b'\n', &bytes[..at]).map_or(0, |i| i + 1);
-        (bytes[at + 1..end].iter().all(u8::is_ascii_whitespace) && element(&bytes[start..at]))
-            .then(|| memchr::memchr_iter(b'\n', &bytes[..start]).count() + 1)
+        // A comment may end in one (`# C:\\models\\`).
+        let before = &bytes[start..at];
+        (bytes[at + 1..end].iter().all(u8::is_ascii_whitespace)
+            && element(before)
+            && !before.contains(&b'#'))
+        .then(|| memchr::memchr_iter(b'\n', &bytes[..start]).count() + 1)
     })
 }
 
@@ -185,11 +189,21 @@ pub(super) fn coordinate_in_range(x: f64) -> bool {
 pub(super) fn vertex_out_of_range(bytes: &[u8]) -> Option<usize> {
     lines(bytes).find_map(|(number, line)| {
         let mut words = words(&line);
-        (words.next() == Some("v")
-            && words
-                .take(3)
-                .any(|w| w.parse::<f64>().is_ok_and(|x| !coordinate_in_range(x))))
-        .then_some(number)
+        if words.next() != Some("v") {
+            return None;
+        }
+        let numbers: Vec<f64> = words.map_while(|w| w.parse().ok()).collect();
+        // A fourth number alone is w, which tobj divides the three by (`v 1000 0 0 1e-7`
+        // is x = 1e10); three more are a colour.
+        let w = match numbers.len() {
+            4 => numbers[3],
+            _ => 1.0,
+        };
+        numbers
+            .iter()
+            .take(3)
+            .any(|x| !coordinate_in_range(x / w))
+            .then_some(number)
     })
 }
 

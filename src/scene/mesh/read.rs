@@ -55,10 +55,13 @@ pub(super) fn models(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
 /// also what `f 1 1 2` gives, and is kept.
 fn few_corners(models: &[tobj::Model], shown: &[u8]) -> Option<String> {
     let repeats = |t: &[u32]| t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
-    let any = models
+    if !models
         .iter()
-        .any(|m| m.mesh.indices.chunks_exact(3).any(repeats));
-    let (line, corners) = face_of_few_corners(shown).filter(|_| any)?;
+        .any(|m| m.mesh.indices.chunks_exact(3).any(repeats))
+    {
+        return None;
+    }
+    let (line, corners) = face_of_few_corners(shown)?;
     Some(few_corners_fault(shown, line, corners))
 }
 
@@ -214,7 +217,7 @@ fn out_of_bounds(bad: &BadIndex, [one, many]: [&str; 2]) -> String {
     } else {
         format!(
             "`{index}`, {} back from the last {one} before the face, and {} given before it",
-            -index,
+            index.unsigned_abs(),
             count(before) + if before == 1 { " is" } else { " are" }
         )
     }
