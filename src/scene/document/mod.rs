@@ -61,7 +61,8 @@ impl SceneDocument {
             // A number after a key the document lacks names an entry of a list that is
             // not there: the table made for it (`[spheres.0]`) would not be one.
             let next = parts[i + 1];
-            if next.parse::<usize>().is_ok() && at.get(part).is_none() {
+            let in_a_table = at.is_table() || at.is_inline_table();
+            if in_a_table && next.parse::<usize>().is_ok() && at.get(part).is_none() {
                 let so_far = parts[..=i].join(".");
                 return Err(format!(
                     "the scene has no {so_far}: {so_far}.{next} would be an entry of a list of [[{so_far}]] tables, which it does not have",
@@ -313,7 +314,16 @@ mod tests {
             "{err}"
         );
         assert!(d.set("render..x", "1").is_err());
-        // An entry of a list the scene does not have.
+        // An entry of a list in a list is reached; an entry of a list the scene does
+        // not have is not.
+        let mut nested =
+            SceneDocument::parse("[materials.floor]\ncolors = [[0.9, 0.9], [0.4, 0.4]]\n").unwrap();
+        nested.set("materials.floor.colors.1.0", "0.5").unwrap();
+        assert!(
+            nested.text().contains("[[0.9, 0.9], [0.5, 0.4]]"),
+            "{}",
+            nested.text()
+        );
         assert_eq!(
             d.set("discs.0.radius", "0.5").unwrap_err(),
             "the scene has no discs: discs.0 would be an entry of a list of [[discs]] tables, which it does not have"
