@@ -63,40 +63,45 @@ impl CommandLine {
         match key.code {
             KeyCode::Enter => return Typed::Run(self.text.trim().to_string()),
             KeyCode::Esc => return Typed::Cancelled,
-            // The line-editing keys of a shell; other control keys type nothing.
-            KeyCode::Char(c) if key.modifiers.contains(KeyModifiers::CONTROL) => match c {
-                'c' => return Typed::Cancelled,
-                'a' => self.cursor = 0,
-                'e' => self.cursor = len,
-                'u' => {
-                    let at = self.byte(self.cursor);
-                    self.text.replace_range(..at, "");
-                    self.cursor = 0;
+            // The line-editing keys of a shell; other control keys type nothing. (AltGr,
+            // which types `[` or `@` on many keyboards, comes as Ctrl and Alt together.)
+            KeyCode::Char(c)
+                if key.modifiers.contains(KeyModifiers::CONTROL)
+                    && !key.modifiers.contains(KeyModifiers::ALT) =>
+            {
+                match c {
+                    'c' => return Typed::Cancelled,
+                    'a' => self.cursor = 0,
+                    'e' => self.cursor = len,
+                    'u' => {
+                        let at = self.byte(self.cursor);
+                        self.text.replace_range(..at, "");
+                        self.cursor = 0;
+                    }
+                    'k' => {
+                        let at = self.byte(self.cursor);
+                        self.text.truncate(at);
+                    }
+                    'w' => {
+                        let before: Vec<char> = self.text.chars().take(self.cursor).collect();
+                        let spaces = before
+                            .iter()
+                            .rev()
+                            .take_while(|c| c.is_whitespace())
+                            .count();
+                        let word = before[..before.len() - spaces]
+                            .iter()
+                            .rev()
+                            .take_while(|c| !c.is_whitespace())
+                            .count();
+                        let from = self.byte(self.cursor - spaces - word);
+                        let to = self.byte(self.cursor);
+                        self.text.replace_range(from..to, "");
+                        self.cursor -= spaces + word;
+                    }
+                    _ => {}
                 }
-                'k' => {
-                    let at = self.byte(self.cursor);
-                    self.text.truncate(at);
-                }
-                'w' => {
-                    let before: Vec<char> = self.text.chars().take(self.cursor).collect();
-                    let spaces = before
-                        .iter()
-                        .rev()
-                        .take_while(|c| c.is_whitespace())
-                        .count();
-                    let word = before[..before.len() - spaces]
-                        .iter()
-                        .rev()
-                        .take_while(|c| !c.is_whitespace())
-                        .count();
-                    let from = self.byte(self.cursor - spaces - word);
-                    let to = self.byte(self.cursor);
-                    self.text.replace_range(from..to, "");
-                    self.cursor -= spaces + word;
-                }
-                _ => {}
-            },
-            KeyCode::Char(_) if key.modifiers.contains(KeyModifiers::ALT) => {}
+            }
             KeyCode::Backspace if self.text.is_empty() => return Typed::Cancelled,
             KeyCode::Backspace if self.cursor > 0 => {
                 self.cursor -= 1;
@@ -260,6 +265,19 @@ mod tests {
         typed(&mut line, "cut", None);
         control(&mut line, 'u');
         assert_eq!((line.text.as_str(), line.cursor), ("", 0));
+        // Words of more than one byte a character, the cursor inside the line.
+        typed(&mut line, "set lights.ışık.intensity 2", None);
+        for _ in 0..12 {
+            line.key(KeyEvent::new(KeyCode::Left, KeyModifiers::NONE), &[], None);
+        }
+        control(&mut line, 'w');
+        assert_eq!((line.text.as_str(), line.cursor), ("set .intensity 2", 4));
+        control(&mut line, 'k');
+        assert_eq!(line.text, "set ");
+        // AltGr is Ctrl and Alt together: it types.
+        let altgr = KeyModifiers::CONTROL | KeyModifiers::ALT;
+        line.key(KeyEvent::new(KeyCode::Char('['), altgr), &[], None);
+        assert_eq!(line.text, "set [");
         assert_eq!(control(&mut line, 'c'), Typed::Cancelled);
     }
 
