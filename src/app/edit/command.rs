@@ -138,7 +138,12 @@ impl Command {
                 let [key, value @ ..] = rest else {
                     return Err("set: expected KEY VALUE, such as set spheres.0.radius 0.5".into());
                 };
-                // `set KEY=VALUE`, as --set and the lessons' exercises write it.
+                // `set KEY=VALUE`, as --set and the lessons' exercises write it, and
+                // `set KEY = VALUE`, as TOML does.
+                let value = match value {
+                    [eq, rest @ ..] if eq == "=" => rest,
+                    _ => value,
+                };
                 let (key, value) = match key.split_once('=') {
                     Some((key, first)) if !key.is_empty() => {
                         let first = [first.to_string()];
@@ -353,6 +358,7 @@ mod tests {
             "set spheres.0.center=[0, 1, 0]",
             "set spheres.0.center= [0, 1, 0]",
             "set spheres.0.center [0, 1, 0]",
+            "set spheres.0.center = [0, 1, 0]",
         ] {
             assert_eq!(
                 Command::parse(line).unwrap(),
