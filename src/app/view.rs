@@ -107,6 +107,10 @@ impl View {
         // not as a range from it to itself.
         let even = scale.low == scale.high;
         match self {
+            // With no hit at all, the scale is of nothing.
+            View::Depth if even && scale.high == 0.0 => {
+                "depth: no primary ray hits anything (black)".to_string()
+            }
             View::Depth if even => {
                 format!("depth: t of the primary hit, {low} at every hit; black: no hit")
             }
