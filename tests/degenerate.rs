@@ -277,9 +277,20 @@ fn empty_scenes_are_background_or_ambient() {
         bytes
             .warnings()
             .iter()
-            .any(|w| w.contains("color [255, 0, 0] has a channel above 1")),
+            .any(|w| w.contains("colour [255, 0, 0] has a channel above 1")),
         "{:?}",
         bytes.warnings()
+    );
+    let checker = scene(&format!(
+        "{CAMERA}[[spheres]]\ncenter = [0, 0.5, 0]\nradius = 1\nmaterial = {{ checker = {{ colors = [[1, 1, 1], [0, 128, 0]], size = 1 }} }}\n"
+    ));
+    assert!(
+        checker
+            .warnings()
+            .iter()
+            .any(|w| w.contains("colour [0, 128, 0] has a channel above 1")),
+        "{:?}",
+        checker.warnings()
     );
     let tree = RayTree::of_pixel(&dark, 16, 12);
     assert_eq!(tree.root.color, DVec3::new(0.5, 0.0, 0.0), "ambient only");

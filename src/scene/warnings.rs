@@ -26,10 +26,13 @@ impl Scene {
         }
         for m in &self.materials {
             // Colours written as bytes, 0 to 255, as image editors show them.
-            if m.color.max_element() > 1.0 {
-                let c = m.color;
+            let checker = m.checker.iter().flat_map(|c| c.colors);
+            if let Some(c) = std::iter::once(m.color)
+                .chain(checker)
+                .find(|c| c.max_element() > 1.0)
+            {
                 warnings.push(format!(
-                    "material {}: color [{}, {}, {}] has a channel above 1, which reflects more light than arrives: a colour runs from 0 to 1 (for bytes, divide by 255)",
+                    "material {}: colour [{}, {}, {}] has a channel above 1, which reflects more light than arrives: a colour runs from 0 to 1 (for bytes, divide by 255)",
                     m.name, c.x, c.y, c.z
                 ));
             }
