@@ -623,7 +623,7 @@ fn a_ray_through_a_meshs_hole_gives_the_lines_of_the_triangles_it_missed() {
     assert!(text.starts_with("pixel 10,10"), "{text}");
     assert!(
         text.ends_with(
-            "Mesh triangles tested and missed by rays that met none (around a hole or a gap), from their files:\n  m[0]: holed.obj line 5: f 1 2 3\n"
+            "Mesh triangles tested and missed by rays that hit none (through a hole or a gap, or past the edge), from their files:\n  m[0]: holed.obj line 5: f 1 2 3\n"
         ),
         "{text}"
     );

@@ -9,7 +9,7 @@ use crate::app::source::{mesh_file_fault, open_mesh_file};
 use crate::app::stamp::Stamp;
 use crate::printable;
 use crate::scene::{FaceIndex, FaceLine, Mesh, Scene};
-use crate::tree::RayTree;
+use crate::tree::{RayNode, RayTree};
 use std::collections::{BTreeMap, BTreeSet};
 use std::fs::File;
 use std::path::{Path, PathBuf};
@@ -84,28 +84,34 @@ pub fn faces_hit<'t>(
     folder: &Path,
     trees: impl IntoIterator<Item = &'t RayTree>,
 ) -> Vec<FaceHit> {
-    let hits: BTreeSet<(usize, u32)> = trees
-        .into_iter()
-        .flat_map(|tree| tree.nodes())
-        .flat_map(|node| node.mesh_triangles())
-        .collect();
-    faces_of_parts(scene, folder, &hits)
+    faces_of_parts(scene, folder, &parts(trees, |node| node.mesh_triangles()))
 }
 
 /// The mesh triangles that the trees' rays which met none were tested against (see
-/// [`crate::tree::RayNode::mesh_triangles_missed`]), each with its face line, as [`faces_hit`]
-/// gives them.
+/// [`crate::tree::RayNode::mesh_triangles_missed`]), each with its face line, as
+/// [`faces_hit`] gives them.
 pub fn faces_missed<'t>(
     scene: &Scene,
     folder: &Path,
     trees: impl IntoIterator<Item = &'t RayTree>,
 ) -> Vec<FaceHit> {
-    let missed: BTreeSet<(usize, u32)> = trees
+    faces_of_parts(
+        scene,
+        folder,
+        &parts(trees, |node| node.mesh_triangles_missed()),
+    )
+}
+
+/// The mesh triangles, (object, triangle), that `of` takes from each ray of the trees.
+fn parts<'t, I: Iterator<Item = (usize, u32)>>(
+    trees: impl IntoIterator<Item = &'t RayTree>,
+    of: impl Fn(&'t RayNode) -> I,
+) -> BTreeSet<(usize, u32)> {
+    trees
         .into_iter()
         .flat_map(|tree| tree.nodes())
-        .flat_map(|node| node.mesh_triangles_missed())
-        .collect();
-    faces_of_parts(scene, folder, &missed)
+        .flat_map(of)
+        .collect()
 }
 
 /// The face lines of mesh triangles `parts`, (object, triangle), in their order.

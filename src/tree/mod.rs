@@ -164,7 +164,8 @@ pub enum Outcome {
 }
 
 impl Outcome {
-    /// Every outcome, as the quiz takes their names for answers.
+    /// Every outcome, as the quiz takes their names for answers: one added to the enum
+    /// is to be added here, or its rays' outcome could not be answered.
     pub const ALL: [Outcome; 7] = [
         Outcome::Hit,
         Outcome::Miss,
@@ -308,8 +309,8 @@ impl RayNode {
 
     /// For a ray that hit no mesh triangle (not a shadow ray, whose own surface is
     /// among those it tests), the triangles it was tested against, all missed, as
-    /// (object, triangle), in the order tested: where it went through a mesh's hole or
-    /// between its triangles.
+    /// (object, triangle), in the order tested: where it went through a mesh's hole,
+    /// between its triangles, or past its edge (or hit an object before them all).
     pub fn mesh_triangles_missed(&self) -> impl Iterator<Item = (usize, u32)> + '_ {
         let looked = self.kind != RayKind::Shadow && self.mesh_triangles().next().is_none();
         self.tests

@@ -124,7 +124,7 @@ fn faces_text(scene: &Scene, folder: &Path, trees: &[RayTree]) -> String {
             n => format!("\n  … and {n} more (--format json lists them all)"),
         };
         out += &format!(
-            "\nMesh triangles tested and missed by rays that met none (around a hole or a gap), from their files:\n{}{more}\n",
+            "\nMesh triangles tested and missed by rays that hit none (through a hole or a gap, or past the edge), from their files:\n{}{more}\n",
             lines(shown).join("\n")
         );
     }
