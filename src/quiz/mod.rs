@@ -3,7 +3,6 @@
 
 mod quote;
 mod verdict;
-pub use verdict::slip;
 
 pub use quote::{BadQuote, Quote, check_lesson, plain, quotes, stale_in};
 

@@ -7,48 +7,40 @@ use crate::tree::{Outcome, number};
 use std::borrow::Cow;
 
 impl Answer {
-    /// What to tell the student of a `guess` judged `judgement`; None for a slip (see
-    /// [`slip`]), which they are asked for again where they type, so that it does not
+    /// What to tell the student of a `guess` judged `judgement`; for a slip, a guess that
+    /// is no answer at all (`abc` for a number, `misses` for an outcome), the error says
+    /// so, and the guess is asked for again where it is typed, so that a slip does not
     /// give the answer away.
     pub fn verdict(
         &self,
         question: &Question,
         guess: &str,
         judgement: &Judgement,
-    ) -> Option<String> {
+    ) -> Result<String, String> {
         let guess = printable::line(guess.trim());
-        Some(match judgement {
-            Judgement::Right => format!("right: the tracer says {}", self.shown()),
-            Judgement::Wrong(Some(off)) => format!(
+        match judgement {
+            Judgement::Right => Ok(format!("right: the tracer says {}", self.shown())),
+            Judgement::Wrong(Some(off)) => Ok(format!(
                 "not quite: the tracer says {}, {} from your {guess} (answers within {} count as right)",
                 self.shown(),
                 number(*off),
                 number(self.tolerance(question))
-            ),
-            Judgement::Wrong(None) => {
-                format!("not quite: the tracer says {}, not {guess}", self.shown())
+            )),
+            Judgement::Wrong(None) => Ok(format!(
+                "not quite: the tracer says {}, not {guess}",
+                self.shown()
+            )),
+            Judgement::NotANumber => Err(format!(
+                "\"{guess}\" is not a number: type one, such as 0.25 (or 0,25)"
+            )),
+            Judgement::NotAWord => {
+                let words: Vec<&str> = Outcome::ALL.iter().map(|o| o.name()).collect();
+                Err(format!(
+                    "\"{guess}\" is not one of the words asked for: {}",
+                    words.join(", ")
+                ))
             }
-            Judgement::NotANumber | Judgement::NotAWord => return None,
-        })
-    }
-}
-
-/// What to say of a guess judged `judgement` that is no answer at all (`abc` for a
-/// number, `misses` for an outcome): a slip, asked for again; None for an answer.
-pub fn slip(guess: &str, judgement: &Judgement) -> Option<String> {
-    let guess = printable::line(guess.trim());
-    match judgement {
-        Judgement::NotANumber => Some(format!(
-            "\"{guess}\" is not a number: type one, such as 0.25 (or 0,25)"
-        )),
-        Judgement::NotAWord => {
-            let words: Vec<&str> = Outcome::ALL.iter().map(|o| o.name()).collect();
-            Some(format!(
-                "\"{guess}\" is not one of the words asked for: {}",
-                words.join(", ")
-            ))
         }
-        _ => None,
     }
 }
 
@@ -64,19 +56,29 @@ pub(super) fn word(guess: &str) -> Option<&'static str> {
 }
 
 /// A guess as a number is read: a decimal comma (`0,09`, as many write it) is taken as
-/// the point, when the guess has no point and one comma only.
+/// the point, when the guess has no point and one comma only. A comma before three
+/// digits after a whole number (`1,023`) may as well part the thousands: that guess is
+/// no number, and is asked for again.
 pub(super) fn decimal(guess: &str) -> Cow<'_, str> {
-    if !guess.contains('.') && guess.matches(',').count() == 1 {
-        Cow::Owned(guess.replace(',', "."))
-    } else {
+    let Some((whole, fraction)) = guess.split_once(',') else {
+        return Cow::Borrowed(guess);
+    };
+    let thousands = fraction.len() == 3
+        && fraction.bytes().all(|b| b.is_ascii_digit())
+        && !whole
+            .trim_start_matches('-')
+            .trim_start_matches('0')
+            .is_empty();
+    if guess.contains('.') || fraction.contains(',') || thousands {
         Cow::Borrowed(guess)
+    } else {
+        Cow::Owned(format!("{whole}.{fraction}"))
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::super::{Answer, Judgement, Value};
-    use super::slip;
     use crate::scene::{Quantity, Question, RayPathSpec};
 
     /// A question of the primary ray's t, to within 0.001.
@@ -103,18 +105,22 @@ mod tests {
         };
         assert_eq!(answer.judge(&question, " 0,0908 "), Judgement::Right);
         assert_eq!(answer.judge(&question, "0.0908"), Judgement::Right);
-        for guess in ["abc", "0,09,1", "0.1,2", ""] {
+        assert_eq!(
+            answer.judge(&question, "0,091"),
+            Judgement::Right,
+            "0 before the comma"
+        );
+        for guess in ["abc", "0,09,1", "0.1,2", "", "1,023"] {
             let judged = answer.judge(&question, guess);
             assert_eq!(judged, Judgement::NotANumber, "{guess}");
-            assert_eq!(answer.verdict(&question, guess, &judged), None);
-            assert!(slip(guess, &judged).unwrap().contains("is not a number"));
+            let slip = answer.verdict(&question, guess, &judged).unwrap_err();
+            assert!(slip.contains("is not a number"), "{slip}");
         }
         let wrong = answer.judge(&question, "0,2");
         assert_eq!(
             answer.verdict(&question, "0,2", &wrong).unwrap(),
             "not quite: the tracer says 0.09080 (0.0908), 0.1092 from your 0,2 (answers within 0.001000 count as right)"
         );
-        assert_eq!(slip("0,2", &wrong), None);
     }
 
     #[test]
@@ -136,7 +142,7 @@ mod tests {
             let judged = answer.judge(&question, guess);
             assert_eq!(judged, Judgement::NotAWord, "{guess}");
             assert_eq!(
-                slip(guess, &judged).unwrap(),
+                answer.verdict(&question, guess, &judged).unwrap_err(),
                 format!(
                     "\"{}\" is not one of the words asked for: hit, miss, cut, pruned, clear, blocked, attenuated",
                     guess.trim()

@@ -199,16 +199,10 @@ fn ask(
     out: &mut impl Write,
 ) -> Result<usize, CommandError> {
     let title = scene.lesson.as_ref().map_or("", |l| l.title.as_str());
-    // At a terminal the text is wrapped between words to its width (the terminal would
-    // cut words); a file takes each piece on one line.
-    let wrapped = |text: String| match crossterm::terminal::size() {
-        Ok((columns, _)) if typed => fit::wrap(&text, usize::from(columns.max(20) - 1)).join("\n"),
-        _ => text,
-    };
     writeln!(
         out,
         "{}",
-        wrapped(format!(
+        to_terminal(&format!(
             "{}: {} questions. Predict each number, then press Enter.",
             printable::line(title),
             questions.len()
@@ -223,7 +217,7 @@ fn ask(
         } else {
             format!(", with --set {}", changes.join(" --set "))
         };
-        let ask = wrapped(format!("  {}", printable::line(&q.ask)));
+        let ask = to_terminal(&format!("  {}", printable::line(&q.ask)));
         writeln!(
             out,
             "\nQuestion {} of {} (pixel {x},{y}, ray {}{with}):\n{ask}",
@@ -241,8 +235,10 @@ fn ask(
                 Some((line, guess)) => {
                     // A slip at the keyboard is asked again; a script's next line is the
                     // next question's answer, so its slip stands.
-                    match quiz::slip(guess, &a.judge(q, guess)) {
-                        Some(said) if typed => writeln!(out, "  {said}")?,
+                    match a.verdict(q, guess, &a.judge(q, guess)).err() {
+                        Some(said) if typed => {
+                            writeln!(out, "{}", to_terminal(&format!("  {said}")))?
+                        }
                         _ if typed => break Some(guess),
                         // A script's answers do not show as they are typed: show them.
                         _ => {
@@ -268,19 +264,32 @@ fn ask(
         };
         let judged = a.judge(q, guess);
         right += usize::from(judged == Judgement::Right);
-        let verdict = a.verdict(q, guess, &judged).unwrap_or_else(|| {
-            let said = quiz::slip(guess, &judged).unwrap_or_default();
-            format!("{said}; the tracer says {}", a.shown())
-        });
-        writeln!(out, "{}", wrapped(format!("  {verdict}")))?;
+        let verdict = a
+            .verdict(q, guess, &judged)
+            .unwrap_or_else(|slip| format!("{slip}; the tracer says {}", a.shown()));
+        writeln!(out, "{}", to_terminal(&format!("  {verdict}")))?;
         if let Some((step, text)) = &a.step {
             let from = format!(
                 "  from step {step} of the computation: {}",
                 printable::line(text)
             );
-            writeln!(out, "{}", wrapped(from))?;
+            writeln!(out, "{}", to_terminal(&from))?;
         }
     }
     writeln!(out)?;
     Ok(right)
+}
+
+/// `text` in lines as wide as the terminal it is written to, broken between words (the
+/// terminal would cut words) and each indented as it is; as it is when written to a file.
+fn to_terminal(text: &str) -> String {
+    let columns = match crossterm::terminal::size() {
+        Ok((columns, _)) if std::io::stdout().is_terminal() => usize::from(columns.max(20) - 1),
+        _ => return text.to_string(),
+    };
+    let indent = &text[..text.len() - text.trim_start().len()];
+    let words: Vec<&str> = text.split_whitespace().collect();
+    let lines = fit::pack(&words, columns.saturating_sub(indent.len()).max(10));
+    let lines: Vec<String> = lines.iter().map(|l| format!("{indent}{l}")).collect();
+    lines.join("\n")
 }

@@ -93,9 +93,7 @@ impl QuizRun {
     pub fn judge(&mut self, guess: &str) -> Result<(String, Option<usize>), String> {
         let (q, a) = (&self.questions[self.at], &self.answers[self.at]);
         let judged = a.judge(q, guess);
-        let verdict = a
-            .verdict(q, guess, &judged)
-            .ok_or_else(|| crate::quiz::slip(guess, &judged).unwrap_or_default())?;
+        let verdict = a.verdict(q, guess, &judged)?;
         self.right += usize::from(judged == Judgement::Right);
         self.revealed = true;
         // A question with --set is answered in a tree that is not the one on screen,
@@ -196,7 +194,8 @@ const TELLING: [(&str, &[&str]); 3] = [
         "cut",
         &["by max depth", "= max depth", "depth limit", "not traced"],
     ),
-    ("pruned", &["by weight", "weight limit", "not traced"]),
+    // A pruned row reads `cut by weight`: its `cut` would tell it from a cut one.
+    ("pruned", &["cut by weight", "weight limit", "not traced"]),
 ];
 
 /// `text` with every word that begins with `answer` (in any case) blanked whole: the
@@ -262,6 +261,13 @@ mod tests {
         assert_eq!(
             blank_words("nearest: none → background colour", "miss"),
             "nearest: ▒▒▒▒▒▒"
+        );
+        assert_eq!(
+            blank_words(
+                "[7] refracted d4 w0.0010: cut by weight (9.766e-4 < 0.001000)",
+                "pruned"
+            ),
+            "[7] refracted d4 w0.0010: ▒▒▒▒▒▒ (9.766e-4 < 0.001000)"
         );
     }
 
