@@ -186,6 +186,9 @@ fn a_long_message_wraps_instead_of_being_cut() {
     assert!(rows[0].contains("│ w  "), "{shown}");
     assert!(rows[2].contains("SCENE --reference THEIRS.png"), "{shown}");
     assert!(rows[3].contains("hjkl  pixel"), "{shown}");
+    // The preview's bottom border is under it: the column's tick is on the row above.
+    assert!(rows[..3].iter().all(|r| !r.contains('▲')), "{shown}");
+    assert!(shown.lines().nth(19).unwrap().contains('▲'), "{shown}");
     assert_snapshot!("message_80x24", shown);
     // And `m` lists it among the recent messages.
     press(&mut app, &[Char('m')]);

@@ -7,7 +7,7 @@ use super::focus::{Focus, Tab};
 use super::layout::{Areas, Arrangement, MIN_HEIGHT, MIN_WIDTH};
 use super::panels::overlay::{self, Overlay};
 use super::panels::scroll::Scroll;
-use super::panels::{Panels, status};
+use super::panels::{Panels, preview, status};
 use super::state::State;
 use super::theme;
 use crate::app::edit::COMMANDS;
@@ -175,6 +175,16 @@ impl Widget for Screen<'_> {
             draw_tab_bar(&self.tabs, self.tab, areas.tabs, buf);
         }
         status::draw_status(self.state, areas.status, buf);
+        // A status line of several rows covers the preview's bottom border: the picked
+        // column's tick goes on the picture's last row in sight instead.
+        let (preview, status_y) = (areas.preview, areas.status.y);
+        if !self.diagram
+            && status_y < preview.bottom()
+            && status_y > preview.y + 1
+            && let Some(x) = preview::column_tick(self.state, preview)
+        {
+            preview::mark_column(buf, x, status_y - 1);
+        }
         // The command line, while open, takes the key bar's row.
         if let Some(line) = &self.state.command {
             status::draw_command(line, areas.keys, buf);

@@ -8,6 +8,7 @@ use crate::app::tui::fit;
 use crate::app::tui::focus::Focus;
 use crate::app::tui::jobs::preview_budget;
 use crate::app::tui::picture::Shows;
+use crate::app::tui::state::State;
 use crate::app::tui::theme;
 use crate::app::view::View;
 use ratatui::buffer::Buffer;
@@ -128,11 +129,9 @@ impl Component for PreviewPanel {
         }
         // Ticks on the border point at the picked pixel's column and row (not on the top
         // border, which holds the title).
-        let (tick_x, tick_y) = (inside.x + cx as u16, inside.y + (cy / 2) as u16);
-        if tick_x < inside.right() {
-            buf[(tick_x, area.bottom() - 1)]
-                .set_char('▲')
-                .set_style(theme::CURSOR_MARK);
+        let tick_y = inside.y + (cy / 2) as u16;
+        if let Some(tick_x) = column_tick(state, area) {
+            mark_column(buf, tick_x, area.bottom() - 1);
         }
         if tick_y < inside.bottom() {
             buf[(area.x, tick_y)]
@@ -192,4 +191,18 @@ impl Component for PreviewPanel {
         let (x, y) = ctx.state.full_resolution(pixels, px, py);
         Handled::Do(Action::Pick(x, y))
     }
+}
+
+/// The screen column of the picked pixel in the preview drawn in `area`, when the
+/// preview is drawn and the column is inside it.
+pub fn column_tick(state: &State, area: Rect) -> Option<u16> {
+    let pixels = state.preview.as_ref()?;
+    let inside = crate::app::tui::layout::inner(area);
+    let x = inside.x + u16::try_from(state.cursor_in_preview(pixels).0).ok()?;
+    (x < inside.right()).then_some(x)
+}
+
+/// The tick under the picked pixel's column, at row `y`.
+pub fn mark_column(buf: &mut Buffer, x: u16, y: u16) {
+    buf[(x, y)].set_char('▲').set_style(theme::CURSOR_MARK);
 }
