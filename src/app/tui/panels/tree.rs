@@ -132,11 +132,14 @@ impl Component for TreePanel {
                     let summary = format!("[{}] {}", node.id, node_summary(tree, node));
                     (summary, share, node.color)
                 };
-                let text = format!(
-                    " {} {}{marker}{summary}",
-                    percent(share.element_sum(), pixel),
-                    "  ".repeat(row.level),
-                );
+                // A narrow panel (80 columns and fewer) keeps its room for what the ray
+                // met, and leaves the share to the wider screen (and the colour's swatch).
+                let share = if inside.width < NARROW {
+                    String::new()
+                } else {
+                    format!("{} ", percent(share.element_sum(), pixel))
+                };
+                let text = format!(" {share}{}{marker}{summary}", "  ".repeat(row.level));
                 let style = if row.path == ctx.selected_row {
                     theme::SELECTED
                 } else {
@@ -249,6 +252,9 @@ fn split_notice(state: &State, inside: Rect) -> (Option<(String, Rect)>, Rect) {
         Layout::vertical([Constraint::Length(rows), Constraint::Fill(1)]).areas(inside);
     (Some((text, notice)), rest)
 }
+
+/// The tree panel's inside width below which its rows leave out the share.
+const NARROW: u16 = 40;
 
 /// A ray's share of the pixel, as the tree shows it: `100%`, ` 42%`, ` <1%`, or blank
 /// for a black pixel (whose every share is nothing).
