@@ -77,6 +77,10 @@ pub struct Hit {
     /// own normal, turned the same way.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub face_normal: Option<DVec3>,
+    /// On a smooth mesh: the vertex normals, weighted, pointed to the back of the face
+    /// (against its winding), and were turned round to its side.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub smooth_turned: bool,
     /// True when the ray meets the outside (front) of the surface.
     pub entering: bool,
     /// Surface coordinates, computed only for a patterned (checker) material.
@@ -278,9 +282,9 @@ fn nearest_hit<R: Recorder>(scene: &Scene, ray: &Ray, rec: &mut R) -> Option<Hit
         // outside, whichever way rounding tips d·n.
         let entering = tangent || ray.direction.dot(normal) < 0.0;
         // A smooth mesh shades by its interpolated normal, on the side the ray meets.
-        let smooth = scene
-            .smooth_normal(index, point)
-            .map(|n| if n.dot(normal) < 0.0 { -n } else { n });
+        let smooth = scene.smooth_normal(index, point);
+        let smooth_turned = smooth.is_some_and(|n| n.dot(normal) < 0.0);
+        let smooth = smooth.map(|n| if smooth_turned { -n } else { n });
         let shading = smooth.unwrap_or(normal);
         let facing = if entering { 1.0 } else { -1.0 };
         Hit {
@@ -290,6 +294,7 @@ fn nearest_hit<R: Recorder>(scene: &Scene, ray: &Ray, rec: &mut R) -> Option<Hit
             point,
             normal: shading * facing,
             face_normal: smooth.map(|_| normal * facing),
+            smooth_turned,
             entering,
             uv: scene
                 .patterned(object)

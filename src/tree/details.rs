@@ -8,8 +8,7 @@ use crate::geometry::{
     DiscTest, PlaneTest, QuadTest, Roots, ShapeTest, SphereTest, TriangleMiss, TriangleTest,
 };
 use crate::scene::ShadowPolicy;
-use crate::trace::{Hit, LightTerm, RayKind, Refraction, schlick};
-use glam::DVec3;
+use crate::trace::{LightTerm, RayKind, Refraction, schlick};
 
 /// Every number of one ray, a line each, as the details panel and `tree` show them.
 pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
@@ -104,7 +103,9 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
                     vector(nb),
                     vector(nc)
                 ));
-                if turned_round(node, hit, [na, nb, nc]) {
+                // From the back, where every normal is turned to the ray, normals
+                // turned round are the ones shown.
+                if hit.smooth_turned && hit.entering {
                     out.push(
                         "  (turned round: the weighted normals point to the face's back, against its winding)"
                             .to_string(),
@@ -303,25 +304,6 @@ fn quad_lines(q: &QuadTest, shadow: bool) -> Vec<String> {
         ));
     }
     out
-}
-
-/// Whether a smooth hit's normal is its corners' weighted normals turned round, met
-/// from the front: they point to the back of the face (against its winding), and the
-/// tracer shades by the normal on the face's side. (From the back, where every normal
-/// is turned to the ray, such normals are the ones shown.)
-fn turned_round(node: &RayNode, hit: &Hit, [na, nb, nc]: [DVec3; 3]) -> bool {
-    let Some(ShapeTest::Triangle(test)) = node
-        .tests
-        .iter()
-        .find(|t| t.object == hit.object && t.triangle == hit.triangle)
-        .map(|t| &t.test)
-    else {
-        return false;
-    };
-    let (Some(u), Some(v), Some(face)) = (test.u, test.v, hit.face_normal) else {
-        return false;
-    };
-    hit.entering && ((1.0 - u - v) * na + u * nb + v * nc).dot(face) < 0.0
 }
 
 /// Möller–Trumbore's steps, each line one test, up to the one that turned the ray away.
