@@ -311,6 +311,7 @@ fn normals_against_the_winding_are_turned_round_and_said_to_be() {
         tree.root.hit.unwrap().normal,
         meant.root.hit.unwrap().normal
     );
+    assert!(tree.root.hit.unwrap().smooth_turned);
     let text = raytree::to_text(&tree);
     assert!(
         text.contains(
