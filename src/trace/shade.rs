@@ -117,19 +117,22 @@ pub(super) fn shade<R: Recorder>(
         (
             RayKind::Reflected,
             material.reflection + reflected_share * transmission,
-            Some((reflect(d, hit.normal), lineage.media)),
         ),
-        (
-            RayKind::Refracted,
-            (1.0 - reflected_share) * transmission,
-            bend.and_then(|(snell, _, beyond)| Some((snell.direction?, beyond))),
-        ),
+        (RayKind::Refracted, (1.0 - reflected_share) * transmission),
     ];
-    for (kind, weight, way) in children {
-        let Some((direction, media)) = way.filter(|_| weight > 0.0) else {
+    for (kind, weight) in children {
+        // The way each child goes, made only for a child of some weight: the media are
+        // a list to copy.
+        let way = (weight > 0.0).then(|| match kind {
+            RayKind::Refracted => bend
+                .as_ref()
+                .and_then(|(snell, _, beyond)| Some((snell.direction?, beyond))),
+            _ => Some((reflect(d, hit.normal), &lineage.media)),
+        });
+        let Some(Some((direction, media))) = way else {
             continue;
         };
-        let child = lineage.child(kind, weight, media);
+        let child = lineage.child(kind, weight, *media);
         let cutoff = if depth >= scene.settings.max_depth {
             Some(Cutoff::Depth)
         } else if child.path_weight < scene.settings.min_weight {
