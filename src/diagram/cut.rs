@@ -58,10 +58,10 @@ pub(super) fn cut(name: &str, shape: &Shape, section: &Section, scale: f64) -> O
         Shape::Quad(q) => polygon(
             name,
             &[
-                q.corner,
-                q.corner + q.edge_u,
-                q.corner + q.edge_u + q.edge_v,
-                q.corner + q.edge_v,
+                q.corner(),
+                q.corner() + q.edge_u(),
+                q.corner() + q.edge_u() + q.edge_v(),
+                q.corner() + q.edge_v(),
             ],
             section,
             scale,

@@ -69,18 +69,20 @@ impl Shape {
                     max: d.center + reach,
                 }
             }
-            Shape::Quad(q) => [q.edge_u, q.edge_v, q.edge_u + q.edge_v].iter().fold(
-                Aabb {
-                    min: q.corner,
-                    max: q.corner,
-                },
-                |b, &e| {
-                    b.union(Aabb {
-                        min: q.corner + e,
-                        max: q.corner + e,
-                    })
-                },
-            ),
+            Shape::Quad(q) => [q.edge_u(), q.edge_v(), q.edge_u() + q.edge_v()]
+                .iter()
+                .fold(
+                    Aabb {
+                        min: q.corner(),
+                        max: q.corner(),
+                    },
+                    |b, &e| {
+                        b.union(Aabb {
+                            min: q.corner() + e,
+                            max: q.corner() + e,
+                        })
+                    },
+                ),
             Shape::Triangle(t) => {
                 let [a, b, c] = t.vertices;
                 Aabb {

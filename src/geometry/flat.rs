@@ -26,14 +26,17 @@ pub struct Disc {
 }
 
 /// A parallelogram: `corner + α·edge_u + β·edge_v` for α, β in [0, 1].
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Quad {
-    /// The corner the edges start from.
-    pub corner: DVec3,
-    /// The first edge (α runs along it).
-    pub edge_u: DVec3,
-    /// The second edge (β runs along it).
-    pub edge_v: DVec3,
+    corner: DVec3,
+    edge_u: DVec3,
+    edge_v: DVec3,
+    /// edge_u × edge_v normalised, n / (n·n) with n = edge_u × edge_v, and the edges'
+    /// lengths: made once rather than for every ray (square roots and divisions a test),
+    /// from the same operations, so every number is the same.
+    normal: DVec3,
+    w: DVec3,
+    lengths: (f64, f64),
 }
 
 /// The numbers of crossing a ray with a plane: t = (p − o)·n / (d·n).
@@ -152,20 +155,46 @@ impl Disc {
 }
 
 impl Quad {
+    /// The quad of a corner and two edges (not parallel: the scene's reader refuses those).
+    pub fn new(corner: DVec3, edge_u: DVec3, edge_v: DVec3) -> Quad {
+        let n = edge_u.cross(edge_v);
+        Quad {
+            corner,
+            edge_u,
+            edge_v,
+            normal: n.normalize(),
+            w: n / n.dot(n),
+            lengths: (edge_u.length(), edge_v.length()),
+        }
+    }
+
+    /// The corner the edges start from.
+    pub fn corner(&self) -> DVec3 {
+        self.corner
+    }
+
+    /// The first edge (α runs along it).
+    pub fn edge_u(&self) -> DVec3 {
+        self.edge_u
+    }
+
+    /// The second edge (β runs along it).
+    pub fn edge_v(&self) -> DVec3 {
+        self.edge_v
+    }
+
     /// The unit normal, edge_u × edge_v normalised.
     pub fn normal(&self) -> DVec3 {
-        self.edge_u.cross(self.edge_v).normalize()
+        self.normal
     }
 
     /// Edge coordinates of a point of the quad's plane: with n = edge_u × edge_v and
     /// w = n / (n·n), α = w·(p × edge_v) and β = w·(edge_u × p), p relative to the corner.
     fn edge_coordinates(&self, point: DVec3) -> [f64; 2] {
-        let n = self.edge_u.cross(self.edge_v);
-        let w = n / n.dot(n);
         let local = point - self.corner;
         [
-            w.dot(local.cross(self.edge_v)),
-            w.dot(self.edge_u.cross(local)),
+            self.w.dot(local.cross(self.edge_v)),
+            self.w.dot(self.edge_u.cross(local)),
         ]
     }
 
@@ -187,7 +216,7 @@ impl Quad {
     /// Distances along the edges, so a checker square is `size` wide in scene units.
     pub fn surface_coordinates(&self, point: DVec3) -> (f64, f64) {
         let [alpha, beta] = self.edge_coordinates(point);
-        (alpha * self.edge_u.length(), beta * self.edge_v.length())
+        (alpha * self.lengths.0, beta * self.lengths.1)
     }
 }
 
@@ -249,11 +278,11 @@ mod tests {
 
     #[test]
     fn quad_edge_coordinates_locate_the_point() {
-        let quad = Quad {
-            corner: DVec3::ZERO,
-            edge_u: DVec3::new(4.0, 0.0, 0.0),
-            edge_v: DVec3::new(0.0, 0.0, -2.0),
-        };
+        let quad = Quad::new(
+            DVec3::ZERO,
+            DVec3::new(4.0, 0.0, 0.0),
+            DVec3::new(0.0, 0.0, -2.0),
+        );
         let (test, hit) = quad.test(&down_from(1.0, -1.5), SPAN);
         let [alpha, beta] = test.edges.unwrap();
         assert!((alpha - 0.25).abs() < 1e-12 && (beta - 0.75).abs() < 1e-12);

@@ -289,11 +289,7 @@ fn objects(
                 "expected edge_v not parallel to edge_u (the quad would be a line)".into(),
             ));
         }
-        let quad = Quad {
-            corner: q.corner.0,
-            edge_u: u,
-            edge_v: v,
-        };
+        let quad = Quad::new(q.corner.0, u, v);
         add("quad", i, &q.name, Shape::Quad(quad), &q.material)?;
     }
     for (i, t) in file.triangles.iter().enumerate() {

@@ -218,7 +218,7 @@ fn shape_bits(shape: &Shape, hash: &mut impl Hasher) {
         Shape::Sphere(s) => put(0, &[s.center], s.radius),
         Shape::Disc(d) => put(1, &[d.center, d.normal], d.radius),
         Shape::Plane(p) => put(2, &[p.point, p.normal], 0.0),
-        Shape::Quad(q) => put(3, &[q.corner, q.edge_u, q.edge_v], 0.0),
+        Shape::Quad(q) => put(3, &[q.corner(), q.edge_u(), q.edge_v()], 0.0),
         Shape::Triangle(t) => put(4, &t.vertices, 0.0),
     }
 }

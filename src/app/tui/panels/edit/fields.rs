@@ -243,9 +243,9 @@ pub(super) fn fields(state: &State, doc: &SceneDocument, target: &str) -> (Strin
                 vectors.push(("normal", format!("{target}.normal"), p.normal, 0.1, xyz));
             }
             Shape::Quad(q) => {
-                vectors.push(("corner", format!("{target}.corner"), q.corner, 0.1, xyz));
-                vectors.push(("edge_u", format!("{target}.edge_u"), q.edge_u, 0.1, xyz));
-                vectors.push(("edge_v", format!("{target}.edge_v"), q.edge_v, 0.1, xyz));
+                vectors.push(("corner", format!("{target}.corner"), q.corner(), 0.1, xyz));
+                vectors.push(("edge_u", format!("{target}.edge_u"), q.edge_u(), 0.1, xyz));
+                vectors.push(("edge_v", format!("{target}.edge_v"), q.edge_v(), 0.1, xyz));
             }
             Shape::Triangle(t) => {
                 for (label, vertex) in ["a", "b", "c"].into_iter().zip(t.vertices) {
