@@ -327,6 +327,31 @@ fn normals_against_the_winding_are_turned_round_and_said_to_be() {
 }
 
 #[test]
+fn a_face_that_dents_in_where_its_fan_goes_outside_is_warned_of() {
+    // A dart (4, 0), (1, 1), (0, 4), (0, 0), anticlockwise, dented in at (1, 1). Fanned
+    // from (4, 0), its diagonal to (0, 4) runs outside it: the triangle (4, 0) (1, 1)
+    // (0, 4) turns clockwise, the other anticlockwise.
+    let dart = "v 4 0 0\nv 1 1 0\nv 0 4 0\nv 0 0 0\n";
+    let warned = |faces: &str| with_obj("", &format!("{dart}{faces}")).unwrap().warnings();
+    assert_eq!(
+        warned("f 1 2 3 4\n"),
+        [
+            "mesh m: the face at line 5 (`f 1 2 3 4`) of m.obj is cut into triangles that face opposite ways: raytree fans a face from its first corner, which covers what is not the face where it dents in at another corner; cut it into triangles in the file, or start it at the corner where it dents in"
+        ]
+    );
+    // Fanned from the corner where it dents in, it is cut into the dart's two halves.
+    assert!(warned("f 2 3 4 1\n").is_empty());
+    // The same two triangles written as such are what the file says.
+    assert!(warned("f 1 2 3\nf 1 3 4\n").is_empty());
+    // Two such faces are counted, and the first named.
+    let two = warned("f 1 2 3\nf 1 2 3 4\nf 1 2 3 4\n");
+    assert!(
+        two[0].starts_with("mesh m: 2 faces of m.obj, the first at line 6 (`f 1 2 3 4`), are cut"),
+        "{two:?}"
+    );
+}
+
+#[test]
 fn a_face_naming_no_normal_in_a_smooth_mesh_is_shaded_flat_and_warned_of() {
     // LEANING's second face, (−1, −1), (1, 1), (−1, 1), given without normals: tobj would
     // give its corners the normal of the corner before (0.6, 0, 0.8).

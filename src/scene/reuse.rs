@@ -2,7 +2,7 @@
 //! edits of a scene with a large mesh read the whole scene again for every step of a
 //! value, where the mesh's file, transform and the hierarchy mostly stay the same.
 
-use super::mesh::Parsed;
+use super::mesh::{Folded, Parsed};
 use super::{FileVersion, MeshFiles, Primitive, Scene, SmoothNormals};
 use crate::geometry::{Accel, Shape};
 use glam::DVec3;
@@ -33,6 +33,7 @@ pub(super) struct KeptMesh {
     pub normals: Option<SmoothNormals>,
     pub total: usize,
     pub had_normals: bool,
+    pub folded: Option<Folded>,
     /// Its file's triangles as read, before the transform, so that a mesh of the same
     /// file with another transform or smoothness does not read the file again; None for
     /// a mesh of a scene shown ([`Reuse::of`]: a scene does not keep them).
@@ -105,6 +106,7 @@ impl Reuse {
             total: m.triangles,
             // Read only for a smooth mesh, which had normals unless it is said not to.
             had_normals: !m.smooth_without_normals,
+            folded: m.folded.clone(),
             parsed: None,
         }))
         .collect();

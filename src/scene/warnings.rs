@@ -92,6 +92,19 @@ impl Scene {
                     mesh.file
                 ));
             }
+            if let Some(folded) = &mesh.folded {
+                let (file, first) = (&mesh.file, &folded.first);
+                let (faces, them) = match folded.faces {
+                    1 => (format!("the face at {first} of {file} is"), "it"),
+                    n => (
+                        format!("{n} faces of {file}, the first at {first}, are"),
+                        "each",
+                    ),
+                };
+                warnings.push(format!(
+                    "mesh {name}: {faces} cut into triangles that face opposite ways: raytree fans a face from its first corner, which covers what is not the face where it dents in at another corner; cut {them} into triangles in the file, or start {them} at the corner where it dents in"
+                ));
+            }
             let flat = mesh.normals.as_ref().map_or(0, |n| n.flat);
             if flat > 0 {
                 let (of, [have, _, they]) = some_triangles(flat, mesh.primitives.len());

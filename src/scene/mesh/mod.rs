@@ -9,6 +9,7 @@
 mod face_index;
 mod faces;
 mod file;
+mod folds;
 mod halves;
 mod obj_lines;
 mod parsed;
@@ -22,6 +23,7 @@ use super::spec::MeshSpec;
 pub use face_index::FaceIndex;
 pub use faces::{FaceLine, face_lines};
 pub use file::{FileVersion, MeshFile, MeshFiles};
+pub use folds::Folded;
 use glam::DVec3;
 pub(super) use parsed::Parsed;
 use parsed::Triangles;
@@ -52,6 +54,8 @@ pub struct Mesh {
     pub normals: Option<SmoothNormals>,
     /// `smooth = true` asked for normals the file does not have.
     pub smooth_without_normals: bool,
+    /// The file's faces of four corners or more whose triangles face opposite ways.
+    pub folded: Option<Folded>,
     /// The version of the file it was read from.
     pub version: FileVersion,
     /// The numbers its triangles were made with: scale, rotation (degrees about x, y,
@@ -162,6 +166,7 @@ pub(super) fn meshes(
                         normals: mesh.normals.clone(),
                         total: mesh.total,
                         had_normals: mesh.had_normals,
+                        folded: mesh.folded.clone(),
                     };
                     kept.push(mesh);
                     (read, version)
@@ -202,6 +207,7 @@ pub(super) fn meshes(
                             normals: read.normals.clone(),
                             total: read.total,
                             had_normals: read.had_normals,
+                            folded: read.folded.clone(),
                             parsed: Some(parsed),
                         });
                     }
@@ -217,6 +223,7 @@ pub(super) fn meshes(
             triangles: read.total,
             normals: read.normals,
             smooth_without_normals: spec.smooth && !read.had_normals,
+            folded: read.folded,
             version,
             transform: [scale, rotate, translate],
         });

@@ -3,6 +3,7 @@
 //! the first: a step of a mesh's transform or smoothness then transforms the triangles
 //! again instead of reading and parsing a file of a million of them.
 
+use super::folds::{Folded, folded};
 use super::obj_lines::{at_line, coordinate_in_range, vertex_out_of_range, without_bom};
 use super::read::models;
 use super::transform::Transform;
@@ -19,6 +20,8 @@ pub(in crate::scene) struct Parsed {
     pub total: usize,
     /// Whether the file names normals at its faces' corners.
     pub had_normals: bool,
+    /// Its faces that do not survive being cut into triangles.
+    pub folded: Option<Folded>,
     /// The triangles whose face names no normal at some corner, in order (tobj gave
     /// those corners another face's); read from the file's bytes when a smooth mesh of
     /// the file first needs them.
@@ -30,6 +33,7 @@ pub(super) struct Triangles {
     pub normals: Option<SmoothNormals>,
     pub total: usize,
     pub had_normals: bool,
+    pub folded: Option<Folded>,
 }
 
 impl Parsed {
@@ -56,6 +60,7 @@ impl Parsed {
         }
         let had_normals = models.iter().any(|m| !m.mesh.normal_indices.is_empty());
         Ok(Parsed {
+            folded: folded(&models, bytes),
             models,
             total,
             had_normals,
@@ -175,6 +180,7 @@ impl Parsed {
             normals,
             total: self.total,
             had_normals: self.had_normals,
+            folded: self.folded.clone(),
         })
     }
 }
