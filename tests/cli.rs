@@ -1297,3 +1297,32 @@ fn a_built_in_lesson_is_named_so_where_no_copy_of_it_is() {
         stderr(&err)
     );
 }
+
+#[test]
+fn diff_compares_a_lesson_with_a_file_given_after_it() {
+    // A student's copy of lesson 6 with the shadows off, against the lesson itself.
+    let dir = scratch();
+    let homework = dir.path().join("homework.toml");
+    let lesson = raytree::lesson::all()[5].text;
+    std::fs::write(
+        &homework,
+        lesson.replace("shadows = \"attenuate\"", "shadows = \"off\""),
+    )
+    .unwrap();
+    let homework = homework.to_str().unwrap();
+    let run = raytree(&["diff", "--lesson", "6", homework, "--pixel", "250,60"]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    let said = stdout(&run);
+    assert!(said.contains("A: lessons/06-shadows.toml"), "{said}");
+    assert!(said.contains(&format!("B: {homework}")), "{said}");
+    assert!(said.contains("first difference"), "{said}");
+    // A lesson and two files are one scene too many.
+    let run = raytree(&[
+        "diff", "--lesson", "6", homework, homework, "--pixel", "1,1",
+    ]);
+    assert_eq!(run.status.code(), Some(2));
+    assert_eq!(
+        stderr(&run),
+        "error: with --lesson N, give one scene file at most: the one to compare with the lesson\n"
+    );
+}

@@ -2,8 +2,7 @@
 //! `--set` changes, side by side with the first difference marked.
 
 use super::{
-    CommandError, SceneArgs, SizeArgs, checked_sample, parse_pixel, pixel_samples, print,
-    warn_about_meshes,
+    CommandError, SizeArgs, checked_sample, parse_pixel, pixel_samples, print, warn_about_meshes,
 };
 use crate::app::source::{LoadError, SceneSource};
 use crate::scene::Override;
@@ -13,11 +12,14 @@ use std::path::PathBuf;
 /// Compare one pixel's tree in two scenes, or in one scene with --set changes.
 #[derive(clap::Args, Debug)]
 pub struct Diff {
-    #[command(flatten)]
-    scene: SceneArgs,
-    /// The second scene (default: the first, with the --set changes).
-    #[arg(value_name = "OTHER")]
-    other: Option<PathBuf>,
+    /// The scene file (TOML), then the scene to compare it with (default: the first,
+    /// with the --set changes). With --lesson, the one file given is compared with the
+    /// lesson: `diff --lesson 6 homework.toml`.
+    #[arg(value_name = "SCENE", num_args = 0..=2)]
+    files: Vec<PathBuf>,
+    /// Use lesson N as the first scene (see `raytree lessons`).
+    #[arg(long, value_name = "N")]
+    lesson: Option<u32>,
     /// The pixel, in full-resolution image coordinates (0,0 is the top left).
     #[arg(long, value_name = "X,Y", value_parser = parse_pixel, allow_hyphen_values = true)]
     pixel: (u32, u32),
@@ -33,15 +35,30 @@ pub struct Diff {
 }
 
 impl Diff {
+    /// The first scene (a file or the lesson) and the second file, if one is given.
+    fn scenes(&self) -> Result<(SceneSource, Option<PathBuf>), CommandError> {
+        let usage = |what: &str| Err(CommandError::Usage(what.into()));
+        match (self.lesson, self.files.as_slice()) {
+            (Some(n), [] | [_]) => Ok((SceneSource::Lesson(n), self.files.first().cloned())),
+            (Some(_), _) => usage(
+                "with --lesson N, give one scene file at most: the one to compare with the lesson",
+            ),
+            (None, [first, rest @ ..]) => {
+                Ok((SceneSource::File(first.clone()), rest.first().cloned()))
+            }
+            (None, []) => usage("diff needs a scene: a file, or --lesson N"),
+        }
+    }
+
     /// Run the command.
     pub fn run(self) -> Result<(), CommandError> {
-        if self.other.is_none() && self.settings.is_empty() {
+        let (a, other) = self.scenes()?;
+        if other.is_none() && self.settings.is_empty() {
             return Err(CommandError::Usage(
                 "diff needs a second scene or at least one --set KEY=VALUE to compare with".into(),
             ));
         }
-        let a = self.scene.source();
-        let b = self.other.map_or_else(|| a.clone(), SceneSource::File);
+        let b = other.map_or_else(|| a.clone(), SceneSource::File);
         // Labelled by the names their texts were read under (a built-in lesson's).
         let (text_a, text_b) = (a.read()?, b.read()?);
         let scene_a = self
