@@ -7,7 +7,10 @@ use crate::printable;
 mod walk;
 
 use toml_edit::{ArrayOfTables, DocumentMut, Item, Table, Value};
-use walk::{collect, example_key, index, keep_decor, not_a_table, parse_value, step};
+use walk::{
+    collect, example_key, index, keep_decor, known_material, not_a_table, parse_value, position,
+    step,
+};
 
 /// The lists a scene file holds, each with the kind of its entries (their default name
 /// is the kind and the 1-based position: `sphere#2`).
@@ -70,6 +73,7 @@ impl SceneDocument {
                     next = printable::line(next),
                 ));
             }
+            known_material(&parts, i, at)?;
             at = step(at, part)?;
         }
         let mut value = parse_value(value);
@@ -116,12 +120,15 @@ impl SceneDocument {
     pub fn get(&self, key: &str) -> Option<String> {
         let mut at = self.doc.as_item();
         for part in key.split('.') {
-            at = match part.parse::<usize>() {
-                Ok(i) if at.is_array_of_tables() || at.is_array() => at.get(i)?,
-                _ => at.get(part)?,
+            at = if at.is_array_of_tables() || at.is_array() {
+                at.get(position(at, part).ok()?)?
+            } else {
+                at.get(part)?
             };
         }
-        at.as_value().map(|v| v.to_string().trim().to_string())
+        // The value alone, without the spaces and the comment around it.
+        at.as_value()
+            .map(|v| v.clone().decorated("", "").to_string())
     }
 
     /// Add an entry to one of the lists (`sphere`, `disc`, `plane`, `quad`, `triangle`,
@@ -207,6 +214,42 @@ impl SceneDocument {
         materials.get(name).map(|_| format!("materials.{name}"))
     }
 
+    /// `key` with an entry of a list named by its own name where it has one that a key
+    /// can hold (a word, no number, no other entry's too): `spheres.0.radius` becomes
+    /// `spheres.big.radius`, which names the same sphere when the file puts others
+    /// before it.
+    pub fn named_key(&self, key: &str) -> String {
+        let mut parts: Vec<&str> = key.split('.').collect();
+        let (Some(list), Some(Ok(i))) = (parts.first(), parts.get(1).map(|p| p.parse())) else {
+            return key.to_string();
+        };
+        let Some(entries) = self
+            .doc
+            .get(list)
+            .filter(|_| LISTS.iter().any(|(l, _)| l == list))
+        else {
+            return key.to_string();
+        };
+        let name = entries
+            .get(i)
+            .and_then(|e| e.get("name"))
+            .and_then(|n| n.as_str());
+        let word = |n: &&str| {
+            !n.is_empty()
+                && n.parse::<usize>().is_err()
+                && n.chars()
+                    .all(|c| c.is_alphanumeric() || c == '_' || c == '-')
+                && position(entries, n) == Ok(i)
+        };
+        match name.filter(word) {
+            Some(name) => {
+                parts[1] = name;
+                parts.join(".")
+            }
+            None => key.to_string(),
+        }
+    }
+
     /// Remove the object, light or material called `name`; its dotted key comes back.
     pub fn remove(&mut self, name: &str) -> Result<String, String> {
         let key = self.find(name).ok_or_else(|| {
@@ -274,141 +317,4 @@ fn unknown_kind(kind: &str) -> String {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    const TEXT: &str = "# The scene.\n[render]\nmax_depth = 3 # deep enough\n\n[materials.glass]\nior = 1.5\n\n[[spheres]]\nname = \"ball\"\nradius = 1 # the big one\n\n[[spheres]]\nradius = 2\n\n[lesson]\ntitle = \"x\"\n";
-
-    fn doc() -> SceneDocument {
-        SceneDocument::parse(TEXT).unwrap()
-    }
-
-    #[test]
-    fn a_set_value_changes_only_itself() {
-        let mut d = doc();
-        d.set("spheres.0.radius", "0.5").unwrap();
-        d.set("render.max_depth", "5").unwrap();
-        d.set("render.shadows", "opaque").unwrap();
-        let text = d.text();
-        assert!(text.contains("radius = 0.5 # the big one\n"), "{text}");
-        assert!(text.contains("max_depth = 5 # deep enough\n"), "{text}");
-        assert!(text.contains("shadows = \"opaque\"\n"), "{text}");
-        assert!(text.starts_with("# The scene.\n[render]\n"), "{text}");
-        assert_eq!(d.get("spheres.1.radius").as_deref(), Some("2"));
-        assert_eq!(d.get("materials.glass.ior").as_deref(), Some("1.5"));
-        // A table that is missing is made.
-        d.set("camera.fov", "45").unwrap();
-        assert!(d.text().contains("[camera]\nfov = 45\n"), "{}", d.text());
-    }
-
-    #[test]
-    fn bad_keys_are_refused_with_the_reason() {
-        let mut d = doc();
-        let err = d.set("spheres.7.radius", "1").unwrap_err();
-        assert_eq!(err, "index 7 is past the end: the array has 2 entries");
-        let err = d.set("spheres.x.radius", "1").unwrap_err();
-        assert!(err.contains("expected an index from 0 to 1"), "{err}");
-        let err = d.set("render.max_depth.x", "1").unwrap_err();
-        assert!(
-            err.contains("\"x\" is inside a value that is not a table"),
-            "{err}"
-        );
-        assert!(d.set("render..x", "1").is_err());
-        // An entry of a list in a list is reached; an entry of a list the scene does
-        // not have is not.
-        let mut nested =
-            SceneDocument::parse("[materials.floor]\ncolors = [[0.9, 0.9], [0.4, 0.4]]\n").unwrap();
-        nested.set("materials.floor.colors.1.0", "0.5").unwrap();
-        assert!(
-            nested.text().contains("[[0.9, 0.9], [0.5, 0.4]]"),
-            "{}",
-            nested.text()
-        );
-        assert_eq!(
-            d.set("discs.0.radius", "0.5").unwrap_err(),
-            "the scene has no discs: discs.0 would be an entry of a list of [[discs]] tables, which it does not have"
-        );
-        // A table holds keys: a value in its place would drop it from the file.
-        assert_eq!(
-            d.set("spheres.0", "5").unwrap_err(),
-            "spheres.0 is a table, not a value: set one of its keys, such as spheres.0.name"
-        );
-        assert_eq!(
-            d.set("spheres", "{ radius = 1 }").unwrap_err(),
-            "spheres is a list of tables, not a value: set a key of one of its entries, such as spheres.0.name"
-        );
-        assert!(
-            d.set("render", "5")
-                .unwrap_err()
-                .starts_with("render is a table")
-        );
-        assert_eq!(d.text(), TEXT, "a refused setting changes nothing");
-    }
-
-    #[test]
-    fn entries_are_added_after_their_kind_and_removed_by_name() {
-        let mut d = doc();
-        let key = d
-            .add(
-                "sphere",
-                &[
-                    ("radius".into(), "0.25".into()),
-                    ("material".into(), "glass".into()),
-                ],
-            )
-            .unwrap();
-        assert_eq!(key, "spheres.2");
-        let text = d.text();
-        let added = text.find("radius = 0.25").unwrap();
-        assert!(
-            added < text.find("[lesson]").unwrap(),
-            "after the spheres: {text}"
-        );
-        assert_eq!(d.get("spheres.2.material").as_deref(), Some("\"glass\""));
-        assert_eq!(d.find("sphere#2").as_deref(), Some("spheres.1"));
-        assert_eq!(d.find("ball").as_deref(), Some("spheres.0"));
-        assert_eq!(
-            d.add_material("mirror", &[("reflection".into(), "0.9".into())])
-                .unwrap(),
-            "materials.mirror"
-        );
-        assert!(
-            d.add_material("glass", &[])
-                .unwrap_err()
-                .contains("already")
-        );
-        assert_eq!(
-            d.names(),
-            ["ball", "sphere#2", "sphere#3", "glass", "mirror"]
-        );
-        assert_eq!(d.remove("ball").unwrap(), "spheres.0");
-        assert_eq!(d.remove("glass").unwrap(), "materials.glass");
-        assert!(
-            d.remove("nothing")
-                .unwrap_err()
-                .contains("no object, light or material")
-        );
-        assert_eq!(d.names(), ["sphere#1", "sphere#2", "mirror"]);
-        assert!(
-            d.add("cube", &[])
-                .unwrap_err()
-                .contains("expected one of sphere, disc")
-        );
-    }
-
-    #[test]
-    fn keys_list_every_value() {
-        let keys = doc().keys();
-        assert_eq!(
-            keys,
-            [
-                "render.max_depth",
-                "materials.glass.ior",
-                "spheres.0.name",
-                "spheres.0.radius",
-                "spheres.1.radius",
-                "lesson.title"
-            ]
-        );
-    }
-}
+mod tests;

@@ -24,27 +24,86 @@ pub(super) fn step<'a>(at: &'a mut Item, part: &str) -> Result<&'a mut Item, Str
     }
 }
 
-/// Entry `part` (a number) of the list `at`.
+/// Entry `part` of the list `at`: by its index, or by its name.
 pub(super) fn index<'a>(at: &'a mut Item, part: &str) -> Result<&'a mut Item, String> {
-    let len = match &*at {
-        Item::ArrayOfTables(entries) => entries.len(),
-        Item::Value(Value::Array(entries)) => entries.len(),
+    let i = position(at, part)?;
+    Ok(at.get_mut(i).expect("checked against the length"))
+}
+
+/// Where entry `part` is in the list `at`: `part` is its index (`spheres.0`), or the
+/// name of one entry (`spheres.big`), which still finds it when entries are put before
+/// it in the file.
+pub(super) fn position(at: &Item, part: &str) -> Result<usize, String> {
+    let names: Vec<Option<&str>> = match at {
+        Item::ArrayOfTables(entries) => entries
+            .iter()
+            .map(|t| t.get("name").and_then(Item::as_str))
+            .collect(),
+        Item::Value(Value::Array(entries)) => entries
+            .iter()
+            .map(|v| v.as_inline_table()?.get("name")?.as_str())
+            .collect(),
         _ => return Err(not_a_table(part)),
     };
-    let i: usize = part.parse().map_err(|_| {
-        format!(
-            "expected an index from 0 to {} into the array, found \"{}\"",
-            len.saturating_sub(1),
-            printable::line(part)
-        )
-    })?;
-    if i >= len {
-        let entries = if len == 1 { "entry" } else { "entries" };
-        return Err(format!(
-            "index {i} is past the end: the array has {len} {entries}"
-        ));
+    let len = names.len();
+    if let Ok(i) = part.parse::<usize>() {
+        if i >= len {
+            let entries = if len == 1 { "entry" } else { "entries" };
+            return Err(format!(
+                "index {i} is past the end: the array has {len} {entries}"
+            ));
+        }
+        return Ok(i);
     }
-    Ok(at.get_mut(i).expect("checked against the length"))
+    let named: Vec<usize> = (0..len).filter(|&i| names[i] == Some(part)).collect();
+    let part = printable::line(part);
+    match named[..] {
+        [i] => Ok(i),
+        [] => {
+            let given: Vec<_> = names.iter().flatten().map(|n| printable::line(n)).collect();
+            let or_a_name = match given.len() {
+                0 => String::new(),
+                n if n <= 8 => format!(", or the name of one of them ({})", given.join(", ")),
+                _ => format!(
+                    ", or the name of one of them ({}, …)",
+                    given[..8].join(", ")
+                ),
+            };
+            Err(format!(
+                "expected an index from 0 to {} into the array{or_a_name}, found \"{part}\"",
+                len.saturating_sub(1)
+            ))
+        }
+        [first, second, ..] => Err(format!(
+            "entries {first} and {second} are both named \"{part}\": give the index of the one meant"
+        )),
+    }
+}
+
+/// A material the scene does not have is not made by setting one of its keys: a name
+/// mistyped (`materials.mirorr.reflection`) would be a new material nothing uses.
+/// `parts` are the key's parts, of which `at` holds the `i`th.
+pub(super) fn known_material(parts: &[&str], i: usize, at: &Item) -> Result<(), String> {
+    let (part, missing) = (parts[i], at.get(parts[i]).is_none());
+    if i != 1 || parts[0] != "materials" || !missing {
+        return Ok(());
+    }
+    let names: Vec<_> = at
+        .as_table_like()
+        .map(|t| {
+            t.iter()
+                .map(|(name, _)| printable::line(name).into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    let known = match names.len() {
+        0 => "it has none".to_string(),
+        _ => format!("its materials are {}", names.join(", ")),
+    };
+    Err(format!(
+        "the scene has no material named \"{}\": {known}",
+        printable::line(part)
+    ))
 }
 
 /// A key inside the table (or the first entry of the list of tables) at `key`, for a
