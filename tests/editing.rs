@@ -83,10 +83,11 @@ fn set_undo_and_redo_from_the_command_line() {
     assert!(message(&app).contains(":write saves"), "{}", message(&app));
     press(&mut app, &[Char('u')]);
     assert_eq!(radius(&app.state().scene, "glass"), 0.8);
-    // Every edit undone: nothing to save, and the status line says so.
+    // Every edit undone: nothing to save, and the status line says so. The edit was
+    // kept by the sphere's name.
     assert_eq!(
         message(&app),
-        "undid set spheres.0.radius 0.5 · as in the file again, Ctrl-R redoes"
+        "undid set spheres.glass.radius 0.5 · as in the file again, Ctrl-R redoes"
     );
     app.key(KeyEvent::new(Char('r'), KeyModifiers::CONTROL));
     app.work_here();

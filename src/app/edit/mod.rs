@@ -165,13 +165,24 @@ impl Editor {
     /// that edit: a value stepped many times is one edit to undo; an edit typed is one
     /// of its own.
     pub fn apply(&mut self, edit: Edit, step: bool) -> Result<Scene, Refused> {
+        // Refused, it is named as typed; kept, by the entry's name: applied again to the
+        // file changed on disk, the edit is of the same object wherever the file now
+        // puts it.
+        let typed = edit.to_string();
+        let edit = match edit {
+            Edit::Set { key, value } => Edit::Set {
+                key: self.current.named_key(&key),
+                value,
+            },
+            other => other,
+        };
         let mut doc = self.current.clone();
         let refused = |reason| Refused::Edit {
-            edit: edit.to_string(),
+            edit: typed.clone(),
             reason,
         };
         edit.apply(&mut doc).map_err(refused)?;
-        let scene = self.check(&doc, &edit)?;
+        let scene = self.check(&doc, &typed)?;
         if step && self.steps_last(&edit) {
             self.edits.pop();
         }
@@ -185,7 +196,8 @@ impl Editor {
     pub fn steps_last(&self, edit: &Edit) -> bool {
         matches!(
             (self.edits.last(), edit),
-            (Some(Edit::Set { key: a, .. }), Edit::Set { key: b, .. }) if a == b
+            (Some(Edit::Set { key: a, .. }), Edit::Set { key: b, .. })
+                if *a == self.current.named_key(b)
         )
     }
 
@@ -298,11 +310,11 @@ impl Editor {
 
     /// The scene `doc` holds, if it loads; the loader's message names the file as
     /// edited.
-    fn check(&self, doc: &SceneDocument, edit: &Edit) -> Result<Scene, Refused> {
+    fn check(&self, doc: &SceneDocument, edit: &str) -> Result<Scene, Refused> {
         let name = format!("{} (edited)", self.name);
         let scene = parse_scene(&name, &doc.text(), &[], &self.folder, Some(&self.reuse));
         scene.map_err(|error| Refused::Scene {
-            edit: printable::line(&edit.to_string()).into_owned(),
+            edit: printable::line(edit).into_owned(),
             error,
         })
     }

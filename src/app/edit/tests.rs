@@ -137,3 +137,36 @@ fn edits_are_applied_again_to_a_changed_file() {
     assert!(!editor.unsaved());
     assert!(editor.holds(&changed.replace("radius = 1", "radius = 0.5")));
 }
+
+#[test]
+fn an_edit_stays_with_its_named_object_when_the_file_puts_another_before_it() {
+    let mut editor = Editor::new("t.toml", TEXT, Path::new("."), Reuse::default()).unwrap();
+    editor.apply(set("spheres.0.radius", "0.5"), false).unwrap();
+    // Kept by the sphere's name; stepping it by its index is still the same edit.
+    assert_eq!(editor.edits(), [set("spheres.ball.radius", "0.5")]);
+    editor.apply(set("spheres.0.radius", "0.6"), true).unwrap();
+    assert_eq!(editor.edits(), [set("spheres.ball.radius", "0.6")]);
+    let changed = TEXT.replace(
+        "[[spheres]]\nname = \"ball\"",
+        "[[spheres]]\nname = \"extra\"\ncenter = [3, 0, 0]\nradius = 2\n\n[[spheres]]\nname = \"ball\"",
+    );
+    let (scene, dropped) = editor.rebase(&changed, Reuse::default()).unwrap();
+    assert!(dropped.is_empty());
+    let radii: Vec<(String, f64)> = scene
+        .objects
+        .iter()
+        .map(|o| match o.shape {
+            crate::geometry::Shape::Sphere(s) => (o.name.clone(), s.radius),
+            _ => unreachable!(),
+        })
+        .collect();
+    assert_eq!(radii, [("extra".into(), 2.0), ("ball".into(), 0.6)]);
+    // A material the scene does not have is refused, not made.
+    let refused = editor
+        .apply(set("materials.glas.ior", "1.3"), false)
+        .unwrap_err();
+    assert_eq!(
+        refused.to_string(),
+        "set materials.glas.ior 1.3: the scene has no material named \"glas\": it has none"
+    );
+}
