@@ -520,6 +520,11 @@ fn a_built_in_lesson_is_written_out_as_an_editable_copy() {
         std::fs::read_to_string(&copy).unwrap(),
         raytree::lesson::all()[0].text
     );
+    // An edit refused from now on names the copy, not the built-in lesson.
+    tmux.keys(&[":"]);
+    tmux.keys(&["-l", "set render.max_depth 0"]);
+    tmux.keys(&["Enter"]);
+    tmux.wait_for("lessons/01-first-ray.toml (edited):12:13");
     tmux.keys(&["q"]);
     tmux.wait_for("exited-0");
 }

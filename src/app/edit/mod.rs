@@ -256,6 +256,12 @@ impl Editor {
         self.undone.clear();
     }
 
+    /// The text is a file's now, called `name` in errors (a built-in lesson's, written
+    /// to its copy).
+    pub fn rename(&mut self, name: &str) {
+        self.name = name.to_string();
+    }
+
     /// The scene as it is now.
     pub fn scene(&self) -> Scene {
         parse_scene(

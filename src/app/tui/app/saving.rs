@@ -62,10 +62,15 @@ impl App {
                 target.display()
             ));
         }
+        let built_in = std::mem::take(&mut self.state.built_in);
         if let Some(editor) = self.state.editor.as_mut() {
             editor.saved();
+            if built_in {
+                // Errors name the copy from now on, as a reading of it would.
+                editor.rename(&own.display().to_string());
+            }
         }
-        if std::mem::take(&mut self.state.built_in) {
+        if built_in {
             // Its copy is the lesson now: watch it for edits.
             self.effects.push(Effect::Watch(self.state.source.clone()));
         }
