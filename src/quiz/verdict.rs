@@ -45,12 +45,12 @@ impl Answer {
 }
 
 /// A word guessed, as an outcome's name (in any case, a full stop or such after it), or
-/// None when it is none.
+/// None when it is none. The name may come first in the tree's own words for the ray
+/// (`cut by max depth`, `blocked by orange`): the words after it are not judged.
 pub(super) fn word(guess: &str) -> Option<&'static str> {
-    let said = guess
-        .trim()
+    let first = guess.split_whitespace().next()?;
+    let said = first
         .trim_end_matches(['.', '!', ',', ';', ':'])
-        .trim()
         .to_lowercase();
     Outcome::ALL.iter().map(|o| o.name()).find(|n| *n == said)
 }
@@ -134,10 +134,20 @@ mod tests {
             value: Value::Word("miss".into()),
             step: None,
         };
-        for right in ["miss", " Miss. ", "MISS!"] {
+        for right in ["miss", " Miss. ", "MISS!", "miss: the background"] {
             assert_eq!(answer.judge(&question, right), Judgement::Right, "{right}");
         }
         assert_eq!(answer.judge(&question, "hit"), Judgement::Wrong(None));
+        assert_eq!(
+            answer.judge(&question, "hit the floor"),
+            Judgement::Wrong(None)
+        );
+        // The tree's own words for a ray the depth limit stops.
+        let cut = Answer {
+            value: Value::Word("cut".into()),
+            step: None,
+        };
+        assert_eq!(cut.judge(&question, "cut by max depth"), Judgement::Right);
         for guess in ["misses", "a miss", "1", ""] {
             let judged = answer.judge(&question, guess);
             assert_eq!(judged, Judgement::NotAWord, "{guess}");
