@@ -40,6 +40,16 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     );
     assert!(slipped.contains("your prediction> "), "{slipped}");
     assert!(!slipped.contains("4.607"), "{slipped}");
+    // The question is said again after the slip, and after a blank line alone.
+    assert!(
+        slipped.contains("(or 0,25) · Question 1 of 4, ray primary: "),
+        "{slipped}"
+    );
+    press(&mut app, &[Enter]);
+    let blank = screen(&mut app, 160, 50);
+    assert!(!blank.contains("is not a number"), "{blank}");
+    assert!(blank.contains("Question 1 of 4, ray primary: "), "{blank}");
+    assert!(blank.contains("your prediction> "), "{blank}");
     let keys: Vec<_> = "4,6".chars().map(Char).chain([Enter]).collect();
     press(&mut app, &keys);
     let revealed = screen(&mut app, 160, 50);

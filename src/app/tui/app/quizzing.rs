@@ -91,6 +91,13 @@ impl App {
         let Some(run) = &mut self.state.quiz else {
             return;
         };
+        // A blank line is no answer: the question is asked again, as it was.
+        if guess.trim().is_empty() {
+            let prompt = run.prompt();
+            self.state.say(prompt);
+            self.state.command = Some(CommandLine::answering("your prediction> "));
+            return;
+        }
         match run.judge(guess) {
             Ok((said, step)) => {
                 self.state.say(said);
@@ -99,9 +106,10 @@ impl App {
                     self.show_tab(Tab::Steps);
                 }
             }
-            // Asked again.
+            // Asked again, the question said again after what was wrong.
             Err(said) => {
-                self.state.say(said);
+                let prompt = run.prompt();
+                self.state.say(format!("{said} · {prompt}"));
                 self.state.command = Some(CommandLine::answering("your prediction> "));
             }
         }
