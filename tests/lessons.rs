@@ -29,6 +29,8 @@ fn the_lessons_are_numbered_like_their_files_from_one() {
             l.file_name
         );
         assert!(!part.probes.is_empty(), "{} has probes", l.file_name);
+        // A probe or question outside the image would be left out.
+        assert_eq!(part.left_out, Vec::<String>::new(), "{}", l.file_name);
         assert!((1..=6).contains(&part.exercises.len()), "{}", l.file_name);
     }
 }
@@ -222,19 +224,28 @@ fn lesson_9_probe_reaches_the_depth_limit() {
 }
 
 #[test]
-fn a_probe_outside_the_image_is_refused_where_it_is_written() {
+fn a_probe_outside_the_image_is_left_out_and_warned_of_where_it_is_written() {
     let l = lesson::find(6).unwrap();
-    let text = l.text.replace("pixel = [212, 87]", "pixel = [400, 87]");
-    let err = Scene::parse(&l.name(), &text).unwrap_err().to_string();
-    assert!(
-        err.contains("probe pixel 400,87 is outside the 400x300 image"),
-        "{err}"
-    );
+    // Every `[212, 87]` (a probe and two questions), moved off the 400x300 image.
+    let text = l.text.replace("[212, 87]", "[400, 87]");
+    let scene = Scene::parse(&l.name(), &text).unwrap();
+    let lesson = scene.lesson.as_ref().unwrap();
+    let kept = lesson::find(6).unwrap().scene().unwrap().lesson.unwrap();
+    assert_eq!(lesson.probes.len(), kept.probes.len() - 1);
+    assert_eq!(lesson.questions.len(), kept.questions.len() - 2);
+    assert!(lesson.probes.iter().all(|p| p.pixel != (400, 87)));
     let line = text.lines().position(|l| l.contains("[400, 87]")).unwrap() + 1;
-    assert!(
-        err.starts_with(&format!("lessons/06-shadows.toml:{line}:")),
-        "{err}"
+    let warnings = scene.warnings();
+    assert_eq!(
+        warnings[0],
+        format!(
+            "lessons/06-shadows.toml:{line}:13: probe pixel 400,87 is outside the 400x300 image: left out (the lesson's pixels are of its own image size, which --width and --height keep)"
+        )
     );
+    let questions = warnings
+        .iter()
+        .filter(|w| w.contains(": question pixel 400,87 is outside"));
+    assert_eq!(questions.count(), 2, "{warnings:?}");
 }
 
 /// Every question's answer, computed by the tracer (never written in the lesson file),
@@ -296,9 +307,9 @@ fn a_question_is_checked_where_it_is_written() {
     // The question's lines start at line 18 (`ask`).
     let cases = [
         (
-            "pixel = [20, 1]\nquantity = \"t\"",
-            19,
-            "outside the 20x10 image",
+            "pixel = [20, 1]\nquantity = \"colour\"",
+            20,
+            "expected a quantity, one of t, a, b",
         ),
         (
             "pixel = [1, 1]\nquantity = \"colour\"",

@@ -337,19 +337,29 @@ fn lesson(
             ),
         ));
     }
+    // A pixel outside the image (a copy of a lesson made smaller) is left out, and said:
+    // the lesson's table does not stop its scene from being drawn.
+    let mut left_out = Vec::new();
+    let mut inside = |what: &str, pixel: &Spanned<[u32; 2]>| {
+        let [x, y] = *pixel.get_ref();
+        let fits = x < width && y < height;
+        if !fits {
+            let why = format!(
+                "{what} pixel {x},{y} is outside the {width}x{height} image: left out (the lesson's pixels are of its own image size, which --width and --height keep)"
+            );
+            left_out.push(here.at(pixel.span(), why).brief());
+        }
+        fits
+    };
     let mut probes = Vec::new();
     for probe in spec.probes {
-        let [x, y] = *probe.pixel.get_ref();
-        if x >= width || y >= height {
-            return Err(here.at(
-                probe.pixel.span(),
-                format!("probe pixel {x},{y} is outside the {width}x{height} image"),
-            ));
+        if inside("probe", &probe.pixel) {
+            let [x, y] = probe.pixel.into_inner();
+            probes.push(Probe {
+                pixel: (x, y),
+                note: probe.note.0,
+            });
         }
-        probes.push(Probe {
-            pixel: (x, y),
-            note: probe.note.0,
-        });
     }
     if let Some(extra) = spec.questions.get(MAX_QUESTIONS) {
         return Err(here.at(
@@ -360,17 +370,23 @@ fn lesson(
             ),
         ));
     }
-    let questions = spec
-        .questions
-        .into_iter()
-        .map(|q| super::question::build(here, q.into_inner(), (width, height), (objects, lights)))
-        .collect::<Result<_, _>>()?;
+    // Each question is checked whole, inside the image or not.
+    let mut questions = Vec::new();
+    for q in spec.questions {
+        let q = q.into_inner();
+        let pixel = q.pixel.clone();
+        let question = super::question::build(here, q, (objects, lights))?;
+        if inside("question", &pixel) {
+            questions.push(question);
+        }
+    }
     Ok(Lesson {
         number: spec.number.0,
         title: spec.title.0,
         text: spec.text.0,
         probes,
         questions,
+        left_out,
         exercises: spec
             .exercises
             .into_iter()

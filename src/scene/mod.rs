@@ -202,6 +202,8 @@ pub struct Lesson {
     pub exercises: Vec<String>,
     /// Predict-then-reveal questions, answered by the tracer.
     pub questions: Vec<Question>,
+    /// The probes and questions left out, their pixels outside the image: where, and why.
+    pub left_out: Vec<String>,
 }
 
 /// A pixel worth looking at, in full-resolution image coordinates.

@@ -277,16 +277,9 @@ impl FromStr for Quantity {
 pub(super) fn build(
     here: &Locator,
     spec: QuestionSpec,
-    (width, height): (u32, u32),
     (objects, lights): (&[&str], &[Light]),
 ) -> Result<Question, SceneError> {
     let [x, y] = *spec.pixel.get_ref();
-    if x >= width || y >= height {
-        return Err(here.at(
-            spec.pixel.span(),
-            format!("question pixel {x},{y} is outside the {width}x{height} image"),
-        ));
-    }
     let ray = match &spec.ray {
         Some(ray) => ray.get_ref().parse().map_err(|e| here.at(ray.span(), e))?,
         None => RayPathSpec(Vec::new()),

@@ -9,6 +9,9 @@ impl Scene {
     /// [`Scene::mesh_warnings`]), then the scene file's own.
     pub fn warnings(&self) -> Vec<String> {
         let mut warnings = self.mesh_warnings();
+        if let Some(lesson) = &self.lesson {
+            warnings.extend(lesson.left_out.iter().cloned());
+        }
         if self.objects.is_empty() && self.meshes.is_empty() {
             warnings.push("the scene has no objects: every pixel is background".to_string());
         }
