@@ -328,6 +328,20 @@ fn the_toml_crates_terse_faults_are_said_plainly_where_they_are() {
         "{}",
         table.message
     );
+    // A unit after a number, and a word that is not quoted but starts as false does.
+    let unit = located(&format!("{CAMERA}fov = 45 deg\n"));
+    assert_eq!((unit.line, unit.column), (4, 7));
+    assert_eq!(
+        unit.message,
+        "expected a value: `45` is a number followed by `deg`; write the number alone (a unit is not written, and a comment starts with #)"
+    );
+    let word = located(&format!("{CAMERA}fov = fortyfive\n"));
+    assert!(
+        word.message
+            .starts_with("expected a value: a number (2, -0.5, 1e-3), a \"quoted string\""),
+        "{}",
+        word.message
+    );
     let number = located(&format!("{CAMERA}fov = 0.0x3\n"));
     assert_eq!((number.line, number.column), (4, 10));
     assert_eq!(

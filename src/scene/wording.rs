@@ -26,7 +26,23 @@ pub(super) fn plainer(message: &str, text: &str, span: Range<usize>) -> String {
         "missing comma between array elements, expected `,`" => {
             "expected `,` between the array's values, or `]` to close it".to_string()
         }
-        "string values must be quoted, expected literal string" => {
+        // A number with a unit after it (`fov = 45 deg`), which the toml crate reads as
+        // text that is not quoted.
+        "string values must be quoted, expected literal string"
+            if number_then_words(at).is_some() =>
+        {
+            let (number, rest) = number_then_words(at).unwrap_or_default();
+            format!(
+                "expected a value: `{}` is a number followed by `{}`; write the number alone (a unit is not written, and a comment starts with #)",
+                printable::line(number),
+                printable::line(rest)
+            )
+        }
+        // A word that is not quoted starting as true or false does (`fortyfive`) is read
+        // as a boolean gone wrong.
+        "string values must be quoted, expected literal string"
+        | "invalid boolean, expected `false`"
+        | "invalid boolean, expected `true`" => {
             "expected a value: a number (2, -0.5, 1e-3), a \"quoted string\", an [array], an { inline = \"table\" } or true or false (a name or other text must be quoted)"
                 .to_string()
         }
@@ -44,6 +60,15 @@ pub(super) fn plainer(message: &str, text: &str, span: Range<usize>) -> String {
             .or_else(|| serde_plainer(message))
             .unwrap_or_else(|| message.to_string()),
     }
+}
+
+/// A number and the words after it on its line: `45 deg` is ("45", "deg").
+fn number_then_words(at: &str) -> Option<(&str, &str)> {
+    let line = at.lines().next()?.trim();
+    let (number, rest) = line.split_once(char::is_whitespace)?;
+    let rest = rest.trim();
+    (number.parse::<f64>().is_ok() && !rest.is_empty() && !rest.starts_with('#'))
+        .then_some((number, rest))
 }
 
 /// A table written as a list of tables (`[[materials]]`) or a list as one table
