@@ -297,6 +297,27 @@ fn empty_scenes_are_background_or_ambient() {
     assert_defined(&dark);
 }
 
+#[test]
+fn a_name_given_twice_is_warned_of() {
+    let ball =
+        |x: f64| format!("[[spheres]]\nname = \"orange\"\ncenter = [{x}, 0, 0]\nradius = 0.5\n");
+    let light = "[[lights]]\nname = \"sun\"\nposition = [0, 5, 5]\n";
+    let twice = scene(&format!(
+        "{CAMERA}{light}{light}{}{}",
+        ball(-1.0),
+        ball(1.0)
+    ));
+    assert_eq!(
+        twice.warnings(),
+        [
+            "2 objects are named orange: a tree naming orange may mean any of them; give each a name of its own",
+            "2 lights are named sun: a tree naming sun may mean any of them; give each a name of its own"
+        ]
+    );
+    let once = scene(&format!("{CAMERA}{light}{}", ball(0.0)));
+    assert!(once.warnings().is_empty(), "{:?}", once.warnings());
+}
+
 /// Pixels of a lit sphere whose shadow ray to the light is blocked by the sphere itself.
 fn self_shadowed(epsilon: f64) -> usize {
     let s = scene(&format!(

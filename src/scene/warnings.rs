@@ -15,6 +15,24 @@ impl Scene {
         if self.objects.is_empty() && self.meshes.is_empty() {
             warnings.push("the scene has no objects: every pixel is background".to_string());
         }
+        // A name given twice: a tree's "blocked by orange" and `:remove orange` could be
+        // of either.
+        let objects = self.objects.iter().map(|o| &o.name);
+        let named = objects.chain(self.meshes.iter().map(|m| &m.name));
+        for (kind, names) in [
+            ("objects", named.collect::<Vec<_>>()),
+            ("lights", self.lights.iter().map(|l| &l.name).collect()),
+        ] {
+            let mut seen = std::collections::BTreeMap::new();
+            for name in names {
+                *seen.entry(name).or_insert(0) += 1;
+            }
+            for (name, count) in seen.into_iter().filter(|&(_, n)| n > 1) {
+                warnings.push(format!(
+                    "{count} {kind} are named {name}: a tree naming {name} may mean any of them; give each a name of its own"
+                ));
+            }
+        }
         if self.lights.is_empty() {
             warnings.push("the scene has no lights: surfaces get only ambient light".to_string());
         }
