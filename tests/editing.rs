@@ -756,3 +756,25 @@ fn no_lessons_probe_note_is_said_to_be_stale() {
         }
     }
 }
+
+#[test]
+fn the_command_line_picks_a_pixel_by_its_numbers() {
+    let (_dir, _path, mut app) = scratch_app();
+    command(&mut app, "pixel 120,45");
+    assert_eq!(app.state().cursor, (120, 45));
+    command(&mut app, "pixel 7, 8");
+    assert_eq!(app.state().cursor, (7, 8));
+    // Outside the image (the scene's is 400x300), or no numbers: said, the pixel kept.
+    command(&mut app, "pixel 400,10");
+    assert_eq!(app.state().cursor, (7, 8));
+    assert_eq!(
+        message(&app),
+        "pixel 400,10 is outside the 400x300 image: x must be below 400 and y below 300"
+    );
+    command(&mut app, "pixel left");
+    assert!(
+        message(&app).starts_with("pixel: expected X,Y"),
+        "{}",
+        message(&app)
+    );
+}

@@ -327,7 +327,12 @@ fn help_lists_the_keys() {
     // It scrolls to the keys that do not fit.
     press(&mut app, &[KeyCode::PageDown; 6]);
     assert!(app.help_open());
-    assert!(screen(&mut app, 80, 24).contains("select the ray under the pointer"));
+    let end = screen(&mut app, 80, 24);
+    assert!(
+        end.contains("pick the pixel a lesson or question names"),
+        "{end}"
+    );
+    assert!(end.contains("quit (q!: without saving)"), "{end}");
     let effects = press(&mut app, &[Char('x')]);
     assert!(!app.help_open(), "any key closes help");
     assert!(effects.is_empty(), "and does not quit");

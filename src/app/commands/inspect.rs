@@ -34,6 +34,9 @@ pub struct Inspect {
 pub struct LessonCommand {
     /// The lesson's number (see `raytree lessons`).
     number: u32,
+    /// Start on this pixel, in full-resolution image coordinates (default: the centre).
+    #[arg(long, value_name = "X,Y", value_parser = parse_pixel, allow_hyphen_values = true)]
+    pixel: Option<(u32, u32)>,
 }
 
 impl Inspect {
@@ -52,7 +55,12 @@ impl Inspect {
 impl LessonCommand {
     /// Run the command.
     pub fn run(self) -> Result<(), CommandError> {
-        inspect(SceneSource::Lesson(self.number), None, None, Vec::new())
+        inspect(
+            SceneSource::Lesson(self.number),
+            self.pixel,
+            None,
+            Vec::new(),
+        )
     }
 }
 

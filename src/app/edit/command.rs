@@ -28,12 +28,19 @@ pub enum Command {
         /// `q!`: without asking about unsaved edits.
         force: bool,
     },
+    /// Pick a pixel, in full-resolution image coordinates.
+    Pixel {
+        /// Its column, from 0 at the left.
+        x: u32,
+        /// Its row, from 0 at the top.
+        y: u32,
+    },
     /// The commands, in the help.
     Help,
 }
 
 /// Every command, with how it is written, for completion and the help.
-pub const COMMANDS: [(&str, &str); 8] = [
+pub const COMMANDS: [(&str, &str); 9] = [
     (
         "set",
         "set KEY VALUE: change a value (set materials.glass.ior 1.3, or KEY=VALUE)",
@@ -50,6 +57,10 @@ pub const COMMANDS: [(&str, &str); 8] = [
         "write [PATH]: save the scene to its file, or to PATH (write!: over a file changed on disk)",
     ),
     ("reset", "reset: drop every edit, back to the file as saved"),
+    (
+        "pixel",
+        "pixel X,Y: pick the pixel a lesson or question names (pixel 250,60)",
+    ),
     ("quit", "quit (q!: without saving)"),
 ];
 
@@ -214,6 +225,12 @@ impl Command {
                 arguments(0)?;
                 Command::Reset
             }
+            "pixel" | "p" => {
+                // `pixel 250,60`, or `pixel 250, 60` and `pixel 250 60` as typed.
+                let (x, y) = crate::app::commands::parse_pixel(&rest.join(",").replace(",,", ","))
+                    .map_err(|e| format!("pixel: {e}"))?;
+                Command::Pixel { x, y }
+            }
             "quit" | "q" => Command::Quit { force: false },
             "quit!" | "q!" => Command::Quit { force: true },
             "help" | "h" => Command::Help,
@@ -320,96 +337,4 @@ fn values_for(key: &str, doc: &SceneDocument) -> Vec<String> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    const TEXT: &str = "[render]\nmax_depth = 3\n[materials.glass]\nior = 1.5\n[[spheres]]\nname = \"ball\"\nradius = 1\nmaterial = \"glass\"\n";
-
-    #[test]
-    fn lines_become_commands() {
-        assert_eq!(
-            Command::parse("set materials.glass.ior 1.3").unwrap(),
-            Command::Edit(Edit::Set {
-                key: "materials.glass.ior".into(),
-                value: "1.3".into()
-            })
-        );
-        assert_eq!(
-            Command::parse("add sphere small center=[0, 1, 0] radius=0.5").unwrap(),
-            Command::Edit(Edit::Add {
-                kind: "sphere".into(),
-                name: Some("small".into()),
-                fields: vec![
-                    ("center".into(), "[0, 1, 0]".into()),
-                    ("radius".into(), "0.5".into())
-                ],
-            })
-        );
-        assert_eq!(
-            Command::parse("w out.toml").unwrap(),
-            Command::Write {
-                path: Some("out.toml".into()),
-                force: false
-            }
-        );
-        assert_eq!(Command::parse("q!").unwrap(), Command::Quit { force: true });
-        // KEY=VALUE, as --set writes it, is KEY VALUE.
-        for line in [
-            "set spheres.0.center=[0, 1, 0]",
-            "set spheres.0.center= [0, 1, 0]",
-            "set spheres.0.center [0, 1, 0]",
-            "set spheres.0.center = [0, 1, 0]",
-        ] {
-            assert_eq!(
-                Command::parse(line).unwrap(),
-                Command::Edit(Edit::Set {
-                    key: "spheres.0.center".into(),
-                    value: "[0, 1, 0]".into()
-                }),
-                "{line}"
-            );
-        }
-        assert_eq!(
-            Command::parse("set radius").unwrap_err(),
-            "set: expected a value for radius: set radius VALUE (or radius=VALUE)"
-        );
-        assert!(Command::parse("set radius=").is_err());
-        assert!(
-            Command::parse("add sphere small radius")
-                .unwrap_err()
-                .contains("expected KEY=VALUE")
-        );
-        assert!(
-            Command::parse("fly")
-                .unwrap_err()
-                .contains("the commands are set, add")
-        );
-        assert!(Command::parse("undo now").is_err());
-    }
-
-    #[test]
-    fn the_last_word_completes() {
-        let doc = SceneDocument::parse(TEXT).unwrap();
-        assert_eq!(complete("re", &doc), ["redo", "remove", "reset"]);
-        assert_eq!(
-            complete("set sph", &doc),
-            [
-                "set spheres.0.material",
-                "set spheres.0.name",
-                "set spheres.0.radius"
-            ]
-        );
-        assert!(complete("set render.", &doc).contains(&"set render.shadows".to_string()));
-        assert_eq!(
-            complete("set render.shadows o", &doc),
-            ["set render.shadows off", "set render.shadows opaque"]
-        );
-        assert_eq!(
-            complete("set spheres.0.material ", &doc),
-            ["set spheres.0.material glass"]
-        );
-        assert_eq!(complete("remove ", &doc), ["remove ball", "remove glass"]);
-        assert_eq!(complete("add sphere r", &doc), ["add sphere radius="]);
-        assert_eq!(complete("add l", &doc), ["add light"]);
-    }
-}
+mod tests;

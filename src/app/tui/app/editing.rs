@@ -71,6 +71,19 @@ impl App {
             Command::Reset => self.reset(),
             Command::Quit { force } => self.quit(force),
             Command::Help => self.overlay = Some((Overlay::Help, Scroll::default())),
+            Command::Pixel { x, y } => {
+                let (width, height) = (
+                    self.state.scene.camera.width,
+                    self.state.scene.camera.height,
+                );
+                if x < width && y < height {
+                    self.pick(x, y);
+                } else {
+                    self.state.say(format!(
+                        "pixel {x},{y} is outside the {width}x{height} image: x must be below {width} and y below {height}"
+                    ));
+                }
+            }
         }
     }
 

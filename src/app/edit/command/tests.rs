@@ -1,0 +1,107 @@
+use super::*;
+
+const TEXT: &str = "[render]\nmax_depth = 3\n[materials.glass]\nior = 1.5\n[[spheres]]\nname = \"ball\"\nradius = 1\nmaterial = \"glass\"\n";
+
+#[test]
+fn lines_become_commands() {
+    assert_eq!(
+        Command::parse("set materials.glass.ior 1.3").unwrap(),
+        Command::Edit(Edit::Set {
+            key: "materials.glass.ior".into(),
+            value: "1.3".into()
+        })
+    );
+    assert_eq!(
+        Command::parse("add sphere small center=[0, 1, 0] radius=0.5").unwrap(),
+        Command::Edit(Edit::Add {
+            kind: "sphere".into(),
+            name: Some("small".into()),
+            fields: vec![
+                ("center".into(), "[0, 1, 0]".into()),
+                ("radius".into(), "0.5".into())
+            ],
+        })
+    );
+    assert_eq!(
+        Command::parse("w out.toml").unwrap(),
+        Command::Write {
+            path: Some("out.toml".into()),
+            force: false
+        }
+    );
+    assert_eq!(Command::parse("q!").unwrap(), Command::Quit { force: true });
+    // KEY=VALUE, as --set writes it, is KEY VALUE.
+    for line in [
+        "set spheres.0.center=[0, 1, 0]",
+        "set spheres.0.center= [0, 1, 0]",
+        "set spheres.0.center [0, 1, 0]",
+        "set spheres.0.center = [0, 1, 0]",
+    ] {
+        assert_eq!(
+            Command::parse(line).unwrap(),
+            Command::Edit(Edit::Set {
+                key: "spheres.0.center".into(),
+                value: "[0, 1, 0]".into()
+            }),
+            "{line}"
+        );
+    }
+    assert_eq!(
+        Command::parse("set radius").unwrap_err(),
+        "set: expected a value for radius: set radius VALUE (or radius=VALUE)"
+    );
+    assert!(Command::parse("set radius=").is_err());
+    assert!(
+        Command::parse("add sphere small radius")
+            .unwrap_err()
+            .contains("expected KEY=VALUE")
+    );
+    assert!(
+        Command::parse("fly")
+            .unwrap_err()
+            .contains("the commands are set, add")
+    );
+    assert!(Command::parse("undo now").is_err());
+}
+
+#[test]
+fn the_last_word_completes() {
+    let doc = SceneDocument::parse(TEXT).unwrap();
+    assert_eq!(complete("re", &doc), ["redo", "remove", "reset"]);
+    assert_eq!(
+        complete("set sph", &doc),
+        [
+            "set spheres.0.material",
+            "set spheres.0.name",
+            "set spheres.0.radius"
+        ]
+    );
+    assert!(complete("set render.", &doc).contains(&"set render.shadows".to_string()));
+    assert_eq!(
+        complete("set render.shadows o", &doc),
+        ["set render.shadows off", "set render.shadows opaque"]
+    );
+    assert_eq!(
+        complete("set spheres.0.material ", &doc),
+        ["set spheres.0.material glass"]
+    );
+    assert_eq!(complete("remove ", &doc), ["remove ball", "remove glass"]);
+    assert_eq!(complete("add sphere r", &doc), ["add sphere radius="]);
+    assert_eq!(complete("add l", &doc), ["add light"]);
+}
+
+#[test]
+fn pixel_takes_its_numbers_as_typed() {
+    for line in ["pixel 250,60", "pixel 250, 60", "pixel 250 60", "p 250,60"] {
+        assert_eq!(
+            Command::parse(line).unwrap(),
+            Command::Pixel { x: 250, y: 60 },
+            "{line}"
+        );
+    }
+    assert!(
+        Command::parse("pixel")
+            .unwrap_err()
+            .starts_with("pixel: expected X,Y")
+    );
+}
