@@ -325,6 +325,26 @@ fn home_and_end_scroll_the_lesson_to_its_top_and_end() {
 }
 
 #[test]
+fn the_lessons_pseudo_code_keeps_its_indent_on_a_narrow_panel() {
+    let mut app = app_on(SceneSource::Lesson(9), None, ColorMode::TrueColor);
+    press(&mut app, &[Char('5'), Down, Down, Down, Down, Down, Down]);
+    let shown = screen(&mut app, 80, 24);
+    // The line goes on two columns under its indent, and `rRay   =` keeps its spaces.
+    assert!(
+        shown.contains("┃    if depth < maxDepth and the   ┃"),
+        "{shown}"
+    );
+    assert!(
+        shown.contains("┃      object is reflective:       ┃"),
+        "{shown}"
+    );
+    assert!(
+        shown.contains("┃        rRay   = ray from point   ┃"),
+        "{shown}"
+    );
+}
+
+#[test]
 fn number_keys_go_to_panels_and_tabs() {
     let mut app = whitted_probe();
     draw(&mut app, 80, 24);

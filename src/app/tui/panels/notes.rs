@@ -71,7 +71,7 @@ impl Component for NotesPanel {
         self.page.set(inner(area).height);
         let Some((title, lines)) = (match self.shows {
             Notes::Details => details(ctx, room),
-            Notes::Lesson => lesson(ctx),
+            Notes::Lesson => lesson(ctx, room),
             Notes::Comparison => comparison(ctx, room),
         }) else {
             return;
@@ -242,14 +242,29 @@ fn comparison<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)>
 }
 
 /// The lesson's text, its probe pixels and its exercises.
-fn lesson<'a>(ctx: &Context) -> Option<(String, Vec<Line<'a>>)> {
+fn lesson<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     let lesson = ctx.state.scene.lesson.as_ref()?;
     let title = format!(" Lesson {}: {} ", lesson.number, lesson.title);
     // Quoted numbers show as numbers, without the marks that name their quantity.
     let hide = |text: &str| ctx.state.hidden(&quiz::plain(text)).into_owned();
     let mut lines: Vec<Line> = reflow(&lesson.text)
         .into_iter()
-        .map(|l| Line::raw(hide(&l)))
+        .flat_map(|l| {
+            let l = hide(&l);
+            // An indented line (a formula, a line of pseudo-code), its runs of spaces
+            // kept, goes on two columns under its own indent on a narrow panel, not at
+            // the panel's edge.
+            let indent = l.len() - l.trim_start().len();
+            if indent == 0 {
+                return vec![l];
+            }
+            let mut quoted = fit::quote(l.trim_start(), room, indent + 2);
+            if let Some(first) = quoted.first_mut() {
+                *first = format!("{}{}", &l[..indent], first.trim_start());
+            }
+            quoted
+        })
+        .map(Line::raw)
         .collect();
     if !lesson.probes.is_empty() {
         lines.push(Line::raw(""));
