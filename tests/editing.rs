@@ -334,6 +334,33 @@ fn edits_are_applied_again_when_the_file_changes_on_disk() {
         "{}",
         message(&app)
     );
+    // The status line says what the file's new text changed.
+    assert!(
+        message(&app).starts_with(&format!(
+            "reloaded {}: render.max_depth 5 → 2",
+            path.display()
+        )),
+        "{}",
+        message(&app)
+    );
+    let text = std::fs::read_to_string(&path).unwrap();
+    let more = text.replace("max_depth = 2", "max_depth = 3").replace(
+        "[render]",
+        "[render]\ngamma = 2.2\nmin_weight = 0.01\nepsilon = 1e-5",
+    );
+    std::fs::write(&path, more).unwrap();
+    reload(&mut app, &mut watch);
+    assert!(
+        message(&app)
+            .contains(": render.gamma = 2.2 (new), render.min_weight = 0.01 (new), render.epsilon"),
+        "{}",
+        message(&app)
+    );
+    assert!(
+        message(&app).contains("(4 values changed)"),
+        "{}",
+        message(&app)
+    );
 }
 
 #[test]

@@ -96,6 +96,9 @@ pub struct State {
     /// Whether the scene is a lesson built into the program, with no file of its own
     /// here (`:write` offers to make one).
     pub built_in: bool,
+    /// The scene file's text as read last (a built-in lesson's own), to say what a
+    /// reload changed.
+    pub text: Option<String>,
 }
 
 impl State {
@@ -124,7 +127,9 @@ impl State {
         let cursor = pixel.unwrap_or((scene.camera.width / 2, scene.camera.height / 2));
         let path = source.path();
         let built_in = matches!(source, SceneSource::Lesson(_)) && !path.is_file();
+        let text = source.read().ok().map(|read| read.text.into_owned());
         State {
+            text,
             path: path.clone(),
             source,
             scene: Arc::new(scene),

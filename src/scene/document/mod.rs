@@ -277,6 +277,34 @@ impl SceneDocument {
         Ok(key)
     }
 
+    /// What `other` (the file read again) changed: each key whose value differs, in the
+    /// order of `other` and then of the keys it lost, named by [`Self::named_key`], with
+    /// the value here and there (None where a document has none).
+    pub fn changes(&self, other: &SceneDocument) -> Vec<(String, Option<String>, Option<String>)> {
+        let values = |doc: &SceneDocument| -> Vec<(String, Option<String>)> {
+            doc.keys()
+                .into_iter()
+                .map(|k| {
+                    let value = doc.get(&k);
+                    (k, value)
+                })
+                .collect()
+        };
+        let (before, after) = (values(self), values(other));
+        let was: std::collections::HashMap<&str, &Option<String>> =
+            before.iter().map(|(k, v)| (k.as_str(), v)).collect();
+        let now: std::collections::HashSet<&str> = after.iter().map(|(k, _)| k.as_str()).collect();
+        let changed = after.iter().filter_map(|(key, value)| {
+            let old = was.get(key.as_str()).copied().cloned().flatten();
+            (old != *value).then(|| (other.named_key(key), old, value.clone()))
+        });
+        let lost = before
+            .iter()
+            .filter(|(key, _)| !now.contains(key.as_str()))
+            .map(|(key, value)| (self.named_key(key), value.clone(), None));
+        changed.chain(lost).collect()
+    }
+
     /// Every dotted key that holds a value, in the order of the file (for completion).
     pub fn keys(&self) -> Vec<String> {
         let mut out = Vec::new();

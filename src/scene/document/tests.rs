@@ -165,3 +165,25 @@ fn an_entry_of_a_list_is_found_by_its_name_too() {
         "the scene has no material named \"glas\": its materials are glass"
     );
 }
+
+#[test]
+fn the_changes_of_a_file_read_again_are_its_values_that_differ() {
+    let before = doc();
+    let after = SceneDocument::parse(
+        &TEXT
+            .replace("radius = 1 #", "radius = 1.5 #")
+            .replace("[materials.glass]\nior = 1.5\n", "")
+            .replace("max_depth = 3", "max_depth = 3\ngamma = 2.2"),
+    )
+    .unwrap();
+    let some = |s: &str| Some(s.to_string());
+    assert_eq!(
+        before.changes(&after),
+        [
+            ("render.gamma".to_string(), None, some("2.2")),
+            ("spheres.ball.radius".to_string(), some("1"), some("1.5")),
+            ("materials.glass.ior".to_string(), some("1.5"), None),
+        ]
+    );
+    assert!(before.changes(&doc()).is_empty());
+}

@@ -12,7 +12,7 @@ use crate::app::tui::panels::overlay::Overlay;
 use crate::app::tui::panels::scroll::Scroll;
 use crate::geometry::Shape;
 use crate::printable;
-use crate::scene::{Override, Reuse, Scene};
+use crate::scene::{Override, Reuse, Scene, SceneDocument};
 use ratatui::crossterm::event::KeyEvent;
 use std::sync::Arc;
 
@@ -220,7 +220,15 @@ impl App {
     pub(super) fn reloaded(&mut self, scene: Scene) {
         self.state.reload_error = None;
         let mut note = String::new();
-        let (scene, rebased) = match (self.state.editor.as_mut(), self.state.source.read()) {
+        let read = self.state.source.read();
+        let changes = match (self.state.text.as_deref(), &read) {
+            (Some(was), Ok(now)) => changed_values(was, &now.text),
+            _ => String::new(),
+        };
+        if let Ok(now) = &read {
+            self.state.text = Some(now.text.to_string());
+        }
+        let (scene, rebased) = match (self.state.editor.as_mut(), read) {
             // The file is the editor's text: `scene` is the editor's, with the mesh files
             // as they are now.
             (Some(editor), Ok(text)) if editor.holds(&text.text) => (scene, false),
@@ -263,8 +271,10 @@ impl App {
         } else {
             format!(" ({files} changed)")
         };
-        self.state
-            .say(format!("reloaded {}{why}{note}", self.state.path_shown()));
+        self.state.say(format!(
+            "reloaded {}{changes}{why}{note}",
+            self.state.path_shown()
+        ));
         self.warn_about_meshes(None);
         self.watch_meshes_shown();
         // The same pixel, inside the new image, and a fresh preview (the old one shows
@@ -373,4 +383,36 @@ fn files_changed(shown: &Scene, new: &Scene) -> String {
         }
     }
     files.join(", ")
+}
+
+/// What the scene file read again changed, for the status line: `: spheres.big.radius
+/// 1 → 1.1`, the first three values changed and how many there are.
+fn changed_values(was: &str, now: &str) -> String {
+    // A large scene's hundreds of thousands of values are not compared on a reload.
+    if was.len().max(now.len()) > 1 << 20 {
+        return String::new();
+    }
+    let (Ok(was), Ok(now)) = (SceneDocument::parse(was), SceneDocument::parse(now)) else {
+        return String::new();
+    };
+    let changes = was.changes(&now);
+    let shown: Vec<String> = changes
+        .iter()
+        .take(3)
+        .map(|(key, was, now)| {
+            let key = printable::line(key);
+            match (was, now) {
+                (Some(was), Some(now)) => {
+                    format!("{key} {} → {}", printable::line(was), printable::line(now))
+                }
+                (None, Some(now)) => format!("{key} = {} (new)", printable::line(now)),
+                (_, None) => format!("{key} removed"),
+            }
+        })
+        .collect();
+    match changes.len() {
+        0 => String::new(),
+        1..=3 => format!(": {}", shown.join(", ")),
+        n => format!(": {}, … ({n} values changed)", shown.join(", ")),
+    }
 }
