@@ -805,3 +805,20 @@ fn the_command_line_picks_a_pixel_by_its_numbers() {
         message(&app)
     );
 }
+
+#[test]
+fn an_edit_that_brings_a_warning_is_told_of_it() {
+    let (_dir, _path, mut app) = scratch_app();
+    command(&mut app, "set materials.mirror.reflection 1.5");
+    assert_eq!(
+        message(&app),
+        "warning: material mirror: reflection + transmission = 1.5 > 1 adds light"
+    );
+    // A step that keeps the warning it had does not say it again.
+    command(&mut app, "set materials.mirror.specular 0.7");
+    assert!(
+        message(&app).starts_with("set materials.mirror.specular 0.7 ·"),
+        "{}",
+        message(&app)
+    );
+}

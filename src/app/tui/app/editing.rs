@@ -5,14 +5,11 @@ use super::App;
 use crate::app::edit::{Command, Edit, Editor};
 use crate::app::tui::command_line::{CommandLine, Typed, remember};
 use crate::app::tui::focus::{Focus, Tab};
-use crate::app::tui::jobs::TREE_BUDGET;
-use crate::app::tui::message::Effect;
 use crate::app::tui::panels::edit::number_text;
 use crate::app::tui::panels::overlay::Overlay;
 use crate::app::tui::panels::scroll::Scroll;
 use crate::geometry::Shape;
-use crate::printable;
-use crate::scene::{Override, Reuse, Scene, SceneDocument};
+use crate::scene::{Override, Reuse, Scene};
 use ratatui::crossterm::event::KeyEvent;
 use std::sync::Arc;
 
@@ -201,112 +198,6 @@ impl App {
         }
     }
 
-    /// The lines of the mesh files the tree's triangles come from looked up again (a
-    /// file changed on disk), with the tree traced as far as the one shown was (`F` may
-    /// have traced all of it).
-    pub(super) fn look_faces_up_again(&mut self) {
-        if self.state.scene.meshes.is_empty() {
-            return;
-        }
-        let shown = self.state.recording.as_ref();
-        let whole = shown.is_some_and(|r| !r.tree.unfinished);
-        self.trace_tree((!whole).then_some(TREE_BUDGET));
-    }
-
-    /// The scene file or one of its mesh files changed on disk, and the scene loads as
-    /// `scene`. With edits unsaved, they are applied again to the file's new text (those
-    /// that no longer apply are said); the file written back from here, with its mesh
-    /// files unchanged, is no change at all.
-    pub(super) fn reloaded(&mut self, scene: Scene) {
-        self.state.reload_error = None;
-        let mut note = String::new();
-        let read = self.state.source.read();
-        let changes = match (self.state.text.as_deref(), &read) {
-            (Some(was), Ok(now)) => changed_values(was, &now.text),
-            _ => String::new(),
-        };
-        if let Ok(now) = &read {
-            self.state.text = Some(now.text.to_string());
-        }
-        let (scene, rebased) = match (self.state.editor.as_mut(), read) {
-            // The file is the editor's text: `scene` is the editor's, with the mesh files
-            // as they are now.
-            (Some(editor), Ok(text)) if editor.holds(&text.text) => (scene, false),
-            (Some(editor), Ok(text)) => match editor.rebase(&text.text, Reuse::of(&scene)) {
-                Ok((edited, dropped)) => {
-                    if editor.unsaved() {
-                        let edits = match editor.edits().len() {
-                            1 => "edit".to_string(),
-                            n => format!("{n} edits"),
-                        };
-                        note = format!(", your {edits} applied to it again");
-                    }
-                    for refused in dropped {
-                        note += &format!("; dropped {refused}");
-                    }
-                    (edited, true)
-                }
-                Err(_) => (scene, false),
-            },
-            _ => (scene, false),
-        };
-        let files = files_changed(&self.state.scene, &scene);
-        if !rebased && scene == *self.state.scene {
-            // Nothing to show anew; but the lines of the mesh files that the tree's
-            // triangles come from may have moved (a comment added): the scene read now
-            // knows the versions of the files they are in.
-            self.state.scene = Arc::new(scene);
-            self.watch_meshes_shown();
-            self.look_faces_up_again();
-            if !files.is_empty() {
-                self.state.say(format!(
-                    "{files} changed; the scene is the same (its OBJ lines looked up again)"
-                ));
-            }
-            return;
-        }
-        self.state.scene = Arc::new(scene);
-        let why = if files.is_empty() {
-            String::new()
-        } else {
-            format!(" ({files} changed)")
-        };
-        self.state.say(format!(
-            "reloaded {}{changes}{why}{note}",
-            self.state.path_shown()
-        ));
-        self.warn_about_meshes(None);
-        self.watch_meshes_shown();
-        // The same pixel, inside the new image, and a fresh preview (the old one shows
-        // until it comes).
-        let (x, y) = self.state.cursor;
-        self.pick(x, y);
-        self.trace_preview(true);
-        self.compare();
-    }
-
-    /// Have the watch look at the mesh files the scene shown read, against the versions
-    /// it read: an edit may name one the scene file does not (`:set meshes.0.file`).
-    pub(super) fn watch_meshes_shown(&mut self) {
-        let folder = self.state.source.folder();
-        let files = (self.state.scene.meshes.iter())
-            .map(|m| (folder.join(&m.file), m.version))
-            .collect();
-        self.effects.push(Effect::WatchMeshes(files));
-    }
-
-    /// Say what the scene's mesh files hold that is probably not meant (no triangles at
-    /// all, say): the first on the status line, all of them in the log (`m`). After an
-    /// edit, only what the scene `before` it did not hold.
-    pub(super) fn warn_about_meshes(&mut self, before: Option<&Scene>) {
-        let known = before.map(Scene::mesh_warnings).unwrap_or_default();
-        let new: Vec<String> = (self.state.scene.mesh_warnings().into_iter())
-            .filter(|w| !known.contains(w))
-            .map(|w| format!("warning: {}", printable::line(&w)))
-            .collect();
-        self.state.say_first_of(&new);
-    }
-
     /// The edit panel, on `target` (None: what the picked pixel shows).
     pub(super) fn open_edit(&mut self, target: Option<String>) {
         if let Err(why) = self.editor() {
@@ -366,53 +257,7 @@ impl App {
             // Every edit undone: there is nothing to save.
             format!("{what} · as in the file again, Ctrl-R redoes")
         });
-        self.warn_about_meshes(Some(&before));
+        self.warn_of(Scene::warnings, Some(&before));
         self.watch_meshes_shown();
-    }
-}
-
-/// The mesh files of `new` read from another version of the file than `shown`'s mesh
-/// of that file was, as the status line names them (each once).
-fn files_changed(shown: &Scene, new: &Scene) -> String {
-    let mut files: Vec<_> = Vec::new();
-    for mesh in &new.meshes {
-        let before = shown.meshes.iter().find(|m| m.file == mesh.file);
-        let file = printable::line(&mesh.file);
-        if before.is_some_and(|m| mesh.version.other_than(m.version)) && !files.contains(&file) {
-            files.push(file);
-        }
-    }
-    files.join(", ")
-}
-
-/// What the scene file read again changed, for the status line: `: spheres.big.radius
-/// 1 → 1.1`, the first three values changed and how many there are.
-fn changed_values(was: &str, now: &str) -> String {
-    // A large scene's hundreds of thousands of values are not compared on a reload.
-    if was.len().max(now.len()) > 1 << 20 {
-        return String::new();
-    }
-    let (Ok(was), Ok(now)) = (SceneDocument::parse(was), SceneDocument::parse(now)) else {
-        return String::new();
-    };
-    let changes = was.changes(&now);
-    let shown: Vec<String> = changes
-        .iter()
-        .take(3)
-        .map(|(key, was, now)| {
-            let key = printable::line(key);
-            match (was, now) {
-                (Some(was), Some(now)) => {
-                    format!("{key} {} → {}", printable::line(was), printable::line(now))
-                }
-                (None, Some(now)) => format!("{key} = {} (new)", printable::line(now)),
-                (_, None) => format!("{key} removed"),
-            }
-        })
-        .collect();
-    match changes.len() {
-        0 => String::new(),
-        1..=3 => format!(": {}", shown.join(", ")),
-        n => format!(": {}, … ({n} values changed)", shown.join(", ")),
     }
 }

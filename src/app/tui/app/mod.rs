@@ -6,6 +6,7 @@
 mod editing;
 mod input;
 mod quizzing;
+mod reloading;
 mod saving;
 mod views;
 mod work;
@@ -92,7 +93,7 @@ impl App {
             screen: Rect::default(),
             effects: Vec::new(),
         };
-        app.warn_about_meshes(None);
+        app.warn_about_meshes();
         app.trace_tree(Some(TREE_BUDGET));
         app
     }
