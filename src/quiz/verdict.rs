@@ -46,13 +46,22 @@ impl Answer {
 
 /// A word guessed, as an outcome's name (in any case, a full stop or such after it), or
 /// None when it is none. The name may come first in the tree's own words for the ray
-/// (`cut by max depth`, `blocked by orange`): the words after it are not judged.
+/// (`cut by max depth`, `blocked by orange`): the words after it are not judged, but for
+/// a cut by weight (`cut by weight`, `cut by pruning`), which the tree calls pruned.
 pub(super) fn word(guess: &str) -> Option<&'static str> {
-    let first = guess.split_whitespace().next()?;
-    let said = first
-        .trim_end_matches(['.', '!', ',', ';', ':'])
-        .to_lowercase();
-    Outcome::ALL.iter().map(|o| o.name()).find(|n| *n == said)
+    let said = guess.to_lowercase();
+    let words: Vec<&str> = said
+        .split_whitespace()
+        .map(|w| w.trim_end_matches(['.', '!', ',', ';', ':']))
+        .collect();
+    let (first, rest) = words.split_first()?;
+    let by_weight = rest
+        .iter()
+        .any(|w| w.starts_with("weight") || w.starts_with("prun"));
+    if *first == "cut" && by_weight {
+        return Some(Outcome::Pruned.name());
+    }
+    Outcome::ALL.iter().map(|o| o.name()).find(|n| n == first)
 }
 
 /// A guess as a number is read: a decimal comma (`0,09`, as many write it) is taken as
@@ -148,6 +157,14 @@ mod tests {
             step: None,
         };
         assert_eq!(cut.judge(&question, "cut by max depth"), Judgement::Right);
+        // The tree's words for a ray cut by weight are pruned's.
+        for pruned in ["cut by weight", "Cut by pruning.", "pruned"] {
+            assert_eq!(
+                cut.judge(&question, pruned),
+                Judgement::Wrong(None),
+                "{pruned}"
+            );
+        }
         for guess in ["misses", "a miss", "1", ""] {
             let judged = answer.judge(&question, guess);
             assert_eq!(judged, Judgement::NotAWord, "{guess}");
