@@ -356,11 +356,7 @@ fn edits_are_applied_again_when_the_file_changes_on_disk() {
         "{}",
         message(&app)
     );
-    assert!(
-        message(&app).contains("(4 values changed)"),
-        "{}",
-        message(&app)
-    );
+    assert!(message(&app).contains("(4 changes)"), "{}", message(&app));
 }
 
 #[test]
@@ -804,6 +800,10 @@ fn the_command_line_picks_a_pixel_by_its_numbers() {
         "{}",
         message(&app)
     );
+    // A pixel picked then leaves the refusal behind.
+    command(&mut app, "pixel (140, 105)");
+    assert_eq!(app.state().cursor, (140, 105));
+    assert_eq!(app.state().message, None);
 }
 
 #[test]

@@ -22,7 +22,7 @@ mod wording;
 
 pub use antialias::Antialias;
 pub use camera::Camera;
-pub use document::{LISTS, SceneDocument};
+pub use document::{Change, LISTS, SceneDocument};
 pub use error::{Located, SceneError};
 pub use light::{Light, LightShape};
 pub use limits::{

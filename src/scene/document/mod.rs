@@ -4,6 +4,7 @@
 //! checked as any scene file is.
 
 use crate::printable;
+use std::collections::{HashMap, HashSet};
 mod walk;
 
 use toml_edit::{ArrayOfTables, DocumentMut, Item, Table, Value};
@@ -277,32 +278,55 @@ impl SceneDocument {
         Ok(key)
     }
 
-    /// What `other` (the file read again) changed: each key whose value differs, in the
-    /// order of `other` and then of the keys it lost, named by [`Self::named_key`], with
-    /// the value here and there (None where a document has none).
-    pub fn changes(&self, other: &SceneDocument) -> Vec<(String, Option<String>, Option<String>)> {
+    /// What `other` (the file read again) changed, in the order of `other` and then of
+    /// what it lost: entries of the lists by their names ([`Self::named_key`]), so that
+    /// a sphere put before the others is one added, not each after it changed.
+    pub fn changes(&self, other: &SceneDocument) -> Vec<Change> {
         let values = |doc: &SceneDocument| -> Vec<(String, Option<String>)> {
-            doc.keys()
-                .into_iter()
-                .map(|k| {
-                    let value = doc.get(&k);
-                    (k, value)
-                })
-                .collect()
+            let keys = doc.keys().into_iter();
+            keys.map(|k| (doc.named_key(&k), doc.get(&k))).collect()
         };
         let (before, after) = (values(self), values(other));
-        let was: std::collections::HashMap<&str, &Option<String>> =
+        let entries = |values: &[(String, Option<String>)]| -> HashSet<String> {
+            values.iter().filter_map(|(k, _)| entry_of(k)).collect()
+        };
+        let (had, has) = (entries(&before), entries(&after));
+        let was: HashMap<&str, &Option<String>> =
             before.iter().map(|(k, v)| (k.as_str(), v)).collect();
-        let now: std::collections::HashSet<&str> = after.iter().map(|(k, _)| k.as_str()).collect();
-        let changed = after.iter().filter_map(|(key, value)| {
-            let old = was.get(key.as_str()).copied().cloned().flatten();
-            (old != *value).then(|| (other.named_key(key), old, value.clone()))
-        });
-        let lost = before
-            .iter()
-            .filter(|(key, _)| !now.contains(key.as_str()))
-            .map(|(key, value)| (self.named_key(key), value.clone(), None));
-        changed.chain(lost).collect()
+        let now: HashSet<&str> = after.iter().map(|(k, _)| k.as_str()).collect();
+        let mut out = Vec::new();
+        let entry = |key: String, added: bool, out: &mut Vec<Change>| {
+            let change = Change::Entry { key, added };
+            if !out.contains(&change) {
+                out.push(change);
+            }
+        };
+        for (key, value) in &after {
+            match entry_of(key).filter(|e| !had.contains(e)) {
+                Some(new) => entry(new, true, &mut out),
+                None => {
+                    let old = was.get(key.as_str()).copied().cloned().flatten();
+                    if old != *value {
+                        out.push(Change::Value {
+                            key: key.clone(),
+                            was: old,
+                            now: value.clone(),
+                        });
+                    }
+                }
+            }
+        }
+        for (key, value) in before.iter().filter(|(k, _)| !now.contains(k.as_str())) {
+            match entry_of(key).filter(|e| !has.contains(e)) {
+                Some(gone) => entry(gone, false, &mut out),
+                None => out.push(Change::Value {
+                    key: key.clone(),
+                    was: value.clone(),
+                    now: None,
+                }),
+            }
+        }
+        out
     }
 
     /// Every dotted key that holds a value, in the order of the file (for completion).
@@ -333,6 +357,37 @@ impl SceneDocument {
         }
         out
     }
+}
+
+/// One difference between a scene file and the same file read again.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Change {
+    /// A value changed, was added (`was` None) or taken out (`now` None).
+    Value {
+        /// Its dotted key.
+        key: String,
+        /// The value before.
+        was: Option<String>,
+        /// The value now.
+        now: Option<String>,
+    },
+    /// An entry of a list (`spheres.newone`) added or taken out, its values with it.
+    Entry {
+        /// Its dotted key.
+        key: String,
+        /// Added, or taken out.
+        added: bool,
+    },
+}
+
+/// The entry of a list a key is inside: `spheres.big` of `spheres.big.radius`.
+fn entry_of(key: &str) -> Option<String> {
+    let mut parts = key.splitn(3, '.');
+    let (list, entry) = (parts.next()?, parts.next()?);
+    LISTS
+        .iter()
+        .any(|(l, _)| *l == list)
+        .then(|| format!("{list}.{entry}"))
 }
 
 fn unknown_kind(kind: &str) -> String {

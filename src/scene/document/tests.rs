@@ -176,14 +176,42 @@ fn the_changes_of_a_file_read_again_are_its_values_that_differ() {
             .replace("max_depth = 3", "max_depth = 3\ngamma = 2.2"),
     )
     .unwrap();
-    let some = |s: &str| Some(s.to_string());
+    let value = |key: &str, was: Option<&str>, now: Option<&str>| Change::Value {
+        key: key.into(),
+        was: was.map(String::from),
+        now: now.map(String::from),
+    };
     assert_eq!(
         before.changes(&after),
         [
-            ("render.gamma".to_string(), None, some("2.2")),
-            ("spheres.ball.radius".to_string(), some("1"), some("1.5")),
-            ("materials.glass.ior".to_string(), some("1.5"), None),
+            value("render.gamma", None, Some("2.2")),
+            value("spheres.ball.radius", Some("1"), Some("1.5")),
+            value("materials.glass.ior", Some("1.5"), None),
         ]
     );
     assert!(before.changes(&doc()).is_empty());
+    // A named sphere put first is one entry added, the others unchanged.
+    let first = TEXT.replace(
+        "[[spheres]]\nname = \"ball\"",
+        "[[spheres]]\nname = \"new\"\nradius = 3\n\n[[spheres]]\nname = \"ball\"",
+    );
+    let first = SceneDocument::parse(&first).unwrap();
+    let entry = |key: &str, added| Change::Entry {
+        key: key.into(),
+        added,
+    };
+    // The sphere of no name, second before and third now, is known by its place only.
+    assert_eq!(
+        before.changes(&first),
+        [
+            entry("spheres.new", true),
+            entry("spheres.2", true),
+            entry("spheres.1", false)
+        ]
+    );
+    assert!(
+        first
+            .changes(&before)
+            .contains(&entry("spheres.new", false))
+    );
 }

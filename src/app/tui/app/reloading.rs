@@ -5,7 +5,7 @@ use super::App;
 use crate::app::tui::jobs::TREE_BUDGET;
 use crate::app::tui::message::Effect;
 use crate::printable;
-use crate::scene::{Reuse, Scene, SceneDocument};
+use crate::scene::{Change, Reuse, Scene, SceneDocument};
 use std::sync::Arc;
 
 impl App {
@@ -151,20 +151,26 @@ fn changed_values(was: &str, now: &str) -> String {
     let shown: Vec<String> = changes
         .iter()
         .take(3)
-        .map(|(key, was, now)| {
-            let key = printable::line(key);
-            match (was, now) {
-                (Some(was), Some(now)) => {
-                    format!("{key} {} → {}", printable::line(was), printable::line(now))
+        .map(|change| match change {
+            Change::Value { key, was, now } => {
+                let key = printable::line(key);
+                match (was, now) {
+                    (Some(was), Some(now)) => {
+                        format!("{key} {} → {}", printable::line(was), printable::line(now))
+                    }
+                    (None, Some(now)) => format!("{key} = {} (new)", printable::line(now)),
+                    (_, None) => format!("{key} removed"),
                 }
-                (None, Some(now)) => format!("{key} = {} (new)", printable::line(now)),
-                (_, None) => format!("{key} removed"),
+            }
+            Change::Entry { key, added } => {
+                let how = if *added { "added" } else { "removed" };
+                format!("{} {how}", printable::line(key))
             }
         })
         .collect();
     match changes.len() {
         0 => String::new(),
         1..=3 => format!(": {}", shown.join(", ")),
-        n => format!(": {}, … ({n} values changed)", shown.join(", ")),
+        n => format!(": {}, … ({n} changes)", shown.join(", ")),
     }
 }
