@@ -226,9 +226,12 @@ impl Command {
                 Command::Reset
             }
             "pixel" | "p" => {
-                // `pixel 250,60`, or `pixel 250, 60` and `pixel 250 60` as typed.
-                let (x, y) = crate::app::commands::parse_pixel(&rest.join(",").replace(",,", ","))
-                    .map_err(|e| format!("pixel: {e}"))?;
+                // `pixel 250,60`, or `pixel 250, 60`, `pixel 250 60` and `(250, 60)`, as
+                // the questions write it.
+                let typed = rest.join(",").replace(",,", ",");
+                let (x, y) =
+                    crate::app::commands::parse_pixel(typed.trim_matches(['(', ')', '[', ']']))
+                        .map_err(|e| format!("pixel: {e}"))?;
                 Command::Pixel { x, y }
             }
             "quit" | "q" => Command::Quit { force: false },

@@ -92,7 +92,13 @@ fn the_last_word_completes() {
 
 #[test]
 fn pixel_takes_its_numbers_as_typed() {
-    for line in ["pixel 250,60", "pixel 250, 60", "pixel 250 60", "p 250,60"] {
+    for line in [
+        "pixel 250,60",
+        "pixel 250, 60",
+        "pixel 250 60",
+        "p 250,60",
+        "pixel (250, 60)",
+    ] {
         assert_eq!(
             Command::parse(line).unwrap(),
             Command::Pixel { x: 250, y: 60 },

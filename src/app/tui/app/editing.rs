@@ -4,6 +4,7 @@
 use super::App;
 use crate::app::edit::{Command, Edit, Editor};
 use crate::app::tui::command_line::{CommandLine, Typed, remember};
+use crate::app::tui::component::Action;
 use crate::app::tui::focus::{Focus, Tab};
 use crate::app::tui::panels::edit::number_text;
 use crate::app::tui::panels::overlay::Overlay;
@@ -74,7 +75,7 @@ impl App {
                     self.state.scene.camera.height,
                 );
                 if x < width && y < height {
-                    self.pick(x, y);
+                    self.act(Action::Pick(x, y));
                 } else {
                     self.state.say(format!(
                         "pixel {x},{y} is outside the {width}x{height} image: x must be below {width} and y below {height}"
