@@ -239,13 +239,20 @@ fn a_probe_outside_the_image_is_left_out_and_warned_of_where_it_is_written() {
     assert_eq!(
         warnings[0],
         format!(
-            "lessons/06-shadows.toml:{line}:13: probe pixel 400,87 is outside the 400x300 image: left out (the lesson's pixels are of its own image size, which --width and --height keep)"
+            "lessons/06-shadows.toml:{line}:13: probe pixel 400,87 is outside the 400x300 image: left out (a lesson's pixels are of the image it was written for: keep its camera.width and camera.height, and --width and --height draw another size with them)"
         )
     );
     let questions = warnings
         .iter()
         .filter(|w| w.contains(": question pixel 400,87 is outside"));
     assert_eq!(questions.count(), 2, "{warnings:?}");
+    // A copy made 100 wide leaves every question out: a quiz says why it has none.
+    let narrow = Scene::parse(&l.name(), &l.text.replace("width = 400", "width = 100")).unwrap();
+    assert!(narrow.lesson.as_ref().unwrap().questions.is_empty());
+    assert_eq!(
+        narrow.no_questions(),
+        "has no questions to ask: its 4 are of pixels outside the image, and left out (check says where)"
+    );
 }
 
 /// Every question's answer, computed by the tracer (never written in the lesson file),

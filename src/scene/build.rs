@@ -345,7 +345,7 @@ fn lesson(
         let fits = x < width && y < height;
         if !fits {
             let why = format!(
-                "{what} pixel {x},{y} is outside the {width}x{height} image: left out (the lesson's pixels are of its own image size, which --width and --height keep)"
+                "{what} pixel {x},{y} is outside the {width}x{height} image: left out (a lesson's pixels are of the image it was written for: keep its camera.width and camera.height, and --width and --height draw another size with them)"
             );
             left_out.push(here.at(pixel.span(), why).brief());
         }
@@ -371,13 +371,15 @@ fn lesson(
         ));
     }
     // Each question is checked whole, inside the image or not.
-    let mut questions = Vec::new();
+    let (mut questions, mut questions_left_out) = (Vec::new(), 0);
     for q in spec.questions {
         let q = q.into_inner();
         let pixel = q.pixel.clone();
         let question = super::question::build(here, q, (objects, lights))?;
         if inside("question", &pixel) {
             questions.push(question);
+        } else {
+            questions_left_out += 1;
         }
     }
     Ok(Lesson {
@@ -387,6 +389,7 @@ fn lesson(
         probes,
         questions,
         left_out,
+        questions_left_out,
         exercises: spec
             .exercises
             .into_iter()

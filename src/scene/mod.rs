@@ -204,6 +204,21 @@ pub struct Lesson {
     pub questions: Vec<Question>,
     /// The probes and questions left out, their pixels outside the image: where, and why.
     pub left_out: Vec<String>,
+    /// How many of them are questions.
+    pub questions_left_out: usize,
+}
+
+impl Scene {
+    /// Why a quiz of the scene has nothing to ask (when it has not): it has no
+    /// questions, or each is of a pixel outside the image.
+    pub fn no_questions(&self) -> String {
+        match self.lesson.as_ref().map_or(0, |l| l.questions_left_out) {
+            0 => "has no questions ([[lesson.questions]]; docs/teaching.md)".to_string(),
+            n => format!(
+                "has no questions to ask: its {n} are of pixels outside the image, and left out (check says where)"
+            ),
+        }
+    }
 }
 
 /// A pixel worth looking at, in full-resolution image coordinates.

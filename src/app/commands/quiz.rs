@@ -54,10 +54,8 @@ impl Quiz {
             .map(|l| l.questions.clone())
             .unwrap_or_default();
         if questions.is_empty() {
-            return Err(CommandError::Usage(format!(
-                "{}: has no questions ([[lesson.questions]]; docs/teaching.md)",
-                text.name
-            )));
+            let why = scene.no_questions();
+            return Err(CommandError::Usage(format!("{}: {why}", text.name)));
         }
         // Every answer first: a question the tracer cannot answer is the file's fault,
         // found before the student is asked anything.

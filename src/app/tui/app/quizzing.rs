@@ -36,9 +36,8 @@ impl App {
             .map(|l| l.questions.clone())
             .unwrap_or_default();
         if questions.is_empty() {
-            return self
-                .state
-                .say("this scene has no questions ([[lesson.questions]], docs/teaching.md)");
+            let why = self.state.scene.no_questions();
+            return self.state.say(format!("this scene {why}"));
         }
         // The answers are traced in the scene as saved, each with its question's changes.
         let text = match self.state.source.read() {
