@@ -126,15 +126,22 @@ impl Component for TreePanel {
                     .and_then(|s| s.get(row.id))
                     .copied()
                     .unwrap_or_default();
+                let narrow = inside.width < NARROW;
                 let (summary, share, color) = if row.group {
                     light_row(tree, row, shares.map(Vec::as_slice))
                 } else {
-                    let summary = format!("[{}] {}", node.id, node_summary(tree, node));
-                    (summary, share, node.color)
+                    let mut summary = node_summary(tree, node);
+                    // A narrow panel leaves out the depth, which the row's indent shows.
+                    let kind = node.kind.name();
+                    let depth = format!("{kind} d{}", node.depth);
+                    if narrow && let Some(rest) = summary.strip_prefix(&depth) {
+                        summary = format!("{kind}{rest}");
+                    }
+                    (format!("[{}] {summary}", node.id), share, node.color)
                 };
                 // A narrow panel (80 columns and fewer) keeps its room for what the ray
                 // met, and leaves the share to the wider screen (and the colour's swatch).
-                let share = if inside.width < NARROW {
+                let share = if narrow {
                     String::new()
                 } else {
                     format!("{} ", percent(share.element_sum(), pixel))
