@@ -822,3 +822,36 @@ fn an_edit_that_brings_a_warning_is_told_of_it() {
         message(&app)
     );
 }
+
+#[test]
+fn a_narrow_comparison_puts_b_under_a() {
+    let mut app = app_on(
+        SceneSource::Lesson(6),
+        Some((212, 87)),
+        ColorMode::TrueColor,
+    );
+    command(&mut app, "set render.shadows off");
+    press(&mut app, &[Char('6'), Char('z')]);
+    let wide = screen(&mut app, 80, 24);
+    // Zoomed, 78 columns hold A beside B.
+    assert!(
+        wide.contains("▶ [0] primary d1: hit floor t=9.742     ≈  [0] primary"),
+        "{wide}"
+    );
+    press(&mut app, &[Char('z')]);
+    let narrow = screen(&mut app, 80, 24);
+    // In the 34 columns beside the preview each line is wrapped under its indent, and
+    // each ray is a line of its own (B's is not written again where it reads the same).
+    assert!(
+        narrow.contains("┃pixel 212,87: A colour (0.3939,   ┃"),
+        "{narrow}"
+    );
+    assert!(
+        narrow.contains("┃  0.3939, 0.3693), B colour       ┃"),
+        "{narrow}"
+    );
+    assert!(
+        narrow.contains("┃▶ ≈ A [0] primary d1: hit floor   ┃"),
+        "{narrow}"
+    );
+}

@@ -40,13 +40,17 @@ struct SideBySide {
 /// The widest A's column is in `raytree diff`'s text.
 const A_COLUMN: usize = 72;
 
+/// Below this many columns B's ray goes under A's rather than beside it: two columns
+/// of 30 would show little of either.
+pub const SIDE_BY_SIDE: usize = 66;
+
 impl TreeDiff {
     /// The comparison, as `raytree diff` prints it (A's column at most 72 wide).
     pub fn text(&self) -> String {
         self.text_within(usize::MAX)
     }
 
-    /// The lines of the comparison, whatever its width.
+    /// The lines of the comparison side by side (in at least [`SIDE_BY_SIDE`] columns).
     pub fn line_count(&self) -> usize {
         let side_by_side = if self.rows.is_empty() {
             0
@@ -71,6 +75,20 @@ impl TreeDiff {
     pub fn unlabelled(&self, columns: usize) -> String {
         let mut text = self.head.clone();
         if self.rows.is_empty() {
+            return text + &self.tail;
+        }
+        if columns < SIDE_BY_SIDE {
+            // A's ray, then B's under it where it differs: each line is whole.
+            text.push('\n');
+            for row in &self.rows {
+                let pointer = if row.first { '▶' } else { ' ' };
+                let (a, b) = (&row.a, &row.b);
+                let (label, first) = if a.is_empty() { ("B", b) } else { ("A", a) };
+                let _ = writeln!(text, "{pointer} {} {label} {first}", row.sign);
+                if !a.is_empty() && !b.is_empty() && a != b {
+                    let _ = writeln!(text, "    B {b}");
+                }
+            }
             return text + &self.tail;
         }
         let longest = self.rows.iter().map(|r| r.a.chars().count()).max();

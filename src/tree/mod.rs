@@ -16,7 +16,7 @@ mod step;
 mod text;
 
 pub use details::node_details;
-pub use diff::{Mark, PairedRay, TreeDiff, diff_recordings, pair_rays};
+pub use diff::{Mark, PairedRay, SIDE_BY_SIDE, TreeDiff, diff_recordings, pair_rays};
 pub use dot::to_dot;
 pub use format::{number, vector};
 pub use path::{Branch, RayPath};

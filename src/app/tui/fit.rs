@@ -93,6 +93,18 @@ pub fn quote(text: &str, room: usize, indent: usize) -> Vec<String> {
     out
 }
 
+/// `line` as it is, its runs of spaces kept, in lines of at most `room` columns: broken
+/// after a space as [`quote`] does, each line after the first two columns under the
+/// first's indent (pseudo-code, a comparison's row).
+pub fn hang(line: &str, room: usize) -> Vec<String> {
+    let indent = line.len() - line.trim_start().len();
+    let mut lines = quote(line.trim_start(), room, indent + 2);
+    if let Some(first) = lines.first_mut() {
+        *first = format!("{}{}", &line[..indent], first.trim_start());
+    }
+    lines
+}
+
 /// `line` wrapped to `room` columns between its formulas: at the two spaces that separate
 /// them, before an arrow, after a comma, semicolon or colon. A formula longer than the room alone breaks
 /// before an `=`, then at a space. Continuation lines are indented under the first.

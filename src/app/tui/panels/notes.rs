@@ -9,7 +9,9 @@ use crate::app::tui::layout::inner;
 use crate::app::tui::theme;
 use crate::app::tui::tree_list::LightGroup;
 use crate::quiz;
-use crate::tree::{RayNode, RayTree, light_group_summary, node_details, node_summary};
+use crate::tree::{
+    RayNode, RayTree, SIDE_BY_SIDE, light_group_summary, node_details, node_summary,
+};
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::Rect;
@@ -231,12 +233,19 @@ fn face_lines(ctx: &Context, tree: &RayTree, rays: &[&RayNode]) -> Vec<FaceNote>
 
 /// The comparison of the pinned tree with the current one: two trees side by side, each
 /// in half of the room, so its lines are cut (with an ellipsis) rather than wrapped
-/// under each other.
+/// under each other; in a narrow panel one under the other, each line wrapped.
 fn comparison<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     let text = ctx.state.comparison.as_ref()?.text_within(room);
     let lines = text
         .lines()
-        .map(|l| Line::raw(fit::clip(l, room).into_owned()))
+        .flat_map(|l| {
+            if room < SIDE_BY_SIDE {
+                fit::hang(l, room)
+            } else {
+                vec![fit::clip(l, room).into_owned()]
+            }
+        })
+        .map(Line::raw)
         .collect();
     Some((" Pinned tree against now (c: unpin) ".to_string(), lines))
 }
@@ -254,15 +263,11 @@ fn lesson<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
             // An indented line (a formula, a line of pseudo-code), its runs of spaces
             // kept, goes on two columns under its own indent on a narrow panel, not at
             // the panel's edge.
-            let indent = l.len() - l.trim_start().len();
-            if indent == 0 {
-                return vec![l];
+            if l.starts_with(char::is_whitespace) {
+                fit::hang(&l, room)
+            } else {
+                vec![l]
             }
-            let mut quoted = fit::quote(l.trim_start(), room, indent + 2);
-            if let Some(first) = quoted.first_mut() {
-                *first = format!("{}{}", &l[..indent], first.trim_start());
-            }
-            quoted
         })
         .map(Line::raw)
         .collect();
