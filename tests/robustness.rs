@@ -335,6 +335,16 @@ fn the_toml_crates_terse_faults_are_said_plainly_where_they_are() {
         unit.message,
         "expected a value: `45` is a number followed by `deg`; write the number alone (a unit is not written, and a comment starts with #)"
     );
+    for (text, column, unit) in [("45deg", 9, "deg"), ("45°", 7, "°")] {
+        let at = located(&format!("{CAMERA}fov = {text}\n"));
+        assert_eq!((at.line, at.column), (4, column), "{text}");
+        assert!(at.message.contains(&format!("`{unit}`")), "{}", at.message);
+        assert!(
+            at.message.contains("write the number alone"),
+            "{}",
+            at.message
+        );
+    }
     let word = located(&format!("{CAMERA}fov = fortyfive\n"));
     assert!(
         word.message

@@ -15,9 +15,14 @@ pub(super) fn plainer(message: &str, text: &str, span: Range<usize>) -> String {
             "\"{}\" is given twice: a key (or a [table]) may be given once",
             printable::line(at)
         ),
-        "invalid float, expected nothing" => {
-            "expected a number such as 2, -0.5 or 1e-3 to end here".to_string()
-        }
+        // A unit written against its number (`45deg`): the number ends where it starts.
+        "invalid float, expected nothing" => match unit_at(text, span.start) {
+            Some(unit) => format!(
+                "expected the number to end here: `{}` is no part of it; write the number alone (a unit is not written)",
+                printable::line(unit)
+            ),
+            None => "expected a number such as 2, -0.5 or 1e-3 to end here".to_string(),
+        },
         // At a line's start, the array was left open on a line before.
         "missing comma between array elements, expected `,`" if line_start => {
             "expected `,` and another value, or `]` to close the array: is the `]` of the line before missing?"
@@ -62,13 +67,33 @@ pub(super) fn plainer(message: &str, text: &str, span: Range<usize>) -> String {
     }
 }
 
-/// A number and the words after it on its line: `45 deg` is ("45", "deg").
+/// The word at `start` of `text` when it holds no digit and begins with a letter (or a
+/// sign such as °): a unit after a number.
+fn unit_at(text: &str, start: usize) -> Option<&str> {
+    let rest = text.get(start..)?;
+    let word = rest
+        .split(|c: char| c.is_whitespace() || matches!(c, ',' | ']' | '}' | '#'))
+        .next()?;
+    let first = word.chars().next()?;
+    let unit = !word.chars().any(|c| c.is_ascii_digit()) && !matches!(first, '.' | '-' | '+' | '_');
+    unit.then_some(word)
+}
+
+/// A number and the words after it on its line: `45 deg` and `45°` are ("45", "deg")
+/// and ("45", "°"): the longest start of the line that is a number, and what follows.
 fn number_then_words(at: &str) -> Option<(&str, &str)> {
     let line = at.lines().next()?.trim();
-    let (number, rest) = line.split_once(char::is_whitespace)?;
-    let rest = rest.trim();
-    (number.parse::<f64>().is_ok() && !rest.is_empty() && !rest.starts_with('#'))
-        .then_some((number, rest))
+    let ends = line
+        .char_indices()
+        .map(|(i, _)| i)
+        .skip(1)
+        .collect::<Vec<_>>();
+    let end = ends
+        .into_iter()
+        .rev()
+        .find(|&end| line[..end].trim_end().parse::<f64>().is_ok())?;
+    let (number, rest) = (line[..end].trim_end(), line[end..].trim());
+    (!rest.is_empty() && !rest.starts_with('#')).then_some((number, rest))
 }
 
 /// A table written as a list of tables (`[[materials]]`) or a list as one table
