@@ -3,9 +3,12 @@
 //! written. `--set` and the inspector's edits go through here; what comes out is text,
 //! checked as any scene file is.
 
-use crate::printable;
-use std::collections::{HashMap, HashSet};
+mod changes;
 mod walk;
+
+use crate::printable;
+pub use changes::Change;
+use changes::with_names;
 
 use toml_edit::{ArrayOfTables, DocumentMut, Item, Table, Value};
 use walk::{
@@ -220,35 +223,7 @@ impl SceneDocument {
     /// `spheres.big.radius`, which names the same sphere when the file puts others
     /// before it.
     pub fn named_key(&self, key: &str) -> String {
-        let mut parts: Vec<&str> = key.split('.').collect();
-        let (Some(list), Some(Ok(i))) = (parts.first(), parts.get(1).map(|p| p.parse())) else {
-            return key.to_string();
-        };
-        let Some(entries) = self
-            .doc
-            .get(list)
-            .filter(|_| LISTS.iter().any(|(l, _)| l == list))
-        else {
-            return key.to_string();
-        };
-        let name = entries
-            .get(i)
-            .and_then(|e| e.get("name"))
-            .and_then(|n| n.as_str());
-        let word = |n: &&str| {
-            !n.is_empty()
-                && n.parse::<usize>().is_err()
-                && n.chars()
-                    .all(|c| c.is_alphanumeric() || c == '_' || c == '-')
-                && position(entries, n) == Ok(i)
-        };
-        match name.filter(word) {
-            Some(name) => {
-                parts[1] = name;
-                parts.join(".")
-            }
-            None => key.to_string(),
-        }
+        with_names(key, &self.key_names())
     }
 
     /// Remove the object, light or material called `name`; its dotted key comes back.
@@ -276,57 +251,6 @@ impl SceneDocument {
             (None, _) => unreachable!("found above"),
         }
         Ok(key)
-    }
-
-    /// What `other` (the file read again) changed, in the order of `other` and then of
-    /// what it lost: entries of the lists by their names ([`Self::named_key`]), so that
-    /// a sphere put before the others is one added, not each after it changed.
-    pub fn changes(&self, other: &SceneDocument) -> Vec<Change> {
-        let values = |doc: &SceneDocument| -> Vec<(String, Option<String>)> {
-            let keys = doc.keys().into_iter();
-            keys.map(|k| (doc.named_key(&k), doc.get(&k))).collect()
-        };
-        let (before, after) = (values(self), values(other));
-        let entries = |values: &[(String, Option<String>)]| -> HashSet<String> {
-            values.iter().filter_map(|(k, _)| entry_of(k)).collect()
-        };
-        let (had, has) = (entries(&before), entries(&after));
-        let was: HashMap<&str, &Option<String>> =
-            before.iter().map(|(k, v)| (k.as_str(), v)).collect();
-        let now: HashSet<&str> = after.iter().map(|(k, _)| k.as_str()).collect();
-        let mut out = Vec::new();
-        let entry = |key: String, added: bool, out: &mut Vec<Change>| {
-            let change = Change::Entry { key, added };
-            if !out.contains(&change) {
-                out.push(change);
-            }
-        };
-        for (key, value) in &after {
-            match entry_of(key).filter(|e| !had.contains(e)) {
-                Some(new) => entry(new, true, &mut out),
-                None => {
-                    let old = was.get(key.as_str()).copied().cloned().flatten();
-                    if old != *value {
-                        out.push(Change::Value {
-                            key: key.clone(),
-                            was: old,
-                            now: value.clone(),
-                        });
-                    }
-                }
-            }
-        }
-        for (key, value) in before.iter().filter(|(k, _)| !now.contains(k.as_str())) {
-            match entry_of(key).filter(|e| !has.contains(e)) {
-                Some(gone) => entry(gone, false, &mut out),
-                None => out.push(Change::Value {
-                    key: key.clone(),
-                    was: value.clone(),
-                    now: None,
-                }),
-            }
-        }
-        out
     }
 
     /// Every dotted key that holds a value, in the order of the file (for completion).
@@ -357,37 +281,6 @@ impl SceneDocument {
         }
         out
     }
-}
-
-/// One difference between a scene file and the same file read again.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Change {
-    /// A value changed, was added (`was` None) or taken out (`now` None).
-    Value {
-        /// Its dotted key.
-        key: String,
-        /// The value before.
-        was: Option<String>,
-        /// The value now.
-        now: Option<String>,
-    },
-    /// An entry of a list (`spheres.newone`) added or taken out, its values with it.
-    Entry {
-        /// Its dotted key.
-        key: String,
-        /// Added, or taken out.
-        added: bool,
-    },
-}
-
-/// The entry of a list a key is inside: `spheres.big` of `spheres.big.radius`.
-fn entry_of(key: &str) -> Option<String> {
-    let mut parts = key.splitn(3, '.');
-    let (list, entry) = (parts.next()?, parts.next()?);
-    LISTS
-        .iter()
-        .any(|(l, _)| *l == list)
-        .then(|| format!("{list}.{entry}"))
 }
 
 fn unknown_kind(kind: &str) -> String {

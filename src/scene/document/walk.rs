@@ -34,6 +34,21 @@ pub(super) fn index<'a>(at: &'a mut Item, part: &str) -> Result<&'a mut Item, St
 /// name of one entry (`spheres.big`), which still finds it when entries are put before
 /// it in the file.
 pub(super) fn position(at: &Item, part: &str) -> Result<usize, String> {
+    // An index is found at once; only a name is looked for among the entries.
+    let len = match at {
+        Item::ArrayOfTables(entries) => entries.len(),
+        Item::Value(Value::Array(entries)) => entries.len(),
+        _ => return Err(not_a_table(part)),
+    };
+    if let Ok(i) = part.parse::<usize>() {
+        if i >= len {
+            let entries = if len == 1 { "entry" } else { "entries" };
+            return Err(format!(
+                "index {i} is past the end: the array has {len} {entries}"
+            ));
+        }
+        return Ok(i);
+    }
     let names: Vec<Option<&str>> = match at {
         Item::ArrayOfTables(entries) => entries
             .iter()
@@ -45,16 +60,6 @@ pub(super) fn position(at: &Item, part: &str) -> Result<usize, String> {
             .collect(),
         _ => return Err(not_a_table(part)),
     };
-    let len = names.len();
-    if let Ok(i) = part.parse::<usize>() {
-        if i >= len {
-            let entries = if len == 1 { "entry" } else { "entries" };
-            return Err(format!(
-                "index {i} is past the end: the array has {len} {entries}"
-            ));
-        }
-        return Ok(i);
-    }
     let named: Vec<usize> = (0..len).filter(|&i| names[i] == Some(part)).collect();
     let part = printable::line(part);
     match named[..] {
