@@ -115,12 +115,30 @@ impl App {
     /// = 1.5 > 1 adds light`), a scene opened or read again of its mesh files' only.
     pub(super) fn warn_of(&mut self, warnings: fn(&Scene) -> Vec<String>, before: Option<&Scene>) {
         let known = before.map(warnings).unwrap_or_default();
+        let known: Vec<&str> = known.iter().map(|w| unplaced(w)).collect();
         let new: Vec<String> = (warnings(&self.state.scene).into_iter())
-            .filter(|w| !known.contains(w))
+            .filter(|w| !known.contains(&unplaced(w)))
             .map(|w| format!("warning: {}", printable::line(&w)))
             .collect();
         self.state.say_first_of(&new);
     }
+}
+
+/// A warning without the place in the file it starts with (`s.toml (edited):84:13: `),
+/// which the reading of an edit names otherwise than the scene's, and an edit that adds
+/// a line moves.
+fn unplaced(warning: &str) -> &str {
+    let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
+    for (at, _) in warning.match_indices(": ") {
+        let mut parts = warning[..at].rsplitn(3, ':');
+        if let (Some(column), Some(line), Some(_)) = (parts.next(), parts.next(), parts.next())
+            && digits(column)
+            && digits(line)
+        {
+            return &warning[at + 2..];
+        }
+    }
+    warning
 }
 
 /// The mesh files of `new` read from another version of the file than `shown`'s mesh
@@ -140,8 +158,9 @@ fn files_changed(shown: &Scene, new: &Scene) -> String {
 /// What the scene file read again changed, for the status line: `: spheres.big.radius
 /// 1 → 1.1`, the first three values changed and how many there are.
 fn changed_values(was: &str, now: &str) -> String {
-    // A large scene's hundreds of thousands of values are not compared on a reload.
-    if was.len().max(now.len()) > 1 << 20 {
+    // A large scene's hundreds of thousands of values are not compared on a reload,
+    // nor a text unchanged (a mesh file changed, or the file written from here).
+    if was == now || was.len().max(now.len()) > 1 << 20 {
         return String::new();
     }
     let (Ok(was), Ok(now)) = (SceneDocument::parse(was), SceneDocument::parse(now)) else {
@@ -172,5 +191,22 @@ fn changed_values(was: &str, now: &str) -> String {
         0 => String::new(),
         1..=3 => format!(": {}", shown.join(", ")),
         n => format!(": {}, … ({n} changes)", shown.join(", ")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::unplaced;
+
+    #[test]
+    fn a_warning_is_compared_without_its_place() {
+        assert_eq!(
+            unplaced("w6.toml (edited):84:13: probe pixel 212,87 is outside"),
+            "probe pixel 212,87 is outside"
+        );
+        assert_eq!(
+            unplaced("material mirror: reflection + transmission = 1.5 > 1"),
+            "material mirror: reflection + transmission = 1.5 > 1"
+        );
     }
 }
