@@ -345,6 +345,15 @@ fn the_toml_crates_terse_faults_are_said_plainly_where_they_are() {
             at.message
         );
     }
+    // `inf` and `nan` start words, not numbers with a unit.
+    let infrared = located(&format!("{CAMERA}fov = infrared\n"));
+    assert!(
+        infrared
+            .message
+            .starts_with("expected a value: a number (2"),
+        "{}",
+        infrared.message
+    );
     let word = located(&format!("{CAMERA}fov = fortyfive\n"));
     assert!(
         word.message

@@ -43,11 +43,13 @@ pub(super) fn plainer(message: &str, text: &str, span: Range<usize>) -> String {
                 printable::line(rest)
             )
         }
-        // A word that is not quoted starting as true or false does (`fortyfive`) is read
-        // as a boolean gone wrong.
+        // A word that is not quoted starting as true, false, inf or nan does (`fortyfive`,
+        // `infrared`) is read as a boolean or a number gone wrong.
         "string values must be quoted, expected literal string"
         | "invalid boolean, expected `false`"
-        | "invalid boolean, expected `true`" => {
+        | "invalid boolean, expected `true`"
+        | "invalid float, expected `inf`"
+        | "invalid float, expected `nan`" => {
             "expected a value: a number (2, -0.5, 1e-3), a \"quoted string\", an [array], an { inline = \"table\" } or true or false (a name or other text must be quoted)"
                 .to_string()
         }
@@ -83,6 +85,14 @@ fn unit_at(text: &str, start: usize) -> Option<&str> {
 /// and ("45", "°"): the longest start of the line that is a number, and what follows.
 fn number_then_words(at: &str) -> Option<(&str, &str)> {
     let line = at.lines().next()?.trim();
+    // A number starts with a digit, or a sign or point and a digit (`inf` and `nan`,
+    // which Rust reads as numbers, start words such as `infrared`).
+    let digit = line
+        .trim_start_matches(['+', '-', '.'])
+        .starts_with(|c: char| c.is_ascii_digit());
+    if !digit {
+        return None;
+    }
     let ends = line
         .char_indices()
         .map(|(i, _)| i)
