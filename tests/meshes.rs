@@ -343,6 +343,16 @@ fn a_face_that_dents_in_where_its_fan_goes_outside_is_warned_of() {
     assert!(warned("f 2 3 4 1\n").is_empty());
     // The same two triangles written as such are what the file says.
     assert!(warned("f 1 2 3\nf 1 3 4\n").is_empty());
+    // A face with a corner all but on the line of two others is no fold: its sliver
+    // faces whichever way rounding says.
+    let sliver = "v 0 0 0\nv 1 0 0\nv 2 -1e-9 0\nv 0 1 0\nf 1 2 3 4\n";
+    assert!(
+        with_obj("", sliver)
+            .unwrap()
+            .warnings()
+            .iter()
+            .all(|w| !w.contains("opposite ways"))
+    );
     // Two such faces are counted, and the first named.
     let two = warned("f 1 2 3\nf 1 2 3 4\nf 1 2 3 4\n");
     assert!(

@@ -31,9 +31,13 @@ pub(super) fn folded(models: &[tobj::Model], bytes: &[u8]) -> Option<Folded> {
             let p = &mesh.positions[3 * i as usize..3 * i as usize + 3];
             DVec3::new(p[0], p[1], p[2])
         };
+        // A triangle's normal, or None for a sliver (its corners within a millionth of
+        // a line): the way a sliver faces is rounding's, and it covers next to nothing.
         let normal = |t: &[u32]| {
             let a = vertex(t[0]);
-            (vertex(t[1]) - a).cross(vertex(t[2]) - a)
+            let (e1, e2) = (vertex(t[1]) - a, vertex(t[2]) - a);
+            let n = e1.cross(e2);
+            (n.length() > 1e-6 * e1.length() * e2.length()).then_some(n)
         };
         let triangles = mesh.indices.len() / 3;
         for k in 1..triangles {
@@ -41,7 +45,12 @@ pub(super) fn folded(models: &[tobj::Model], bytes: &[u8]) -> Option<Folded> {
                 &mesh.indices[3 * k - 3..3 * k],
                 &mesh.indices[3 * k..3 * k + 3],
             );
-            if u[0] == t[0] && u[1] == t[2] && normal(t).dot(normal(u)) < 0.0 {
+            if u[0] != t[0] || u[1] != t[2] {
+                continue;
+            }
+            if let (Some(nt), Some(nu)) = (normal(t), normal(u))
+                && nt.dot(nu) < -0.5 * nt.length() * nu.length()
+            {
                 second_of_pair.push(first + k as u32);
             }
         }
