@@ -158,12 +158,17 @@ mod tests {
         };
         assert_eq!(cut.judge(&question, "cut by max depth"), Judgement::Right);
         // The tree's words for a ray cut by weight are pruned's.
-        for pruned in ["cut by weight", "Cut by pruning.", "pruned"] {
+        let pruned = Answer {
+            value: Value::Word("pruned".into()),
+            step: None,
+        };
+        for guess in ["cut by weight", "Cut by pruning.", "pruned"] {
             assert_eq!(
-                cut.judge(&question, pruned),
+                cut.judge(&question, guess),
                 Judgement::Wrong(None),
-                "{pruned}"
+                "{guess}"
             );
+            assert_eq!(pruned.judge(&question, guess), Judgement::Right, "{guess}");
         }
         for guess in ["misses", "a miss", "1", ""] {
             let judged = answer.judge(&question, guess);

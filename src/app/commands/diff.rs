@@ -43,10 +43,10 @@ impl Diff {
             (Some(_), _) => usage(
                 "with --lesson N, give one scene file at most: the one to compare with the lesson",
             ),
-            (None, [first, rest @ ..]) => {
-                Ok((SceneSource::File(first.clone()), rest.first().cloned()))
-            }
+            (None, [first]) => Ok((SceneSource::File(first.clone()), None)),
+            (None, [first, second]) => Ok((SceneSource::File(first.clone()), Some(second.clone()))),
             (None, []) => usage("diff needs a scene: a file, or --lesson N"),
+            (None, _) => usage("diff compares two scenes: give two files at most"),
         }
     }
 

@@ -228,10 +228,14 @@ impl Command {
             "pixel" | "p" => {
                 // `pixel 250,60`, or `pixel 250, 60`, `pixel 250 60` and `(250, 60)`, as
                 // the questions write it.
-                let typed = rest.join(",").replace(",,", ",");
-                let (x, y) =
-                    crate::app::commands::parse_pixel(typed.trim_matches(['(', ')', '[', ']']))
-                        .map_err(|e| format!("pixel: {e}"))?;
+                let typed = rest.join(" ");
+                let numbers: Vec<&str> = typed
+                    .trim_matches(['(', ')', '[', ']'])
+                    .split([' ', ','])
+                    .filter(|n| !n.is_empty())
+                    .collect();
+                let (x, y) = crate::app::commands::parse_pixel(&numbers.join(","))
+                    .map_err(|e| format!("pixel: {e}"))?;
                 Command::Pixel { x, y }
             }
             "quit" | "q" => Command::Quit { force: false },

@@ -98,6 +98,7 @@ fn pixel_takes_its_numbers_as_typed() {
         "pixel 250 60",
         "p 250,60",
         "pixel (250, 60)",
+        "pixel 250 , 60",
     ] {
         assert_eq!(
             Command::parse(line).unwrap(),
