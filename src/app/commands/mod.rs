@@ -244,7 +244,7 @@ fn checked_sample(count: usize, k: usize, (x, y): (u32, u32)) -> Result<usize, C
 }
 
 /// A pixel outside the image is a usage error.
-fn check_pixel(scene: &Scene, (x, y): (u32, u32)) -> Result<(), CommandError> {
+pub(crate) fn check_pixel(scene: &Scene, (x, y): (u32, u32)) -> Result<(), CommandError> {
     let (w, h) = (scene.camera.width, scene.camera.height);
     if x >= w || y >= h {
         return Err(CommandError::Usage(format!(

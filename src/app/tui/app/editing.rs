@@ -2,6 +2,7 @@
 //! sphere put where the pixel looks, and the scene read again after a change on disk.
 
 use super::App;
+use crate::app::commands::check_pixel;
 use crate::app::edit::{Command, Edit, Editor};
 use crate::app::tui::command_line::{CommandLine, Typed, remember};
 use crate::app::tui::component::Action;
@@ -69,19 +70,10 @@ impl App {
             Command::Reset => self.reset(),
             Command::Quit { force } => self.quit(force),
             Command::Help => self.overlay = Some((Overlay::Help, Scroll::default())),
-            Command::Pixel { x, y } => {
-                let (width, height) = (
-                    self.state.scene.camera.width,
-                    self.state.scene.camera.height,
-                );
-                if x < width && y < height {
-                    self.act(Action::Pick(x, y));
-                } else {
-                    self.state.say(format!(
-                        "pixel {x},{y} is outside the {width}x{height} image: x must be below {width} and y below {height}"
-                    ));
-                }
-            }
+            Command::Pixel { x, y } => match check_pixel(&self.state.scene, (x, y)) {
+                Ok(()) => self.act(Action::Pick(x, y)),
+                Err(outside) => self.state.say(outside.to_string()),
+            },
         }
     }
 
