@@ -13,7 +13,20 @@ use std::fmt::Write;
 /// hit's t (and a sphere's discriminant Δ), a shadow ray's visibility, the indices of
 /// refraction at a transparent hit (and total internal reflection).
 pub fn node_summary(tree: &RayTree, node: &RayNode) -> String {
-    let mut line = format!("{} d{}", node.kind.name(), node.depth);
+    summary_of(tree, node, true)
+}
+
+/// [`node_summary`] without the depth (`primary: hit …`), for a row whose indent shows
+/// it in a panel short of room.
+pub fn node_summary_without_depth(tree: &RayTree, node: &RayNode) -> String {
+    summary_of(tree, node, false)
+}
+
+fn summary_of(tree: &RayTree, node: &RayNode, depth: bool) -> String {
+    let mut line = node.kind.name().to_string();
+    if depth {
+        let _ = write!(line, " d{}", node.depth);
+    }
     if matches!(node.kind, RayKind::Reflected | RayKind::Refracted) {
         let _ = write!(line, " w{}", number(node.weight));
     }

@@ -8,7 +8,10 @@ use crate::app::tui::layout::inner;
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
 use crate::app::tui::tree_list::{LightGroup, Row, TreeView};
-use crate::tree::{MAX_NODES, MAX_TESTS, RayPath, RayTree, light_group_summary, node_summary};
+use crate::tree::{
+    MAX_NODES, MAX_TESTS, RayPath, RayTree, light_group_summary, node_summary,
+    node_summary_without_depth,
+};
 use glam::DVec3;
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
@@ -130,13 +133,12 @@ impl Component for TreePanel {
                 let (summary, share, color) = if row.group {
                     light_row(tree, row, shares.map(Vec::as_slice))
                 } else {
-                    let mut summary = node_summary(tree, node);
                     // A narrow panel leaves out the depth, which the row's indent shows.
-                    let kind = node.kind.name();
-                    let depth = format!("{kind} d{}", node.depth);
-                    if narrow && let Some(rest) = summary.strip_prefix(&depth) {
-                        summary = format!("{kind}{rest}");
-                    }
+                    let summary = if narrow {
+                        node_summary_without_depth(tree, node)
+                    } else {
+                        node_summary(tree, node)
+                    };
                     (format!("[{}] {summary}", node.id), share, node.color)
                 };
                 // A narrow panel (80 columns and fewer) keeps its room for what the ray
