@@ -855,3 +855,22 @@ fn a_narrow_comparison_puts_b_under_a() {
         "{narrow}"
     );
 }
+
+#[test]
+fn a_deleted_scene_file_is_said_and_write_puts_it_back() {
+    let (_dir, path, mut app) = scratch_app();
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut watch = FileWatch::new(app.state().source.clone());
+    std::fs::remove_file(&path).unwrap();
+    assert!(watch.poll().is_none(), "one look: perhaps an editor saving");
+    reload(&mut app, &mut watch);
+    let error = app.state().reload_error.clone().unwrap_or_default();
+    assert!(error.contains("is not there any more"), "{error}");
+    // The scene shown stays, and is what :write writes, with no edit made.
+    assert_eq!(radius(&app.state().scene, "mirror"), 1.1);
+    command(&mut app, "write");
+    assert!(message(&app).starts_with("wrote "), "{}", message(&app));
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), text);
+    reload(&mut app, &mut watch);
+    assert_eq!(app.state().reload_error, None, "the file is back");
+}

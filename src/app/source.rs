@@ -37,6 +37,15 @@ pub enum LoadError {
         /// What it is instead.
         reason: String,
     },
+    /// The file the inspector shows is no longer there (deleted, or moved away).
+    #[error(
+        "{}: is not there any more (deleted, or moved away); it is read again when a file is there",
+        shown(file)
+    )]
+    Gone {
+        /// The file.
+        file: PathBuf,
+    },
     /// The text is not a valid scene.
     #[error("{0}")]
     Scene(#[from] SceneError),

@@ -28,6 +28,8 @@ pub struct FileWatch {
     /// The last read came so soon after the file's modification that the next look must
     /// read it again.
     racy: bool,
+    /// How many looks in a row found no file.
+    missing: u8,
     /// The mesh files the text names, with their stamps when last looked at.
     meshes: Vec<(PathBuf, Option<Stamp>)>,
     /// The mesh files the scene shown read (an edit may name one the text does not),
@@ -61,6 +63,7 @@ impl FileWatch {
             stamp: None,
             digest: None,
             racy: false,
+            missing: 0,
             meshes: Vec::new(),
             shown: Vec::new(),
         };
@@ -89,17 +92,26 @@ impl FileWatch {
 
     /// Look at the file; the text, when it changed.
     fn look(&mut self) -> Option<Result<crate::app::source::SceneText, LoadError>> {
-        // A file that is gone (an editor saving by renaming, a deleted copy) changes
-        // nothing: the last good scene stays until a file is there again. A symbolic
-        // link to nothing is there, though: that is said, once.
+        // A file gone for one look may be an editor saving by renaming; gone for two,
+        // it was deleted or moved, which is said once (a lesson's copy never made is
+        // not gone). The last good scene stays until a
+        // file is there again, which is then read whatever it holds. A symbolic link to
+        // nothing is there, though: that is said, once, at the first look.
         let Ok(meta) = std::fs::metadata(&self.path) else {
             let link = std::fs::symlink_metadata(&self.path).is_ok();
             if link && self.stamp.take().is_some() {
                 self.digest = None;
                 return Some(self.source.read());
             }
+            self.missing = self.missing.saturating_add(1);
+            if !link && self.missing == 2 && self.stamp.take().is_some() {
+                self.digest = None;
+                let file = self.path.clone();
+                return Some(Err(LoadError::Gone { file }));
+            }
             return None;
         };
+        self.missing = 0;
         let stamp = Stamp::of(&meta);
         let mut meshes_changed = false;
         for (path, last) in &mut self.meshes {
@@ -272,7 +284,7 @@ mod tests {
     }
 
     #[test]
-    fn a_broken_edit_is_reported_and_a_missing_file_is_not() {
+    fn a_broken_edit_is_reported_and_a_deleted_file_is_said_once() {
         let (_dir, path, mut watch) = watched();
         std::fs::write(&path, SCENE.replace("1.5", "-1.5")).unwrap();
         let error = watch.poll().unwrap().unwrap_err().to_string();
@@ -281,8 +293,38 @@ mod tests {
             "{error}"
         );
         std::fs::remove_file(&path).unwrap();
-        assert!(watch.poll().is_none());
+        assert!(watch.poll().is_none(), "gone for one look: perhaps a save");
+        let error = watch.poll().expect("gone for two").unwrap_err().to_string();
+        assert!(
+            error.ends_with("s.toml: is not there any more (deleted, or moved away); it is read again when a file is there"),
+            "{error}"
+        );
+        assert!(watch.poll().is_none(), "said once");
+        // Back as it was before the broken edit: read, though its text was seen before.
         std::fs::write(&path, SCENE).unwrap();
         assert_eq!(radius(watch.poll()), Some(1.5), "back again");
+    }
+
+    #[test]
+    fn a_file_never_there_is_not_said_to_be_gone() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut watch = FileWatch::new(SceneSource::File(dir.path().join("s.toml")));
+        assert!((0..3).all(|_| watch.poll().is_none()));
+    }
+
+    #[test]
+    fn a_save_by_renaming_is_not_taken_for_a_deletion() {
+        let (dir, path, mut watch) = watched();
+        let saved = dir.path().join("s.toml.new");
+        std::fs::remove_file(&path).unwrap();
+        assert!(watch.poll().is_none());
+        std::fs::write(&saved, SCENE.replace("1.5", "2.5")).unwrap();
+        std::fs::rename(&saved, &path).unwrap();
+        assert_eq!(radius(watch.poll()), Some(2.5));
+        // Gone again for one look, and back the same: nothing to say.
+        std::fs::remove_file(&path).unwrap();
+        assert!(watch.poll().is_none());
+        std::fs::write(&path, SCENE.replace("1.5", "2.5")).unwrap();
+        assert!(watch.poll().is_none());
     }
 }

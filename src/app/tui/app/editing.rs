@@ -4,6 +4,7 @@
 use super::App;
 use crate::app::commands::check_pixel;
 use crate::app::edit::{Command, Edit, Editor};
+use crate::app::source::{LoadError, SceneText};
 use crate::app::tui::command_line::{CommandLine, Typed, remember};
 use crate::app::tui::component::Action;
 use crate::app::tui::focus::{Focus, Tab};
@@ -13,6 +14,7 @@ use crate::app::tui::panels::scroll::Scroll;
 use crate::geometry::Shape;
 use crate::scene::{Override, Reuse, Scene};
 use ratatui::crossterm::event::KeyEvent;
+use std::io::ErrorKind;
 use std::sync::Arc;
 
 impl App {
@@ -210,7 +212,21 @@ impl App {
     /// The editor of the scene's file, read now if there is none yet.
     pub(super) fn editor(&mut self) -> Result<&mut Editor, String> {
         if self.state.editor.is_none() {
-            let text = self.state.source.read().map_err(|e| e.to_string())?;
+            let text = match (self.state.source.read(), &self.state.text) {
+                (Ok(text), _) => text,
+                // The file was deleted or moved away: the editor starts from the text of
+                // the scene shown, so that `:write` can put it back.
+                (Err(LoadError::Read { source, .. }), Some(shown))
+                    if source.kind() == ErrorKind::NotFound =>
+                {
+                    SceneText {
+                        name: self.state.source.path().to_string_lossy().into_owned(),
+                        text: shown.clone().into(),
+                        folder: self.state.source.folder(),
+                    }
+                }
+                (Err(e), _) => return Err(e.to_string()),
+            };
             let shown = Reuse::of(&self.state.scene);
             let editor = Editor::new(&text.name, &text.text, &text.folder, shown).map_err(|e| {
                 format!("the scene file does not load as it is, so it cannot be edited here: {e}")
