@@ -310,8 +310,20 @@ fn a_name_given_twice_is_warned_of() {
     assert_eq!(
         twice.warnings(),
         [
-            "2 objects are named orange: a tree naming orange may mean any of them; give each a name of its own",
-            "2 lights are named sun: a tree naming sun may mean any of them; give each a name of its own"
+            "degenerate.toml:17:8: 2 objects are named orange (lines 13, 17): a tree naming orange may mean any of them; give each a name of its own",
+            "degenerate.toml:10:8: 2 lights are named sun (lines 7, 10): a tree naming sun may mean any of them; give each a name of its own"
+        ]
+    );
+    // A name the scene gives an unnamed object, written for another.
+    let unnamed = "[[spheres]]\ncenter = [0, 0, 0]\nradius = 0.5\n";
+    let clash = scene(&format!(
+        "{CAMERA}{light}{unnamed}{}",
+        ball(1.0).replace("orange", "sphere#1")
+    ));
+    assert_eq!(
+        clash.warnings(),
+        [
+            "degenerate.toml:13:8: 2 objects are named sphere#1 (line 13, and one not named: the scene names it so): a tree naming sphere#1 may mean any of them; give each a name of its own"
         ]
     );
     let once = scene(&format!("{CAMERA}{light}{}", ball(0.0)));

@@ -7,6 +7,7 @@ use super::read::Locator;
 use super::reuse::Outside;
 use super::spec::{CameraSpec, LessonSpec, MAX_PIXELS, MaterialRef, MaterialSpec, SceneFile};
 use super::values::Name;
+use super::warnings::named_twice;
 use super::{
     Antialias, Camera, Checker, Lesson, Light, Material, Object, Primitive, Probe, Scene,
     SceneError, Settings,
@@ -81,6 +82,18 @@ pub(super) fn build(
         .map(|o| o.name.as_str())
         .chain(meshes.iter().map(|m| m.name.as_str()))
         .collect();
+    // Where each name was written, in the order of `names` (an unnamed one was not).
+    let f = &file;
+    let written = (f.spheres.iter().map(|s| &s.name))
+        .chain(f.discs.iter().map(|d| &d.name))
+        .chain(f.planes.iter().map(|p| &p.name))
+        .chain(f.quads.iter().map(|q| &q.name))
+        .chain(f.triangles.iter().map(|t| &t.name))
+        .chain(f.meshes.iter().map(|m| &m.name));
+    let mut names_twice = named_twice(here, "objects", names.iter().copied().zip(written));
+    let light_names = lights.iter().map(|l| l.name.as_str());
+    let written = file.lights.iter().map(|l| &l.get_ref().name);
+    names_twice.extend(named_twice(here, "lights", light_names.zip(written)));
     let lesson = file
         .lesson
         .map(|spec| lesson(here, spec, (camera.width, camera.height), (&names, &lights)))
@@ -98,13 +111,16 @@ pub(super) fn build(
         meshes,
         primitives,
         lesson,
+        names_twice,
     })
 }
 
 /// The given name, or the kind and 1-based position: `sphere#2`.
-pub(super) fn name_or(name: &Option<Name>, kind: &str, index: usize) -> String {
-    name.as_ref()
-        .map_or_else(|| format!("{kind}#{}", index + 1), |n| n.0.clone())
+pub(super) fn name_or(name: &Option<Spanned<Name>>, kind: &str, index: usize) -> String {
+    name.as_ref().map_or_else(
+        || format!("{kind}#{}", index + 1),
+        |n| n.get_ref().0.clone(),
+    )
 }
 
 fn camera(here: &Locator, spec: &Spanned<CameraSpec>) -> Result<Camera, SceneError> {
@@ -246,7 +262,7 @@ fn objects(
     let mut objects = Vec::new();
     let mut add = |kind: &str,
                    index: usize,
-                   name: &Option<Name>,
+                   name: &Option<Spanned<Name>>,
                    shape: Shape,
                    material: &Option<Spanned<MaterialRef>>|
      -> Result<(), SceneError> {

@@ -65,6 +65,8 @@ pub struct Scene {
     pub accel: Accel,
     /// The `[lesson]` part of a lesson file.
     pub lesson: Option<Lesson>,
+    /// Warnings, at their lines, of a name given to two objects or two lights.
+    pub names_twice: Vec<String>,
 }
 
 /// The `[render]` settings.

@@ -83,7 +83,11 @@ pub(super) struct Locator<'t> {
 
 impl Locator<'_> {
     pub(super) fn at(&self, span: Range<usize>, message: String) -> SceneError {
-        SceneError::Invalid(Located::new(self.name, self.text, span, message))
+        SceneError::Invalid(self.located(span, message))
+    }
+
+    pub(super) fn located(&self, span: Range<usize>, message: String) -> Located {
+        Located::new(self.name, self.text, span, message)
     }
 }
 

@@ -170,7 +170,7 @@ fn default_epsilon() -> NonNegative {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct LightSpec {
-    pub name: Option<Name>,
+    pub name: Option<Spanned<Name>>,
     pub position: Point,
     #[serde(default = "white")]
     pub color: Rgb,
@@ -288,7 +288,7 @@ impl<'de> Deserialize<'de> for MaterialRef {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct SphereSpec {
-    pub name: Option<Name>,
+    pub name: Option<Spanned<Name>>,
     pub center: Point,
     pub radius: Positive,
     pub material: Option<Spanned<MaterialRef>>,
@@ -297,7 +297,7 @@ pub(super) struct SphereSpec {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct DiscSpec {
-    pub name: Option<Name>,
+    pub name: Option<Spanned<Name>>,
     pub center: Point,
     pub normal: Direction,
     pub radius: Positive,
@@ -307,7 +307,7 @@ pub(super) struct DiscSpec {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct PlaneSpec {
-    pub name: Option<Name>,
+    pub name: Option<Spanned<Name>>,
     pub point: Point,
     pub normal: Direction,
     pub material: Option<Spanned<MaterialRef>>,
@@ -316,7 +316,7 @@ pub(super) struct PlaneSpec {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct QuadSpec {
-    pub name: Option<Name>,
+    pub name: Option<Spanned<Name>>,
     pub corner: Point,
     pub edge_u: Direction,
     pub edge_v: Spanned<Direction>,
@@ -326,7 +326,7 @@ pub(super) struct QuadSpec {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct TriangleSpec {
-    pub name: Option<Name>,
+    pub name: Option<Spanned<Name>>,
     pub a: Point,
     pub b: Point,
     pub c: Spanned<Point>,
@@ -336,7 +336,7 @@ pub(super) struct TriangleSpec {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct MeshSpec {
-    pub name: Option<Name>,
+    pub name: Option<Spanned<Name>>,
     /// The OBJ file, relative to the scene file.
     pub file: Spanned<String>,
     pub material: Option<Spanned<MaterialRef>>,

@@ -1,8 +1,51 @@
 //! What a scene allows but its author probably did not mean: `check` says all of it,
 //! and every command that loads a scene says what its mesh files hold.
 
+use super::read::Locator;
+use super::values::Name;
 use super::{Light, Object, Scene, ShadowPolicy};
 use crate::geometry::Shape;
+use std::collections::BTreeMap;
+use toml::Spanned;
+
+/// A name given to two or more `kind` (objects, lights): a tree's "blocked by orange"
+/// and `:remove orange` could be of either. `names` are the final names (`sphere#2` for
+/// one not named), each with its name as written; a warning is located at the first
+/// name written again.
+pub(super) fn named_twice<'n>(
+    here: &Locator,
+    kind: &str,
+    names: impl Iterator<Item = (&'n str, &'n Option<Spanned<Name>>)>,
+) -> Vec<String> {
+    let mut seen: BTreeMap<&str, Vec<Option<usize>>> = BTreeMap::new();
+    for (name, written) in names {
+        let at = written.as_ref().map(|n| n.span().start);
+        seen.entry(name).or_default().push(at);
+    }
+    seen.into_iter()
+        .filter(|(_, places)| places.len() > 1)
+        .map(|(name, places)| {
+            let written: Vec<usize> = places.iter().flatten().copied().collect();
+            let lines: Vec<String> = (written.iter())
+                .map(|&at| here.located(at..at, String::new()).line.to_string())
+                .collect();
+            let mut at_lines = match lines.len() {
+                1 => format!("line {}", lines[0]),
+                _ => format!("lines {}", lines.join(", ")),
+            };
+            if places.len() > written.len() {
+                at_lines += ", and one not named: the scene names it so";
+            }
+            let message = format!(
+                "{} {kind} are named {name} ({at_lines}): a tree naming {name} may mean any of them; give each a name of its own",
+                places.len(),
+            );
+            // Where it is written again; the first place if only one was written.
+            let at = written.get(1).or(written.first()).copied().unwrap_or(0);
+            here.located(at..at, message).brief()
+        })
+        .collect()
+}
 
 impl Scene {
     /// Things that are allowed but probably not meant, for `check`: the meshes' (see
@@ -15,24 +58,7 @@ impl Scene {
         if self.objects.is_empty() && self.meshes.is_empty() {
             warnings.push("the scene has no objects: every pixel is background".to_string());
         }
-        // A name given twice: a tree's "blocked by orange" and `:remove orange` could be
-        // of either.
-        let objects = self.objects.iter().map(|o| &o.name);
-        let named = objects.chain(self.meshes.iter().map(|m| &m.name));
-        for (kind, names) in [
-            ("objects", named.collect::<Vec<_>>()),
-            ("lights", self.lights.iter().map(|l| &l.name).collect()),
-        ] {
-            let mut seen = std::collections::BTreeMap::new();
-            for name in names {
-                *seen.entry(name).or_insert(0) += 1;
-            }
-            for (name, count) in seen.into_iter().filter(|&(_, n)| n > 1) {
-                warnings.push(format!(
-                    "{count} {kind} are named {name}: a tree naming {name} may mean any of them; give each a name of its own"
-                ));
-            }
-        }
+        warnings.extend(self.names_twice.iter().cloned());
         if self.lights.is_empty() {
             warnings.push("the scene has no lights: surfaces get only ambient light".to_string());
         }
