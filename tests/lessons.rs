@@ -234,6 +234,18 @@ fn a_probe_outside_the_image_is_left_out_and_warned_of_where_it_is_written() {
     assert_eq!(lesson.probes.len(), kept.probes.len() - 1);
     assert_eq!(lesson.questions.len(), kept.questions.len() - 2);
     assert!(lesson.probes.iter().all(|p| p.pixel != (400, 87)));
+    // The others keep the numbers they have in the file, as check's messages give them.
+    let probes: Vec<usize> = lesson.probes.iter().map(|p| p.number).collect();
+    assert_eq!(probes, [2, 3, 4]);
+    let questions: Vec<usize> = lesson.questions.iter().map(|q| q.number).collect();
+    assert_eq!(questions, [2, 3]);
+    let misquoted = Scene::parse(&l.name(), &text.replace("{0.1233|", "{0.9|")).unwrap();
+    let (_, problems) = raytree::quiz::check_lesson(&misquoted);
+    assert_eq!(problems.len(), 1, "{problems:?}");
+    assert!(
+        problems[0].starts_with("lesson 6, probe 3: "),
+        "{problems:?}"
+    );
     let line = text.lines().position(|l| l.contains("[400, 87]")).unwrap() + 1;
     let warnings = scene.warnings();
     assert_eq!(

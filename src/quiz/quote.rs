@@ -115,6 +115,7 @@ fn parse(mark: &str, pixel: Option<(u32, u32)>) -> Result<Quote, String> {
     Ok(Quote {
         written: written.to_string(),
         question: Question {
+            number: 0,
             ask: String::new(),
             pixel,
             ray,
@@ -192,14 +193,18 @@ pub fn check_lesson(scene: &Scene) -> (usize, Vec<String>) {
     // Where each text is written, the text, and the pixel its marks default to.
     type Place<'a> = (String, &'a str, Option<(u32, u32)>);
     let mut texts: Vec<Place> = vec![("the lesson's text".into(), &lesson.text, None)];
-    for (i, probe) in lesson.probes.iter().enumerate() {
-        texts.push((format!("probe {}", i + 1), &probe.note, Some(probe.pixel)));
+    for probe in &lesson.probes {
+        texts.push((
+            format!("probe {}", probe.number),
+            &probe.note,
+            Some(probe.pixel),
+        ));
     }
     for (i, exercise) in lesson.exercises.iter().enumerate() {
         texts.push((format!("exercise {}", i + 1), exercise, None));
     }
-    for (i, q) in lesson.questions.iter().enumerate() {
-        texts.push((format!("question {}", i + 1), &q.ask, Some(q.pixel)));
+    for q in &lesson.questions {
+        texts.push((format!("question {}", q.number), &q.ask, Some(q.pixel)));
     }
     let (mut checked, mut problems) = (0, Vec::new());
     for (place, text, pixel) in texts {

@@ -93,6 +93,7 @@ mod tests {
     /// A question of the primary ray's t, to within 0.001.
     fn t_question() -> Question {
         Question {
+            number: 1,
             ask: "t?".into(),
             pixel: (1, 2),
             ray: RayPathSpec(Vec::new()),

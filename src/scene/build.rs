@@ -368,10 +368,11 @@ fn lesson(
         fits
     };
     let mut probes = Vec::new();
-    for probe in spec.probes {
+    for (i, probe) in spec.probes.into_iter().enumerate() {
         if inside("probe", &probe.pixel) {
             let [x, y] = probe.pixel.into_inner();
             probes.push(Probe {
+                number: i + 1,
                 pixel: (x, y),
                 note: probe.note.0,
             });
@@ -388,10 +389,10 @@ fn lesson(
     }
     // Each question is checked whole, inside the image or not.
     let (mut questions, mut questions_left_out) = (Vec::new(), 0);
-    for q in spec.questions {
+    for (i, q) in spec.questions.into_iter().enumerate() {
         let q = q.into_inner();
         let pixel = q.pixel.clone();
-        let question = super::question::build(here, q, (objects, lights))?;
+        let question = super::question::build(here, i + 1, q, (objects, lights))?;
         if inside("question", &pixel) {
             questions.push(question);
         } else {

@@ -226,6 +226,8 @@ impl Scene {
 /// A pixel worth looking at, in full-resolution image coordinates.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Probe {
+    /// Its number among the lesson's probes as written, from 1 (one left out counts).
+    pub number: usize,
     /// The pixel.
     pub pixel: (u32, u32),
     /// What to look for in its tree.

@@ -13,6 +13,9 @@ use std::str::FromStr;
 /// One question of a lesson.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Question {
+    /// Its number among the lesson's questions as written, from 1 (one left out counts;
+    /// 0 for a question a quoted number makes). The quiz numbers those it asks anew.
+    pub number: usize,
     /// The question in words, as the student reads it.
     pub ask: String,
     /// The pixel whose tree holds the ray.
@@ -273,9 +276,10 @@ impl FromStr for Quantity {
     }
 }
 
-/// A question of the file, its path, quantity, names and changes checked.
+/// Question `number` of the file, its path, quantity, names and changes checked.
 pub(super) fn build(
     here: &Locator,
+    number: usize,
     spec: QuestionSpec,
     (objects, lights): (&[&str], &[Light]),
 ) -> Result<Question, SceneError> {
@@ -336,6 +340,7 @@ pub(super) fn build(
         })
         .collect::<Result<_, _>>()?;
     Ok(Question {
+        number,
         ask: spec.ask.0,
         pixel: (x, y),
         ray,

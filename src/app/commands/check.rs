@@ -28,8 +28,7 @@ impl Check {
         let questions = scene.lesson.as_ref().map_or(&[][..], |l| &l.questions);
         let unanswered = questions
             .iter()
-            .enumerate()
-            .filter_map(|(i, q)| super::quiz::answer(&text, settings, i, q).err())
+            .filter_map(|q| super::quiz::answer(&text, settings, q).err())
             .map(|e| e.brief())
             .collect();
         print(&summary(&scene, (questions.len(), unanswered)))

@@ -61,8 +61,7 @@ impl Quiz {
         // found before the student is asked anything.
         let answers = questions
             .iter()
-            .enumerate()
-            .map(|(i, q)| answer(&text, &[], i, q))
+            .map(|q| answer(&text, &[], q))
             .collect::<Result<Vec<_>, _>>()
             .map_err(LoadError::from)?;
         if self.key {
@@ -112,13 +111,12 @@ impl Quiz {
     }
 }
 
-/// The tracer's answer to question `i` (from 0), in the scene with `settings` and the
+/// The tracer's answer to `question`, in the scene with `settings` and the
 /// question's changes made; a question it cannot answer is an error at the question's
 /// place in the file.
 pub(super) fn answer(
     text: &SceneText,
     settings: &[Override],
-    i: usize,
     question: &Question,
 ) -> Result<Answer, SceneError> {
     let settings: Vec<Override> = settings.iter().chain(&question.set).cloned().collect();
@@ -126,12 +124,7 @@ pub(super) fn answer(
     quiz::answer(&scene, question).map_err(|e| {
         let message = format!(
             "question {} (pixel {},{}, ray {}, {}) cannot be answered: {}",
-            i + 1,
-            e.x,
-            e.y,
-            e.ray,
-            e.quantity,
-            e.why
+            question.number, e.x, e.y, e.ray, e.quantity, e.why
         );
         let place = Located::new(&text.name, &text.text, question.written.clone(), message);
         SceneError::Invalid(place)
