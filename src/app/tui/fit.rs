@@ -97,11 +97,15 @@ pub fn quote(text: &str, room: usize, indent: usize) -> Vec<String> {
 /// after a space as [`quote`] does, each line after the first two columns under the
 /// first's indent (pseudo-code, a comparison's row).
 pub fn hang(line: &str, room: usize) -> Vec<String> {
-    let indent = line.len() - line.trim_start().len();
-    let mut lines = quote(line.trim_start(), room, indent + 2);
-    if let Some(first) = lines.first_mut() {
-        *first = format!("{}{}", &line[..indent], first.trim_start());
-    }
+    let text = line.trim_start();
+    let indent = line.len() - text.len();
+    // The first line has the room its own indent leaves; the lines after it two less.
+    let Some(first) = quote(text, room, indent).into_iter().next() else {
+        return Vec::new();
+    };
+    let head = &first[indent.min(room.saturating_sub(1))..];
+    let mut lines = vec![format!("{}{head}", &line[..indent])];
+    lines.extend(quote(&text[head.len()..], room, indent + 2));
     lines
 }
 
@@ -238,7 +242,18 @@ fn split_inside(line: &str, room: usize, indent: usize) -> (String, String) {
 
 #[cfg(test)]
 mod tests {
-    use super::{clip, pack, quote, wrap};
+    use super::{clip, hang, pack, quote, wrap};
+
+    #[test]
+    fn a_hung_line_fills_its_first_line_and_hangs_the_rest_two_in() {
+        let line = "    for each light Li: shade the point";
+        assert_eq!(
+            hang(line, 24),
+            ["    for each light Li: ", "      shade the point"]
+        );
+        assert_eq!(hang(line, 80), [line]);
+        assert!(hang("", 10).is_empty());
+    }
 
     #[test]
     fn packed_words_stay_whole_where_a_line_holds_them() {
