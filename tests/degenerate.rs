@@ -389,3 +389,38 @@ fn a_ray_through_thousands_of_overlapping_objects_keeps_a_bounded_record() {
     assert_eq!(tests, raytree::tree::MAX_TESTS);
     assert!(tree.truncated);
 }
+
+#[test]
+fn a_list_longer_than_its_value_is_refused_not_cut() {
+    // `[f64; 3]` as serde reads it would take the first three and pass over the rest.
+    let cases = [
+        (
+            "[camera]\neye = [0, 1, 6, 1]\nlook_at = [0, 0, 0]\n",
+            "2:7: expected an array of length 3, found 4 values",
+        ),
+        (
+            "[camera]\neye = [0, 1, 6]\nlook_at = [0, 0, 0]\nup = [0, 1, 0, 0]\n",
+            "4:6: expected an array of length 3, found 4 values",
+        ),
+        (
+            &format!("{CAMERA}[materials.red]\ncolor = [1, 0, 0, 1]\n"),
+            "7:9: expected an array of length 3, found 4 values",
+        ),
+        (
+            &format!(
+                "{CAMERA}[materials.floor]\nchecker = {{ colors = [[1, 1, 1], [0, 0, 0], [1, 0, 0]], size = 1 }}\n"
+            ),
+            "7:22: expected an array of length 2, found 3 values",
+        ),
+        (
+            &format!(
+                "{CAMERA}[lesson]\nnumber = 30\ntitle = \"t\"\ntext = \"x\"\nprobes = [{{ pixel = [1, 2, 3], note = \"n\" }}]\n"
+            ),
+            "10:21: expected an array of length 2, found 3 values",
+        ),
+    ];
+    for (text, said) in cases {
+        let error = Scene::parse("long.toml", text).unwrap_err().brief();
+        assert_eq!(error, format!("long.toml:{said}"), "{text}");
+    }
+}

@@ -10,16 +10,24 @@ use raytree::tree::RayTree;
 fn parse(text: &str) -> Option<Scene> {
     match Scene::parse("fuzz.toml", text) {
         Ok(scene) => Some(scene),
-        Err(SceneError::Invalid(at)) => {
+        Err(e @ (SceneError::Invalid(_) | SceneError::Several(_))) => {
             let lines = text.split('\n').count();
-            assert!(
-                at.line >= 1 && at.line <= lines,
-                "line {} of {lines}: {}",
-                at.line,
-                at.message
-            );
-            assert!(at.column >= 1, "column {}", at.column);
-            assert!(!at.message.is_empty());
+            assert!(e.places().len() <= raytree::scene::MAX_FAULTS);
+            for at in e.places() {
+                assert!(
+                    at.line >= 1 && at.line <= lines,
+                    "line {} of {lines}: {}",
+                    at.line,
+                    at.message
+                );
+                assert!(at.column >= 1, "column {}", at.column);
+                assert!(!at.message.is_empty());
+            }
+            let order = e
+                .places()
+                .windows(2)
+                .all(|w| (w[0].line, w[0].column) <= (w[1].line, w[1].column));
+            assert!(order, "in the order of the text: {e}");
             None
         }
         Err(other) => panic!("text can only be invalid, not {other}"),

@@ -6,7 +6,7 @@ use super::limits::{MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_QUESTIONS};
 use super::read::Locator;
 use super::reuse::Outside;
 use super::spec::{CameraSpec, LessonSpec, MAX_PIXELS, MaterialRef, MaterialSpec, SceneFile};
-use super::values::Name;
+use super::values::{Exactly, Name};
 use super::warnings::named_twice;
 use super::{
     Antialias, Camera, Checker, Lesson, Light, Material, Object, Primitive, Probe, Scene,
@@ -246,7 +246,7 @@ fn material(spec: &MaterialSpec, name: String) -> Material {
         ior: spec.ior.0,
         fresnel: spec.fresnel,
         checker: spec.checker.as_ref().map(|c| Checker {
-            colors: [c.colors[0].0, c.colors[1].0],
+            colors: c.colors.0.map(|c| c.0),
             size: c.size.0,
         }),
     }
@@ -356,8 +356,8 @@ fn lesson(
     // A pixel outside the image (a copy of a lesson made smaller) is left out, and said:
     // the lesson's table does not stop its scene from being drawn.
     let mut left_out = Vec::new();
-    let mut inside = |what: &str, pixel: &Spanned<[u32; 2]>| {
-        let [x, y] = *pixel.get_ref();
+    let mut inside = |what: &str, pixel: &Spanned<Exactly<u32, 2>>| {
+        let [x, y] = pixel.get_ref().0;
         let fits = x < width && y < height;
         if !fits {
             let why = format!(
@@ -370,7 +370,7 @@ fn lesson(
     let mut probes = Vec::new();
     for (i, probe) in spec.probes.into_iter().enumerate() {
         if inside("probe", &probe.pixel) {
-            let [x, y] = probe.pixel.into_inner();
+            let [x, y] = probe.pixel.into_inner().0;
             probes.push(Probe {
                 number: i + 1,
                 pixel: (x, y),

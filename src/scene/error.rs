@@ -8,6 +8,10 @@ pub enum SceneError {
     /// A value, key or the syntax at a line and column of the text.
     #[error("{0}")]
     Invalid(Located),
+    /// Several values, each at its line and column, in the order of the text (at most
+    /// [`MAX_FAULTS`](crate::scene::MAX_FAULTS)).
+    #[error("{}", several(.0))]
+    Several(Vec<Located>),
     /// A `--set KEY=VALUE` setting that cannot be applied to the text.
     #[error("--set {}: {}", printable::line(setting), printable::line(reason))]
     Override {
@@ -71,13 +75,36 @@ impl Located {
 }
 
 impl SceneError {
-    /// The error on one line: a located one without its line shown.
+    /// The error on one line: a located one without its line shown, the first of
+    /// several with the count of the others.
     pub fn brief(&self) -> String {
         match self {
             SceneError::Invalid(at) => at.brief(),
+            SceneError::Several(faults) => {
+                format!("{} (and {} more)", faults[0].brief(), faults.len() - 1)
+            }
             other => other.to_string(),
         }
     }
+
+    /// Each place of the error, in the order of the text.
+    pub fn places(&self) -> &[Located] {
+        match self {
+            SceneError::Invalid(at) => std::slice::from_ref(at),
+            SceneError::Several(faults) => faults,
+            SceneError::Override { .. } => &[],
+        }
+    }
+}
+
+/// Several faults, each with its line shown, then how many and what may follow.
+fn several(faults: &[Located]) -> String {
+    let each: Vec<String> = faults.iter().map(Located::to_string).collect();
+    format!(
+        "{}\n\n{} errors; fixing them may show more: a table with an error is not read further",
+        each.join("\n\n"),
+        faults.len()
+    )
 }
 
 fn floor_char_boundary(text: &str, mut index: usize) -> usize {

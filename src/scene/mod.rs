@@ -7,6 +7,7 @@ mod build;
 mod camera;
 mod document;
 mod error;
+mod faults;
 mod light;
 mod limits;
 mod mesh;
@@ -24,6 +25,7 @@ pub use antialias::Antialias;
 pub use camera::Camera;
 pub use document::{Change, LISTS, SceneDocument};
 pub use error::{Located, SceneError};
+pub use faults::MAX_FAULTS;
 pub use light::{Light, LightShape};
 pub use limits::{
     MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_QUESTIONS, MAX_TABLES, MAX_TEXT_BYTES,

@@ -283,7 +283,7 @@ pub(super) fn build(
     spec: QuestionSpec,
     (objects, lights): (&[&str], &[Light]),
 ) -> Result<Question, SceneError> {
-    let [x, y] = *spec.pixel.get_ref();
+    let [x, y] = spec.pixel.get_ref().0;
     let ray = match &spec.ray {
         Some(ray) => ray.get_ref().parse().map_err(|e| here.at(ray.span(), e))?,
         None => RayPathSpec(Vec::new()),

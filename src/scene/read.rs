@@ -5,7 +5,7 @@ use super::limits::{MAX_TABLES, too_many_tables};
 use super::plain::{self, PLAIN_FROM};
 use super::reuse::Outside;
 use super::spec::SceneFile;
-use super::{Located, MeshFiles, Override, Reuse, Scene, SceneError, build, overrides, wording};
+use super::{Located, MeshFiles, Override, Reuse, Scene, SceneError, build, overrides};
 use std::ops::Range;
 
 impl Scene {
@@ -117,11 +117,7 @@ pub(super) fn read_and_build(
                     ),
                 ));
             }
-            toml::from_str(text).map_err(|e| {
-                let span = e.span().unwrap_or(0..0);
-                let message = wording::plainer(e.message(), text, span.clone());
-                here.at(span, message)
-            })?
+            toml::from_str(text).map_err(|e| super::faults::of(&here, text, e))?
         }
     };
     build::build(&here, file, outside)

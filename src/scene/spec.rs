@@ -4,7 +4,7 @@
 
 use super::ShadowPolicy;
 use super::values::{
-    Bounded, Direction, Fraction, Name, NonNegative, Point, Positive, Rgb, Text, Title,
+    Bounded, Direction, Exactly, Fraction, Name, NonNegative, Point, Positive, Rgb, Text, Title,
 };
 use crate::trace::ToneMap;
 use glam::DVec3;
@@ -250,7 +250,7 @@ impl MaterialSpec {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct CheckerSpec {
-    pub colors: [Rgb; 2],
+    pub colors: Exactly<Rgb, 2>,
     #[serde(default = "unit")]
     pub size: Positive,
 }
@@ -367,7 +367,7 @@ pub(super) struct LessonSpec {
 #[serde(deny_unknown_fields)]
 pub(super) struct QuestionSpec {
     pub ask: Text,
-    pub pixel: Spanned<[u32; 2]>,
+    pub pixel: Spanned<Exactly<u32, 2>>,
     pub ray: Option<Spanned<String>>,
     pub quantity: Spanned<String>,
     pub object: Option<Spanned<Name>>,
@@ -380,6 +380,6 @@ pub(super) struct QuestionSpec {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct ProbeSpec {
-    pub pixel: Spanned<[u32; 2]>,
+    pub pixel: Spanned<Exactly<u32, 2>>,
     pub note: Text,
 }

@@ -3,8 +3,10 @@
 
 use super::limits::MAX_TEXT_BYTES;
 use glam::DVec3;
-use serde::de::{Deserializer, Error};
+use serde::de::{Deserializer, Error, SeqAccess, Visitor};
 use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::marker::PhantomData;
 
 /// The largest magnitude any scene number may have. Squares and products of such
 /// numbers (the sphere quadratic squares distances) stay far from f64 overflow.
@@ -22,6 +24,34 @@ where
     let value = T::deserialize(deserializer)?;
     check(&value).map_err(D::Error::custom)?;
     Ok(value)
+}
+
+/// `N` values in brackets, no more and no fewer: serde's arrays take the first `N` of a
+/// longer list and pass over the rest, which would read `color = [1, 0, 0, 1]` as red.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Exactly<T, const N: usize>(pub [T; N]);
+
+impl<'de, T: Deserialize<'de>, const N: usize> Deserialize<'de> for Exactly<T, N> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct List<T, const N: usize>(PhantomData<T>);
+        impl<'de, T: Deserialize<'de>, const N: usize> Visitor<'de> for List<T, N> {
+            type Value = [T; N];
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                write!(f, "an array of length {N}")
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut list: A) -> Result<[T; N], A::Error> {
+                let mut values = Vec::with_capacity(N);
+                while let Some(value) = list.next_element()? {
+                    values.push(value);
+                }
+                let found = values.len();
+                values
+                    .try_into()
+                    .map_err(|_| A::Error::invalid_length(found, &self))
+            }
+        }
+        d.deserialize_seq(List(PhantomData)).map(Exactly)
+    }
 }
 
 fn finite(x: f64) -> Result<(), String> {
@@ -111,7 +141,7 @@ pub struct Point(pub DVec3);
 
 impl<'de> Deserialize<'de> for Point {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        checked(d, finite_vector).map(|v| Point(DVec3::from_array(v)))
+        checked(d, |v: &Exactly<f64, 3>| finite_vector(&v.0)).map(|v| Point(DVec3::from_array(v.0)))
     }
 }
 
@@ -121,7 +151,7 @@ pub struct Direction(pub DVec3);
 
 impl<'de> Deserialize<'de> for Direction {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        checked(d, |v: &[f64; 3]| {
+        checked(d, |Exactly(v): &Exactly<f64, 3>| {
             finite_vector(v)?;
             let length_squared = DVec3::from_array(*v).length_squared();
             if v.iter().all(|&c| c == 0.0) {
@@ -137,7 +167,7 @@ impl<'de> Deserialize<'de> for Direction {
             }
             Ok(())
         })
-        .map(|v| Direction(DVec3::from_array(v)))
+        .map(|v| Direction(DVec3::from_array(v.0)))
     }
 }
 
@@ -148,7 +178,7 @@ pub struct Rgb(pub DVec3);
 
 impl<'de> Deserialize<'de> for Rgb {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        checked(d, |v: &[f64; 3]| {
+        checked(d, |Exactly(v): &Exactly<f64, 3>| {
             finite_vector(v)?;
             if v.iter().any(|&c| c < 0.0) {
                 return Err(format!(
@@ -158,7 +188,7 @@ impl<'de> Deserialize<'de> for Rgb {
             }
             Ok(())
         })
-        .map(|v| Rgb(DVec3::from_array(v)))
+        .map(|v| Rgb(DVec3::from_array(v.0)))
     }
 }
 

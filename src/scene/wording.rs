@@ -63,7 +63,8 @@ pub(super) fn plainer(message: &str, text: &str, span: Range<usize>) -> String {
         "invalid basic string, expected `\"`" => {
             "expected `\"` to close the string opened on this line".to_string()
         }
-        _ => header_plainer(message, at)
+        // A header starts its line; `[[1, 1, 1]]` after `colors =` is a value.
+        _ => (line_start.then(|| header_plainer(message, at)).flatten())
             .or_else(|| serde_plainer(message))
             .unwrap_or_else(|| message.to_string()),
     }
@@ -287,6 +288,16 @@ mod tests {
         for (message, text, plain) in cases {
             assert_eq!(plainer(message, text, 0..text.len()), plain, "{text}");
         }
+    }
+
+    #[test]
+    fn a_list_of_arrays_after_a_key_is_not_a_header() {
+        let text = "colors = [[1, 1, 1]]\n";
+        let message = "invalid length 1, expected an array of length 2";
+        assert_eq!(
+            plainer(message, text, 9..20),
+            "expected an array of length 2, found 1 value"
+        );
     }
 
     #[test]
