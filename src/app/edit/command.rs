@@ -200,10 +200,16 @@ impl Command {
                 })
             }
             "remove" | "rm" => {
-                arguments(1)?;
-                Command::Edit(Edit::Remove {
-                    name: rest[0].clone(),
-                })
+                // A name may hold spaces (`left end`), and may be quoted as TOML writes it.
+                let name = rest.join(" ");
+                let name = match name.strip_prefix('"').and_then(|n| n.strip_suffix('"')) {
+                    Some(inner) => inner.to_string(),
+                    None => name,
+                };
+                if name.is_empty() {
+                    return Err("remove: expected a name, such as remove sphere#2".into());
+                }
+                Command::Edit(Edit::Remove { name })
             }
             "undo" | "u" => {
                 arguments(0)?;
@@ -284,9 +290,22 @@ pub fn words(line: &str) -> Vec<String> {
     out
 }
 
-/// What the last word of `line` may become: the whole lines, sorted, that completing
-/// it gives (the commands, the document's keys and names, the kinds and their keys).
+/// What the last word of `line` (for `remove`, the rest of it) may become: the whole
+/// lines, sorted, that completing it gives (the commands, the document's keys and
+/// names, the kinds and their keys).
 pub fn complete(line: &str, doc: &SceneDocument) -> Vec<String> {
+    // A name to remove is the rest of the line, spaces and all (`remove left e`).
+    if let Some((remove, typed)) = line.split_once(' ')
+        && (remove == "remove" || remove == "rm")
+    {
+        let mut out: Vec<String> = (doc.names().into_iter())
+            .filter(|name| name.starts_with(typed.trim_start()))
+            .map(|name| format!("{remove} {name}"))
+            .collect();
+        out.sort();
+        out.dedup();
+        return out;
+    }
     let ends_in_space = line.ends_with(char::is_whitespace);
     let mut words = words(line);
     let last = if ends_in_space || words.is_empty() {
@@ -313,7 +332,6 @@ pub fn complete(line: &str, doc: &SceneDocument) -> Vec<String> {
             .find(|(k, _)| k == kind)
             .map(|(_, fields)| fields.iter().map(|f| format!("{f}=")).collect())
             .unwrap_or_default(),
-        [remove] if remove == "remove" || remove == "rm" => doc.names(),
         _ => Vec::new(),
     };
     let mut out: Vec<String> = candidates

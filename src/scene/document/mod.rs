@@ -199,8 +199,19 @@ impl SceneDocument {
 
     /// The dotted key of the object, light or material called `name`: `spheres.2`,
     /// `lights.0`, `materials.glass`. An entry without a name of its own is called by its
-    /// kind and position, `sphere#3`, as the scene calls it.
+    /// kind and position, `sphere#3`, as the scene calls it. The dotted key itself names
+    /// it too.
     pub fn find(&self, name: &str) -> Option<String> {
+        if let Some((list, entry)) = name.split_once('.')
+            && (list == "materials" || LISTS.iter().any(|(l, _)| *l == list))
+            && let Some(entries) = self.doc.get(list)
+        {
+            let there = match entry.parse::<usize>() {
+                Ok(i) => entries.get(i).is_some(),
+                Err(_) => list == "materials" && entries.get(entry).is_some(),
+            };
+            return there.then(|| name.to_string());
+        }
         for (list, kind) in LISTS {
             let Some(entries) = self.doc.get(list) else {
                 continue;
@@ -230,7 +241,7 @@ impl SceneDocument {
     pub fn remove(&mut self, name: &str) -> Result<String, String> {
         let key = self.find(name).ok_or_else(|| {
             format!(
-                "there is no object, light or material named \"{}\"",
+                "there is no object, light or material named \"{}\" (name one as the scene does, such as left end or sphere#2, or by its key, such as spheres.0)",
                 printable::line(name)
             )
         })?;

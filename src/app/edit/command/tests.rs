@@ -112,3 +112,26 @@ fn pixel_takes_its_numbers_as_typed() {
             .starts_with("pixel: expected X,Y")
     );
 }
+
+#[test]
+fn a_name_with_spaces_is_removed_as_completion_writes_it() {
+    let text = "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\n[[triangles]]\nname = \"left end\"\na = [0, 0, 0]\nb = [1, 0, 0]\nc = [0, 1, 0]\n[[triangles]]\nname = \"right end\"\na = [0, 0, 1]\nb = [1, 0, 1]\nc = [0, 1, 1]\n";
+    let doc = SceneDocument::parse(text).unwrap();
+    assert_eq!(complete("remove l", &doc), ["remove left end"]);
+    assert_eq!(complete("rm right e", &doc), ["rm right end"]);
+    let name = |line: &str| match Command::parse(line) {
+        Ok(Command::Edit(Edit::Remove { name })) => name,
+        other => panic!("{other:?}"),
+    };
+    assert_eq!(name("remove left end"), "left end");
+    assert_eq!(name("remove \"left end\""), "left end");
+    assert!(Command::parse("remove").unwrap_err().contains("expected a name"));
+    // Each names the entry, as does its key.
+    let mut doc = doc;
+    assert_eq!(doc.find("left end").as_deref(), Some("triangles.0"));
+    assert_eq!(doc.find("triangles.1").as_deref(), Some("triangles.1"));
+    assert_eq!(doc.find("triangles.2"), None);
+    assert_eq!(doc.remove("triangles.1").as_deref(), Ok("triangles.1"));
+    let refused = doc.remove("left  end").unwrap_err();
+    assert!(refused.contains("or by its key, such as spheres.0"), "{refused}");
+}
