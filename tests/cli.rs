@@ -1326,3 +1326,25 @@ fn diff_compares_a_lesson_with_a_file_given_after_it() {
         "error: with --lesson N, give one scene file at most: the one to compare with the lesson\n"
     );
 }
+
+#[test]
+fn a_lessons_path_where_there_is_no_copy_points_to_the_built_in_lesson() {
+    let dir = scratch();
+    let out = Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args(["tree", "lessons/01-first-ray.toml", "--pixel", "1,1"])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(
+        stderr(&out),
+        "error: lessons/01-first-ray.toml: no such file here, but lesson 1 is built in: give --lesson 1 instead of the path (raytree lessons --export DIR writes every lesson's file)\n"
+    );
+    // Another missing file is said as before.
+    let out = raytree(&["tree", "lessons/nothing.toml", "--pixel", "1,1"]);
+    assert!(
+        stderr(&out).contains("cannot read the scene"),
+        "{}",
+        stderr(&out)
+    );
+}

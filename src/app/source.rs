@@ -207,7 +207,8 @@ impl SceneSource {
 
 /// Read a scene file's text, refusing anything but a small regular file of UTF-8 text.
 pub fn read_scene_file(path: &Path) -> Result<String, LoadError> {
-    let bytes = read_regular_file(path, MAX_FILE_BYTES, "scene", "a scene file (.toml)")?;
+    let bytes = read_regular_file(path, MAX_FILE_BYTES, "scene", "a scene file (.toml)")
+        .map_err(|e| built_in_lesson(path, e))?;
     String::from_utf8(bytes).map_err(|e| LoadError::Unfit {
         file: path.to_path_buf(),
         reason: format!(
@@ -215,6 +216,26 @@ pub fn read_scene_file(path: &Path) -> Result<String, LoadError> {
             e.utf8_error().valid_up_to()
         ),
     })
+}
+
+/// A lesson's file named where there is none (a lesson's text run outside a copy of the
+/// sources): the lesson is built in, which the error says.
+fn built_in_lesson(path: &Path, error: LoadError) -> LoadError {
+    let missing = matches!(&error, LoadError::Read { source, .. } if source.kind() == std::io::ErrorKind::NotFound);
+    let name = path.file_name().and_then(|n| n.to_str());
+    match lesson::all()
+        .iter()
+        .find(|l| missing && name == Some(l.file_name))
+    {
+        Some(l) => LoadError::Unfit {
+            file: path.to_path_buf(),
+            reason: format!(
+                "no such file here, but lesson {n} is built in: give --lesson {n} instead of the path (raytree lessons --export DIR writes every lesson's file)",
+                n = l.number
+            ),
+        },
+        None => error,
+    }
 }
 
 /// Read a whole regular file of at most `limit` bytes, refusing anything else (a FIFO
