@@ -31,18 +31,18 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     // The pixel's colour in bytes would give a colour's answer away: none show.
     assert!(asking.contains("= rgb ▒▒▒ "), "{asking}");
     // A slip is asked again, the answer still hidden; a decimal comma is a point.
-    let keys: Vec<_> = "4.6.".chars().map(Char).chain([Enter]).collect();
+    let keys: Vec<_> = "4.6.1".chars().map(Char).chain([Enter]).collect();
     press(&mut app, &keys);
     let slipped = screen(&mut app, 160, 50);
     assert!(
-        slipped.contains("\"4.6.\" is not a number: type one, such as 0.25 (or 0,25)"),
+        slipped.contains("\"4.6.1\" is not a number: type one, such as 0.25 (or 0,25)"),
         "{slipped}"
     );
     assert!(slipped.contains("your prediction> "), "{slipped}");
     assert!(!slipped.contains("4.607"), "{slipped}");
     // The question is said again after the slip, and after a blank line alone.
     assert!(
-        slipped.contains("(or 0,25) · Question 1 of 4, ray primary: "),
+        slipped.contains("(or 0,25) · Question 1 of 4, ray primary:"),
         "{slipped}"
     );
     press(&mut app, &[Enter]);

@@ -116,8 +116,8 @@ impl Answer {
                 Some(_) => Judgement::Wrong(None),
                 None => Judgement::NotAWord,
             },
-            Value::Number(x) => match verdict::decimal(guess).parse::<f64>() {
-                Ok(g) if g.is_finite() => {
+            Value::Number(x) => match verdict::number_guessed(guess) {
+                Some(g) if g.is_finite() => {
                     let off = (g - x).abs();
                     if off <= self.tolerance(question) {
                         Judgement::Right

@@ -8,7 +8,7 @@ use std::borrow::Cow;
 
 impl Answer {
     /// What to tell the student of a `guess` judged `judgement`; for a slip, a guess that
-    /// is no answer at all (`abc` for a number, `misses` for an outcome), the error says
+    /// is no answer at all (`abc` for a number, `a miss` for an outcome), the error says
     /// so, and the guess is asked for again where it is typed, so that a slip does not
     /// give the answer away.
     pub fn verdict(
@@ -34,7 +34,15 @@ impl Answer {
                 "\"{guess}\" is not a number: type one, such as 0.25 (or 0,25)"
             )),
             Judgement::NotAWord => {
-                let words: Vec<&str> = Outcome::ALL.iter().map(|o| o.name()).collect();
+                // The words the question offers (`hit or miss?`), else every outcome's.
+                let ask = question.ask.to_lowercase();
+                let all = Outcome::ALL.iter().map(|o| o.name());
+                let offered: Vec<&str> = all.clone().filter(|w| ask.contains(w)).collect();
+                let words = if offered.is_empty() {
+                    all.collect()
+                } else {
+                    offered
+                };
                 Err(format!(
                     "\"{guess}\" is not one of the words asked for: {}",
                     words.join(", ")
@@ -44,15 +52,17 @@ impl Answer {
     }
 }
 
-/// A word guessed, as an outcome's name (in any case, a full stop or such after it), or
-/// None when it is none. The name may come first in the tree's own words for the ray
-/// (`cut by max depth`, `blocked by orange`): the words after it are not judged, but for
-/// a cut by weight (`cut by weight`, `cut by pruning`), which the tree calls pruned.
+/// A word guessed, as an outcome's name (in any case, a full stop or such after it, as
+/// a verb: `misses`, `it hits`), or None when it is none. The name may come first in the
+/// tree's own words for the ray (`cut by max depth`, `blocked by orange`): the words
+/// after it are not judged, but for a cut by weight (`cut by weight`, `cut by pruning`),
+/// which the tree calls pruned.
 pub(super) fn word(guess: &str) -> Option<&'static str> {
     let said = guess.to_lowercase();
     let words: Vec<&str> = said
         .split_whitespace()
         .map(|w| w.trim_end_matches(['.', '!', ',', ';', ':']))
+        .skip_while(|w| matches!(*w, "it" | "the" | "ray" | "is" | "was"))
         .collect();
     let (first, rest) = words.split_first()?;
     let by_weight = rest
@@ -61,14 +71,26 @@ pub(super) fn word(guess: &str) -> Option<&'static str> {
     if *first == "cut" && by_weight {
         return Some(Outcome::Pruned.name());
     }
-    Outcome::ALL.iter().map(|o| o.name()).find(|n| n == first)
+    let verb = [first.strip_suffix("es"), first.strip_suffix('s')];
+    let said = |n: &&str| n == first || verb.contains(&Some(*n));
+    Outcome::ALL.iter().map(|o| o.name()).find(said)
 }
 
-/// A guess as a number is read: a decimal comma (`0,09`, as many write it) is taken as
-/// the point, when the guess has no point and one comma only. A comma before three
-/// digits after a whole number (`1,023`) may as well part the thousands: that guess is
-/// no number, and is asked for again.
-pub(super) fn decimal(guess: &str) -> Cow<'_, str> {
+/// A guess as a number is read: the minus sign the questions print (`−1.33`) and a full
+/// stop after it (`0.54.`) are taken as typed, and a decimal comma (`0,09`, as many
+/// write it) as the point, when the guess has no point and one comma only. A comma
+/// before three digits after a whole number (`1,023`) may as well part the thousands:
+/// that guess is no number, and is asked for again.
+pub(super) fn number_guessed(guess: &str) -> Option<f64> {
+    let typed = guess.replace('\u{2212}', "-");
+    let typed = match typed.strip_suffix('.') {
+        Some(sentence) if sentence.contains('.') || sentence.contains(',') => sentence,
+        _ => &typed,
+    };
+    decimal(typed).parse().ok()
+}
+
+fn decimal(guess: &str) -> Cow<'_, str> {
     let Some((whole, fraction)) = guess.split_once(',') else {
         return Cow::Borrowed(guess);
     };
@@ -126,6 +148,14 @@ mod tests {
             let slip = answer.verdict(&question, guess, &judged).unwrap_err();
             assert!(slip.contains("is not a number"), "{slip}");
         }
+        // The minus sign the questions print, and a full stop after the number.
+        let below = Answer {
+            value: Value::Number(-1.33),
+            step: None,
+        };
+        for guess in ["\u{2212}1.33", "-1.33.", "\u{2212}1,33"] {
+            assert_eq!(below.judge(&question, guess), Judgement::Right, "{guess}");
+        }
         let wrong = answer.judge(&question, "0,2");
         assert_eq!(
             answer.verdict(&question, "0,2", &wrong).unwrap(),
@@ -171,7 +201,12 @@ mod tests {
             );
             assert_eq!(pruned.judge(&question, guess), Judgement::Right, "{guess}");
         }
-        for guess in ["misses", "a miss", "1", ""] {
+        // As a verb, after "it" or "the ray".
+        for right in ["misses", "it misses.", "The ray misses"] {
+            assert_eq!(answer.judge(&question, right), Judgement::Right, "{right}");
+        }
+        assert_eq!(answer.judge(&question, "it hits"), Judgement::Wrong(None));
+        for guess in ["a miss", "1", "", "mis"] {
             let judged = answer.judge(&question, guess);
             assert_eq!(judged, Judgement::NotAWord, "{guess}");
             assert_eq!(
@@ -182,5 +217,15 @@ mod tests {
                 )
             );
         }
+        // A question that offers its words is answered with them.
+        let offered = Question {
+            ask: "Does the primary ray hit or miss?".into(),
+            ..question
+        };
+        let judged = answer.judge(&offered, "maybe");
+        assert_eq!(
+            answer.verdict(&offered, "maybe", &judged).unwrap_err(),
+            "\"maybe\" is not one of the words asked for: hit, miss"
+        );
     }
 }
