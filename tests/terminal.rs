@@ -153,6 +153,34 @@ fn a_quiz_typed_at_a_terminal_keeps_the_students_progress() {
 }
 
 #[test]
+fn ctrl_d_at_a_quiz_question_stops_the_quiz_and_keeps_what_was_answered() {
+    let data = tempfile::tempdir().unwrap();
+    let key = Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args(["quiz", "3", "--key"])
+        .output()
+        .unwrap();
+    let first = String::from_utf8(key.stdout).unwrap();
+    let first = first.lines().next().unwrap().to_string();
+    let env = format!("XDG_DATA_HOME={}", data.path().display());
+    let tmux = run_inspector("stop", &env, "quiz 3");
+    tmux.wait_for("Question 1 of");
+    tmux.keys(&["-l", &first]);
+    tmux.keys(&["Enter"]);
+    tmux.wait_for("Question 2 of");
+    tmux.keys(&["C-d"]);
+    let screen = tmux.wait_for("exited-0");
+    assert!(
+        screen.contains("the input ended: the quiz stops here"),
+        "{screen}"
+    );
+    assert!(!screen.contains("Question 3 of"), "{screen}");
+    assert!(
+        screen.contains("1 of 1 right; so far in lesson 3: 1 of 1 right"),
+        "{screen}"
+    );
+}
+
+#[test]
 fn inspector_shows_the_picked_pixels_tree_and_gives_the_terminal_back() {
     let tmux = run_inspector("keys", "", "inspect tests/scenes/whitted.toml");
     tmux.wait_for("Ray tree of pixel 200,150");

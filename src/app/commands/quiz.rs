@@ -71,11 +71,10 @@ impl Quiz {
         let stdin = std::io::stdin();
         let typed = stdin.is_terminal();
         let mut input = Answers::new(stdin.lock());
-        let right = ask(&scene, &questions, &answers, &mut input, typed, &mut out)?;
+        let (right, asked) = ask(&scene, &questions, &answers, &mut input, typed, &mut out)?;
         if !typed {
             input.warn_of_more(questions.len())?;
         }
-        let asked = questions.len();
         let name = match &source {
             SceneSource::Lesson(n) => format!("lesson {n}"),
             SceneSource::File(path) => path.display().to_string(),
@@ -88,6 +87,8 @@ impl Quiz {
                 out,
                 "{summary} (answers read from a file or pipe: no progress kept)"
             )?;
+        } else if asked == 0 {
+            writeln!(out, "no question answered")?;
         } else {
             match Progress::record(&name, asked as u64, right as u64) {
                 Ok(tally) => writeln!(
@@ -178,9 +179,10 @@ impl<R: BufRead> Answers<R> {
     }
 }
 
-/// Ask each question, read an answer for each, say how it went; the number right.
-/// Answers `typed` at a terminal are asked for again after a blank line; those of a
-/// file or pipe are shown with their lines' numbers.
+/// Ask each question, read an answer for each, say how it went; the number right and
+/// the number asked. Answers `typed` at a terminal are asked for again after a blank
+/// line, and the input ended there (Ctrl-D) stops the quiz; those of a file or pipe are
+/// shown with their lines' numbers, and a question after their end is unanswered.
 fn ask(
     scene: &Scene,
     questions: &[Question],
@@ -188,7 +190,7 @@ fn ask(
     input: &mut Answers<impl BufRead>,
     typed: bool,
     out: &mut impl Write,
-) -> Result<usize, CommandError> {
+) -> Result<(usize, usize), CommandError> {
     let title = scene.lesson.as_ref().map_or("", |l| l.title.as_str());
     writeln!(
         out,
@@ -244,7 +246,8 @@ fn ask(
         let Some(guess) = guess else {
             if typed {
                 // After the prompt, where the input ended.
-                writeln!(out)?;
+                writeln!(out, "\n  the input ended: the quiz stops here\n")?;
+                return Ok((right, i));
             }
             writeln!(
                 out,
@@ -268,7 +271,7 @@ fn ask(
         }
     }
     writeln!(out)?;
-    Ok(right)
+    Ok((right, questions.len()))
 }
 
 /// `text` in lines as wide as the terminal it is written to, broken between words (the

@@ -125,7 +125,11 @@ fn a_name_with_spaces_is_removed_as_completion_writes_it() {
     };
     assert_eq!(name("remove left end"), "left end");
     assert_eq!(name("remove \"left end\""), "left end");
-    assert!(Command::parse("remove").unwrap_err().contains("expected a name"));
+    assert!(
+        Command::parse("remove")
+            .unwrap_err()
+            .contains("expected a name")
+    );
     // Each names the entry, as does its key.
     let mut doc = doc;
     assert_eq!(doc.find("left end").as_deref(), Some("triangles.0"));
@@ -133,5 +137,8 @@ fn a_name_with_spaces_is_removed_as_completion_writes_it() {
     assert_eq!(doc.find("triangles.2"), None);
     assert_eq!(doc.remove("triangles.1").as_deref(), Ok("triangles.1"));
     let refused = doc.remove("left  end").unwrap_err();
-    assert!(refused.contains("or by its key, such as spheres.0"), "{refused}");
+    assert!(
+        refused.contains("or by its key, such as spheres.0"),
+        "{refused}"
+    );
 }
