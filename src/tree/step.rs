@@ -36,7 +36,7 @@ pub const PSEUDO_CODE: [&str; 29] = [
     "    if object is reflective:",
     "      rRay = ray from point in the reflection direction",
     "      rColor = RT_trace(rRay, depth + 1)",
-    "      color += rColor scaled by the specular (reflection) coefficient",
+    "      color += rColor scaled by the reflection coefficient",
     "    if object is transparent:",
     "      n1, n2 from what the ray is inside (Fresnel: R reflects)",
     "      tRay = ray from point in the refraction direction",
