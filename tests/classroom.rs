@@ -397,7 +397,8 @@ fn every_lessons_questions_show_whole_at_80x24() {
             let status = status.join(" ");
             let status = status.split_whitespace().collect::<Vec<_>>().join(" ");
             // The prompt's last words, blanked as the panels are; then the keys.
-            let last: Vec<&str> = q.ask.split_whitespace().rev().take(2).collect();
+            let ask = raytree::quiz::plain(&q.ask);
+            let last: Vec<&str> = ask.split_whitespace().rev().take(2).collect();
             let words_shown = last
                 .iter()
                 .all(|w| w.chars().any(|c| c.is_ascii_digit()) || shown.contains(w));

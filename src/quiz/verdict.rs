@@ -36,8 +36,9 @@ impl Answer {
             Judgement::NotAWord => {
                 // The words the question offers (`hit or miss?`), else every outcome's.
                 let ask = question.ask.to_lowercase();
+                let asked: Vec<&str> = ask.split(|c: char| !c.is_alphabetic()).collect();
                 let all = Outcome::ALL.iter().map(|o| o.name());
-                let offered: Vec<&str> = all.clone().filter(|w| ask.contains(w)).collect();
+                let offered: Vec<&str> = all.clone().filter(|w| asked.contains(w)).collect();
                 let words = if offered.is_empty() {
                     all.collect()
                 } else {

@@ -210,7 +210,7 @@ fn ask(
         } else {
             format!(", with --set {}", changes.join(" --set "))
         };
-        let ask = to_terminal(&format!("  {}", printable::line(&q.ask)));
+        let ask = to_terminal(&format!("  {}", printable::line(&quiz::plain(&q.ask))));
         writeln!(
             out,
             "\nQuestion {} of {} (pixel {x},{y}, ray {}{with}):\n{ask}",

@@ -65,7 +65,7 @@ impl QuizRun {
             self.at + 1,
             self.len(),
             q.ray,
-            q.ask
+            crate::quiz::plain(&q.ask)
         )
     }
 
