@@ -33,7 +33,7 @@ const GLOBAL: &[Hint] = &[
         "panel",
         "preview, tree, details, steps, lesson, comparison, edit",
     ),
-    Hint::new("t", "tab", "the next tab: steps, lesson, comparison, edit"),
+    Hint::new("t", "tab", "the next tab: steps, lesson, details, comparison, edit"),
     Hint::new(
         "z",
         "zoom",
