@@ -33,10 +33,14 @@ const GLOBAL: &[Hint] = &[
         "panel",
         "preview, tree, details, steps, lesson, comparison, edit",
     ),
-    Hint::new("t", "tab", "the next tab: steps, lesson, details, comparison, edit"),
+    Hint::new(
+        "t",
+        "tab",
+        "the next tab: steps, lesson, details, comparison, edit",
+    ),
     Hint::new(
         "z",
-        "zoom",
+        "enlarge",
         "the focused panel on the whole screen, and back (also Esc)",
     ),
     Hint::new("g", "probe", "jump to the lesson's next probe pixel"),
@@ -104,7 +108,7 @@ const GLOBAL: &[Hint] = &[
 ];
 
 /// The global keys the key bar has room for, after the focused panel's.
-const GLOBAL_BAR: [&str; 4] = ["Tab", "n p", "?", "q"];
+const GLOBAL_BAR: [&str; 5] = ["Tab", "n p", "z", "?", "q"];
 
 /// What a frame shows: the app's state and panels, seen from `&App`.
 pub struct Screen<'a> {

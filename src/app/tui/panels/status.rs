@@ -158,7 +158,8 @@ pub fn draw_status(state: &State, area: Rect, buf: &mut Buffer) {
 }
 
 /// The key bar: the keys of the focused panel, then the ones that work everywhere. What
-/// does not fit is left out from the end, but `?` (all the keys) and `q` always show.
+/// does not fit is left out from the end, but `?` (all the keys), `q` and `z` always
+/// show: a narrow terminal cuts the panels' lines, which the zoom shows whole.
 pub fn draw_keys(hints: &[Hint], area: Rect, buf: &mut Buffer) {
     let spans = |hints: &[&Hint]| -> Vec<Span<'static>> {
         hints
@@ -171,7 +172,7 @@ pub fn draw_keys(hints: &[Hint], area: Rect, buf: &mut Buffer) {
             })
             .collect()
     };
-    let essential = |hint: &Hint| matches!(hint.keys, "?" | "q");
+    let essential = |hint: &Hint| matches!(hint.keys, "?" | "q" | "z");
     let mut shown: Vec<&Hint> = hints.iter().collect();
     while Line::from(spans(&shown)).width() > usize::from(area.width) {
         let Some(last) = shown.iter().rposition(|h| !essential(h)) else {
