@@ -146,6 +146,11 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
             out.push(fresnel_line(r));
         }
     }
+    // What the reflected and refracted rays bring, as the steps add it: the leaves up.
+    let children = [&node.reflected, &node.refracted].into_iter().flatten();
+    for child in children.filter(|c| c.outcome.traced()) {
+        out.push(super::step::added(child));
+    }
     if node.outcome.traced() {
         out.push(format!("colour returned {}", vector(node.color)));
     }

@@ -4,7 +4,7 @@
 use super::details::{light_lines, test_lines};
 use super::format::{number, vector};
 use super::shadow::blocker_line;
-use super::{Outcome, RayTree};
+use super::{Outcome, RayNode, RayTree};
 use crate::scene::ShadowPolicy;
 use crate::trace::RayKind;
 use serde::{Deserialize, Serialize};
@@ -44,6 +44,19 @@ pub const PSEUDO_CODE: [&str; 29] = [
     "      color += tColor scaled by the transmission coefficient",
     "  return color",
 ];
+
+/// A parent adding child `c`'s share of its colour: `color += weight × colour of [2]
+/// reflected = share`.
+pub(super) fn added(c: &RayNode) -> String {
+    format!(
+        "color += {} × {} of [{}] {} = {}",
+        number(c.weight),
+        vector(c.color),
+        c.id,
+        c.kind.name(),
+        vector(c.weight * c.color)
+    )
+}
 
 /// Lines of [`PSEUDO_CODE`] that steps point at.
 pub(super) mod line {
@@ -217,16 +230,7 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
         ),
         StepEvent::Cut => format!("depth limit: {} ray not traced", node.kind.name()),
         StepEvent::Return => format!("return {}", vector(node.color)),
-        StepEvent::Accumulate(child) => tree.node(child).map_or_else(String::new, |c| {
-            format!(
-                "color += {} × {} of [{}] {} = {}",
-                number(c.weight),
-                vector(c.color),
-                c.id,
-                c.kind.name(),
-                vector(c.weight * c.color)
-            )
-        }),
+        StepEvent::Accumulate(child) => tree.node(child).map_or_else(String::new, added),
         StepEvent::Pixel => match &tree.sample {
             Some(s) => format!(
                 "ray {} of {} brings weight {} × {}; pixel = Σ weight × colour = {}",
