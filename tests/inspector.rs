@@ -753,7 +753,7 @@ fn a_probe_pixel_says_its_note_in_place_of_the_last_message() {
 }
 
 #[test]
-fn g_goes_on_from_the_probe_the_cursor_is_on() {
+fn g_goes_on_from_the_probe_the_cursor_is_on_and_capital_g_back() {
     // Lesson 18 opens on its first probe's pixel: the first g goes to the second.
     let source = SceneSource::Lesson(18);
     let probes = source.load().unwrap().lesson.unwrap().probes;
@@ -766,6 +766,11 @@ fn g_goes_on_from_the_probe_the_cursor_is_on() {
     let mut app = common::app_on(source, Some(last), ColorMode::TrueColor);
     press(&mut app, &[Char('g')]);
     assert_eq!(app.state().cursor, probes[0].pixel);
+    // G goes back, round to the last from the first.
+    press(&mut app, &[Char('G')]);
+    assert_eq!(app.state().cursor, last);
+    press(&mut app, &[Char('G')]);
+    assert_eq!(app.state().cursor, probes[probes.len() - 2].pixel);
 }
 
 #[test]

@@ -43,7 +43,11 @@ const GLOBAL: &[Hint] = &[
         "enlarge",
         "the focused panel on the whole screen, and back (also Esc)",
     ),
-    Hint::new("g", "probe", "jump to the lesson's next probe pixel"),
+    Hint::new(
+        "g G",
+        "probe",
+        "jump to the lesson's next / previous probe pixel",
+    ),
     Hint::new(
         "Q",
         "quiz",

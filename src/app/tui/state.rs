@@ -275,9 +275,10 @@ impl State {
         true
     }
 
-    /// The lesson's next probe pixel (its index and pixel); None, with a message, when
-    /// there is none. (Its note shows while the cursor is on it.)
-    pub fn next_probe(&mut self) -> Option<(usize, (u32, u32))> {
+    /// The lesson's next probe pixel, or the one before when not `forward` (its index
+    /// and pixel); None, with a message, when there is none. (Its note shows while the
+    /// cursor is on it.)
+    pub fn next_probe(&mut self, forward: bool) -> Option<(usize, (u32, u32))> {
         let Some(lesson) = &self.scene.lesson else {
             self.say("this scene is not a lesson: it has no probe pixels");
             return None;
@@ -290,7 +291,12 @@ impl State {
         // After the probe the cursor is on (a lesson may open on its first probe's
         // pixel: the first `g` goes on to the second), else the one gone to last.
         let current = self.probe_here().map(|(i, _, _)| i).or(self.probe);
-        let index = current.map_or(0, |i| (i + 1) % count);
+        let index = match current {
+            Some(i) if forward => (i + 1) % count,
+            Some(i) => (i + count - 1) % count,
+            None if forward => 0,
+            None => count - 1,
+        };
         Some((index, lesson.probes[index].pixel))
     }
 

@@ -109,7 +109,8 @@ impl App {
             KeyCode::Char('.') => self.next_sample(1),
             KeyCode::Char('[') => self.change_lesson(-1),
             KeyCode::Char(']') => self.change_lesson(1),
-            KeyCode::Char('g') => self.next_probe(),
+            KeyCode::Char('g') => self.next_probe(true),
+            KeyCode::Char('G') => self.next_probe(false),
             KeyCode::Char('d') => {
                 self.diagram = !self.diagram;
                 self.trace_preview(false);

@@ -370,8 +370,8 @@ impl App {
 
     /// Jump to the lesson's next probe pixel, with its tree open: its note talks of rays
     /// anywhere in it.
-    fn next_probe(&mut self) {
-        if let Some((index, (x, y))) = self.state.next_probe() {
+    fn next_probe(&mut self, forward: bool) {
+        if let Some((index, (x, y))) = self.state.next_probe(forward) {
             // The user moves on, as with any pick: the last message was about the pixel
             // left, and the probe's note takes its room.
             self.state.message = None;
