@@ -56,7 +56,7 @@ impl QuizRun {
             // The tree on screen is the scene's as it is: the change is for the student
             // to think through.
             format!(
-                " with --set {} (not in the tree shown)",
+                " with --set {} (the tree shown is without it: predict what it changes)",
                 changes.join(" --set ")
             )
         };
