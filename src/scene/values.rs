@@ -3,7 +3,7 @@
 
 use super::limits::MAX_TEXT_BYTES;
 use glam::DVec3;
-use serde::de::{Deserializer, Error, SeqAccess, Visitor};
+use serde::de::{Deserializer, Error, IgnoredAny, SeqAccess, Visitor};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::marker::PhantomData;
@@ -40,14 +40,20 @@ impl<'de, T: Deserialize<'de>, const N: usize> Deserialize<'de> for Exactly<T, N
                 write!(f, "an array of length {N}")
             }
             fn visit_seq<A: SeqAccess<'de>>(self, mut list: A) -> Result<[T; N], A::Error> {
-                let mut values = Vec::with_capacity(N);
-                while let Some(value) = list.next_element()? {
-                    values.push(value);
+                // On the stack: a scene of 100,000 spheres reads 100,000 of these.
+                let mut values: [Option<T>; N] = std::array::from_fn(|_| None);
+                let mut found = 0;
+                for value in &mut values {
+                    *value = list.next_element()?;
+                    found += usize::from(value.is_some());
                 }
-                let found = values.len();
-                values
-                    .try_into()
-                    .map_err(|_| A::Error::invalid_length(found, &self))
+                while list.next_element::<IgnoredAny>()?.is_some() {
+                    found += 1;
+                }
+                if found != N {
+                    return Err(A::Error::invalid_length(found, &self));
+                }
+                Ok(values.map(|v| v.expect("all N read")))
             }
         }
         d.deserialize_seq(List(PhantomData)).map(Exactly)
