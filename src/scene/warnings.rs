@@ -5,7 +5,6 @@ use super::read::Locator;
 use super::values::Name;
 use super::{Light, Object, Scene, ShadowPolicy};
 use crate::geometry::Shape;
-use std::collections::BTreeMap;
 use toml::Spanned;
 
 /// A name given to two or more `kind` (objects, lights): a tree's "blocked by orange"
@@ -17,15 +16,18 @@ pub(super) fn named_twice<'n>(
     kind: &str,
     names: impl Iterator<Item = (&'n str, &'n Option<Spanned<Name>>)>,
 ) -> Vec<String> {
-    let mut seen: BTreeMap<&str, Vec<Option<usize>>> = BTreeMap::new();
-    for (name, written) in names {
-        let at = written.as_ref().map(|n| n.span().start);
-        seen.entry(name).or_default().push(at);
-    }
-    seen.into_iter()
-        .filter(|(_, places)| places.len() > 1)
-        .map(|(name, places)| {
-            let written: Vec<usize> = places.iter().flatten().copied().collect();
+    // Sorted by name (stably: each name's places stay in the order of the file), with
+    // no allocation a name: a scene may have 100,000.
+    let mut names: Vec<(&str, Option<usize>)> = names
+        .map(|(name, written)| (name, written.as_ref().map(|n| n.span().start)))
+        .collect();
+    names.sort_by_key(|&(name, _)| name);
+    names
+        .chunk_by(|a, b| a.0 == b.0)
+        .filter(|run| run.len() > 1)
+        .map(|run| {
+            let (name, places) = (run[0].0, run);
+            let written: Vec<usize> = places.iter().filter_map(|&(_, at)| at).collect();
             let lines: Vec<String> = (written.iter())
                 .map(|&at| here.located(at..at, String::new()).line.to_string())
                 .collect();
