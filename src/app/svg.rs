@@ -298,7 +298,8 @@ pub fn diagram_svg(scene: &Scene, tree: &RayTree, view: View) -> String {
             }
         })
         .collect();
-    let places = labels::place(&requests, grid.x as i32, grid.y as i32);
+    // An SVG's lines are not drawn in cells: its labels are kept apart from each other only.
+    let places = labels::place(&requests, grid.x as i32, grid.y as i32, |_, _| false);
     for ((_, text, _, color), spot) in labels.iter().zip(places) {
         if let Some((x, y)) = spot {
             // SVG text sits on its baseline: the cell's bottom, less the descent.

@@ -108,7 +108,17 @@ pub(super) fn draw_labels(
             }
         })
         .collect();
-    let places = place(&requests, i32::from(area.width), i32::from(area.height));
+    // The curves and rays are drawn already: a label goes where they are not, if it can.
+    let inked = |x: i32, y: i32| {
+        let cell = (area.x + x as u16, area.y + y as u16);
+        buf.cell(cell).is_some_and(|c| c.symbol() != " ")
+    };
+    let places = place(
+        &requests,
+        i32::from(area.width),
+        i32::from(area.height),
+        inked,
+    );
     for ((_, text, _, color), spot) in labels.iter().zip(places) {
         if let Some((x, y)) = spot {
             buf.set_string(
