@@ -874,3 +874,38 @@ fn a_deleted_scene_file_is_said_and_write_puts_it_back() {
     reload(&mut app, &mut watch);
     assert_eq!(app.state().reload_error, None, "the file is back");
 }
+
+#[test]
+fn a_reload_is_compared_with_the_tree_before_it() {
+    let (_dir, path, mut app) = scratch_app();
+    let mut watch = FileWatch::new(app.state().source.clone());
+    let text = std::fs::read_to_string(&path).unwrap();
+    let edit = |from: &str, to: &str| {
+        let now = std::fs::read_to_string(&path).unwrap();
+        std::fs::write(&path, now.replace(from, to)).unwrap();
+    };
+    assert_eq!(app.state().pinned, None);
+    let before = app.state().recording.clone();
+    edit("max_depth = 5", "max_depth = 2");
+    reload(&mut app, &mut watch);
+    assert_eq!(
+        app.state().pinned,
+        before,
+        "the tree before the first reload"
+    );
+    assert!(app.state().comparison.is_some());
+    // Another: compared with the tree of the one before, not of the file as first read.
+    let middle = app.state().recording.clone();
+    assert_ne!(middle, before);
+    edit("max_depth = 2", "max_depth = 3");
+    reload(&mut app, &mut watch);
+    assert_eq!(app.state().pinned, middle);
+    // A tree the user pinned stays pinned.
+    press(&mut app, &[Char('c')]);
+    press(&mut app, &[Char('c')]);
+    let pinned = app.state().pinned.clone();
+    assert!(pinned.is_some());
+    std::fs::write(&path, &text).unwrap();
+    reload(&mut app, &mut watch);
+    assert_eq!(app.state().pinned, pinned);
+}

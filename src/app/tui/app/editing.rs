@@ -236,8 +236,9 @@ impl App {
         Ok(self.state.editor.as_mut().expect("made above"))
     }
 
-    /// The tree before an edit, pinned to compare with (unless the user pinned one).
-    fn pin_before_edit(&mut self) {
+    /// The tree before an edit or a reload, pinned to compare with (unless the user
+    /// pinned one).
+    pub(super) fn pin_before_edit(&mut self) {
         if self.state.pinned.is_some() && !self.auto_pinned {
             return;
         }

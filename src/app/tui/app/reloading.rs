@@ -73,6 +73,8 @@ impl App {
             }
             return;
         }
+        // The comparison is of what this reload changed, as after an edit.
+        self.pin_before_edit();
         self.state.scene = Arc::new(scene);
         let why = if files.is_empty() {
             String::new()
