@@ -10,7 +10,7 @@ use raytree::tree::RayTree;
 fn parse(text: &str) -> Option<Scene> {
     match Scene::parse("fuzz.toml", text) {
         Ok(scene) => Some(scene),
-        Err(e @ (SceneError::Invalid(_) | SceneError::Several(_))) => {
+        Err(e @ (SceneError::Invalid(_) | SceneError::Several { .. })) => {
             let lines = text.split('\n').count();
             assert!(e.places().len() <= raytree::scene::MAX_FAULTS);
             for at in e.places() {

@@ -8,10 +8,15 @@ pub enum SceneError {
     /// A value, key or the syntax at a line and column of the text.
     #[error("{0}")]
     Invalid(Located),
-    /// Several values, each at its line and column, in the order of the text (at most
-    /// [`MAX_FAULTS`](crate::scene::MAX_FAULTS)).
-    #[error("{}", several(.0))]
-    Several(Vec<Located>),
+    /// Several values, each at its line and column, in the order of the text: at most
+    /// [`MAX_FAULTS`](crate::scene::MAX_FAULTS), and whether more were found.
+    #[error("{}", several(faults, *more))]
+    Several {
+        /// The faults said.
+        faults: Vec<Located>,
+        /// Whether there are more than these.
+        more: bool,
+    },
     /// A `--set KEY=VALUE` setting that cannot be applied to the text.
     #[error("--set {}: {}", printable::line(setting), printable::line(reason))]
     Override {
@@ -80,9 +85,12 @@ impl SceneError {
     pub fn brief(&self) -> String {
         match self {
             SceneError::Invalid(at) => at.brief(),
-            SceneError::Several(faults) => {
-                format!("{} (and {} more)", faults[0].brief(), faults.len() - 1)
-            }
+            SceneError::Several { faults, more } => format!(
+                "{} (and {}{} more)",
+                faults[0].brief(),
+                if *more { "over " } else { "" },
+                faults.len() - 1
+            ),
             other => other.to_string(),
         }
     }
@@ -91,20 +99,22 @@ impl SceneError {
     pub fn places(&self) -> &[Located] {
         match self {
             SceneError::Invalid(at) => std::slice::from_ref(at),
-            SceneError::Several(faults) => faults,
+            SceneError::Several { faults, .. } => faults,
             SceneError::Override { .. } => &[],
         }
     }
 }
 
 /// Several faults, each with its line shown, then how many and what may follow.
-fn several(faults: &[Located]) -> String {
+fn several(faults: &[Located], more: bool) -> String {
     let each: Vec<String> = faults.iter().map(Located::to_string).collect();
-    format!(
-        "{}\n\n{} errors; fixing them may show more: a table with an error is not read further",
-        each.join("\n\n"),
-        faults.len()
-    )
+    let n = faults.len();
+    let count = if more {
+        format!("the first {n} errors; there are more, said once these are fixed")
+    } else {
+        format!("{n} errors; fixing them may show more: a table with an error is not read further")
+    };
+    format!("{}\n\n{count}", each.join("\n\n"))
 }
 
 fn floor_char_boundary(text: &str, mut index: usize) -> usize {

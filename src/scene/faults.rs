@@ -28,7 +28,8 @@ pub(super) fn of(here: &Locator, text: &str, first: toml::de::Error) -> SceneErr
     let (mut doc, syntax) = DeTable::parse_recoverable(text);
     let whole = doc.span();
     if syntax.is_empty() {
-        while faults.len() < MAX_FAULTS {
+        // One more than is said, to know whether there are more.
+        while faults.len() <= MAX_FAULTS {
             let (at, _) = faults.last().expect("the first at least");
             // A fault of the whole file (a table missing) has no table to set aside.
             if *at == whole || !set_aside(doc.get_mut(), at.start) {
@@ -45,13 +46,17 @@ pub(super) fn of(here: &Locator, text: &str, first: toml::de::Error) -> SceneErr
             faults.push(fault);
         }
     }
+    // Found in the order of the file's tables (a list's entries where it starts): the
+    // first MAX_FAULTS are said, in the order of its lines.
+    let more = faults.len() > MAX_FAULTS;
+    faults.truncate(MAX_FAULTS);
     let mut faults: Vec<Located> = (faults.into_iter())
         .map(|(span, message)| here.located(span, message))
         .collect();
     faults.sort_by_key(|f| (f.line, f.column));
     match faults.len() {
         1 => SceneError::Invalid(faults.remove(0)),
-        _ => SceneError::Several(faults),
+        _ => SceneError::Several { faults, more },
     }
 }
 
@@ -205,7 +210,7 @@ mod tests {
         // `colour`.
         assert_eq!(lines, [4, 7, 10, 13, 16, 20]);
         let error = Scene::parse("hw.toml", text).unwrap_err();
-        assert!(matches!(error, SceneError::Several(_)));
+        assert!(matches!(error, SceneError::Several { more: false, .. }));
         assert!(
             error.to_string().ends_with(
                 "\n\n6 errors; fixing them may show more: a table with an error is not read further"
@@ -253,9 +258,35 @@ mod tests {
     }
 
     #[test]
-    fn at_most_max_faults_are_said() {
+    fn at_most_max_faults_are_said_the_first_of_the_file_and_more_said_to_be() {
         let sphere = "[[spheres]]\ncenter = [0, 0, 0]\nradius = -1\n";
         let text = format!("{CAMERA}{}", sphere.repeat(25));
-        assert_eq!(faults(&text).len(), super::MAX_FAULTS);
+        let said = faults(&text);
+        assert_eq!(said.len(), super::MAX_FAULTS);
+        let lines: Vec<usize> = said.iter().map(|(line, _)| *line).collect();
+        assert_eq!(lines, (0..10).map(|i| 6 + 3 * i).collect::<Vec<_>>());
+        let error = Scene::parse("hw.toml", &text).unwrap_err();
+        assert!(
+            error
+                .to_string()
+                .ends_with("\n\nthe first 10 errors; there are more, said once these are fixed"),
+            "{error}"
+        );
+        // Exactly ten: no more said.
+        let text = format!("{CAMERA}{}", sphere.repeat(10));
+        let error = Scene::parse("hw.toml", &text).unwrap_err();
+        assert!(
+            matches!(error, SceneError::Several { more: false, .. }),
+            "{error}"
+        );
+    }
+
+    #[test]
+    fn the_first_fault_of_a_table_is_the_first_written() {
+        // Read in the order of the file, not of the keys' names: radius before center.
+        let text = format!("{CAMERA}[[spheres]]\nradius = -1\ncenter = [1, 2]\n");
+        assert_eq!(faults(&text)[0].0, 5);
+        let text = format!("{CAMERA}[render]\nshadows = \"soft\"\nmax_depth = 0\n");
+        assert_eq!(faults(&text)[0].0, 5);
     }
 }
