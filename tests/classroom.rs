@@ -412,10 +412,11 @@ fn every_lessons_questions_show_whole_at_80x24() {
             let scene = SceneSource::Lesson(lesson.number)
                 .load_with(&q.set)
                 .unwrap();
+            let answer = raytree::quiz::answer(&scene, q);
             if let Ok(raytree::quiz::Answer {
                 value: raytree::quiz::Value::Number(x),
                 ..
-            }) = raytree::quiz::answer(&scene, q)
+            }) = answer
             {
                 let shown_as = raytree::tree::number(x);
                 assert!(
@@ -426,9 +427,13 @@ fn every_lessons_questions_show_whole_at_80x24() {
                 );
             }
             if i + 1 < questions.len() {
-                // An answer of the kind asked for (another is asked for again).
-                let guess = match q.quantity {
-                    raytree::scene::Quantity::Outcome => "hit",
+                // An answer of the kind asked for (another is asked for again): for a
+                // word, the right one, as a question may offer only some.
+                let guess = match &answer {
+                    Ok(raytree::quiz::Answer {
+                        value: raytree::quiz::Value::Word(word),
+                        ..
+                    }) => word.as_str(),
                     _ => "0",
                 };
                 let mut keys: Vec<_> = guess.chars().map(Char).collect();

@@ -113,6 +113,10 @@ impl Answer {
         match &self.value {
             Value::Word(word) => match verdict::word(guess) {
                 Some(said) if said == *word => Judgement::Right,
+                // A word the question does not offer is a slip, asked again.
+                Some(said) if !verdict::offered(question, word).contains(&said) => {
+                    Judgement::NotAWord
+                }
                 Some(_) => Judgement::Wrong(None),
                 None => Judgement::NotAWord,
             },

@@ -1,6 +1,6 @@
 //! What a student is told of their guess, the same in the inspector and `raytree quiz`.
 
-use super::{Answer, Judgement};
+use super::{Answer, Judgement, Value};
 use crate::printable;
 use crate::scene::Question;
 use crate::tree::{Outcome, number};
@@ -34,19 +34,13 @@ impl Answer {
                 "\"{guess}\" is not a number: type one, such as 0.25 (or 0,25)"
             )),
             Judgement::NotAWord => {
-                // The words the question offers (`hit or miss?`), else every outcome's.
-                let ask = question.ask.to_lowercase();
-                let asked: Vec<&str> = ask.split(|c: char| !c.is_alphabetic()).collect();
-                let all = Outcome::ALL.iter().map(|o| o.name());
-                let offered: Vec<&str> = all.clone().filter(|w| asked.contains(w)).collect();
-                let words = if offered.is_empty() {
-                    all.collect()
-                } else {
-                    offered
+                let answer = match &self.value {
+                    Value::Word(word) => word.as_str(),
+                    Value::Number(_) => "",
                 };
                 Err(format!(
                     "\"{guess}\" is not one of the words asked for: {}",
-                    words.join(", ")
+                    offered(question, answer).join(", ")
                 ))
             }
         }
@@ -62,8 +56,11 @@ pub(super) fn word(guess: &str) -> Option<&'static str> {
     let said = guess.to_lowercase();
     let words: Vec<&str> = said
         .split_whitespace()
-        .map(|w| w.trim_end_matches(['.', '!', ',', ';', ':']))
-        .skip_while(|w| matches!(*w, "it" | "the" | "ray" | "is" | "was"))
+        .map(|w| w.trim_end_matches(['.', '!', '?', ',', ';', ':']))
+        .skip_while(|w| {
+            let filler = ["it", "it's", "its", "the", "ray", "is", "was", "a", "an"];
+            filler.contains(w)
+        })
         .collect();
     let (first, rest) = words.split_first()?;
     let by_weight = rest
@@ -72,23 +69,38 @@ pub(super) fn word(guess: &str) -> Option<&'static str> {
     if *first == "cut" && by_weight {
         return Some(Outcome::Pruned.name());
     }
-    let verb = [first.strip_suffix("es"), first.strip_suffix('s')];
+    let verb = [
+        first.strip_suffix("es"),
+        first.strip_suffix('s'),
+        first.strip_suffix("ed"),
+    ];
     let said = |n: &&str| n == first || verb.contains(&Some(*n));
     Outcome::ALL.iter().map(|o| o.name()).find(said)
 }
 
-/// A guess as a number is read: the minus sign the questions print (`−1.33`) and a full
-/// stop after it (`0.54.`) are taken as typed, and a decimal comma (`0,09`, as many
-/// write it) as the point, when the guess has no point and one comma only. A comma
-/// before three digits after a whole number (`1,023`) may as well part the thousands:
-/// that guess is no number, and is asked for again.
+/// A guess as a number is read: the minus sign the questions print (`−1.33`), a `~`
+/// before it and a full stop or comma after it (`~0.54.`) are taken as typed, and a
+/// decimal comma (`0,09`, as many write it) as the point, when the guess has no point
+/// and one comma only. A comma before three digits after a whole number (`1,023`) may
+/// as well part the thousands: that guess is no number, and is asked for again.
 pub(super) fn number_guessed(guess: &str) -> Option<f64> {
     let typed = guess.replace('\u{2212}', "-");
-    let typed = match typed.strip_suffix('.') {
-        Some(sentence) if sentence.contains('.') || sentence.contains(',') => sentence,
-        _ => &typed,
-    };
-    decimal(typed).parse().ok()
+    let typed = typed.trim_start_matches(['~', '≈']).trim_start();
+    let read = |text: &str| decimal(text).parse().ok();
+    read(typed).or_else(|| read(typed.strip_suffix(['.', ',', ';', '!', '?'])?))
+}
+
+/// The outcome words a question offers (`hit or miss?`), with its answer's; every
+/// outcome's when it names none.
+pub(super) fn offered(question: &Question, answer: &str) -> Vec<&'static str> {
+    let ask = question.ask.to_lowercase();
+    let asked: Vec<&str> = ask.split(|c: char| !c.is_alphabetic()).collect();
+    let all = Outcome::ALL.iter().map(|o| o.name());
+    let named: Vec<&str> = all.clone().filter(|w| asked.contains(w)).collect();
+    if named.is_empty() {
+        return all.collect();
+    }
+    all.filter(|w| named.contains(w) || *w == answer).collect()
 }
 
 fn decimal(guess: &str) -> Cow<'_, str> {
@@ -154,7 +166,14 @@ mod tests {
             value: Value::Number(-1.33),
             step: None,
         };
-        for guess in ["\u{2212}1.33", "-1.33.", "\u{2212}1,33"] {
+        for guess in [
+            "\u{2212}1.33",
+            "-1.33.",
+            "\u{2212}1,33",
+            "~-1.33",
+            "-1.33,",
+            "≈ −1.33",
+        ] {
             assert_eq!(below.judge(&question, guess), Judgement::Right, "{guess}");
         }
         let wrong = answer.judge(&question, "0,2");
@@ -202,12 +221,20 @@ mod tests {
             );
             assert_eq!(pruned.judge(&question, guess), Judgement::Right, "{guess}");
         }
-        // As a verb, after "it" or "the ray".
-        for right in ["misses", "it misses.", "The ray misses"] {
+        // As a verb, after "it" or "the ray", and asked back.
+        for right in [
+            "misses",
+            "it misses.",
+            "The ray misses",
+            "missed",
+            "a miss",
+            "it's a miss",
+            "miss?",
+        ] {
             assert_eq!(answer.judge(&question, right), Judgement::Right, "{right}");
         }
         assert_eq!(answer.judge(&question, "it hits"), Judgement::Wrong(None));
-        for guess in ["a miss", "1", "", "mis"] {
+        for guess in ["1", "", "mis", "a"] {
             let judged = answer.judge(&question, guess);
             assert_eq!(judged, Judgement::NotAWord, "{guess}");
             assert_eq!(
@@ -228,5 +255,15 @@ mod tests {
             answer.verdict(&offered, "maybe", &judged).unwrap_err(),
             "\"maybe\" is not one of the words asked for: hit, miss"
         );
+        // Another outcome's word is a slip there too, asked again, not a wrong answer.
+        assert_eq!(answer.judge(&offered, "blocked!"), Judgement::NotAWord);
+        assert_eq!(answer.judge(&offered, "hit?"), Judgement::Wrong(None));
+        // Its answer is offered whatever it names.
+        let cut = Answer {
+            value: Value::Word("cut".into()),
+            step: None,
+        };
+        assert_eq!(cut.judge(&offered, "cut"), Judgement::Right);
+        assert_eq!(super::offered(&offered, "cut"), ["hit", "miss", "cut"]);
     }
 }
