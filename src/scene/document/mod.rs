@@ -240,12 +240,30 @@ impl SceneDocument {
     /// Remove the object, light or material called `name`; its dotted key comes back.
     pub fn remove(&mut self, name: &str) -> Result<String, String> {
         let key = self.find(name).ok_or_else(|| {
+            // How to name one, from the scene's own names.
+            let names = self.names();
+            let how = match names.first().and_then(|n| Some((n, self.find(n)?))) {
+                Some((first, key)) => format!(
+                    " (name one as the scene does, such as {}, or by its key, such as {key})",
+                    printable::line(first)
+                ),
+                None => " (the scene has none)".to_string(),
+            };
             format!(
-                "there is no object, light or material named \"{}\" (name one as the scene does, such as left end or sphere#2, or by its key, such as spheres.0)",
+                "there is no object, light or material named \"{}\"{how}",
                 printable::line(name)
             )
         })?;
         let (list, rest) = key.split_once('.').expect("found keys are dotted");
+        // A material in use stays: its objects would name a material there is not.
+        let users = (list == "materials").then(|| self.users_of(rest));
+        if let Some(users) = users.filter(|u| !u.is_empty()) {
+            return Err(format!(
+                "material {} is used by {}: give them another material first",
+                printable::line(rest),
+                printable::line(&users.join(", "))
+            ));
+        }
         let root = self.doc.as_table_mut();
         match (root.get_mut(list), rest.parse::<usize>()) {
             (Some(Item::ArrayOfTables(entries)), Ok(i)) => {
@@ -262,6 +280,21 @@ impl SceneDocument {
             (None, _) => unreachable!("found above"),
         }
         Ok(key)
+    }
+
+    /// The objects (by their names, as the scene gives them) whose `material` names
+    /// `material`.
+    fn users_of(&self, material: &str) -> Vec<String> {
+        let names = self.names();
+        let entries = LISTS.iter().filter_map(|(list, _)| self.doc.get(list));
+        let all = entries.flat_map(|e| (0..).map_while(move |i| e.get(i)));
+        (all.zip(names))
+            .filter(|(entry, _)| {
+                let named = entry.get("material").and_then(|m| m.as_str());
+                named == Some(material)
+            })
+            .map(|(_, name)| name)
+            .collect()
     }
 
     /// Every dotted key that holds a value, in the order of the file (for completion).

@@ -105,13 +105,19 @@ fn entries_are_added_after_their_kind_and_removed_by_name() {
         ["ball", "sphere#2", "sphere#3", "glass", "mirror"]
     );
     assert_eq!(d.remove("ball").unwrap(), "spheres.0");
+    // A material in use stays until nothing uses it.
+    assert_eq!(
+        d.remove("glass").unwrap_err(),
+        "material glass is used by sphere#2: give them another material first"
+    );
+    assert_eq!(d.remove("sphere#2").unwrap(), "spheres.1");
     assert_eq!(d.remove("glass").unwrap(), "materials.glass");
     assert!(
         d.remove("nothing")
             .unwrap_err()
             .contains("no object, light or material")
     );
-    assert_eq!(d.names(), ["sphere#1", "sphere#2", "mirror"]);
+    assert_eq!(d.names(), ["sphere#1", "mirror"]);
     assert!(
         d.add("cube", &[])
             .unwrap_err()

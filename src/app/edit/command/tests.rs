@@ -138,7 +138,24 @@ fn a_name_with_spaces_is_removed_as_completion_writes_it() {
     assert_eq!(doc.remove("triangles.1").as_deref(), Ok("triangles.1"));
     let refused = doc.remove("left  end").unwrap_err();
     assert!(
-        refused.contains("or by its key, such as spheres.0"),
+        refused.ends_with(
+            "(name one as the scene does, such as left end, or by its key, such as triangles.0)"
+        ),
         "{refused}"
+    );
+    // A material in use stays, and says who uses it.
+    let text = "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\n[materials.red]\ndiffuse = 1\n[[spheres]]\nname = \"ball\"\ncenter = [0, 0, 0]\nradius = 1\nmaterial = \"red\"\n[[spheres]]\ncenter = [2, 0, 0]\nradius = 1\nmaterial = \"red\"\n";
+    let mut doc = SceneDocument::parse(text).unwrap();
+    assert_eq!(
+        doc.remove("red").unwrap_err(),
+        "material red is used by ball, sphere#2: give them another material first"
+    );
+    assert_eq!(doc.remove("ball").as_deref(), Ok("spheres.0"));
+    assert_eq!(doc.remove("sphere#1").as_deref(), Ok("spheres.0"));
+    assert_eq!(doc.remove("red").as_deref(), Ok("materials.red"));
+    assert!(
+        doc.remove("red")
+            .unwrap_err()
+            .ends_with("(the scene has none)")
     );
 }
