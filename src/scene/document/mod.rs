@@ -254,6 +254,20 @@ impl SceneDocument {
                 printable::line(name)
             )
         })?;
+        // A name given twice names either: the key says which.
+        let names = self.names();
+        let keys: Vec<String> = (names.iter().enumerate())
+            .filter(|(_, n)| *n == name)
+            .filter_map(|(i, _)| self.key_at(i))
+            .collect();
+        if keys.len() > 1 {
+            return Err(format!(
+                "{} of the scene's entries are named {}: remove one by its key ({})",
+                keys.len(),
+                printable::line(name),
+                keys.join(", ")
+            ));
+        }
         let (list, rest) = key.split_once('.').expect("found keys are dotted");
         // A material in use stays: its objects would name a material there is not.
         let users = (list == "materials").then(|| self.users_of(rest));
@@ -280,6 +294,20 @@ impl SceneDocument {
             (None, _) => unreachable!("found above"),
         }
         Ok(key)
+    }
+
+    /// The dotted key of the `i`th of [`SceneDocument::names`] that is a list's entry.
+    fn key_at(&self, i: usize) -> Option<String> {
+        let lists = LISTS
+            .iter()
+            .filter_map(|(list, _)| Some((list, self.doc.get(list)?)));
+        lists
+            .flat_map(|(list, e)| {
+                (0..)
+                    .map_while(move |j| e.get(j).map(|_| j))
+                    .map(move |j| format!("{list}.{j}"))
+            })
+            .nth(i)
     }
 
     /// The objects (by their names, as the scene gives them) whose `material` names

@@ -158,4 +158,13 @@ fn a_name_with_spaces_is_removed_as_completion_writes_it() {
             .unwrap_err()
             .ends_with("(the scene has none)")
     );
+    // A name given twice is removed by its key.
+    let twice = "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 0]\n[[spheres]]\nname = \"ball\"\nradius = 1\n[[lights]]\nposition = [0, 5, 0]\n[[spheres]]\nname = \"ball\"\nradius = 2\n";
+    let mut doc = SceneDocument::parse(twice).unwrap();
+    assert_eq!(
+        doc.remove("ball").unwrap_err(),
+        "2 of the scene's entries are named ball: remove one by its key (spheres.0, spheres.1)"
+    );
+    assert_eq!(doc.remove("spheres.1").as_deref(), Ok("spheres.1"));
+    assert_eq!(doc.remove("ball").as_deref(), Ok("spheres.0"));
 }
