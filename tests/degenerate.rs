@@ -310,8 +310,9 @@ fn a_name_given_twice_is_warned_of() {
     assert_eq!(
         twice.warnings(),
         [
-            "degenerate.toml:17:8: 2 objects are named orange (lines 13, 17): a tree naming orange may mean any of them; give each a name of its own",
-            "degenerate.toml:10:8: 2 lights are named sun (lines 7, 10): a tree naming sun may mean any of them; give each a name of its own"
+            // In the order of the file: the lights come first in it.
+            "degenerate.toml:10:8: 2 lights are named sun (lines 7, 10): a tree naming sun may mean any of them; give each a name of its own",
+            "degenerate.toml:17:8: 2 objects are named orange (lines 13, 17): a tree naming orange may mean any of them; give each a name of its own"
         ]
     );
     // A name the scene gives an unnamed object, written for another.

@@ -94,6 +94,8 @@ pub(super) fn build(
     let light_names = lights.iter().map(|l| l.name.as_str());
     let written = file.lights.iter().map(|l| &l.get_ref().name);
     names_twice.extend(named_twice(here, "lights", light_names.zip(written)));
+    names_twice.sort_by_key(|&(at, _)| at);
+    let names_twice = names_twice.into_iter().map(|(_, said)| said).collect();
     let lesson = file
         .lesson
         .map(|spec| lesson(here, spec, (camera.width, camera.height), (&names, &lights)))

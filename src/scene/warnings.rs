@@ -10,12 +10,12 @@ use toml::Spanned;
 /// A name given to two or more `kind` (objects, lights): a tree's "blocked by orange"
 /// and `:remove orange` could be of either. `names` are the final names (`sphere#2` for
 /// one not named), each with its name as written; a warning is located at the first
-/// name written again.
+/// name written again, and comes with that place, to be said in the order of the file.
 pub(super) fn named_twice<'n>(
     here: &Locator,
     kind: &str,
     names: impl Iterator<Item = (&'n str, &'n Option<Spanned<Name>>)>,
-) -> Vec<String> {
+) -> Vec<(usize, String)> {
     // Sorted by name (stably: each name's places stay in the order of the file), with
     // no allocation a name: a scene may have 100,000.
     let mut names: Vec<(&str, Option<usize>)> = names
@@ -44,7 +44,7 @@ pub(super) fn named_twice<'n>(
             );
             // Where it is written again; the first place if only one was written.
             let at = written.get(1).or(written.first()).copied().unwrap_or(0);
-            here.located(at..at, message).brief()
+            (at, here.located(at..at, message).brief())
         })
         .collect()
 }
