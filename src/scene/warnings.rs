@@ -5,6 +5,7 @@ use super::read::Locator;
 use super::values::Name;
 use super::{Light, Object, Scene, ShadowPolicy};
 use crate::geometry::Shape;
+use std::collections::HashSet;
 use toml::Spanned;
 
 /// A name given to two or more `kind` (objects, lights): a tree's "blocked by orange"
@@ -16,11 +17,20 @@ pub(super) fn named_twice<'n>(
     kind: &str,
     names: impl Iterator<Item = (&'n str, &'n Option<Spanned<Name>>)>,
 ) -> Vec<(usize, String)> {
-    // Sorted by name (stably: each name's places stay in the order of the file), with
-    // no allocation a name: a scene may have 100,000.
-    let mut names: Vec<(&str, Option<usize>)> = names
+    let names: Vec<(&str, Option<usize>)> = names
         .map(|(name, written)| (name, written.as_ref().map(|n| n.span().start)))
         .collect();
+    // Names the scene gives (`sphere#2`) differ from each other: two the same need one
+    // written, so only those written, and those the same as one, are compared (none of
+    // a generated scene's 100,000 unnamed spheres).
+    let given: HashSet<&str> = (names.iter())
+        .filter(|(_, at)| at.is_some())
+        .map(|&(name, _)| name)
+        .collect();
+    let mut names: Vec<(&str, Option<usize>)> = (names.into_iter())
+        .filter(|(name, _)| given.contains(name))
+        .collect();
+    // Sorted by name, stably: each name's places stay in the order of the file.
     names.sort_by_key(|&(name, _)| name);
     names
         .chunk_by(|a, b| a.0 == b.0)
