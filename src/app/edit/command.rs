@@ -294,12 +294,19 @@ pub fn words(line: &str) -> Vec<String> {
 /// lines, sorted, that completing it gives (the commands, the document's keys and
 /// names, the kinds and their keys).
 pub fn complete(line: &str, doc: &SceneDocument) -> Vec<String> {
-    // A name to remove is the rest of the line, spaces and all (`remove left e`).
+    // A name to remove is the rest of the line, spaces and all (`remove left e`); a
+    // key, once a dot is typed (`remove spheres.`).
     if let Some((remove, typed)) = line.split_once(' ')
         && (remove == "remove" || remove == "rm")
     {
-        let mut out: Vec<String> = (doc.names().into_iter())
-            .filter(|name| name.starts_with(typed.trim_start()))
+        let typed = typed.trim_start();
+        let named = if typed.contains('.') {
+            doc.entry_keys()
+        } else {
+            doc.names()
+        };
+        let mut out: Vec<String> = (named.into_iter())
+            .filter(|name| name.starts_with(typed))
             .map(|name| format!("{remove} {name}"))
             .collect();
         out.sort();

@@ -254,11 +254,11 @@ impl SceneDocument {
                 printable::line(name)
             )
         })?;
-        // A name given twice names either: the key says which.
-        let names = self.names();
-        let keys: Vec<String> = (names.iter().enumerate())
-            .filter(|(_, n)| *n == name)
-            .filter_map(|(i, _)| self.key_at(i))
+        // A name given to two objects or lights names either: the key says which (an
+        // object named as a material is the object, as `find` has it).
+        let keys: Vec<String> = (self.names().into_iter().zip(self.entry_keys()))
+            .filter(|(n, key)| n == name && !key.starts_with("materials."))
+            .map(|(_, key)| key)
             .collect();
         if keys.len() > 1 {
             return Err(format!(
@@ -296,18 +296,27 @@ impl SceneDocument {
         Ok(key)
     }
 
-    /// The dotted key of the `i`th of [`SceneDocument::names`] that is a list's entry.
-    fn key_at(&self, i: usize) -> Option<String> {
+    /// The dotted key of each of [`SceneDocument::names`], in its order: `spheres.0`,
+    /// `lights.1`, `materials.glass`.
+    pub fn entry_keys(&self) -> Vec<String> {
         let lists = LISTS
             .iter()
             .filter_map(|(list, _)| Some((list, self.doc.get(list)?)));
-        lists
+        let mut out: Vec<String> = lists
             .flat_map(|(list, e)| {
                 (0..)
                     .map_while(move |j| e.get(j).map(|_| j))
                     .map(move |j| format!("{list}.{j}"))
             })
-            .nth(i)
+            .collect();
+        if let Some(materials) = self.doc.get("materials").and_then(|m| m.as_table_like()) {
+            out.extend(
+                materials
+                    .iter()
+                    .map(|(name, _)| format!("materials.{name}")),
+            );
+        }
+        out
     }
 
     /// The objects (by their names, as the scene gives them) whose `material` names

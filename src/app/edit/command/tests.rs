@@ -119,6 +119,10 @@ fn a_name_with_spaces_is_removed_as_completion_writes_it() {
     let doc = SceneDocument::parse(text).unwrap();
     assert_eq!(complete("remove l", &doc), ["remove left end"]);
     assert_eq!(complete("rm right e", &doc), ["rm right end"]);
+    assert_eq!(
+        complete("remove triangles.", &doc),
+        ["remove triangles.0", "remove triangles.1"]
+    );
     let name = |line: &str| match Command::parse(line) {
         Ok(Command::Edit(Edit::Remove { name })) => name,
         other => panic!("{other:?}"),
