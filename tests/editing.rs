@@ -909,3 +909,27 @@ fn a_reload_is_compared_with_the_tree_before_it() {
     reload(&mut app, &mut watch);
     assert_eq!(app.state().pinned, pinned);
 }
+
+#[test]
+fn a_deleted_lessons_file_is_edited_and_written_back_from_the_scene_shown() {
+    // Named as lesson 6 is: its reading, when gone, points to the built-in lesson.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("06-shadows.toml");
+    let text = raytree::lesson::find(6)
+        .unwrap()
+        .text
+        .replace("max_depth = 3", "max_depth = 4");
+    assert!(text.contains("max_depth = 4"));
+    std::fs::write(&path, &text).unwrap();
+    let mut app = app_on(SceneSource::File(path.clone()), None, ColorMode::TrueColor);
+    std::fs::remove_file(&path).unwrap();
+    command(&mut app, "set render.epsilon 1e-5");
+    assert!(!message(&app).contains("refused"), "{}", message(&app));
+    command(&mut app, "write");
+    let written = std::fs::read_to_string(&path).unwrap();
+    assert!(
+        written.contains("max_depth = 4"),
+        "the copy shown, not the built-in lesson"
+    );
+    assert!(written.contains("epsilon = 1e-5"), "{written}");
+}

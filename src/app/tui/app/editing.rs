@@ -4,7 +4,7 @@
 use super::App;
 use crate::app::commands::check_pixel;
 use crate::app::edit::{Command, Edit, Editor};
-use crate::app::source::{LoadError, SceneText};
+use crate::app::source::SceneText;
 use crate::app::tui::command_line::{CommandLine, Typed, remember};
 use crate::app::tui::component::Action;
 use crate::app::tui::focus::{Focus, Tab};
@@ -14,7 +14,6 @@ use crate::app::tui::panels::scroll::Scroll;
 use crate::geometry::Shape;
 use crate::scene::{Override, Reuse, Scene};
 use ratatui::crossterm::event::KeyEvent;
-use std::io::ErrorKind;
 use std::sync::Arc;
 
 impl App {
@@ -102,7 +101,7 @@ impl App {
         match result {
             Ok(scene) => {
                 if !merging {
-                    self.pin_before_edit();
+                    self.pin_before_change();
                 }
                 self.show_edited(scene, &what);
             }
@@ -212,20 +211,17 @@ impl App {
     /// The editor of the scene's file, read now if there is none yet.
     pub(super) fn editor(&mut self) -> Result<&mut Editor, String> {
         if self.state.editor.is_none() {
-            let text = match (self.state.source.read(), &self.state.text) {
-                (Ok(text), _) => text,
-                // The file was deleted or moved away: the editor starts from the text of
-                // the scene shown, so that `:write` can put it back.
-                (Err(LoadError::Read { source, .. }), Some(shown))
-                    if source.kind() == ErrorKind::NotFound =>
-                {
-                    SceneText {
-                        name: self.state.source.path().to_string_lossy().into_owned(),
-                        text: shown.clone().into(),
-                        folder: self.state.source.folder(),
-                    }
-                }
-                (Err(e), _) => return Err(e.to_string()),
+            let path = self.state.source.path();
+            let text = match &self.state.text {
+                // The file was deleted or moved away (a lesson's copy too, which would
+                // read as the built-in lesson): the editor starts from the text of the
+                // scene shown, so that `:write` can put it back.
+                Some(shown) if !self.state.built_in && !path.exists() => SceneText {
+                    name: path.to_string_lossy().into_owned(),
+                    text: shown.clone().into(),
+                    folder: self.state.source.folder(),
+                },
+                _ => self.state.source.read().map_err(|e| e.to_string())?,
             };
             let shown = Reuse::of(&self.state.scene);
             let editor = Editor::new(&text.name, &text.text, &text.folder, shown).map_err(|e| {
@@ -238,7 +234,7 @@ impl App {
 
     /// The tree before an edit or a reload, pinned to compare with (unless the user
     /// pinned one).
-    pub(super) fn pin_before_edit(&mut self) {
+    pub(super) fn pin_before_change(&mut self) {
         if self.state.pinned.is_some() && !self.auto_pinned {
             return;
         }

@@ -74,7 +74,7 @@ impl App {
             return;
         }
         // The comparison is of what this reload changed, as after an edit.
-        self.pin_before_edit();
+        self.pin_before_change();
         self.state.scene = Arc::new(scene);
         let why = if files.is_empty() {
             String::new()
