@@ -90,17 +90,19 @@ pub(super) fn number_guessed(guess: &str) -> Option<f64> {
     read(typed).or_else(|| read(typed.strip_suffix(['.', ',', ';', '!', '?'])?))
 }
 
-/// The outcome words a question offers (`hit or miss?`), with its answer's; every
-/// outcome's when it names none.
+/// The outcome words a question offers (`hit or miss?`); every outcome's when it names
+/// none, or names some but not its answer (`is it blocked?`, clear), which a list of
+/// the words named would give away.
 pub(super) fn offered(question: &Question, answer: &str) -> Vec<&'static str> {
-    let ask = question.ask.to_lowercase();
+    let ask = super::plain(&question.ask).to_lowercase();
     let asked: Vec<&str> = ask.split(|c: char| !c.is_alphabetic()).collect();
     let all = Outcome::ALL.iter().map(|o| o.name());
     let named: Vec<&str> = all.clone().filter(|w| asked.contains(w)).collect();
-    if named.is_empty() {
-        return all.collect();
+    if named.contains(&answer) {
+        named
+    } else {
+        all.collect()
     }
-    all.filter(|w| named.contains(w) || *w == answer).collect()
 }
 
 fn decimal(guess: &str) -> Cow<'_, str> {
@@ -258,12 +260,16 @@ mod tests {
         // Another outcome's word is a slip there too, asked again, not a wrong answer.
         assert_eq!(answer.judge(&offered, "blocked!"), Judgement::NotAWord);
         assert_eq!(answer.judge(&offered, "hit?"), Judgement::Wrong(None));
-        // Its answer is offered whatever it names.
+        // A question whose words leave its answer out offers them all: a list of
+        // those named would give the answer away.
         let cut = Answer {
             value: Value::Word("cut".into()),
             step: None,
         };
         assert_eq!(cut.judge(&offered, "cut"), Judgement::Right);
-        assert_eq!(super::offered(&offered, "cut"), ["hit", "miss", "cut"]);
+        assert_eq!(
+            super::offered(&offered, "cut").len(),
+            crate::tree::Outcome::ALL.len()
+        );
     }
 }
