@@ -199,18 +199,27 @@ impl SceneDocument {
 
     /// The dotted key of the object, light or material called `name`: `spheres.2`,
     /// `lights.0`, `materials.glass`. An entry without a name of its own is called by its
-    /// kind and position, `sphere#3`, as the scene calls it. The dotted key itself names
-    /// it too.
+    /// kind and position, `sphere#3`, as the scene calls it. Its dotted key names it too,
+    /// by place or by name (`spheres.0`, `spheres.big`).
     pub fn find(&self, name: &str) -> Option<String> {
         if let Some((list, entry)) = name.split_once('.')
             && (list == "materials" || LISTS.iter().any(|(l, _)| *l == list))
             && let Some(entries) = self.doc.get(list)
         {
-            let there = match entry.parse::<usize>() {
-                Ok(i) => entries.get(i).is_some(),
-                Err(_) => list == "materials" && entries.get(entry).is_some(),
+            let own = |e: &Item| e.get("name").and_then(|n| n.as_str()) == Some(entry);
+            let key = match entry.parse::<usize>() {
+                Ok(i) => entries.get(i).map(|_| name.to_string()),
+                Err(_) if list == "materials" => entries.get(entry).map(|_| name.to_string()),
+                // `spheres.big`, as the keys of edits name an entry by its own name.
+                Err(_) => (0..)
+                    .map_while(|i| Some((i, entries.get(i)?)))
+                    .find(|(_, e)| own(e))
+                    .map(|(i, _)| format!("{list}.{i}")),
             };
-            return there.then(|| name.to_string());
+            // Else the name itself may hold a dot (an object named `lights.left`).
+            if key.is_some() {
+                return key;
+            }
         }
         for (list, kind) in LISTS {
             let Some(entries) = self.doc.get(list) else {

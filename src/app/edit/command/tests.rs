@@ -139,6 +139,10 @@ fn a_name_with_spaces_is_removed_as_completion_writes_it() {
     assert_eq!(doc.find("left end").as_deref(), Some("triangles.0"));
     assert_eq!(doc.find("triangles.1").as_deref(), Some("triangles.1"));
     assert_eq!(doc.find("triangles.2"), None);
+    assert_eq!(
+        doc.find("triangles.left end").as_deref(),
+        Some("triangles.0")
+    );
     assert_eq!(doc.remove("triangles.1").as_deref(), Ok("triangles.1"));
     let refused = doc.remove("left  end").unwrap_err();
     assert!(
