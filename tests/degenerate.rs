@@ -311,8 +311,8 @@ fn a_name_given_twice_is_warned_of() {
         twice.warnings(),
         [
             // In the order of the file: the lights come first in it.
-            "degenerate.toml:10:8: 2 lights are named sun (lines 7, 10): a tree naming sun may mean any of them; give each a name of its own",
-            "degenerate.toml:17:8: 2 objects are named orange (lines 13, 17): a tree naming orange may mean any of them; give each a name of its own"
+            "degenerate.toml:10:8: 2 lights are named sun: a tree naming sun may mean any of them; give each a name of its own",
+            "degenerate.toml:17:8: 2 objects are named orange: a tree naming orange may mean any of them; give each a name of its own"
         ]
     );
     // A name the scene gives an unnamed object, written for another.
@@ -324,7 +324,7 @@ fn a_name_given_twice_is_warned_of() {
     assert_eq!(
         clash.warnings(),
         [
-            "degenerate.toml:13:8: 2 objects are named sphere#1 (line 13, and one not named: the scene names it so): a tree naming sphere#1 may mean any of them; give each a name of its own"
+            "degenerate.toml:13:8: 2 objects are named sphere#1 (one not named: the scene names it so): a tree naming sphere#1 may mean any of them; give each a name of its own"
         ]
     );
     let once = scene(&format!("{CAMERA}{light}{}", ball(0.0)));

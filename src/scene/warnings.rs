@@ -38,18 +38,15 @@ pub(super) fn named_twice<'n>(
         .map(|run| {
             let (name, places) = (run[0].0, run);
             let written: Vec<usize> = places.iter().filter_map(|&(_, at)| at).collect();
-            let lines: Vec<String> = (written.iter())
-                .map(|&at| here.located(at..at, String::new()).line.to_string())
-                .collect();
-            let mut at_lines = match lines.len() {
-                1 => format!("line {}", lines[0]),
-                _ => format!("lines {}", lines.join(", ")),
+            // No line in the words (the place is said before them): an edit that moves
+            // lines must not make the warning look new.
+            let unnamed = if places.len() > written.len() {
+                " (one not named: the scene names it so)"
+            } else {
+                ""
             };
-            if places.len() > written.len() {
-                at_lines += ", and one not named: the scene names it so";
-            }
             let message = format!(
-                "{} {kind} are named {name} ({at_lines}): a tree naming {name} may mean any of them; give each a name of its own",
+                "{} {kind} are named {name}{unnamed}: a tree naming {name} may mean any of them; give each a name of its own",
                 places.len(),
             );
             // Where it is written again; the first place if only one was written.
