@@ -154,8 +154,19 @@ fn set_aside(doc: &mut DeTable, at: usize) -> bool {
             }
         }
         "materials" if path.len() > 1 => {
-            if let Some(material) = get_mut(doc, &path[..2]) {
-                *material = DeValue::Table(DeTable::new());
+            let Some(DeValue::Table(materials)) = get_mut(doc, &path[..1]) else {
+                return false;
+            };
+            let Step::Key(name) = &path[1] else {
+                return false;
+            };
+            // A fault of the name itself (`[materials.""]`) is not mended by emptying.
+            let of_name =
+                (materials.iter()).any(|(k, _)| k.get_ref() == name && holds(k.span(), at));
+            if of_name {
+                materials.remove(name.as_str());
+            } else if let Some(material) = materials.get_mut(name.as_str()) {
+                *material.get_mut() = DeValue::Table(DeTable::new());
             }
         }
         _ => {
@@ -231,6 +242,15 @@ mod tests {
             matches!(error, SceneError::Invalid(ref at) if at.line == 6),
             "{error}"
         );
+    }
+
+    #[test]
+    fn a_fault_of_a_materials_name_does_not_hide_the_faults_after_it() {
+        let text = format!(
+            "{CAMERA}[materials.\"\"]\ndiffuse = 1\n[[spheres]]\ncenter = [0, 0, 0]\nradius = -1\n"
+        );
+        let lines: Vec<usize> = faults(&text).into_iter().map(|(line, _)| line).collect();
+        assert_eq!(lines, [4, 8]);
     }
 
     #[test]
