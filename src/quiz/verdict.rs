@@ -69,12 +69,19 @@ pub(super) fn word(guess: &str) -> Option<&'static str> {
     if *first == "cut" && by_weight {
         return Some(Outcome::Pruned.name());
     }
-    let verb = [
+    // The word's stem (`misses`, `missed` → miss; `blocks` → block, `attenuates` →
+    // attenuate), and the outcome's name made of it (blocked, attenuated, pruned).
+    let stems = [
+        Some(*first),
         first.strip_suffix("es"),
         first.strip_suffix('s'),
         first.strip_suffix("ed"),
     ];
-    let said = |n: &&str| n == first || verb.contains(&Some(*n));
+    let said = |n: &&str| {
+        stems.iter().flatten().any(|stem| {
+            *n == *stem || n.strip_suffix("ed") == Some(stem) || n.strip_suffix('d') == Some(stem)
+        })
+    };
     Outcome::ALL.iter().map(|o| o.name()).find(said)
 }
 
@@ -236,6 +243,14 @@ mod tests {
             assert_eq!(answer.judge(&question, right), Judgement::Right, "{right}");
         }
         assert_eq!(answer.judge(&question, "it hits"), Judgement::Wrong(None));
+        // The verbs of the outcomes named as past participles.
+        for (said, outcome) in [
+            ("it blocks", "blocked"),
+            ("attenuates", "attenuated"),
+            ("prunes", "pruned"),
+        ] {
+            assert_eq!(super::word(said), Some(outcome), "{said}");
+        }
         for guess in ["1", "", "mis", "a"] {
             let judged = answer.judge(&question, guess);
             assert_eq!(judged, Judgement::NotAWord, "{guess}");
