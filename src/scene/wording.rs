@@ -9,6 +9,7 @@ pub(super) fn plainer(message: &str, text: &str, span: Range<usize>) -> String {
     let at = text.get(span.clone()).unwrap_or("");
     let line_start = text
         .get(..span.start)
+        .map(|before| before.trim_end_matches([' ', '\t']))
         .is_some_and(|before| before.is_empty() || before.ends_with('\n'));
     match message {
         "duplicate key" => format!(
@@ -288,6 +289,19 @@ mod tests {
         for (message, text, plain) in cases {
             assert_eq!(plainer(message, text, 0..text.len()), plain, "{text}");
         }
+    }
+
+    #[test]
+    fn an_indented_header_is_a_header() {
+        let text = "  [[camera]]\neye = [0, 0, 0]\n";
+        assert_eq!(
+            plainer(
+                "invalid type: map, expected an array of length 3",
+                text,
+                2..text.len()
+            ),
+            "`camera` is one table, not a list: write [camera], not [[camera]]"
+        );
     }
 
     #[test]
