@@ -26,8 +26,9 @@ where
     Ok(value)
 }
 
-/// `N` values in brackets, no more and no fewer: serde's arrays take the first `N` of a
-/// longer list and pass over the rest, which would read `color = [1, 0, 0, 1]` as red.
+/// `N` values in brackets, no more and no fewer: read as serde's `[T; N]`, the `toml`
+/// crate gives the first `N` of a longer list and passes over the rest, which would read
+/// `color = [1, 0, 0, 1]` as red (the plain reader refused them: the two now agree).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Exactly<T, const N: usize>(pub [T; N]);
 
@@ -147,7 +148,8 @@ pub struct Point(pub DVec3);
 
 impl<'de> Deserialize<'de> for Point {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        checked(d, |v: &Exactly<f64, 3>| finite_vector(&v.0)).map(|v| Point(DVec3::from_array(v.0)))
+        checked(d, |Exactly(v): &Exactly<f64, 3>| finite_vector(v))
+            .map(|v| Point(DVec3::from_array(v.0)))
     }
 }
 
