@@ -294,17 +294,16 @@ pub fn words(line: &str) -> Vec<String> {
 /// lines, sorted, that completing it gives (the commands, the document's keys and
 /// names, the kinds and their keys).
 pub fn complete(line: &str, doc: &SceneDocument) -> Vec<String> {
-    // A name to remove is the rest of the line, spaces and all (`remove left e`); a
-    // key, once a dot is typed (`remove spheres.`).
+    // A name to remove is the rest of the line, spaces and all (`remove left e`); or a
+    // key, once a dot is typed (`remove spheres.`), as a name may hold one too.
     if let Some((remove, typed)) = line.split_once(' ')
         && (remove == "remove" || remove == "rm")
     {
         let typed = typed.trim_start();
-        let named = if typed.contains('.') {
-            doc.entry_keys()
-        } else {
-            doc.names()
-        };
+        let mut named = doc.names();
+        if typed.contains('.') {
+            named.extend(doc.entry_keys());
+        }
         let mut out: Vec<String> = (named.into_iter())
             .filter(|name| name.starts_with(typed))
             .map(|name| format!("{remove} {name}"))
