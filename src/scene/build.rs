@@ -59,7 +59,7 @@ pub(super) fn build(
         .map(|(i, l)| super::light::light(here, i, l))
         .collect::<Result<_, _>>()?;
     let mut materials = Materials::new(here, &file.materials);
-    let objects = objects(here, &file, &mut materials)?;
+    let (objects, mut written) = objects(here, &file, &mut materials)?;
     let mut primitives: Vec<Primitive> = objects
         .iter()
         .enumerate()
@@ -83,16 +83,10 @@ pub(super) fn build(
         .chain(meshes.iter().map(|m| m.name.as_str()))
         .collect();
     // Where each name was written, in the order of `names` (an unnamed one was not).
-    let f = &file;
-    let written = (f.spheres.iter().map(|s| &s.name))
-        .chain(f.discs.iter().map(|d| &d.name))
-        .chain(f.planes.iter().map(|p| &p.name))
-        .chain(f.quads.iter().map(|q| &q.name))
-        .chain(f.triangles.iter().map(|t| &t.name))
-        .chain(f.meshes.iter().map(|m| &m.name));
+    written.extend(file.meshes.iter().map(|m| written_at(&m.name)));
     let mut names_twice = named_twice(here, "objects", names.iter().copied().zip(written));
     let light_names = lights.iter().map(|l| l.name.as_str());
-    let written = file.lights.iter().map(|l| &l.get_ref().name);
+    let written = file.lights.iter().map(|l| written_at(&l.get_ref().name));
     names_twice.extend(named_twice(here, "lights", light_names.zip(written)));
     names_twice.sort_by_key(|&(at, _)| at);
     let names_twice = names_twice.into_iter().map(|(_, said)| said).collect();
@@ -115,6 +109,11 @@ pub(super) fn build(
         lesson,
         names_twice,
     })
+}
+
+/// Where a name is written, if it is.
+fn written_at(name: &Option<Spanned<Name>>) -> Option<usize> {
+    name.as_ref().map(|n| n.span().start)
 }
 
 /// The given name, or the kind and 1-based position: `sphere#2`.
@@ -260,14 +259,15 @@ fn objects(
     here: &Locator,
     file: &SceneFile,
     materials: &mut Materials,
-) -> Result<Vec<Object>, SceneError> {
-    let mut objects = Vec::new();
+) -> Result<(Vec<Object>, Vec<Option<usize>>), SceneError> {
+    let (mut objects, mut written) = (Vec::new(), Vec::new());
     let mut add = |kind: &str,
                    index: usize,
                    name: &Option<Spanned<Name>>,
                    shape: Shape,
                    material: &Option<Spanned<MaterialRef>>|
      -> Result<(), SceneError> {
+        written.push(written_at(name));
         let name = name_or(name, kind, index);
         let material = materials.resolve(|| name.clone(), material)?;
         objects.push(Object {
@@ -328,7 +328,7 @@ fn objects(
             &t.material,
         )?;
     }
-    Ok(objects)
+    Ok((objects, written))
 }
 
 fn lesson(

@@ -2,24 +2,20 @@
 //! and every command that loads a scene says what its mesh files hold.
 
 use super::read::Locator;
-use super::values::Name;
 use super::{Light, Object, Scene, ShadowPolicy};
 use crate::geometry::Shape;
 use std::collections::HashSet;
-use toml::Spanned;
 
 /// A name given to two or more `kind` (objects, lights): a tree's "blocked by orange"
 /// and `:remove orange` could be of either. `names` are the final names (`sphere#2` for
-/// one not named), each with its name as written; a warning is located at the first
+/// one not named), each with where its name is written; a warning is located at the first
 /// name written again, and comes with that place, to be said in the order of the file.
 pub(super) fn named_twice<'n>(
     here: &Locator,
     kind: &str,
-    names: impl Iterator<Item = (&'n str, &'n Option<Spanned<Name>>)>,
+    names: impl Iterator<Item = (&'n str, Option<usize>)>,
 ) -> Vec<(usize, String)> {
-    let names: Vec<(&str, Option<usize>)> = names
-        .map(|(name, written)| (name, written.as_ref().map(|n| n.span().start)))
-        .collect();
+    let names: Vec<(&str, Option<usize>)> = names.collect();
     // Names the scene gives (`sphere#2`) differ from each other: two the same need one
     // written, so only those written, and those the same as one, are compared (none of
     // a generated scene's 100,000 unnamed spheres).
