@@ -206,33 +206,21 @@ impl SceneDocument {
             && (list == "materials" || LISTS.iter().any(|(l, _)| *l == list))
             && let Some(entries) = self.doc.get(list)
         {
-            let own = |e: &Item| e.get("name").and_then(|n| n.as_str()) == Some(entry);
             let key = match entry.parse::<usize>() {
                 Ok(i) => entries.get(i).map(|_| name.to_string()),
                 Err(_) if list == "materials" => entries.get(entry).map(|_| name.to_string()),
                 // `spheres.big`, as the keys of edits name an entry by its own name.
-                Err(_) => (0..)
-                    .map_while(|i| Some((i, entries.get(i)?)))
-                    .find(|(_, e)| own(e))
-                    .map(|(i, _)| format!("{list}.{i}")),
+                Err(_) => (self.entries())
+                    .find(|(key, own, _)| own == entry && key.split('.').next() == Some(list))
+                    .map(|(key, ..)| key),
             };
             // Else the name itself may hold a dot (an object named `lights.left`).
             if key.is_some() {
                 return key;
             }
         }
-        for (list, kind) in LISTS {
-            let Some(entries) = self.doc.get(list) else {
-                continue;
-            };
-            for i in 0.. {
-                let Some(entry) = entries.get(i) else { break };
-                let own = entry.get("name").and_then(|n| n.as_str());
-                let default = format!("{kind}#{}", i + 1);
-                if own == Some(name) || (own.is_none() && default == name) {
-                    return Some(format!("{list}.{i}"));
-                }
-            }
+        if let Some((key, ..)) = self.entries().find(|(_, own, _)| own == name) {
+            return Some(key);
         }
         let materials = self.doc.get("materials")?;
         materials.get(name).map(|_| format!("materials.{name}"))
@@ -265,9 +253,9 @@ impl SceneDocument {
         })?;
         // A name given to two objects or lights names either: the key says which (an
         // object named as a material is the object, as `find` has it).
-        let keys: Vec<String> = (self.names().into_iter().zip(self.entry_keys()))
-            .filter(|(n, key)| n == name && !key.starts_with("materials."))
-            .map(|(_, key)| key)
+        let keys: Vec<String> = (self.entries())
+            .filter(|(_, own, _)| own == name)
+            .map(|(key, ..)| key)
             .collect();
         if keys.len() > 1 {
             return Err(format!(
@@ -308,38 +296,19 @@ impl SceneDocument {
     /// The dotted key of each of [`SceneDocument::names`], in its order: `spheres.0`,
     /// `lights.1`, `materials.glass`.
     pub fn entry_keys(&self) -> Vec<String> {
-        let lists = LISTS
-            .iter()
-            .filter_map(|(list, _)| Some((list, self.doc.get(list)?)));
-        let mut out: Vec<String> = lists
-            .flat_map(|(list, e)| {
-                (0..)
-                    .map_while(move |j| e.get(j).map(|_| j))
-                    .map(move |j| format!("{list}.{j}"))
-            })
-            .collect();
-        if let Some(materials) = self.doc.get("materials").and_then(|m| m.as_table_like()) {
-            out.extend(
-                materials
-                    .iter()
-                    .map(|(name, _)| format!("materials.{name}")),
-            );
-        }
-        out
+        let keys = self.entries().map(|(key, ..)| key);
+        let materials = self
+            .material_names()
+            .map(|name| format!("materials.{name}"));
+        keys.chain(materials).collect()
     }
 
     /// The objects (by their names, as the scene gives them) whose `material` names
     /// `material`.
     fn users_of(&self, material: &str) -> Vec<String> {
-        let names = self.names();
-        let entries = LISTS.iter().filter_map(|(list, _)| self.doc.get(list));
-        let all = entries.flat_map(|e| (0..).map_while(move |i| e.get(i)));
-        (all.zip(names))
-            .filter(|(entry, _)| {
-                let named = entry.get("material").and_then(|m| m.as_str());
-                named == Some(material)
-            })
-            .map(|(_, name)| name)
+        (self.entries())
+            .filter(|(.., entry)| entry.get("material").and_then(|m| m.as_str()) == Some(material))
+            .map(|(_, name, _)| name)
             .collect()
     }
 
@@ -353,23 +322,36 @@ impl SceneDocument {
     /// The names of the objects and lights (their own, or kind and position) and of the
     /// materials, for completion.
     pub fn names(&self) -> Vec<String> {
-        let mut out = Vec::new();
-        for (list, kind) in LISTS {
-            let Some(entries) = self.doc.get(list) else {
-                continue;
-            };
-            for i in 0.. {
-                let Some(entry) = entries.get(i) else { break };
-                out.push(match entry.get("name").and_then(|n| n.as_str()) {
-                    Some(own) => own.to_string(),
-                    None => format!("{kind}#{}", i + 1),
-                });
-            }
-        }
-        if let Some(materials) = self.doc.get("materials").and_then(|m| m.as_table_like()) {
-            out.extend(materials.iter().map(|(name, _)| name.to_string()));
-        }
-        out
+        let names = self.entries().map(|(_, name, _)| name);
+        names
+            .chain(self.material_names().map(str::to_string))
+            .collect()
+    }
+
+    /// Every entry of the lists, in their order: its key (`spheres.2`), its name (its
+    /// own, or its kind and position, `sphere#3`, as the scene calls it) and its table.
+    /// The one walk of the lists that `find`, `names`, `entry_keys` and `users_of` share,
+    /// so that their orders agree.
+    fn entries(&self) -> impl Iterator<Item = (String, String, &Item)> {
+        let lists = LISTS
+            .iter()
+            .filter_map(|(list, kind)| Some((list, kind, self.doc.get(list)?)));
+        lists.flat_map(|(list, kind, entries)| {
+            (0..).map_while(move |i| {
+                let entry = entries.get(i)?;
+                let name = entry.get("name").and_then(|n| n.as_str());
+                let name = name.map_or_else(|| format!("{kind}#{}", i + 1), str::to_string);
+                Some((format!("{list}.{i}"), name, entry))
+            })
+        })
+    }
+
+    /// The materials' names, in the order of the file.
+    fn material_names(&self) -> impl Iterator<Item = &str> {
+        let materials = self.doc.get("materials").and_then(|m| m.as_table_like());
+        materials
+            .into_iter()
+            .flat_map(|m| m.iter().map(|(name, _)| name))
     }
 }
 
