@@ -94,9 +94,9 @@ impl FileWatch {
     fn look(&mut self) -> Option<Result<crate::app::source::SceneText, LoadError>> {
         // A file gone for one look may be an editor saving by renaming; gone for two,
         // it was deleted or moved, which is said once (a lesson's copy never made is
-        // not gone). The last good scene stays until a
-        // file is there again, which is then read whatever it holds. A symbolic link to
-        // nothing is there, though: that is said, once, at the first look.
+        // not gone). The last good scene stays until a file is there again, which is
+        // then read whatever it holds. A symbolic link to nothing is there, though:
+        // that is said, once, at the first look.
         let Ok(meta) = std::fs::metadata(&self.path) else {
             let link = std::fs::symlink_metadata(&self.path).is_ok();
             if link && self.stamp.take().is_some() {

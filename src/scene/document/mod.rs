@@ -237,12 +237,16 @@ impl SceneDocument {
     /// Remove the object, light or material called `name`; its dotted key comes back.
     pub fn remove(&mut self, name: &str) -> Result<String, String> {
         let key = self.find(name).ok_or_else(|| {
-            // How to name one, from the scene's own names.
-            let names = self.names();
-            let how = match names.first().and_then(|n| Some((n, self.find(n)?))) {
+            // How to name one, from the scene's first entry (or material).
+            let material = || {
+                let name = self.material_names().next()?;
+                Some((name.to_string(), format!("materials.{name}")))
+            };
+            let first = self.entries().next().map(|(key, name, _)| (name, key));
+            let how = match first.or_else(material) {
                 Some((first, key)) => format!(
                     " (name one as the scene does, such as {}, or by its key, such as {key})",
-                    printable::line(first)
+                    printable::line(&first)
                 ),
                 None => " (the scene has none)".to_string(),
             };
