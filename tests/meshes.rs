@@ -300,7 +300,7 @@ fn normals_against_the_winding_are_turned_round_and_said_to_be() {
     assert_eq!(
         scene.warnings(),
         [
-            "mesh m: the vertex normals of all its 2 triangles in m.obj point to the back of their face (its front is where its corners run counter-clockwise): they are turned round for shading; are the file's normals, or its winding, reversed?"
+            "mesh m: the vertex normals of both its triangles in m.obj point to the back of their face (its front is where its corners run counter-clockwise): they are turned round for shading; are the file's normals, or its winding, reversed?"
         ]
     );
     let ray = raytree::Ray::new(DVec3::new(0.5, -0.5, 5.0), DVec3::NEG_Z);
@@ -394,9 +394,22 @@ fn a_face_naming_no_normal_in_a_smooth_mesh_is_shaded_flat_and_warned_of() {
     assert_eq!(
         scene.warnings(),
         [
-            "mesh m: smooth = true, but 1 of its 2 triangles has a corner without a usable normal in m.obj: it is shaded flat"
+            "mesh m: smooth = true, but 1 of its 2 triangles has a corner without a usable normal in m.obj (line 8 (`f 1 3 4`) names no normal at a corner): it is shaded flat"
         ]
     );
+    // A normal that cannot be normalised: the warning points at the first face naming
+    // one, and says what is wrong with it.
+    for normal in ["vn 0 0 0", "vn 0 nan 0.8"] {
+        let obj = LEANING.replace("vn 0.6 0 0.8", normal);
+        let scene = with_obj("smooth = true\n", &obj).unwrap();
+        assert_eq!(
+            scene.warnings(),
+            [
+                "mesh m: smooth = true, but both its triangles have a corner without a usable normal in m.obj (the first: line 7 (`f 1//1 2//2 3//2`) names a normal of length 0 or not a number): they are shaded flat"
+            ],
+            "{normal}"
+        );
+    }
     // Normal 0, which OBJ's counting from 1 does not have, is no normal either (tobj
     // would give that corner the one before), in an ASCII line or not (a no-break space,
     // which tobj splits at too).
@@ -442,12 +455,12 @@ fn a_mesh_that_draws_nothing_or_drops_triangles_is_warned_of() {
     );
     assert_eq!(
         warned("", &format!("{flat}f 1 2 3\nf 3 2 1\n")),
-        ["mesh m: all its 2 triangles in m.obj have no area: the mesh draws nothing"]
+        ["mesh m: both its triangles in m.obj have no area: the mesh draws nothing"]
     );
     // Smooth without normals too: drawing nothing is all that is said.
     assert_eq!(
         warned("smooth = true\n", &format!("{flat}f 1 2 3\nf 3 2 1\n")),
-        ["mesh m: all its 2 triangles in m.obj have no area: the mesh draws nothing"]
+        ["mesh m: both its triangles in m.obj have no area: the mesh draws nothing"]
     );
     let one_flat = format!("{flat}v 0 1 0\nf 1 2 3\nf 1 2 4\n");
     assert_eq!(

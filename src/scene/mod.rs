@@ -31,8 +31,8 @@ pub use limits::{
     MAX_EXERCISES, MAX_LIGHTS, MAX_PROBES, MAX_QUESTIONS, MAX_TABLES, MAX_TEXT_BYTES,
 };
 pub use mesh::{
-    FaceIndex, FaceLine, FileVersion, MAX_MESH_TRIANGLES, Mesh, MeshFile, MeshFiles, SmoothNormals,
-    face_lines,
+    FaceIndex, FaceLine, FileVersion, FlatFace, MAX_MESH_TRIANGLES, Mesh, MeshFile, MeshFiles,
+    SmoothNormals, face_lines,
 };
 pub use overrides::{MAX_KEY_LENGTH, MAX_KEY_PARTS, Override, check_key};
 pub use question::{PathStep, Quantity, Question, RayPathSpec};

@@ -157,12 +157,19 @@ impl Scene {
                     "mesh {name}: {faces} cut into triangles that face opposite ways: raytree fans a face from its first corner, which covers what is not the face where it dents in at another corner; cut {them} into triangles in the file, or start {them} at the corner where it dents in"
                 ));
             }
-            let flat = mesh.normals.as_ref().map_or(0, |n| n.flat);
-            if flat > 0 {
-                let (of, [have, _, they]) = some_triangles(flat, mesh.primitives.len());
+            if let Some(normals) = &mesh.normals
+                && let Some(first) = &normals.first_flat
+            {
+                let (of, [have, _, they]) = some_triangles(normals.flat, mesh.primitives.len());
+                let which = if normals.flat > 1 { "the first: " } else { "" };
+                let names = if first.unusable {
+                    "a normal of length 0 or not a number"
+                } else {
+                    "no normal at a corner"
+                };
                 warnings.push(format!(
-                    "mesh {name}: smooth = true, but {of} {have} a corner without a usable normal in {}: {they} shaded flat",
-                    mesh.file
+                    "mesh {name}: smooth = true, but {of} {have} a corner without a usable normal in {} ({which}{} names {names}): {they} shaded flat",
+                    mesh.file, first.at
                 ));
             }
         }
@@ -204,6 +211,7 @@ impl Scene {
 fn some_triangles(n: usize, total: usize) -> (String, [&'static str; 3]) {
     let some = match (n, total) {
         (1, 1) => "its one triangle".to_string(),
+        (2, 2) => "both its triangles".to_string(),
         (n, total) if n == total => format!("all its {total} triangles"),
         (n, total) => format!("{n} of its {total} triangles"),
     };

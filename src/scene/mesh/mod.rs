@@ -86,6 +86,21 @@ pub struct SmoothNormals {
     /// (against its winding): the file's normals or its winding are probably reversed.
     /// A hit turns the interpolated normal round to the side of the face's own.
     pub against: usize,
+    /// The first of the triangles shaded flat, so that a warning can point at its face.
+    pub first_flat: Option<FlatFace>,
+}
+
+/// The face of the first triangle of a smooth mesh that is shaded flat, and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FlatFace {
+    /// The triangle, by its index among the file's triangles.
+    pub triangle: u32,
+    /// A corner names a normal that cannot be normalised (of length 0, or not a
+    /// number); else a corner names no normal at all.
+    pub unusable: bool,
+    /// `line N (`f …`)`: where the face is in the file, read from its bytes once the
+    /// mesh is made.
+    pub at: String,
 }
 
 /// The corners of a triangle of a smooth mesh that is shaded flat.
@@ -192,7 +207,7 @@ pub(super) fn meshes(
                         }
                     };
                     let bytes = &mut mesh_file;
-                    let read = parsed
+                    let mut read = parsed
                         .mesh(
                             &transform,
                             spec.smooth,
@@ -200,6 +215,9 @@ pub(super) fn meshes(
                             (primitives, entity),
                         )
                         .map_err(cannot_read)?;
+                    if let Some(first) = read.normals.as_mut().and_then(|n| n.first_flat.as_mut()) {
+                        first.at = face_at(mesh_file.bytes().map_err(cannot_read)?, first.triangle);
+                    }
                     if let Some((_, key)) = key {
                         kept.push(KeptMesh {
                             key,
@@ -232,6 +250,15 @@ pub(super) fn meshes(
         reuse.keep_meshes(kept);
     }
     Ok(meshes)
+}
+
+/// `line N (`f …`)`: the face of the file's triangle `triangle`.
+fn face_at(bytes: &[u8], triangle: u32) -> String {
+    match face_lines(bytes, &[triangle]).pop().flatten() {
+        Some(face) => obj_lines::at_line(obj_lines::without_bom(bytes), face.line),
+        // Not met: the triangle was counted from these bytes.
+        None => format!("triangle {triangle}"),
+    }
 }
 
 #[cfg(test)]

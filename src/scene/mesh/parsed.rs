@@ -7,7 +7,7 @@ use super::folds::{Folded, folded};
 use super::obj_lines::{at_line, coordinate_in_range, vertex_out_of_range, without_bom};
 use super::read::models;
 use super::transform::Transform;
-use super::{FLAT, MAX_MESH_TRIANGLES, SmoothNormals, faces};
+use super::{FLAT, FlatFace, MAX_MESH_TRIANGLES, SmoothNormals, faces};
 use crate::geometry::{Shape, Triangle};
 use glam::DVec3;
 use std::sync::OnceLock;
@@ -98,6 +98,7 @@ impl Parsed {
             corners: Vec::with_capacity(self.total),
             flat: 0,
             against: 0,
+            first_flat: None,
         });
         let unnamed = if smooth { self.unnamed(bytes)? } else { &[] };
         let mut unnamed = unnamed.iter().peekable();
@@ -146,17 +147,22 @@ impl Parsed {
                 let area = face_normal.length();
                 if area > 1e-12 * e1.length() * e2.length() && area.is_finite() {
                     if let Some(list) = &mut normals {
-                        let at_corners = mesh
-                            .normal_indices
-                            .get(face * 3..face * 3 + 3)
-                            .filter(|_| named)
-                            .and_then(|n| {
-                                let [a, b, c] = order.map(|k| normal(n[k]));
-                                Some([a?, b?, c?])
-                            });
+                        let corner_normals = mesh.normal_indices.get(face * 3..face * 3 + 3);
+                        let at_corners = corner_normals.filter(|_| named).and_then(|n| {
+                            let [a, b, c] = order.map(|k| normal(n[k]));
+                            Some([a?, b?, c?])
+                        });
                         let corners = at_corners.unwrap_or_else(|| {
                             // A corner without a usable normal: shaded by the face's own.
                             list.flat += 1;
+                            list.first_flat.get_or_insert_with(|| FlatFace {
+                                triangle: index,
+                                unusable: named
+                                    && corner_normals.is_some_and(|n| {
+                                        n.iter().any(|&i| usable.get(i as usize) == Some(&false))
+                                    }),
+                                at: String::new(),
+                            });
                             FLAT
                         });
                         let sum: DVec3 = at_corners
