@@ -4,7 +4,7 @@
 mod common;
 
 use common::{app_on, press, screen};
-use ratatui::crossterm::event::KeyCode::{Char, Enter};
+use ratatui::crossterm::event::KeyCode::{Char, End, Enter, Esc};
 use raytree::app::preview::ColorMode;
 use raytree::app::source::SceneSource;
 
@@ -24,12 +24,21 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
         "{asking}"
     );
     assert!(asking.contains("your prediction> "), "{asking}");
-    // t0 = 4.607 is the answer: blanked in the tree row, the details and the steps.
+    // t0 = 4.607 is the answer: blanked in the details, where a, b and c, computed
+    // before it, show.
     assert!(!asking.contains("4.607"), "{asking}");
-    assert!(asking.contains("t=▒▒▒▒▒"), "{asking}");
     assert!(asking.contains("t0 = ▒▒▒▒▒"), "{asking}");
-    // The pixel's colour in bytes would give a colour's answer away: none show.
-    assert!(asking.contains("= rgb ▒▒▒ "), "{asking}");
+    assert!(asking.contains("c = |o − c|² − r² = 34.06"), "{asking}");
+    // What the tracer computed from it would give it away (t1 with a and b, the hit
+    // point's z, the ray's row): kept, as the pixel's colour is, in numbers and in bytes.
+    for derived in ["7.394", "0.3931", "hit ball", "(0.2000, 0.7500, 0.3000)"] {
+        assert!(!asking.contains(derived), "{derived}: {asking}");
+    }
+    assert!(
+        asking.contains("[0] primary d1: ▒▒▒ (until you predict)"),
+        "{asking}"
+    );
+    assert!(asking.contains("colour ▒▒▒ = rgb ▒▒▒ "), "{asking}");
     // A slip is asked again, the answer still hidden; a decimal comma is a point.
     let keys: Vec<_> = "4.6.1".chars().map(Char).chain([Enter]).collect();
     press(&mut app, &keys);
@@ -62,7 +71,8 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
         "{revealed}"
     );
     assert!(revealed.contains("t0 = 4.607"), "{revealed}");
-    assert!(!revealed.contains("rgb ▒▒▒"), "{revealed}");
+    assert!(revealed.contains("t1 = 7.394"), "{revealed}");
+    assert!(!revealed.contains("▒"), "{revealed}");
     assert!(
         revealed.contains("Step 2/"),
         "the step it comes from is shown: {revealed}"
@@ -72,6 +82,27 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     let second = screen(&mut app, 160, 50);
     assert!(second.contains("Question 2 of 4, ray primary"), "{second}");
     assert!(second.contains("Ray tree of pixel 316,92"), "{second}");
+    // The lesson panel: the note of the question's probe pixel is about the numbers
+    // kept (it compares them with the centre's), and every number the lesson quotes
+    // from that pixel's tree is blanked; the other probes' notes show.
+    press(&mut app, &[Esc, Char('5'), Char('z'), End]);
+    let lesson = screen(&mut app, 160, 50);
+    assert!(
+        lesson.contains("2. 316,92: ▒▒▒ (until you predict)"),
+        "{lesson}"
+    );
+    assert!(!lesson.contains("0.01% of the centre's"), "{lesson}");
+    assert!(
+        lesson.contains("the grazing probe's ▒▒▒▒▒▒ with"),
+        "{lesson}"
+    );
+    assert!(
+        lesson.contains("1. 40,250: a clear miss: b² − 4ac = -42.7410"),
+        "{lesson}"
+    );
+    // Back to the question.
+    press(&mut app, &[Char('z'), Char('Q')]);
+    assert!(screen(&mut app, 160, 50).contains("your prediction> "));
     let keys: Vec<_> = "0.5".chars().map(Char).chain([Enter]).collect();
     press(&mut app, &keys);
     assert!(screen(&mut app, 160, 50).contains("not quite: the tracer says 9.623e-4"));

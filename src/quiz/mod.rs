@@ -4,7 +4,7 @@
 mod quote;
 mod verdict;
 
-pub use quote::{BadQuote, Quote, check_lesson, plain, quotes, stale_in};
+pub use quote::{BadQuote, Quote, check_lesson, plain, plain_keeping, quotes, stale_in};
 
 use crate::geometry::ShapeTest;
 use crate::scene::{PathStep, Quantity, Question, Scene};

@@ -35,6 +35,30 @@ pub struct BadQuote {
 
 /// `text` as it is shown: each mark replaced by its number.
 pub fn plain(text: &str) -> Cow<'_, str> {
+    replace_marks(text, |mark| written(mark).to_string())
+}
+
+/// [`plain`], but each mark that quotes the tree of pixel `kept` shows as a blank of its
+/// width: a question about that pixel waits for its prediction. `own` is a probe's
+/// pixel, which its note's marks quote unless they name another.
+pub fn plain_keeping(text: &str, own: Option<(u32, u32)>, kept: (u32, u32)) -> Cow<'_, str> {
+    replace_marks(text, |mark| {
+        let number = written(mark);
+        if parse(mark, own).is_ok_and(|q| q.question.pixel == kept) {
+            "▒".repeat(number.chars().count())
+        } else {
+            number.to_string()
+        }
+    })
+}
+
+/// The number written in a mark's inside.
+fn written(mark: &str) -> &str {
+    mark.split('|').next().unwrap_or(mark).trim()
+}
+
+/// `text` with each mark replaced by what `shown` makes of its inside.
+fn replace_marks(text: &str, shown: impl Fn(&str) -> String) -> Cow<'_, str> {
     if !text.contains('{') {
         return Cow::Borrowed(text);
     }
@@ -42,7 +66,7 @@ pub fn plain(text: &str) -> Cow<'_, str> {
     let mut rest = text;
     while let Some((before, mark, after)) = next_mark(rest) {
         out.push_str(before);
-        out.push_str(mark.split('|').next().unwrap_or(mark).trim());
+        out.push_str(&shown(mark));
         rest = after;
     }
     out.push_str(rest);
@@ -245,5 +269,24 @@ mod tests {
         assert!(why[1].contains("expected a quantity"), "{why:?}");
         assert!(why[2].contains("pixel X,Y"), "{why:?}");
         assert!(why[3].contains("not a probe's note"), "{why:?}");
+    }
+
+    #[test]
+    fn the_marks_of_a_kept_pixel_show_as_blanks_of_their_width() {
+        let text = "here {7.7660|discriminant}, at the rim {1.1442|sin2_t pixel 200,130}";
+        // A note's marks quote its probe's pixel unless they name another.
+        assert_eq!(
+            plain_keeping(text, Some((1, 2)), (1, 2)),
+            "here ▒▒▒▒▒▒, at the rim 1.1442"
+        );
+        assert_eq!(
+            plain_keeping(text, Some((1, 2)), (200, 130)),
+            "here 7.7660, at the rim ▒▒▒▒▒▒"
+        );
+        // A mark that names no pixel in a lesson's text quotes no tree to keep.
+        assert_eq!(
+            plain_keeping(text, None, (1, 2)),
+            "here 7.7660, at the rim 1.1442"
+        );
     }
 }

@@ -12,6 +12,7 @@ mod component;
 pub(crate) mod fit;
 mod focus;
 mod jobs;
+mod kept;
 mod layout;
 mod message;
 mod panels;

@@ -87,6 +87,20 @@ impl QuizRun {
         !self.revealed
     }
 
+    /// While the question waits for its prediction: its pixel, and the step (0-based) of
+    /// that pixel's tree its answer comes from. What the tracer computed from that step
+    /// on is kept out of sight too, for it gives the answer away: t1 with a and b gives
+    /// t0, the hit point gives t. None for a question with --set, answered in a tree
+    /// that is not shown.
+    pub fn kept_back(&self) -> Option<((u32, u32), usize)> {
+        let (q, a) = (self.question(), &self.answers[self.at]);
+        if self.revealed || !q.set.is_empty() {
+            return None;
+        }
+        let (step, _) = a.step.as_ref()?;
+        Some((q.pixel, step.checked_sub(1)?))
+    }
+
     /// Judge the student's prediction and reveal the answer: what to tell them, and the
     /// step (0-based) of the tree on screen the answer comes from. A guess that is not
     /// a number reveals nothing: what to say of it is the error.

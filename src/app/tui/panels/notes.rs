@@ -5,10 +5,10 @@ use super::scroll::{self, Scroll};
 use crate::app::faces::Quote;
 use crate::app::tui::component::{Component, Context, Handled, Hint, panel};
 use crate::app::tui::fit;
+use crate::app::tui::kept::KEPT;
 use crate::app::tui::layout::inner;
 use crate::app::tui::theme;
 use crate::app::tui::tree_list::LightGroup;
-use crate::quiz;
 use crate::tree::{
     RayNode, RayTree, SIDE_BY_SIDE, light_group_summary, node_details, node_summary,
 };
@@ -124,6 +124,13 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     // The mesh triangles the rays met, under the first summary: the line of its file
     // each comes from (a shadow ray's blockers by name, as it may meet several).
     if let Some(group) = LightGroup::at(tree, &ctx.selected_row) {
+        let light = tree.light_name(group.light);
+        let title = format!(" Details of {} shadow rays to {light} ", group.ids());
+        // A waiting question's computation from its answer on: these rays' with it.
+        if group.rays.iter().any(|r| ctx.state.kept(r.id).color()) {
+            lines.put(&format!("{}: {KEPT}", group.ids()), bold);
+            return Some((title, lines.lines));
+        }
         lines.put(&light_group_summary(tree, group.parent, group.light), bold);
         let faces = face_lines(ctx, tree, &group.rays);
         if !faces.is_empty() {
@@ -138,8 +145,16 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
             let summary = format!("[{}] {}", ray.id, node_summary(tree, ray));
             lines.put(&summary, Style::default());
         }
-        let light = tree.light_name(group.light);
-        let title = format!(" Details of {} shadow rays to {light} ", group.ids());
+        return Some((title, lines.lines));
+    }
+    let title = format!(" Details of [{}] {} ray ", node.id, node.kind.name());
+    // While a question waits: the ray's steps as far as they may be seen.
+    if let Some(steps) = ctx.state.kept_steps(node.id) {
+        let ray = format!("[{}] {} d{}", node.id, node.kind.name(), node.depth);
+        lines.put(&ray, bold);
+        for step in steps {
+            lines.put(&step, Style::default());
+        }
         return Some((title, lines.lines));
     }
     lines.put(&format!("[{}] {}", node.id, node_summary(tree, node)), bold);
@@ -147,7 +162,6 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     for line in node_details(tree, node) {
         lines.put(&line, Style::default());
     }
-    let title = format!(" Details of [{}] {} ray ", node.id, node.kind.name());
     Some((title, lines.lines))
 }
 
@@ -235,7 +249,13 @@ fn face_lines(ctx: &Context, tree: &RayTree, rays: &[&RayNode]) -> Vec<FaceNote>
 /// in half of the room, so its lines are cut (with an ellipsis) rather than wrapped
 /// under each other; in a narrow panel one under the other, each line wrapped.
 fn comparison<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
-    let text = ctx.state.comparison.as_ref()?.text_within(room);
+    let diff = ctx.state.comparison.as_ref()?;
+    let title = " Pinned tree against now (c: unpin) ".to_string();
+    // Its numbers are the question's tree's, all of them.
+    if ctx.state.kept_from().is_some() {
+        return Some((title, vec![Line::raw(KEPT)]));
+    }
+    let text = diff.text_within(room);
     let lines = text
         .lines()
         .flat_map(|l| {
@@ -247,7 +267,7 @@ fn comparison<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)>
         })
         .map(Line::raw)
         .collect();
-    Some((" Pinned tree against now (c: unpin) ".to_string(), lines))
+    Some((title, lines))
 }
 
 /// The lesson's text, its probe pixels and its exercises.
@@ -255,7 +275,9 @@ fn lesson<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     let lesson = ctx.state.scene.lesson.as_ref()?;
     let title = format!(" Lesson {}: {} ", lesson.number, lesson.title);
     // Quoted numbers show as numbers, without the marks that name their quantity.
-    let hide = |text: &str| ctx.state.hidden(&quiz::plain(text)).into_owned();
+    let hide = |text: &str| ctx.state.lesson_text(text, None);
+    // A waiting question's pixel: its probe's note is about the numbers kept.
+    let kept = ctx.state.quiz.as_ref().and_then(|q| q.kept_back());
     let mut lines: Vec<Line> = reflow(&lesson.text)
         .into_iter()
         .flat_map(|l| {
@@ -285,10 +307,11 @@ fn lesson<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
                 Style::new()
             };
             let (x, y) = probe.pixel;
-            lines.push(Line::styled(
-                format!("{}. {x},{y}: {}", i + 1, hide(&probe.note)),
-                style,
-            ));
+            let note = match kept {
+                Some((pixel, _)) if pixel == probe.pixel => KEPT.to_string(),
+                _ => ctx.state.lesson_text(&probe.note, Some(probe.pixel)),
+            };
+            lines.push(Line::styled(format!("{}. {x},{y}: {note}", i + 1), style));
         }
     }
     if !lesson.exercises.is_empty() {

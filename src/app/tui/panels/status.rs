@@ -28,10 +28,13 @@ fn status_line(state: &State) -> Line<'static> {
                 _ if state.hiding() => "▒▒▒".to_string(),
                 [r, g, b] => format!("{r},{g},{b}"),
             };
-            let mut text = format!(
-                " pixel {x},{y} of {width}x{height}  colour {} = rgb {rgb} ",
-                state.hidden(&vector(color))
-            );
+            // The pixel's colour is the last the tracer computes: kept with the rest.
+            let shown = match state.kept_from() {
+                Some(_) => "▒▒▒".to_string(),
+                None => state.hidden(&vector(color)).into_owned(),
+            };
+            let mut text =
+                format!(" pixel {x},{y} of {width}x{height}  colour {shown} = rgb {rgb} ");
             if let Some(s) = tree.sample {
                 let [u, v] = s.place.position;
                 let ray = format!(

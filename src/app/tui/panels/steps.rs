@@ -61,7 +61,7 @@ impl Component for StepsPanel {
         let text = step_text(&recording.tree, step);
         let mut text: Vec<String> = ctx
             .state
-            .hidden(&text)
+            .step_shown(self.step, &text)
             .lines()
             .flat_map(|line| fit::wrap(line, width))
             .collect();

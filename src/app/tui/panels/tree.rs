@@ -4,6 +4,7 @@ use crate::app::palette::{brightness, ramp};
 use crate::app::preview::ColorMode;
 use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
 use crate::app::tui::fit;
+use crate::app::tui::kept::{KEPT, Kept};
 use crate::app::tui::layout::inner;
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
@@ -130,7 +131,16 @@ impl Component for TreePanel {
                     .copied()
                     .unwrap_or_default();
                 let narrow = inside.width < NARROW;
-                let (summary, share, color) = if row.group {
+                // While a question waits, what its pixel's rays computed from its answer
+                // on: a distributed light's row as much as any of its rays.
+                let kept: Vec<Kept> = match LightGroup::at(tree, &row.path).filter(|_| row.group) {
+                    Some(group) => group.rays.iter().map(|r| state.kept(r.id)).collect(),
+                    None => vec![state.kept(row.id)],
+                };
+                let (summary, share, color) = if kept.iter().any(|k| k.row()) {
+                    let ray = format!("[{}] {} d{}", node.id, node.kind.name(), node.depth);
+                    (format!("{ray}: {KEPT}"), DVec3::ZERO, DVec3::ZERO)
+                } else if row.group {
                     light_row(tree, row, shares.map(Vec::as_slice))
                 } else {
                     // A narrow panel leaves out the depth, which the row's indent shows.
@@ -143,8 +153,12 @@ impl Component for TreePanel {
                 };
                 // A narrow panel (80 columns and fewer) keeps its room for what the ray
                 // met, and leaves the share to the wider screen (and the colour's swatch).
+                let color_kept = kept.iter().any(|k| k.color());
                 let share = if narrow {
                     String::new()
+                } else if state.kept_from().is_some() {
+                    // A share is of the pixel's colour, which is computed last.
+                    "▒▒▒▒ ".to_string()
                 } else {
                     format!("{} ", percent(share.element_sum(), pixel))
                 };
@@ -156,7 +170,9 @@ impl Component for TreePanel {
                 };
                 // The colour the ray returns; without colour, its brightness.
                 let rgb = state.scene.settings.tone.to_rgb8(color);
-                let swatch = if state.color_mode == ColorMode::Plain {
+                let swatch = if color_kept {
+                    Span::raw("▒▒")
+                } else if state.color_mode == ColorMode::Plain {
                     Span::raw(ramp(brightness(rgb)).to_string().repeat(2))
                 } else {
                     Span::styled("██", Style::new().fg(theme::rgb(state.color_mode, rgb)))

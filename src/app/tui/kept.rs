@@ -1,0 +1,142 @@
+//! What a lesson's question keeps out of sight while it waits for the student's
+//! prediction: its answer wherever it shows, and in the tree of its pixel everything the
+//! tracer computed from the answer's step on, which would give the answer away.
+
+use super::quiz::QuizRun;
+use super::state::State;
+use crate::tree::step_text;
+
+/// What stands for what is kept, where a ray's numbers would be.
+pub const KEPT: &str = "▒▒▒ (until you predict)";
+
+/// How much of a ray's computation a question waiting for its prediction keeps out of
+/// sight: what the tracer computed from the answer's step on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kept {
+    /// Nothing: the ray was done before it.
+    Nothing,
+    /// The ray the question asks about: its steps from this one (the answer's) on.
+    Asked(usize),
+    /// A ray above it in the tree: its steps from this one on (its colour among them).
+    From(usize),
+    /// All of it: the ray was traced after the answer.
+    All,
+}
+
+impl Kept {
+    /// Whether the ray's line in the tree keeps its words too: it tells what was met,
+    /// and the t there.
+    pub fn row(self) -> bool {
+        matches!(self, Kept::Asked(_) | Kept::All)
+    }
+
+    /// Whether the colour the ray returns is kept: it is computed last.
+    pub fn color(self) -> bool {
+        self != Kept::Nothing
+    }
+}
+
+impl State {
+    /// A lesson's text as the panels show it ([`crate::quiz::plain`]): while a question
+    /// waits, its answer is blanked out, and so is every number the text quotes from the
+    /// tree of the question's pixel. `own` is a probe's pixel, for its note.
+    pub fn lesson_text(&self, text: &str, own: Option<(u32, u32)>) -> String {
+        let plain = match self.quiz.as_ref().and_then(QuizRun::kept_back) {
+            Some((pixel, _)) => crate::quiz::plain_keeping(text, own, pixel),
+            None => crate::quiz::plain(text),
+        };
+        self.hidden(&plain).into_owned()
+    }
+
+    /// The step (0-based) of the tree shown from which on a question waiting for its
+    /// prediction keeps the computation out of sight: the tree is of its pixel.
+    pub fn kept_from(&self) -> Option<usize> {
+        let (pixel, step) = self.quiz.as_ref()?.kept_back()?;
+        let recording = self.recording.as_ref()?;
+        let [x, y] = recording.tree.pixel;
+        // The answer is of the pixel's first primary ray, under anti-aliasing.
+        let first_ray = recording.tree.sample.is_none_or(|s| s.index == 0);
+        ((x, y) == pixel && first_ray && step < recording.steps.len()).then_some(step)
+    }
+
+    /// How much of ray `node` of the tree shown a waiting question keeps out of sight.
+    pub fn kept(&self, node: usize) -> Kept {
+        let (Some(cut), Some(recording)) = (self.kept_from(), &self.recording) else {
+            return Kept::Nothing;
+        };
+        let steps = &recording.steps;
+        let mut own = steps.iter().enumerate().filter(|(_, s)| s.node == node);
+        match own.next() {
+            _ if steps[cut].node == node => Kept::Asked(cut),
+            Some((first, _)) if first > cut => Kept::All,
+            _ if own.any(|(i, _)| i > cut) => Kept::From(cut),
+            _ => Kept::Nothing,
+        }
+    }
+
+    /// The steps of ray `node` as far as they may be seen, for a ray the quiz keeps
+    /// some of (None: it keeps nothing): the steps before the answer's, the answer's
+    /// own up to its blank, then `KEPT`.
+    pub fn kept_steps(&self, node: usize) -> Option<Vec<String>> {
+        let cut = match self.kept(node) {
+            Kept::Nothing => return None,
+            Kept::All => return Some(vec![KEPT.to_string()]),
+            Kept::Asked(cut) | Kept::From(cut) => cut,
+        };
+        let recording = self.recording.as_ref()?;
+        let mut lines: Vec<String> = recording.steps[..=cut]
+            .iter()
+            .enumerate()
+            .filter(|(_, step)| step.node == node)
+            .filter_map(|(i, step)| {
+                let text = self.hidden(&step_text(&recording.tree, step)).into_owned();
+                if i < cut {
+                    Some(text)
+                } else {
+                    up_to_blank(&text).map(str::to_string)
+                }
+            })
+            .collect();
+        lines.push(KEPT.to_string());
+        Some(lines)
+    }
+
+    /// Step `index` of the tree shown as the step-through may show it: `text`, or while
+    /// a question waits, the answer's step up to its blank and `KEPT` for the steps
+    /// after it.
+    pub fn step_shown(&self, index: usize, text: &str) -> String {
+        let text = self.hidden(text);
+        match self.kept_from() {
+            Some(cut) if index == cut => match up_to_blank(&text) {
+                Some(shown) => format!("{shown} {KEPT}"),
+                None => KEPT.to_string(),
+            },
+            Some(cut) if index > cut => KEPT.to_string(),
+            _ => text.into_owned(),
+        }
+    }
+}
+
+/// `text` up to the end of its first blank (the answer's place), None without one: what
+/// follows it on the line was computed from it.
+fn up_to_blank(text: &str) -> Option<&str> {
+    let start = text.find('▒')?;
+    let rest = &text[start..];
+    let run = rest.len() - rest.trim_start_matches('▒').len();
+    Some(&text[..start + run])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::up_to_blank;
+
+    #[test]
+    fn a_line_is_cut_after_the_answers_blank() {
+        assert_eq!(
+            up_to_blank("two roots: t0 = ▒▒▒▒▒, t1 = 7.394"),
+            Some("two roots: t0 = ▒▒▒▒▒")
+        );
+        assert_eq!(up_to_blank("▒▒ then ▒▒▒"), Some("▒▒"));
+        assert_eq!(up_to_blank("t1 = 7.394"), None);
+    }
+}
