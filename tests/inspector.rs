@@ -712,6 +712,30 @@ fn the_steps_follow_the_selected_ray_and_the_tree_stays_open_from_pixel_to_pixel
     assert_eq!(app.selected_ray(), refracted + 1);
     app.key(KeyEvent::new(Char('P'), KeyModifiers::SHIFT));
     assert_eq!(app.selected_ray(), refracted);
+    // At the last step, the root's colour returned, no ray begins later: N leaves the
+    // step-through there, where the ray after the root by number would take it back.
+    let last = recording(&app).steps.len() - 1;
+    app.act(raytree::app::tui::Action::GoToStep(last));
+    assert_eq!(app.selected_ray(), 0);
+    app.key(KeyEvent::new(Char('N'), KeyModifiers::SHIFT));
+    assert_eq!((app.step(), app.selected_ray()), (last, 0));
+    // Within a ray, N goes to the next ray to begin after the step shown.
+    let child = recording(&app)
+        .steps
+        .iter()
+        .position(|s| s.node == 1)
+        .unwrap();
+    app.act(raytree::app::tui::Action::GoToStep(child + 1));
+    let shown = recording(&app).steps[child + 1].node;
+    app.key(KeyEvent::new(Char('N'), KeyModifiers::SHIFT));
+    let next = app.selected_ray();
+    let begins = recording(&app)
+        .steps
+        .iter()
+        .position(|s| s.node == next)
+        .unwrap();
+    assert!(next > shown && begins > child + 1, "{next} at {begins}");
+    app.act(raytree::app::tui::Action::SelectRay(refracted));
     // Everything open, then the next pixel: still everything open, the same ray selected.
     app.key(KeyEvent::new(Char('*'), KeyModifiers::SHIFT));
     let all = |app: &mut App| screen(app, 120, 80).matches("] ").count();

@@ -25,7 +25,7 @@ const GLOBAL: &[Hint] = &[
     Hint::new(
         "N P",
         "ray",
-        "select the next / previous ray, in the order traced",
+        "the next ray begun after the step shown / the previous ray",
     ),
     Hint::new("Home End", "first/last", "the first / last step"),
     Hint::new(

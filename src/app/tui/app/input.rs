@@ -298,7 +298,18 @@ impl App {
         } else {
             by
         };
-        let to = at.saturating_add_signed(by).min(count.saturating_sub(1));
+        // The next ray is the first to begin after the step shown, so that the
+        // step-through only goes on: past the steps of a ray's children (its colour
+        // returned), the ray after it by number began long before.
+        let now = self.panels.steps.step;
+        let begins_later = |node: &usize| {
+            let first = recording.steps.iter().position(|s| s.node == *node);
+            first.is_some_and(|first| first > now)
+        };
+        let to = match by {
+            1.. => (at + 1..count).find(begins_later).unwrap_or(at),
+            _ => at.saturating_add_signed(by).min(count.saturating_sub(1)),
+        };
         self.act(Action::SelectRay(to));
     }
 }
