@@ -277,8 +277,23 @@ fn a_puts_a_sphere_on_the_surface_the_pixel_shows() {
 fn write_keeps_the_files_comments_and_only_changes_the_edited_values() {
     let (_dir, path, mut app) = scratch_app();
     let original = std::fs::read_to_string(&path).unwrap();
+    // Nothing edited: nothing to write, and no editor (nor its tab) is begun for it.
+    command(&mut app, "write");
+    assert!(
+        message(&app).starts_with("nothing to write: no edits, and "),
+        "{}",
+        message(&app)
+    );
+    assert!(!screen(&mut app, 120, 40).contains("7 edit"));
     command(&mut app, "set materials.glass.ior 1.3");
+    assert!(screen(&mut app, 120, 40).contains("7 edit"));
     command(&mut app, "w");
+    command(&mut app, "w");
+    assert!(
+        message(&app).starts_with("nothing to write"),
+        "{}",
+        message(&app)
+    );
     let written = std::fs::read_to_string(&path).unwrap();
     assert_eq!(written, original.replace("ior = 1.5", "ior = 1.3"));
     assert!(written.starts_with("# The inspector tests' scene"));

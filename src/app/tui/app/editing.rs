@@ -204,6 +204,7 @@ impl App {
         }
         panel.pixel = target.as_ref().map(|_| self.state.cursor);
         panel.target = target;
+        self.editing = true;
         self.show_tab(Tab::Edit);
         self.focus = Focus::Tabs;
     }
@@ -246,6 +247,7 @@ impl App {
 
     /// Show the edited scene: the same pixel's tree, a new preview.
     fn show_edited(&mut self, scene: Scene, what: &str) {
+        self.editing = true;
         let before = std::mem::replace(&mut self.state.scene, Arc::new(scene));
         let (x, y) = self.state.cursor;
         self.pick(x, y);

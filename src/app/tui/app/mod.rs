@@ -50,6 +50,9 @@ pub struct App {
     auto_pinned: bool,
     /// `q` was pressed once with edits unsaved: the next one quits.
     quit_asked: bool,
+    /// The edit panel was opened or an edit made: its tab shows from then on, not for an
+    /// editor begun only for the command line's completion.
+    editing: bool,
     /// The terminal's size.
     screen: Rect,
     effects: Vec<Effect>,
@@ -90,6 +93,7 @@ impl App {
             open_everything: false,
             auto_pinned: false,
             quit_asked: false,
+            editing: false,
             screen: Rect::default(),
             effects: Vec::new(),
         };
@@ -308,7 +312,7 @@ impl App {
             Tab::Lesson => self.state.scene.lesson.is_some(),
             Tab::Compare => self.state.pinned.is_some(),
             Tab::Details => !details_apart,
-            Tab::Edit => self.state.editor.is_some(),
+            Tab::Edit => self.editing && self.state.editor.is_some(),
         })
         .collect()
     }

@@ -17,11 +17,23 @@ impl App {
     /// (unless `force`): a change that does not load left the edits on the text before
     /// it, and writing them would lose it.
     pub(super) fn write(&mut self, path: Option<PathBuf>, force: bool) {
+        // No edits unsaved, and the file holds the scene shown: nothing to write.
+        let own = self.state.source.path();
+        let unchanged = || {
+            let read = self.state.source.read();
+            read.is_ok_and(|read| Some(read.text.as_ref()) == self.state.text.as_deref())
+        };
+        let unsaved = self.state.editor.as_ref().is_some_and(Editor::unsaved);
+        if path.is_none() && !unsaved && !self.state.built_in && unchanged() {
+            return self.state.say(format!(
+                "nothing to write: no edits, and {} holds the scene shown",
+                printable::line(&own.display().to_string())
+            ));
+        }
         let (text, base) = match self.editor() {
             Ok(editor) => (editor.text(), editor.base().to_string()),
             Err(why) => return self.state.say(why),
         };
-        let own = self.state.source.path();
         let target = match path {
             Some(path) => path,
             None if self.state.built_in => {
@@ -62,6 +74,8 @@ impl App {
                 target.display()
             ));
         }
+        // The file's text is the scene shown's now.
+        self.state.text = Some(text);
         let built_in = std::mem::take(&mut self.state.built_in);
         if let Some(editor) = self.state.editor.as_mut() {
             editor.saved();
