@@ -17,6 +17,7 @@ mod layout;
 mod message;
 mod panels;
 mod picture;
+mod prose;
 mod quiz;
 mod screen;
 mod state;

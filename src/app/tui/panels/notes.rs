@@ -7,6 +7,7 @@ use crate::app::tui::component::{Component, Context, Handled, Hint, panel};
 use crate::app::tui::fit;
 use crate::app::tui::kept::KEPT;
 use crate::app::tui::layout::inner;
+use crate::app::tui::prose;
 use crate::app::tui::theme;
 use crate::app::tui::tree_list::LightGroup;
 use crate::tree::{
@@ -288,7 +289,7 @@ fn lesson<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
             if l.starts_with(char::is_whitespace) {
                 fit::hang(&l, room)
             } else {
-                vec![l]
+                prose::wrap(&l, room)
             }
         })
         .map(Line::raw)
@@ -311,14 +312,20 @@ fn lesson<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
                 Some((pixel, _)) if pixel == probe.pixel => KEPT.to_string(),
                 _ => ctx.state.lesson_text(&probe.note, Some(probe.pixel)),
             };
-            lines.push(Line::styled(format!("{}. {x},{y}: {note}", i + 1), style));
+            let note = format!("{}. {x},{y}: {note}", i + 1);
+            lines.extend(
+                prose::wrap(&note, room)
+                    .into_iter()
+                    .map(|l| Line::styled(l, style)),
+            );
         }
     }
     if !lesson.exercises.is_empty() {
         lines.push(Line::raw(""));
         lines.push(Line::styled("Exercises:", theme::TITLE));
         for (i, exercise) in lesson.exercises.iter().enumerate() {
-            lines.push(Line::raw(format!("{}. {}", i + 1, hide(exercise))));
+            let exercise = format!("{}. {}", i + 1, hide(exercise));
+            lines.extend(prose::wrap(&exercise, room).into_iter().map(Line::raw));
         }
     }
     Some((title, lines))
