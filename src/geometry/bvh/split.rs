@@ -110,19 +110,25 @@ fn sah_split(items: &mut [(u32, Aabb)], extent: &Extent) -> Option<Split> {
         let k = (c - lo) * scale;
         [bin(k.x), bin(k.y), bin(k.z)]
     };
-    // One pass fills the bins of all three axes.
+    // Only the axis along which the centres spread most is binned: the other two
+    // rarely hold the best plane, and binning them was most of the build's time.
+    let widest = if spread.x >= spread.y && spread.x >= spread.z {
+        0
+    } else if spread.y >= spread.z {
+        1
+    } else {
+        2
+    };
     let mut bins = [[(Aabb::EMPTY, 0usize); BINS]; 3];
     for (_, b) in items.iter() {
         let at = bins_of(b.centre());
-        for (axis, bins) in bins.iter_mut().enumerate() {
-            let bin = &mut bins[at[axis]];
-            bin.0 = bin.0.union(*b);
-            bin.1 += 1;
-        }
+        let bin = &mut bins[widest][at[widest]];
+        bin.0 = bin.0.union(*b);
+        bin.1 += 1;
     }
     let mut best: Option<(f64, usize, usize)> = None; // (cost, axis, first bin on the right)
     for (axis, bins) in bins.iter().enumerate() {
-        if hi[axis] <= lo[axis] {
+        if axis != widest || hi[axis] <= lo[axis] {
             continue;
         }
         // Sweep from the right to know each suffix's box and count.
