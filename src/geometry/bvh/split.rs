@@ -72,14 +72,7 @@ fn halves(items: &[(u32, Aabb)], at: usize) -> Split {
 
 /// Halve `items` at the median centre along the axis where the centres spread most.
 fn median_split(items: &mut [(u32, Aabb)], extent: &Extent) -> Split {
-    let spread = extent.centres.max - extent.centres.min;
-    let axis = if spread.x >= spread.y && spread.x >= spread.z {
-        0
-    } else if spread.y >= spread.z {
-        1
-    } else {
-        2
-    };
+    let axis = widest(extent.centres.max - extent.centres.min);
     let mid = items.len() / 2;
     items.select_nth_unstable_by(mid, |a, b| {
         a.1.centre()[axis].total_cmp(&b.1.centre()[axis])
@@ -87,80 +80,72 @@ fn median_split(items: &mut [(u32, Aabb)], extent: &Extent) -> Split {
     halves(items, mid)
 }
 
-/// Bins per axis of the surface area heuristic.
-const BINS: usize = 16;
-
-/// The best of 16 candidate planes per axis by the surface area heuristic (the expected
-/// cost of a ray that meets the node is proportional to each child's area times its
-/// object count); None when every centre is one point.
-fn sah_split(items: &mut [(u32, Aabb)], extent: &Extent) -> Option<Split> {
-    let (lo, hi) = (extent.centres.min, extent.centres.max);
-    // Along an axis where every centre is the same, every item falls in bin 0 (and the
-    // axis is not considered below).
-    let spread = hi - lo;
-    let scale = DVec3::select(
-        spread.cmpgt(DVec3::ZERO),
-        DVec3::splat(BINS as f64) / spread,
-        DVec3::ZERO,
-    );
-    // Through u32, which converts in fewer instructions than usize: the binning is most
-    // of the build's time. (c − lo) · scale is never negative.
-    let bin = |k: f64| (k as u32).min(BINS as u32 - 1) as usize;
-    let bins_of = |c: DVec3| {
-        let k = (c - lo) * scale;
-        [bin(k.x), bin(k.y), bin(k.z)]
-    };
-    // Only the axis along which the centres spread most is binned: the other two
-    // rarely hold the best plane, and binning them was most of the build's time.
-    let widest = if spread.x >= spread.y && spread.x >= spread.z {
+/// The axis along which `spread` is largest (x on a tie).
+fn widest(spread: DVec3) -> usize {
+    if spread.x >= spread.y && spread.x >= spread.z {
         0
     } else if spread.y >= spread.z {
         1
     } else {
         2
-    };
-    let mut bins = [[(Aabb::EMPTY, 0usize); BINS]; 3];
+    }
+}
+
+/// Bins of the surface area heuristic.
+const BINS: usize = 16;
+
+/// The best of 16 candidate planes by the surface area heuristic (the expected cost of a
+/// ray that meets the node is proportional to each child's area times its object count),
+/// along the axis where the centres spread most: the other two rarely hold the best
+/// plane, and binning them too was most of the build's time. None when every centre is
+/// one point.
+fn sah_split(items: &mut [(u32, Aabb)], extent: &Extent) -> Option<Split> {
+    let (lo, hi) = (extent.centres.min, extent.centres.max);
+    let axis = widest(hi - lo);
+    let (lo, spread) = (lo[axis], hi[axis] - lo[axis]);
+    if spread <= 0.0 {
+        return None;
+    }
+    let scale = BINS as f64 / spread;
+    // Through u32, which converts in fewer instructions than usize: the binning is most
+    // of the build's time. (c − lo) · scale is never negative.
+    let bin = |c: f64| (((c - lo) * scale) as u32).min(BINS as u32 - 1) as usize;
+    let mut bins = [(Aabb::EMPTY, 0usize); BINS];
     for (_, b) in items.iter() {
-        let at = bins_of(b.centre());
-        let bin = &mut bins[widest][at[widest]];
+        let bin = &mut bins[bin(b.centre()[axis])];
         bin.0 = bin.0.union(*b);
         bin.1 += 1;
     }
-    let mut best: Option<(f64, usize, usize)> = None; // (cost, axis, first bin on the right)
-    for (axis, bins) in bins.iter().enumerate() {
-        if axis != widest || hi[axis] <= lo[axis] {
+    // Sweep from the right to know each suffix's box and count.
+    let mut right = [(Aabb::EMPTY, 0usize); BINS];
+    let mut acc = (Aabb::EMPTY, 0);
+    for i in (1..BINS).rev() {
+        acc = (acc.0.union(bins[i].0), acc.1 + bins[i].1);
+        right[i] = acc;
+    }
+    let mut best: Option<(f64, usize)> = None; // (cost, first bin on the right)
+    let mut left = (Aabb::EMPTY, 0);
+    for i in 1..BINS {
+        left = (left.0.union(bins[i - 1].0), left.1 + bins[i - 1].1);
+        if left.1 == 0 || right[i].1 == 0 {
             continue;
         }
-        // Sweep from the right to know each suffix's box and count.
-        let mut right = [(Aabb::EMPTY, 0usize); BINS];
-        let mut acc = (Aabb::EMPTY, 0);
-        for i in (1..BINS).rev() {
-            acc = (acc.0.union(bins[i].0), acc.1 + bins[i].1);
-            right[i] = acc;
-        }
-        let mut left = (Aabb::EMPTY, 0);
-        for i in 1..BINS {
-            left = (left.0.union(bins[i - 1].0), left.1 + bins[i - 1].1);
-            if left.1 == 0 || right[i].1 == 0 {
-                continue;
-            }
-            let cost = left.0.area() * left.1 as f64 + right[i].0.area() * right[i].1 as f64;
-            if best.is_none_or(|(c, _, _)| cost < c) {
-                best = Some((cost, axis, i));
-            }
+        let cost = left.0.area() * left.1 as f64 + right[i].0.area() * right[i].1 as f64;
+        if best.is_none_or(|(c, _)| cost < c) {
+            best = Some((cost, i));
         }
     }
-    let (_, axis, first_right) = best?;
+    let (_, first_right) = best?;
     // Each child's box is the box around its bins' boxes; partition by the bins the
     // costs were counted in, folding only the box around each child's centres.
     let join = |bins: &[(Aabb, usize)]| bins.iter().fold(Aabb::EMPTY, |a, b| a.union(b.0));
-    let (left, right) = bins[axis].split_at(first_right);
+    let (left, right) = bins.split_at(first_right);
     let (left, right) = (join(left), join(right));
     let (mut at, mut left_centres, mut right_centres) = (0, Aabb::EMPTY, Aabb::EMPTY);
     for i in 0..items.len() {
         let c = items[i].1.centre();
         let point = Aabb { min: c, max: c };
-        if bin((c[axis] - lo[axis]) * scale[axis]) < first_right {
+        if bin(c[axis]) < first_right {
             items.swap(i, at);
             at += 1;
             left_centres = left_centres.union(point);
