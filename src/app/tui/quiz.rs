@@ -179,7 +179,9 @@ fn blank_numbers(text: &str, x: f64) -> Cow<'_, str> {
             }
         }
         let written = &text[begin..end];
-        if rounds_to(written, x) {
+        // A number run into letters is a term of a formula (`4ac`), not a value shown.
+        let term = bytes.get(end).is_some_and(u8::is_ascii_alphabetic);
+        if !term && rounds_to(written, x) {
             out.push_str(&text[copied..begin]);
             out.push_str(&"▒".repeat(end - begin));
             copied = end;
@@ -317,5 +319,6 @@ mod tests {
             "[2] reflected d2 w▒▒▒▒▒▒: miss, w▒▒▒"
         );
         assert_eq!(blank_numbers("draw0.8 x0.8", 0.8), "draw0.8 x0.8");
+        assert_eq!(blank_numbers("b² − 4ac = 4", 4.0), "b² − 4ac = ▒");
     }
 }
