@@ -34,10 +34,28 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     for derived in ["7.394", "0.3931", "hit ball", "(0.2000, 0.7500, 0.3000)"] {
         assert!(!asking.contains(derived), "{derived}: {asking}");
     }
+    assert!(asking.contains("[0] primary d1: ▒▒▒ "), "{asking}");
+    assert!(asking.contains("▒▒▒ (until you predict)"), "{asking}");
+    // The scene is not changed while the question waits: the changed tree would show
+    // the answer. Looking around, the question is still said to wait.
+    press(&mut app, &[Esc]);
+    let keys: Vec<_> = ":set camera.eye=[0,0,3]"
+        .chars()
+        .map(Char)
+        .chain([Enter])
+        .collect();
+    press(&mut app, &keys);
+    let refused = screen(&mut app, 160, 50);
+    assert!(refused.contains("question 1 waits: Q"), "{refused}");
     assert!(
-        asking.contains("[0] primary d1: ▒▒▒ (until you predict)"),
-        "{asking}"
+        refused.contains("a question waits for your prediction"),
+        "{refused}"
     );
+    assert_eq!(
+        app.state().scene.camera.eye,
+        glam::DVec3::new(0.0, 0.0, 5.0)
+    );
+    press(&mut app, &[Char('Q')]);
     assert!(asking.contains("colour ▒▒▒ = rgb ▒▒▒ "), "{asking}");
     // A slip is asked again, the answer still hidden; a decimal comma is a point.
     let keys: Vec<_> = "4.6.1".chars().map(Char).chain([Enter]).collect();
@@ -66,10 +84,12 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
         revealed.contains("right: the tracer says 4.607"),
         "{revealed}"
     );
+    // What to do next comes first, where a narrow status line still shows it.
     assert!(
-        revealed.contains("from step 2: test sphere ball"),
+        revealed.contains("4.607 (4.606945976890913) · Q for the next question; from"),
         "{revealed}"
     );
+    assert!(revealed.contains("step 2: test sphere ball"), "{revealed}");
     assert!(revealed.contains("t0 = 4.607"), "{revealed}");
     assert!(revealed.contains("t1 = 7.394"), "{revealed}");
     assert!(!revealed.contains("▒"), "{revealed}");
@@ -108,6 +128,13 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     assert!(screen(&mut app, 160, 50).contains("not quite: the tracer says 9.623e-4"));
     for guess in ["32.3", "miss"] {
         press(&mut app, &[Char('Q')]);
+        if guess == "miss" {
+            // An outcome is decided by the ray's tests: only where the ray starts and
+            // goes shows, not the discriminant's sign.
+            let outcome = screen(&mut app, 160, 50);
+            assert!(outcome.contains("origin (0, 0, 5.000)"), "{outcome}");
+            assert!(!outcome.contains("-42.74"), "{outcome}");
+        }
         let keys: Vec<_> = guess.chars().map(Char).chain([Enter]).collect();
         press(&mut app, &keys);
     }
@@ -131,7 +158,7 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     press(&mut app, &keys);
     let revealed = screen(&mut app, 160, 50);
     assert!(
-        revealed.contains("from step 12 of the tree with --set: blocked by blue"),
+        revealed.contains("blocked · Q for the next question; from step 12 of the tree"),
         "{revealed}"
     );
     assert!(

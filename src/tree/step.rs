@@ -156,9 +156,10 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
         }),
         StepEvent::Nearest => match &node.hit {
             Some(hit) => format!(
-                "nearest: {} at t = {}, normal {}",
+                "nearest: {} at t = {}, point {}, normal {}",
                 tree.part_name(hit.object, hit.triangle),
                 number(hit.t),
+                vector(hit.point),
                 vector(hit.normal)
             ),
             None => "no object hit → background".to_string(),

@@ -5,6 +5,7 @@
 use super::quiz::QuizRun;
 use super::state::State;
 use crate::tree::step_text;
+use std::borrow::Cow;
 
 /// What stands for what is kept, where a ray's numbers would be.
 pub const KEPT: &str = "▒▒▒ (until you predict)";
@@ -38,25 +39,42 @@ impl Kept {
 
 impl State {
     /// A lesson's text as the panels show it ([`crate::quiz::plain`]): while a question
-    /// waits, its answer is blanked out, and so is every number the text quotes from the
-    /// tree of the question's pixel. `own` is a probe's pixel, for its note.
-    pub fn lesson_text(&self, text: &str, own: Option<(u32, u32)>) -> String {
-        let plain = match self.quiz.as_ref().and_then(QuizRun::kept_back) {
-            Some((pixel, _)) => crate::quiz::plain_keeping(text, own, pixel),
+    /// waits, every number it quotes from the tree of the question's pixel is blanked
+    /// out. Its prose is the course's, which the question asks the student to use, so
+    /// the answer's number or word in it stays. `own` is a probe's pixel, for its note.
+    pub fn lesson_text<'t>(&self, text: &'t str, own: Option<(u32, u32)>) -> Cow<'t, str> {
+        match self.quiz.as_ref().and_then(QuizRun::kept_back) {
+            Some(kept) => crate::quiz::plain_keeping(text, own, kept.pixel),
             None => crate::quiz::plain(text),
-        };
-        self.hidden(&plain).into_owned()
+        }
     }
 
     /// The step (0-based) of the tree shown from which on a question waiting for its
-    /// prediction keeps the computation out of sight: the tree is of its pixel.
+    /// prediction keeps the computation out of sight: the tree is of its pixel. That is
+    /// the answer's step, or the first step of its ray that shows the answer already (a
+    /// sphere test's t0, which the nearest hit's t is); for an outcome, the ray's first
+    /// step after it begins, as its tests decide the outcome.
     pub fn kept_from(&self) -> Option<usize> {
-        let (pixel, step) = self.quiz.as_ref()?.kept_back()?;
+        let kept = self.quiz.as_ref()?.kept_back()?;
         let recording = self.recording.as_ref()?;
         let [x, y] = recording.tree.pixel;
         // The answer is of the pixel's first primary ray, under anti-aliasing.
         let first_ray = recording.tree.sample.is_none_or(|s| s.index == 0);
-        ((x, y) == pixel && first_ray && step < recording.steps.len()).then_some(step)
+        let steps = &recording.steps;
+        if (x, y) != kept.pixel || !first_ray || kept.step >= steps.len() {
+            return None;
+        }
+        let asked = steps[kept.step].node;
+        let mut own = (0..kept.step).filter(|&i| steps[i].node == asked);
+        let earlier = if kept.word {
+            own.nth(1)
+        } else {
+            own.find(|&i| {
+                self.hidden(&step_text(&recording.tree, &steps[i]))
+                    .contains('▒')
+            })
+        };
+        Some(earlier.unwrap_or(kept.step))
     }
 
     /// How much of ray `node` of the tree shown a waiting question keeps out of sight.
@@ -66,8 +84,13 @@ impl State {
         };
         let steps = &recording.steps;
         let mut own = steps.iter().enumerate().filter(|(_, s)| s.node == node);
+        let asked = self
+            .quiz
+            .as_ref()
+            .and_then(QuizRun::kept_back)
+            .map(|k| steps[k.step].node);
         match own.next() {
-            _ if steps[cut].node == node => Kept::Asked(cut),
+            _ if asked == Some(node) => Kept::Asked(cut),
             Some((first, _)) if first > cut => Kept::All,
             _ if own.any(|(i, _)| i > cut) => Kept::From(cut),
             _ => Kept::Nothing,
@@ -75,8 +98,8 @@ impl State {
     }
 
     /// The steps of ray `node` as far as they may be seen, for a ray the quiz keeps
-    /// some of (None: it keeps nothing): the steps before the answer's, the answer's
-    /// own up to its blank, then `KEPT`.
+    /// some of (None: it keeps nothing): the steps before the answer's, the answer's own
+    /// up to its blank and `…`, then `KEPT`.
     pub fn kept_steps(&self, node: usize) -> Option<Vec<String>> {
         let cut = match self.kept(node) {
             Kept::Nothing => return None,
@@ -84,31 +107,40 @@ impl State {
             Kept::Asked(cut) | Kept::From(cut) => cut,
         };
         let recording = self.recording.as_ref()?;
-        let mut lines: Vec<String> = recording.steps[..=cut]
-            .iter()
-            .enumerate()
-            .filter(|(_, step)| step.node == node)
-            .filter_map(|(i, step)| {
-                let text = self.hidden(&step_text(&recording.tree, step)).into_owned();
-                if i < cut {
-                    Some(text)
-                } else {
-                    up_to_blank(&text).map(str::to_string)
-                }
-            })
-            .collect();
-        lines.push(KEPT.to_string());
+        let mut lines: Vec<String> = Vec::new();
+        let own = recording.steps[..=cut].iter().enumerate();
+        for (i, step) in own.filter(|(_, step)| step.node == node) {
+            let text = self.step_shown(i, &step_text(&recording.tree, step));
+            // A step that says again what the one before it said, and more (a light's
+            // N·L, then its terms), takes that one's place.
+            if lines
+                .last()
+                .is_some_and(|last| text.starts_with(last.as_str()))
+            {
+                lines.pop();
+            }
+            lines.push(text);
+        }
+        if lines.last().is_none_or(|last| last != KEPT) {
+            lines.push(KEPT.to_string());
+        }
         Some(lines)
     }
 
     /// Step `index` of the tree shown as the step-through may show it: `text`, or while
-    /// a question waits, the answer's step up to its blank and `KEPT` for the steps
-    /// after it.
+    /// a question waits, the answer's step up to its blank and `…`, and `KEPT` for the
+    /// steps after it.
     pub fn step_shown(&self, index: usize, text: &str) -> String {
         let text = self.hidden(text);
+        // An outcome's first test says it before its blank (`< 0 → miss`).
+        let word = self
+            .quiz
+            .as_ref()
+            .and_then(QuizRun::kept_back)
+            .is_some_and(|k| k.word);
         match self.kept_from() {
-            Some(cut) if index == cut => match up_to_blank(&text) {
-                Some(shown) => format!("{shown} {KEPT}"),
+            Some(cut) if index == cut => match up_to_blank(&text).filter(|_| !word) {
+                Some(shown) => format!("{shown} …"),
                 None => KEPT.to_string(),
             },
             Some(cut) if index > cut => KEPT.to_string(),

@@ -5,6 +5,17 @@ use crate::quiz::{Answer, Judgement, Value, rounds_to};
 use crate::scene::Question;
 use std::borrow::Cow;
 
+/// What a question waiting for its prediction keeps of the tree of its pixel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct KeptBack {
+    /// The question's pixel.
+    pub pixel: (u32, u32),
+    /// The step (0-based) its answer comes from.
+    pub step: usize,
+    /// The answer is a word, an outcome, which the ray's first tests already decide.
+    pub word: bool,
+}
+
 /// The questions of a lesson, being asked one after another.
 #[derive(Clone, Debug, PartialEq)]
 pub struct QuizRun {
@@ -87,18 +98,21 @@ impl QuizRun {
         !self.revealed
     }
 
-    /// While the question waits for its prediction: its pixel, and the step (0-based) of
-    /// that pixel's tree its answer comes from. What the tracer computed from that step
-    /// on is kept out of sight too, for it gives the answer away: t1 with a and b gives
-    /// t0, the hit point gives t. None for a question with --set, answered in a tree
-    /// that is not shown.
-    pub fn kept_back(&self) -> Option<((u32, u32), usize)> {
+    /// While the question waits for its prediction: what of its pixel's tree the answer
+    /// comes from. What the tracer computed from there on is kept out of sight too, for
+    /// it gives the answer away: t1 with a and b gives t0, the hit point gives t. None
+    /// for a question with --set, answered in a tree that is not shown.
+    pub fn kept_back(&self) -> Option<KeptBack> {
         let (q, a) = (self.question(), &self.answers[self.at]);
         if self.revealed || !q.set.is_empty() {
             return None;
         }
         let (step, _) = a.step.as_ref()?;
-        Some((q.pixel, step.checked_sub(1)?))
+        Some(KeptBack {
+            pixel: q.pixel,
+            step: step.checked_sub(1)?,
+            word: matches!(a.value, Value::Word(_)),
+        })
     }
 
     /// Judge the student's prediction and reveal the answer: what to tell them, and the
@@ -123,7 +137,8 @@ impl QuizRun {
             "Q to finish"
         };
         Ok((
-            format!("{verdict}{from} · {next}"),
+            // What to do next first: a narrow status line cuts the end.
+            format!("{verdict} · {next}{from}"),
             a.step.as_ref().filter(|_| shown).map(|(step, _)| step - 1),
         ))
     }

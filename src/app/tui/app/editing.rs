@@ -83,6 +83,9 @@ impl App {
     /// compare with. With `step` (the edit panel's + and −), a new value for the key the
     /// last edit set replaces that edit, and the tree pinned before it stays.
     pub fn edit(&mut self, edit: Edit, step: bool) {
+        if self.question_waits() {
+            return;
+        }
         let merging =
             step && (self.state.editor.as_ref()).is_some_and(|editor| editor.steps_last(&edit));
         let mut what = edit.to_string();
@@ -109,8 +112,24 @@ impl App {
         }
     }
 
+    /// Whether a question waits for its prediction, said if so: the scene is not
+    /// changed meanwhile, as the tree of the change would show the answer (a question
+    /// with --set asks what its change does).
+    fn question_waits(&mut self) -> bool {
+        let waits = self.state.hiding();
+        if waits {
+            self.state.say(
+                "a question waits for your prediction: Q, then type it; the scene can be changed once it is answered",
+            );
+        }
+        waits
+    }
+
     /// Undo the last edit.
     pub(super) fn undo(&mut self) {
+        if self.question_waits() {
+            return;
+        }
         let undone = self
             .state
             .editor
@@ -127,6 +146,9 @@ impl App {
 
     /// Redo the last edit undone.
     pub(super) fn redo(&mut self) {
+        if self.question_waits() {
+            return;
+        }
         match self.state.editor.as_mut().and_then(Editor::redo) {
             Some(Ok(scene)) => {
                 let redone = self
@@ -144,6 +166,9 @@ impl App {
 
     /// Drop every edit: the file as saved.
     fn reset(&mut self) {
+        if self.question_waits() {
+            return;
+        }
         match self.state.editor.as_mut() {
             Some(editor) if editor.unsaved() => {
                 let scene = editor.reset();

@@ -276,7 +276,7 @@ fn lesson<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     let lesson = ctx.state.scene.lesson.as_ref()?;
     let title = format!(" Lesson {}: {} ", lesson.number, lesson.title);
     // Quoted numbers show as numbers, without the marks that name their quantity.
-    let hide = |text: &str| ctx.state.lesson_text(text, None);
+    let hide = |text: &str| ctx.state.lesson_text(text, None).into_owned();
     // A waiting question's pixel: its probe's note is about the numbers kept.
     let kept = ctx.state.quiz.as_ref().and_then(|q| q.kept_back());
     let mut lines: Vec<Line> = reflow(&lesson.text)
@@ -309,8 +309,11 @@ fn lesson<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
             };
             let (x, y) = probe.pixel;
             let note = match kept {
-                Some((pixel, _)) if pixel == probe.pixel => KEPT.to_string(),
-                _ => ctx.state.lesson_text(&probe.note, Some(probe.pixel)),
+                Some(kept) if kept.pixel == probe.pixel => KEPT.to_string(),
+                _ => ctx
+                    .state
+                    .lesson_text(&probe.note, Some(probe.pixel))
+                    .into_owned(),
             };
             let note = format!("{}. {x},{y}: {note}", i + 1);
             lines.extend(

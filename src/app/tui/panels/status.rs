@@ -24,14 +24,17 @@ fn status_line(state: &State) -> Line<'static> {
             let color = tree.sample.map_or(tree.root.color, |s| s.pixel_color);
             // The bytes would give a colour's answer away (13 is 0.05 of 255), which the
             // blanking of the answer's roundings does not see: none show while it is kept.
-            let rgb = match state.scene.settings.tone.to_rgb8(color) {
-                _ if state.hiding() => "▒▒▒".to_string(),
-                [r, g, b] => format!("{r},{g},{b}"),
-            };
             // The pixel's colour is the last the tracer computes: kept with the rest.
             let shown = match state.kept_from() {
                 Some(_) => "▒▒▒".to_string(),
                 None => state.hidden(&vector(color)).into_owned(),
+            };
+            // The bytes would give a colour's answer away (13 is 0.05 of 255), which the
+            // blanking of the answer's roundings does not see: none show when the colour
+            // does not.
+            let rgb = match state.scene.settings.tone.to_rgb8(color) {
+                _ if shown != vector(color) => "▒▒▒".to_string(),
+                [r, g, b] => format!("{r},{g},{b}"),
             };
             let mut text =
                 format!(" pixel {x},{y} of {width}x{height}  colour {shown} = rgb {rgb} ");
@@ -77,6 +80,18 @@ fn status_line(state: &State) -> Line<'static> {
     }
     // Said after the reload failed (that clears the message before it): an edit refused
     // meanwhile must not look applied.
+    // A question waiting while the student looks around (its prompt closed) is not
+    // forgotten under the messages of stepping and picking.
+    if let Some(quiz) = state
+        .quiz
+        .as_ref()
+        .filter(|q| q.hiding() && state.command.is_none())
+    {
+        spans.push(Span::styled(
+            format!("│ question {} waits: Q ", quiz.at + 1),
+            theme::PROBE,
+        ));
+    }
     if let Some(message) = &state.message {
         // Escaped here whatever said it: a message may quote what was typed or pasted.
         spans.push(Span::raw(format!("│ {} ", printable::line(message))));

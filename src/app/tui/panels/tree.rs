@@ -4,7 +4,7 @@ use crate::app::palette::{brightness, ramp};
 use crate::app::preview::ColorMode;
 use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
 use crate::app::tui::fit;
-use crate::app::tui::kept::{KEPT, Kept};
+use crate::app::tui::kept::Kept;
 use crate::app::tui::layout::inner;
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
@@ -138,8 +138,16 @@ impl Component for TreePanel {
                     None => vec![state.kept(row.id)],
                 };
                 let (summary, share, color) = if kept.iter().any(|k| k.row()) {
-                    let ray = format!("[{}] {} d{}", node.id, node.kind.name(), node.depth);
-                    (format!("{ray}: {KEPT}"), DVec3::ZERO, DVec3::ZERO)
+                    // The ray's kind, depth and light, not what it met.
+                    let summary = node_summary(tree, node);
+                    let ray = summary
+                        .split_once(": ")
+                        .map_or(summary.as_str(), |(ray, _)| ray);
+                    (
+                        format!("[{}] {ray}: ▒▒▒", node.id),
+                        DVec3::ZERO,
+                        DVec3::ZERO,
+                    )
                 } else if row.group {
                     light_row(tree, row, shares.map(Vec::as_slice))
                 } else {

@@ -98,7 +98,9 @@ impl Component for EditPanel {
             .enumerate()
             .skip(first)
             .map(|(i, field)| {
-                let text = format!("{:<14} {}", field.label, shown(&field.value));
+                // A waiting question's answer may be a value of the scene.
+                let value = state.hidden(&shown(&field.value)).into_owned();
+                let text = format!("{:<14} {value}", field.label);
                 let style = if i == row {
                     theme::SELECTED
                 } else {
