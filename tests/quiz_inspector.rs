@@ -144,6 +144,25 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
         done.contains("quiz done: 3 of 4 right; so far in lesson 2: 3 of 4 right"),
         "{done}"
     );
+    // A question about a child ray, lesson 9's first: the reflected ray's weight. Its
+    // row names it with the weight blanked; the primary ray above it shows its steps as
+    // far as the reflected ray's making, not the colour it returns; the scene is not
+    // changed (nor an edit undone) while the question waits.
+    let mut app = app_on(SceneSource::Lesson(9), None, ColorMode::TrueColor);
+    press(&mut app, &[Char('Q')]);
+    let asking = screen(&mut app, 160, 50);
+    assert!(asking.contains("[2] reflected d2 w▒▒▒▒▒▒: ▒▒▒"), "{asking}");
+    press(&mut app, &[Esc, Char('P'), Char('P')]);
+    let above = screen(&mut app, 160, 50);
+    assert!(above.contains(" Details of [0] primary ray "), "{above}");
+    assert!(above.contains("nearest: big at t = 5.127"), "{above}");
+    assert!(above.contains("▒▒▒ (until you predict)"), "{above}");
+    assert!(!above.contains("colour returned"), "{above}");
+    press(&mut app, &[Char('u')]);
+    assert!(
+        screen(&mut app, 160, 50).contains("a question waits for your prediction"),
+        "undo waits too"
+    );
     // A question with --set is answered in another tree than the one shown: its step is
     // named as of that tree, and the steps panel is not moved to the shown tree's step
     // of that number. Lesson 6's third question sets render.epsilon=0.

@@ -23,7 +23,7 @@ pub use path::{Branch, RayPath};
 pub use pixel::{PixelRecording, PixelSample};
 pub use recorder::{MAX_NODES, MAX_TESTS, TreeRecorder, Work};
 pub use step::{PSEUDO_CODE, Step, StepEvent, step_text};
-pub use text::{light_group_summary, node_summary, node_summary_without_depth, to_text};
+pub use text::{light_group_summary, node_summary, node_summary_without_depth, ray_label, to_text};
 
 use crate::geometry::Ray;
 use crate::geometry::ShapeTest;

@@ -22,7 +22,13 @@ pub fn node_summary_without_depth(tree: &RayTree, node: &RayNode) -> String {
     summary_of(tree, node, false)
 }
 
-fn summary_of(tree: &RayTree, node: &RayNode, depth: bool) -> String {
+/// What a ray is, as its summary begins: its kind, depth, weight and light
+/// (`reflected d2 w0.8000`, `shadow d1 → lamp`), without what it met.
+pub fn ray_label(tree: &RayTree, node: &RayNode) -> String {
+    label_of(tree, node, true)
+}
+
+fn label_of(tree: &RayTree, node: &RayNode, depth: bool) -> String {
     let mut line = node.kind.name().to_string();
     if depth {
         let _ = write!(line, " d{}", node.depth);
@@ -36,6 +42,11 @@ fn summary_of(tree: &RayTree, node: &RayNode, depth: bool) -> String {
             let _ = write!(line, " #{sample}");
         }
     }
+    line
+}
+
+fn summary_of(tree: &RayTree, node: &RayNode, depth: bool) -> String {
+    let mut line = label_of(tree, node, depth);
     let _ = write!(line, ": {}", node.outcome.describe());
     if node.outcome == Outcome::Pruned {
         let _ = write!(

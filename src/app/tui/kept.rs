@@ -4,7 +4,7 @@
 
 use super::quiz::QuizRun;
 use super::state::State;
-use crate::tree::step_text;
+use crate::tree::{StepEvent, step_text};
 use std::borrow::Cow;
 
 /// What stands for what is kept, where a ray's numbers would be.
@@ -22,6 +22,17 @@ pub enum Kept {
     From(usize),
     /// All of it: the ray was traced after the answer.
     All,
+}
+
+/// What a waiting question keeps of the tree shown: everything from step `cut` on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Keeping {
+    /// The first step kept (0-based).
+    pub cut: usize,
+    /// The ray the question asks about.
+    pub asked: usize,
+    /// The answer is an outcome's word.
+    pub word: bool,
 }
 
 impl Kept {
@@ -49,50 +60,70 @@ impl State {
         }
     }
 
-    /// The step (0-based) of the tree shown from which on a question waiting for its
-    /// prediction keeps the computation out of sight: the tree is of its pixel. That is
-    /// the answer's step, or the first step of its ray that shows the answer already (a
-    /// sphere test's t0, which the nearest hit's t is); for an outcome, the ray's first
-    /// step after it begins, as its tests decide the outcome.
-    pub fn kept_from(&self) -> Option<usize> {
+    /// What a question waiting for its prediction keeps of the tree shown, when that
+    /// tree is of its pixel (of its first primary ray under anti-aliasing, as answered;
+    /// another ray's is kept whole).
+    /// The keeping starts at the answer's step, or at the sphere test of its ray that
+    /// shows the answer already (t0, which the nearest hit's t is); for an outcome, at
+    /// the ray's first step after it begins, as its tests decide the outcome. A tree
+    /// whose step there is not the answer's (an edit before the question, a reload
+    /// while it waits) is kept whole.
+    pub fn keeping(&self) -> Option<Keeping> {
         let kept = self.quiz.as_ref()?.kept_back()?;
         let recording = self.recording.as_ref()?;
         let [x, y] = recording.tree.pixel;
-        // The answer is of the pixel's first primary ray, under anti-aliasing.
-        let first_ray = recording.tree.sample.is_none_or(|s| s.index == 0);
-        let steps = &recording.steps;
-        if (x, y) != kept.pixel || !first_ray || kept.step >= steps.len() {
+        if (x, y) != kept.pixel {
             return None;
         }
-        let asked = steps[kept.step].node;
+        let (tree, steps) = (&recording.tree, &recording.steps);
+        let whole = Keeping {
+            cut: 0,
+            asked: 0,
+            word: kept.word,
+        };
+        // Another primary ray of the pixel is a fraction of a pixel from the answer's.
+        let first_ray = tree.sample.is_none_or(|s| s.index == 0);
+        let Some(step) = steps.get(kept.step).filter(|_| first_ray) else {
+            return Some(whole);
+        };
+        if step_text(tree, step) != kept.text {
+            return Some(whole);
+        }
+        let asked = step.node;
         let mut own = (0..kept.step).filter(|&i| steps[i].node == asked);
         let earlier = if kept.word {
-            own.nth(1)
+            own.find(|&i| steps[i].event == StepEvent::Begin)
+                .map(|begun| begun + 1)
         } else {
             own.find(|&i| {
-                self.hidden(&step_text(&recording.tree, &steps[i]))
-                    .contains('▒')
+                matches!(steps[i].event, StepEvent::Test(_))
+                    && self.hidden(&step_text(tree, &steps[i])).contains('▒')
             })
         };
-        Some(earlier.unwrap_or(kept.step))
+        Some(Keeping {
+            cut: earlier.unwrap_or(kept.step).min(kept.step),
+            asked,
+            word: kept.word,
+        })
     }
 
     /// How much of ray `node` of the tree shown a waiting question keeps out of sight.
     pub fn kept(&self, node: usize) -> Kept {
-        let (Some(cut), Some(recording)) = (self.kept_from(), &self.recording) else {
+        let (Some(keeping), Some(recording)) = (self.keeping(), &self.recording) else {
             return Kept::Nothing;
         };
-        let steps = &recording.steps;
-        let mut own = steps.iter().enumerate().filter(|(_, s)| s.node == node);
-        let asked = self
-            .quiz
-            .as_ref()
-            .and_then(QuizRun::kept_back)
-            .map(|k| steps[k.step].node);
+        let cut = keeping.cut;
+        if node == keeping.asked {
+            return Kept::Asked(cut);
+        }
+        let mut own = recording
+            .steps
+            .iter()
+            .enumerate()
+            .filter(|(_, s)| s.node == node);
         match own.next() {
-            _ if asked == Some(node) => Kept::Asked(cut),
-            Some((first, _)) if first > cut => Kept::All,
-            _ if own.any(|(i, _)| i > cut) => Kept::From(cut),
+            Some((first, _)) if first >= cut => Kept::All,
+            Some(_) if own.any(|(i, _)| i >= cut) => Kept::From(cut),
             _ => Kept::Nothing,
         }
     }
@@ -132,18 +163,13 @@ impl State {
     /// steps after it.
     pub fn step_shown(&self, index: usize, text: &str) -> String {
         let text = self.hidden(text);
-        // An outcome's first test says it before its blank (`< 0 → miss`).
-        let word = self
-            .quiz
-            .as_ref()
-            .and_then(QuizRun::kept_back)
-            .is_some_and(|k| k.word);
-        match self.kept_from() {
-            Some(cut) if index == cut => match up_to_blank(&text).filter(|_| !word) {
+        match self.keeping() {
+            // An outcome's first test says it before its blank (`< 0 → miss`).
+            Some(k) if index == k.cut => match up_to_blank(&text).filter(|_| !k.word) {
                 Some(shown) => format!("{shown} …"),
                 None => KEPT.to_string(),
             },
-            Some(cut) if index > cut => KEPT.to_string(),
+            Some(k) if index > k.cut => KEPT.to_string(),
             _ => text.into_owned(),
         }
     }

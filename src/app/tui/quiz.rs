@@ -7,11 +7,13 @@ use std::borrow::Cow;
 
 /// What a question waiting for its prediction keeps of the tree of its pixel.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct KeptBack {
+pub struct KeptBack<'q> {
     /// The question's pixel.
     pub pixel: (u32, u32),
     /// The step (0-based) its answer comes from.
     pub step: usize,
+    /// What that step said, in the tree it was answered in.
+    pub text: &'q str,
     /// The answer is a word, an outcome, which the ray's first tests already decide.
     pub word: bool,
 }
@@ -102,15 +104,16 @@ impl QuizRun {
     /// comes from. What the tracer computed from there on is kept out of sight too, for
     /// it gives the answer away: t1 with a and b gives t0, the hit point gives t. None
     /// for a question with --set, answered in a tree that is not shown.
-    pub fn kept_back(&self) -> Option<KeptBack> {
+    pub fn kept_back(&self) -> Option<KeptBack<'_>> {
         let (q, a) = (self.question(), &self.answers[self.at]);
         if self.revealed || !q.set.is_empty() {
             return None;
         }
-        let (step, _) = a.step.as_ref()?;
+        let (step, text) = a.step.as_ref()?;
         Some(KeptBack {
             pixel: q.pixel,
             step: step.checked_sub(1)?,
+            text,
             word: matches!(a.value, Value::Word(_)),
         })
     }

@@ -94,7 +94,7 @@ fn widest(spread: DVec3) -> usize {
 /// Bins of the surface area heuristic.
 const BINS: usize = 16;
 
-/// The best of 16 candidate planes by the surface area heuristic (the expected cost of a
+/// The best of the 15 planes between 16 bins by the surface area heuristic (the expected cost of a
 /// ray that meets the node is proportional to each child's area times its object count),
 /// along the axis where the centres spread most: the other two rarely hold the best
 /// plane, and binning them too was most of the build's time. None when every centre is

@@ -215,8 +215,10 @@ pub(super) fn meshes(
                             (primitives, entity),
                         )
                         .map_err(cannot_read)?;
+                    // Only a warning's place: a file that cannot be read again for it
+                    // names the triangle instead.
                     if let Some(first) = read.normals.as_mut().and_then(|n| n.first_flat.as_mut()) {
-                        first.at = face_at(mesh_file.bytes().map_err(cannot_read)?, first.triangle);
+                        first.at = face_at(mesh_file.bytes().ok(), first.triangle);
                     }
                     if let Some((_, key)) = key {
                         kept.push(KeptMesh {
@@ -252,11 +254,12 @@ pub(super) fn meshes(
     Ok(meshes)
 }
 
-/// `line N (`f …`)`: the face of the file's triangle `triangle`.
-fn face_at(bytes: &[u8], triangle: u32) -> String {
-    match face_lines(bytes, &[triangle]).pop().flatten() {
-        Some(face) => obj_lines::at_line(obj_lines::without_bom(bytes), face.line),
-        // Not met: the triangle was counted from these bytes.
+/// `line N (`f …`)`: the face of the file's triangle `triangle`, found in the file's
+/// `bytes`; without them (the file cannot be read again), the triangle's number.
+fn face_at(bytes: Option<&[u8]>, triangle: u32) -> String {
+    let face = bytes.and_then(|b| Some((b, face_lines(b, &[triangle]).pop().flatten()?)));
+    match face {
+        Some((bytes, face)) => obj_lines::at_line(obj_lines::without_bom(bytes), face.line),
         None => format!("triangle {triangle}"),
     }
 }

@@ -83,7 +83,7 @@ impl App {
     /// compare with. With `step` (the edit panel's + and −), a new value for the key the
     /// last edit set replaces that edit, and the tree pinned before it stays.
     pub fn edit(&mut self, edit: Edit, step: bool) {
-        if self.question_waits() {
+        if self.question_waits("the scene can be changed") {
             return;
         }
         let merging =
@@ -112,22 +112,22 @@ impl App {
         }
     }
 
-    /// Whether a question waits for its prediction, said if so: the scene is not
-    /// changed meanwhile, as the tree of the change would show the answer (a question
-    /// with --set asks what its change does).
-    fn question_waits(&mut self) -> bool {
+    /// Whether a question waits for its prediction, said if so with what `then` can be
+    /// done once it is answered: the scene is not changed meanwhile, as the tree of the
+    /// change would show the answer (a question with --set asks what its change does).
+    pub(super) fn question_waits(&mut self, then: &str) -> bool {
         let waits = self.state.hiding();
         if waits {
-            self.state.say(
-                "a question waits for your prediction: Q, then type it; the scene can be changed once it is answered",
-            );
+            self.state.say(format!(
+                "a question waits for your prediction: Q, then type it; {then} once it is answered"
+            ));
         }
         waits
     }
 
     /// Undo the last edit.
     pub(super) fn undo(&mut self) {
-        if self.question_waits() {
+        if self.question_waits("the scene can be changed") {
             return;
         }
         let undone = self
@@ -146,7 +146,7 @@ impl App {
 
     /// Redo the last edit undone.
     pub(super) fn redo(&mut self) {
-        if self.question_waits() {
+        if self.question_waits("the scene can be changed") {
             return;
         }
         match self.state.editor.as_mut().and_then(Editor::redo) {
@@ -166,7 +166,7 @@ impl App {
 
     /// Drop every edit: the file as saved.
     fn reset(&mut self) {
-        if self.question_waits() {
+        if self.question_waits("the scene can be changed") {
             return;
         }
         match self.state.editor.as_mut() {

@@ -284,7 +284,8 @@ impl App {
         self.scroll_details_up();
     }
 
-    /// Select the ray after (or before) the selected one, in the order they were traced.
+    /// Select the next ray begun after the step shown (`by` > 0), or the ray before the
+    /// selected one.
     fn select_next_ray(&mut self, by: isize) {
         let Some(recording) = &self.state.recording else {
             return;

@@ -120,6 +120,11 @@ impl App {
 
     /// Show the pixel's next (or, `by` < 0, previous) primary ray.
     pub(super) fn next_sample(&mut self, by: isize) {
+        // A ray beside the first is a fraction of a pixel away: its numbers are the
+        // answer's, nearly.
+        if self.question_waits("the pixel's other rays show") {
+            return;
+        }
         let count = self.state.samples.len();
         if count == 0 {
             self.state

@@ -252,11 +252,18 @@ fn face_lines(ctx: &Context, tree: &RayTree, rays: &[&RayNode]) -> Vec<FaceNote>
 fn comparison<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     let diff = ctx.state.comparison.as_ref()?;
     let title = " Pinned tree against now (c: unpin) ".to_string();
-    // Its numbers are the question's tree's, all of them.
-    if ctx.state.kept_from().is_some() {
+    // The tree shown or the one pinned is the question's: all its numbers would show.
+    let state = ctx.state;
+    let kept = state
+        .quiz
+        .as_ref()
+        .and_then(|q| q.kept_back())
+        .map(|k| k.pixel);
+    let pinned = state.pinned.as_ref().map(|r| r.tree.pixel);
+    if state.keeping().is_some() || kept.is_some_and(|(x, y)| pinned == Some([x, y])) {
         return Some((title, vec![Line::raw(KEPT)]));
     }
-    let text = diff.text_within(room);
+    let text = state.hidden(&diff.text_within(room)).into_owned();
     let lines = text
         .lines()
         .flat_map(|l| {
@@ -276,13 +283,13 @@ fn lesson<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     let lesson = ctx.state.scene.lesson.as_ref()?;
     let title = format!(" Lesson {}: {} ", lesson.number, lesson.title);
     // Quoted numbers show as numbers, without the marks that name their quantity.
-    let hide = |text: &str| ctx.state.lesson_text(text, None).into_owned();
+    let shown = |text: &str| ctx.state.lesson_text(text, None).into_owned();
     // A waiting question's pixel: its probe's note is about the numbers kept.
     let kept = ctx.state.quiz.as_ref().and_then(|q| q.kept_back());
     let mut lines: Vec<Line> = reflow(&lesson.text)
         .into_iter()
         .flat_map(|l| {
-            let l = hide(&l);
+            let l = shown(&l);
             // An indented line (a formula, a line of pseudo-code), its runs of spaces
             // kept, goes on two columns under its own indent on a narrow panel, not at
             // the panel's edge.
@@ -327,7 +334,7 @@ fn lesson<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
         lines.push(Line::raw(""));
         lines.push(Line::styled("Exercises:", theme::TITLE));
         for (i, exercise) in lesson.exercises.iter().enumerate() {
-            let exercise = format!("{}. {}", i + 1, hide(exercise));
+            let exercise = format!("{}. {}", i + 1, shown(exercise));
             lines.extend(prose::wrap(&exercise, room).into_iter().map(Line::raw));
         }
     }

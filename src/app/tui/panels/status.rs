@@ -22,10 +22,8 @@ fn status_line(state: &State) -> Line<'static> {
             let tree = &recording.tree;
             let [x, y] = tree.pixel;
             let color = tree.sample.map_or(tree.root.color, |s| s.pixel_color);
-            // The bytes would give a colour's answer away (13 is 0.05 of 255), which the
-            // blanking of the answer's roundings does not see: none show while it is kept.
             // The pixel's colour is the last the tracer computes: kept with the rest.
-            let shown = match state.kept_from() {
+            let shown = match state.keeping() {
                 Some(_) => "▒▒▒".to_string(),
                 None => state.hidden(&vector(color)).into_owned(),
             };
@@ -78,8 +76,6 @@ fn status_line(state: &State) -> Line<'static> {
             theme::ERROR,
         ));
     }
-    // Said after the reload failed (that clears the message before it): an edit refused
-    // meanwhile must not look applied.
     // A question waiting while the student looks around (its prompt closed) is not
     // forgotten under the messages of stepping and picking.
     if let Some(quiz) = state
@@ -92,6 +88,8 @@ fn status_line(state: &State) -> Line<'static> {
             theme::PROBE,
         ));
     }
+    // Said after the reload failed (that clears the message before it): an edit refused
+    // meanwhile must not look applied.
     if let Some(message) = &state.message {
         // Escaped here whatever said it: a message may quote what was typed or pasted.
         spans.push(Span::raw(format!("│ {} ", printable::line(message))));

@@ -44,13 +44,15 @@ impl Component for StepsPanel {
             panel(" Steps ", ctx, area).render(area, buf);
             return;
         };
-        // The step names the ray it is in: where the recursion is.
-        let ray = recording
-            .tree
-            .node(step.node)
-            .map_or_else(String::new, |n| {
-                format!(" · in [{}] {} d{}", n.id, n.kind.name(), n.depth)
-            });
+        // The step names the ray it is in: where the recursion is. A step a waiting
+        // question keeps names no ray, nor its line of the code: which line the tracer
+        // went to (the normal's or the background's) would say what it found.
+        let kept = ctx.state.keeping().is_some_and(|k| self.step > k.cut);
+        let ray = match recording.tree.node(step.node) {
+            Some(n) if !kept => format!(" · in [{}] {} d{}", n.id, n.kind.name(), n.depth),
+            _ => String::new(),
+        };
+        let current = (!kept).then_some(step.line);
         let title = format!(" Step {}/{}{ray} ", self.step + 1, steps.len());
         let block = panel(&title, ctx, area);
         let inside = block.inner(area);
@@ -77,8 +79,8 @@ impl Component for StepsPanel {
         let [code_area, text_area] =
             Layout::vertical([Constraint::Fill(1), Constraint::Length(text_lines)]).areas(inside);
         let height = usize::from(code_area.height);
-        let first = step
-            .line
+        let first = current
+            .unwrap_or_default()
             .saturating_sub(height / 2)
             .min(PSEUDO_CODE.len().saturating_sub(height));
         let lines: Vec<Line> = PSEUDO_CODE
@@ -87,13 +89,13 @@ impl Component for StepsPanel {
             .skip(first)
             .take(height)
             .map(|(i, code)| {
-                let style = if i == step.line {
+                let style = if current == Some(i) {
                     theme::CODE_CURRENT
                 } else {
                     theme::CODE
                 };
                 // An arrow as well as the colour: the current line must show in monochrome too.
-                let mark = if i == step.line { "▶" } else { " " };
+                let mark = if current == Some(i) { "▶" } else { " " };
                 let line = format!("{mark}{:>2} {code}", i + 1);
                 Line::styled(fit::clip(&line, width).into_owned(), style)
             })

@@ -4,14 +4,14 @@ use crate::app::palette::{brightness, ramp};
 use crate::app::preview::ColorMode;
 use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
 use crate::app::tui::fit;
-use crate::app::tui::kept::Kept;
+use crate::app::tui::kept::{KEPT, Kept};
 use crate::app::tui::layout::inner;
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
 use crate::app::tui::tree_list::{LightGroup, Row, TreeView};
 use crate::tree::{
     MAX_NODES, MAX_TESTS, RayPath, RayTree, light_group_summary, node_summary,
-    node_summary_without_depth,
+    node_summary_without_depth, ray_label,
 };
 use glam::DVec3;
 use ratatui::buffer::Buffer;
@@ -117,10 +117,23 @@ impl Component for TreePanel {
                 );
             }
         }
-        let lines: Vec<Line> = rows
+        // While a question waits, the rays traced after its answer are left out (that
+        // its ray has children would say it hit), a line in their place.
+        let mut left_out = false;
+        let mut lines: Vec<Line> = rows
             .iter()
             .filter_map(|row| {
                 let node = tree.node(row.id)?;
+                let group = LightGroup::at(tree, &row.path).filter(|_| row.group);
+                // A distributed light's row is kept as much as any of its rays.
+                let kept: Vec<Kept> = match &group {
+                    Some(group) => group.rays.iter().map(|r| state.kept(r.id)).collect(),
+                    None => vec![state.kept(row.id)],
+                };
+                if kept.iter().all(|k| *k == Kept::All) {
+                    left_out = true;
+                    return None;
+                }
                 let marker = match (row.has_children, row.expanded) {
                     (false, _) => "  ",
                     (true, true) => "▾ ",
@@ -131,23 +144,18 @@ impl Component for TreePanel {
                     .copied()
                     .unwrap_or_default();
                 let narrow = inside.width < NARROW;
-                // While a question waits, what its pixel's rays computed from its answer
-                // on: a distributed light's row as much as any of its rays.
-                let kept: Vec<Kept> = match LightGroup::at(tree, &row.path).filter(|_| row.group) {
-                    Some(group) => group.rays.iter().map(|r| state.kept(r.id)).collect(),
-                    None => vec![state.kept(row.id)],
-                };
                 let (summary, share, color) = if kept.iter().any(|k| k.row()) {
                     // The ray's kind, depth and light, not what it met.
-                    let summary = node_summary(tree, node);
-                    let ray = summary
-                        .split_once(": ")
-                        .map_or(summary.as_str(), |(ray, _)| ray);
-                    (
-                        format!("[{}] {ray}: ▒▒▒", node.id),
-                        DVec3::ZERO,
-                        DVec3::ZERO,
-                    )
+                    let label = match &group {
+                        Some(g) => format!(
+                            "{} shadow d{} → {}",
+                            g.ids(),
+                            node.depth,
+                            tree.light_name(g.light)
+                        ),
+                        None => format!("[{}] {}", node.id, ray_label(tree, node)),
+                    };
+                    (format!("{label}: ▒▒▒"), DVec3::ZERO, DVec3::ZERO)
                 } else if row.group {
                     light_row(tree, row, shares.map(Vec::as_slice))
                 } else {
@@ -164,7 +172,7 @@ impl Component for TreePanel {
                 let color_kept = kept.iter().any(|k| k.color());
                 let share = if narrow {
                     String::new()
-                } else if state.kept_from().is_some() {
+                } else if state.keeping().is_some() {
                     // A share is of the pixel's colour, which is computed last.
                     "▒▒▒▒ ".to_string()
                 } else {
@@ -193,6 +201,12 @@ impl Component for TreePanel {
                 ]))
             })
             .collect();
+        if left_out {
+            lines.push(Line::styled(
+                format!("   {KEPT}: rays traced after it"),
+                theme::TITLE,
+            ));
+        }
         Paragraph::new(lines).render(inside, buf);
     }
 
