@@ -163,6 +163,32 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
         screen(&mut app, 160, 50).contains("a question waits for your prediction"),
         "undo waits too"
     );
+    // The scene edited before the quiz: its tree's steps are not those the question was
+    // answered in, so all of it is kept.
+    let mut app = app_on(SceneSource::Lesson(2), None, ColorMode::TrueColor);
+    let keys: Vec<_> = ":set spheres.0.radius 2"
+        .chars()
+        .map(Char)
+        .chain([Enter])
+        .collect();
+    press(&mut app, &keys);
+    press(&mut app, &[Char('Q')]);
+    let edited = screen(&mut app, 160, 50);
+    assert!(edited.contains("▒▒▒ (until you predict)"), "{edited}");
+    assert!(!edited.contains("test sphere ball"), "{edited}");
+    // A question with --set is about the tree of its change, not the one shown: nothing
+    // of that is kept (lesson 1's fourth question, fov = 90).
+    let mut app = app_on(SceneSource::Lesson(1), None, ColorMode::TrueColor);
+    for guess in ["4", "0.1", "miss"] {
+        press(&mut app, &[Char('Q')]);
+        let keys: Vec<_> = guess.chars().map(Char).chain([Enter]).collect();
+        press(&mut app, &keys);
+    }
+    press(&mut app, &[Char('Q')]);
+    let set = screen(&mut app, 160, 50);
+    assert!(set.contains("with --set camera.fov=90"), "{set}");
+    assert!(!set.contains("until you predict"), "{set}");
+    assert!(set.contains("test sphere ball"), "{set}");
     // A question with --set is answered in another tree than the one shown: its step is
     // named as of that tree, and the steps panel is not moved to the shown tree's step
     // of that number. Lesson 6's third question sets render.epsilon=0.
