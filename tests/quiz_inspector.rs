@@ -84,12 +84,19 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
         revealed.contains("right: the tracer says 4.607"),
         "{revealed}"
     );
-    // What to do next comes first, where a narrow status line still shows it.
+    // What to do next comes first, where a narrow status line still shows it. (The
+    // status line's rows joined: it wraps.)
+    let rows: Vec<&str> = revealed
+        .lines()
+        .map(|l| l.trim_matches('"').trim_end())
+        .collect();
+    let joined = rows.join(" ");
     assert!(
-        revealed.contains("4.607 (4.606945976890913) · Q for the next question; from"),
+        joined.contains(
+            "4.607 (4.60694597689) · Q for the next question; from step 2: test sphere ball"
+        ),
         "{revealed}"
     );
-    assert!(revealed.contains("step 2: test sphere ball"), "{revealed}");
     assert!(revealed.contains("t0 = 4.607"), "{revealed}");
     assert!(revealed.contains("t1 = 7.394"), "{revealed}");
     assert!(!revealed.contains("▒"), "{revealed}");

@@ -134,10 +134,10 @@ impl Answer {
         }
     }
 
-    /// The answer as the student reads it: four significant digits, and the full value.
+    /// The answer as the student reads it: four significant digits, and twelve.
     pub fn shown(&self) -> String {
         match &self.value {
-            Value::Number(x) => format!("{} ({x})", number(*x)),
+            Value::Number(x) => format!("{} ({})", number(*x), crate::tree::precise(*x)),
             Value::Word(w) => w.clone(),
         }
     }

@@ -34,6 +34,12 @@ pub fn number(x: f64) -> String {
     format!("{x:.decimals$}")
 }
 
+/// `x` to twelve significant digits, where it is given whole (a quiz's answer): more
+/// are the binary fraction's noise, as -1.3299999999999998 is for a -1.33 a lesson sets.
+pub fn precise(x: f64) -> f64 {
+    format!("{x:.11e}").parse().unwrap_or(x)
+}
+
 /// A vector as `(x, y, z)`.
 pub fn vector(v: DVec3) -> String {
     format!("({}, {}, {})", number(v.x), number(v.y), number(v.z))
@@ -67,5 +73,7 @@ mod tests {
         assert_eq!(number(0.0), "0");
         assert_eq!(number(-0.0), "0", "no negative zero");
         assert_eq!(vector(DVec3::new(0.0, 1.6, -0.9036)), "(0, 1.600, -0.9036)");
+        assert_eq!(precise(-1.3299999999999998).to_string(), "-1.33");
+        assert_eq!(precise(4.606945976890913).to_string(), "4.60694597689");
     }
 }

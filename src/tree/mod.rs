@@ -18,7 +18,7 @@ mod text;
 pub use details::node_details;
 pub use diff::{Mark, PairedRay, SIDE_BY_SIDE, TreeDiff, diff_recordings, pair_rays};
 pub use dot::to_dot;
-pub use format::{number, vector};
+pub use format::{number, precise, vector};
 pub use path::{Branch, RayPath};
 pub use pixel::{PixelRecording, PixelSample};
 pub use recorder::{MAX_NODES, MAX_TESTS, TreeRecorder, Work};
