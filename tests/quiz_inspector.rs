@@ -170,6 +170,14 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
         screen(&mut app, 160, 50).contains("a question waits for your prediction"),
         "undo waits too"
     );
+    // Nor does another pixel show (the next one's t is the answer, nearly), nor a debug
+    // view (its scale gives the nearest t).
+    app.act(raytree::app::tui::Action::Pick(141, 105));
+    assert_eq!(app.state().cursor, (140, 105));
+    let said = |app: &raytree::app::tui::App| app.state().message.clone().unwrap_or_default();
+    assert!(said(&app).ends_with("other pixels show once it is answered"));
+    press(&mut app, &[Char('v')]);
+    assert!(said(&app).ends_with("the debug views show once it is answered"));
     // The scene edited before the quiz: its tree's steps are not those the question was
     // answered in, so all of it is kept.
     let mut app = app_on(SceneSource::Lesson(2), None, ColorMode::TrueColor);

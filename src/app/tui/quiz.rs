@@ -197,9 +197,13 @@ fn blank_numbers(text: &str, x: f64) -> Cow<'_, str> {
             }
         }
         let written = &text[begin..end];
-        // A number run into letters is a term of a formula (`4ac`), not a value shown.
+        // A number run into letters is a term of a formula (`4ac`), not a value shown;
+        // one in brackets is a ray's id (`[2]`, `[1–16]`); and a 0 written as such is
+        // every zero of every vector: blanked, they would show an answer of 0.
         let term = bytes.get(end).is_some_and(u8::is_ascii_alphabetic);
-        if !term && rounds_to(written, x) {
+        let id = begin > 0 && bytes[begin - 1] == b'[';
+        let zero = written == "0";
+        if !(term || id || zero) && rounds_to(written, x) {
             out.push_str(&text[copied..begin]);
             out.push_str(&"▒".repeat(end - begin));
             copied = end;
@@ -338,5 +342,13 @@ mod tests {
         );
         assert_eq!(blank_numbers("draw0.8 x0.8", 0.8), "draw0.8 x0.8");
         assert_eq!(blank_numbers("b² − 4ac = 4", 4.0), "b² − 4ac = ▒");
+        assert_eq!(
+            blank_numbers("[2] reflected, 2 rays", 2.0),
+            "[2] reflected, ▒ rays"
+        );
+        assert_eq!(
+            blank_numbers("origin (0, 3.500, 6.000) vis 0.0000", 0.0),
+            "origin (0, 3.500, 6.000) vis ▒▒▒▒▒▒"
+        );
     }
 }

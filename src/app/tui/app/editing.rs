@@ -83,7 +83,7 @@ impl App {
     /// compare with. With `step` (the edit panel's + and −), a new value for the key the
     /// last edit set replaces that edit, and the tree pinned before it stays.
     pub fn edit(&mut self, edit: Edit, step: bool) {
-        if self.question_waits("the scene can be changed") {
+        if self.question_waits(true, "the scene can be changed") {
             return;
         }
         let merging =
@@ -113,10 +113,16 @@ impl App {
     }
 
     /// Whether a question waits for its prediction, said if so with what `then` can be
-    /// done once it is answered: the scene is not changed meanwhile, as the tree of the
-    /// change would show the answer (a question with --set asks what its change does).
-    pub(super) fn question_waits(&mut self, then: &str) -> bool {
-        let waits = self.state.hiding();
+    /// done once it is answered. The scene is not changed meanwhile (`with_set`: also for
+    /// a question with --set, which asks what its change does), nor another tree or view
+    /// shown: the tree of a change, of a pixel or ray beside the question's, a debug
+    /// view's scale, would show the answer or nearly.
+    pub(super) fn question_waits(&mut self, with_set: bool, then: &str) -> bool {
+        let waits = self
+            .state
+            .quiz
+            .as_ref()
+            .is_some_and(|q| q.hiding() && (with_set || q.kept_back().is_some()));
         if waits {
             self.state.say(format!(
                 "a question waits for your prediction: Q, then type it; {then} once it is answered"
@@ -127,7 +133,7 @@ impl App {
 
     /// Undo the last edit.
     pub(super) fn undo(&mut self) {
-        if self.question_waits("the scene can be changed") {
+        if self.question_waits(true, "the scene can be changed") {
             return;
         }
         let undone = self
@@ -146,7 +152,7 @@ impl App {
 
     /// Redo the last edit undone.
     pub(super) fn redo(&mut self) {
-        if self.question_waits("the scene can be changed") {
+        if self.question_waits(true, "the scene can be changed") {
             return;
         }
         match self.state.editor.as_mut().and_then(Editor::redo) {
@@ -166,7 +172,7 @@ impl App {
 
     /// Drop every edit: the file as saved.
     fn reset(&mut self) {
-        if self.question_waits("the scene can be changed") {
+        if self.question_waits(true, "the scene can be changed") {
             return;
         }
         match self.state.editor.as_mut() {

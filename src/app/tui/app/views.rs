@@ -59,6 +59,9 @@ impl App {
     /// The preview's next view: shaded, normals, depth, rays, shadows, and with a
     /// reference image, the difference from it. The message line gives its legend.
     pub(super) fn next_view(&mut self) {
+        if self.question_waits(false, "the debug views show") {
+            return;
+        }
         let mut all: Vec<Shows> = View::ALL.map(Shows::View).to_vec();
         if self.state.reference.is_some() {
             all.push(Shows::Reference);

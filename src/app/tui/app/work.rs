@@ -53,7 +53,17 @@ impl App {
 
     /// Pick a full-resolution pixel (kept inside the image) and ask for its tree.
     pub(super) fn pick(&mut self, x: u32, y: u32) {
-        self.state.cursor = self.state.clamp(x, y);
+        let at = self.state.clamp(x, y);
+        let question = self
+            .state
+            .quiz
+            .as_ref()
+            .and_then(|q| q.kept_back())
+            .map(|k| k.pixel);
+        if question.is_some_and(|p| p != at) && self.question_waits(false, "other pixels show") {
+            return;
+        }
+        self.state.cursor = at;
         self.trace_tree(Some(TREE_BUDGET));
     }
 
@@ -120,9 +130,7 @@ impl App {
 
     /// Show the pixel's next (or, `by` < 0, previous) primary ray.
     pub(super) fn next_sample(&mut self, by: isize) {
-        // A ray beside the first is a fraction of a pixel away: its numbers are the
-        // answer's, nearly.
-        if self.question_waits("the pixel's other rays show") {
+        if self.question_waits(false, "the pixel's other rays show") {
             return;
         }
         let count = self.state.samples.len();

@@ -36,7 +36,11 @@ fn status_line(state: &State) -> Line<'static> {
             };
             let mut text =
                 format!(" pixel {x},{y} of {width}x{height}  colour {shown} = rgb {rgb} ");
-            if let Some(s) = tree.sample {
+            // Which of the pixel's rays, and its weight, would count them for a waiting
+            // question (1 / 0.25: four rays).
+            if tree.sample.is_some() && state.keeping().is_some() {
+                text += "· ray ▒▒▒ ";
+            } else if let Some(s) = tree.sample {
                 let [u, v] = s.place.position;
                 let ray = format!(
                     "· ray {} of {} at ({}, {}), weight {} (, . for the others) ",
