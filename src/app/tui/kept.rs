@@ -63,8 +63,9 @@ impl State {
     /// What a question waiting for its prediction keeps of the tree shown, when that
     /// tree is of its pixel (of its first primary ray under anti-aliasing, as answered;
     /// another ray's is kept whole).
-    /// The keeping starts at the answer's step, or at the sphere test of its ray that
-    /// shows the answer already (t0, which the nearest hit's t is); for an outcome, at
+    /// The keeping starts at the answer's step, or at the object test of its ray that
+    /// shows the answer already (a sphere's t0, which the nearest hit's t is; a
+    /// triangle's t); for an outcome, at
     /// the ray's first step after it begins, as its tests decide the outcome. A tree
     /// whose step there is not the answer's (an edit before the question, a reload
     /// while it waits) is kept whole.
