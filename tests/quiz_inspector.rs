@@ -225,4 +225,25 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
         !revealed.contains("Step 12/"),
         "the steps panel stays: {revealed}"
     );
+    // A distributed light's shadow rays are traced after its N·L: a question about
+    // N·L leaves their row out of the tree (lesson 8 with one more question).
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("08-soft-shadows.toml");
+    let lesson = std::fs::read_to_string("lessons/08-soft-shadows.toml").unwrap();
+    let asked = "\n[[lesson.questions]]\nask = \"Predict N·L for the tube.\"\npixel = [230, 200]\nquantity = \"n_dot_l\"\nlight = \"tube\"\n";
+    std::fs::write(&path, lesson + asked).unwrap();
+    let mut app = app_on(SceneSource::File(path), None, ColorMode::TrueColor);
+    for guess in ["0.5", "0.5", "0.5", "17"] {
+        press(&mut app, &[Char('Q')]);
+        let keys: Vec<_> = guess.chars().map(Char).chain([Enter]).collect();
+        press(&mut app, &keys);
+    }
+    press(&mut app, &[Char('Q')]);
+    let asking = screen(&mut app, 160, 50);
+    assert!(asking.contains("Question 5 of 5"), "{asking}");
+    assert!(!asking.contains("shadow d1 → tube"), "{asking}");
+    assert!(
+        asking.contains("▒▒▒ (until you predict): rays traced after it"),
+        "{asking}"
+    );
 }
