@@ -54,13 +54,13 @@ impl App {
     /// Pick a full-resolution pixel (kept inside the image) and ask for its tree.
     pub(super) fn pick(&mut self, x: u32, y: u32) {
         let at = self.state.clamp(x, y);
-        let question = self
-            .state
-            .quiz
-            .as_ref()
-            .and_then(|q| q.kept_back())
-            .map(|k| k.pixel);
-        if question.is_some_and(|p| p != at) && self.question_waits(false, "other pixels show") {
+        // A waiting question's pixel stays (while it is in the image: a reload may have
+        // made the image smaller).
+        let question = self.state.quiz.as_ref().and_then(|q| q.kept_back());
+        let stays = question
+            .map(|k| k.pixel)
+            .filter(|&(qx, qy)| self.state.clamp(qx, qy) == (qx, qy));
+        if stays.is_some_and(|p| p != at) && self.question_waits(false, "other pixels show") {
             return;
         }
         self.state.cursor = at;
