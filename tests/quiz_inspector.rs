@@ -151,18 +151,18 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
         done.contains("quiz done: 3 of 4 right; so far in lesson 2: 3 of 4 right"),
         "{done}"
     );
-    // A question about a child ray, lesson 9's first: the reflected ray's weight. Its
-    // row names it with the weight blanked; the primary ray above it shows its steps as
-    // far as the reflected ray's making, not the colour it returns; the scene is not
+    // A question about a child ray, lesson 9's first: the path weight of the second
+    // reflected ray. Its row names it with its weight; the ray above it shows its steps
+    // as far as the asked ray's making, not the colour it returns; the scene is not
     // changed (nor an edit undone) while the question waits.
     let mut app = app_on(SceneSource::Lesson(9), None, ColorMode::TrueColor);
     press(&mut app, &[Char('Q')]);
     let asking = screen(&mut app, 160, 50);
-    assert!(asking.contains("[2] reflected d2 w▒▒▒▒▒▒: ▒▒▒"), "{asking}");
-    press(&mut app, &[Esc, Char('P'), Char('P')]);
+    assert!(asking.contains("[3] reflected d3 w0.8000: ▒▒▒"), "{asking}");
+    press(&mut app, &[Esc, Char('P')]);
     let above = screen(&mut app, 160, 50);
-    assert!(above.contains(" Details of [0] primary ray "), "{above}");
-    assert!(above.contains("nearest: big at t = 5.127"), "{above}");
+    assert!(above.contains(" Details of [2] reflected ray "), "{above}");
+    assert!(above.contains("nearest: small at t = 0.4755"), "{above}");
     assert!(above.contains("▒▒▒ (until you predict)"), "{above}");
     assert!(!above.contains("colour returned"), "{above}");
     press(&mut app, &[Char('u')]);
@@ -172,8 +172,8 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     );
     // Nor does another pixel show (the next one's t is the answer, nearly), nor a debug
     // view (its scale gives the nearest t).
-    app.act(raytree::app::tui::Action::Pick(141, 105));
-    assert_eq!(app.state().cursor, (140, 105));
+    app.act(raytree::app::tui::Action::Pick(197, 146));
+    assert_eq!(app.state().cursor, (196, 146));
     let said = |app: &raytree::app::tui::App| app.state().message.clone().unwrap_or_default();
     assert!(said(&app).ends_with("other pixels show once it is answered"));
     press(&mut app, &[Char('v')]);
