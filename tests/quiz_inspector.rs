@@ -7,10 +7,25 @@ use common::{app_on, press, screen};
 use ratatui::crossterm::event::KeyCode::{Char, End, Enter, Esc};
 use raytree::app::preview::ColorMode;
 use raytree::app::source::SceneSource;
+use raytree::app::tui::App;
 
 /// In the inspector: `Q` picks the question's pixel and selects its ray, the answer is
 /// blanked out of every panel until the prediction is typed, then shown with its step;
 /// the score comes at the end.
+/// Type `line` and Enter: a prediction, or a command after `:`.
+fn type_line(app: &mut App, line: &str) {
+    let keys: Vec<_> = line.chars().map(Char).chain([Enter]).collect();
+    press(app, &keys);
+}
+
+/// Answer the next questions in turn: `Q`, then each guess.
+fn answer(app: &mut App, guesses: &[&str]) {
+    for guess in guesses {
+        press(app, &[Char('Q')]);
+        type_line(app, guess);
+    }
+}
+
 #[test]
 fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     let data = tempfile::tempdir().unwrap();
@@ -39,12 +54,7 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     // The scene is not changed while the question waits: the changed tree would show
     // the answer. Looking around, the question is still said to wait.
     press(&mut app, &[Esc]);
-    let keys: Vec<_> = ":set camera.eye=[0,0,3]"
-        .chars()
-        .map(Char)
-        .chain([Enter])
-        .collect();
-    press(&mut app, &keys);
+    type_line(&mut app, ":set camera.eye=[0,0,3]");
     let refused = screen(&mut app, 160, 50);
     assert!(refused.contains("question 1 waits: Q"), "{refused}");
     assert!(
@@ -58,8 +68,7 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     press(&mut app, &[Char('Q')]);
     assert!(asking.contains("colour ▒▒▒ = rgb ▒▒▒ "), "{asking}");
     // A slip is asked again, the answer still hidden; a decimal comma is a point.
-    let keys: Vec<_> = "4.6.1".chars().map(Char).chain([Enter]).collect();
-    press(&mut app, &keys);
+    type_line(&mut app, "4.6.1");
     let slipped = screen(&mut app, 160, 50);
     assert!(
         slipped.contains("\"4.6.1\" is not a number: type one, such as 0.25 (or 0,25)"),
@@ -77,8 +86,7 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     assert!(!blank.contains("is not a number"), "{blank}");
     assert!(blank.contains("Question 1 of 4, ray primary: "), "{blank}");
     assert!(blank.contains("your prediction> "), "{blank}");
-    let keys: Vec<_> = "4,6".chars().map(Char).chain([Enter]).collect();
-    press(&mut app, &keys);
+    type_line(&mut app, "4,6");
     let revealed = screen(&mut app, 160, 50);
     assert!(
         revealed.contains("right: the tracer says 4.607"),
@@ -130,8 +138,7 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     // Back to the question.
     press(&mut app, &[Char('z'), Char('Q')]);
     assert!(screen(&mut app, 160, 50).contains("your prediction> "));
-    let keys: Vec<_> = "0.5".chars().map(Char).chain([Enter]).collect();
-    press(&mut app, &keys);
+    type_line(&mut app, "0.5");
     assert!(screen(&mut app, 160, 50).contains("not quite: the tracer says 9.623e-4"));
     for guess in ["32.3", "miss"] {
         press(&mut app, &[Char('Q')]);
@@ -142,8 +149,7 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
             assert!(outcome.contains("origin (0, 0, 5.000)"), "{outcome}");
             assert!(!outcome.contains("-42.74"), "{outcome}");
         }
-        let keys: Vec<_> = guess.chars().map(Char).chain([Enter]).collect();
-        press(&mut app, &keys);
+        type_line(&mut app, guess);
     }
     press(&mut app, &[Char('Q')]);
     let done = screen(&mut app, 160, 50);
@@ -174,19 +180,14 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     // view (its scale gives the nearest t).
     app.act(raytree::app::tui::Action::Pick(197, 146));
     assert_eq!(app.state().cursor, (196, 146));
-    let said = |app: &raytree::app::tui::App| app.state().message.clone().unwrap_or_default();
+    let said = |app: &App| app.state().message.clone().unwrap_or_default();
     assert!(said(&app).ends_with("other pixels show once it is answered"));
     press(&mut app, &[Char('v')]);
     assert!(said(&app).ends_with("the debug views show once it is answered"));
     // The scene edited before the quiz: its tree's steps are not those the question was
     // answered in, so all of it is kept.
     let mut app = app_on(SceneSource::Lesson(2), None, ColorMode::TrueColor);
-    let keys: Vec<_> = ":set spheres.0.radius 2"
-        .chars()
-        .map(Char)
-        .chain([Enter])
-        .collect();
-    press(&mut app, &keys);
+    type_line(&mut app, ":set spheres.0.radius 2");
     press(&mut app, &[Char('Q')]);
     let edited = screen(&mut app, 160, 50);
     assert!(edited.contains("▒▒▒ (until you predict)"), "{edited}");
@@ -194,11 +195,7 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     // A question with --set is about the tree of its change, not the one shown: nothing
     // of that is kept (lesson 1's fourth question, fov = 90).
     let mut app = app_on(SceneSource::Lesson(1), None, ColorMode::TrueColor);
-    for guess in ["4", "0.1", "miss"] {
-        press(&mut app, &[Char('Q')]);
-        let keys: Vec<_> = guess.chars().map(Char).chain([Enter]).collect();
-        press(&mut app, &keys);
-    }
+    answer(&mut app, &["4", "0.1", "miss"]);
     press(&mut app, &[Char('Q')]);
     let set = screen(&mut app, 160, 50);
     assert!(set.contains("with --set camera.fov=90"), "{set}");
@@ -208,14 +205,9 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     // named as of that tree, and the steps panel is not moved to the shown tree's step
     // of that number. Lesson 6's third question sets render.epsilon=0.
     let mut app = app_on(SceneSource::Lesson(6), None, ColorMode::TrueColor);
-    for guess in ["0.5", "0.5"] {
-        press(&mut app, &[Char('Q')]);
-        let keys: Vec<_> = guess.chars().map(Char).chain([Enter]).collect();
-        press(&mut app, &keys);
-    }
+    answer(&mut app, &["0.5", "0.5"]);
     press(&mut app, &[Char('Q')]);
-    let keys: Vec<_> = "blocked".chars().map(Char).chain([Enter]).collect();
-    press(&mut app, &keys);
+    type_line(&mut app, "blocked");
     let revealed = screen(&mut app, 160, 50);
     assert!(
         revealed.contains("blocked · Q for the next question; from step 12 of the tree"),
@@ -233,11 +225,7 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     let asked = "\n[[lesson.questions]]\nask = \"Predict N·L for the tube.\"\npixel = [230, 200]\nquantity = \"n_dot_l\"\nlight = \"tube\"\n";
     std::fs::write(&path, lesson + asked).unwrap();
     let mut app = app_on(SceneSource::File(path), None, ColorMode::TrueColor);
-    for guess in ["0.5", "0.5", "0.5", "17"] {
-        press(&mut app, &[Char('Q')]);
-        let keys: Vec<_> = guess.chars().map(Char).chain([Enter]).collect();
-        press(&mut app, &keys);
-    }
+    answer(&mut app, &["0.5", "0.5", "0.5", "17"]);
     press(&mut app, &[Char('Q')]);
     let asking = screen(&mut app, 160, 50);
     assert!(asking.contains("Question 5 of 5"), "{asking}");
