@@ -2,7 +2,6 @@
 //! prediction: its answer wherever it shows, and in the tree of its pixel everything the
 //! tracer computed from the answer's step on, which would give the answer away.
 
-use super::quiz::QuizRun;
 use super::state::State;
 use crate::tree::{StepEvent, step_text};
 use std::borrow::Cow;
@@ -16,10 +15,10 @@ pub const KEPT: &str = "▒▒▒ (until you predict)";
 pub enum Kept {
     /// Nothing: the ray was done before it.
     Nothing,
-    /// The ray the question asks about: its steps from this one (the answer's) on.
-    Asked(usize),
-    /// A ray above it in the tree: its steps from this one on (its colour among them).
-    From(usize),
+    /// The ray the question asks about: its steps from the keeping's cut on.
+    Asked,
+    /// A ray above it in the tree: its steps from the cut on (its colour among them).
+    From,
     /// All of it: the ray was traced after the answer.
     All,
 }
@@ -39,7 +38,7 @@ impl Kept {
     /// Whether the ray's line in the tree keeps its words too: it tells what was met,
     /// and the t there.
     pub fn row(self) -> bool {
-        matches!(self, Kept::Asked(_) | Kept::All)
+        matches!(self, Kept::Asked | Kept::All)
     }
 
     /// Whether the colour the ray returns is kept: it is computed last.
@@ -54,21 +53,25 @@ impl State {
     /// out. Its prose is the course's, which the question asks the student to use, so
     /// the answer's number or word in it stays. `own` is a probe's pixel, for its note.
     pub fn lesson_text<'t>(&self, text: &'t str, own: Option<(u32, u32)>) -> Cow<'t, str> {
-        match self.quiz.as_ref().and_then(QuizRun::kept_back) {
-            Some(kept) => crate::quiz::plain_keeping(text, own, kept.pixel),
+        match self.waiting_pixel() {
+            Some(pixel) => crate::quiz::plain_keeping(text, own, pixel),
             None => crate::quiz::plain(text),
         }
     }
 
+    /// The pixel of a question waiting for its prediction, whose tree it keeps (not one
+    /// with --set, whose tree is not shown).
+    pub fn waiting_pixel(&self) -> Option<(u32, u32)> {
+        self.quiz.as_ref()?.kept_back().map(|k| k.pixel)
+    }
+
     /// What a question waiting for its prediction keeps of the tree shown, when that
     /// tree is of its pixel (of its first primary ray under anti-aliasing, as answered;
-    /// another ray's is kept whole).
-    /// The keeping starts at the answer's step, or at the object test of its ray that
-    /// shows the answer already (a sphere's t0, which the nearest hit's t is; a
-    /// triangle's t); for an outcome, at
-    /// the ray's first step after it begins, as its tests decide the outcome. A tree
-    /// whose step there is not the answer's (an edit before the question, a reload
-    /// while it waits) is kept whole.
+    /// another ray's is kept whole). The keeping starts at the answer's step, or at the
+    /// object test of its ray that shows the answer already (a sphere's t0, which the
+    /// nearest hit's t is; a triangle's t); for an outcome, at the ray's first step after
+    /// it begins, as its tests decide the outcome. A tree whose step there is not the
+    /// answer's (an edit before the question, a reload while it waits) is kept whole.
     pub fn keeping(&self) -> Option<Keeping> {
         let kept = self.quiz.as_ref()?.kept_back()?;
         let recording = self.recording.as_ref()?;
@@ -115,7 +118,7 @@ impl State {
         };
         let cut = keeping.cut;
         if node == keeping.asked {
-            return Kept::Asked(cut);
+            return Kept::Asked;
         }
         let mut own = recording
             .steps
@@ -124,7 +127,7 @@ impl State {
             .filter(|(_, s)| s.node == node);
         match own.next() {
             Some((first, _)) if first >= cut => Kept::All,
-            Some(_) if own.any(|(i, _)| i >= cut) => Kept::From(cut),
+            Some(_) if own.any(|(i, _)| i >= cut) => Kept::From,
             _ => Kept::Nothing,
         }
     }
@@ -133,12 +136,12 @@ impl State {
     /// some of (None: it keeps nothing): the steps before the answer's, the answer's own
     /// up to its blank and `…`, then `KEPT`.
     pub fn kept_steps(&self, node: usize) -> Option<Vec<String>> {
-        let cut = match self.kept(node) {
+        match self.kept(node) {
             Kept::Nothing => return None,
             Kept::All => return Some(vec![KEPT.to_string()]),
-            Kept::Asked(cut) | Kept::From(cut) => cut,
-        };
-        let recording = self.recording.as_ref()?;
+            Kept::Asked | Kept::From => {}
+        }
+        let (cut, recording) = (self.keeping()?.cut, self.recording.as_ref()?);
         let mut lines: Vec<String> = Vec::new();
         let own = recording.steps[..=cut].iter().enumerate();
         for (i, step) in own.filter(|(_, step)| step.node == node) {

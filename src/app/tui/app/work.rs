@@ -56,10 +56,8 @@ impl App {
         let at = self.state.clamp(x, y);
         // A waiting question's pixel stays (while it is in the image: a reload may have
         // made the image smaller).
-        let question = self.state.quiz.as_ref().and_then(|q| q.kept_back());
-        let stays = question
-            .map(|k| k.pixel)
-            .filter(|&(qx, qy)| self.state.clamp(qx, qy) == (qx, qy));
+        let stays =
+            (self.state.waiting_pixel()).filter(|&(qx, qy)| self.state.clamp(qx, qy) == (qx, qy));
         if stays.is_some_and(|p| p != at) && self.question_waits(false, "other pixels show") {
             return;
         }

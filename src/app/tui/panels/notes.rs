@@ -11,7 +11,7 @@ use crate::app::tui::prose;
 use crate::app::tui::theme;
 use crate::app::tui::tree_list::LightGroup;
 use crate::tree::{
-    RayNode, RayTree, SIDE_BY_SIDE, light_group_summary, node_details, node_summary,
+    RayNode, RayTree, SIDE_BY_SIDE, light_group_summary, node_details, node_summary, ray_label,
 };
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
@@ -151,8 +151,7 @@ fn details<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     let title = format!(" Details of [{}] {} ray ", node.id, node.kind.name());
     // While a question waits: the ray's steps as far as they may be seen.
     if let Some(steps) = ctx.state.kept_steps(node.id) {
-        let ray = format!("[{}] {} d{}", node.id, node.kind.name(), node.depth);
-        lines.put(&ray, bold);
+        lines.put(&format!("[{}] {}", node.id, ray_label(tree, node)), bold);
         for step in steps {
             lines.put(&step, Style::default());
         }
@@ -254,13 +253,11 @@ fn comparison<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)>
     let title = " Pinned tree against now (c: unpin) ".to_string();
     // The tree shown or the one pinned is the question's: all its numbers would show.
     let state = ctx.state;
-    let kept = state
-        .quiz
-        .as_ref()
-        .and_then(|q| q.kept_back())
-        .map(|k| k.pixel);
     let pinned = state.pinned.as_ref().map(|r| r.tree.pixel);
-    if state.keeping().is_some() || kept.is_some_and(|(x, y)| pinned == Some([x, y])) {
+    let pinned_kept = state
+        .waiting_pixel()
+        .is_some_and(|(x, y)| pinned == Some([x, y]));
+    if state.keeping().is_some() || pinned_kept {
         return Some((title, vec![Line::raw(KEPT)]));
     }
     let text = state.hidden(&diff.text_within(room)).into_owned();
@@ -285,7 +282,7 @@ fn lesson<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     // Quoted numbers show as numbers, without the marks that name their quantity.
     let shown = |text: &str| ctx.state.lesson_text(text, None).into_owned();
     // A waiting question's pixel: its probe's note is about the numbers kept.
-    let kept = ctx.state.quiz.as_ref().and_then(|q| q.kept_back());
+    let kept = ctx.state.waiting_pixel();
     let mut lines: Vec<Line> = reflow(&lesson.text)
         .into_iter()
         .flat_map(|l| {
@@ -316,7 +313,7 @@ fn lesson<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
             };
             let (x, y) = probe.pixel;
             let note = match kept {
-                Some(kept) if kept.pixel == probe.pixel => KEPT.to_string(),
+                Some(pixel) if pixel == probe.pixel => KEPT.to_string(),
                 _ => ctx
                     .state
                     .lesson_text(&probe.note, Some(probe.pixel))
