@@ -31,7 +31,7 @@ fn with_obj(keys: &str, obj: &str) -> Result<Scene, SceneError> {
 }
 
 fn triangle(scene: &Scene, k: usize) -> [DVec3; 3] {
-    match scene.primitives[scene.objects.len() + k].shape {
+    match &scene.primitives[scene.objects.len() + k].shape {
         Shape::Triangle(t) => t.vertices,
         other => panic!("expected a triangle, found {other:?}"),
     }

@@ -102,7 +102,7 @@ pub fn tangent_basis(n: DVec3) -> (DVec3, DVec3) {
 }
 
 /// Any of the paper's objects.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Shape {
     /// A sphere: centre and radius.
     Sphere(Sphere),
@@ -110,11 +110,15 @@ pub enum Shape {
     Disc(Disc),
     /// An infinite plane.
     Plane(Plane),
-    /// A parallelogram spanned by two edges from a corner.
-    Quad(Quad),
+    /// A parallelogram spanned by two edges from a corner. Boxed: its numbers made once
+    /// are twice a triangle's, and a mesh holds a million shapes.
+    Quad(Box<Quad>),
     /// A triangle, tested by Möller–Trumbore.
     Triangle(Triangle),
 }
+
+// A mesh's triangles are most of a large scene's memory: a shape is no larger than one.
+const _: () = assert!(std::mem::size_of::<Shape>() <= 80);
 
 /// The numbers of one object test, whichever the shape.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

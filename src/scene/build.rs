@@ -64,7 +64,7 @@ pub(super) fn build(
         .iter()
         .enumerate()
         .map(|(i, o)| Primitive {
-            shape: o.shape,
+            shape: o.shape.clone(),
             object: i as u32,
             part: 0,
         })
@@ -308,7 +308,7 @@ fn objects(
             ));
         }
         let quad = Quad::new(q.corner.0, u, v);
-        add("quad", i, &q.name, Shape::Quad(quad), &q.material)?;
+        add("quad", i, &q.name, Shape::Quad(Box::new(quad)), &q.material)?;
     }
     for (i, t) in file.triangles.iter().enumerate() {
         let vertices = [t.a.0, t.b.0, t.c.get_ref().0];

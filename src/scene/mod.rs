@@ -170,7 +170,7 @@ impl Material {
 }
 
 /// One shape the tracer tests: an object, or a triangle of a mesh.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Primitive {
     /// Its geometry.
     pub shape: Shape,

@@ -276,7 +276,7 @@ mod tests {
         assert!(watch.poll().is_none(), "nothing changed yet");
         std::fs::write(&mesh, triangle(2.0)).unwrap();
         let scene = watch.poll().expect("the mesh changed").expect("it loads");
-        match scene.primitives[0].shape {
+        match &scene.primitives[0].shape {
             crate::geometry::Shape::Triangle(t) => assert_eq!(t.vertices[1].x, 2.0),
             other => panic!("{other:?}"),
         }
