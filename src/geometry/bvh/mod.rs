@@ -49,14 +49,9 @@ impl Bvh {
         let extent = Extent::of(&items);
         let top = Top::build(&mut items, 0, &extent);
         let objects = items.len();
-        // The boxes are in the tree now: free them before it is laid out.
+        // The boxes are in the tree now: free them before it is paired up.
         drop(items);
-        let mut layout = Layout {
-            nodes: Vec::with_capacity(top.nodes()),
-            objects: Vec::with_capacity(objects),
-        };
-        top.lay(&mut layout);
-        Bvh::from_layout(layout)
+        Bvh::from_top(top, objects)
     }
 
     /// The number of levels from the root to the deepest leaf.
@@ -119,8 +114,8 @@ impl Layout {
 }
 
 /// The top of a large hierarchy (the halves of its first levels built on threads of
-/// their own), each subtree below it built as a layout of its own, and all of them laid
-/// out in one array at the end, so that no level copies the nodes below it.
+/// their own), each subtree below it built as a layout of its own, and all of them
+/// paired up in one array at the end, so that no level copies the nodes below it.
 enum Top {
     Node { bounds: Aabb, halves: Box<[Top; 2]> },
     Subtree(Layout),
@@ -179,28 +174,11 @@ impl Top {
         }
     }
 
-    /// Append the hierarchy depth first (a node, its first child's subtree, then its
-    /// second's), each subtree's indices shifted to where it lands.
-    fn lay(self, layout: &mut Layout) {
+    /// The box around everything below it; None for no objects.
+    fn bounds(&self) -> Option<Aabb> {
         match self {
-            Top::Node { bounds, halves } => {
-                let [left, right] = *halves;
-                layout.inner(bounds, |l| left.lay(l), |l| right.lay(l));
-            }
-            Top::Subtree(sub) => {
-                let (node_offset, object_offset) =
-                    (layout.nodes.len() as u32, layout.objects.len() as u32);
-                layout.nodes.extend(sub.nodes.into_iter().map(|node| Node {
-                    start: node.start
-                        + if node.count > 0 {
-                            object_offset
-                        } else {
-                            node_offset
-                        },
-                    ..node
-                }));
-                layout.objects.extend(sub.objects);
-            }
+            Top::Node { bounds, .. } => Some(*bounds),
+            Top::Subtree(layout) => layout.nodes.first().map(|node| node.bounds),
         }
     }
 }

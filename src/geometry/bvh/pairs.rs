@@ -3,7 +3,7 @@
 //! the same instructions (two-wide vector arithmetic) and from one place in memory. Each
 //! lane computes what a test of its box alone would, to the bit.
 
-use super::{Bvh, Layout, Node};
+use super::{Bvh, Node, Top};
 use crate::geometry::Aabb;
 use glam::DVec3;
 
@@ -67,40 +67,71 @@ pub(super) struct Pair {
 }
 
 impl Bvh {
-    /// The hierarchy the build laid out, its children paired, depth first.
-    pub(super) fn from_layout(layout: Layout) -> Bvh {
-        let Layout { nodes, objects } = layout;
-        let mut pairs = Vec::with_capacity(nodes.len() / 2);
-        let root = nodes
-            .first()
-            .map(|node| (Boxes::new([node.bounds]), pair_up(&nodes, 0, &mut pairs)));
+    /// The hierarchy the build made, its children paired, depth first: the top's nodes,
+    /// and each subtree's below them, straight from the subtree's own layout.
+    pub(super) fn from_top(top: Top, objects: usize) -> Bvh {
+        let mut pairs = Vec::with_capacity(top.nodes() / 2);
+        let mut list = Vec::with_capacity(objects);
+        let root = top
+            .bounds()
+            .map(|bounds| (Boxes::new([bounds]), pair_top(top, &mut pairs, &mut list)));
         Bvh {
             root,
             pairs,
-            objects,
+            objects: list,
         }
     }
 }
 
-/// The link to node `at` of the layout, its subtree's pairs appended to `pairs`.
-fn pair_up(nodes: &[Node], at: usize, pairs: &mut Vec<Pair>) -> Link {
+/// The link to `top`, its pairs appended to `pairs` and its leaves' objects to `objects`.
+fn pair_top(top: Top, pairs: &mut Vec<Pair>, objects: &mut Vec<u32>) -> Link {
+    match top {
+        Top::Node { halves, .. } => {
+            let [left, right] = *halves;
+            // A split leaves objects on both sides; an empty box would be met by no ray.
+            let boxes = [&left, &right].map(|half| half.bounds().unwrap_or(Aabb::EMPTY));
+            paired(pairs, boxes, |pairs| {
+                [left, right].map(|half| pair_top(half, pairs, objects))
+            })
+        }
+        Top::Subtree(layout) => {
+            let first = objects.len() as u32;
+            objects.extend(&layout.objects);
+            pair_up(&layout.nodes, 0, first, pairs)
+        }
+    }
+}
+
+/// The link to node `at` of a subtree's layout, its subtree's pairs appended to `pairs`,
+/// its leaves' objects counted from `first` in the hierarchy's list.
+fn pair_up(nodes: &[Node], at: usize, first: u32, pairs: &mut Vec<Pair>) -> Link {
     let node = &nodes[at];
     if node.count > 0 {
         return Link {
-            start: node.start,
+            start: first + node.start,
             count: node.count,
         };
     }
-    let index = pairs.len();
     let children = [at + 1, node.start as usize];
-    let boxes: [Aabb; 2] = children.map(|child| nodes[child].bounds);
-    // The children's links are known once their subtrees, laid out after this pair, are.
+    let boxes = children.map(|child| nodes[child].bounds);
+    paired(pairs, boxes, |pairs| {
+        children.map(|child| pair_up(nodes, child, first, pairs))
+    })
+}
+
+/// The link to a pair of boxes appended to `pairs`, their children's links made by
+/// `links` once their subtrees, laid out after the pair, are.
+fn paired(
+    pairs: &mut Vec<Pair>,
+    boxes: [Aabb; 2],
+    links: impl FnOnce(&mut Vec<Pair>) -> [Link; 2],
+) -> Link {
+    let index = pairs.len();
     pairs.push(Pair {
         boxes: Boxes::new(boxes),
         children: [Link { start: 0, count: 0 }; 2],
     });
-    let links = children.map(|child| pair_up(nodes, child, pairs));
-    pairs[index].children = links;
+    pairs[index].children = links(pairs);
     Link {
         start: index as u32,
         count: 0,
