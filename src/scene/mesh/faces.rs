@@ -15,7 +15,7 @@ pub(super) fn without_normals(bytes: &[u8]) -> Vec<u32> {
         return in_part(bytes).0;
     }
     let (head, tail) = bytes.split_at(next_line(bytes, bytes.len() / 2));
-    let ((mut found, made), (rest, _)) = std::thread::scope(|scope| {
+    joined(std::thread::scope(|scope| {
         let second = scope.spawn(|| in_part(tail));
         let first = in_part(head);
         (
@@ -24,7 +24,15 @@ pub(super) fn without_normals(bytes: &[u8]) -> Vec<u32> {
                 .join()
                 .unwrap_or_else(|p| std::panic::resume_unwind(p)),
         )
-    });
+    }))
+}
+
+/// The triangles a part of a file's lines makes whose face has a corner without a
+/// normal (numbered from the part's first), and how many triangles it makes.
+pub(super) type Unnamed = (Vec<u32>, u32);
+
+/// [`without_normals`] of a file from that of its first part and the rest.
+pub(super) fn joined(((mut found, made), (rest, _)): (Unnamed, Unnamed)) -> Vec<u32> {
     found.extend(rest.into_iter().map(|t| t + made));
     found
 }
@@ -98,7 +106,7 @@ pub(super) fn face_lines_from(bytes: &[u8], place: Place, wanted: &[u32]) -> Vec
 
 /// [`without_normals`] of whole lines, numbering their triangles from 0; and how many
 /// triangles they make.
-fn in_part(bytes: &[u8]) -> (Vec<u32>, u32) {
+pub(super) fn in_part(bytes: &[u8]) -> Unnamed {
     let mut found = Vec::new();
     let mut first = 0u32;
     for line in bytes.split(|&b| b == b'\n') {

@@ -88,6 +88,20 @@ fn names_a_normal(line: &[u8]) -> bool {
     line.contains(&b'/') && corner_normals(line).any(|normal| normal)
 }
 
+/// The lines of `bytes`, each with its `\n` (the last without one when the text does
+/// not end in one), as `split_inclusive` gives them, but found by `memchr`: a byte at a
+/// time, finding the lines was most of a pass over a large file.
+pub(super) fn lines(bytes: &[u8]) -> impl Iterator<Item = &[u8]> {
+    let mut ends = memchr::memchr_iter(b'\n', bytes);
+    let mut start = 0;
+    std::iter::from_fn(move || {
+        let end = ends.next().map_or(bytes.len(), |i| i + 1);
+        let line = &bytes[start..end];
+        start = end;
+        (!line.is_empty()).then_some(line)
+    })
+}
+
 /// The start of the line after the one `offset` is in (the file's length past its last).
 pub(super) fn next_line(bytes: &[u8], offset: usize) -> usize {
     bytes[offset..]
@@ -132,29 +146,74 @@ pub(super) fn cut(bytes: &[u8]) -> Option<usize> {
 }
 
 /// The text `tobj` reads the part after a cut from.
-pub(super) struct SecondPart {
-    /// Every line before the cut but the elements, then the rest of the file.
-    pub text: Vec<u8>,
+pub(super) struct SecondPart<'b> {
+    /// Every line before the cut but the elements, then the rest of the file: runs of
+    /// the file's lines, read one after another rather than copied together (half the
+    /// file, some 50 MB for a million triangles).
+    runs: Vec<&'b [u8]>,
     /// Whether a face before the cut names a normal.
     normals_before: bool,
 }
 
 /// The second part of `bytes` cut at `at`.
-pub(super) fn second_part(bytes: &[u8], at: usize) -> SecondPart {
+pub(super) fn second_part(bytes: &[u8], at: usize) -> SecondPart<'_> {
     let (head, tail) = bytes.split_at(at);
-    let mut text = Vec::with_capacity(bytes.len() / 2);
+    let mut runs = Vec::new();
     let mut normals_before = false;
-    for line in head.split_inclusive(|&b| b == b'\n') {
-        if !is_element(line) {
-            text.extend_from_slice(line);
-        } else if !normals_before {
-            normals_before = names_a_normal(line);
+    // The run of lines being kept: (where it starts, where the line is).
+    let (mut run, mut at) = (0, 0);
+    for line in lines(head) {
+        if is_element(line) {
+            runs.push(&head[run..at]);
+            run = at + line.len();
+            normals_before = normals_before || names_a_normal(line);
+        }
+        at += line.len();
+    }
+    runs.extend([&head[run..], tail]);
+    runs.retain(|run| !run.is_empty());
+    SecondPart {
+        runs,
+        normals_before,
+    }
+}
+
+impl SecondPart<'_> {
+    /// A reader of the part's text.
+    pub(super) fn reader(&self) -> Runs<'_> {
+        Runs {
+            runs: &self.runs,
+            current: &[],
         }
     }
-    text.extend_from_slice(tail);
-    SecondPart {
-        text,
-        normals_before,
+}
+
+/// A reader of runs of bytes, one after another.
+pub(super) struct Runs<'r> {
+    /// The runs not begun.
+    runs: &'r [&'r [u8]],
+    /// What is left of the run being read.
+    current: &'r [u8],
+}
+
+impl std::io::Read for Runs<'_> {
+    fn read(&mut self, out: &mut [u8]) -> std::io::Result<usize> {
+        let n = std::io::BufRead::fill_buf(self)?.read(out)?;
+        std::io::BufRead::consume(self, n);
+        Ok(n)
+    }
+}
+
+impl std::io::BufRead for Runs<'_> {
+    fn fill_buf(&mut self) -> std::io::Result<&[u8]> {
+        if let ([next, rest @ ..], true) = (self.runs, self.current.is_empty()) {
+            (self.current, self.runs) = (next, rest);
+        }
+        Ok(self.current)
+    }
+
+    fn consume(&mut self, n: usize) {
+        self.current = &self.current[n..];
     }
 }
 
@@ -167,7 +226,7 @@ pub(super) fn second_part(bytes: &[u8], at: usize) -> SecondPart {
 pub(super) fn agree(
     (bytes, at): (&[u8], usize),
     first: &[tobj::Model],
-    (second, part): (&[tobj::Model], &SecondPart),
+    (second, part): (&[tobj::Model], &SecondPart<'_>),
 ) -> bool {
     if part.normals_before && !face_with_normal(&bytes[at..next_line(bytes, at)]) {
         return false;
@@ -225,7 +284,8 @@ pub(super) mod tests {
         // The second part: every vertex and normal, no face of the first part, the rest.
         let part = second_part(bytes, at);
         assert!(part.normals_before);
-        let text = String::from_utf8(part.text).unwrap();
+        let mut text = String::new();
+        std::io::Read::read_to_string(&mut part.reader(), &mut text).unwrap();
         assert_eq!(
             text.lines().filter(|l| l.starts_with("v ")).count(),
             100_000

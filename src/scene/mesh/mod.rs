@@ -201,7 +201,7 @@ pub(super) fn meshes(
                         None => {
                             let bytes = mesh_file.bytes().map_err(cannot_read)?;
                             Arc::new(
-                                Parsed::read(bytes)
+                                Parsed::read(bytes, spec.smooth)
                                     .map_err(|why| at(format!("in mesh file \"{file}\", {why}")))?,
                             )
                         }
@@ -272,7 +272,7 @@ mod tests {
 
     /// The error of reading OBJ bytes untransformed.
     fn error_of(bytes: &[u8]) -> String {
-        Parsed::read(bytes).err().unwrap()
+        Parsed::read(bytes, true).err().unwrap()
     }
 
     #[test]
@@ -336,7 +336,7 @@ mod tests {
         let t = Transform::new(DVec3::ONE, DVec3::new(90.0, 0.0, 0.0), DVec3::ZERO);
         let mut primitives = Vec::new();
         let bytes = CUBE_CORNER.as_bytes();
-        let parsed = Parsed::read(bytes).unwrap();
+        let parsed = Parsed::read(bytes, true).unwrap();
         let read = parsed
             .mesh(&t, true, || Ok(bytes), (&mut primitives, 0))
             .unwrap();

@@ -5,7 +5,7 @@
 
 use super::folds::{Folded, folded};
 use super::obj_lines::{at_line, coordinate_in_range, vertex_out_of_range, without_bom};
-use super::read::models;
+use super::read::{Models, models};
 use super::transform::Transform;
 use super::{FLAT, FlatFace, MAX_MESH_TRIANGLES, SmoothNormals, faces};
 use crate::geometry::{Shape, Triangle};
@@ -37,10 +37,11 @@ pub(super) struct Triangles {
 }
 
 impl Parsed {
-    /// Read an OBJ file's bytes; errors name the file's line.
-    pub(super) fn read(bytes: &[u8]) -> Result<Parsed, String> {
+    /// Read an OBJ file's bytes; errors name the file's line. For a `smooth` mesh, a
+    /// large file also finds its faces without normals as it is read.
+    pub(super) fn read(bytes: &[u8], smooth: bool) -> Result<Parsed, String> {
         let bytes = without_bom(bytes);
-        let models = models(bytes)?;
+        let Models { models, unnamed } = models(bytes, smooth)?;
         if models
             .iter()
             .any(|m| m.mesh.positions.iter().any(|&x| !coordinate_in_range(x)))
@@ -64,7 +65,7 @@ impl Parsed {
             models,
             total,
             had_normals,
-            unnamed: OnceLock::new(),
+            unnamed: unnamed.map_or_else(OnceLock::new, OnceLock::from),
         })
     }
 

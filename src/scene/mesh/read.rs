@@ -2,6 +2,7 @@
 //! on one when that fails, so that an error is located in the file as a whole; and a
 //! file refused that has comments, again without them (`models`).
 
+use super::faces;
 use super::halves::{self, before_comment, first_word};
 use super::obj_lines::{
     BadIndex, Counting, at_line, continued_line, face_of_few_corners, face_out_of_bounds,
@@ -30,7 +31,10 @@ fn load(text: &mut impl std::io::BufRead) -> Result<Vec<tobj::Model>, tobj::Load
 /// at its `#` (so that every line keeps its number), for a face line that ends in one
 /// (`f 1 2 3 # roof`) or a comment in another encoding. An error is then the first one
 /// past the comments, shown with its line as written.
-pub(super) fn models(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
+///
+/// With `unnamed`, a file read on two threads also has its faces without a normal at
+/// some corner found there (see [`Models::unnamed`]).
+pub(super) fn models(bytes: &[u8], unnamed: bool) -> Result<Models, String> {
     if let Some(line) = continued_line(bytes) {
         return Err(format!(
             "{}: a line that ends in `\\` goes on on the next one, which raytree does not read: join the two lines",
@@ -40,14 +44,24 @@ pub(super) fn models(bytes: &[u8]) -> Result<Vec<tobj::Model>, String> {
     let shown = bytes;
     let masked = without_polylines(bytes);
     let bytes = masked.as_deref().unwrap_or(bytes);
-    let models = match models_of(bytes, shown) {
-        Err(_) if bytes.contains(&b'#') => models_of(&without_comments(bytes), shown),
+    let read = match models_of(bytes, shown, unnamed) {
+        Err(_) if bytes.contains(&b'#') => models_of(&without_comments(bytes), shown, unnamed),
         read => read,
     }?;
-    match few_corners(&models, shown) {
+    match few_corners(&read.models, shown) {
         Some(fault) => Err(fault),
-        None => Ok(models),
+        None => Ok(read),
     }
+}
+
+/// An OBJ file's models as `tobj` read them.
+pub(super) struct Models {
+    pub models: Vec<tobj::Model>,
+    /// The triangles whose faces name no normal at some corner
+    /// ([`faces::without_normals`]), when they were asked for and the file was read on
+    /// two threads: each finds those of its part once it has read it, in the time the
+    /// other still reads (some 90 ms of a million triangles' load after it).
+    pub unnamed: Option<Vec<u32>>,
 }
 
 /// The fault of a face of one corner or two (`f 1 2`), which is no surface. Only a
@@ -125,30 +139,42 @@ fn without_comments(bytes: &[u8]) -> Vec<u8> {
     out
 }
 
-/// `tobj`'s models of OBJ text, a large one read on two threads (see [`super::halves`]);
-/// an error is shown with its line of `shown`, the file as written (the same lines).
-fn models_of(bytes: &[u8], shown: &[u8]) -> Result<Vec<tobj::Model>, String> {
-    let Some(at) = halves::cut(bytes) else {
-        return models_in_one(bytes, shown);
+/// `tobj`'s models of OBJ text, a large one read on two threads (see [`super::halves`]),
+/// with the faces without normals found when `unnamed` (see [`Models::unnamed`]); an
+/// error is shown with its line of `shown`, the file as written (the same lines).
+fn models_of(bytes: &[u8], shown: &[u8], unnamed: bool) -> Result<Models, String> {
+    let in_one = || {
+        models_in_one(bytes, shown).map(|models| Models {
+            models,
+            unnamed: None,
+        })
     };
+    let Some(at) = halves::cut(bytes) else {
+        return in_one();
+    };
+    let (head, tail) = bytes.split_at(at);
+    let unnamed_in = |part: &[u8]| unnamed.then(|| faces::in_part(part));
     let (first, second) = std::thread::scope(|scope| {
         let second = scope.spawn(|| {
             let part = halves::second_part(bytes, at);
-            load(&mut &part.text[..]).map(|models| (models, part))
+            load(&mut part.reader()).map(|models| (models, part, unnamed_in(tail)))
         });
-        let first = load(&mut &bytes[..at]);
+        let first = load(&mut &head[..]).map(|models| (models, unnamed_in(head)));
         (first, second.join())
     });
     match (first, second) {
-        (Ok(mut models), Ok(Ok((rest, part))))
+        (Ok((mut models, head_unnamed)), Ok(Ok((rest, part, tail_unnamed))))
             if halves::agree((bytes, at), &models, (&rest, &part)) =>
         {
             models.extend(rest);
-            Ok(models)
+            Ok(Models {
+                models,
+                unnamed: head_unnamed.zip(tail_unnamed).map(faces::joined),
+            })
         }
         // A part that failed, or one that read what the other did not: the whole file
         // on one thread says why, and where.
-        _ => models_in_one(bytes, shown),
+        _ => in_one(),
     }
 }
 
@@ -268,7 +294,9 @@ mod tests {
         triangles
     }
 
-    /// The file read on two threads, checked against one thread's reading.
+    /// The file read on two threads, checked against one thread's reading; and the faces
+    /// without normals its two threads found (if it was not read again on one), against
+    /// one pass over it.
     fn read_both_ways(text: &str) -> (Vec<tobj::Model>, Vec<tobj::Model>) {
         let bytes = text.as_bytes();
         assert!(
@@ -277,10 +305,13 @@ mod tests {
             bytes.len()
         );
         let one = models_in_one(bytes, bytes).unwrap();
-        let two = models(bytes).unwrap();
-        assert!(corners(&one) == corners(&two));
+        let two = models(bytes, true).unwrap();
+        assert!(corners(&one) == corners(&two.models));
         assert!(corners(&one).len() > 10_000);
-        (one, two)
+        let unnamed = faces::in_part(bytes).0;
+        assert!(two.unnamed.is_none_or(|found| found == unnamed));
+        assert_eq!(models(bytes, false).unwrap().unnamed, None);
+        (one, two.models)
     }
 
     #[test]
@@ -295,6 +326,9 @@ mod tests {
         }));
         text.push_str("o second\nf 1//1 2//2 3//3\n");
         let (one, two) = read_both_ways(&text);
+        // The faces without normals were found by the two threads.
+        let unnamed = models(text.as_bytes(), true).unwrap().unnamed.unwrap();
+        assert_eq!(unnamed.len(), 100_000 / 3 * 2);
         // Read in two parts, not again on one thread: the object the cut falls in has a
         // model in each.
         assert!(two.len() > one.len(), "{} models, {}", two.len(), one.len());
