@@ -403,7 +403,7 @@ fn every_lessons_questions_show_whole_at_80x24() {
                 .iter()
                 .all(|w| w.chars().any(|c| c.is_ascii_digit()) || shown.contains(w));
             assert!(
-                words_shown && status.contains("Q to come back") && !status.contains('…'),
+                words_shown && status.contains("? for the answer") && !status.contains('…'),
                 "lesson {} question {}:\n{shown}",
                 lesson.number,
                 i + 1

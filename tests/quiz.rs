@@ -91,6 +91,31 @@ fn a_wrong_line_fails_the_quiz_and_says_which() {
 }
 
 #[test]
+fn a_question_asked_back_with_a_question_mark_shows_its_answer_and_counts_as_not_right() {
+    let data = tempfile::tempdir().unwrap();
+    let key = text(&quiz(&["1", "--key"], "", data.path()).stdout);
+    let mut lines: Vec<&str> = key.lines().collect();
+    lines[0] = " ? ";
+    let run = quiz(&["1"], &(lines.join("\n") + "\n"), data.path());
+    let said = text(&run.stdout);
+    assert!(
+        said.contains("? and Enter: the answer without a prediction"),
+        "{said}"
+    );
+    // Lesson 1's first answer, t = 4.00003050277.
+    assert!(
+        said.contains("no prediction: the tracer says 4.000 (4.00003050277)"),
+        "{said}"
+    );
+    let asked = lines.len();
+    assert!(
+        said.contains(&format!("{} of {asked} right", asked - 1)),
+        "{said}"
+    );
+    assert_eq!(run.status.code(), Some(1));
+}
+
+#[test]
 fn input_that_is_not_an_answer_is_said_so_without_a_panic() {
     let data = tempfile::tempdir().unwrap();
     // Not a number, a control character, then the input ends before the last questions.

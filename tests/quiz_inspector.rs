@@ -131,8 +131,13 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
         lesson.contains("the grazing probe's ▒▒▒▒▒▒ with"),
         "{lesson}"
     );
+    // The first probe is the fourth question's pixel, its note the answer: kept too.
     assert!(
-        lesson.contains("1. 40,250: a clear miss: b² − 4ac = -42.7410"),
+        lesson.contains("1. 40,250: ▒▒▒ (until you predict)"),
+        "{lesson}"
+    );
+    assert!(
+        lesson.contains("3. 245,226: the other side of the edge: b² − 4ac = -0.0003"),
         "{lesson}"
     );
     // Back to the question.
@@ -165,6 +170,11 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     press(&mut app, &[Char('Q')]);
     let asking = screen(&mut app, 160, 50);
     assert!(asking.contains("[3] reflected d3 w0.8000: ▒▒▒"), "{asking}");
+    // The blanked columns are said to be kept.
+    assert!(
+        asking.contains("▒▒ colours, ▒▒▒▒ shares: kept until you predict"),
+        "{asking}"
+    );
     press(&mut app, &[Esc, Char('P')]);
     let above = screen(&mut app, 160, 50);
     assert!(above.contains(" Details of [2] reflected ray "), "{above}");
@@ -184,6 +194,31 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     assert!(said(&app).ends_with("other pixels show once it is answered"));
     press(&mut app, &[Char('v')]);
     assert!(said(&app).ends_with("the debug views show once it is answered"));
+    // Stuck, the student asks for the answer: it is shown, and counts as not right.
+    press(&mut app, &[Char('Q')]);
+    assert!(said(&app).contains("? for the answer"), "{}", said(&app));
+    type_line(&mut app, "?");
+    let shown = screen(&mut app, 160, 50);
+    assert!(
+        shown.contains("no prediction: the tracer says 0.64"),
+        "{shown}"
+    );
+    assert!(shown.contains("[3] reflected d3 w0.8000: "), "{shown}");
+    assert!(!shown.contains('▒'), "{shown}");
+    assert_eq!(app.state().quiz.as_ref().map(|q| q.right), Some(0));
+    // A later question's answer does not show while an earlier one is asked: lesson
+    // 17's first question is of (40, 30), its second and fourth of the edge pixel
+    // (62, 30), whose probe's note gives both answers.
+    let mut app = app_on(SceneSource::Lesson(17), None, ColorMode::TrueColor);
+    press(&mut app, &[Char('Q'), Esc, Char('5'), Char('z'), End]);
+    let lesson = screen(&mut app, 160, 50);
+    for kept in [
+        "1. 62,30: ▒▒▒ (until you predict)",
+        "2. 40,30: ▒▒▒ (until you predict)",
+    ] {
+        assert!(lesson.contains(kept), "{lesson}");
+    }
+    assert!(lesson.contains("3. 10,10: background"), "{lesson}");
     // The scene edited before the quiz: its tree's steps are not those the question was
     // answered in, so all of it is kept.
     let mut app = app_on(SceneSource::Lesson(2), None, ColorMode::TrueColor);

@@ -67,7 +67,13 @@ pub enum Judgement {
     NotANumber,
     /// The guess is none of the words a ray's outcome is told in.
     NotAWord,
+    /// The student asked for the answer without a prediction ([`NO_PREDICTION`]).
+    NoPrediction,
 }
+
+/// What a student types to see the answer without predicting it: a question that has
+/// them stuck need not stop the quiz. It counts as not right.
+pub const NO_PREDICTION: &str = "?";
 
 /// The answer to `question`, traced in `scene` (the lesson's scene with the question's
 /// `set` changes already made).
@@ -104,33 +110,6 @@ impl Answer {
             (_, Some(t)) => t,
             (Value::Number(x), None) => (x.abs() * 0.01).max(1e-6),
             (Value::Word(_), None) => 0.0,
-        }
-    }
-
-    /// Compare a student's guess (a line of text) with the answer.
-    pub fn judge(&self, question: &Question, guess: &str) -> Judgement {
-        let guess = guess.trim();
-        match &self.value {
-            Value::Word(word) => match verdict::word(guess) {
-                Some(said) if said == *word => Judgement::Right,
-                // A word the question does not offer is a slip, asked again.
-                Some(said) if !verdict::offered(question, word).contains(&said) => {
-                    Judgement::NotAWord
-                }
-                Some(_) => Judgement::Wrong(None),
-                None => Judgement::NotAWord,
-            },
-            Value::Number(x) => match verdict::number_guessed(guess) {
-                Some(g) if g.is_finite() => {
-                    let off = (g - x).abs();
-                    if off <= self.tolerance(question) {
-                        Judgement::Right
-                    } else {
-                        Judgement::Wrong(Some(off))
-                    }
-                }
-                _ => Judgement::NotANumber,
-            },
         }
     }
 

@@ -38,13 +38,17 @@ pub fn plain(text: &str) -> Cow<'_, str> {
     replace_marks(text, |mark| written(mark).to_string())
 }
 
-/// [`plain`], but each mark that quotes the tree of pixel `kept` shows as a blank of its
-/// width: a question about that pixel waits for its prediction. `own` is a probe's
+/// [`plain`], but each mark that quotes the tree of a pixel `kept` shows as a blank of
+/// its width: a question about that pixel waits for its prediction. `own` is a probe's
 /// pixel, which its note's marks quote unless they name another.
-pub fn plain_keeping(text: &str, own: Option<(u32, u32)>, kept: (u32, u32)) -> Cow<'_, str> {
+pub fn plain_keeping<'t>(
+    text: &'t str,
+    own: Option<(u32, u32)>,
+    kept: &[(u32, u32)],
+) -> Cow<'t, str> {
     replace_marks(text, |mark| {
         let number = written(mark);
-        if parse(mark, own).is_ok_and(|q| q.question.pixel == kept) {
+        if parse(mark, own).is_ok_and(|q| kept.contains(&q.question.pixel)) {
             "▒".repeat(number.chars().count())
         } else {
             number.to_string()
@@ -276,16 +280,16 @@ mod tests {
         let text = "here {7.7660|discriminant}, at the rim {1.1442|sin2_t pixel 200,130}";
         // A note's marks quote its probe's pixel unless they name another.
         assert_eq!(
-            plain_keeping(text, Some((1, 2)), (1, 2)),
+            plain_keeping(text, Some((1, 2)), &[(1, 2)]),
             "here ▒▒▒▒▒▒, at the rim 1.1442"
         );
         assert_eq!(
-            plain_keeping(text, Some((1, 2)), (200, 130)),
+            plain_keeping(text, Some((1, 2)), &[(200, 130)]),
             "here 7.7660, at the rim ▒▒▒▒▒▒"
         );
         // A mark that names no pixel in a lesson's text quotes no tree to keep.
         assert_eq!(
-            plain_keeping(text, None, (1, 2)),
+            plain_keeping(text, None, &[(1, 2)]),
             "here 7.7660, at the rim 1.1442"
         );
     }

@@ -1,12 +1,40 @@
 //! What a student is told of their guess, the same in the inspector and `raytree quiz`.
 
-use super::{Answer, Judgement, Value};
+use super::{Answer, Judgement, NO_PREDICTION, Value};
 use crate::printable;
 use crate::scene::Question;
 use crate::tree::{Outcome, number};
 use std::borrow::Cow;
 
 impl Answer {
+    /// Compare a student's guess (a line of text) with the answer.
+    pub fn judge(&self, question: &Question, guess: &str) -> Judgement {
+        let guess = guess.trim();
+        if guess == NO_PREDICTION {
+            return Judgement::NoPrediction;
+        }
+        match &self.value {
+            Value::Word(word) => match self::word(guess) {
+                Some(said) if said == *word => Judgement::Right,
+                // A word the question does not offer is a slip, asked again.
+                Some(said) if !offered(question, word).contains(&said) => Judgement::NotAWord,
+                Some(_) => Judgement::Wrong(None),
+                None => Judgement::NotAWord,
+            },
+            Value::Number(x) => match number_guessed(guess) {
+                Some(g) if g.is_finite() => {
+                    let off = (g - x).abs();
+                    if off <= self.tolerance(question) {
+                        Judgement::Right
+                    } else {
+                        Judgement::Wrong(Some(off))
+                    }
+                }
+                _ => Judgement::NotANumber,
+            },
+        }
+    }
+
     /// What to tell the student of a `guess` judged `judgement`; for a slip, a guess that
     /// is no answer at all (`abc` for a number, `a miss` for an outcome), the error says
     /// so, and the guess is asked for again where it is typed, so that a slip does not
@@ -20,6 +48,9 @@ impl Answer {
         let guess = printable::line(guess.trim());
         match judgement {
             Judgement::Right => Ok(format!("right: the tracer says {}", self.shown())),
+            Judgement::NoPrediction => {
+                Ok(format!("no prediction: the tracer says {}", self.shown()))
+            }
             Judgement::Wrong(Some(off)) => Ok(format!(
                 "not quite: the tracer says {}, {} from your {guess} (answers within {} count as right)",
                 self.shown(),

@@ -196,9 +196,10 @@ fn ask(
         out,
         "{}",
         to_terminal(&format!(
-            "{}: {} questions. Predict each number, then press Enter.",
+            "{}: {} questions. Predict each number, then press Enter ({} and Enter: the answer without a prediction).",
             printable::line(title),
-            questions.len()
+            questions.len(),
+            quiz::NO_PREDICTION
         ))
     )?;
     let mut right = 0;

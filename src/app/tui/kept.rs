@@ -2,6 +2,7 @@
 //! prediction: its answer wherever it shows, and in the tree of its pixel everything the
 //! tracer computed from the answer's step on, which would give the answer away.
 
+use super::quiz::QuizRun;
 use super::state::State;
 use crate::tree::{StepEvent, step_text};
 use std::borrow::Cow;
@@ -48,14 +49,15 @@ impl Kept {
 }
 
 impl State {
-    /// A lesson's text as the panels show it ([`crate::quiz::plain`]): while a question
-    /// waits, every number it quotes from the tree of the question's pixel is blanked
-    /// out. Its prose is the course's, which the question asks the student to use, so
-    /// the answer's number or word in it stays. `own` is a probe's pixel, for its note.
+    /// A lesson's text as the panels show it ([`crate::quiz::plain`]): while a quiz
+    /// runs, every number it quotes from the tree of a pixel of a question still to be
+    /// answered (`QuizRun::pixels_to_come`) is blanked out. Its prose is the course's,
+    /// which the question asks the student to use, so the answer's number or word in it
+    /// stays. `own` is a probe's pixel, for its note.
     pub fn lesson_text<'t>(&self, text: &'t str, own: Option<(u32, u32)>) -> Cow<'t, str> {
-        match self.waiting_pixel() {
-            Some(pixel) => crate::quiz::plain_keeping(text, own, pixel),
-            None => crate::quiz::plain(text),
+        match self.quiz.as_ref().map(QuizRun::pixels_to_come) {
+            Some(pixels) if !pixels.is_empty() => crate::quiz::plain_keeping(text, own, &pixels),
+            _ => crate::quiz::plain(text),
         }
     }
 

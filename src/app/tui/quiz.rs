@@ -74,11 +74,13 @@ impl QuizRun {
             )
         };
         format!(
-            "Question {} of {}, ray {}{with}: {} · Esc to look around, Q to come back",
+            // Looking around, the status line says Q brings the question back.
+            "Question {} of {}, ray {}{with}: {} · Esc to look around, {} for the answer",
             self.at + 1,
             self.len(),
             q.ray,
-            crate::quiz::plain(&q.ask)
+            crate::quiz::plain(&q.ask),
+            crate::quiz::NO_PREDICTION
         )
     }
 
@@ -93,6 +95,16 @@ impl QuizRun {
             Value::Word(w) => blank_words(text, w),
             Value::Number(x) => blank_numbers(text, *x),
         }
+    }
+
+    /// The pixels of the questions still to be answered (this one until it is, and
+    /// those after it), but those with --set, whose trees are not shown: the lesson
+    /// panel keeps what it quotes of them, or a later question's answer would show
+    /// while an earlier one is asked.
+    pub fn pixels_to_come(&self) -> Vec<(u32, u32)> {
+        let from = self.at + usize::from(self.revealed);
+        let to_come = self.questions[from..].iter().filter(|q| q.set.is_empty());
+        to_come.map(|q| q.pixel).collect()
     }
 
     /// Whether the answer to the question asked now is kept out of sight.

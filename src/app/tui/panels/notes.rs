@@ -8,6 +8,7 @@ use crate::app::tui::fit;
 use crate::app::tui::kept::KEPT;
 use crate::app::tui::layout::inner;
 use crate::app::tui::prose;
+use crate::app::tui::quiz::QuizRun;
 use crate::app::tui::theme;
 use crate::app::tui::tree_list::LightGroup;
 use crate::tree::{
@@ -281,8 +282,10 @@ fn lesson<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     let title = format!(" Lesson {}: {} ", lesson.number, lesson.title);
     // Quoted numbers show as numbers, without the marks that name their quantity.
     let shown = |text: &str| ctx.state.lesson_text(text, None).into_owned();
-    // A waiting question's pixel: its probe's note is about the numbers kept.
-    let kept = ctx.state.waiting_pixel();
+    // The pixels of the questions to come: their probes' notes are about the numbers
+    // kept.
+    let kept = ctx.state.quiz.as_ref().map(QuizRun::pixels_to_come);
+    let kept = kept.unwrap_or_default();
     let mut lines: Vec<Line> = reflow(&lesson.text)
         .into_iter()
         .flat_map(|l| {
@@ -312,12 +315,12 @@ fn lesson<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
                 Style::new()
             };
             let (x, y) = probe.pixel;
-            let note = match kept {
-                Some(pixel) if pixel == probe.pixel => KEPT.to_string(),
-                _ => ctx
-                    .state
+            let note = if kept.contains(&probe.pixel) {
+                KEPT.to_string()
+            } else {
+                ctx.state
                     .lesson_text(&probe.note, Some(probe.pixel))
-                    .into_owned(),
+                    .into_owned()
             };
             let note = format!("{}. {x},{y}: {note}", i + 1);
             lines.extend(

@@ -120,6 +120,7 @@ impl Component for TreePanel {
         // While a question waits, the rays traced after its answer are left out (that
         // its ray has children would say it hit), a line in their place.
         let mut left_out = false;
+        let narrow = inside.width < NARROW;
         let mut lines: Vec<Line> = rows
             .iter()
             .filter_map(|row| {
@@ -143,7 +144,6 @@ impl Component for TreePanel {
                     .and_then(|s| s.get(row.id))
                     .copied()
                     .unwrap_or_default();
-                let narrow = inside.width < NARROW;
                 let (summary, share, color) = if kept.iter().any(|k| k.row()) {
                     // The ray's kind, depth and light, not what it met.
                     let label = match &group {
@@ -201,11 +201,27 @@ impl Component for TreePanel {
                 ]))
             })
             .collect();
+        let mut said = Vec::new();
         if left_out {
-            lines.push(Line::styled(
-                format!("   {KEPT}: rays traced after it"),
-                theme::TITLE,
-            ));
+            said.push(format!("{KEPT}: rays traced after it"));
+        }
+        // What the blanked columns were, so that they do not read as a fault.
+        if state.keeping().is_some() {
+            let columns = if narrow {
+                "▒▒ colours"
+            } else {
+                "▒▒ colours, ▒▒▒▒ shares"
+            };
+            said.push(format!("{columns}: kept until you predict"));
+        }
+        // Wrapped under the rows, not cut at a narrow panel's edge.
+        let room = usize::from(inside.width).saturating_sub(3);
+        for text in said {
+            lines.extend(
+                fit::hang(&text, room)
+                    .into_iter()
+                    .map(|l| Line::styled(format!("   {l}"), theme::TITLE)),
+            );
         }
         Paragraph::new(lines).render(inside, buf);
     }
