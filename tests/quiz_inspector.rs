@@ -3,15 +3,12 @@
 
 mod common;
 
-use common::{app_on, press, screen};
+use common::{app_on, press, reload, screen};
 use ratatui::crossterm::event::KeyCode::{Char, End, Enter, Esc};
 use raytree::app::preview::ColorMode;
 use raytree::app::source::SceneSource;
-use raytree::app::tui::App;
+use raytree::app::tui::{Action, App, FileWatch};
 
-/// In the inspector: `Q` picks the question's pixel and selects its ray, the answer is
-/// blanked out of every panel until the prediction is typed, then shown with its step;
-/// the score comes at the end.
 /// Type `line` and Enter: a prediction, or a command after `:`.
 fn type_line(app: &mut App, line: &str) {
     let keys: Vec<_> = line.chars().map(Char).chain([Enter]).collect();
@@ -26,6 +23,9 @@ fn answer(app: &mut App, guesses: &[&str]) {
     }
 }
 
+/// In the inspector: `Q` picks the question's pixel and selects its ray, the answer is
+/// blanked out of every panel until the prediction is typed, then shown with its step;
+/// the score comes at the end.
 #[test]
 fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     let data = tempfile::tempdir().unwrap();
@@ -188,7 +188,7 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     );
     // Nor does another pixel show (the next one's t is the answer, nearly), nor a debug
     // view (its scale gives the nearest t).
-    app.act(raytree::app::tui::Action::Pick(197, 146));
+    app.act(Action::Pick(197, 146));
     assert_eq!(app.state().cursor, (196, 146));
     let said = |app: &App| app.state().message.clone().unwrap_or_default();
     assert!(said(&app).ends_with("other pixels show once it is answered"));
@@ -269,4 +269,20 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
         asking.contains("▒▒▒ (until you predict): rays traced after it"),
         "{asking}"
     );
+    // The question's pixel stays only while it is in the image: a reload that makes the
+    // image smaller lets the student pick again.
+    let path = dir.path().join("09-reflection.toml");
+    let lesson = std::fs::read_to_string("lessons/09-reflection.toml").unwrap();
+    std::fs::write(&path, &lesson).unwrap();
+    let mut app = app_on(SceneSource::File(path.clone()), None, ColorMode::TrueColor);
+    let mut watch = FileWatch::new(app.state().source.clone());
+    press(&mut app, &[Char('Q'), Esc]);
+    app.act(Action::Pick(10, 10));
+    assert_eq!(app.state().cursor, (196, 146));
+    let smaller = lesson.replace("width = 400\nheight = 300", "width = 160\nheight = 120");
+    assert_ne!(smaller, lesson);
+    std::fs::write(&path, smaller).unwrap();
+    reload(&mut app, &mut watch);
+    app.act(Action::Pick(10, 10));
+    assert_eq!(app.state().cursor, (10, 10));
 }
