@@ -113,10 +113,18 @@ impl Answer {
         }
     }
 
-    /// The answer as the student reads it: four significant digits, and twelve.
+    /// The answer as the student reads it: four significant digits, and twelve; once,
+    /// where the four give it whole (4 rays, a weight of 0.0625).
     pub fn shown(&self) -> String {
         match &self.value {
-            Value::Number(x) => format!("{} ({})", number(*x), crate::tree::precise(*x)),
+            Value::Number(x) => {
+                let whole = crate::tree::precise(*x);
+                if number(whole).parse() == Ok(whole) {
+                    verdict::brief(whole)
+                } else {
+                    format!("{} ({whole})", number(*x))
+                }
+            }
             Value::Word(w) => w.clone(),
         }
     }

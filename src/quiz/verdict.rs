@@ -55,7 +55,7 @@ impl Answer {
                 "not quite: the tracer says {}, {} from your {guess} (answers within {} count as right)",
                 self.shown(),
                 number(*off),
-                number(self.tolerance(question))
+                brief(self.tolerance(question))
             )),
             Judgement::Wrong(None) => Ok(format!(
                 "not quite: the tracer says {}, not {guess}",
@@ -160,10 +160,43 @@ fn decimal(guess: &str) -> Cow<'_, str> {
     }
 }
 
+/// `x` as the tree prints it ([`number`], four significant digits), or in its fewest
+/// digits where those four give it exactly and only pad it with zeros: a tolerance of
+/// 0.04, not 0.04000.
+pub(super) fn brief(x: f64) -> String {
+    let shown = number(x);
+    // Only within the fixed point's range, where `x.to_string()` writes no exponent.
+    if !shown.contains('e') && shown.parse() == Ok(x) {
+        x.to_string()
+    } else {
+        shown
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::{Answer, Judgement, Value};
     use crate::scene::{Quantity, Question, RayPathSpec};
+
+    #[test]
+    fn a_number_four_digits_give_exactly_is_written_in_its_fewest() {
+        assert_eq!(super::brief(4.0), "4");
+        assert_eq!(super::brief(0.04), "0.04");
+        assert_eq!(super::brief(0.0625), "0.0625");
+        // Rounded to four digits, it stays as the tree prints it.
+        assert_eq!(super::brief(4.00003), "4.000");
+        assert_eq!(super::brief(5e-4), "5.000e-4");
+        let count = Answer {
+            value: Value::Number(18.0),
+            step: None,
+        };
+        assert_eq!(count.shown(), "18");
+        let t = Answer {
+            value: Value::Number(4.000030502771),
+            step: None,
+        };
+        assert_eq!(t.shown(), "4.000 (4.00003050277)");
+    }
 
     /// A question of the primary ray's t, to within 0.001.
     fn t_question() -> Question {
@@ -219,7 +252,7 @@ mod tests {
         let wrong = answer.judge(&question, "0,2");
         assert_eq!(
             answer.verdict(&question, "0,2", &wrong).unwrap(),
-            "not quite: the tracer says 0.09080 (0.0908), 0.1092 from your 0,2 (answers within 0.001000 count as right)"
+            "not quite: the tracer says 0.0908, 0.1092 from your 0,2 (answers within 0.001 count as right)"
         );
     }
 
