@@ -203,14 +203,25 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
         shown.contains("no prediction: the tracer says 0.64"),
         "{shown}"
     );
-    assert!(shown.contains("[3] reflected d3 w0.8000: "), "{shown}");
-    assert!(!shown.contains('▒'), "{shown}");
+    assert!(
+        shown.contains("[3] reflected d3 w0.8000: hit big"),
+        "{shown}"
+    );
+    // The third question's answer, of the same pixel (its depth-4 ray is cut), is kept.
+    assert!(
+        shown.contains("reflected d4 child is \"▒▒▒▒▒▒ ▒▒▒▒▒▒\""),
+        "{shown}"
+    );
     assert_eq!(app.state().quiz.as_ref().map(|q| q.right), Some(0));
     // A later question's answer does not show while an earlier one is asked: lesson
     // 17's first question is of (40, 30), its second and fourth of the edge pixel
     // (62, 30), whose probe's note gives both answers.
     let mut app = app_on(SceneSource::Lesson(17), None, ColorMode::TrueColor);
-    press(&mut app, &[Char('Q'), Esc, Char('5'), Char('z'), End]);
+    press(&mut app, &[Char('Q'), Esc]);
+    // Looking around, the question stays said, without the prediction line's keys.
+    assert!(said(&app).starts_with("Question 1 of 4, ray primary: Inside the ball"));
+    assert!(!said(&app).contains("Esc"), "{}", said(&app));
+    press(&mut app, &[Char('5'), Char('z'), End]);
     let lesson = screen(&mut app, 160, 50);
     for kept in [
         "1. 62,30: ▒▒▒ (until you predict)",
@@ -219,6 +230,17 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
         assert!(lesson.contains(kept), "{lesson}");
     }
     assert!(lesson.contains("3. 10,10: background"), "{lesson}");
+    // The second question answered, the edge pixel's tree shows; the weight of its
+    // first ray, the fourth question's answer, is kept on the status line.
+    press(&mut app, &[Char('z')]);
+    answer(&mut app, &["4", "18"]);
+    let second = screen(&mut app, 160, 50);
+    assert!(second.contains("right: the tracer says"), "{second}");
+    assert!(
+        second.contains("ray 1 of 18 at (0, 0), weight ▒▒▒▒▒▒▒"),
+        "{second}"
+    );
+    assert!(!second.contains("0.06250"), "{second}");
     // The scene edited before the quiz: its tree's steps are not those the question was
     // answered in, so all of it is kept.
     let mut app = app_on(SceneSource::Lesson(2), None, ColorMode::TrueColor);

@@ -103,7 +103,10 @@ impl State {
         } else {
             own.find(|&i| {
                 matches!(steps[i].event, StepEvent::Test(_))
-                    && self.hidden(&step_text(tree, &steps[i])).contains('▒')
+                    && self
+                        .quiz
+                        .as_ref()
+                        .is_some_and(|quiz| quiz.hide(&step_text(tree, &steps[i])).contains('▒'))
             })
         };
         Some(Keeping {

@@ -58,9 +58,19 @@ impl QuizRun {
         self.questions.is_empty()
     }
 
-    /// The question in a line: its number and ray, the changes, the words, and the keys
-    /// (the status line it is said on names the pixel, which the question picks).
+    /// The question in a line, and the keys of its prediction line: Esc, and `?` for
+    /// the answer.
     pub fn prompt(&self) -> String {
+        format!(
+            "{} · Esc to look around, {} for the answer",
+            self.question_line(),
+            crate::quiz::NO_PREDICTION
+        )
+    }
+
+    /// The question in a line: its number and ray, the changes and the words (the
+    /// status line it is said on names the pixel, which the question picks).
+    pub fn question_line(&self) -> String {
         let q = self.question();
         let changes: Vec<&str> = q.set.iter().map(|s| s.text.as_str()).collect();
         let with = if changes.is_empty() {
@@ -74,13 +84,11 @@ impl QuizRun {
             )
         };
         format!(
-            // Looking around, the status line says Q brings the question back.
-            "Question {} of {}, ray {}{with}: {} · Esc to look around, {} for the answer",
+            "Question {} of {}, ray {}{with}: {}",
             self.at + 1,
             self.len(),
             q.ray,
-            crate::quiz::plain(&q.ask),
-            crate::quiz::NO_PREDICTION
+            crate::quiz::plain(&q.ask)
         )
     }
 
@@ -91,10 +99,29 @@ impl QuizRun {
         if self.revealed {
             return Cow::Borrowed(text);
         }
-        match &self.answers[self.at].value {
-            Value::Word(w) => blank_words(text, w),
-            Value::Number(x) => blank_numbers(text, *x),
+        blank(text, &self.answers[self.at].value)
+    }
+
+    /// [`QuizRun::hide`], and [`QuizRun::hide_later`].
+    pub fn hide_of<'a>(&self, text: &'a str, pixel: (u32, u32)) -> Cow<'a, str> {
+        match self.hide(text) {
+            Cow::Borrowed(text) => self.hide_later(text, pixel),
+            Cow::Owned(text) => Cow::Owned(self.hide_later(&text, pixel).into_owned()),
         }
+    }
+
+    /// `text` with the answers of the questions after this one about `pixel` blanked out
+    /// (but those with --set, answered in another tree): text of that pixel's tree, or
+    /// an earlier answer's step, would give theirs away.
+    pub fn hide_later<'a>(&self, text: &'a str, pixel: (u32, u32)) -> Cow<'a, str> {
+        let later = (self.at + 1..self.len())
+            .filter(|&i| self.questions[i].set.is_empty() && self.questions[i].pixel == pixel);
+        later.fold(Cow::Borrowed(text), |text, i| {
+            match blank(&text, &self.answers[i].value) {
+                Cow::Owned(blanked) => Cow::Owned(blanked),
+                Cow::Borrowed(_) => text,
+            }
+        })
     }
 
     /// The pixels of the questions still to be answered (this one until it is, and
@@ -166,6 +193,14 @@ impl QuizRun {
         self.at += 1;
         self.revealed = false;
         true
+    }
+}
+
+/// `text` with the answer `value` blanked out.
+fn blank<'a>(text: &'a str, value: &Value) -> Cow<'a, str> {
+    match value {
+        Value::Word(w) => blank_words(text, w),
+        Value::Number(x) => blank_numbers(text, *x),
     }
 }
 

@@ -51,7 +51,7 @@ const GLOBAL: &[Hint] = &[
     Hint::new(
         "Q",
         "quiz",
-        "the lesson's questions: predict the hidden number, Enter reveals it; Q again: the next",
+        "the lesson's questions: type a prediction of the hidden number and Enter, or ? and Enter for the answer; Q again: the next",
     ),
     Hint::new(
         ", .",

@@ -108,12 +108,21 @@ impl State {
     }
 
     /// `text` as the panels show it: while a question waits for the student's
-    /// prediction, its answer is blanked out.
+    /// prediction, its answer is blanked out, and in a quiz the answers of the questions
+    /// to come about the pixel shown.
     pub fn hidden<'a>(&self, text: &'a str) -> Cow<'a, str> {
         match &self.quiz {
-            Some(quiz) => quiz.hide(text),
+            Some(quiz) => quiz.hide_of(text, self.shown_pixel()),
             None => Cow::Borrowed(text),
         }
+    }
+
+    /// The pixel whose tree is shown (the cursor's, until it is traced).
+    pub fn shown_pixel(&self) -> (u32, u32) {
+        self.recording.as_ref().map_or(self.cursor, |r| {
+            let [x, y] = r.tree.pixel;
+            (x, y)
+        })
     }
 
     /// The state of a freshly opened scene, on `pixel` (default: the image's centre),

@@ -43,7 +43,15 @@ impl App {
         };
         match line.key(key, &self.state.history, doc) {
             Typed::Editing => {}
-            Typed::Cancelled => self.state.command = None,
+            Typed::Cancelled => {
+                let answering = line.prompt.is_some();
+                self.state.command = None;
+                // The question stays said, without the prediction line's keys: the
+                // status line says Q brings it back.
+                if answering && let Some(run) = self.state.quiz.as_ref().filter(|q| q.hiding()) {
+                    self.state.message = Some(run.question_line());
+                }
+            }
             // A prediction for the question asked, not a command.
             Typed::Run(text) if line.prompt.is_some() => {
                 self.state.command = None;

@@ -92,7 +92,10 @@ impl App {
         };
         // A blank line is no answer: the question is asked again, as it was.
         if guess.trim().is_empty() {
-            let prompt = run.prompt();
+            let prompt = format!(
+                "nothing typed: type your prediction, then Enter · {}",
+                run.prompt()
+            );
             self.state.say(prompt);
             self.state.command = Some(CommandLine::answering("your prediction> "));
             return;

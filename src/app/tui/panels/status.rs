@@ -96,7 +96,14 @@ fn status_line(state: &State) -> Line<'static> {
     // meanwhile must not look applied.
     if let Some(message) = &state.message {
         // Escaped here whatever said it: a message may quote what was typed or pasted.
-        spans.push(Span::raw(format!("│ {} ", printable::line(message))));
+        // An answer's step may say a later question's answer (the question asked is
+        // whole: it may give the number its answer is made from).
+        let message = printable::line(message);
+        let message = match &state.quiz {
+            Some(quiz) => quiz.hide_later(&message, state.shown_pixel()).into_owned(),
+            None => message.into_owned(),
+        };
+        spans.push(Span::raw(format!("│ {message} ")));
     }
     // A probe's note, while the cursor is on its pixel; not while a question waits for
     // a prediction, which is then what the student is to read whole.
