@@ -220,7 +220,11 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     press(&mut app, &[Char('Q'), Esc]);
     // Looking around, the question stays said, without the prediction line's keys.
     assert!(said(&app).starts_with("Question 1 of 4, ray primary: Inside the ball"));
-    assert!(!said(&app).contains("Esc"), "{}", said(&app));
+    assert!(
+        said(&app).ends_with("counts here too)? · Q to answer it"),
+        "{}",
+        said(&app)
+    );
     press(&mut app, &[Char('5'), Char('z'), End]);
     let lesson = screen(&mut app, 160, 50);
     for kept in [
@@ -252,7 +256,17 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     // A question with --set is about the tree of its change, not the one shown: nothing
     // of that is kept (lesson 1's fourth question, fov = 90).
     let mut app = app_on(SceneSource::Lesson(1), None, ColorMode::TrueColor);
-    answer(&mut app, &["4", "0.1", "miss"]);
+    // The first asks what the primary ray met: the edit panel does not offer the ball
+    // (for an outcome, that would say it hit), until the answer.
+    press(&mut app, &[Char('Q'), Esc, Char('e')]);
+    let edit = screen(&mut app, 160, 50);
+    assert!(edit.contains("Edit render settings"), "{edit}");
+    assert!(!edit.contains("Edit sphere ball"), "{edit}");
+    press(&mut app, &[Char('Q')]);
+    type_line(&mut app, "4");
+    press(&mut app, &[Char('e')]);
+    assert!(screen(&mut app, 160, 50).contains("Edit sphere ball"));
+    answer(&mut app, &["0.1", "miss"]);
     press(&mut app, &[Char('Q')]);
     let set = screen(&mut app, 160, 50);
     assert!(set.contains("with --set camera.fov=90"), "{set}");

@@ -25,9 +25,14 @@ pub(super) fn targets(state: &State) -> Vec<String> {
     out
 }
 
-/// The object the picked pixel's primary ray hit.
+/// The object the picked pixel's primary ray hit; none while a question waits that
+/// keeps what the primary ray met (the object offered would say it hit).
 fn hit_object(state: &State) -> Option<usize> {
-    state.recording.as_ref()?.tree.root.hit.map(|h| h.object)
+    let root = &state.recording.as_ref()?.tree.root;
+    if state.kept(root.id).row() {
+        return None;
+    }
+    root.hit.map(|h| h.object)
 }
 
 /// `spheres.2`: an object's key in the scene file, from its place among its kind (a
