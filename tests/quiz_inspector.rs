@@ -35,7 +35,7 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     press(&mut app, &[Char('Q')]);
     let asking = screen(&mut app, 160, 50);
     assert!(
-        asking.contains("Question 1 of 4, ray primary: "),
+        asking.contains("Question 1 of 4, ray primary, within 1%: "),
         "{asking}"
     );
     assert!(asking.contains("your prediction> "), "{asking}");
@@ -78,13 +78,16 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     assert!(!slipped.contains("4.607"), "{slipped}");
     // The question is said again after the slip, and after a blank line alone.
     assert!(
-        slipped.contains("(or 0,25) · Question 1 of 4, ray primary:"),
+        slipped.contains("(or 0,25) · Question 1 of 4, ray primary, within 1%:"),
         "{slipped}"
     );
     press(&mut app, &[Enter]);
     let blank = screen(&mut app, 160, 50);
     assert!(!blank.contains("is not a number"), "{blank}");
-    assert!(blank.contains("Question 1 of 4, ray primary: "), "{blank}");
+    assert!(
+        blank.contains("Question 1 of 4, ray primary, within 1%: "),
+        "{blank}"
+    );
     assert!(blank.contains("your prediction> "), "{blank}");
     type_line(&mut app, "4,6");
     let revealed = screen(&mut app, 160, 50);
@@ -219,7 +222,7 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     let mut app = app_on(SceneSource::Lesson(17), None, ColorMode::TrueColor);
     press(&mut app, &[Char('Q'), Esc]);
     // Looking around, the question stays said, without the prediction line's keys.
-    assert!(said(&app).starts_with("Question 1 of 4, ray primary: Inside the ball"));
+    assert!(said(&app).starts_with("Question 1 of 4, ray primary, within 1%: Inside the ball"));
     assert!(
         said(&app).ends_with("counts here too)? · Q to answer it"),
         "{}",

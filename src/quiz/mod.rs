@@ -108,7 +108,7 @@ impl Answer {
     pub fn tolerance(&self, question: &Question) -> f64 {
         match (&self.value, question.tolerance) {
             (_, Some(t)) => t,
-            (Value::Number(x), None) => (x.abs() * 0.01).max(1e-6),
+            (Value::Number(x), None) => (x.abs() * verdict::DEFAULT_SHARE).max(1e-6),
             (Value::Word(_), None) => 0.0,
         }
     }

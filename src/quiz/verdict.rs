@@ -7,6 +7,18 @@ use crate::tree::{Outcome, number};
 use std::borrow::Cow;
 
 impl Answer {
+    /// How close a number must come to count as right, said before the student
+    /// predicts (`, within 0.001`); nothing for a word. A tolerance the question does
+    /// not set is said as the share of the answer it is: as a number it would tell the
+    /// answer's size.
+    pub fn within(&self, question: &Question) -> String {
+        match (&self.value, question.tolerance) {
+            (Value::Number(_), Some(t)) => format!(", within {}", brief(t)),
+            (Value::Number(_), None) => format!(", within {}%", DEFAULT_SHARE * 100.0),
+            (Value::Word(_), _) => String::new(),
+        }
+    }
+
     /// Compare a student's guess (a line of text) with the answer.
     pub fn judge(&self, question: &Question, guess: &str) -> Judgement {
         let guess = guess.trim();
@@ -159,6 +171,10 @@ fn decimal(guess: &str) -> Cow<'_, str> {
         Cow::Owned(format!("{whole}.{fraction}"))
     }
 }
+
+/// The share of a number answer that a guess may be off by, for a question that sets
+/// no tolerance of its own.
+pub(super) const DEFAULT_SHARE: f64 = 0.01;
 
 /// `x` as the tree prints it ([`number`], four significant digits), or in its fewest
 /// digits where those four give it exactly and only pad it with zeros: a tolerance of

@@ -214,10 +214,11 @@ fn ask(
         let ask = to_terminal(&format!("  {}", printable::line(&quiz::plain(&q.ask))));
         writeln!(
             out,
-            "\nQuestion {} of {} (pixel {x},{y}, ray {}{with}):\n{ask}",
+            "\nQuestion {} of {} (pixel {x},{y}, ray {}{with}{}):\n{ask}",
             i + 1,
             questions.len(),
             q.ray,
+            a.within(q),
         )?;
         let guess = loop {
             if typed {

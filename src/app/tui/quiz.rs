@@ -79,15 +79,16 @@ impl QuizRun {
             // The tree on screen is the scene's as it is: the change is for the student
             // to think through.
             format!(
-                " with --set {} (the tree shown is without it: predict what it changes)",
+                " with --set {} (not in the tree shown)",
                 changes.join(" --set ")
             )
         };
         format!(
-            "Question {} of {}, ray {}{with}: {}",
+            "Question {} of {}, ray {}{with}{}: {}",
             self.at + 1,
             self.len(),
             q.ray,
+            self.answers[self.at].within(q),
             crate::quiz::plain(&q.ask)
         )
     }
