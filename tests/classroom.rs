@@ -402,8 +402,13 @@ fn every_lessons_questions_show_whole_at_80x24() {
             let words_shown = last
                 .iter()
                 .all(|w| w.chars().any(|c| c.is_ascii_digit()) || shown.contains(w));
+            // Its number whole too: no later answer of the same pixel blanks a word of it.
+            let number = format!("Question {} of {}", i + 1, questions.len());
             assert!(
-                words_shown && status.contains("? for the answer") && !status.contains('…'),
+                words_shown
+                    && status.contains(&number)
+                    && status.contains("? for the answer")
+                    && !status.contains('…'),
                 "lesson {} question {}:\n{shown}",
                 lesson.number,
                 i + 1

@@ -117,8 +117,9 @@ pub enum Shape {
     Triangle(Triangle),
 }
 
-// A mesh's triangles are most of a large scene's memory: a shape is no larger than one.
-const _: () = assert!(std::mem::size_of::<Shape>() <= 80);
+// A mesh's triangles are most of a large scene's memory: a shape is no larger than one
+// and its tag.
+const _: () = assert!(std::mem::size_of::<Shape>() <= std::mem::size_of::<Triangle>() + 8);
 
 /// The numbers of one object test, whichever the shape.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

@@ -88,8 +88,8 @@ fn pair_top(top: Top, pairs: &mut Vec<Pair>, objects: &mut Vec<u32>) -> Link {
     match top {
         Top::Node { halves, .. } => {
             let [left, right] = *halves;
-            // A split leaves objects on both sides; an empty box would be met by no ray.
-            let boxes = [&left, &right].map(|half| half.bounds().unwrap_or(Aabb::EMPTY));
+            let boxes = [&left, &right]
+                .map(|half| half.bounds().expect("a split leaves objects on both sides"));
             paired(pairs, boxes, |pairs| {
                 [left, right].map(|half| pair_top(half, pairs, objects))
             })

@@ -22,13 +22,30 @@ fn spheres(n: usize) -> Vec<Shape> {
         .collect()
 }
 
+fn items(shapes: &[Shape]) -> Vec<(u32, Aabb)> {
+    let boxes = shapes.iter().map(|s| s.bounds().unwrap());
+    (0..).zip(boxes).collect()
+}
+
 fn build(shapes: &[Shape]) -> Bvh {
-    let items = shapes
-        .iter()
-        .enumerate()
-        .map(|(i, s)| (i as u32, s.bounds().unwrap()))
-        .collect();
-    Bvh::build(items)
+    Bvh::build(items(shapes))
+}
+
+#[test]
+fn the_hierarchy_built_on_threads_is_the_one_built_on_one() {
+    // Large enough for the top levels to be built on threads of their own and their
+    // subtrees paired up one after another.
+    let mut items = items(&spheres(20_000));
+    let threads = Bvh::build(items.clone());
+    let mut layout = Layout {
+        nodes: Vec::new(),
+        objects: Vec::new(),
+    };
+    let extent = Extent::of(&items);
+    layout.split(&mut items, 0, &extent);
+    let one = Bvh::from_top(Top::Subtree(layout), items.len());
+    assert_eq!(threads, one);
+    assert!(threads.depth() > 10);
 }
 
 /// The nearest hit over all shapes, the slow way.
