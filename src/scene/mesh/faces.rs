@@ -12,7 +12,7 @@ use super::obj_lines::without_bom;
 /// halves at once.
 pub(super) fn without_normals(bytes: &[u8]) -> Vec<u32> {
     if bytes.len() < TWO_THREADS_MIN {
-        return in_part(bytes).0;
+        return in_part(bytes).found;
     }
     let (head, tail) = bytes.split_at(next_line(bytes, bytes.len() / 2));
     joined(std::thread::scope(|scope| {
@@ -27,13 +27,19 @@ pub(super) fn without_normals(bytes: &[u8]) -> Vec<u32> {
     }))
 }
 
-/// The triangles a part of a file's lines makes whose face has a corner without a
-/// normal (numbered from the part's first), and how many triangles it makes.
-pub(super) type Unnamed = (Vec<u32>, u32);
+/// What a part of a file's lines says of its faces' normals.
+pub(super) struct Unnamed {
+    /// The triangles whose face has a corner without a normal, numbered from the part's
+    /// first.
+    pub found: Vec<u32>,
+    /// The triangles the part makes.
+    pub made: u32,
+}
 
 /// [`without_normals`] of a file from that of its first part and the rest.
-pub(super) fn joined(((mut found, made), (rest, _)): (Unnamed, Unnamed)) -> Vec<u32> {
-    found.extend(rest.into_iter().map(|t| t + made));
+pub(super) fn joined((first, rest): (Unnamed, Unnamed)) -> Vec<u32> {
+    let mut found = first.found;
+    found.extend(rest.found.into_iter().map(|t| t + first.made));
     found
 }
 
@@ -119,7 +125,7 @@ pub(super) fn in_part(bytes: &[u8]) -> Unnamed {
         }
         first += made;
     }
-    (found, first)
+    Unnamed { found, made: first }
 }
 
 /// A face line's corners, and whether every one names a normal; None for another line.
@@ -195,7 +201,10 @@ mod tests {
             });
         }
         assert!(text.len() > 4 << 20);
-        let (one_pass, made) = in_part(text.as_bytes());
+        let Unnamed {
+            found: one_pass,
+            made,
+        } = in_part(text.as_bytes());
         // A quad makes two triangles.
         assert_eq!(made as usize, faces + faces.div_ceil(7));
         assert!(one_pass.len() > faces / 11);

@@ -91,7 +91,7 @@ fn names_a_normal(line: &[u8]) -> bool {
 /// The lines of `bytes`, each with its `\n` (the last without one when the text does
 /// not end in one), as `split_inclusive` gives them, but found by `memchr`: a byte at a
 /// time, finding the lines was most of a pass over a large file.
-pub(super) fn lines(bytes: &[u8]) -> impl Iterator<Item = &[u8]> {
+fn lines(bytes: &[u8]) -> impl Iterator<Item = &[u8]> {
     let mut ends = memchr::memchr_iter(b'\n', bytes);
     let mut start = 0;
     std::iter::from_fn(move || {
@@ -160,15 +160,15 @@ pub(super) fn second_part(bytes: &[u8], at: usize) -> SecondPart<'_> {
     let (head, tail) = bytes.split_at(at);
     let mut runs = Vec::new();
     let mut normals_before = false;
-    // The run of lines being kept: (where it starts, where the line is).
-    let (mut run, mut at) = (0, 0);
+    // The run of lines being kept: where it starts, and where the line read starts.
+    let (mut run, mut line_start) = (0, 0);
     for line in lines(head) {
         if is_element(line) {
-            runs.push(&head[run..at]);
-            run = at + line.len();
+            runs.push(&head[run..line_start]);
+            run = line_start + line.len();
             normals_before = normals_before || names_a_normal(line);
         }
-        at += line.len();
+        line_start += line.len();
     }
     runs.extend([&head[run..], tail]);
     runs.retain(|run| !run.is_empty());

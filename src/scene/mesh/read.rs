@@ -153,13 +153,24 @@ fn models_of(bytes: &[u8], shown: &[u8], unnamed: bool) -> Result<Models, String
         return in_one();
     };
     let (head, tail) = bytes.split_at(at);
-    let unnamed_in = |part: &[u8]| unnamed.then(|| faces::in_part(part));
+    // Only a part that names normals needs its faces without them (a part that does
+    // not leaves them to be found after, if at all).
+    let unnamed_in = |part: &[u8], models: &[tobj::Model]| {
+        let normals = models.iter().any(|m| !m.mesh.normal_indices.is_empty());
+        (unnamed && normals).then(|| faces::in_part(part))
+    };
     let (first, second) = std::thread::scope(|scope| {
         let second = scope.spawn(|| {
             let part = halves::second_part(bytes, at);
-            load(&mut part.reader()).map(|models| (models, part, unnamed_in(tail)))
+            load(&mut part.reader()).map(|models| {
+                let found = unnamed_in(tail, &models);
+                (models, part, found)
+            })
         });
-        let first = load(&mut &head[..]).map(|models| (models, unnamed_in(head)));
+        let first = load(&mut &head[..]).map(|models| {
+            let found = unnamed_in(head, &models);
+            (models, found)
+        });
         (first, second.join())
     });
     match (first, second) {
@@ -308,7 +319,7 @@ mod tests {
         let two = models(bytes, true).unwrap();
         assert!(corners(&one) == corners(&two.models));
         assert!(corners(&one).len() > 10_000);
-        let unnamed = faces::in_part(bytes).0;
+        let unnamed = faces::in_part(bytes).found;
         assert!(two.unnamed.is_none_or(|found| found == unnamed));
         assert_eq!(models(bytes, false).unwrap().unnamed, None);
         (one, two.models)
