@@ -210,9 +210,10 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
         shown.contains("[3] reflected d3 w0.8000: hit big"),
         "{shown}"
     );
-    // The third question's answer, of the same pixel (its depth-4 ray is cut), is kept.
+    // The third question is of the same pixel: the probe's note, which says its answer,
+    // is kept.
     assert!(
-        shown.contains("reflected d4 child is \"▒▒▒▒▒▒ ▒▒▒▒▒▒\""),
+        shown.contains("probe 3/3: ▒▒▒ (until you predict)"),
         "{shown}"
     );
     assert_eq!(app.state().quiz.as_ref().map(|q| q.right), Some(0));
@@ -223,10 +224,11 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     press(&mut app, &[Char('Q'), Esc]);
     // Looking around, the question stays said, without the prediction line's keys.
     assert!(said(&app).starts_with("Question 1 of 4, ray primary, within 1%: Inside the ball"));
+    assert!(said(&app).ends_with("counts here too)?"), "{}", said(&app));
+    let status = screen(&mut app, 160, 50);
     assert!(
-        said(&app).ends_with("counts here too)? · Q to answer it"),
-        "{}",
-        said(&app)
+        status.contains("question 1 waits: Q │ Question 1 of 4"),
+        "{status}"
     );
     press(&mut app, &[Char('5'), Char('z'), End]);
     let lesson = screen(&mut app, 160, 50);

@@ -39,8 +39,9 @@ pub fn plain(text: &str) -> Cow<'_, str> {
 }
 
 /// [`plain`], but each mark that quotes the tree of a pixel `kept` shows as a blank of
-/// its width: a question about that pixel waits for its prediction. `own` is a probe's
-/// pixel, which its note's marks quote unless they name another.
+/// its width: a question about that pixel waits for its prediction, or is still to
+/// come. `own` is a probe's pixel, which its note's marks quote unless they name
+/// another.
 pub fn plain_keeping<'t>(
     text: &'t str,
     own: Option<(u32, u32)>,

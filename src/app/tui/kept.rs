@@ -4,6 +4,7 @@
 
 use super::quiz::QuizRun;
 use super::state::State;
+use crate::scene::Probe;
 use crate::tree::{StepEvent, step_text};
 use std::borrow::Cow;
 
@@ -58,6 +59,19 @@ impl State {
         match self.quiz.as_ref().map(QuizRun::pixels_to_come) {
             Some(pixels) if !pixels.is_empty() => crate::quiz::plain_keeping(text, own, &pixels),
             _ => crate::quiz::plain(text),
+        }
+    }
+
+    /// A lesson probe's note as the panels show it: kept while a question to come is
+    /// of its pixel (the note is about that pixel's numbers), else as
+    /// [`State::lesson_text`] shows it.
+    pub fn probe_note(&self, probe: &Probe) -> String {
+        let to_come = self.quiz.as_ref().map(QuizRun::pixels_to_come);
+        if to_come.is_some_and(|pixels| pixels.contains(&probe.pixel)) {
+            KEPT.to_string()
+        } else {
+            self.lesson_text(&probe.note, Some(probe.pixel))
+                .into_owned()
         }
     }
 
@@ -171,16 +185,21 @@ impl State {
     /// a question waits, the answer's step up to its blank and `…`, and `KEPT` for the
     /// steps after it.
     pub fn step_shown(&self, index: usize, text: &str) -> String {
-        let text = self.hidden(text);
-        match self.keeping() {
+        // Cut at the blank of the answer asked, not at a later question's.
+        let asked = self
+            .quiz
+            .as_ref()
+            .map_or(Cow::Borrowed(text), |quiz| quiz.hide(text));
+        let shown = match self.keeping() {
             // An outcome's first test says it before its blank (`< 0 → miss`).
-            Some(k) if index == k.cut => match up_to_blank(&text).filter(|_| !k.word) {
+            Some(k) if index == k.cut => match up_to_blank(&asked).filter(|_| !k.word) {
                 Some(shown) => format!("{shown} …"),
-                None => KEPT.to_string(),
+                None => return KEPT.to_string(),
             },
-            Some(k) if index > k.cut => KEPT.to_string(),
-            _ => text.into_owned(),
-        }
+            Some(k) if index > k.cut => return KEPT.to_string(),
+            _ => asked.into_owned(),
+        };
+        self.hidden(&shown).into_owned()
     }
 }
 

@@ -103,8 +103,9 @@ impl QuizRun {
         blank(text, &self.answers[self.at].value)
     }
 
-    /// [`QuizRun::hide`], and [`QuizRun::hide_later`].
-    pub fn hide_of<'a>(&self, text: &'a str, pixel: (u32, u32)) -> Cow<'a, str> {
+    /// `text` of the tree of `pixel` as the panels show it: [`QuizRun::hide`], and
+    /// [`QuizRun::hide_later`].
+    pub fn hide_at<'a>(&self, text: &'a str, pixel: (u32, u32)) -> Cow<'a, str> {
         match self.hide(text) {
             Cow::Borrowed(text) => self.hide_later(text, pixel),
             Cow::Owned(text) => Cow::Owned(self.hide_later(&text, pixel).into_owned()),
@@ -170,8 +171,11 @@ impl QuizRun {
         // A question with --set is answered in a tree that is not the one on screen,
         // whose steps are other steps.
         let shown = q.set.is_empty();
+        // The step's text may say a later question's answer about the same pixel (lesson
+        // 17's second, the weight its fourth asks for): kept, wherever the message goes.
         let from = a.step.as_ref().map_or(String::new(), |(step, text)| {
             let of = if shown { "" } else { " of the tree with --set" };
+            let text = self.hide_later(text, q.pixel);
             format!("; from step {step}{of}: {text}")
         });
         let next = if self.at + 1 < self.len() {

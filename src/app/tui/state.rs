@@ -13,7 +13,7 @@ use crate::app::reference::{Difference, ReferenceImage};
 use crate::app::source::SceneSource;
 use crate::app::view::View;
 use crate::printable;
-use crate::scene::Scene;
+use crate::scene::{Probe, Scene};
 use crate::tree::{Recording, TreeDiff, diff_recordings};
 use std::borrow::Cow;
 use std::collections::VecDeque;
@@ -112,12 +112,13 @@ impl State {
     /// to come about the pixel shown.
     pub fn hidden<'a>(&self, text: &'a str) -> Cow<'a, str> {
         match &self.quiz {
-            Some(quiz) => quiz.hide_of(text, self.shown_pixel()),
+            Some(quiz) => quiz.hide_at(text, self.shown_pixel()),
             None => Cow::Borrowed(text),
         }
     }
 
-    /// The pixel whose tree is shown (the cursor's, until it is traced).
+    /// The pixel whose tree is shown: that of the last tree traced (the cursor's before
+    /// the first), until the tree of a pixel picked since comes.
     pub fn shown_pixel(&self) -> (u32, u32) {
         self.recording.as_ref().map_or(self.cursor, |r| {
             let [x, y] = r.tree.pixel;
@@ -224,10 +225,10 @@ impl State {
 
     /// The lesson's probe pixel the cursor is on, if any: its number (from 0), how many
     /// there are, and its note.
-    pub fn probe_here(&self) -> Option<(usize, usize, &str)> {
+    pub fn probe_here(&self) -> Option<(usize, usize, &Probe)> {
         let probes = &self.scene.lesson.as_ref()?.probes;
         let index = probes.iter().position(|p| p.pixel == self.cursor)?;
-        Some((index, probes.len(), &probes[index].note))
+        Some((index, probes.len(), &probes[index]))
     }
 
     /// The scene file's path as titles show it; a lesson built into the program, as

@@ -46,10 +46,10 @@ impl App {
             Typed::Cancelled => {
                 let answering = line.prompt.is_some();
                 self.state.command = None;
-                // The question stays said, with the key that brings its line back in
-                // place of the line's keys (at its end, which a narrow status line keeps).
+                // The question stays said, without the prediction line's keys: the
+                // status line says first that Q brings it back.
                 if answering && let Some(run) = self.state.quiz.as_ref().filter(|q| q.hiding()) {
-                    self.state.message = Some(format!("{} · Q to answer it", run.question_line()));
+                    self.state.message = Some(run.question_line());
                 }
             }
             // A prediction for the question asked, not a command.

@@ -92,8 +92,8 @@ impl App {
         };
         // A blank line is no answer: the question is asked again, as it was.
         if guess.trim().is_empty() {
-            // Said at the end, which a narrow status line keeps.
-            let prompt = format!("{} · nothing was typed", run.prompt());
+            // Said first: a narrow status line cuts the end.
+            let prompt = format!("nothing typed · {}", run.prompt());
             self.state.say(prompt);
             self.state.command = Some(CommandLine::answering("your prediction> "));
             return;

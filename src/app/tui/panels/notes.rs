@@ -8,7 +8,6 @@ use crate::app::tui::fit;
 use crate::app::tui::kept::KEPT;
 use crate::app::tui::layout::inner;
 use crate::app::tui::prose;
-use crate::app::tui::quiz::QuizRun;
 use crate::app::tui::theme;
 use crate::app::tui::tree_list::LightGroup;
 use crate::tree::{
@@ -282,10 +281,6 @@ fn lesson<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
     let title = format!(" Lesson {}: {} ", lesson.number, lesson.title);
     // Quoted numbers show as numbers, without the marks that name their quantity.
     let shown = |text: &str| ctx.state.lesson_text(text, None).into_owned();
-    // The pixels of the questions to come: their probes' notes are about the numbers
-    // kept.
-    let kept = ctx.state.quiz.as_ref().map(QuizRun::pixels_to_come);
-    let kept = kept.unwrap_or_default();
     let mut lines: Vec<Line> = reflow(&lesson.text)
         .into_iter()
         .flat_map(|l| {
@@ -315,14 +310,7 @@ fn lesson<'a>(ctx: &Context, room: usize) -> Option<(String, Vec<Line<'a>>)> {
                 Style::new()
             };
             let (x, y) = probe.pixel;
-            let note = if kept.contains(&probe.pixel) {
-                KEPT.to_string()
-            } else {
-                ctx.state
-                    .lesson_text(&probe.note, Some(probe.pixel))
-                    .into_owned()
-            };
-            let note = format!("{}. {x},{y}: {note}", i + 1);
+            let note = format!("{}. {x},{y}: {}", i + 1, ctx.state.probe_note(probe));
             lines.extend(
                 prose::wrap(&note, room)
                     .into_iter()

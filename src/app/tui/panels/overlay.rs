@@ -35,9 +35,8 @@ pub fn draw(
             help::lines(sections, width.saturating_sub(2)),
         ),
         Overlay::Messages => {
-            // Blanked as the panels are: an answer said earlier may be a later question's.
             let mut lines: Vec<Line> = (state.log.iter())
-                .flat_map(|m| m.lines().map(|l| Line::raw(state.hidden(l).into_owned())))
+                .flat_map(|m| m.lines().map(|l| Line::raw(l.to_string())))
                 .collect();
             if lines.is_empty() {
                 lines.push(Line::raw("No messages yet."));

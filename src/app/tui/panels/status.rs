@@ -96,27 +96,20 @@ fn status_line(state: &State) -> Line<'static> {
     // meanwhile must not look applied.
     if let Some(message) = &state.message {
         // Escaped here whatever said it: a message may quote what was typed or pasted.
-        // An answer's step may say a later question's answer (the question asked is
-        // whole: it may give the number its answer is made from).
-        let message = printable::line(message);
-        let message = match &state.quiz {
-            Some(quiz) => quiz.hide_later(&message, state.shown_pixel()).into_owned(),
-            None => message.into_owned(),
-        };
-        spans.push(Span::raw(format!("│ {message} ")));
+        spans.push(Span::raw(format!("│ {} ", printable::line(message))));
     }
     // A probe's note, while the cursor is on its pixel; not while a question waits for
     // a prediction, which is then what the student is to read whole.
-    if let Some((index, count, note)) = state.probe_here().filter(|_| !state.hiding()) {
+    if let Some((index, count, probe)) = state.probe_here().filter(|_| !state.hiding()) {
         spans.push(Span::styled(
             format!(
                 "│ probe {}/{count}: {} ",
                 index + 1,
-                state.hidden(&crate::quiz::plain(note))
+                state.probe_note(probe)
             ),
             theme::PROBE,
         ));
-        if let Some(stale) = stale_note(state, note) {
+        if let Some(stale) = stale_note(state, &probe.note) {
             spans.push(Span::styled(stale, theme::ERROR));
         }
     }

@@ -98,7 +98,33 @@ impl Component for TreePanel {
         }
         let shares = &state.recording.as_ref().map(|r| &r.shares);
         let pixel = tree.root.color.element_sum();
-        let (rows, above, below) = visible(&self.view, tree, inside.height);
+        // While a question waits: the rays traced after its answer, when some are left
+        // out, and what the blanked columns are, so that they do not read as a fault;
+        // wrapped under the rows rather than cut at a narrow panel's edge, their rows
+        // taken from the tree's.
+        let narrow = inside.width < NARROW;
+        let keeping = state.keeping().is_some();
+        let said = |text: String| -> Vec<Line> {
+            let room = usize::from(inside.width).saturating_sub(3);
+            (fit::hang(&text, room).into_iter())
+                .map(|l| Line::styled(format!("   {l}"), theme::TITLE))
+                .collect()
+        };
+        let columns = if narrow {
+            "▒▒ colours"
+        } else {
+            "▒▒ colours, ▒▒▒▒ shares"
+        };
+        let (after_it, columns) = if keeping {
+            (
+                said(format!("{KEPT}: rays traced after it")),
+                said(format!("{columns}: kept until you predict")),
+            )
+        } else {
+            (Vec::new(), Vec::new())
+        };
+        let taken = (after_it.len() + columns.len()) as u16;
+        let (rows, above, below) = visible(&self.view, tree, inside.height.saturating_sub(taken));
         // Rows out of sight are counted on the bottom border.
         let mut out_of_sight = Vec::new();
         if above > 0 {
@@ -120,7 +146,6 @@ impl Component for TreePanel {
         // While a question waits, the rays traced after its answer are left out (that
         // its ray has children would say it hit), a line in their place.
         let mut left_out = false;
-        let narrow = inside.width < NARROW;
         let mut lines: Vec<Line> = rows
             .iter()
             .filter_map(|row| {
@@ -201,28 +226,10 @@ impl Component for TreePanel {
                 ]))
             })
             .collect();
-        let mut said = Vec::new();
         if left_out {
-            said.push(format!("{KEPT}: rays traced after it"));
+            lines.extend(after_it);
         }
-        // What the blanked columns were, so that they do not read as a fault.
-        if state.keeping().is_some() {
-            let columns = if narrow {
-                "▒▒ colours"
-            } else {
-                "▒▒ colours, ▒▒▒▒ shares"
-            };
-            said.push(format!("{columns}: kept until you predict"));
-        }
-        // Wrapped under the rows, not cut at a narrow panel's edge.
-        let room = usize::from(inside.width).saturating_sub(3);
-        for text in said {
-            lines.extend(
-                fit::hang(&text, room)
-                    .into_iter()
-                    .map(|l| Line::styled(format!("   {l}"), theme::TITLE)),
-            );
-        }
+        lines.extend(columns);
         Paragraph::new(lines).render(inside, buf);
     }
 
