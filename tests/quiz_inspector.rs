@@ -42,7 +42,7 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     // t0 = 4.607 is the answer: blanked in the details, where a, b and c, computed
     // before it, show.
     assert!(!asking.contains("4.607"), "{asking}");
-    assert!(asking.contains("t0 = ▒▒▒▒▒"), "{asking}");
+    assert!(asking.contains("two roots: t0 = ▒▒▒▒▒▒ …"), "{asking}");
     assert!(asking.contains("c = |o − c|² − r² = 34.06"), "{asking}");
     // What the tracer computed from it would give it away (t1 with a and b, the hit
     // point's z, the ray's row): kept, as the pixel's colour is, in numbers and in bytes.
@@ -246,7 +246,7 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     let second = screen(&mut app, 160, 50);
     assert!(second.contains("right: the tracer says"), "{second}");
     assert!(
-        second.contains("ray 1 of 18 at (0, 0), weight ▒▒▒▒▒▒▒"),
+        second.contains("ray 1 of 18 at (0, 0), weight ▒▒▒▒▒▒ "),
         "{second}"
     );
     assert!(!second.contains("0.06250"), "{second}");

@@ -71,6 +71,10 @@ pub enum Judgement {
     NoPrediction,
 }
 
+/// What an answer shows as while it is kept: one width for every number and word, whose
+/// length would tell 4.607 from 0.4607 and 9.623e-4, and hit from miss.
+pub const BLANK: &str = "▒▒▒▒▒▒";
+
 /// What a student types to see the answer without predicting it: a question that has
 /// them stuck need not stop the quiz. It counts as not right.
 pub const NO_PREDICTION: &str = "?";

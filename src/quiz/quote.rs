@@ -38,8 +38,8 @@ pub fn plain(text: &str) -> Cow<'_, str> {
     replace_marks(text, |mark| written(mark).to_string())
 }
 
-/// [`plain`], but each mark that quotes the tree of a pixel `kept` shows as a blank of
-/// its width: a question about that pixel waits for its prediction, or is still to
+/// [`plain`], but each mark that quotes the tree of a pixel `kept` shows as
+/// [`super::BLANK`]: a question about that pixel waits for its prediction, or is still to
 /// come. `own` is a probe's pixel, which its note's marks quote unless they name
 /// another.
 pub fn plain_keeping<'t>(
@@ -50,7 +50,7 @@ pub fn plain_keeping<'t>(
     replace_marks(text, |mark| {
         let number = written(mark);
         if parse(mark, own).is_ok_and(|q| kept.contains(&q.question.pixel)) {
-            "▒".repeat(number.chars().count())
+            super::BLANK.to_string()
         } else {
             number.to_string()
         }

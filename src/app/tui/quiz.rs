@@ -1,7 +1,7 @@
 //! A lesson's questions asked in the inspector: which one is asked, how many were right,
 //! and the number kept out of sight until the student has predicted it.
 
-use crate::quiz::{Answer, Judgement, Value, rounds_to};
+use crate::quiz::{Answer, BLANK, Judgement, Value, rounds_to};
 use crate::scene::Question;
 use std::borrow::Cow;
 
@@ -257,7 +257,7 @@ fn blank_numbers(text: &str, x: f64) -> Cow<'_, str> {
         let zero = written == "0";
         if !(term || id || zero) && rounds_to(written, x) {
             out.push_str(&text[copied..begin]);
-            out.push_str(&"▒".repeat(end - begin));
+            out.push_str(BLANK);
             copied = end;
         }
         i = end;
@@ -268,10 +268,6 @@ fn blank_numbers(text: &str, x: f64) -> Cow<'_, str> {
     out.push_str(&text[copied..]);
     Cow::Owned(out)
 }
-
-/// What a word answered shows as while it is kept: of one width whatever the word, whose
-/// length would tell `hit` from `miss`.
-const WORD_BLANK: &str = "▒▒▒▒▒▒";
 
 /// The words beside an outcome in the tree and the details that say it as well as the
 /// word would (`cut by max depth`, `nearest: none → background colour`).
@@ -297,7 +293,7 @@ fn blank_words<'a>(text: &'a str, answer: &str) -> Cow<'a, str> {
     if let Some((_, phrases)) = telling.filter(|(_, p)| p.iter().any(|p| text.contains(p))) {
         let mut told = text.to_string();
         for phrase in *phrases {
-            told = told.replace(phrase, WORD_BLANK);
+            told = told.replace(phrase, BLANK);
         }
         return Cow::Owned(blank_words(&told, &answer).into_owned());
     }
@@ -316,7 +312,7 @@ fn blank_words<'a>(text: &'a str, answer: &str) -> Cow<'a, str> {
         let word = &text[start..end];
         if word.to_lowercase().starts_with(&answer) {
             out.push_str(&text[copied..start]);
-            out.push_str(WORD_BLANK);
+            out.push_str(BLANK);
             copied = end;
         }
     }
@@ -363,40 +359,45 @@ mod tests {
 
     #[test]
     fn every_rounding_of_the_answer_is_blanked_and_nothing_else() {
+        // Each as one blank of one width, whatever the number's: its length would tell
+        // the answer's size.
         let t0 = 4.606945976890913;
         assert_eq!(
             blank_numbers(
                 "t0 = 4.607, note 4.6069, json 4.606945976890913, t1 = 7.394",
                 t0
             ),
-            "t0 = ▒▒▒▒▒, note ▒▒▒▒▒▒, json ▒▒▒▒▒▒▒▒▒▒▒▒▒▒▒▒▒, t1 = 7.394"
+            "t0 = ▒▒▒▒▒▒, note ▒▒▒▒▒▒, json ▒▒▒▒▒▒, t1 = 7.394"
         );
         // 4.61 is 4.607 rounded to two decimals too; 4.5 is not.
         assert_eq!(
             blank_numbers("4.61 4.5 pixel 4,6", t0),
-            "▒▒▒▒ 4.5 pixel 4,6"
+            "▒▒▒▒▒▒ 4.5 pixel 4,6"
         );
         let small = 0.0009622504002777532;
         assert_eq!(
             blank_numbers("Δ=9.623e-4 or 0.0010", small),
-            "Δ=▒▒▒▒▒▒▒▒ or ▒▒▒▒▒▒"
+            "Δ=▒▒▒▒▒▒ or ▒▒▒▒▒▒"
         );
         assert_eq!(
             blank_numbers("-0.1891 and 0.1891", -0.18913891563094182),
-            "▒▒▒▒▒▒▒ and 0.1891"
+            "▒▒▒▒▒▒ and 0.1891"
         );
         // Whole numbers only when exact: a pixel's 2 is not the answer 2.4.
-        assert_eq!(blank_numbers("rays 27, depth 2", 27.0), "rays ▒▒, depth 2");
+        assert_eq!(
+            blank_numbers("rays 27, depth 2", 27.0),
+            "rays ▒▒▒▒▒▒, depth 2"
+        );
         // A tree row's weight, and not a number inside a word.
         assert_eq!(
             blank_numbers("[2] reflected d2 w0.8000: miss, w0.8", 0.8),
-            "[2] reflected d2 w▒▒▒▒▒▒: miss, w▒▒▒"
+            "[2] reflected d2 w▒▒▒▒▒▒: miss, w▒▒▒▒▒▒"
         );
         assert_eq!(blank_numbers("draw0.8 x0.8", 0.8), "draw0.8 x0.8");
-        assert_eq!(blank_numbers("b² − 4ac = 4", 4.0), "b² − 4ac = ▒");
+        assert_eq!(blank_numbers("b² − 4ac = 4", 4.0), "b² − 4ac = ▒▒▒▒▒▒");
         assert_eq!(
             blank_numbers("[2] reflected, 2 rays", 2.0),
-            "[2] reflected, ▒ rays"
+            "[2] reflected, ▒▒▒▒▒▒ rays"
         );
         assert_eq!(
             blank_numbers("origin (0, 3.500, 6.000) vis 0.0000", 0.0),
