@@ -78,7 +78,7 @@ fn a_wrong_line_fails_the_quiz_and_says_which() {
     let said = text(&run.stdout);
     assert!(said.contains("Question 2 of 4"), "{said}");
     assert!(
-        said.contains("not quite: the tracer says 9.623e-4 (0.000962250400278), 0.4990 from your 0.5 (answers within 5.000e-4 count as right)"),
+        said.contains("not quite: the tracer says 9.623e-4 (0.000962250400278), 0.4990 from your 0.5 (answers within 0.0005 count as right)"),
         "{said}"
     );
     assert!(said.contains("3 of 4 right"), "{said}");

@@ -267,6 +267,11 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     let edit = screen(&mut app, 160, 50);
     assert!(edit.contains("Edit render settings"), "{edit}");
     assert!(!edit.contains("Edit sphere ball"), "{edit}");
+    // It says so, hit or miss, so that the settings it offers tell neither.
+    assert!(
+        edit.contains("the object the primary ray met: kept until you predict"),
+        "{edit}"
+    );
     press(&mut app, &[Char('Q')]);
     type_line(&mut app, "4");
     press(&mut app, &[Char('e')]);

@@ -66,7 +66,7 @@ impl Answer {
             Judgement::Wrong(Some(off)) => Ok(format!(
                 "not quite: the tracer says {}, {} from your {guess} (answers within {} count as right)",
                 self.shown(),
-                number(*off),
+                brief(*off),
                 brief(self.tolerance(question))
             )),
             Judgement::Wrong(None) => Ok(format!(
@@ -177,12 +177,13 @@ fn decimal(guess: &str) -> Cow<'_, str> {
 pub(super) const DEFAULT_SHARE: f64 = 0.01;
 
 /// `x` as the tree prints it ([`number`], four significant digits), or in its fewest
-/// digits where those four give it exactly and only pad it with zeros: a tolerance of
-/// 0.04, not 0.04000.
+/// digits where those four give it exactly and only pad it with zeros or write an
+/// exponent: a tolerance of 0.04, not 0.04000; 0.0005, not 5.000e-4.
 pub(super) fn brief(x: f64) -> String {
     let shown = number(x);
-    // Only within the fixed point's range, where `x.to_string()` writes no exponent.
-    if !shown.contains('e') && shown.parse() == Ok(x) {
+    // `x.to_string()` writes every digit, without an exponent: only for numbers of a
+    // few of them.
+    if shown.parse() == Ok(x) && (x == 0.0 || (1e-6..1e6).contains(&x.abs())) {
         x.to_string()
     } else {
         shown
@@ -201,7 +202,9 @@ mod tests {
         assert_eq!(super::brief(0.0625), "0.0625");
         // Rounded to four digits, it stays as the tree prints it.
         assert_eq!(super::brief(4.00003), "4.000");
-        assert_eq!(super::brief(5e-4), "5.000e-4");
+        assert_eq!(super::brief(5e-4), "0.0005");
+        assert_eq!(super::brief(0.0009622504002777532), "9.623e-4");
+        assert_eq!(super::brief(9.0), "9");
         let count = Answer {
             value: Value::Number(18.0),
             step: None,

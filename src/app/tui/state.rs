@@ -120,10 +120,8 @@ impl State {
     /// The pixel whose tree is shown: that of the last tree traced (the cursor's before
     /// the first), until the tree of a pixel picked since comes.
     pub fn shown_pixel(&self) -> (u32, u32) {
-        self.recording.as_ref().map_or(self.cursor, |r| {
-            let [x, y] = r.tree.pixel;
-            (x, y)
-        })
+        let traced = self.recording.as_ref().map(|r| r.tree.pixel);
+        traced.map_or(self.cursor, |[x, y]| (x, y))
     }
 
     /// The state of a freshly opened scene, on `pixel` (default: the image's centre),
@@ -216,7 +214,11 @@ impl State {
         self.reload_error_hidden = false;
     }
 
+    /// Log `text`, unless it was the last said (a question asked again with Q).
     fn remember(&mut self, text: &str) {
+        if self.log.back().is_some_and(|last| last == text) {
+            return;
+        }
         if self.log.len() == LOG_LENGTH {
             self.log.pop_front();
         }

@@ -29,10 +29,14 @@ pub(super) fn targets(state: &State) -> Vec<String> {
 /// keeps what the primary ray met (the object offered would say it hit).
 fn hit_object(state: &State) -> Option<usize> {
     let root = &state.recording.as_ref()?.tree.root;
-    if state.kept(root.id).row() {
-        return None;
-    }
-    root.hit.map(|h| h.object)
+    root.hit.filter(|_| !met_kept(state)).map(|h| h.object)
+}
+
+/// Whether a waiting question keeps what the picked pixel's primary ray met, hit or
+/// miss: the panel then offers no object, and says so whichever it was.
+pub(super) fn met_kept(state: &State) -> bool {
+    let root = state.recording.as_ref().map(|r| r.tree.root.id);
+    root.is_some_and(|id| state.kept(id).row())
 }
 
 /// `spheres.2`: an object's key in the scene file, from its place among its kind (a

@@ -11,7 +11,7 @@ pub use value::number_text;
 use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
-use fields::{exists, fields, targets};
+use fields::{exists, fields, met_kept, targets};
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::Rect;
@@ -92,7 +92,14 @@ impl Component for EditPanel {
         let inside = block.inner(area);
         block.render(area, buf);
         let row = self.row.min(rows.len().saturating_sub(1));
-        let first = row.saturating_sub(usize::from(inside.height.saturating_sub(2)));
+        let said = met_kept(state).then(|| {
+            Line::styled(
+                "the object the primary ray met: kept until you predict",
+                theme::TITLE,
+            )
+        });
+        let height = inside.height.saturating_sub(u16::from(said.is_some()));
+        let first = row.saturating_sub(usize::from(height.saturating_sub(2)));
         let mut lines: Vec<Line> = rows
             .iter()
             .enumerate()
@@ -110,7 +117,7 @@ impl Component for EditPanel {
             })
             .collect();
         if let Some(field) = rows.get(row) {
-            let room = usize::from(inside.height.saturating_sub(1));
+            let room = usize::from(height.saturating_sub(1));
             lines.truncate(room);
             // Rows out of sight are counted, so that none is missed on a small panel.
             let below = rows.len().saturating_sub(first + room);
@@ -125,6 +132,7 @@ impl Component for EditPanel {
                 theme::CODE,
             ));
         }
+        lines.splice(0..0, said);
         Paragraph::new(lines).render(inside, buf);
     }
 
