@@ -9,6 +9,7 @@ mod value;
 pub use value::number_text;
 
 use crate::app::tui::component::{Action, Component, Context, Handled, Hint, panel};
+use crate::app::tui::fit;
 use crate::app::tui::state::State;
 use crate::app::tui::theme;
 use fields::{exists, fields, met_kept, targets};
@@ -92,13 +93,15 @@ impl Component for EditPanel {
         let inside = block.inner(area);
         block.render(area, buf);
         let row = self.row.min(rows.len().saturating_sub(1));
-        let said = met_kept(state).then(|| {
-            Line::styled(
-                "the object the primary ray met: kept until you predict",
-                theme::TITLE,
-            )
-        });
-        let height = inside.height.saturating_sub(u16::from(said.is_some()));
+        let said: Vec<Line> = if met_kept(state) {
+            let text = "the object the primary ray met: kept until you predict";
+            (fit::hang(text, usize::from(inside.width)).into_iter())
+                .map(|l| Line::styled(l, theme::TITLE))
+                .collect()
+        } else {
+            Vec::new()
+        };
+        let height = inside.height.saturating_sub(said.len() as u16);
         let first = row.saturating_sub(usize::from(height.saturating_sub(2)));
         let mut lines: Vec<Line> = rows
             .iter()
