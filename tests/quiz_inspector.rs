@@ -223,7 +223,7 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     let mut app = app_on(SceneSource::Lesson(17), None, ColorMode::TrueColor);
     press(&mut app, &[Char('Q'), Esc]);
     // Looking around, the question stays said, without the prediction line's keys.
-    assert!(said(&app).starts_with("Question 1 of 4, ray primary, within 1%: Inside the ball"));
+    assert!(said(&app).starts_with("Question 1 of 4, ray primary, exactly: Inside the ball"));
     assert!(said(&app).ends_with("counts here too)?"), "{}", said(&app));
     let status = screen(&mut app, 160, 50);
     assert!(

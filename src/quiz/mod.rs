@@ -108,10 +108,11 @@ pub fn answer_in(recording: &Recording, question: &Question) -> Result<Answer, U
 
 impl Answer {
     /// How far a guess may be: the question's tolerance, or 1% of the answer (at least
-    /// 1e-6).
+    /// 1e-6), or none for a count.
     pub fn tolerance(&self, question: &Question) -> f64 {
         match (&self.value, question.tolerance) {
             (_, Some(t)) => t,
+            (Value::Number(_), None) if question.quantity.counts() => 0.0,
             (Value::Number(x), None) => (x.abs() * verdict::DEFAULT_SHARE).max(1e-6),
             (Value::Word(_), None) => 0.0,
         }

@@ -14,6 +14,7 @@ impl Answer {
     pub fn within(&self, question: &Question) -> String {
         match (&self.value, question.tolerance) {
             (Value::Number(_), Some(t)) => format!(", within {}", brief(t)),
+            (Value::Number(_), None) if question.quantity.counts() => ", exactly".to_string(),
             (Value::Number(_), None) => format!(", within {}%", DEFAULT_SHARE * 100.0),
             (Value::Word(_), _) => String::new(),
         }
@@ -63,12 +64,17 @@ impl Answer {
             Judgement::NoPrediction => {
                 Ok(format!("no prediction: the tracer says {}", self.shown()))
             }
-            Judgement::Wrong(Some(off)) => Ok(format!(
-                "not quite: the tracer says {}, {} from your {guess} (answers within {} count as right)",
-                self.shown(),
-                brief(*off),
-                brief(self.tolerance(question))
-            )),
+            Judgement::Wrong(Some(off)) => {
+                let right = match self.tolerance(question) {
+                    0.0 => "only the number itself counts as right".to_string(),
+                    t => format!("answers within {} count as right", brief(t)),
+                };
+                Ok(format!(
+                    "not quite: the tracer says {}, {} from your {guess} ({right})",
+                    self.shown(),
+                    brief(*off)
+                ))
+            }
             Judgement::Wrong(None) => Ok(format!(
                 "not quite: the tracer says {}, not {guess}",
                 self.shown()
@@ -231,6 +237,33 @@ mod tests {
             tolerance: Some(0.001),
             written: 0..0,
         }
+    }
+
+    #[test]
+    fn a_count_is_right_only_exactly_and_says_so_before_and_after() {
+        let question = Question {
+            quantity: Quantity::Samples,
+            tolerance: None,
+            ..t_question()
+        };
+        let answer = Answer {
+            value: Value::Number(18.0),
+            step: None,
+        };
+        assert_eq!(answer.within(&question), ", exactly");
+        assert_eq!(answer.judge(&question, "18"), Judgement::Right);
+        let judged = answer.judge(&question, "17.9");
+        assert_eq!(
+            answer.verdict(&question, "17.9", &judged).unwrap(),
+            "not quite: the tracer says 18, 0.1000 from your 17.9 (only the number itself counts as right)"
+        );
+        // Another quantity without a tolerance of its own: 1% of the answer.
+        let t = Question {
+            tolerance: None,
+            ..t_question()
+        };
+        assert_eq!(answer.within(&t), ", within 1%");
+        assert_eq!(answer.judge(&t, "17.9"), Judgement::Right);
     }
 
     #[test]

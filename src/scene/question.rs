@@ -244,6 +244,12 @@ impl Quantity {
         ("boxes", Quantity::Boxes),
     ];
 
+    /// Whether it counts something (rays, primary rays, boxes): a whole number, which a
+    /// prediction gives exactly.
+    pub fn counts(self) -> bool {
+        matches!(self, Quantity::Rays | Quantity::Samples | Quantity::Boxes)
+    }
+
     /// The name files write.
     pub fn name(self) -> &'static str {
         Self::NAMES
