@@ -262,7 +262,10 @@ fn the_inspector_hides_the_answer_until_the_prediction_is_typed() {
     // of that is kept (lesson 1's fourth question, fov = 90).
     let mut app = app_on(SceneSource::Lesson(1), None, ColorMode::TrueColor);
     // The first asks what the primary ray met: the edit panel does not offer the ball
-    // (for an outcome, that would say it hit), until the answer.
+    // (for an outcome, that would say it hit), until the answer; not even when it was
+    // chosen there before the question.
+    press(&mut app, &[Char('e'), Char('+')]);
+    assert!(screen(&mut app, 160, 50).contains("Edit sphere ball"));
     press(&mut app, &[Char('Q'), Esc, Char('e')]);
     let edit = screen(&mut app, 160, 50);
     assert!(edit.contains("Edit render settings"), "{edit}");

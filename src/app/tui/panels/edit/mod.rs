@@ -39,8 +39,10 @@ impl EditPanel {
     /// What is edited now: the chosen target, else the first there is.
     fn current(&self, state: &State) -> Option<String> {
         let all = targets(state);
-        let kept =
-            |t: &String| all.contains(t) || (self.pixel == Some(state.cursor) && exists(state, t));
+        // A target chosen at this pixel stays, but not one a waiting question keeps (the
+        // object the primary ray met, chosen before the question was asked).
+        let held = self.pixel == Some(state.cursor) && !met_kept(state);
+        let kept = |t: &String| all.contains(t) || (held && exists(state, t));
         self.target
             .clone()
             .filter(kept)
