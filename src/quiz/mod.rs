@@ -124,11 +124,7 @@ impl Answer {
         match &self.value {
             Value::Number(x) => {
                 let whole = crate::tree::precise(*x);
-                if number(whole).parse() == Ok(whole) {
-                    verdict::brief(whole)
-                } else {
-                    format!("{} ({whole})", number(*x))
-                }
+                verdict::exact(whole).unwrap_or_else(|| format!("{} ({whole})", number(*x)))
             }
             Value::Word(w) => w.clone(),
         }

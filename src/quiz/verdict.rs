@@ -186,14 +186,22 @@ pub(super) const DEFAULT_SHARE: f64 = 0.01;
 /// digits where those four give it exactly and only pad it with zeros or write an
 /// exponent: a tolerance of 0.04, not 0.04000; 0.0005, not 5.000e-4.
 pub(super) fn brief(x: f64) -> String {
+    exact(x).unwrap_or_else(|| number(x))
+}
+
+/// `x` written whole, where [`number`]'s four digits give it exactly: in its fewest
+/// digits (`x.to_string()`, which writes every digit without an exponent) for a number
+/// of a few of them, else as [`number`] writes it. None where four digits round it.
+pub(super) fn exact(x: f64) -> Option<String> {
     let shown = number(x);
-    // `x.to_string()` writes every digit, without an exponent: only for numbers of a
-    // few of them.
-    if shown.parse() == Ok(x) && (x == 0.0 || (1e-6..1e6).contains(&x.abs())) {
+    if shown.parse() != Ok(x) {
+        return None;
+    }
+    Some(if x == 0.0 || (1e-6..1e6).contains(&x.abs()) {
         x.to_string()
     } else {
         shown
-    }
+    })
 }
 
 #[cfg(test)]

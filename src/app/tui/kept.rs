@@ -117,10 +117,7 @@ impl State {
         } else {
             own.find(|&i| {
                 matches!(steps[i].event, StepEvent::Test(_))
-                    && self
-                        .quiz
-                        .as_ref()
-                        .is_some_and(|quiz| quiz.hide(&step_text(tree, &steps[i])).contains('▒'))
+                    && self.asked_hidden(&step_text(tree, &steps[i])).contains('▒')
             })
         };
         Some(Keeping {
@@ -181,15 +178,20 @@ impl State {
         Some(lines)
     }
 
+    /// `text` with only the asked question's answer blanked ([`QuizRun::hide`]): where
+    /// the keeping starts is that answer's blank, not a later question's.
+    fn asked_hidden<'t>(&self, text: &'t str) -> Cow<'t, str> {
+        self.quiz
+            .as_ref()
+            .map_or(Cow::Borrowed(text), |quiz| quiz.hide(text))
+    }
+
     /// Step `index` of the tree shown as the step-through may show it: `text`, or while
     /// a question waits, the answer's step up to its blank and `…`, and `KEPT` for the
     /// steps after it.
     pub fn step_shown(&self, index: usize, text: &str) -> String {
         // Cut at the blank of the answer asked, not at a later question's.
-        let asked = self
-            .quiz
-            .as_ref()
-            .map_or(Cow::Borrowed(text), |quiz| quiz.hide(text));
+        let asked = self.asked_hidden(text);
         let shown = match self.keeping() {
             // An outcome's first test says it before its blank (`< 0 → miss`).
             Some(k) if index == k.cut => match up_to_blank(&asked).filter(|_| !k.word) {

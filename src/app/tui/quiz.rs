@@ -97,28 +97,40 @@ impl QuizRun {
     /// that is the answer at some rounding (4.607, 4.6069 and 4.606946 for t0 =
     /// 4.6069459...), or the word.
     pub fn hide<'a>(&self, text: &'a str) -> Cow<'a, str> {
-        if self.revealed {
-            return Cow::Borrowed(text);
-        }
-        blank(text, &self.answers[self.at].value)
+        self.blank_answers(text, self.asked())
     }
 
     /// `text` of the tree of `pixel` as the panels show it: [`QuizRun::hide`], and
     /// [`QuizRun::hide_later`].
     pub fn hide_at<'a>(&self, text: &'a str, pixel: (u32, u32)) -> Cow<'a, str> {
-        match self.hide(text) {
-            Cow::Borrowed(text) => self.hide_later(text, pixel),
-            Cow::Owned(text) => Cow::Owned(self.hide_later(&text, pixel).into_owned()),
-        }
+        self.blank_answers(text, self.asked().chain(self.later(pixel)))
     }
 
     /// `text` with the answers of the questions after this one about `pixel` blanked out
     /// (but those with --set, answered in another tree): text of that pixel's tree, or
     /// an earlier answer's step, would give theirs away.
     pub fn hide_later<'a>(&self, text: &'a str, pixel: (u32, u32)) -> Cow<'a, str> {
-        let later = (self.at + 1..self.len())
-            .filter(|&i| self.questions[i].set.is_empty() && self.questions[i].pixel == pixel);
-        later.fold(Cow::Borrowed(text), |text, i| {
+        self.blank_answers(text, self.later(pixel))
+    }
+
+    /// The question asked, while its answer is not revealed.
+    fn asked(&self) -> impl Iterator<Item = usize> {
+        (!self.revealed).then_some(self.at).into_iter()
+    }
+
+    /// The questions after this one about `pixel`, but those with --set.
+    fn later(&self, pixel: (u32, u32)) -> impl Iterator<Item = usize> + '_ {
+        (self.at + 1..self.len())
+            .filter(move |&i| self.questions[i].set.is_empty() && self.questions[i].pixel == pixel)
+    }
+
+    /// `text` with the answers of `questions` blanked out.
+    fn blank_answers<'a>(
+        &self,
+        text: &'a str,
+        questions: impl Iterator<Item = usize>,
+    ) -> Cow<'a, str> {
+        questions.fold(Cow::Borrowed(text), |text, i| {
             match blank(&text, &self.answers[i].value) {
                 Cow::Owned(blanked) => Cow::Owned(blanked),
                 Cow::Borrowed(_) => text,
