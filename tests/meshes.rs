@@ -183,11 +183,33 @@ fn obj_errors_name_the_scene_key_the_obj_file_and_its_line() {
         err.contains("line 6 (`f 1//9 2//1 3//1`), column 3: a face names a normal the file does not have: `9`, and the file has 1 normal"),
         "{err}"
     );
-    let err = with_obj("scale = 0\n", ONE).unwrap_err().to_string();
-    assert!(
-        err.contains("mesh.toml:13:9: expected a scale: a number, or [x, y, z], finite and not 0"),
-        "{err}"
-    );
+    // A file that gives no normals (or texture coordinates) at all is held to its
+    // indices as one that gives some.
+    for (corners, kind) in [
+        ("1//2 2//2 3//2", "normal"),
+        ("1/5 2/5 3/5", "texture coordinate"),
+    ] {
+        let obj = format!("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf {corners}\n");
+        let err = with_obj("", &obj).unwrap_err().to_string();
+        assert!(
+            err.contains(&format!(
+                "line 5 (`f {corners}`), column 3: a face names a {kind} the file does not have"
+            )) && err.contains("and the file has 0 "),
+            "{err}"
+        );
+    }
+    // Its slashes elsewhere and normal 0 (none) are no fault.
+    let obj = "mtllib a/1.mtl\n# 1/2 of it\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1//0 2//0 3//0\n";
+    assert_eq!(with_obj("", obj).unwrap().meshes[0].triangles, 2);
+    for scale in ["0", "[1, 1e10, 1]", "[1, nan, 1]", "\"big\""] {
+        let err = with_obj(&format!("scale = {scale}\n"), ONE)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("mesh.toml:13:9: expected a scale: a number, or [x, y, z], finite, not 0 and of magnitude at most 1e9"),
+            "{scale}: {err}"
+        );
+    }
     // Without a way to read files (a scene given as text alone) the file key says so.
     let err = Scene::parse("mesh.toml", &scene_text(""))
         .unwrap_err()

@@ -6,6 +6,7 @@
 //! ([`MeshFiles`]). `tobj` says what is wrong but not where: `obj_lines` finds the line
 //! (and [`face_lines`] a triangle's, or a [`FaceIndex`] without reading the whole file).
 
+mod corners;
 mod face_index;
 mod faces;
 mod file;

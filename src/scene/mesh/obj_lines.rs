@@ -1,6 +1,6 @@
 //! Where in an OBJ file a fault is: `tobj` says what is wrong but not where, so the line
-//! is found here, from the bytes it had consumed when it stopped or, for a face index
-//! out of bounds (found only when a whole object is read), by a scan for the face.
+//! is found here, from the bytes it had consumed when it stopped, or by a scan for the
+//! line (a face index out of bounds: see `corners`).
 
 use std::io::BufRead;
 
@@ -47,67 +47,11 @@ impl Counting<'_> {
 }
 
 /// The lines of an OBJ file's bytes, numbered from 1, as text.
-fn lines(bytes: &[u8]) -> impl Iterator<Item = (usize, std::borrow::Cow<'_, str>)> {
+pub(super) fn lines(bytes: &[u8]) -> impl Iterator<Item = (usize, std::borrow::Cow<'_, str>)> {
     bytes
         .split(|&b| b == b'\n')
         .enumerate()
         .map(|(i, line)| (i + 1, String::from_utf8_lossy(line)))
-}
-
-/// A face's corner that names a vertex, texture coordinate or normal the file does not
-/// have: where, and what it names.
-pub(super) struct BadIndex {
-    /// The face's line, from 1, and the corner's column in it, from 1.
-    pub line: usize,
-    pub column: usize,
-    /// The index written.
-    pub index: i64,
-    /// How many of the kind the file has, and how many are given before the face.
-    pub total: i64,
-    pub before: i64,
-}
-
-/// The first face corner naming a vertex, texture coordinate or normal (by `prefix`:
-/// `v`, `vt`, `vn`; `which` is its place in `v/vt/vn`) the file does not have: a
-/// positive index counts from the file's first (so it may name one given later), a
-/// negative one back from the last given before it.
-pub(super) fn face_out_of_bounds(bytes: &[u8], which: usize, prefix: &str) -> Option<BadIndex> {
-    let starts = |line: &str| line.split_whitespace().next() == Some(prefix);
-    let total = lines(bytes).filter(|(_, line)| starts(line)).count() as i64;
-    let mut before = 0i64;
-    for (number, line) in lines(bytes) {
-        let mut words = line.split_whitespace();
-        match words.next() {
-            Some(p) if p == prefix => before += 1,
-            Some("f") => {
-                for corner in words {
-                    let index = corner
-                        .split('/')
-                        .nth(which)
-                        .filter(|s| !s.is_empty())
-                        .and_then(|s| s.parse::<i64>().ok());
-                    // Index 0 is a fault for a vertex; for a texture coordinate or a
-                    // normal `tobj` reads it as none given.
-                    let Some(index) =
-                        index.filter(|&i| (i == 0 && which == 0) || i > total || i < -before)
-                    else {
-                        continue;
-                    };
-                    // The corner is a piece of the line: its place is the offset.
-                    let offset = corner.as_ptr() as usize - line.as_ptr() as usize;
-                    return Some(BadIndex {
-                        line: number,
-                        column: line[..offset].chars().count() + 1,
-                        index,
-                        total,
-                        before,
-                    });
-                }
-            }
-            _ => {}
-        }
-    }
-    None
 }
 
 /// The first vertex that gives a colour (`v x y z r g b`) where the first vertex gives

@@ -2,11 +2,13 @@
 //! on one when that fails, so that an error is located in the file as a whole; and a
 //! file refused that has comments, again without them (`models`).
 
+use super::corners::{
+    NORMALS, TEXTURE_COORDINATES, VERTICES, names_none_given, out_of_bounds_fault,
+};
 use super::faces;
 use super::halves::{self, before_comment, first_word};
 use super::obj_lines::{
-    BadIndex, Counting, at_line, continued_line, face_of_few_corners, face_out_of_bounds,
-    vertex_colour_odd_one,
+    Counting, at_line, continued_line, face_of_few_corners, vertex_colour_odd_one,
 };
 
 /// What `tobj` is asked for: triangles. A face of one corner or two it makes a triangle
@@ -48,7 +50,9 @@ pub(super) fn models(bytes: &[u8], unnamed: bool) -> Result<Models, String> {
         Err(_) if bytes.contains(&b'#') => models_of(&without_comments(bytes), shown, unnamed),
         read => read,
     }?;
-    match few_corners(&read.models, shown) {
+    let fault =
+        few_corners(&read.models, shown).or_else(|| names_none_given(&read.models, bytes, shown));
+    match fault {
         Some(fault) => Err(fault),
         None => Ok(read),
     }
@@ -201,28 +205,19 @@ fn models_in_one(bytes: &[u8], shown: &[u8]) -> Result<Vec<tobj::Model>, String>
         Ok(models) => Ok(models),
         Err(error) => {
             let bounds = match error {
-                tobj::LoadError::FaceVertexOutOfBounds => Some((0, "v", ["vertex", "vertices"])),
-                tobj::LoadError::FaceTexCoordOutOfBounds => {
-                    Some((1, "vt", ["texture coordinate", "texture coordinates"]))
-                }
-                tobj::LoadError::FaceNormalOutOfBounds => Some((2, "vn", ["normal", "normals"])),
+                tobj::LoadError::FaceVertexOutOfBounds => Some(&VERTICES),
+                tobj::LoadError::FaceTexCoordOutOfBounds => Some(&TEXTURE_COORDINATES),
+                tobj::LoadError::FaceNormalOutOfBounds => Some(&NORMALS),
                 _ => None,
             };
             Err(match bounds {
-                Some((which, prefix, names)) => match face_out_of_bounds(bytes, which, prefix) {
-                    Some(bad) => format!(
-                        "{}, column {}: a face names a {} the file does not have: {} (OBJ indices count from 1, or back from -1 from the last given before the face)",
-                        at_line(shown, bad.line),
-                        bad.column,
-                        names[0],
-                        out_of_bounds(&bad, names)
-                    ),
-                    None => format!(
+                Some(kind) => out_of_bounds_fault(bytes, shown, kind).unwrap_or_else(|| {
+                    format!(
                         "{}: a face names a {} the file does not have",
                         at_line(shown, reader.line()),
-                        names[0]
-                    ),
-                },
+                        kind.names[0]
+                    )
+                }),
                 None if error == tobj::LoadError::InvalidPolygon => {
                     let (line, corners) = face_of_few_corners(shown).unwrap_or((reader.line(), 0));
                     few_corners_fault(shown, line, corners)
@@ -239,24 +234,6 @@ fn models_in_one(bytes: &[u8], shown: &[u8]) -> Result<Vec<tobj::Model>, String>
                 None => format!("{}: {}", at_line(shown, reader.line()), expected(&error)),
             })
         }
-    }
-}
-
-/// What an index out of bounds names, against what the file has (`names`: the kind,
-/// one and many).
-fn out_of_bounds(bad: &BadIndex, [one, many]: [&str; 2]) -> String {
-    let (index, total, before) = (bad.index, bad.total, bad.before);
-    let count = |n: i64| format!("{n} {}", if n == 1 { one } else { many });
-    if index == 0 {
-        "`0`, which the counting from 1 does not have".to_string()
-    } else if index > 0 {
-        format!("`{index}`, and the file has {}", count(total))
-    } else {
-        format!(
-            "`{index}`, {} back from the last {one} before the face, and {} given before it",
-            index.unsigned_abs(),
-            count(before) + if before == 1 { " is" } else { " are" }
-        )
     }
 }
 

@@ -4,6 +4,7 @@
 use super::super::SceneError;
 use super::super::read::Locator;
 use super::super::spec::MeshSpec;
+use super::super::values::MAX_MAGNITUDE;
 use glam::{DMat3, DVec3};
 
 /// The transform of a mesh: each vertex is scaled, rotated about x, then y, then z, and
@@ -57,11 +58,17 @@ pub(super) fn scale(here: &Locator, spec: &MeshSpec) -> Result<DVec3, SceneError
         }
         v => number(v).map(DVec3::splat),
     };
+    // Held to every scene number's largest magnitude, as `translate` is: a vertex
+    // scaled stays far from overflow in the tests' squares and products.
     match scale {
-        Some(s) if s.is_finite() && s.cmpne(DVec3::ZERO).all() => Ok(s),
+        Some(s) if s.is_finite() && s.cmpne(DVec3::ZERO).all() && s.abs().max_element() <= MAX_MAGNITUDE => {
+            Ok(s)
+        }
         _ => Err(here.at(
             value.span(),
-            "expected a scale: a number, or [x, y, z], finite and not 0".into(),
+            format!(
+                "expected a scale: a number, or [x, y, z], finite, not 0 and of magnitude at most {MAX_MAGNITUDE:e}"
+            ),
         )),
     }
 }
