@@ -1022,6 +1022,22 @@ fn every_command_that_reads_a_scene_takes_set() {
         "{}",
         stderr(&out)
     );
+    // A setting mends a scene that does not load as written; one that does not mend
+    // it says the fault stands with it.
+    let broken = dir.join("broken.toml");
+    let text = std::fs::read_to_string(scene).unwrap();
+    std::fs::write(&broken, text.replacen("radius = ", "radius = -", 1)).unwrap();
+    let broken = broken.to_str().unwrap();
+    let out = raytree(&["check", broken, "--set", "spheres.0.radius=1"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let out = raytree(&["check", broken, "--set", "render.max_depth=2"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        stderr(&out).contains("broken.toml (with --set render.max_depth=2):")
+            && stderr(&out).contains("expected a number > 0"),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]

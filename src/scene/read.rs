@@ -61,17 +61,27 @@ impl Scene {
         settings: &[Override],
         outside: Outside,
     ) -> Result<Scene, SceneError> {
-        // The text itself first, so that its own faults point into it as written.
         if settings.is_empty() {
             return parse(name, text, outside);
         }
-        parse(name, text, outside)?;
-        // The changed text is the file rewritten; name it so, so that a fault the change
-        // brings is not read as a line of the original.
+        let changed = match overrides::apply(text, settings) {
+            Ok(changed) => changed,
+            // A text that takes no setting (its syntax broken) says why at its own
+            // place, as written, before the setting is refused.
+            Err(refused) => {
+                parse(name, text, outside)?;
+                return Err(refused);
+            }
+        };
+        // Only the changed text is read: a setting may mend a fault of the file (the
+        // mesh file it names, a radius), as a teacher or a student tries a fix. It is
+        // the file rewritten (a value changed keeps its line; a key added is a line
+        // more); name it so, so that a fault is read as one that stands with the
+        // setting.
         let changes: Vec<&str> = settings.iter().map(|s| s.text.as_str()).collect();
         // In brackets, so that the line and column after it are not read as the value's.
         let label = format!("{name} (with --set {})", changes.join(" --set "));
-        parse(&label, &overrides::apply(text, settings)?, outside)
+        parse(&label, &changed, outside)
     }
 }
 
