@@ -220,6 +220,9 @@ fn the_debug_views_and_the_reference() {
     };
     assert_eq!(difference.differing, 2);
     assert_eq!(difference.worst.map(|w| w.at), Some((123, 45)));
+    // The status line says so from the start.
+    let said = app.state().message.clone().unwrap_or_default();
+    assert!(said.contains("2 pixels differ, most at 123,45"), "{said}");
     // Every view in turn, the preview's panel as text (its ramp) with its legend.
     let mut shown = String::new();
     for _ in 0..6 {
@@ -244,6 +247,31 @@ fn the_debug_views_and_the_reference() {
     app.work_here();
     let said = app.state().message.clone().unwrap_or_default();
     assert!(said.starts_with("set materials.glass.ior 1.3"), "{said}");
+    // A view's legend on the preview's bottom border keeps clear of the column's tick,
+    // wherever the tick is.
+    press(&mut app, &[Esc]);
+    for moves in [Char('H'), Char('L'), Char('L')] {
+        press(&mut app, &[moves; 20]);
+        let buffer = draw(&mut app, 120, 40);
+        let area = app.areas().unwrap().preview;
+        let border = text(&crop(
+            &buffer,
+            Rect {
+                y: area.bottom() - 1,
+                height: 1,
+                ..area
+            },
+        ));
+        let legend = &app.state().picture.as_ref().unwrap().legend;
+        let start: String = legend.chars().take(12).collect();
+        let chars: Vec<char> = border.chars().collect();
+        let tick = chars.iter().position(|&c| c == '▲').expect("the tick");
+        let beside = [chars[tick - 1], chars[tick + 1]];
+        assert!(
+            border.contains(&start) && !beside.iter().any(|c| c.is_alphanumeric()),
+            "{border}"
+        );
+    }
 }
 
 fn recording_pixel(app: &App) -> [u32; 2] {

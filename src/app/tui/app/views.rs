@@ -45,13 +45,20 @@ impl App {
         // What it found, in the status line: why not, or the legend with its counts,
         // unless that says something else (an edit's or a reload's answer, which the
         // comparison made again follows): the preview's border has the legend too.
+        // At the start the comparison may come before the preview it is painted on:
+        // the legend is then the difference's own.
         if let Some(why) = failed {
             self.state.say(why);
         } else if self.state.shows == Shows::Reference
             && self.state.message.is_none()
-            && let Some(picture) = &self.state.picture
+            && let Some(legend) =
+                (self.state.picture.as_ref().map(|p| p.legend.clone())).or_else(|| {
+                    match &self.state.difference {
+                        Some(Ok(difference)) => Some(difference.legend()),
+                        _ => None,
+                    }
+                })
         {
-            let legend = picture.legend.clone();
             self.state.say(legend);
         }
     }

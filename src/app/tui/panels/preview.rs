@@ -112,25 +112,29 @@ impl Component for PreviewPanel {
                 }
             }
         }
-        // A debug view's legend on the bottom border, under the column's tick (whole in
-        // the message line when the view is chosen).
+        let tick_x = column_tick(state, area);
+        // A debug view's legend on the bottom border, on the side of the column's tick
+        // with more room, so that the tick cuts none of its words (whole in the message
+        // line when the view is chosen).
         if state.shows != Shows::View(View::Shaded) {
-            let room = usize::from(area.width.saturating_sub(4));
+            let (left, right) = (area.x + 2, area.right().saturating_sub(2));
+            let (from, to) = match tick_x {
+                Some(t) if (left..right).contains(&t) && t - left >= right - t => (left, t),
+                Some(t) if (left..right).contains(&t) => (t + 1, right),
+                _ => (left, right),
+            };
+            let width = to.saturating_sub(from);
             let legend = format!(" {} ", picture.legend);
-            Line::styled(fit::clip(&legend, room).into_owned(), theme::TITLE).render(
-                Rect::new(
-                    area.x + 2,
-                    area.bottom() - 1,
-                    area.width.saturating_sub(4),
-                    1,
-                ),
-                buf,
-            );
+            Line::styled(
+                fit::clip(&legend, usize::from(width)).into_owned(),
+                theme::TITLE,
+            )
+            .render(Rect::new(from, area.bottom() - 1, width, 1), buf);
         }
         // Ticks on the border point at the picked pixel's column and row (not on the top
         // border, which holds the title).
         let tick_y = inside.y + (cy / 2) as u16;
-        if let Some(tick_x) = column_tick(state, area) {
+        if let Some(tick_x) = tick_x {
             mark_column(buf, tick_x, area.bottom() - 1);
         }
         if tick_y < inside.bottom() {
