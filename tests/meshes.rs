@@ -97,7 +97,7 @@ fn obj_errors_name_the_scene_key_the_obj_file_and_its_line() {
     // The `file` key is on line 12 of the scene, its value at column 8.
     assert!(err.starts_with("mesh.toml:12:8: "), "{err}");
     assert!(
-        err.contains("in mesh file \"m.obj\", line 3 (`v 0 one 0`): expected a vertex: v and three numbers, x y z"),
+        err.contains("in mesh file \"m.obj\", line 3 (`v 0 one 0`), column 5: expected a vertex: v and three numbers, x y z, found `one`"),
         "{err}"
     );
     let past_the_end = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no second\nf 1 2 9\n";
@@ -183,6 +183,33 @@ fn obj_errors_name_the_scene_key_the_obj_file_and_its_line() {
         err.contains("line 6 (`f 1//9 2//1 3//1`), column 3: a face names a normal the file does not have: `9`, and the file has 1 normal"),
         "{err}"
     );
+    // A statement tobj refuses is placed at the word that is not what it should be.
+    for (line, at) in [
+        (
+            "f 1//1 //1 3//1",
+            "column 8: expected a face: f and its corners, each a vertex index (v, v/vt, v//vn or v/vt/vn, whole numbers), found `//1`",
+        ),
+        (
+            "f 1 2 3.5",
+            "column 7: expected a face: f and its corners, each a vertex index (v, v/vt, v//vn or v/vt/vn, whole numbers), found `3.5`",
+        ),
+        (
+            "v 0 one 0",
+            "column 5: expected a vertex: v and three numbers, x y z, found `one`",
+        ),
+        (
+            "v 0 1",
+            "column 6: expected a vertex: v and three numbers, x y z, found 2 numbers",
+        ),
+        (
+            "vn 0 0",
+            "column 7: expected a normal: vn and three numbers, found 2 numbers",
+        ),
+    ] {
+        let obj = format!("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\n{line}\nf 1 2 3\n");
+        let err = with_obj("", &obj).unwrap_err().to_string();
+        assert!(err.contains(&format!("line 5 (`{line}`), {at}")), "{err}");
+    }
     // A file that gives no normals (or texture coordinates) at all is held to its
     // indices as one that gives some.
     for (corners, kind) in [
@@ -840,7 +867,10 @@ fn comments_after_a_face_or_in_another_encoding_are_read_past() {
     assert_eq!(at(1), Some((8, "f 1 3 2#".to_string(), (0, 1))));
     // An error after them is at its own line, shown as written.
     let faults: [(&[u8], &str); 3] = [
-        (b"v 0 nope 0\n", "line 9 (`v 0 nope 0`): expected a vertex"),
+        (
+            b"v 0 nope 0\n",
+            "line 9 (`v 0 nope 0`), column 5: expected a vertex",
+        ),
         (
             b"v 0 0 inf# far\nf 1 2 4\n",
             "line 9 (`v 0 0 inf# far`): expected a vertex",

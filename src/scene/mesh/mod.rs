@@ -303,7 +303,7 @@ mod tests {
         let err = error_of(text.as_bytes());
         assert_eq!(
             err,
-            "line 2 (`v 1 zero 0`): expected a vertex: v and three numbers, x y z"
+            "line 2 (`v 1 zero 0`), column 5: expected a vertex: v and three numbers, x y z, found `zero`"
         );
         let binary = b"v 0 0 0\n\xff\xfe\x00\n";
         let err = error_of(binary);

@@ -113,6 +113,75 @@ pub(super) fn face_of_few_corners(bytes: &[u8]) -> Option<(usize, usize)> {
 }
 
 /// The words of a line before its comment.
+/// What a statement `tobj` refused should hold after its first word.
+#[derive(Clone, Copy)]
+pub(super) enum Holds {
+    /// At least this many numbers (a vertex's x y z).
+    Numbers(usize),
+    /// Corners, each `v`, `v/vt`, `v//vn` or `v/vt/vn` in whole numbers.
+    Corners,
+}
+
+/// Where the statement of `line` stops being what it `holds`: the column (from 1) and
+/// what is found there (`` `one` ``, `2 numbers`); None when it looks whole (the fault
+/// is one the words do not show).
+pub(super) fn misread(line: &str, holds: Holds) -> Option<(usize, String)> {
+    let line = line.split('#').next().unwrap_or_default();
+    // Each word after the first, with its column.
+    let mut words = line
+        .char_indices()
+        .filter(|&(at, c)| {
+            !c.is_whitespace()
+                && line[..at]
+                    .chars()
+                    .next_back()
+                    .is_none_or(char::is_whitespace)
+        })
+        .map(|(at, _)| {
+            let word = line[at..].split_whitespace().next().unwrap_or_default();
+            (line[..at].chars().count() + 1, word)
+        })
+        .skip(1);
+    let whole = |s: &str| s.parse::<i64>().is_ok();
+    match holds {
+        Holds::Numbers(needed) => {
+            let mut found = 0;
+            for (column, word) in words.by_ref().take(needed) {
+                if word.parse::<f64>().is_err() {
+                    return Some((column, format!("`{word}`")));
+                }
+                found += 1;
+            }
+            (found < needed).then(|| {
+                let numbers = if found == 1 { "number" } else { "numbers" };
+                let end = line.trim_end().chars().count() + 1;
+                (end, format!("{found} {numbers}"))
+            })
+        }
+        Holds::Corners => words
+            .find(|(_, corner)| {
+                let parts: Vec<&str> = corner.split('/').collect();
+                let rest_ok = parts[1..].iter().all(|p| p.is_empty() || whole(p));
+                !(parts.len() <= 3 && whole(parts[0]) && rest_ok)
+            })
+            .map(|(column, corner)| (column, format!("`{corner}`"))),
+    }
+}
+
+/// The first face of `bytes` with a corner that is no corner (`//1`, which names no
+/// vertex): its line, the column and what is found there.
+pub(super) fn misread_face(bytes: &[u8]) -> Option<(usize, (usize, String))> {
+    lines(bytes)
+        .filter(|(_, line)| words(line).next() == Some("f"))
+        .find_map(|(number, line)| Some((number, misread(&line, Holds::Corners)?)))
+}
+
+/// Line `number` (from 1) of `bytes`.
+pub(super) fn line_of(bytes: &[u8], number: usize) -> Option<String> {
+    let (_, line) = lines(bytes).nth(number.checked_sub(1)?)?;
+    Some(line.into_owned())
+}
+
 fn words(line: &str) -> std::str::SplitWhitespace<'_> {
     line.split('#')
         .next()

@@ -8,7 +8,8 @@ use super::corners::{
 use super::faces;
 use super::halves::{self, before_comment, first_word};
 use super::obj_lines::{
-    Counting, at_line, continued_line, face_of_few_corners, vertex_colour_odd_one,
+    Counting, Holds, at_line, continued_line, face_of_few_corners, line_of, misread, misread_face,
+    vertex_colour_odd_one,
 };
 
 /// What `tobj` is asked for: triangles. A face of one corner or two it makes a triangle
@@ -212,11 +213,16 @@ fn models_in_one(bytes: &[u8], shown: &[u8]) -> Result<Vec<tobj::Model>, String>
             };
             Err(match bounds {
                 Some(kind) => out_of_bounds_fault(bytes, shown, kind).unwrap_or_else(|| {
-                    format!(
-                        "{}: a face names a {} the file does not have",
-                        at_line(shown, reader.line()),
-                        kind.names[0]
-                    )
+                    // A corner of no index at all (`//1`), which `tobj` finds only when
+                    // the whole object is read.
+                    match misread_face(shown) {
+                        Some((line, found)) => placed(shown, line, found, FACE),
+                        None => format!(
+                            "{}: a face names a {} the file does not have",
+                            at_line(shown, reader.line()),
+                            kind.names[0]
+                        ),
+                    }
                 }),
                 None if error == tobj::LoadError::InvalidPolygon => {
                     let (line, corners) = face_of_few_corners(shown).unwrap_or((reader.line(), 0));
@@ -231,7 +237,14 @@ fn models_in_one(bytes: &[u8], shown: &[u8]) -> Result<Vec<tobj::Model>, String>
                     "line {}: not UTF-8 text; expected an OBJ file, which is text",
                     reader.line()
                 ),
-                None => format!("{}: {}", at_line(shown, reader.line()), expected(&error)),
+                None => {
+                    let line = reader.line();
+                    let statement = line_of(shown, line).unwrap_or_default();
+                    match holds(&error).and_then(|holds| misread(&statement, holds)) {
+                        Some(found) => placed(shown, line, found, &expected(&error)),
+                        None => format!("{}: {}", at_line(shown, line), expected(&error)),
+                    }
+                }
             })
         }
     }
@@ -239,18 +252,38 @@ fn models_in_one(bytes: &[u8], shown: &[u8]) -> Result<Vec<tobj::Model>, String>
 
 /// What the line should have been, for the faults of a line's reading; tobj's own
 /// words ("position parse error") for the others.
+const FACE: &str = "expected a face: f and its corners, each a vertex index (v, v/vt, v//vn or v/vt/vn, whole numbers)";
+
 fn expected(error: &tobj::LoadError) -> String {
     use tobj::LoadError::*;
     match error {
         PositionParseError => "expected a vertex: v and three numbers, x y z",
         NormalParseError => "expected a normal: vn and three numbers",
         TexcoordParseError => "expected texture coordinates: vt and two numbers, u v",
-        FaceParseError => {
-            "expected a face: f and its corners, each a vertex index (v, v/vt, v//vn or v/vt/vn, whole numbers)"
-        }
+        FaceParseError => FACE,
         _ => return error.to_string(),
     }
     .to_string()
+}
+
+/// What the statement `tobj` refused with `error` should hold, to find where it does not.
+fn holds(error: &tobj::LoadError) -> Option<Holds> {
+    use tobj::LoadError::*;
+    match error {
+        PositionParseError | NormalParseError => Some(Holds::Numbers(3)),
+        TexcoordParseError => Some(Holds::Numbers(2)),
+        FaceParseError => Some(Holds::Corners),
+        _ => None,
+    }
+}
+
+/// The fault at a column of line `line`: what was expected, and what was `found` there.
+fn placed(shown: &[u8], line: usize, (column, found): (usize, String), expected: &str) -> String {
+    format!(
+        "{}, column {column}: {expected}, found {}",
+        at_line(shown, line),
+        crate::printable::line(&found)
+    )
 }
 
 #[cfg(test)]
