@@ -290,6 +290,66 @@ vn -0.6 0 0.8\nvn 0.6 0 0.8\n\
 f 1//1 2//2 3//2\nf 1//1 3//2 4//1\n";
 
 #[test]
+fn a_light_on_the_other_side_of_the_flat_face_than_the_smooth_normal_is_said() {
+    // At (0.5, −0.5) the smooth normal leans to +x: a light far off to +x a little
+    // below the face's plane is in front of the normal and behind the face, one to −x
+    // a little above it the other way round.
+    let lights = "smooth = true\n\n[[lights]]\nposition = [10, 0, -0.1]\n\n[[lights]]\nposition = [-10, 0, 0.1]\n";
+    let scene = with_obj(lights, LEANING).unwrap();
+    let ray = raytree::Ray::new(DVec3::new(0.5, -0.5, 5.0), DVec3::NEG_Z);
+    let tree = Recording::of_ray(&scene, &ray).tree;
+    let hit = tree.root.hit.unwrap();
+    let face: Vec<Option<f64>> = (tree.root.lighting.iter())
+        .map(|l| l.face_n_dot_l)
+        .collect();
+    let to = |p: DVec3| (p - hit.point).normalize().z;
+    assert_eq!(
+        face,
+        [
+            DVec3::new(0.0, 0.0, 10.0),
+            DVec3::new(10.0, 0.0, -0.1),
+            DVec3::new(-10.0, 0.0, 0.1)
+        ]
+        .map(|p| Some(to(p)))
+    );
+    let text = raytree::to_text(&tree);
+    let behind = format!(
+        "(the face's own N·L = {} ≤ 0: the light is behind the flat face",
+        raytree::tree::number(to(DVec3::new(10.0, 0.0, -0.1)))
+    );
+    assert!(text.contains(&behind), "{text}");
+    assert!(
+        text.contains(
+            "> 0: the light faces the flat face, but the smooth normal turns away from it)"
+        ),
+        "{text}"
+    );
+    // The light overhead is on the same side of both: nothing to say.
+    assert_eq!(text.matches("the face's own N·L").count(), 2, "{text}");
+    // Flat, there is no other normal.
+    let flat = with_obj(&lights.replace("smooth = true", ""), LEANING).unwrap();
+    let tree = Recording::of_ray(&flat, &ray).tree;
+    assert!(tree.root.lighting.iter().all(|l| l.face_n_dot_l.is_none()));
+}
+
+#[test]
+fn a_tie_for_the_nearest_is_said() {
+    // The same face twice: both triangles keep the very same t, and the first wins.
+    let scene = with_obj("", "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\nf 1 2 3\n").unwrap();
+    let ray = raytree::Ray::new(DVec3::new(0.1, 0.0, 5.0), DVec3::NEG_Z);
+    let tree = Recording::of_ray(&scene, &ray).tree;
+    assert_eq!(tree.root.hit.unwrap().triangle, Some(0));
+    let text = raytree::to_text(&tree);
+    assert!(
+        text.contains("(a tie: m[1] kept the same t, and the one tested first is the nearest"),
+        "{text}"
+    );
+    // One face: no tie.
+    let scene = with_obj("", "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    assert!(!raytree::to_text(&Recording::of_ray(&scene, &ray).tree).contains("a tie"));
+}
+
+#[test]
 fn smooth_normals_are_the_corners_normals_weighted_by_u_and_v() {
     let smooth = with_obj("smooth = true\n", LEANING).unwrap();
     let ray = raytree::Ray::new(DVec3::new(0.5, -0.5, 5.0), DVec3::NEG_Z);

@@ -138,6 +138,17 @@ pub enum ShapeTest {
 }
 
 impl ShapeTest {
+    /// The t the test kept, if any: the one [`Shape::test`] gave with it.
+    pub fn kept(&self) -> Option<f64> {
+        match self {
+            ShapeTest::Sphere(s) => s.t(),
+            ShapeTest::Plane(p) => p.accepted(),
+            ShapeTest::Disc(d) => d.plane.accepted().filter(|_| d.inside),
+            ShapeTest::Quad(q) => q.plane.accepted().filter(|_| q.inside),
+            ShapeTest::Triangle(t) => t.accepted(),
+        }
+    }
+
     /// The kind of shape the test was of.
     pub fn kind(&self) -> &'static str {
         match self {
@@ -209,6 +220,62 @@ impl Shape {
                 let (test, hit) = t.test(ray, span);
                 (ShapeTest::Triangle(test), hit)
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_tests_kept_t_is_the_one_the_shape_gave_with_it() {
+        let shapes = [
+            Shape::Sphere(Sphere {
+                center: DVec3::ZERO,
+                radius: 1.0,
+            }),
+            Shape::Disc(Disc {
+                center: DVec3::ZERO,
+                normal: DVec3::Z,
+                radius: 1.0,
+            }),
+            Shape::Plane(Plane {
+                point: DVec3::ZERO,
+                normal: DVec3::Z,
+            }),
+            Shape::Quad(Box::new(Quad::new(
+                DVec3::new(-1.0, -1.0, 0.0),
+                DVec3::new(2.0, 0.0, 0.0),
+                DVec3::new(0.0, 2.0, 0.0),
+            ))),
+            Shape::Triangle(Triangle {
+                vertices: [DVec3::new(-1.0, -1.0, 0.0), DVec3::X, DVec3::Y],
+            }),
+        ];
+        for shape in &shapes {
+            let (mut kept, mut missed) = (0, 0);
+            // Rays from in front of, on and behind each shape, straight at it and
+            // aslant, as open rays and as segments that stop short.
+            for x in -6..=6 {
+                for z in [-3.0, 0.0, 0.5, 3.0] {
+                    let origin = DVec3::new(f64::from(x) * 0.3, 0.2, z);
+                    for direction in [DVec3::NEG_Z, DVec3::new(0.3, -0.1, -1.0), DVec3::X] {
+                        let ray = Ray::new(origin, direction * 2.0);
+                        for span in [Span::open(1e-4), Span::segment(1e-4)] {
+                            let (test, t) = shape.test(&ray, span);
+                            assert_eq!(test.kept(), t, "{} {ray:?} {span:?}", shape.kind());
+                            kept += usize::from(t.is_some());
+                            missed += usize::from(t.is_none());
+                        }
+                    }
+                }
+            }
+            assert!(
+                kept > 10 && missed > 10,
+                "{}: {kept} {missed}",
+                shape.kind()
+            );
         }
     }
 }

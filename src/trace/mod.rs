@@ -114,6 +114,12 @@ pub struct LightTerm {
     pub light: usize,
     /// N·L with L the unit direction to the light.
     pub n_dot_l: f64,
+    /// On a smooth mesh, whose N is its vertex normals interpolated: N·L with the face's
+    /// own normal. Of the other sign than `n_dot_l`, the light is on the other side of
+    /// the flat face than N says: a shadow ray sets off into the surface (smooth
+    /// shading's shadow terminator), or a light the face itself faces is not taken.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub face_n_dot_l: Option<f64>,
     /// What the shadow ray let through: 1 clear, 0 blocked, between: attenuated. For a
     /// distributed light, the mean over its shadow rays.
     pub visibility: f64,

@@ -33,8 +33,9 @@ pub trait Recorder {
     fn ambient(&mut self, term: DVec3) {}
 
     /// RT_shade turns to a light; `n_dot_l` decides whether a shadow ray is cast.
+    /// `face_n_dot_l`: on a smooth mesh, N·L with the face's own normal.
     #[inline(always)]
-    fn light_start(&mut self, light: usize, n_dot_l: f64) {}
+    fn light_start(&mut self, light: usize, n_dot_l: f64, face_n_dot_l: Option<f64>) {}
 
     /// A blocker on the current shadow ray, and the transmission it lets through.
     #[inline(always)]

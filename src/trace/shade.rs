@@ -36,7 +36,9 @@ pub(super) fn shade<R: Recorder>(
         // A light exactly at the point lights nothing: it has no direction.
         let l = to_light.try_normalize().unwrap_or(DVec3::ZERO);
         let n_dot_l = hit.normal.dot(l);
-        rec.light_start(index, n_dot_l);
+        // Only recorders take it (the image needs none of it).
+        let face_n_dot_l = hit.face_normal.map(|n| n.dot(l));
+        rec.light_start(index, n_dot_l, face_n_dot_l);
         if n_dot_l <= 0.0 {
             continue;
         }
@@ -72,6 +74,7 @@ pub(super) fn shade<R: Recorder>(
         rec.light(&LightTerm {
             light: index,
             n_dot_l,
+            face_n_dot_l,
             visibility,
             samples,
             r_dot_v,

@@ -2,13 +2,13 @@
 //! tree, the step-through and the comparison of trees all read them from here.
 
 use super::format::{number, vector};
-use super::shadow::{sampled, shadow_lines};
+use super::light::light_lines;
+use super::shadow::shadow_lines;
 use super::{Outcome, RayNode, RayTree};
 use crate::geometry::{
     DiscTest, PlaneTest, QuadTest, Roots, ShapeTest, SphereTest, TriangleMiss, TriangleTest,
 };
-use crate::scene::ShadowPolicy;
-use crate::trace::{LightTerm, RayKind, Refraction, schlick};
+use crate::trace::{RayKind, Refraction, schlick};
 
 /// Every number of one ray, a line each, as the details panel and `tree` show them.
 pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
@@ -86,6 +86,7 @@ pub fn node_details(tree: &RayTree, node: &RayNode) -> Vec<String> {
                 "leaving (back side)"
             }
         ));
+        out.extend(tie(tree, node).map(|tie| format!("  ({tie})")));
         out.push(format!(
             "  point {}  normal {}",
             vector(hit.point),
@@ -353,38 +354,20 @@ fn triangle_lines(t: &TriangleTest, shadow: bool) -> Vec<String> {
     out
 }
 
-pub(super) fn light_lines(tree: &RayTree, node: &RayNode, term: &LightTerm) -> Vec<String> {
-    let name = tree.light_name(term.light);
-    if term.n_dot_l <= 0.0 {
-        return vec![format!(
-            "light {name}: N·L = {} ≤ 0 → faces away, no shadow ray, no diffuse or specular",
-            number(term.n_dot_l)
-        )];
-    }
-    let visibility = if tree.shadows == ShadowPolicy::Off {
-        "shadows off: visibility 1".to_string()
-    } else if term.samples > 1 {
+/// The objects (or triangles) other than the nearest that kept its very t: a tie, which
+/// the one tested first wins, so that rounding picks between them from ray to ray
+/// (two faces lying on each other, a face on the floor).
+pub(super) fn tie(tree: &RayTree, node: &RayNode) -> Option<String> {
+    let hit = node.hit.as_ref()?;
+    let others: Vec<_> = (node.tests.iter())
+        .filter(|t| (t.object, t.triangle) != (hit.object, hit.triangle))
+        .filter(|t| t.test.kept() == Some(hit.t))
+        .map(|t| tree.part_name(t.object, t.triangle))
+        .collect();
+    (!others.is_empty()).then(|| {
         format!(
-            "visibility {} ({})",
-            number(term.visibility),
-            sampled(node, term)
+            "a tie: {} kept the same t, and the one tested first is the nearest; rounding picks between them from ray to ray",
+            others.join(", ")
         )
-    } else {
-        format!("visibility {}", number(term.visibility))
-    };
-    vec![
-        format!(
-            "light {name}: N·L = {} > 0, {visibility}",
-            number(term.n_dot_l)
-        ),
-        format!(
-            "  diffuse = kd (N·L) vis · colour · light = {}",
-            vector(term.diffuse)
-        ),
-        format!(
-            "  specular = ks (R·V)^n vis · light, R·V = {} → {}",
-            number(term.r_dot_v),
-            vector(term.specular)
-        ),
-    ]
+    })
 }

@@ -7,6 +7,7 @@ mod details;
 mod diff;
 mod dot;
 mod format;
+mod light;
 mod path;
 mod pixel;
 mod recorder;

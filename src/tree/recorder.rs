@@ -295,7 +295,7 @@ impl Recorder for TreeRecorder<'_> {
         self.step(line::AMBIENT, StepEvent::Ambient);
     }
 
-    fn light_start(&mut self, light: usize, n_dot_l: f64) {
+    fn light_start(&mut self, light: usize, n_dot_l: f64, face_n_dot_l: Option<f64>) {
         let distributed = self.scene.lights[light].shape != LightShape::Point;
         let samples = self.scene.lights[light].shadow_rays();
         let Some(node) = self.current() else { return };
@@ -303,6 +303,7 @@ impl Recorder for TreeRecorder<'_> {
         node.lighting.push(LightTerm {
             light,
             n_dot_l,
+            face_n_dot_l,
             visibility: 0.0,
             samples,
             r_dot_v: 0.0,

@@ -1,8 +1,9 @@
 //! The step-through: the tracer's computation of one pixel as a sequence of steps, each
 //! tied to a line of the paper's pseudo-code and to the ray it concerns.
 
-use super::details::{light_lines, test_lines};
+use super::details::{test_lines, tie};
 use super::format::{number, vector};
+use super::light::light_lines;
 use super::shadow::blocker_line;
 use super::{Outcome, RayNode, RayTree};
 use crate::scene::ShadowPolicy;
@@ -156,11 +157,12 @@ pub fn step_text(tree: &RayTree, step: &Step) -> String {
         }),
         StepEvent::Nearest => match &node.hit {
             Some(hit) => format!(
-                "nearest: {} at t = {}, point {}, normal {}",
+                "nearest: {} at t = {}, point {}, normal {}{}",
                 tree.part_name(hit.object, hit.triangle),
                 number(hit.t),
                 vector(hit.point),
-                vector(hit.normal)
+                vector(hit.normal),
+                tie(tree, node).map_or_else(String::new, |tie| format!(" ({tie})"))
             ),
             None => "no object hit → background".to_string(),
         },
