@@ -28,6 +28,18 @@ pub struct FaceHit {
     pub face: Result<FaceLine, String>,
 }
 
+/// `n`th in figures: 1st, 2nd, 3rd, 4th, 11th, 12th, 21st.
+fn ordinal(n: u32) -> String {
+    let suffix = match (n % 10, n % 100) {
+        (_, 11..=13) => "th",
+        (1, _) => "st",
+        (2, _) => "nd",
+        (3, _) => "rd",
+        _ => "th",
+    };
+    format!("{n}{suffix}")
+}
+
 impl FaceHit {
     /// Where it comes from, `terrain.obj line 231: f 39//39 48//48 40//40` (and which of
     /// the face's triangles it is, for a polygon), or why that is not known; safe to
@@ -43,7 +55,8 @@ impl FaceHit {
         let FaceLine { line, text, cut } = self.face.as_ref().map_err(String::clone)?;
         let cut = match *cut {
             (_, 1) => String::new(),
-            (k, of) => format!(" (the face's triangle {} of {of})", k + 1),
+            // In words: the mesh numbers its triangles from 0, a reader counts from 1.
+            (k, of) => format!(" (the {} of the face's {of} triangles)", ordinal(k + 1)),
         };
         // Tabs between a face's corners show as spaces, not as escapes; a line longer
         // than a face's corners need (a long comment after them) is cut.
@@ -233,5 +246,31 @@ mod tests {
         let from = hit(long.clone()).from().unwrap();
         let kept: String = long.chars().take(LONGEST_SHOWN).collect();
         assert_eq!(from, format!("m.obj line 3: {kept}…"));
+    }
+
+    #[test]
+    fn a_polygons_triangle_is_counted_in_words() {
+        let hit = |cut| FaceHit {
+            object: 0,
+            triangle: 0,
+            file: "m.obj".into(),
+            face: Ok(FaceLine {
+                line: 3,
+                text: "f 1 2 3 4".into(),
+                cut,
+            }),
+        };
+        let from = hit((0, 2)).from().unwrap();
+        assert_eq!(
+            from,
+            "m.obj line 3: f 1 2 3 4 (the 1st of the face's 2 triangles)"
+        );
+        let shown: Vec<String> = [1, 2, 3, 10, 11, 12, 13, 21, 22, 112].map(ordinal).to_vec();
+        assert_eq!(
+            shown,
+            [
+                "1st", "2nd", "3rd", "10th", "11th", "12th", "13th", "21st", "22nd", "112th"
+            ]
+        );
     }
 }
