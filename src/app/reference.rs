@@ -52,7 +52,9 @@ impl ReferenceImage {
         ((self.width, self.height) != (width, height)).then(|| {
             format!(
                 "{} is {}x{} but the scene renders {width}x{height}: a reference must be the size of the scene's image ([camera] width and height)",
-                self.shown(),
+                // As given, as the other errors name their files; the legend, which
+                // has less room, names it alone.
+                printable::line(&self.path.to_string_lossy()),
                 self.width,
                 self.height
             )
@@ -199,7 +201,7 @@ mod tests {
 
     fn reference(width: u32, height: u32, rgb: Vec<u8>) -> ReferenceImage {
         ReferenceImage {
-            path: PathBuf::from("theirs.png"),
+            path: PathBuf::from("work/theirs.png"),
             width,
             height,
             rgb,
@@ -218,11 +220,13 @@ mod tests {
         let worst = difference.worst.unwrap();
         assert_eq!((worst.at, worst.by), ((1, 1), 30));
         assert_eq!((worst.ours, worst.theirs), ([10; 3], [10, 40, 10]));
+        let legend = difference.legend();
+        // The legend names the file alone: the border it goes on has little room.
         assert!(
-            difference
-                .legend()
-                .contains("2 pixels differ, most at 1,1 by 30")
+            legend.starts_with("difference from theirs.png: "),
+            "{legend}"
         );
+        assert!(legend.contains("2 pixels differ, most at 1,1 by 30"));
         let same = reference(3, 2, vec![10; 18]).compare(&ours).unwrap();
         assert_eq!(same.worst, None);
         assert!(same.legend().ends_with("the images are the same"));
@@ -233,7 +237,7 @@ mod tests {
         let why = reference(4, 2, vec![0; 24]).compare(&image(3, 2, vec![0; 18]));
         assert_eq!(
             why.unwrap_err(),
-            "theirs.png is 4x2 but the scene renders 3x2: a reference must be the size of the scene's image ([camera] width and height)"
+            "work/theirs.png is 4x2 but the scene renders 3x2: a reference must be the size of the scene's image ([camera] width and height)"
         );
     }
 
