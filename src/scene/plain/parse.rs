@@ -1,6 +1,8 @@
 //! The plain subset of TOML, read into a tree of values with their spans. Anything
 //! outside the subset, or anything TOML would refuse, makes [`document`] return None.
 
+mod halves;
+
 use super::tables::{Header, close, insert};
 use crate::scene::limits::MAX_TABLES;
 use std::ops::Range;
@@ -51,6 +53,12 @@ pub(super) type Entries<'t> = Vec<(&'t str, Node<'t>)>;
 
 /// The document's root table.
 pub(super) fn document(text: &str) -> Option<Entries<'_>> {
+    document_halved_from(text, halves::HALVES_FROM)
+}
+
+/// [`document`], a top-level array read in halves on two threads when at least
+/// `halves_from` bytes of the text follow its start.
+pub(super) fn document_halved_from(text: &str, halves_from: usize) -> Option<Entries<'_>> {
     // Offsets in 32 bits (see Span).
     u32::try_from(text.len()).ok()?;
     let mut reader = Reader {
@@ -59,6 +67,7 @@ pub(super) fn document(text: &str) -> Option<Entries<'_>> {
         at: 0,
         depth: 0,
         tables: 0,
+        halves_from,
     };
     let mut root = Entries::new();
     // The table the key/value lines go into, and the header that opened it.
@@ -105,6 +114,9 @@ struct Reader<'t> {
     depth: usize,
     /// Tables opened so far (headers and inline tables), held to the scene's limit.
     tables: usize,
+    /// A top-level array with at least this many bytes of text after its start is read
+    /// in halves (see `halves`).
+    halves_from: usize,
 }
 
 impl<'t> Reader<'t> {
@@ -273,9 +285,26 @@ impl<'t> Reader<'t> {
 
     fn array(&mut self) -> Option<Value<'t>> {
         self.expect(b'[')?;
+        // A key's own array (a generated scene's 100,000 spheres) may be read in halves.
+        let items = match (self.depth == 1).then(|| self.split_point()).flatten() {
+            Some(split) => self.items_in_halves(split)?,
+            None => self.items(None)?.0,
+        };
+        Some(Value::Array {
+            items,
+            tables: false,
+        })
+    }
+
+    /// An array's items from here to its `]`, or (true) to the item that begins at byte
+    /// `stop`, if one does.
+    fn items(&mut self, stop: Option<usize>) -> Option<(Vec<Node<'t>>, bool)> {
         let mut items = Vec::new();
         loop {
             self.skip_space()?;
+            if Some(self.at) == stop {
+                return Some((items, true));
+            }
             if self.expect(b']').is_some() {
                 break;
             }
@@ -286,10 +315,7 @@ impl<'t> Reader<'t> {
                 break;
             }
         }
-        Some(Value::Array {
-            items,
-            tables: false,
-        })
+        Some((items, false))
     }
 
     /// `{ k = v, ... }` on one line, without a trailing comma.
