@@ -21,6 +21,9 @@ const LARGE: (u16, u16) = (90, 26);
 /// rows at least: the lesson's text and the steps are read there, and a preview a few
 /// rows shorter shows the scene as well.
 const TABS_ROWS: u16 = 9;
+/// The fewest rows the tree panel has on a large screen, when the right has room for
+/// them: the primary ray and the first of its children show before any is chosen.
+const TREE_ROWS: u16 = 8;
 /// The most rows the status line wraps to, on a screen of fewer than 4 × as many rows
 /// (a quarter of the panels' rows on a taller one): a quiz question or a probe's note
 /// is read whole.
@@ -56,6 +59,8 @@ pub struct Arrangement {
     pub status_rows: u16,
     /// Rows the comparison needs, when it shows.
     pub compare_rows: u16,
+    /// Rows the tree panel needs (its rays, its border and what it says beside them).
+    pub tree_rows: u16,
 }
 
 impl Areas {
@@ -153,8 +158,12 @@ fn large(body: Rect, arrangement: Arrangement) -> Areas {
             Layout::vertical([Constraint::Length(preview_rows), Constraint::Fill(1)]).areas(left);
         (right, tabs)
     };
+    // The tree the rows its rays need, up to 45% of the right, and the details of the
+    // ray chosen the rest: a small tree's empty rows would cut the numbers read there.
+    let most = right.height * 45 / 100;
+    let tree_rows = arrangement.tree_rows.clamp(TREE_ROWS.min(most), most);
     let [tree, details] =
-        Layout::vertical([Constraint::Percentage(45), Constraint::Percentage(55)]).areas(right);
+        Layout::vertical([Constraint::Length(tree_rows), Constraint::Fill(1)]).areas(right);
     Areas {
         preview,
         tree,
@@ -207,6 +216,7 @@ mod tests {
             zoomed: None,
             status_rows,
             compare_rows: 0,
+            tree_rows: u16::MAX,
         };
         Areas::of(Rect::new(0, 0, width, height), arrangement).unwrap()
     }
@@ -229,5 +239,30 @@ mod tests {
         // A tall screen lets it wrap to a quarter of the panels' rows; a short one to 5.
         assert_eq!(areas(120, 40, 30).status.height, 9);
         assert_eq!(areas(80, 24, 30).status.height, 5);
+    }
+
+    #[test]
+    fn the_tree_takes_the_rows_its_rays_need_and_the_details_the_rest() {
+        let with = |tree_rows| {
+            let arrangement = Arrangement {
+                aspect: 4.0 / 3.0,
+                tab: Tab::Steps,
+                zoomed: None,
+                status_rows: 1,
+                compare_rows: 0,
+                tree_rows,
+            };
+            Areas::of(Rect::new(0, 0, 120, 40), arrangement).unwrap()
+        };
+        let (small, fewest, large) = (with(3), with(11), with(u16::MAX));
+        // 45% of the right's 38 rows at most, 8 at least.
+        assert_eq!(
+            (small.tree.height, fewest.tree.height, large.tree.height),
+            (8, 11, 17)
+        );
+        for areas in [small, fewest, large] {
+            assert_eq!(areas.details.y, areas.tree.bottom());
+            assert_eq!(areas.details.bottom(), large.details.bottom());
+        }
     }
 }

@@ -170,6 +170,7 @@ impl App {
                 .comparison
                 .as_ref()
                 .map_or(0, |c| c.line_count() as u16 + 2),
+            tree_rows: self.panels.tree.rows_wanted(&self.state),
         }
     }
 

@@ -28,6 +28,26 @@ pub struct TreePanel {
     pub view: TreeView,
 }
 
+impl TreePanel {
+    /// The rows the panel fills: its rays', its border's and room for what it says
+    /// beside them (a waiting question's lines, a notice of a tree cut short, and a row
+    /// for the one said while a tree is traced anew, so that picking a pixel moves no
+    /// panel); all it may have until a tree is traced.
+    pub fn rows_wanted(&self, state: &State) -> u16 {
+        let Some(tree) = state.recording.as_ref().map(|r| &r.tree) else {
+            return u16::MAX;
+        };
+        let question = if state.keeping().is_some() { 3 } else { 0 };
+        let cut = if tree.unfinished || tree.truncated {
+            2
+        } else {
+            0
+        };
+        let beside = 2 + 1 + question + cut;
+        u16::try_from(self.view.rows(tree).len() + beside).unwrap_or(u16::MAX)
+    }
+}
+
 /// The rows that fit in `height` lines, scrolled so that the selected one shows, with
 /// how many rows are above and below them.
 fn visible(view: &TreeView, tree: &RayTree, height: u16) -> (Vec<Row>, usize, usize) {
