@@ -335,6 +335,40 @@ fn quitting_with_edits_unsaved_asks_once() {
 }
 
 #[test]
+fn a_comment_added_to_the_file_changes_nothing_to_show() {
+    let (_dir, path, mut app) = scratch_app();
+    let mut watch = FileWatch::new(app.state().source.clone());
+    let before = app.state().scene.clone();
+    let text = std::fs::read_to_string(&path).unwrap();
+    std::fs::write(&path, format!("# the class's copy\n{text}")).unwrap();
+    reload(&mut app, &mut watch);
+    assert_eq!(
+        message(&app),
+        format!(
+            "{}: only comments or layout changed; the scene is the same",
+            path.display()
+        )
+    );
+    // No comparison of two equal trees.
+    assert!(app.state().comparison.is_none());
+    assert_eq!(app.state().scene.settings, before.settings);
+    // A lesson's scene holds where its questions and probes are written, which the
+    // comment moves: still no value changed.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("lesson.toml");
+    std::fs::copy("lessons/01-first-ray.toml", &path).unwrap();
+    let mut app = app_on(SceneSource::File(path.clone()), None, ColorMode::TrueColor);
+    let mut watch = FileWatch::new(app.state().source.clone());
+    let before = app.state().scene.clone();
+    let text = std::fs::read_to_string(&path).unwrap();
+    std::fs::write(&path, format!("# the class's copy\n{text}")).unwrap();
+    reload(&mut app, &mut watch);
+    assert!(*app.state().scene != *before);
+    assert!(message(&app).ends_with("only comments or layout changed; the scene is the same"));
+    assert!(app.state().comparison.is_none());
+}
+
+#[test]
 fn edits_are_applied_again_when_the_file_changes_on_disk() {
     let (_dir, path, mut app) = scratch_app();
     let mut watch = FileWatch::new(app.state().source.clone());

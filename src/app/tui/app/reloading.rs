@@ -30,8 +30,8 @@ impl App {
         let mut note = String::new();
         let read = self.state.source.read();
         let changes = match (self.state.text.as_deref(), &read) {
-            (Some(was), Ok(now)) => changed_values(was, &now.text),
-            _ => String::new(),
+            (Some(was), Ok(now)) => value_changes(was, &now.text),
+            _ => None,
         };
         if let Ok(now) = &read {
             self.state.text = Some(now.text.to_string());
@@ -59,7 +59,10 @@ impl App {
             _ => (scene, false),
         };
         let files = files_changed(&self.state.scene, &scene);
-        if !rebased && scene == *self.state.scene {
+        // A comment or the layout changed, no value: the scene differs only in where
+        // its values are written, which its messages point at.
+        let layout_only = changes.as_ref().is_some_and(Vec::is_empty) && files.is_empty();
+        if !rebased && (scene == *self.state.scene || layout_only) {
             // Nothing to show anew; but the lines of the mesh files that the tree's
             // triangles come from may have moved (a comment added): the scene read now
             // knows the versions of the files they are in.
@@ -70,9 +73,15 @@ impl App {
                 self.state.say(format!(
                     "{files} changed; the scene is the same (its OBJ lines looked up again)"
                 ));
+            } else if layout_only {
+                self.state.say(format!(
+                    "{}: only comments or layout changed; the scene is the same",
+                    self.state.path_shown()
+                ));
             }
             return;
         }
+        let changes = changes.map_or_else(String::new, |changes| said(&changes));
         // The comparison is of what this reload changed, as after an edit.
         self.pin_before_change();
         self.state.scene = Arc::new(scene);
@@ -157,18 +166,22 @@ fn files_changed(shown: &Scene, new: &Scene) -> String {
     files.join(", ")
 }
 
-/// What the scene file read again changed, for the status line: `: spheres.big.radius
-/// 1 → 1.1`, the first three values changed and how many there are.
-fn changed_values(was: &str, now: &str) -> String {
-    // A large scene's hundreds of thousands of values are not compared on a reload,
-    // nor a text unchanged (a mesh file changed, or the file written from here).
+/// What the scene file read again changed, value by value; None when it is not
+/// compared: a large scene's hundreds of thousands of values, a text unchanged (a mesh
+/// file changed, or the file written from here) or one that does not parse.
+fn value_changes(was: &str, now: &str) -> Option<Vec<Change>> {
     if was == now || was.len().max(now.len()) > 1 << 20 {
-        return String::new();
+        return None;
     }
     let (Ok(was), Ok(now)) = (SceneDocument::parse(was), SceneDocument::parse(now)) else {
-        return String::new();
+        return None;
     };
-    let changes = was.changes(&now);
+    Some(was.changes(&now))
+}
+
+/// The changes for the status line: `: spheres.big.radius 1 → 1.1`, the first three
+/// values changed and how many there are.
+fn said(changes: &[Change]) -> String {
     let shown: Vec<String> = changes
         .iter()
         .take(3)
