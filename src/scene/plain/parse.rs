@@ -6,6 +6,7 @@ mod halves;
 use super::tables::{Header, close, insert};
 use crate::scene::limits::MAX_TABLES;
 use std::ops::Range;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// A value and the bytes it was read from (as the `toml` crate spans it: a header table
 /// by its header, any other value by its own text, quotes and brackets included).
@@ -68,6 +69,7 @@ pub(super) fn document_halved_from(text: &str, halves_from: usize) -> Option<Ent
         depth: 0,
         tables: 0,
         halves_from,
+        tries: halves::TRIES,
     };
     let mut root = Entries::new();
     // The table the key/value lines go into, and the header that opened it.
@@ -115,8 +117,9 @@ struct Reader<'t> {
     /// Tables opened so far (headers and inline tables), held to the scene's limit.
     tables: usize,
     /// A top-level array with at least this many bytes of text after its start is read
-    /// in halves (see `halves`).
+    /// in halves (see `halves`), while tries are left.
     halves_from: usize,
+    tries: u8,
 }
 
 impl<'t> Reader<'t> {
@@ -288,7 +291,7 @@ impl<'t> Reader<'t> {
         // A key's own array (a generated scene's 100,000 spheres) may be read in halves.
         let items = match (self.depth == 1).then(|| self.split_point()).flatten() {
             Some(split) => self.items_in_halves(split)?,
-            None => self.items(None)?.0,
+            None => self.items(None, None)?.0,
         };
         Some(Value::Array {
             items,
@@ -297,10 +300,17 @@ impl<'t> Reader<'t> {
     }
 
     /// An array's items from here to its `]`, or (true) to the item that begins at byte
-    /// `stop`, if one does.
-    fn items(&mut self, stop: Option<usize>) -> Option<(Vec<Node<'t>>, bool)> {
+    /// `stop`, if one does; None at a fault, or once `called_off` is set.
+    fn items(
+        &mut self,
+        stop: Option<usize>,
+        called_off: Option<&AtomicBool>,
+    ) -> Option<(Vec<Node<'t>>, bool)> {
         let mut items = Vec::new();
         loop {
+            if called_off.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                return None;
+            }
             self.skip_space()?;
             if Some(self.at) == stop {
                 return Some((items, true));

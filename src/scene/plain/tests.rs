@@ -1,4 +1,4 @@
-use super::parse::{Value, document};
+use super::parse::{Value, document, document_halved_from};
 use crate::scene::read::read_and_build;
 use crate::scene::reuse::Outside;
 use crate::scene::spec::SceneFile;
@@ -73,6 +73,8 @@ impl<'de> Visitor<'de> for AnyVisitor {
 /// When the plain reader reads `text`, it reads what the toml crate does, with the same
 /// spans; returns whether it did.
 fn same_values(text: &str) -> bool {
+    // Read in halves wherever an array may be, it is read the same.
+    assert_eq!(document_halved_from(text, 16), document(text), "{text}");
     let Some(plain) = super::read::<Any>(text) else {
         return false;
     };

@@ -1,29 +1,45 @@
 //! A large array read in two halves, the second on a thread of its own: of a generated
 //! scene's 100,000 spheres, which are most of its text, reading is most of the load.
 //!
-//! The second half starts at a line that opens an inline table, past the middle of the
-//! text: a guess at an item's start, which the first half's reading checks. Only when
-//! that reading, item by item, comes to that very byte between two items of the array
-//! is the second half's reading taken; it read from there what this thread would have.
-//! Otherwise this thread has read the whole array itself, as it would have anyway.
+//! Only an array of inline tables a line each is tried (its first item a `{` on a line
+//! of its own), a few times a document at most. The second half starts at a line that
+//! opens an inline table, past the middle of the text: a guess at an item's start,
+//! which the first half's reading checks. Only when that reading, item by item, comes
+//! to that very byte between two items of the array is the second half's reading taken;
+//! it read from there what this thread would have. Otherwise (the guess lay in a later
+//! array, or in one inside this one) this thread has read the whole array itself, and
+//! calls the other off, which stops at its next item.
 
 use super::{Node, Reader};
 use crate::scene::limits::MAX_TABLES;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// A top-level array with less text than this after its start is read on one thread.
 pub(super) const HALVES_FROM: usize = 1 << 20;
+
+/// The arrays of a document tried in halves at most: a guess that comes to nothing
+/// costs a thread started and an item read.
+pub(super) const TRIES: u8 = 8;
 
 /// How far past the middle a line that opens an inline table is looked for.
 const LOOK_FOR: usize = 4096;
 
 impl<'t> Reader<'t> {
-    /// Where the second half of the array begun here may be read from: the first line
-    /// past the middle of the text after here that opens an inline table (one-line
-    /// tables, in the plain subset: no string or comment holds a line's start). None for
-    /// a text too short to gain by it.
+    /// Where the second half of the array begun here may be read from, for an array of
+    /// inline tables a line each: the first line past the middle of the text after here
+    /// that opens an inline table (one-line tables, in the plain subset: no string or
+    /// comment holds a line's start). None for another array, for a text too short to
+    /// gain by it, or once the document's tries are spent.
     pub(super) fn split_point(&self) -> Option<usize> {
         let rest = self.bytes.len() - self.at;
-        if rest < self.halves_from {
+        if rest < self.halves_from || self.tries == 0 {
+            return None;
+        }
+        let blank = self.bytes[self.at..]
+            .iter()
+            .position(|b| !matches!(b, b' ' | b'\t' | b'\r' | b'\n'))?;
+        let before_first = &self.bytes[self.at..self.at + blank];
+        if self.bytes[self.at + blank] != b'{' || !before_first.contains(&b'\n') {
             return None;
         }
         let middle = self.at + rest / 2;
@@ -37,24 +53,36 @@ impl<'t> Reader<'t> {
 
     /// The array's items from here, those from `split` on read on a thread of its own.
     pub(super) fn items_in_halves(&mut self, split: usize) -> Option<Vec<Node<'t>>> {
+        self.tries -= 1;
         let mut second = Reader {
             at: split,
             tables: 0,
+            tries: 0,
             ..*self
         };
+        let called_off = AtomicBool::new(false);
         let (first, rest) = std::thread::scope(|scope| {
-            let rest = scope.spawn(move || {
-                let items = second.items(None).map(|(items, _)| items);
+            let read = || {
+                let items = second
+                    .items(None, Some(&called_off))
+                    .map(|(items, _)| items);
                 (items, second.at, second.tables)
-            });
-            let first = self.items(Some(split));
-            (first, rest.join())
+            };
+            // Without a thread to be had, the one there is reads all of it.
+            let Ok(rest) = std::thread::Builder::new().spawn_scoped(scope, read) else {
+                return (self.items(None, None), None);
+            };
+            let first = self.items(Some(split), None);
+            if !first.as_ref().is_some_and(|&(_, stopped)| stopped) {
+                called_off.store(true, Ordering::Relaxed);
+            }
+            (first, Some(rest.join()))
         });
         let (mut items, stopped) = first?;
-        if !stopped {
+        let Some(rest) = rest.filter(|_| stopped) else {
             // `split` was no item's start of this array: this thread read all of it.
             return Some(items);
-        }
+        };
         let (rest, at, tables) = rest.unwrap_or_else(|panic| std::panic::resume_unwind(panic));
         items.extend(rest?);
         self.at = at;
@@ -99,12 +127,13 @@ mod tests {
             depth: 1,
             tables: 0,
             halves_from: 1024,
+            tries: TRIES,
         };
         let split = reader.split_point().expect("a split");
         assert!(split > text.len() / 2 && text[split..].starts_with("{center="));
         assert!(
             reader
-                .items(Some(split))
+                .items(Some(split), None)
                 .is_some_and(|(_, stopped)| stopped)
         );
         let halves = in_halves(&text).expect("plain");
@@ -119,16 +148,50 @@ mod tests {
         );
     }
 
+    /// The split point of the array that opens at `at` (its `[`) in `text`.
+    fn split_of(text: &str, at: usize) -> Option<usize> {
+        let reader = Reader {
+            text,
+            bytes: text.as_bytes(),
+            at: at + 1,
+            depth: 1,
+            tables: 0,
+            halves_from: 1024,
+            tries: TRIES,
+        };
+        reader.split_point()
+    }
+
     #[test]
     fn a_guess_that_is_no_item_of_the_array_is_read_past() {
-        // The lines that open inline tables are items of an array inside the array.
-        let mut text = String::from("x = [\n[\n");
+        // The guess lies in an array inside this one, whose lines open inline tables.
+        let mut nested = String::from("x = [\n{a = 0},\n[\n");
         for i in 0..200 {
-            text += &format!("{{a = {i}, b = \"{}\"}},\n", "-".repeat(20));
+            nested += &format!("{{a = {i}, b = \"{}\"}},\n", "-".repeat(20));
         }
-        text += "],\n1.5]\n";
-        assert!(in_halves(&text).is_some());
-        assert_eq!(in_halves(&text), on_one_thread(&text));
+        nested += "],\r\n1.5]\n";
+        let split = split_of(&nested, nested.find('[').unwrap()).expect("a guess");
+        assert!(split > nested.find("[\n{a = 0").unwrap());
+        // Or in a later array, which is then tried itself.
+        let later = format!(
+            "lights = [\n  {{a = 1}}, # one light\n]\n{}",
+            generated(500)
+        );
+        let split = split_of(&later, later.find('[').unwrap()).expect("a guess");
+        assert!(split > later.find("spheres").unwrap());
+        for text in [&nested, &later] {
+            assert!(in_halves(text).is_some());
+            assert_eq!(in_halves(text), on_one_thread(text));
+        }
+        // An array whose first item is no inline table on a line of its own, as a
+        // `[[spheres]]` table's `center` is, is not tried.
+        let numbers = format!("center = [1, 2, 3]\n{}", generated(500));
+        assert_eq!(split_of(&numbers, numbers.find('[').unwrap()), None);
+        let inline = format!(
+            "x = [{{a = 1}},\n{}",
+            &generated(500)["spheres = [\n".len()..]
+        );
+        assert_eq!(split_of(&inline, inline.find('[').unwrap()), None);
     }
 
     #[test]
@@ -152,6 +215,7 @@ mod tests {
                 depth: 1,
                 tables: MAX_TABLES - room,
                 halves_from: 1024,
+                tries: TRIES,
             };
             let split = reader.split_point().expect("a split");
             assert_eq!(reader.items_in_halves(split).is_some(), plain, "{room}");
