@@ -205,6 +205,10 @@ fn obj_errors_name_the_scene_key_the_obj_file_and_its_line() {
             "vn 0 0",
             "column 7: expected a normal: vn and three numbers, found 2 numbers",
         ),
+        (
+            "v 0 0 0 x",
+            "column 9: expected a vertex: v and three numbers, x y z, found `x`",
+        ),
     ] {
         let obj = format!("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\n{line}\nf 1 2 3\n");
         let err = with_obj("", &obj).unwrap_err().to_string();
@@ -225,7 +229,10 @@ fn obj_errors_name_the_scene_key_the_obj_file_and_its_line() {
             "{err}"
         );
     }
-    // Its slashes elsewhere and normal 0 (none) are no fault.
+    // Its slashes elsewhere (a comment after a face too) and normal 0 (none) are no
+    // fault.
+    let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 # was 1/1/1\n";
+    assert_eq!(with_obj("", obj).unwrap().meshes[0].triangles, 1);
     let obj = "mtllib a/1.mtl\n# 1/2 of it\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1//0 2//0 3//0\n";
     assert_eq!(with_obj("", obj).unwrap().meshes[0].triangles, 2);
     for scale in ["0", "[1, 1e10, 1]", "[1, nan, 1]", "\"big\""] {

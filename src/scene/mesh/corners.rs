@@ -2,7 +2,7 @@
 //! the file does not have, located at its line and column: `tobj` says that one does
 //! (for a vertex, or a kind the file gives some of) but not where.
 
-use super::obj_lines::{at_line, lines};
+use super::obj_lines::{at_line, lines, words};
 
 /// A kind of index a face's corner gives.
 pub(super) struct Indexed {
@@ -102,7 +102,8 @@ fn face_out_of_bounds(bytes: &[u8], which: usize, prefix: &str) -> Option<BadInd
     let total = lines(bytes).filter(|(_, line)| starts(line)).count() as i64;
     let mut before = 0i64;
     for (number, line) in lines(bytes) {
-        let mut words = line.split_whitespace();
+        // A face's comment (`f 1 2 3 # was 1/1/1`) names nothing.
+        let mut words = words(&line);
         match words.next() {
             Some(p) if p == prefix => before += 1,
             Some("f") => {

@@ -112,7 +112,6 @@ pub(super) fn face_of_few_corners(bytes: &[u8]) -> Option<(usize, usize)> {
     })
 }
 
-/// The words of a line before its comment.
 /// What a statement `tobj` refused should hold after its first word.
 #[derive(Clone, Copy)]
 pub(super) enum Holds {
@@ -127,26 +126,29 @@ pub(super) enum Holds {
 /// is one the words do not show).
 pub(super) fn misread(line: &str, holds: Holds) -> Option<(usize, String)> {
     let line = line.split('#').next().unwrap_or_default();
-    // Each word after the first, with its column.
+    // Each word after the first, with its column, counted as the words go.
+    let mut column = 0;
+    let mut after_blank = true;
     let mut words = line
         .char_indices()
-        .filter(|&(at, c)| {
-            !c.is_whitespace()
-                && line[..at]
-                    .chars()
-                    .next_back()
-                    .is_none_or(char::is_whitespace)
-        })
-        .map(|(at, _)| {
-            let word = line[at..].split_whitespace().next().unwrap_or_default();
-            (line[..at].chars().count() + 1, word)
+        .filter_map(|(at, c)| {
+            column += 1;
+            let starts = after_blank && !c.is_whitespace();
+            after_blank = c.is_whitespace();
+            starts.then(|| {
+                (
+                    column,
+                    line[at..].split_whitespace().next().unwrap_or_default(),
+                )
+            })
         })
         .skip(1);
     let whole = |s: &str| s.parse::<i64>().is_ok();
     match holds {
+        // Every word a number (a vertex may go on with w, or a colour), and enough.
         Holds::Numbers(needed) => {
             let mut found = 0;
-            for (column, word) in words.by_ref().take(needed) {
+            for (column, word) in words.by_ref() {
                 if word.parse::<f64>().is_err() {
                     return Some((column, format!("`{word}`")));
                 }
@@ -182,7 +184,8 @@ pub(super) fn line_of(bytes: &[u8], number: usize) -> Option<String> {
     Some(line.into_owned())
 }
 
-fn words(line: &str) -> std::str::SplitWhitespace<'_> {
+/// The words of a line before its comment.
+pub(super) fn words(line: &str) -> std::str::SplitWhitespace<'_> {
     line.split('#')
         .next()
         .unwrap_or_default()

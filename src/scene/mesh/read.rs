@@ -250,10 +250,11 @@ fn models_in_one(bytes: &[u8], shown: &[u8]) -> Result<Vec<tobj::Model>, String>
     }
 }
 
-/// What the line should have been, for the faults of a line's reading; tobj's own
-/// words ("position parse error") for the others.
+/// What a face line should have been.
 const FACE: &str = "expected a face: f and its corners, each a vertex index (v, v/vt, v//vn or v/vt/vn, whole numbers)";
 
+/// What the line should have been, for the faults of a line's reading; tobj's own
+/// words ("position parse error") for the others.
 fn expected(error: &tobj::LoadError) -> String {
     use tobj::LoadError::*;
     match error {

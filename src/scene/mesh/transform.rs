@@ -4,7 +4,7 @@
 use super::super::SceneError;
 use super::super::read::Locator;
 use super::super::spec::MeshSpec;
-use super::super::values::MAX_MAGNITUDE;
+use crate::scene::MAX_MAGNITUDE;
 use glam::{DMat3, DVec3};
 
 /// The transform of a mesh: each vertex is scaled, rotated about x, then y, then z, and
@@ -60,10 +60,11 @@ pub(super) fn scale(here: &Locator, spec: &MeshSpec) -> Result<DVec3, SceneError
     };
     // Held to every scene number's largest magnitude, as `translate` is: a vertex
     // scaled stays far from overflow in the tests' squares and products.
+    let fits = |s: DVec3| {
+        s.is_finite() && s.cmpne(DVec3::ZERO).all() && s.abs().max_element() <= MAX_MAGNITUDE
+    };
     match scale {
-        Some(s) if s.is_finite() && s.cmpne(DVec3::ZERO).all() && s.abs().max_element() <= MAX_MAGNITUDE => {
-            Ok(s)
-        }
+        Some(s) if fits(s) => Ok(s),
         _ => Err(here.at(
             value.span(),
             format!(
