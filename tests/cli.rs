@@ -1030,6 +1030,16 @@ fn every_command_that_reads_a_scene_takes_set() {
     let broken = broken.to_str().unwrap();
     let out = raytree(&["check", broken, "--set", "spheres.0.radius=1"]);
     assert!(out.status.success(), "{}", stderr(&out));
+    // A setting that cannot be applied is refused as such, though the file has a
+    // fault of its own.
+    let out = raytree(&["check", broken, "--set", "spheres.9.radius=1"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        stderr(&out).contains("--set spheres.9.radius=1")
+            && !stderr(&out).contains("expected a number > 0"),
+        "{}",
+        stderr(&out)
+    );
     let out = raytree(&["check", broken, "--set", "render.max_depth=2"]);
     assert_eq!(out.status.code(), Some(1));
     assert!(

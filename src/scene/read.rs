@@ -5,7 +5,9 @@ use super::limits::{MAX_TABLES, too_many_tables};
 use super::plain::{self, PLAIN_FROM};
 use super::reuse::Outside;
 use super::spec::SceneFile;
-use super::{Located, MeshFiles, Override, Reuse, Scene, SceneError, build, overrides};
+use super::{
+    Located, MeshFiles, Override, Reuse, Scene, SceneDocument, SceneError, build, overrides,
+};
 use std::ops::Range;
 
 impl Scene {
@@ -66,10 +68,13 @@ impl Scene {
         }
         let changed = match overrides::apply(text, settings) {
             Ok(changed) => changed,
-            // A text that takes no setting (its syntax broken) says why at its own
-            // place, as written, before the setting is refused.
+            // A text that takes no setting because its syntax is broken says why at
+            // its own place, as written; any other refusal is the setting's (a value
+            // the setting was to mend is not said instead).
             Err(refused) => {
-                parse(name, text, outside)?;
+                if SceneDocument::parse(text).is_err() {
+                    parse(name, text, outside)?;
+                }
                 return Err(refused);
             }
         };
