@@ -17,6 +17,8 @@ pub(super) fn light_lines(tree: &RayTree, node: &RayNode, term: &LightTerm) -> V
         .map(|f| {
             let (sign, what) = if f > 0.0 {
                 ("> 0", "the light faces the flat face, but the smooth normal turns away from it")
+            } else if tree.shadows == ShadowPolicy::Off {
+                ("≤ 0", "the light is behind the flat face, yet the smooth normal takes its light")
             } else {
                 ("≤ 0", "the light is behind the flat face, so its shadow ray sets off into the surface, where a neighbouring face may block it: smooth shading's shadow terminator")
             };

@@ -160,7 +160,7 @@ fn large(body: Rect, arrangement: Arrangement) -> Areas {
     };
     // The tree the rows its rays need, up to 45% of the right, and the details of the
     // ray chosen the rest: a small tree's empty rows would cut the numbers read there.
-    let most = right.height * 45 / 100;
+    let most = (u32::from(right.height) * 45 / 100) as u16;
     let tree_rows = arrangement.tree_rows.clamp(TREE_ROWS.min(most), most);
     let [tree, details] =
         Layout::vertical([Constraint::Length(tree_rows), Constraint::Fill(1)]).areas(right);

@@ -41,6 +41,16 @@ pub struct Picture {
     pub legend: String,
 }
 
+/// A view's legend as shown in colour `mode`: without colour the picture is a
+/// brightness ramp, and the colours the legend names show as how light they are.
+pub fn in_mode(legend: String, shows: Shows, mode: ColorMode) -> String {
+    if mode == ColorMode::Plain && shows != Shows::View(View::Shaded) {
+        format!("{legend} (without colour: as brightness)")
+    } else {
+        legend
+    }
+}
+
 impl Picture {
     /// The preview `pixels` as `shows` paints them; the reference view needs the
     /// difference of the image from the reference (until it is known, or when it cannot
@@ -74,13 +84,7 @@ impl Picture {
                 "reference: comparing the reference image with raytree's…".to_string(),
             ),
         };
-        // Without colour the picture is a brightness ramp: the colours the legend names
-        // show as how light they are.
-        let legend = if mode == ColorMode::Plain && shows != Shows::View(View::Shaded) {
-            format!("{legend} (without colour: as brightness)")
-        } else {
-            legend
-        };
+        let legend = in_mode(legend, shows, mode);
         let palette = if mode == ColorMode::Palette {
             rgb.iter()
                 .enumerate()

@@ -6,7 +6,7 @@ use super::work::job_id;
 use crate::app::reference::{Difference, ReferenceImage};
 use crate::app::tui::jobs::DifferenceJob;
 use crate::app::tui::message::Effect;
-use crate::app::tui::picture::{Picture, Shows};
+use crate::app::tui::picture::{self, Picture, Shows};
 use crate::app::view::View;
 use std::sync::Arc;
 
@@ -54,7 +54,11 @@ impl App {
             && let Some(legend) =
                 (self.state.picture.as_ref().map(|p| p.legend.clone())).or_else(|| {
                     match &self.state.difference {
-                        Some(Ok(difference)) => Some(difference.legend()),
+                        Some(Ok(difference)) => Some(picture::in_mode(
+                            difference.legend(),
+                            Shows::Reference,
+                            self.state.color_mode,
+                        )),
                         _ => None,
                     }
                 })
