@@ -7,6 +7,7 @@ mod common;
 use common::{app_on, click, press, reload, screen};
 use ratatui::crossterm::event::KeyCode::{self, Char, Down, Enter, Esc, Tab};
 use ratatui::crossterm::event::{KeyEvent, KeyModifiers};
+use ratatui::{Terminal, backend::TestBackend};
 use raytree::app::preview::ColorMode;
 use raytree::app::source::SceneSource;
 use raytree::app::tui::{App, Effect, FileWatch, Msg, Tab as Shown};
@@ -599,6 +600,33 @@ fn each_set_typed_is_an_edit_of_its_own() {
     assert_eq!(radius(&app.state().scene, "glass"), 0.7);
     press(&mut app, &[Char('u')]);
     assert_eq!(radius(&app.state().scene, "glass"), 0.6);
+}
+
+#[test]
+fn a_file_saved_without_the_object_the_edit_panel_shows_is_drawn_before_its_tree() {
+    let (_dir, path, mut app) = scratch_app();
+    let mut watch = FileWatch::new(app.state().source.clone());
+    // The mirror, the scene's second sphere, in the edit panel.
+    press(&mut app, &[Char(':')]);
+    let keys: Vec<_> = "pixel 100,100".chars().map(Char).chain([Enter]).collect();
+    press(&mut app, &keys);
+    press(&mut app, &[Char('e')]);
+    let drawn = screen(&mut app, 120, 40);
+    assert!(drawn.contains("sphere mirror"), "{drawn}");
+    // Saved without its spheres: the panels are drawn with the tree of the scene
+    // before until the pixel is traced again, which names an object no longer there.
+    let text = std::fs::read_to_string(&path).unwrap();
+    let spheres = text.find("[[spheres]]").unwrap();
+    let after = text.find("[[quads]]").unwrap();
+    std::fs::write(&path, format!("{}{}", &text[..spheres], &text[after..])).unwrap();
+    let result = watch.poll().expect("a file changed");
+    let source = app.state().source.clone();
+    app.handle(Msg::Reloaded { source, result });
+    assert!(app.state().scene.objects.len() == 1);
+    let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
+    terminal.draw(|frame| app.draw(frame)).unwrap();
+    let drawn = screen(&mut app, 120, 40);
+    assert!(!drawn.contains("sphere mirror"), "{drawn}");
 }
 
 #[test]

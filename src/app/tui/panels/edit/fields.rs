@@ -27,9 +27,22 @@ pub(super) fn targets(state: &State) -> Vec<String> {
 
 /// The object the picked pixel's primary ray hit; none while a question waits that
 /// keeps what the primary ray met (the object offered would say it hit).
+///
+/// The tree shown is of the scene before a reload or an edit until its pixel is traced
+/// again: its object is offered only where the scene on screen has one of its name at
+/// its place (a file saved without the sphere shown, say, has none).
 fn hit_object(state: &State) -> Option<usize> {
-    let root = &state.recording.as_ref()?.tree.root;
-    root.hit.filter(|_| !met_kept(state)).map(|h| h.object)
+    let tree = &state.recording.as_ref()?.tree;
+    let object = tree.root.hit.filter(|_| !met_kept(state))?.object;
+    let scene = &state.scene;
+    let name = match scene.objects.get(object) {
+        Some(o) => Some(&o.name),
+        None => scene
+            .meshes
+            .get(object - scene.objects.len())
+            .map(|m| &m.name),
+    };
+    (name.is_some() && name == tree.objects.get(object)).then_some(object)
 }
 
 /// Whether a waiting question keeps what the picked pixel's primary ray met, hit or
