@@ -603,6 +603,38 @@ fn each_set_typed_is_an_edit_of_its_own() {
 }
 
 #[test]
+fn a_reload_shows_the_comparison_in_the_steps_place_only() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("lesson.toml");
+    std::fs::copy("lessons/01-first-ray.toml", &path).unwrap();
+    let mut app = app_on(SceneSource::File(path.clone()), None, ColorMode::TrueColor);
+    let mut watch = FileWatch::new(app.state().source.clone());
+    let mut save = |app: &mut App, was: &str, radius: &str| {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let at = text.find("\nradius = ").unwrap() + 1;
+        let end = at + text[at..].find('\n').unwrap();
+        let text = format!("{}radius = {radius}{}", &text[..at], &text[end..]);
+        std::fs::write(&path, text).unwrap();
+        reload(app, &mut watch);
+        assert!(
+            message(app).contains(&format!("radius {was} → {radius}")),
+            "{}",
+            message(app)
+        );
+    };
+    // The lesson on the projector stays while the file is saved.
+    press(&mut app, &[Char('5')]);
+    assert_eq!(app.tab(), Shown::Lesson);
+    save(&mut app, "1", "1.2");
+    assert_eq!(app.tab(), Shown::Lesson);
+    assert!(app.state().pinned.is_some());
+    // The steps give the comparison their place.
+    press(&mut app, &[Char('4')]);
+    save(&mut app, "1.2", "1.1");
+    assert_eq!(app.tab(), Shown::Compare);
+}
+
+#[test]
 fn a_file_saved_without_the_object_the_edit_panel_shows_is_drawn_before_its_tree() {
     let (_dir, path, mut app) = scratch_app();
     let mut watch = FileWatch::new(app.state().source.clone());

@@ -120,8 +120,9 @@ impl App {
         self.state.samples = samples;
         self.state.sample = sample;
         self.take_tree(recording, same_pixel);
-        // After an edit the comparison shows, unless the edit panel is in use.
-        if same_pixel && self.state.pinned.is_some() && self.tab != Tab::Edit {
+        // After an edit or a reload the comparison shows in the steps' place; the lesson
+        // read on a projector, the edit panel in use or the details stay (`6` shows it).
+        if same_pixel && self.state.pinned.is_some() && self.tab == Tab::Steps {
             self.show_tab(Tab::Compare);
         }
     }
