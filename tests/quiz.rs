@@ -66,6 +66,43 @@ fn every_lessons_key_passes_its_own_quiz() {
 }
 
 #[test]
+fn answers_saved_by_a_windows_editor_are_read_and_others_not_text_are_said_to_be() {
+    let data = tempfile::tempdir().unwrap();
+    let key = text(&quiz(&["2", "--key"], "", data.path()).stdout);
+    let count = key.lines().count();
+    // UTF-8 with a byte order mark, and CR LF line ends.
+    let windows = format!("\u{feff}{}", key.replace('\n', "\r\n"));
+    let run = quiz(&["2"], &windows, data.path());
+    let said = text(&run.stdout);
+    assert!(run.status.success(), "{said}{}", text(&run.stderr));
+    assert!(
+        said.contains(&format!("{count} of {count} right")),
+        "{said}"
+    );
+    // Not UTF-8 (UTF-16, or a Latin-1 byte): the answers cannot be read, and the
+    // message says so, not that the output could not be written.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_raytree"))
+        .args(["quiz", "2"])
+        .env("XDG_DATA_HOME", data.path())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let first = key.lines().next().unwrap();
+    let latin = [first.as_bytes(), b"\n0,5\xb0\n"].concat();
+    child.stdin.take().unwrap().write_all(&latin).unwrap();
+    let run = child.wait_with_output().unwrap();
+    assert_eq!(run.status.code(), Some(1));
+    let err = text(&run.stderr);
+    assert!(
+        err.contains("error: cannot read the answers: line 2: ")
+            && err.contains("expected text (UTF-8), an answer a line"),
+        "{err}"
+    );
+}
+
+#[test]
 fn a_wrong_line_fails_the_quiz_and_says_which() {
     let data = tempfile::tempdir().unwrap();
     let key = text(&quiz(&["2", "--key"], "", data.path()).stdout);

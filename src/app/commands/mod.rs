@@ -61,6 +61,9 @@ pub enum CommandError {
     /// Standard output could not be written.
     #[error("cannot write the output: {0}")]
     Stdout(#[from] std::io::Error),
+    /// A quiz's answers could not be read.
+    #[error("cannot read the answers: {0}")]
+    Answers(String),
     /// The tree could not be serialised.
     #[error("cannot write the tree as JSON: {0}")]
     Json(#[from] serde_json::Error),

@@ -150,18 +150,31 @@ impl<R: BufRead> Answers<R> {
     }
 
     /// The next line and its number (blank or not), or None when the input ends.
-    fn next(&mut self) -> std::io::Result<Option<(usize, &str)>> {
+    fn next(&mut self) -> Result<Option<(usize, &str)>, CommandError> {
         self.text.clear();
-        if self.input.read_line(&mut self.text)? == 0 {
+        let read = self.input.read_line(&mut self.text).map_err(|e| {
+            CommandError::Answers(format!(
+                "line {}: {e}; expected text (UTF-8), an answer a line",
+                self.line + 1
+            ))
+        })?;
+        if read == 0 {
             return Ok(None);
         }
         self.line += 1;
-        Ok(Some((self.line, self.text.trim())))
+        // A file saved with a byte order mark (Notepad's UTF-8) starts with one.
+        let text = self.text.trim();
+        let text = if self.line == 1 {
+            text.trim_start_matches('\u{feff}').trim_start()
+        } else {
+            text
+        };
+        Ok(Some((self.line, text)))
     }
 
     /// Warn of answers past the last of `asked` questions: a file of another version of
     /// the lesson, or answers out of line with its questions.
-    fn warn_of_more(&mut self, asked: usize) -> std::io::Result<()> {
+    fn warn_of_more(&mut self, asked: usize) -> Result<(), CommandError> {
         let (mut more, mut first) = (0, None);
         while let Some((line, text)) = self.next()? {
             if !text.is_empty() {
