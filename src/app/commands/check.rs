@@ -26,12 +26,21 @@ impl Check {
         // Each question answered as the quiz answers it, so that a lesson whose quiz
         // cannot run is not said to be ok.
         let questions = scene.lesson.as_ref().map_or(&[][..], |l| &l.questions);
-        let unanswered = questions
+        let unanswered: Vec<String> = questions
             .iter()
             .filter_map(|q| super::quiz::answer(&text, settings, q).err())
             .map(|e| e.brief())
             .collect();
-        print(&summary(&scene, (questions.len(), unanswered)))
+        let count = unanswered.len();
+        print(&summary(&scene, (questions.len(), unanswered)))?;
+        // Its quiz would refuse to start: the lesson is not fit to give.
+        if count > 0 {
+            return Err(CommandError::Unanswered {
+                count,
+                of: questions.len(),
+            });
+        }
+        Ok(())
     }
 }
 
@@ -144,13 +153,14 @@ fn summary(scene: &Scene, (questions, unanswered): (usize, Vec<String>)) -> Stri
         let answered = questions - unanswered.len();
         out += &format!("questions  {answered} of {questions} answered by the tracer\n");
     }
-    warnings.extend(unanswered);
-    if warnings.is_empty() {
+    for fault in &unanswered {
+        out += &format!("error: {}\n", printable::line(fault));
+    }
+    for w in &warnings {
+        out += &format!("warning: {}\n", printable::line(w));
+    }
+    if warnings.is_empty() && unanswered.is_empty() {
         out += "ok\n";
-    } else {
-        for w in warnings {
-            out += &format!("warning: {}\n", printable::line(&w));
-        }
     }
     out
 }

@@ -70,6 +70,16 @@ pub enum CommandError {
     /// The inspector could not run.
     #[error("{0}")]
     Inspect(#[from] InspectError),
+    /// A lesson has questions its quiz cannot answer (`check`).
+    #[error(
+        "{count} of the lesson's {of} questions cannot be answered by the tracer, so its quiz will not start"
+    )]
+    Unanswered {
+        /// The questions that cannot be answered.
+        count: usize,
+        /// The lesson's questions.
+        of: usize,
+    },
     /// A quiz had answers that were not right.
     #[error("{right} of {asked} answers right")]
     Quiz {
