@@ -70,8 +70,9 @@ fn answers_saved_by_a_windows_editor_are_read_and_others_not_text_are_said_to_be
     let data = tempfile::tempdir().unwrap();
     let key = text(&quiz(&["2", "--key"], "", data.path()).stdout);
     let count = key.lines().count();
-    // UTF-8 with a byte order mark, and CR LF line ends.
-    let windows = format!("\u{feff}{}", key.replace('\n', "\r\n"));
+    // UTF-8 with a byte order mark, and CR LF line ends; comments, on lines of
+    // their own and after answers.
+    let windows = format!("\u{feff}{}", key.replace('\n', "  # checked\r\n# next\r\n"));
     let run = quiz(&["2"], &windows, data.path());
     let said = text(&run.stdout);
     assert!(run.status.success(), "{said}{}", text(&run.stderr));
@@ -317,9 +318,18 @@ fn a_question_the_tracer_cannot_answer_is_located_by_quiz_and_check() {
     );
     assert!(
         summary.contains(&format!(
-            "warning: bad.toml:{line}:7: question 1 (pixel 212,87"
+            "error: bad.toml:{line}:7: question 1 (pixel 212,87"
         )),
         "{summary}"
+    );
+    // The lesson is not fit to give: check fails, as the quiz would.
+    assert_eq!(check.status.code(), Some(1));
+    assert!(
+        text(&check.stderr).contains(
+            "error: 1 of the lesson's 4 questions cannot be answered by the tracer, so its quiz will not start"
+        ),
+        "{}",
+        text(&check.stderr)
     );
     assert!(!summary.contains("\nok\n"), "{summary}");
 }

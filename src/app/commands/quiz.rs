@@ -132,8 +132,8 @@ pub(super) fn answer(
     })
 }
 
-/// The answers read from standard input: one a line, blank lines between them passed
-/// over, each with its line's number.
+/// The answers read from standard input: one a line, blank lines (and comments)
+/// between them passed over, each with its line's number.
 struct Answers<R> {
     input: R,
     line: usize,
@@ -162,13 +162,14 @@ impl<R: BufRead> Answers<R> {
             return Ok(None);
         }
         self.line += 1;
-        // A file saved with a byte order mark (Notepad's UTF-8) starts with one.
-        let text = self.text.trim();
+        // A file saved with a byte order mark (Notepad's UTF-8) starts with one; a `#`
+        // starts a comment (`0.115  # t of the shadow ray`), which no answer holds.
         let text = if self.line == 1 {
-            text.trim_start_matches('\u{feff}').trim_start()
+            self.text.trim_start_matches('\u{feff}')
         } else {
-            text
+            &self.text
         };
+        let text = text.split('#').next().unwrap_or_default().trim();
         Ok(Some((self.line, text)))
     }
 
