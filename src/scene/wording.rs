@@ -55,6 +55,13 @@ pub(super) fn plainer(message: &str, text: &str, span: Range<usize>) -> String {
                 .to_string()
         }
         "extra `=`, expected nothing" => "expected a value after `=`, found another `=`".to_string(),
+        // A decimal comma (`radius = 0,75`): the number ended at the comma.
+        "unexpected key or value, expected newline, `#`" if decimal_comma(text, span.start).is_some() => {
+            format!(
+                "expected the line to end after the number: a decimal is written with a point ({}), not a comma",
+                decimal_comma(text, span.start).unwrap_or_default()
+            )
+        }
         // Nothing but comments (or nothing at all): the first table a scene needs is
         // missing, but the file is the thing to say.
         "missing field `camera`" if is_empty(text) => {
@@ -69,6 +76,16 @@ pub(super) fn plainer(message: &str, text: &str, span: Range<usize>) -> String {
             .or_else(|| serde_plainer(message))
             .unwrap_or_else(|| message.to_string()),
     }
+}
+
+/// The number written around a `,` at `at` of `text` that stands between two digits,
+/// with a point for the comma: `0,75` is `0.75`.
+fn decimal_comma(text: &str, at: usize) -> Option<String> {
+    let (before, after) = (text.get(..at)?, text.get(at + 1..)?);
+    let whole = before.len() - before.trim_end_matches(|c: char| c.is_ascii_digit()).len();
+    let part = after.len() - after.trim_start_matches(|c: char| c.is_ascii_digit()).len();
+    (text.get(at..=at) == Some(",") && whole > 0 && part > 0)
+        .then(|| format!("{}.{}", &before[at - whole..], &after[..part]))
 }
 
 /// The word at `start` of `text` when it holds no digit and begins with a letter (or a
@@ -171,6 +188,14 @@ fn serde_plainer(message: &str) -> Option<String> {
         let values = if n == 1 { "value" } else { "values" };
         return Some(format!("expected {expected}, found {n} {values}"));
     }
+    // A lesson's own key written at the top (`[[questions]]`): its table is named.
+    if let Some(rest) = message.strip_prefix("unknown field `") {
+        let (field, expected) = rest.split_once("`, expected ")?;
+        let lessons = ["probes", "exercises", "questions"];
+        return (lessons.contains(&field) && expected.contains("`lesson`")).then(|| {
+            format!("{message}; `{field}` belong to the lesson: write them in [lesson] (or as [[lesson.{field}]] tables)")
+        });
+    }
     let field = message.strip_prefix("missing field `")?.strip_suffix('`')?;
     Some(format!("`{field}` is missing, and has no default"))
 }
@@ -209,6 +234,31 @@ fn found_words(found: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::plainer;
+
+    #[test]
+    fn a_decimal_comma_is_said_to_be_one() {
+        let comma = "unexpected key or value, expected newline, `#`";
+        let text = "radius = 12,5\n";
+        assert_eq!(
+            plainer(comma, text, 11..12),
+            "expected the line to end after the number: a decimal is written with a point (12.5), not a comma"
+        );
+        // A comma that is no decimal's keeps the toml crate's words.
+        assert_eq!(plainer(comma, "x = 1, y = 2\n", 5..6), comma);
+    }
+
+    #[test]
+    fn a_lessons_questions_written_at_the_top_are_said_to_be_the_lessons() {
+        let top = "unknown field `questions`, expected one of `camera`, `lesson`";
+        assert_eq!(
+            plainer(top, "", 0..0),
+            format!(
+                "{top}; `questions` belong to the lesson: write them in [lesson] (or as [[lesson.questions]] tables)"
+            )
+        );
+        let sphere = "unknown field `questions`, expected one of `center`, `radius`";
+        assert_eq!(plainer(sphere, "", 0..0), sphere);
+    }
 
     #[test]
     fn serde_speaks_of_numbers_arrays_and_tables_not_rust_types() {
