@@ -203,7 +203,7 @@ fn answers_from_a_file_keep_no_progress_and_reset_forgets_it() {
     let said = text(&run.stdout);
     assert!(
         said.contains(&format!(
-            "{asked} of {asked} right (answers read from a file or pipe: no progress kept)"
+            "{asked} of {asked} right in lesson 3; no progress kept"
         )),
         "{said}"
     );
@@ -360,6 +360,16 @@ fn a_lesson_read_from_this_folders_edited_copy_is_said_to_be_by_quiz_and_check()
         "note: lesson 6 is read from lessons/06-shadows.toml, this folder's copy, which is not the built-in lesson\n"
     );
     assert_ne!(text(&key.stdout), built_in);
+    // Homework checked against it says so on its score line too, which a grade sheet
+    // keeps.
+    let run = quiz_in(dir.path(), &["6"], &built_in, dir.path());
+    assert!(
+        text(&run.stdout).contains(
+            " right in lesson 6 (lessons/06-shadows.toml, this folder's copy); no progress kept"
+        ),
+        "{}",
+        text(&run.stdout)
+    );
     // check says so too: the copy's numbers are what it checks.
     let check = Command::new(env!("CARGO_BIN_EXE_raytree"))
         .args(["check", "--lesson", "6"])

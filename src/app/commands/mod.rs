@@ -230,15 +230,24 @@ pub fn pixel_samples(scene: &Scene, (x, y): (u32, u32)) -> Result<PixelRecording
 }
 
 /// A lesson is read from this folder's copy when there is one (`raytree lessons
-/// --export`, or the inspector's `:write`): say so on stderr when that is not the
+/// --export`, or the inspector's `:write`): its file's name when that is not the
 /// built-in lesson, whose numbers and answers it may not give.
+fn lesson_copy<'t>(source: &SceneSource, text: &'t SceneText) -> Option<&'t str> {
+    let SceneSource::Lesson(n) = source else {
+        return None;
+    };
+    crate::lesson::find(*n)
+        .is_ok_and(|l| l.text != text.text)
+        .then_some(text.name.as_str())
+}
+
+/// Say on stderr that the lesson is this folder's copy, when it is and that is not the
+/// built-in lesson ([`lesson_copy`]).
 fn note_lesson_copy(source: &SceneSource, text: &SceneText) {
-    if let SceneSource::Lesson(n) = source
-        && crate::lesson::find(*n).is_ok_and(|l| l.text != text.text)
-    {
+    if let (SceneSource::Lesson(n), Some(copy)) = (source, lesson_copy(source, text)) {
         eprintln!(
             "note: lesson {n} is read from {}, this folder's copy, which is not the built-in lesson",
-            printable::line(&text.name)
+            printable::line(copy)
         );
     }
 }

@@ -3,7 +3,7 @@
 //! of the computation gave it. Answers are read from standard input one a line, so that
 //! homework can be checked by a script.
 
-use super::{CommandError, Stdout, note_lesson_copy};
+use super::{CommandError, Stdout, lesson_copy, note_lesson_copy};
 use crate::app::progress::Progress;
 use crate::app::source::{LoadError, SceneSource, SceneText};
 use crate::app::tui::fit;
@@ -81,11 +81,17 @@ impl Quiz {
         };
         let summary = format!("{right} of {asked} right");
         // Only a student at the keyboard is kept count of: answers from a file are
-        // homework being checked, by a teacher whose own progress they are not.
+        // homework being checked, by a teacher whose own progress they are not. Its
+        // line names what was checked against, for a grade sheet: the lesson, and this
+        // folder's copy of it when that is not the built-in one.
         if !typed {
+            let copy = lesson_copy(&source, &text).map_or_else(String::new, |copy| {
+                format!(" ({}, this folder's copy)", printable::line(copy))
+            });
             writeln!(
                 out,
-                "{summary} (answers read from a file or pipe: no progress kept)"
+                "{summary} in {}{copy}; no progress kept",
+                printable::line(&name)
             )?;
         } else if asked == 0 {
             writeln!(out, "no question answered")?;
