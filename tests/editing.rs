@@ -603,6 +603,27 @@ fn each_set_typed_is_an_edit_of_its_own() {
 }
 
 #[test]
+fn a_save_that_mends_a_fault_says_so() {
+    let (_dir, path, mut app) = scratch_app();
+    let mut watch = FileWatch::new(app.state().source.clone());
+    let text = std::fs::read_to_string(&path).unwrap();
+    std::fs::write(&path, text.replacen("[camera]", "[camera", 1)).unwrap();
+    reload(&mut app, &mut watch);
+    assert!(app.state().reload_error.is_some());
+    // Saved as it was: the scene is the one shown all along.
+    std::fs::write(&path, &text).unwrap();
+    reload(&mut app, &mut watch);
+    assert!(app.state().reload_error.is_none());
+    assert_eq!(
+        message(&app),
+        format!(
+            "{} reads again: the scene is as it was before the fault",
+            path.display()
+        )
+    );
+}
+
+#[test]
 fn a_reload_shows_the_comparison_in_the_steps_place_only() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("lesson.toml");

@@ -26,7 +26,8 @@ impl App {
     /// that no longer apply are said); the file written back from here, with its mesh
     /// files unchanged, is no change at all.
     pub(super) fn reloaded(&mut self, scene: Scene) {
-        self.state.reload_error = None;
+        // A save that mends the fault the last one had is said to, whatever it changed.
+        let mended = self.state.reload_error.take().is_some();
         let mut note = String::new();
         let read = self.state.source.read();
         let changes = match (self.state.text.as_deref(), &read) {
@@ -72,6 +73,11 @@ impl App {
             if !files.is_empty() {
                 self.state.say(format!(
                     "{files} changed; the scene is the same (its OBJ lines looked up again)"
+                ));
+            } else if mended {
+                self.state.say(format!(
+                    "{} reads again: the scene is as it was before the fault",
+                    self.state.path_shown()
                 ));
             } else if layout_only {
                 self.state.say(format!(
