@@ -6,12 +6,12 @@ use std::path::Path;
 use std::process::{Command, Output, Stdio};
 
 /// Run `raytree quiz ARGS` with `input` on standard input and its own data folder.
-fn quiz(args: &[&str], input: &str, data: &Path) -> Output {
+fn quiz(args: &[&str], input: impl AsRef<[u8]>, data: &Path) -> Output {
     quiz_in(Path::new("."), args, input, data)
 }
 
 /// [`quiz`], run in folder `dir`.
-fn quiz_in(dir: &Path, args: &[&str], input: &str, data: &Path) -> Output {
+fn quiz_in(dir: &Path, args: &[&str], input: impl AsRef<[u8]>, data: &Path) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_raytree"))
         .arg("quiz")
         .args(args)
@@ -26,7 +26,7 @@ fn quiz_in(dir: &Path, args: &[&str], input: &str, data: &Path) -> Output {
         .stdin
         .take()
         .unwrap()
-        .write_all(input.as_bytes())
+        .write_all(input.as_ref())
         .unwrap();
     child.wait_with_output().unwrap()
 }
@@ -82,18 +82,9 @@ fn answers_saved_by_a_windows_editor_are_read_and_others_not_text_are_said_to_be
     );
     // Not UTF-8 (UTF-16, or a Latin-1 byte): the answers cannot be read, and the
     // message says so, not that the output could not be written.
-    let mut child = Command::new(env!("CARGO_BIN_EXE_raytree"))
-        .args(["quiz", "2"])
-        .env("XDG_DATA_HOME", data.path())
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
     let first = key.lines().next().unwrap();
     let latin = [first.as_bytes(), b"\n0,5\xb0\n"].concat();
-    child.stdin.take().unwrap().write_all(&latin).unwrap();
-    let run = child.wait_with_output().unwrap();
+    let run = quiz(&["2"], latin, data.path());
     assert_eq!(run.status.code(), Some(1));
     let err = text(&run.stderr);
     assert!(
