@@ -603,6 +603,28 @@ fn each_set_typed_is_an_edit_of_its_own() {
 }
 
 #[test]
+fn a_lesson_drawn_too_small_for_its_probes_says_so_at_g() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("lesson.toml");
+    let text = std::fs::read_to_string("lessons/06-shadows.toml").unwrap();
+    let small =
+        text.replacen("width = 400", "width = 100", 1)
+            .replacen("height = 300", "height = 75", 1);
+    std::fs::write(&path, small).unwrap();
+    let mut app = app_on(SceneSource::File(path), None, ColorMode::TrueColor);
+    let lesson = app.state().scene.lesson.clone().unwrap();
+    assert!(lesson.probes.is_empty() && lesson.left_out.len() > 1);
+    press(&mut app, &[Char('g')]);
+    let probes = lesson.left_out.len() - lesson.questions_left_out;
+    assert_eq!(
+        message(&app),
+        format!(
+            "this lesson's {probes} probe pixels are outside the 100x75 image, and left out (check says where)"
+        )
+    );
+}
+
+#[test]
 fn a_save_that_mends_a_fault_says_so() {
     let (_dir, path, mut app) = scratch_app();
     let mut watch = FileWatch::new(app.state().source.clone());

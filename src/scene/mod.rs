@@ -213,6 +213,24 @@ pub struct Lesson {
 }
 
 impl Scene {
+    /// Why the scene has no probe pixels to go to (when it has none): it is no lesson,
+    /// the lesson has none, or each is outside the image.
+    pub fn no_probes(&self) -> String {
+        let Some(lesson) = &self.lesson else {
+            return "this scene is not a lesson: it has no probe pixels".to_string();
+        };
+        let (width, height) = (self.camera.width, self.camera.height);
+        match lesson.left_out.len() - lesson.questions_left_out {
+            0 => "this lesson has no probe pixels".to_string(),
+            1 => format!(
+                "this lesson's probe pixel is outside the {width}x{height} image, and left out (check says where)"
+            ),
+            n => format!(
+                "this lesson's {n} probe pixels are outside the {width}x{height} image, and left out (check says where)"
+            ),
+        }
+    }
+
     /// Why a quiz of the scene has nothing to ask (when it has not): it has no
     /// questions, or each is of a pixel outside the image.
     pub fn no_questions(&self) -> String {

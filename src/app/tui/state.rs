@@ -291,14 +291,11 @@ impl State {
     /// and pixel); None, with a message, when there is none. (Its note shows while the
     /// cursor is on it.)
     pub fn next_probe(&mut self, forward: bool) -> Option<(usize, (u32, u32))> {
-        let Some(lesson) = &self.scene.lesson else {
-            self.say("this scene is not a lesson: it has no probe pixels");
+        let Some(lesson) = self.scene.lesson.as_ref().filter(|l| !l.probes.is_empty()) else {
+            let why = self.scene.no_probes();
+            self.say(why);
             return None;
         };
-        if lesson.probes.is_empty() {
-            self.say("this lesson has no probe pixels");
-            return None;
-        }
         let count = lesson.probes.len();
         // After the probe the cursor is on (a lesson may open on its first probe's
         // pixel: the first `g` goes on to the second), else the one gone to last.
