@@ -625,6 +625,25 @@ fn a_lesson_drawn_too_small_for_its_probes_says_so_at_g() {
 }
 
 #[test]
+fn a_reload_that_shrinks_the_image_past_the_pixel_says_where_it_went() {
+    let (_dir, path, mut app) = scratch_app();
+    let mut watch = FileWatch::new(app.state().source.clone());
+    assert_eq!(app.state().cursor, (250, 180));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let small =
+        text.replacen("width = 400", "width = 200", 1)
+            .replacen("height = 300", "height = 150", 1);
+    std::fs::write(&path, small).unwrap();
+    reload(&mut app, &mut watch);
+    assert_eq!(app.state().cursor, (199, 149));
+    assert!(
+        message(&app).ends_with("; pixel 250,180 is outside the image now: 199,149 picked"),
+        "{}",
+        message(&app)
+    );
+}
+
+#[test]
 fn a_save_that_mends_a_fault_says_so() {
     let (_dir, path, mut app) = scratch_app();
     let mut watch = FileWatch::new(app.state().source.clone());

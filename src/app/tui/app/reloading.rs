@@ -96,6 +96,13 @@ impl App {
         } else {
             format!(" ({files} changed)")
         };
+        // The picked pixel outside an image made smaller goes to its edge: said, as the
+        // tree shown is then of another pixel.
+        let (x, y) = self.state.cursor;
+        let (cx, cy) = self.state.clamp(x, y);
+        if (cx, cy) != (x, y) {
+            note += &format!("; pixel {x},{y} is outside the image now: {cx},{cy} picked");
+        }
         self.state.say(format!(
             "reloaded {}{changes}{why}{note}",
             self.state.path_shown()
@@ -104,7 +111,6 @@ impl App {
         self.watch_meshes_shown();
         // The same pixel, inside the new image, and a fresh preview (the old one shows
         // until it comes).
-        let (x, y) = self.state.cursor;
         self.pick(x, y);
         self.trace_preview(true);
         self.compare();
