@@ -273,12 +273,20 @@ impl Scene {
         self.objects.len() + self.meshes.len()
     }
 
-    /// The name of object `index` (an object, or a mesh counted after the objects).
-    pub fn object_name(&self, index: usize) -> &str {
+    /// The name of object `index` (an object, or a mesh counted after the objects), if
+    /// the scene has one there (an index from a tree of the scene before an edit may
+    /// be past its end).
+    pub fn name_of(&self, index: usize) -> Option<&str> {
         match self.objects.get(index) {
-            Some(object) => &object.name,
-            None => &self.meshes[index - self.objects.len()].name,
+            Some(object) => Some(&object.name),
+            None => (self.meshes.get(index - self.objects.len())).map(|m| m.name.as_str()),
         }
+    }
+
+    /// The name of object `index` (an object, or a mesh counted after the objects); "?"
+    /// for none, as a tree says it.
+    pub fn object_name(&self, index: usize) -> &str {
+        self.name_of(index).unwrap_or("?")
     }
 
     /// The index into `materials` of object `index` (an object or a mesh).

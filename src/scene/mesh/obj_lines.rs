@@ -226,10 +226,8 @@ pub(super) fn vertex_out_of_range(bytes: &[u8]) -> Option<usize> {
 /// `line N (`TEXT`)`: where in the file, with the line as written (made printable, and
 /// cut when long), so that a message shows what was read there.
 pub(super) fn at_line(bytes: &[u8], number: usize) -> String {
-    let text = lines(bytes)
-        .nth(number - 1)
-        .map_or_else(String::new, |(_, line)| line.trim().to_string());
-    let shown = crate::printable::line(&text);
+    let text = line_of(bytes, number).unwrap_or_default();
+    let shown = crate::printable::line(text.trim());
     let cut: String = shown.chars().take(60).collect();
     let more = if cut.len() < shown.len() { "…" } else { "" };
     format!("line {number} (`{cut}{more}`)")

@@ -34,15 +34,8 @@ pub(super) fn targets(state: &State) -> Vec<String> {
 fn hit_object(state: &State) -> Option<usize> {
     let tree = &state.recording.as_ref()?.tree;
     let object = tree.root.hit.filter(|_| !met_kept(state))?.object;
-    let scene = &state.scene;
-    let name = match scene.objects.get(object) {
-        Some(o) => Some(&o.name),
-        None => scene
-            .meshes
-            .get(object - scene.objects.len())
-            .map(|m| &m.name),
-    };
-    (name.is_some() && name == tree.objects.get(object)).then_some(object)
+    let name = state.scene.name_of(object);
+    (name.is_some() && name == tree.objects.get(object).map(String::as_str)).then_some(object)
 }
 
 /// Whether a waiting question keeps what the picked pixel's primary ray met, hit or
